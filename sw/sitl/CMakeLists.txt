@@ -10,6 +10,7 @@ endif()
 add_library(sitl_app STATIC
   sitl_scenario.c
   sitl_controller.c
+  sitl_law_sets.c
   sitl_sim.c
 )
 target_include_directories(sitl_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

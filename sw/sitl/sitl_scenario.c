@@ -41,6 +41,7 @@
 #include <string.h>
 
 #include "sitl_controller.h"
+#include "sitl_law_sets.h"
 
 /* ------------------------------------------------------------------ */
 /* References                                                          */
@@ -521,6 +522,11 @@ static void sanitize(const char *in, char *out, size_t len)
   out[j] = '\0';
 }
 
+void sitl_scenario_sanitize(const char *in, char *out, size_t len)
+{
+  sanitize(in, out, len);
+}
+
 static bool in_range(const struct key_def *k, double v)
 {
   if (isinf(v)) {
@@ -868,7 +874,9 @@ static int load_handler(void *user, const char *section, const char *name, const
     c->failed = c->line;
     return 0;
   }
-  if (sitl_scenario_set_kv(c->sc, section, name, value, msg, sizeof msg) != 0) {
+  const int law_scoped = strncmp(section, SITL_LAW_SECTION_PREFIX, strlen(SITL_LAW_SECTION_PREFIX)) == 0;
+  if ((law_scoped ? sitl_law_sets_add(c->sc, section, name, value, msg, sizeof msg)
+                  : sitl_scenario_set_kv(c->sc, section, name, value, msg, sizeof msg)) != 0) {
     snprintf(c->err, c->errlen, "%s:%d: %s", c->name, c->line, msg);
     c->failed = c->line;
     return 0;
@@ -1101,6 +1109,7 @@ void sitl_scenario_write_ini(const struct sitl_scenario *sc, FILE *fp)
       fprintf(fp, "%s = %s\n", keys[i].name, val);
     }
   }
+  sitl_law_sets_write(sc, fp);
 }
 
 void sitl_scenario_write_keys(FILE *fp)

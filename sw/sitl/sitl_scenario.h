@@ -144,6 +144,15 @@ struct sitl_baseline_cfg {
 };
 #endif
 
+/** [law.NAME] sections (sitl_law_sets.h): "SECTION.KEY=VALUE" per law, in file order. */
+#define SITL_LAW_SETS_MAX 128
+#define SITL_LAW_SET_LEN 80
+struct sitl_law_sets {
+  unsigned n;                                   ///< assignments recorded
+  char law[SITL_LAW_SETS_MAX][SITL_LAW_NAME_MAX]; ///< NAME of the section
+  char kv[SITL_LAW_SETS_MAX][SITL_LAW_SET_LEN];   ///< the assignment, --set syntax
+};
+
 /** A whole scenario. Plain data: copy it by assignment. */
 struct sitl_scenario {
   struct sitl_run_cfg run;
@@ -160,6 +169,7 @@ struct sitl_scenario {
 #ifdef SITL_HAVE_BASELINE_KEYS
   struct sitl_baseline_cfg bl;
 #endif
+  struct sitl_law_sets law_sets; ///< [law.NAME] sections, applied by the run loop
 };
 
 /** Fill every key with its default (documented in docs/SITL.md). */
@@ -193,6 +203,9 @@ int sitl_scenario_check(const struct sitl_scenario *sc, char *err, size_t errlen
 
 /** Print every key with its current value as an INI file (re-loadable). */
 void sitl_scenario_write_ini(const struct sitl_scenario *sc, FILE *fp);
+
+/** Copy a possibly hostile string for an error message: printable ASCII only, bounded. */
+void sitl_scenario_sanitize(const char *in, char *out, size_t len);
 
 /** Print the key reference (section.key, default, unit, meaning), one per line. */
 void sitl_scenario_write_keys(FILE *fp);

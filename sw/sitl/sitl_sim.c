@@ -45,6 +45,7 @@
 #include <string.h>
 
 #include "sitl_controller.h"
+#include "sitl_law_sets.h"
 #include "sitl_physics.h"
 #include "smc_mixer.h"
 
@@ -182,6 +183,11 @@ int sitl_run_ex(const struct sitl_scenario *sc_in, FILE *log, struct sitl_metric
   memset(&co, 0, sizeof co);
   memset(&mix, 0, sizeof mix);
 
+  /* This law's [law.NAME] keys (sitl_law_sets.h) win over the shared ones. */
+  if (sitl_law_sets_apply(&sc, msg, sizeof msg) != 0) {
+    cfg_error(err, errlen, msg);
+    return SITL_RUN_CONFIG;
+  }
   sitl_scenario_resolve(&sc);
   if (sitl_scenario_check(&sc, msg, sizeof msg) != 0) {
     cfg_error(err, errlen, msg);

@@ -35,3 +35,9 @@ if(Python3_Interpreter_FOUND)
                    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/ref_spec)
   set_tests_properties(sitl_ref_spec PROPERTIES LABELS "sitl")
 endif()
+
+# Keys of the tuner (docs/TUNING.md): per-axis baseline gains, [law.NAME] sections.
+add_executable(test_tuning_keys test_tuning_keys.c)
+target_link_libraries(test_tuning_keys PRIVATE sitl_app PkgConfig::CHECK m)
+add_test(NAME sitl_tuning_keys COMMAND test_tuning_keys)
+set_tests_properties(sitl_tuning_keys PROPERTIES LABELS "sitl")

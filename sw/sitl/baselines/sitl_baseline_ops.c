@@ -85,6 +85,12 @@ static int bl_model(const struct sitl_scenario *sc, const char *who, struct smc_
   return 0;
 }
 
+/* Per-axis key: the NAME_phi/_theta/_psi override when set, else NAME. */
+static float bl_axis(double all, double override)
+{
+  return (float)(isnan(override) ? all : override);
+}
+
 /* ------------------------------------------------------------------ */
 /* PID                                                                 */
 /* ------------------------------------------------------------------ */
@@ -100,9 +106,25 @@ static void *pid_create(const struct sitl_scenario *sc, char *err, size_t errlen
   if (bl_model(sc, "pid", &cfg, err, errlen) != 0) {
     return NULL;
   }
+  /* Per-axis poles: place each axis with its own poles and keep that axis
+   * (the same arithmetic as one call, so unset overrides are bit-identical). */
+  const struct sitl_baseline_cfg *b = &sc->bl;
+  const double p1[3] = { b->pid_p1_phi, b->pid_p1_theta, b->pid_p1_psi };
+  const double p2[3] = { b->pid_p2_phi, b->pid_p2_theta, b->pid_p2_psi };
+  const double p3[3] = { b->pid_p3_phi, b->pid_p3_theta, b->pid_p3_psi };
+  const double im[3] = { b->pid_i_max_phi, b->pid_i_max_theta, b->pid_i_max_psi };
   struct baseline_pid_gains g;
-  baseline_pid_gains_place(&cfg.model, (float)sc->bl.pid_p1, (float)sc->bl.pid_p2, (float)sc->bl.pid_p3,
-                           (float)sc->bl.pid_i_max, (float)sc->bl.pid_u_max, &g);
+  for (int i = 0; i < 3; i++) {
+    struct baseline_pid_gains gi;
+    baseline_pid_gains_place(&cfg.model, bl_axis(b->pid_p1, p1[i]), bl_axis(b->pid_p2, p2[i]),
+                             bl_axis(b->pid_p3, p3[i]), bl_axis(b->pid_i_max, im[i]), (float)b->pid_u_max, &gi);
+    g.kp[i] = gi.kp[i];
+    g.kd[i] = gi.kd[i];
+    g.ki[i] = gi.ki[i];
+    g.kff[i] = gi.kff[i];
+    g.i_max[i] = gi.i_max[i];
+    g.u_max[i] = gi.u_max[i];
+  }
   struct sitl_pid *s = calloc(1, sizeof *s);
   if (s == NULL) {
     snprintf(err, errlen, "out of memory");
@@ -165,10 +187,13 @@ static void *indi_create(const struct sitl_scenario *sc, char *err, size_t errle
   p.J[0] = m->Jxx + m->m * m->c * m->c;
   p.J[1] = m->Jyy + m->m * m->c * m->c;
   p.J[2] = m->Jzz;
+  const struct sitl_baseline_cfg *b = &sc->bl;
+  const double kp[3] = { b->indi_kp_phi, b->indi_kp_theta, b->indi_kp_psi };
+  const double kd[3] = { b->indi_kd_phi, b->indi_kd_theta, b->indi_kd_psi };
   for (int i = 0; i < 3; i++) {
-    p.kp[i] = (float)sc->bl.indi_kp;
-    p.kd[i] = (float)sc->bl.indi_kd;
-    p.u_max[i] = (float)sc->bl.indi_u_max;
+    p.kp[i] = bl_axis(b->indi_kp, kp[i]);
+    p.kd[i] = bl_axis(b->indi_kd, kd[i]);
+    p.u_max[i] = (float)b->indi_u_max;
   }
   p.filt_wn = (float)(2.0 * 3.14159265358979323846 * sc->bl.indi_filt_hz);
   p.filt_zeta = (float)sc->bl.indi_filt_zeta;

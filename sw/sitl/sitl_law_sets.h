@@ -1,0 +1,68 @@
+/*
+ * Copyright (C) 2026 The SMC attitude module authors
+ *
+ * This file is part of paparazzi.
+ *
+ * paparazzi is free software; you can redistribute it and/or modify
+ * it under the terms of the GNU General Public License as published by
+ * the Free Software Foundation; either version 2, or (at your option)
+ * any later version.
+ *
+ * paparazzi is distributed in the hope that it will be useful,
+ * but WITHOUT ANY WARRANTY; without even the implied warranty of
+ * MERCHANTABILITY or FITNESS FOR A PARTICULAR PURPOSE.  See the
+ * GNU General Public License for more details.
+ *
+ * You should have received a copy of the GNU General Public License
+ * along with paparazzi; see the file COPYING.  If not, see
+ * <http://www.gnu.org/licenses/>.
+ */
+/**
+ * @file sitl/sitl_law_sets.h
+ * @brief Law-scoped keys: INI sections [law.NAME] whose lines
+ *        "SECTION.KEY = VALUE" apply only when run.law is NAME.
+ *
+ * Why: the sliding-mode laws share the ctrl.* gain keys, so one Monte Carlo
+ * campaign (mc.laws = smc,ntsmc,...) could not give every law its own tuned
+ * gains (docs/TUNING.md). A [law.ntsmc] section holds NTSMC's gains; the run
+ * loop applies it on top of the whole scenario (file, then --set) right
+ * before it creates the controller, so run i of every law still flies the
+ * same plant, wind and seed. Only controller sections are allowed (ctrl and
+ * the baselines' sections such as pid and indi): a law-scoped plant, wind or
+ * [mc] key would silently break the paired comparison.
+ */
+
+#ifndef SITL_LAW_SETS_H
+#define SITL_LAW_SETS_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#include <stddef.h>
+#include <stdio.h>
+
+struct sitl_scenario;
+
+/** Prefix of a law-scoped section: [law.NAME]. */
+#define SITL_LAW_SECTION_PREFIX "law."
+
+/**
+ * Record "key = value" of section [law.NAME] (key is "SECTION.KEY"). The law
+ * must be registered and the assignment must be accepted by the scenario
+ * (checked on a copy); 0 = ok, else a message naming the section and key.
+ */
+int sitl_law_sets_add(struct sitl_scenario *sc, const char *section, const char *key, const char *value,
+                      char *err, size_t errlen);
+
+/** Apply the assignments of the section of sc->run.law, in file order; 0 = ok. */
+int sitl_law_sets_apply(struct sitl_scenario *sc, char *err, size_t errlen);
+
+/** Print the law sections back as INI (after sitl_scenario_write_ini's sections). */
+void sitl_law_sets_write(const struct sitl_scenario *sc, FILE *fp);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SITL_LAW_SETS_H */
