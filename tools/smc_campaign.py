@@ -1,0 +1,81 @@
+# Copyright (C) 2026 The SMC attitude module authors
+# SPDX-License-Identifier: GPL-2.0-or-later
+"""Run build/sw/sitl/smc_mc as a subprocess and summarise its runs.csv per law
+(the columns of docs/ROBUSTNESS.md "Rows"), for tools/smc_tune.py and
+tools/tuning_report.py. Standard library only."""
+
+import csv
+import math
+import os
+import subprocess
+import tempfile
+
+# Per-law statistics over one campaign (name, column, quantile or None for a count).
+STATS = ("lost", "rms_med", "rms_p95", "max_p95", "chat_med", "effort_med", "sat_max")
+
+
+class CampaignError(RuntimeError):
+    """smc_mc refused the campaign or its CSV is not what it writes."""
+
+
+def quantile(xs, q):
+    """Linear-interpolation quantile (numpy's default), NaN when empty."""
+    xs = sorted(xs)
+    if not xs:
+        return float("nan")
+    pos = q * (len(xs) - 1)
+    lo = int(math.floor(pos))
+    hi = min(lo + 1, len(xs) - 1)
+    return xs[lo] + (xs[hi] - xs[lo]) * (pos - lo)
+
+
+def run_smc_mc(smc_mc, scenario, laws, runs, seed, sets=(), jobs=None, csv_path=None):
+    """Run one campaign; returns the CSV rows (dicts). sets: "section.key=value" strings."""
+    own = csv_path is None
+    if own:
+        fd, csv_path = tempfile.mkstemp(prefix="smc_tune_", suffix=".csv")
+        os.close(fd)
+    cmd = [smc_mc, "--scenario", scenario, "--runs", str(runs), "--seed", str(seed),
+           "--out", csv_path, "--set", "mc.laws=" + ",".join(laws)]
+    if jobs:
+        cmd += ["--jobs", str(jobs)]
+    for s in sets:
+        cmd += ["--set", s]
+    try:
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
+        if p.returncode != 0:
+            raise CampaignError("%s exited %d: %s" % (" ".join(cmd), p.returncode, p.stderr.strip()))
+        with open(csv_path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    finally:
+        if own and os.path.exists(csv_path):
+            os.remove(csv_path)
+    if not rows or "max_phi_deg" not in rows[0]:
+        raise CampaignError("%s: no runs or unexpected columns" % csv_path)
+    return rows
+
+
+def _col(rows, key):
+    return [float(r[key]) for r in rows if r[key] != ""]
+
+
+def law_stats(rows, law):
+    """Statistics of one law: lost draws; over the completed draws the median and
+    p95 of the RMS roll error, p95 of the max roll error after 1 s, median
+    chattering and effort, and the largest rotor saturation time."""
+    mine = [r for r in rows if r["law"] == law]
+    if not mine:
+        raise CampaignError("law %s: no rows" % law)
+    ok = [r for r in mine if r["status"] == "ok"]
+    rms = _col(ok, "rms_phi_deg")
+    return {"law": law, "n": len(mine), "lost": len(mine) - len(ok),
+            "rms_med": quantile(rms, 0.5), "rms_p95": quantile(rms, 0.95),
+            "max_p95": quantile(_col(ok, "max_phi_deg"), 0.95),
+            "chat_med": quantile(_col(ok, "chattering"), 0.5),
+            "effort_med": quantile(_col(ok, "control_effort"), 0.5),
+            "sat_max": max(_col(ok, "saturation_time_s") or [0.0])}
+
+
+def aero_sets(scale):
+    """--set of aero scale s: aero.cd_area = 0.025 s, aero.k_flap = 0.001 s (physics' defaults x s)."""
+    return ["aero.cd_area=%.6g" % (0.025 * scale), "aero.k_flap=%.6g" % (0.001 * scale)]

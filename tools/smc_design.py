@@ -1,0 +1,319 @@
+#!/usr/bin/env python3
+# Copyright (C) 2026 The SMC attitude module authors
+# SPDX-License-Identifier: GPL-2.0-or-later
+"""Gain design rule (docs/TUNING.md section 2): every law's gains, per axis,
+from what a user can measure.
+
+Inputs: mass, arm, inertias, CoM offset c, kT, kM, rotor lag, rotor limits,
+gyro and attitude noise, control period, and an uncertainty budget
+(relative errors of J, c, kT, kM, an external torque bound, the operating
+angle). Outputs: an INI block of [law.NAME] sections (sitl_law_sets.h; paste
+it into a SITL scenario or a Monte Carlo campaign) and a Paparazzi airframe
+<section> for one law (define names of smc_airframe_defaults.h).
+
+The rule, per axis i (roll, pitch, yaw), J'_i = Jxx + m c^2, Jyy + m c^2, Jzz:
+ 1. Bandwidth w_c = min(w_lag, w_noise): w_lag = 1 / (N tau) keeps the loop N
+    times slower than the rotor lag; w_noise is the largest w whose sensor
+    noise alone fills the chattering budget C (N m/s, total variation of the
+    torques per second, summed over the axes): for a loop whose linear part
+    is u = J' (kd edot + kp e), white gyro / attitude noise sigma_w, sigma_a
+    per sample gives  sum_i J'_i (2 / sqrt(pi)) / dt sqrt(kd^2 sigma_w^2 +
+    kp^2 sigma_a^2)  (E|x - y| = 2 sigma / sqrt(pi) for independent normal
+    samples); with kd = a w, kp = b w^2 that is a quadratic in w^2.
+ 2. Uncertainty bound D_i (rad/s^2), the acceleration the nominal model
+    misses: m g |dc| sin(phi_b) / J'_i (CoM error, roll and pitch) plus
+    (dJ / (1 - dJ) + dk / (1 - dk)) a_ref (inertia and rotor-constant errors
+    times the commanded acceleration a_ref = w_c^2 phi_b) plus d_ext / J'_i.
+ 3. Sliding-mode laws: switching authority kappa D_i (kappa > 1 the margin),
+    boundary layer Phi so that the linear gain inside it is w_c on every
+    axis (Phi is one key for all axes: the largest kappa D_i / w_c), surface
+    slope w_c (SMC lambda, NTSMC 1 / (r xi)). Inside the layer every law is
+    then the critically damped PD with both poles at -w_c.
+ 4. PID and INDI by the same bandwidth rule: PID poles w_c, w_c, w_c / 2
+    (integrator), INDI kp = w_c^2, kd = 2 w_c with its filter at the rotor
+    lag's corner 1 / tau.
+"""
+
+import argparse
+import configparser
+import math
+import sys
+
+LAWS = ("smc", "ntsmc", "svntsmc", "svntsmc_fa", "pid", "indi")
+AXES = ("phi", "theta", "psi")
+# Linear part kd = a w, kp = b w^2 of each family at bandwidth w.
+NOISE_FORM = {"sm": (2.0, 1.0), "pid": (2.5, 2.0), "indi": (2.0, 1.0)}
+AIRFRAME_LAW = {"smc": 0, "ntsmc": 1, "svntsmc": 2, "svntsmc_fa": 3}
+D2R = math.pi / 180.0
+
+
+class DesignError(ValueError):
+    """An input the rule cannot use (names the input and the value)."""
+
+
+def vehicle_defaults():
+    """The paper's test bed (CONTROL_SPEC section 2) and mc_paper.ini's noise and budget."""
+    return {
+        "m": 0.42, "L": 0.18, "Jxx": 1.8e-3, "Jyy": 1.8e-3, "Jzz": 4.7e-3, "c": 0.03,
+        "g": 9.81, "kT": 5.7e-6, "kM": 1.7e-7, "motor_tau": 0.02, "T_min": 0.096, "T_max": 2.5,
+        "gyro_noise": 0.2, "att_noise": 0.05, "dt": 0.002,
+        "J_spread": 0.3, "c_spread": 0.5, "kT_spread": 0.2, "kM_spread": 0.2, "d_ext": 0.0,
+        "angle": 15.0, "chatter": 0.48, "separation": 4.0, "margin": 1.5, "f_max": 2.0,
+        "alpha": 11, "beta": 13,
+    }
+
+
+def check_inputs(v):
+    positive = ("m", "L", "Jxx", "Jyy", "Jzz", "g", "kT", "kM", "motor_tau", "T_max", "dt",
+                "chatter", "separation", "margin", "f_max", "angle")
+    for k in positive:
+        if not (isinstance(v[k], (int, float)) and math.isfinite(v[k]) and v[k] > 0):
+            raise DesignError("%s = %r: must be a finite number > 0" % (k, v[k]))
+    for k in ("J_spread", "c_spread", "kT_spread", "kM_spread"):
+        if not (0.0 <= v[k] < 1.0):
+            raise DesignError("%s = %r: a relative error in [0, 1)" % (k, v[k]))
+    for k in ("gyro_noise", "att_noise", "d_ext", "T_min"):
+        if not (math.isfinite(v[k]) and v[k] >= 0):
+            raise DesignError("%s = %r: must be a finite number >= 0" % (k, v[k]))
+    if v["T_min"] >= v["T_max"]:
+        raise DesignError("T_min = %g >= T_max = %g" % (v["T_min"], v["T_max"]))
+    if v["gyro_noise"] == 0 and v["att_noise"] == 0:
+        raise DesignError("gyro_noise = att_noise = 0: the noise budget needs a noise (use measured values)")
+    a, b = v["alpha"], v["beta"]
+    if not (a % 2 == 1 and b % 2 == 1 and 0 < a < b < 2 * a):
+        raise DesignError("alpha = %r, beta = %r: odd with alpha < beta < 2 alpha" % (a, b))
+    if v["margin"] <= 1.0:
+        raise DesignError("margin = %g: the switching gain must exceed the bound (margin > 1)" % v["margin"])
+
+
+def jprime(v):
+    mc2 = v["m"] * v["c"] ** 2
+    return (v["Jxx"] + mc2, v["Jyy"] + mc2, v["Jzz"])
+
+
+def torque_authority(v):
+    """Per-axis torque at full differential thrust (smc_airframe_defaults.h U_MAX_*)."""
+    dT = 2.0 * (v["T_max"] - v["T_min"])
+    rp = math.sqrt(0.5) * v["L"] * dT
+    return (rp, rp, v["kM"] / v["kT"] * dT)
+
+
+def w_noise(v, family):
+    """Per-axis largest bandwidth whose noise-driven chattering is a third of the
+    budget (closed form: a quadratic in w^2)."""
+    a, b = NOISE_FORM[family]
+    sw, sa = v["gyro_noise"] * D2R, v["att_noise"] * D2R
+    A, B = (b * sa) ** 2, (a * sw) ** 2
+    out = []
+    for J in jprime(v):
+        G = (v["chatter"] / 3.0) * v["dt"] * math.sqrt(math.pi) / (2.0 * J)
+        x = G * G / B if A == 0 else (-B + math.sqrt(B * B + 4.0 * A * G * G)) / (2.0 * A)
+        out.append(math.sqrt(x))
+    return out
+
+
+def w_authority(v):
+    """Per-axis bandwidth at which a step of phi_b asks for half the torque authority."""
+    phib = v["angle"] * D2R
+    return [math.sqrt(0.5 * U / (J * phib)) for U, J in zip(torque_authority(v), jprime(v))]
+
+
+def chattering_estimate(v, kd, kp):
+    """Noise-only chattering (N m/s) of per-axis linear gains kd[i], kp[i] (rule step 1)."""
+    sw, sa = v["gyro_noise"] * D2R, v["att_noise"] * D2R
+    k = 2.0 / math.sqrt(math.pi) / v["dt"]
+    return sum(J * k * math.hypot(kd[i] * sw, kp[i] * sa) for i, J in enumerate(jprime(v)))
+
+
+def bandwidth(v, family):
+    """Per-axis w_c = min(rotor-lag, noise, authority limits) (rule step 1)."""
+    wl = 1.0 / (v["separation"] * v["motor_tau"])
+    return [min(wl, wn, wa) for wn, wa in zip(w_noise(v, family), w_authority(v))]
+
+
+def uncertainty_bound(v, w):
+    """D_i (rad/s^2) per axis at bandwidths w[i] (rule step 2)."""
+    phib = v["angle"] * D2R
+    rel = lambda s: s / (1.0 - s)
+    D = []
+    for i, J in enumerate(jprime(v)):
+        com = v["m"] * v["g"] * abs(v["c"]) * v["c_spread"] * math.sin(phib) / J if i < 2 else 0.0
+        rotor = rel(v["kT_spread"]) if i < 2 else rel(v["kM_spread"])
+        D.append(com + (rel(v["J_spread"]) + rotor) * w[i] * w[i] * phib + v["d_ext"] / J)
+    return D
+
+
+def ntsmc_gains(v, w, D):
+    """NTSMC linearised at r ~ 1 inside the layer: sigma = e + xi edot,
+    v = -k (edot + (mu / Phi) sigma), k = 1 / (r xi): poles with sum
+    k + mu / (r Phi) and product k mu / Phi. Both at -w: k = y = w (1 +
+    sqrt(1 - 1 / r)), mu / Phi = w^2 / y; authority k mu = w^2 Phi >= kappa D."""
+    r = v["beta"] / v["alpha"]
+    y = [wi * (1.0 + math.sqrt(1.0 - 1.0 / r)) for wi in w]
+    phi_bl = max(v["margin"] * d / (wi * wi) for d, wi in zip(D, w))
+    return {"phi_bl": phi_bl, "w": w, "D": D, "xi": [1.0 / (r * yi) for yi in y],
+            "mu": [phi_bl * wi * wi / yi for wi, yi in zip(w, y)]}
+
+
+def sliding_gains(v):
+    """SMC / NTSMC / SVNTSMC / SVNTSMC_FA gains (rule step 3)."""
+    w = bandwidth(v, "sm")
+    D = uncertainty_bound(v, w)
+    phi_bl = max(v["margin"] * d / wi for d, wi in zip(D, w))
+    base = {"phi_bl": phi_bl, "w": w, "D": D}
+    smc = dict(base, lam=list(w), mu=[phi_bl * wi for wi in w])
+    nt = dict(ntsmc_gains(v, w, D), alpha=v["alpha"], beta=v["beta"])
+    # SVNTSMC divides its authority by f <= f_max: scale mu and Phi by f_max
+    # (same linear gain at f = 1, full authority at f = f_max).
+    fm = v["f_max"]
+    tau_f = 3.0 / min(w)
+    sv = dict(nt, mu=[m * fm for m in nt["mu"]], phi_bl=nt["phi_bl"] * fm, tau_f=tau_f, f_max=fm)
+    fa = dict(nt, tau_f=tau_f, f_max=fm)
+    return {"smc": smc, "ntsmc": nt, "svntsmc": sv, "svntsmc_fa": fa}
+
+
+def baseline_gains(v):
+    """PID poles and INDI gains by the same bandwidth rule (rule step 4)."""
+    wp = bandwidth(v, "pid")
+    wi = bandwidth(v, "indi")
+    filt_hz = min(max(1.0 / (2.0 * math.pi * v["motor_tau"]), 2.0), 0.45 / v["dt"])
+    return {"pid": {"w": wp, "p1": list(wp), "p2": list(wp), "p3": [x / 2.0 for x in wp]},
+            "indi": {"w": wi, "kp": [x * x for x in wi], "kd": [2.0 * x for x in wi], "filt_hz": filt_hz}}
+
+
+def design(v):
+    check_inputs(v)
+    g = sliding_gains(v)
+    g.update(baseline_gains(v))
+    return g
+
+
+def _axes(prefix, vals):
+    return ["%s_%s = %.6g" % (prefix, a, x) for a, x in zip(AXES, vals)]
+
+
+def law_lines(law, g):
+    """SECTION.KEY = VALUE lines of one law's [law.NAME] section."""
+    if law == "pid":
+        return sum((_axes("pid." + k, g[k]) for k in ("p1", "p2", "p3")), [])
+    if law == "indi":
+        return _axes("indi.kp", g["kp"]) + _axes("indi.kd", g["kd"]) + ["indi.filt_hz = %.6g" % g["filt_hz"]]
+    out = ["ctrl.phi_bl = %.6g" % g["phi_bl"]] + _axes("ctrl.mu", g["mu"])
+    if law == "smc":
+        return out + _axes("ctrl.lambda", g["lam"])
+    out += _axes("ctrl.xi", g["xi"]) + ["ctrl.alpha = %d" % g["alpha"], "ctrl.beta = %d" % g["beta"]]
+    if law in ("svntsmc", "svntsmc_fa"):
+        out += ["ctrl.tau_f = %.6g" % g["tau_f"], "ctrl.f_max = %.6g" % g["f_max"]]
+    return out
+
+
+def ini_block(gains, laws=LAWS):
+    out = []
+    for law in laws:
+        out.append("[law.%s]" % law)
+        out += law_lines(law, gains[law])
+        out.append("")
+    return "\n".join(out)
+
+
+def airframe_block(law, g, v):
+    """<section name="STABILIZATION_SMC"> defines of one sliding-mode law."""
+    if law not in AIRFRAME_LAW:
+        raise DesignError("--airframe-law %s: the airframe flies a sliding-mode law (%s)"
+                          % (law, ", ".join(AIRFRAME_LAW)))
+    d = [("LAW", "%d" % AIRFRAME_LAW[law]), ("SWITCH", "1"), ("PHI_BL", "%.6g" % g["phi_bl"])]
+    keys = [("XI", g.get("xi")), ("MU", g["mu"]), ("LAMBDA", g.get("lam")),
+            ("ALPHA", [g.get("alpha")] * 3 if "alpha" in g else None),
+            ("BETA", [g.get("beta")] * 3 if "beta" in g else None)]
+    for name, vals in keys:
+        for a, x in zip(("PHI", "THETA", "PSI"), vals or []):
+            d.append(("%s_%s" % (name, a), "%d" % x if isinstance(x, int) else "%.6g" % x))
+    if "tau_f" in g:
+        d += [("TAU_F", "%.6g" % g["tau_f"]), ("F_MAX", "%.6g" % g["f_max"])]
+    lines = ['  <section name="STABILIZATION_SMC" prefix="STABILIZATION_SMC_">',
+             "    <!-- tools/smc_design.py: bandwidth %s 1/s, bound D = %s rad/s^2 -->"
+             % (" / ".join("%.3g" % x for x in g["w"]), " / ".join("%.3g" % x for x in g["D"]))]
+    lines += ['    <define name="%s" value="%s"/>' % kv for kv in d]
+    lines.append("  </section>")
+    return "\n".join(lines)
+
+
+def summary(v, gains):
+    J = jprime(v)
+    U = torque_authority(v)
+    out = ["# tools/smc_design.py: J' = %s kg m^2, torque authority %s N m"
+           % (" / ".join("%.4g" % x for x in J), " / ".join("%.3g" % x for x in U))]
+    fmt = lambda xs: " / ".join("%.3g" % x for x in xs)
+    out.append("# limits (roll / pitch / yaw, 1/s): rotor lag %.3g, authority %s"
+               % (1.0 / (v["separation"] * v["motor_tau"]), fmt(w_authority(v))))
+    for law, fam in (("sm", "sm"), ("pid", "pid"), ("indi", "indi")):
+        out.append("# %-4s bandwidth %s (noise limit %s)"
+                   % (law, fmt(gains["smc" if fam == "sm" else law]["w"]), fmt(w_noise(v, fam))))
+    D = gains["smc"]["D"]
+    out.append("# uncertainty bound D = %s rad/s^2; switching authority %s rad/s^2"
+               % (" / ".join("%.3g" % x for x in D), " / ".join("%.3g" % x for x in gains["smc"]["mu"])))
+    for i, name in enumerate(("roll", "pitch", "yaw")):
+        need = gains["smc"]["mu"][i] * J[i]
+        if need > 0.5 * U[i]:
+            out.append("# WARNING: %s switching torque %.3g N m is over half the authority %.3g N m"
+                       % (name, need, U[i]))
+    return "\n".join(out)
+
+
+def read_scenario(path, v):
+    """Take the plant, sensors, mixer limits and [mc] spreads of a SITL scenario."""
+    cp = configparser.ConfigParser(inline_comment_prefixes=("#", ";"), strict=False)
+    if not cp.read(path):
+        raise DesignError("--scenario %s: cannot read" % path)
+    pick = {"plant": ("m", "L", "Jxx", "Jyy", "Jzz", "c", "g", "kT", "kM", "motor_tau", "T_max"),
+            "ctrl": ("T_min",), "sensors": ("gyro_noise", "att_noise"),
+            "mc": ("J_spread", "c_spread", "kT_spread", "kM_spread")}
+    for sec, keys in pick.items():
+        for k in keys:
+            if cp.has_option(sec, k):
+                try:
+                    v[k] = float(cp.get(sec, k))
+                except ValueError:
+                    raise DesignError("%s: %s.%s = %r: not a number" % (path, sec, k, cp.get(sec, k)))
+
+
+def parse_args(argv):
+    d = vehicle_defaults()
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--scenario", help="SITL scenario to take the vehicle, noise and [mc] budget from")
+    for k, x in d.items():
+        ap.add_argument("--" + k.replace("_", "-"), dest=k, type=type(x), default=None,
+                        help="default %g" % x)
+    ap.add_argument("--laws", default=",".join(LAWS), help="laws of the INI block")
+    ap.add_argument("--airframe-law", default="ntsmc", help="law of the airframe block")
+    ap.add_argument("--format", choices=("ini", "xml", "both"), default="both")
+    a = ap.parse_args(argv)
+    if a.scenario:
+        read_scenario(a.scenario, d)
+    for k in list(d):
+        if getattr(a, k) is not None:
+            d[k] = getattr(a, k)
+    return a, d
+
+
+def main(argv=None):
+    try:
+        a, v = parse_args(sys.argv[1:] if argv is None else argv)
+        gains = design(v)
+        laws = [x for x in a.laws.split(",") if x]
+        for law in laws:
+            if law not in gains:
+                raise DesignError("--laws: unknown law %r (valid: %s)" % (law, ", ".join(LAWS)))
+        print(summary(v, gains))
+        if a.format in ("ini", "both"):
+            print(ini_block(gains, laws))
+        if a.format in ("xml", "both"):
+            print(airframe_block(a.airframe_law, gains[a.airframe_law] if a.airframe_law in gains else {}, v))
+    except DesignError as e:
+        print("smc_design: %s" % e, file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
