@@ -62,6 +62,8 @@ sw/airborne/modules/stabilization/smc_config.c
 sw/airborne/modules/stabilization/smc_config.h
 sw/airborne/modules/stabilization/smc_slope.c
 sw/airborne/modules/stabilization/smc_slope.h
+sw/airborne/modules/stabilization/smc_dob.c
+sw/airborne/modules/stabilization/smc_dob.h
 sw/airborne/modules/stabilization/smc_law.c
 sw/airborne/modules/stabilization/smc_law.h
 sw/airborne/modules/stabilization/smc_controller.c

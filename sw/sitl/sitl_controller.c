@@ -70,6 +70,9 @@ void sitl_scenario_smc_config(const struct sitl_scenario *sc_in, enum smc_law la
     cfg->gains.axis[i].xi = pick(&sc.ctrl.xi, i);
     cfg->gains.axis[i].mu = pick(&sc.ctrl.mu, i);
     cfg->gains.axis[i].lambda = pick(&sc.ctrl.lambda, i);
+    cfg->gains.axis[i].dob_L = pick(&sc.ctrl.dob_L, i);
+    cfg->gains.axis[i].dob_tau = pick(&sc.ctrl.dob_tau, i);
+    cfg->gains.axis[i].dob_max = pick(&sc.ctrl.dob_max, i);
   }
   cfg->gains.phi_bl = (float)sc.ctrl.phi_bl;
   cfg->gains.tau_f = (float)sc.ctrl.tau_f;
@@ -156,6 +159,26 @@ static void *create_svntsmc_fa(const struct sitl_scenario *sc, char *err, size_t
   return smc_create_law(sc, SMC_LAW_SVNTSMC_FA, err, errlen);
 }
 
+static void *create_ntsmc_dob(const struct sitl_scenario *sc, char *err, size_t errlen)
+{
+  return smc_create_law(sc, SMC_LAW_NTSMC_DOB, err, errlen);
+}
+
+static void *create_svntsmc_dob(const struct sitl_scenario *sc, char *err, size_t errlen)
+{
+  return smc_create_law(sc, SMC_LAW_SVNTSMC_DOB, err, errlen);
+}
+
+static void *create_smc_dob(const struct sitl_scenario *sc, char *err, size_t errlen)
+{
+  return smc_create_law(sc, SMC_LAW_SMC_DOB, err, errlen);
+}
+
+static void smc_feedback_op(void *self, const float u_real[3])
+{
+  (void)smc_feedback(&((struct sitl_smc *)self)->core, u_real); /* refused: the core uses its own command */
+}
+
 static void smc_enter_op(void *self)
 {
   smc_enter(&((struct sitl_smc *)self)->core);
@@ -180,13 +203,18 @@ static void smc_destroy_op(void *self)
   free(self);
 }
 
-static const struct sitl_controller_ops ops_smc = {"smc", create_smc, smc_enter_op, smc_step_op, smc_destroy_op};
-static const struct sitl_controller_ops ops_ntsmc = {"ntsmc", create_ntsmc, smc_enter_op, smc_step_op,
-                                                     smc_destroy_op};
-static const struct sitl_controller_ops ops_svntsmc = {"svntsmc", create_svntsmc, smc_enter_op, smc_step_op,
-                                                       smc_destroy_op};
-static const struct sitl_controller_ops ops_svntsmc_fa = {"svntsmc_fa", create_svntsmc_fa, smc_enter_op,
-                                                          smc_step_op, smc_destroy_op};
+/* Every core law takes the mixer's realised torques (only the observer laws use them). */
+#define SITL_SMC_OPS(ident, nm, create)                                                            \
+  static const struct sitl_controller_ops ident = {nm, create, smc_enter_op, smc_step_op, smc_destroy_op, \
+                                                   smc_feedback_op}
+SITL_SMC_OPS(ops_smc, "smc", create_smc);
+SITL_SMC_OPS(ops_ntsmc, "ntsmc", create_ntsmc);
+SITL_SMC_OPS(ops_svntsmc, "svntsmc", create_svntsmc);
+SITL_SMC_OPS(ops_svntsmc_fa, "svntsmc_fa", create_svntsmc_fa);
+SITL_SMC_OPS(ops_ntsmc_dob, "ntsmc_dob", create_ntsmc_dob);
+SITL_SMC_OPS(ops_svntsmc_dob, "svntsmc_dob", create_svntsmc_dob);
+SITL_SMC_OPS(ops_smc_dob, "smc_dob", create_smc_dob);
+#undef SITL_SMC_OPS
 
 /* ------------------------------------------------------------------ */
 /* Registry                                                            */
@@ -201,6 +229,9 @@ static const struct sitl_controller_ops *const registry[] = {
   &ops_ntsmc,
   &ops_svntsmc,
   &ops_svntsmc_fa,
+  &ops_ntsmc_dob,
+  &ops_svntsmc_dob,
+  &ops_smc_dob,
   /* ---- baselines (helper "robust"): baselines/sitl_baselines.h defines
    * SITL_BASELINE_OPS as e.g. `&sitl_pid_ops, &sitl_indi_ops,` ---- */
   SITL_BASELINE_OPS

@@ -23,7 +23,8 @@
  * @brief Controller interface of the SITL simulator: an ops table per
  *        attitude law and a registry mapping run.law names to it.
  *
- * The sliding-mode laws (smc, ntsmc, svntsmc) wrap the airborne core
+ * The sliding-mode laws (smc, ntsmc, svntsmc, svntsmc_fa and the observer
+ * laws ntsmc_dob, svntsmc_dob, smc_dob) wrap the airborne core
  * (smc_controller.h) unchanged. Baselines (pid, indi, ...) implement the same
  * ops and are listed in the registry (sitl_controller.c, marked spot; their
  * header baselines/sitl_baselines.h defines SITL_BASELINE_OPS as a
@@ -71,6 +72,12 @@ struct sitl_controller_ops {
   void (*step)(void *self, const struct smc_input *in, struct sitl_ctrl_out *out);
   /** Free the instance (NULL is accepted). */
   void (*destroy)(void *self);
+  /**
+   * Actuator feedback, optional (NULL: not used): the torques u2, u3, u4 the
+   * mixer realised for the command of this tick, reported after the mixer
+   * run and before the next step (smc_feedback()).
+   */
+  void (*feedback)(void *self, const float u_real[3]);
 };
 
 /** The registered law called name, or NULL. */

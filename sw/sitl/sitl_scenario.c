@@ -290,7 +290,7 @@ struct key_def {
 
 static const struct key_def keys[] = {
   /* run */
-  {"run", "law", KT_LAW, OFF(run.law), 0, 0, 0, "", "control law: smc, ntsmc, svntsmc, svntsmc_fa or a registered baseline"},
+  {"run", "law", KT_LAW, OFF(run.law), 0, 0, 0, "", "control law: smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob or a registered baseline"},
   {"run", "switch", KT_SWITCH, OFF(run.sw), 0, 0, 0, "", "switching function s(sigma): sign or tanh (tanh(sigma/ctrl.phi_bl))"},
   {"run", "duration", KT_DOUBLE, OFF(run.duration), 0, 3600, KF_LO_OPEN, "s", "simulated time; N = round(duration / 0.002) ticks"},
   {"run", "seed", KT_U64, OFF(run.seed), 0, 0, 0, "", "seeds every random source (turbulence, sensors)"},
@@ -331,6 +331,9 @@ static const struct key_def keys[] = {
   GAIN3(alpha, KT_ODD, -1e6, 1e6, 0, "", "alpha, odd, alpha < beta < 2 alpha"),
   GAIN3(beta, KT_ODD, -1e6, 1e6, 0, "", "beta, odd"),
   GAIN3(lambda, KT_DOUBLE, -BIG, BIG, 0, "1/s", "SMC surface slope lambda"),
+  GAIN3(dob_L, KT_DOUBLE, -BIG, BIG, 0, "1/s", "disturbance-observer gain L of the *_dob laws, L dt < 2"),
+  GAIN3(dob_tau, KT_DOUBLE, -BIG, BIG, 0, "s", "low-pass time constant of the disturbance estimate (0: none)"),
+  GAIN3(dob_max, KT_DOUBLE, -BIG, BIG, 0, "rad/s^2", "clamp of the disturbance estimate"),
 #undef GAIN3
   {"ctrl", "phi_bl", KT_DOUBLE, OFF(ctrl.phi_bl), -BIG, BIG, 0, "", "boundary layer Phi of tanh(sigma/Phi)"},
   {"ctrl", "tau_f", KT_DOUBLE, OFF(ctrl.tau_f), -BIG, BIG, 0, "s", "SVNTSMC slope-function time constant"},
@@ -436,6 +439,9 @@ void sitl_scenario_defaults(struct sitl_scenario *sc)
     sc->ctrl.alpha.axis[i] = NAN;
     sc->ctrl.beta.axis[i] = NAN;
     sc->ctrl.lambda.axis[i] = NAN;
+    sc->ctrl.dob_L.axis[i] = NAN;
+    sc->ctrl.dob_tau.axis[i] = NAN;
+    sc->ctrl.dob_max.axis[i] = NAN;
   }
   sc->ctrl.xi.all = 0.5;
   sc->ctrl.mu.all = 6.0;
@@ -451,6 +457,10 @@ void sitl_scenario_defaults(struct sitl_scenario *sc)
     struct smc_config core; /* the core's own bad-input hold (CONTROL_SPEC 6) */
     smc_config_default(&core);
     sc->ctrl.hold_ticks = core.hold_ticks;
+    /* the observer's defaults are the core's (one definition) */
+    sc->ctrl.dob_L.all = (double)core.gains.axis[0].dob_L;
+    sc->ctrl.dob_tau.all = (double)core.gains.axis[0].dob_tau;
+    sc->ctrl.dob_max.all = (double)core.gains.axis[0].dob_max;
   }
   sc->ctrl.T_min = 0.096;
   sc->ctrl.T_max = NAN;

@@ -108,6 +108,7 @@ struct sitl_gain3 {
 /** [ctrl] */
 struct sitl_ctrl_cfg {
   struct sitl_gain3 xi, mu, alpha, beta, lambda; ///< alpha, beta hold integers
+  struct sitl_gain3 dob_L, dob_tau, dob_max;     ///< disturbance observer of the *_dob laws
   double phi_bl;        ///< boundary layer Phi of tanh(sigma/Phi)
   double tau_f, f_min, f_max; ///< SVNTSMC slope function
   double arm_threshold; ///< deg

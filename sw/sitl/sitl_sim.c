@@ -280,6 +280,9 @@ int sitl_run_ex(const struct sitl_scenario *sc_in, FILE *log, struct sitl_metric
       in.omr = omr_in;
       ops->step(ctrl, &in, &co);
       smc_mixer_run(&mcfg, thrust, co.u, co.safe != 0, &mix);
+      if (ops->feedback != NULL) {
+        ops->feedback(ctrl, &mix.u[1]); /* realised u2..u4 (anti-windup of the observer laws) */
+      }
     } else {
       m.missed_ticks++;
     }

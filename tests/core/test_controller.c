@@ -303,9 +303,9 @@ START_TEST(test_step_reference)
           cfg.law = laws[l];
           cfg.sw = sws[w];
           if (gs == 1) { /* per-axis gains really are per axis */
-            cfg.gains.axis[0] = (struct smc_axis_gains){5, 7, 0.4f, 8.0f, 3.0f};
-            cfg.gains.axis[1] = (struct smc_axis_gains){7, 9, 1.0f, 10.0f, 8.0f};
-            cfg.gains.axis[2] = (struct smc_axis_gains){3, 5, 0.3f, 4.0f, 2.0f};
+            cfg.gains.axis[0] = (struct smc_axis_gains){5, 7, 0.4f, 8.0f, 3.0f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT};
+            cfg.gains.axis[1] = (struct smc_axis_gains){7, 9, 1.0f, 10.0f, 8.0f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT};
+            cfg.gains.axis[2] = (struct smc_axis_gains){3, 5, 0.3f, 4.0f, 2.0f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT};
             cfg.gains.phi_bl = 0.5f;
             cfg.gains.tau_f = 0.4f;
             cfg.gains.f_min = 0.2f;

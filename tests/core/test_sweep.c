@@ -97,6 +97,9 @@ static void rnd_gains(uint64_t *s, struct smc_gains *g)
     g->axis[i].xi = (float)exp(ref_rand_range(s, log(0.05), log(5.0)));
     g->axis[i].mu = (float)exp(ref_rand_range(s, log(0.1), log(50.0)));
     g->axis[i].lambda = (float)exp(ref_rand_range(s, log(0.1), log(50.0)));
+    g->axis[i].dob_L = (float)exp(ref_rand_range(s, log(0.5), log(999.0))); /* L dt < 2 at 500 Hz */
+    g->axis[i].dob_tau = (ref_rand_u64(s) % 4u == 0u) ? 0.0f : (float)ref_rand_range(s, 0.0, 0.5);
+    g->axis[i].dob_max = (float)exp(ref_rand_range(s, log(0.1), log(1e4)));
   }
   g->phi_bl = (float)exp(ref_rand_range(s, log(0.01), log(10.0)));
   g->tau_f = (float)exp(ref_rand_range(s, log(0.05), log(5.0)));
@@ -108,7 +111,7 @@ static void rnd_gains(uint64_t *s, struct smc_gains *g)
 static void break_gains(uint64_t *s, struct smc_gains *g)
 {
   int ax = (int)(ref_rand_u64(s) % 3u);
-  switch (ref_rand_u64(s) % 9u) {
+  switch (ref_rand_u64(s) % 12u) {
     case 0: g->axis[ax].alpha = 2 * (int32_t)(ref_rand_u64(s) % 10u); break;
     case 1: g->axis[ax].beta = g->axis[ax].alpha; break;
     case 2: g->axis[ax].beta = 2 * g->axis[ax].alpha + 1; break;
@@ -117,6 +120,9 @@ static void break_gains(uint64_t *s, struct smc_gains *g)
     case 5: g->axis[ax].lambda = 0.0f; break;
     case 6: g->phi_bl = -INFINITY; break;
     case 7: g->f_min = 1.5f; break;
+    case 8: g->axis[ax].dob_L = (ref_rand_u64(s) % 2u == 0u) ? 0.0f : 1000.0f; break; /* L dt = 2 */
+    case 9: g->axis[ax].dob_tau = -0.01f; break;
+    case 10: g->axis[ax].dob_max = INFINITY; break;
     default: g->f_max = 0.5f; break;
   }
 }

@@ -74,7 +74,7 @@ START_TEST(invalid_values_refused_and_kept)
     { "f_min 1.5", stabilization_attitude_smc_set_f_min, 1.5f, SMC_ERR_F_MIN },
     { "f_max 0.5", stabilization_attitude_smc_set_f_max, 0.5f, SMC_ERR_F_MAX },
     { "f_max inf", stabilization_attitude_smc_set_f_max, INFINITY, SMC_ERR_F_MAX },
-    { "law 4", stabilization_attitude_smc_set_law, 4.0f, SMC_ERR_LAW },
+    { "law 7 (SMC_LAW_COUNT)", stabilization_attitude_smc_set_law, 7.0f, SMC_ERR_LAW },
     { "law 1.5", stabilization_attitude_smc_set_law, 1.5f, SMC_ERR_LAW },
     { "law -1", stabilization_attitude_smc_set_law, -1.0f, SMC_ERR_LAW },
     { "switch 2", stabilization_attitude_smc_set_switch, 2.0f, SMC_ERR_SWITCH },

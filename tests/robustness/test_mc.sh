@@ -20,11 +20,11 @@ cmp -s "$W/a.csv" "$W/b.csv" || fail "same seed, different jobs: rows differ"
 "$MC" --scenario "$S" $short --runs 6 --jobs 2 --seed 43 --out "$W/c.csv" >/dev/null || fail "seed 43 run"
 cmp -s "$W/a.csv" "$W/c.csv" && fail "different seeds gave identical rows"
 
-# 6 laws x 6 runs + header; paired draws: run i has the same seed for every law.
+# 9 laws x 6 runs + header; paired draws: run i has the same seed for every law.
 n=$(wc -l < "$W/a.csv")
-[ "$n" -eq 37 ] || fail "expected 37 lines, got $n"
+[ "$n" -eq 55 ] || fail "expected 55 lines, got $n"
 head -1 "$W/a.csv" | grep -q '^law,run,seed,Jxx,' || fail "header"
-for law in smc ntsmc svntsmc svntsmc_fa pid indi; do
+for law in smc ntsmc svntsmc svntsmc_fa ntsmc_dob svntsmc_dob smc_dob pid indi; do
   grep -q "^$law,5," "$W/a.csv" || fail "no row for $law run 5"
 done
 s_smc=$(grep '^smc,3,' "$W/a.csv" | cut -d, -f3-13)

@@ -137,7 +137,7 @@ static void bl_destroy(void *self)
   free(self);
 }
 
-const struct sitl_controller_ops sitl_pid_ops = { "pid", pid_create, pid_enter, pid_step, bl_destroy };
+const struct sitl_controller_ops sitl_pid_ops = { "pid", pid_create, pid_enter, pid_step, bl_destroy, NULL };
 
 /* ------------------------------------------------------------------ */
 /* INDI                                                                */
@@ -228,4 +228,4 @@ static void indi_step(void *self, const struct smc_input *in, struct sitl_ctrl_o
   s->have_applied = true;
 }
 
-const struct sitl_controller_ops sitl_indi_ops = { "indi", indi_create, indi_enter, indi_step, bl_destroy };
+const struct sitl_controller_ops sitl_indi_ops = { "indi", indi_create, indi_enter, indi_step, bl_destroy, NULL };

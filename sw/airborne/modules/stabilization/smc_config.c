@@ -34,7 +34,7 @@
 static const char *const smc_err_text[SMC_ERR_COUNT] = {
   [SMC_OK] = "ok",
   [SMC_ERR_NULL] = "null pointer",
-  [SMC_ERR_LAW] = "unknown law (smc, ntsmc, svntsmc)",
+  [SMC_ERR_LAW] = "unknown law (smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob)",
   [SMC_ERR_SWITCH] = "unknown switching function (sign, tanh)",
   [SMC_ERR_ALPHA] = "alpha must be an odd positive integer",
   [SMC_ERR_BETA] = "beta must be an odd positive integer",
@@ -46,12 +46,16 @@ static const char *const smc_err_text[SMC_ERR_COUNT] = {
   [SMC_ERR_TAU_F] = "tau_f must be finite and > 0",
   [SMC_ERR_F_MIN] = "need 0 < f_min <= 1",
   [SMC_ERR_F_MAX] = "need 1 <= f_max, finite",
+  [SMC_ERR_DOB_L] = "observer gain dob_L must be finite and > 0",
+  [SMC_ERR_DOB_TAU] = "observer filter constant dob_tau must be finite and >= 0",
+  [SMC_ERR_DOB_MAX] = "observer clamp dob_max must be finite and > 0",
   [SMC_ERR_MODEL_MASS] = "mass m must be finite and > 0",
   [SMC_ERR_MODEL_ARM] = "arm L must be finite and > 0",
   [SMC_ERR_MODEL_INERTIA] = "need Jxx, Jyy, Jzz finite > 0 and Jr finite >= 0",
   [SMC_ERR_MODEL_ROTOR] = "kT and kM must be finite and > 0",
   [SMC_ERR_MODEL_COM] = "need c finite and g finite >= 0",
   [SMC_ERR_DT] = "control period dt must be finite and > 0",
+  [SMC_ERR_DOB_L_DT] = "discrete observer unstable: need dob_L * dt < 2",
   [SMC_ERR_LIMITS] = "limits: need finite min < max around 0, sanity bounds > 0, theta_state_max < pi/2",
   [SMC_ERR_ARM_THRESHOLD] = "arm threshold must be finite and > 0",
   [SMC_ERR_U_MAX] = "torque limits u_max must be finite and > 0",
@@ -91,6 +95,9 @@ void smc_gains_default(struct smc_gains *g)
     g->axis[i].xi = 0.5f;
     g->axis[i].mu = 6.0f;
     g->axis[i].lambda = 5.0f;
+    g->axis[i].dob_L = SMC_DOB_L_DEFAULT;
+    g->axis[i].dob_tau = SMC_DOB_TAU_DEFAULT;
+    g->axis[i].dob_max = SMC_DOB_MAX_DEFAULT;
   }
   g->phi_bl = 1.0f;
   g->tau_f = 1.0f;
@@ -137,6 +144,27 @@ static bool pos_finite(float x)
 static bool odd_positive(int32_t n)
 {
   return n > 0 && (n % 2) == 1;
+}
+
+/** The observer rules of smc_gains_validate(), rule-major like the others. */
+static enum smc_err smc_dob_gains_validate(const struct smc_gains *g)
+{
+  for (int i = 0; i < SMC_AXES; i++) {
+    if (!pos_finite(g->axis[i].dob_L)) {
+      return SMC_ERR_DOB_L;
+    }
+  }
+  for (int i = 0; i < SMC_AXES; i++) {
+    if (!(isfinite(g->axis[i].dob_tau) && g->axis[i].dob_tau >= 0.0f)) {
+      return SMC_ERR_DOB_TAU;
+    }
+  }
+  for (int i = 0; i < SMC_AXES; i++) {
+    if (!pos_finite(g->axis[i].dob_max)) {
+      return SMC_ERR_DOB_MAX;
+    }
+  }
+  return SMC_OK;
 }
 
 enum smc_err smc_gains_validate(const struct smc_gains *g)
@@ -190,6 +218,20 @@ enum smc_err smc_gains_validate(const struct smc_gains *g)
   }
   if (!(isfinite(g->f_max) && g->f_max >= 1.0f)) {
     return SMC_ERR_F_MAX;
+  }
+  return smc_dob_gains_validate(g);
+}
+
+enum smc_err smc_gains_validate_dt(const struct smc_gains *g, float dt)
+{
+  if (g == NULL) {
+    return SMC_ERR_NULL;
+  }
+  for (int i = 0; i < SMC_AXES; i++) {
+    /* Discrete error recursion e_n = (1 - L dt) e_{n-1} (smc_dob.h). */
+    if (!(g->axis[i].dob_L * dt < 2.0f)) {
+      return SMC_ERR_DOB_L_DT;
+    }
   }
   return SMC_OK;
 }
@@ -257,6 +299,10 @@ enum smc_err smc_config_validate(const struct smc_config *c)
   }
   if (!pos_finite(c->dt)) {
     return SMC_ERR_DT;
+  }
+  err = smc_gains_validate_dt(&c->gains, c->dt);
+  if (err != SMC_OK) {
+    return err;
   }
   err = smc_limits_validate(&c->limits);
   if (err != SMC_OK) {

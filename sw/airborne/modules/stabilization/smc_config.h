@@ -42,6 +42,13 @@ extern "C" {
 /** Number of controlled axes (roll, pitch, yaw). */
 #define SMC_AXES 3
 
+/** Default disturbance-observer gain L, 1/s (estimate time constant 1/L = 33 ms). */
+#define SMC_DOB_L_DEFAULT 30.0f
+/** Default low-pass time constant of the estimate, s. */
+#define SMC_DOB_TAU_DEFAULT 0.02f
+/** Default clamp of the estimate, rad/s^2. */
+#define SMC_DOB_MAX_DEFAULT 200.0f
+
 /** The three attitude laws of CONTROL_SPEC section 4, and one variant. */
 enum smc_law {
   SMC_LAW_SMC = 0,        ///< conventional SMC, spec 4.1
@@ -50,14 +57,35 @@ enum smc_law {
   SMC_LAW_SVNTSMC_FA = 3, ///< SVNTSMC keeping the full switching authority
                           ///< k mu outside the 1/f factor (the variant spec
                           ///< 4.3 invites; not the paper's law)
+  SMC_LAW_NTSMC_DOB = 4,   ///< NTSMC + per-axis disturbance observer (smc_dob.h)
+  SMC_LAW_SVNTSMC_DOB = 5, ///< SVNTSMC + per-axis disturbance observer
+  SMC_LAW_SMC_DOB = 6,     ///< SMC + per-axis disturbance observer
   SMC_LAW_COUNT
 };
 
+/** True for the laws with a disturbance observer (the enum keeps them last). */
+static inline bool smc_law_has_dob(enum smc_law law)
+{
+  return law >= SMC_LAW_NTSMC_DOB && law < SMC_LAW_COUNT;
+}
+
+/** The law whose surface and reaching law an observer law uses (itself otherwise). */
+static inline enum smc_law smc_law_base(enum smc_law law)
+{
+  switch (law) {
+    case SMC_LAW_NTSMC_DOB: return SMC_LAW_NTSMC;
+    case SMC_LAW_SVNTSMC_DOB: return SMC_LAW_SVNTSMC;
+    case SMC_LAW_SMC_DOB: return SMC_LAW_SMC;
+    default: return law;
+  }
+}
+
 /** True for the laws with a slope function f(t) (spec 4.3): the two
- *  SVNTSMC laws, which the enum keeps last so that one compare suffices. */
+ *  SVNTSMC laws and the observer law built on SVNTSMC. */
 static inline bool smc_law_has_slope(enum smc_law law)
 {
-  return law >= SMC_LAW_SVNTSMC && law < SMC_LAW_COUNT;
+  const enum smc_law b = smc_law_base(law);
+  return b == SMC_LAW_SVNTSMC || b == SMC_LAW_SVNTSMC_FA;
 }
 
 /** Error codes; SMC_OK is 0, every refusal names the rule that failed. */
@@ -76,12 +104,16 @@ enum smc_err {
   SMC_ERR_TAU_F,            ///< tau_f must be finite and > 0
   SMC_ERR_F_MIN,            ///< 0 < f_min <= 1 violated
   SMC_ERR_F_MAX,            ///< 1 <= f_max (finite) violated
+  SMC_ERR_DOB_L,            ///< observer gain dob_L must be finite and > 0
+  SMC_ERR_DOB_TAU,          ///< observer filter constant dob_tau must be finite and >= 0
+  SMC_ERR_DOB_MAX,          ///< observer clamp dob_max must be finite and > 0
   SMC_ERR_MODEL_MASS,       ///< m must be finite and > 0
   SMC_ERR_MODEL_ARM,        ///< L must be finite and > 0
   SMC_ERR_MODEL_INERTIA,    ///< Jxx, Jyy, Jzz finite > 0, Jr finite >= 0
   SMC_ERR_MODEL_ROTOR,      ///< kT, kM must be finite and > 0
   SMC_ERR_MODEL_COM,        ///< c must be finite, g finite and >= 0
   SMC_ERR_DT,               ///< control period must be finite and > 0
+  SMC_ERR_DOB_L_DT,         ///< discrete observer unstable: need dob_L dt < 2
   SMC_ERR_LIMITS,           ///< setpoint or sanity limits inconsistent
   SMC_ERR_ARM_THRESHOLD,    ///< arming threshold must be finite and > 0
   SMC_ERR_U_MAX,            ///< torque limits must be finite and > 0
@@ -116,6 +148,9 @@ struct smc_axis_gains {
   float xi;      ///< NTSMC surface gain
   float mu;      ///< switching gain
   float lambda;  ///< SMC surface slope, 1/s
+  float dob_L;   ///< disturbance-observer gain L, 1/s (*_dob laws)
+  float dob_tau; ///< low-pass time constant of the estimate, s (0: none)
+  float dob_max; ///< clamp of the estimate, rad/s^2
 };
 
 /** Gains of the three laws and of the slope function. */
@@ -155,7 +190,8 @@ struct smc_config {
 
 /** The paper's test-bed model (CONTROL_SPEC section 2). */
 void smc_model_default(struct smc_model *m);
-/** The paper's gains (xi 0.5, mu 6, alpha 11, beta 13, lambda 5, Phi 1, tau_f 1, f 0.1..10). */
+/** The paper's gains (xi 0.5, mu 6, alpha 11, beta 13, lambda 5, Phi 1, tau_f 1, f 0.1..10)
+ *  and the observer's (dob_L, dob_tau, dob_max: SMC_DOB_*_DEFAULT). */
 void smc_gains_default(struct smc_gains *g);
 /** The paper's command limits and the default sanity bounds. */
 void smc_limits_default(struct smc_limits *l);
@@ -164,6 +200,8 @@ void smc_config_default(struct smc_config *c);
 
 /** Validate a gain set (spec section 6); SMC_OK or the first failed rule. */
 enum smc_err smc_gains_validate(const struct smc_gains *g);
+/** The rules that tie gains to the control period: dob_L dt < 2 on every axis. */
+enum smc_err smc_gains_validate_dt(const struct smc_gains *g, float dt);
 /** Validate a model. */
 enum smc_err smc_model_validate(const struct smc_model *m);
 /** Validate limits. */

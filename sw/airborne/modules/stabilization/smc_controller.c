@@ -35,8 +35,21 @@
 
 static void smc_derive_coeffs(struct smc_ctrl *ctrl)
 {
+  const struct smc_model *m = &ctrl->cfg.model;
+  const float mc2 = m->m * m->c * m->c;
+  const float j[SMC_AXES] = { m->Jxx + mc2, m->Jyy + mc2, m->Jzz }; /* as smc_model_torques_trig */
   for (int i = 0; i < SMC_AXES; i++) {
     smc_axis_coeffs_from_gains(&ctrl->cfg.gains.axis[i], &ctrl->coeffs[i]);
+    smc_dob_coeffs_from_gains(&ctrl->cfg.gains.axis[i], ctrl->cfg.dt, &ctrl->dob_c[i]);
+    ctrl->dob_inv_j[i] = 1.0f / j[i];
+  }
+}
+
+/** Raise the observer's next action to at least sync (RESET > ANCHOR > RUN). */
+static void smc_dob_sync(struct smc_ctrl *ctrl, uint8_t sync)
+{
+  if (sync > ctrl->dob_sync) {
+    ctrl->dob_sync = sync;
   }
 }
 
@@ -58,12 +71,29 @@ enum smc_err smc_init(struct smc_ctrl *ctrl, const struct smc_config *cfg)
     smc_slope_arm(&ctrl->slope[i], 1.0f);
   }
   ctrl->arm_mask = SMC_ARM_ALL;
+  ctrl->dob_sync = SMC_DOB_SYNC_RESET;
   return err;
 }
 
 void smc_enter(struct smc_ctrl *ctrl)
 {
   ctrl->arm_mask = SMC_ARM_ALL;
+  /* the last command was not ours: no realised acceleration to learn from */
+  ctrl->dob_sync = SMC_DOB_SYNC_RESET;
+  ctrl->fb_valid = false;
+}
+
+bool smc_feedback(struct smc_ctrl *ctrl, const float u_real[SMC_AXES])
+{
+  if (!smc_all_finite(u_real, SMC_AXES)) {
+    ctrl->fb_valid = false;
+    return false;
+  }
+  for (int i = 0; i < SMC_AXES; i++) {
+    ctrl->fb_u[i] = smc_clampf(u_real[i], -ctrl->cfg.u_max[i], ctrl->cfg.u_max[i]);
+  }
+  ctrl->fb_valid = true;
+  return true;
 }
 
 void smc_arm_axis(struct smc_ctrl *ctrl, int axis)
@@ -75,13 +105,17 @@ void smc_arm_axis(struct smc_ctrl *ctrl, int axis)
 
 enum smc_err smc_set_gains(struct smc_ctrl *ctrl, const struct smc_gains *gains)
 {
-  const enum smc_err err = smc_gains_validate(gains);
+  enum smc_err err = smc_gains_validate(gains);
+  if (err == SMC_OK) {
+    err = smc_gains_validate_dt(gains, ctrl->cfg.dt);
+  }
   if (err != SMC_OK) {
     return err; /* refused whole: the gains in force stay (spec 6) */
   }
   ctrl->cfg.gains = *gains;
   smc_derive_coeffs(ctrl);
   ctrl->arm_mask = SMC_ARM_ALL; /* the surfaces changed: re-arm from the state */
+  smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR); /* new L: z re-anchored, estimate kept */
   return SMC_OK;
 }
 
@@ -92,6 +126,12 @@ enum smc_err smc_set_law(struct smc_ctrl *ctrl, enum smc_law law, enum smc_switc
   }
   if ((int)sw < 0 || sw >= SMC_SWITCH_COUNT) {
     return SMC_ERR_SWITCH;
+  }
+  if (smc_law_has_dob(law) && !smc_law_has_dob(ctrl->cfg.law)) {
+    /* into an observer law: it starts from the estimate in force (0, or
+     * what is left of a fading one), so v does not jump (bumpless); out of
+     * one, the estimate fades with dob_tau (smc_dob_fade) */
+    smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);
   }
   ctrl->cfg.law = law;
   ctrl->cfg.sw = sw;
@@ -104,6 +144,8 @@ enum smc_err smc_set_model(struct smc_ctrl *ctrl, const struct smc_model *model)
   const enum smc_err err = smc_model_validate(model);
   if (err == SMC_OK) {
     ctrl->cfg.model = *model;
+    smc_derive_coeffs(ctrl);
+    smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR); /* last tick's inversion used the old model */
   }
   return err;
 }
@@ -187,12 +229,44 @@ static void smc_reject(struct smc_ctrl *ctrl, uint32_t status, struct smc_output
     ctrl->bad_run++;
   }
   ctrl->arm_mask = SMC_ARM_ALL; /* the state may have jumped: re-arm on recovery */
+  ctrl->fb_valid = false;
   if (ctrl->last_valid && ctrl->bad_run <= ctrl->cfg.hold_ticks) {
     *out = ctrl->last;
     out->status = status | SMC_STATUS_HOLD;
     out->bad_input_count = ctrl->bad_input_count;
+    /* the estimate is frozen while the command is held, resumed on recovery */
+    smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);
   } else {
     smc_safe_output(ctrl, status, out);
+    /* SAFE: nothing the observer knows still holds; restart from zero */
+    smc_dob_sync(ctrl, SMC_DOB_SYNC_RESET);
+  }
+}
+
+/**
+ * The observer's part of a tick, on a working copy dob[] (committed with the
+ * rest of the step): an observer law updates from the virtual acceleration
+ * realised over the last tick,
+ *   a_prev = v_prev + (u_real - u_inv) / J   (u_real: smc_feedback(), else the clamped output),
+ * or re-anchors (dob_sync); any other law fades what an observer law left.
+ */
+static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES], struct smc_dob dob[SMC_AXES],
+                         float dhat[SMC_AXES])
+{
+  const bool on = smc_law_has_dob(ctrl->cfg.law);
+  for (int i = 0; i < SMC_AXES; i++) {
+    const struct smc_dob_coeffs *c = &ctrl->dob_c[i];
+    dob[i] = ctrl->dob[i];
+    if (!on) {
+      dhat[i] = (dob[i].est != 0.0f) ? smc_dob_fade(c, &dob[i]) : 0.0f;
+    } else if (ctrl->dob_sync == SMC_DOB_SYNC_RUN) {
+      const float u_real = ctrl->fb_valid ? ctrl->fb_u[i] : ctrl->dob_u_out[i];
+      const float a_prev = ctrl->dob_v_prev[i] + (u_real - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
+      dhat[i] = smc_dob_update(c, &dob[i], xdot[i], a_prev);
+    } else {
+      smc_dob_anchor(c, &dob[i], (ctrl->dob_sync == SMC_DOB_SYNC_RESET) ? 0.0f : dob[i].est, xdot[i]);
+      dhat[i] = dob[i].est;
+    }
   }
 }
 
@@ -257,6 +331,9 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
     }
   }
 
+  struct smc_dob dob[SMC_AXES];
+  smc_dob_tick(ctrl, xdot, dob, o.dhat);
+
   float v[SMC_AXES];
   float th = 0.0f;
   for (int i = 0; i < SMC_AXES; i++) {
@@ -271,14 +348,19 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
       o.f[i] = 1.0f;
       o.fdot[i] = 0.0f;
     }
+    /* x - (+0) == x bit for bit: the laws without observer are unchanged */
     v[i] = smc_law_axis(cfg->law, cfg->sw, cfg->gains.phi_bl, &ctrl->coeffs[i], o.e[i], o.edot[i],
-                        sp_ddot[i], o.f[i], o.fdot[i], &o.sigma[i]);
+                        sp_ddot[i], o.f[i], o.fdot[i], &o.sigma[i]) - o.dhat[i];
   }
   smc_model_torques_trig(&cfg->model, &trig, xdot, in->omr, v, o.u);
 
-  if (!smc_all_finite(o.u, SMC_AXES) || !smc_all_finite(o.sigma, SMC_AXES)) {
+  if (!smc_all_finite(o.u, SMC_AXES) || !smc_all_finite(o.sigma, SMC_AXES) || !smc_all_finite(o.dhat, SMC_AXES)) {
     smc_reject(ctrl, SMC_STATUS_NUMERIC, out);
     return;
+  }
+  float u_inv[SMC_AXES];
+  for (int i = 0; i < SMC_AXES; i++) {
+    u_inv[i] = o.u[i];
   }
   for (int i = 0; i < SMC_AXES; i++) {
     if (fabsf(o.u[i]) > cfg->u_max[i]) {
@@ -294,7 +376,13 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
       smc_slope_advance(&ctrl->slope[i], cfg->dt, cfg->gains.tau_f);
     }
     ctrl->sp_prev[i] = o.sp[i];
+    ctrl->dob[i] = dob[i];
+    ctrl->dob_v_prev[i] = v[i];
+    ctrl->dob_u_inv[i] = u_inv[i];
+    ctrl->dob_u_out[i] = o.u[i];
   }
+  ctrl->dob_sync = SMC_DOB_SYNC_RUN;
+  ctrl->fb_valid = false; /* consumed: the next report is of this tick's command */
   ctrl->sp_prev_valid = true;
   ctrl->arm_mask = 0u;
   ctrl->bad_run = 0u;

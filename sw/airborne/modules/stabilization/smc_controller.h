@@ -39,6 +39,7 @@ extern "C" {
 #include <stdbool.h>
 #include <stdint.h>
 #include "smc_config.h"
+#include "smc_dob.h"
 #include "smc_law.h"
 #include "smc_slope.h"
 
@@ -74,6 +75,7 @@ struct smc_output {
   float e[SMC_AXES];      ///< tracking error (yaw wrapped)
   float edot[SMC_AXES];   ///< rate error (Euler rates)
   float sp[SMC_AXES];     ///< setpoint actually used (after clamping)
+  float dhat[SMC_AXES];   ///< disturbance estimate subtracted from v, rad/s^2 (0 without observer)
   uint32_t status;        ///< SMC_STATUS_* bits of this tick
   uint32_t bad_input_count; ///< ticks with rejected input since init
 };
@@ -91,7 +93,24 @@ struct smc_ctrl {
   struct smc_output last;                    ///< last valid output (held on bad input)
   bool last_valid;                           ///< last holds a valid command
   bool configured;                           ///< the last smc_init() succeeded
+  /* disturbance observer of the *_dob laws (smc_dob.h) */
+  struct smc_dob_coeffs dob_c[SMC_AXES];     ///< derived from cfg.gains and cfg.dt
+  struct smc_dob dob[SMC_AXES];              ///< observer state per axis
+  float dob_inv_j[SMC_AXES];                 ///< 1 / Jx', 1 / Jy', 1 / Jzz of the model inversion
+  float dob_v_prev[SMC_AXES];                ///< v of the last valid tick (estimate subtracted)
+  float dob_u_inv[SMC_AXES];                 ///< its model-inversion torque, before the u_max clamp
+  float dob_u_out[SMC_AXES];                 ///< the torque output (after the clamp)
+  float fb_u[SMC_AXES];                      ///< realised torques reported by smc_feedback()
+  bool fb_valid;                             ///< fb_u holds the realisation of the last command
+  uint8_t dob_sync;                          ///< SMC_DOB_SYNC_*: what the next valid tick does
 };
+
+/** dob_sync: update the observer from the last tick's realised acceleration. */
+#define SMC_DOB_SYNC_RUN 0u
+/** dob_sync: re-anchor keeping the estimate (law switch, gains, bad-input hold). */
+#define SMC_DOB_SYNC_ANCHOR 1u
+/** dob_sync: re-anchor from a zero estimate (init, enter, after SAFE). */
+#define SMC_DOB_SYNC_RESET 2u
 
 /**
  * Initialise with a configuration. An invalid configuration is refused with
@@ -124,6 +143,18 @@ enum smc_err smc_set_model(struct smc_ctrl *ctrl, const struct smc_model *model)
 
 /** Replace the limits; refused whole if invalid. */
 enum smc_err smc_set_limits(struct smc_ctrl *ctrl, const struct smc_limits *limits);
+
+/**
+ * Actuator feedback: the torques u2, u3, u4 the mixer realised for the last
+ * command (struct smc_mixer_output u[1..3], after desaturation). Call after
+ * each mixer run, before the next smc_step(); the observer laws then
+ * estimate from what the rotors did, not from what was asked (anti-windup
+ * under rotor saturation). Without it the core's own clamped command is
+ * taken as realised. Non-finite torques are refused (returns false, the
+ * report is dropped); finite ones are clamped to +-u_max. Used by the next
+ * step only.
+ */
+bool smc_feedback(struct smc_ctrl *ctrl, const float u_real[SMC_AXES]);
 
 /**
  * One control tick. Never writes NaN/Inf: on bad input the last valid

@@ -62,6 +62,7 @@ float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
                    const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
                    float f, float fdot, float *sigma)
 {
+  law = smc_law_base(law); /* an observer law: its base law's v (the estimate is the controller's) */
   if (law == SMC_LAW_SMC) {
     /* spec 4.1, paper Eqs. 9-19 */
     const float s = edot + c->lambda * e;

@@ -48,7 +48,9 @@ void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_
 
 /**
  * One axis of one law.
- * @param law     SMC, NTSMC or SVNTSMC
+ * @param law     SMC, NTSMC, SVNTSMC or SVNTSMC_FA; an observer law gives
+ *                its base law's v (smc_law_base(); the controller subtracts
+ *                the disturbance estimate)
  * @param sw      switching function
  * @param phi_bl  boundary layer of tanh
  * @param c       coefficients of this axis
