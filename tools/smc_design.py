@@ -39,11 +39,13 @@ import configparser
 import math
 import sys
 
-LAWS = ("smc", "ntsmc", "svntsmc", "svntsmc_fa", "pid", "indi")
+LAWS = ("smc", "ntsmc", "svntsmc", "svntsmc_fa", "smc_dob", "ntsmc_dob", "svntsmc_dob", "pid", "indi")
+DOB_BASE = {"smc_dob": "smc", "ntsmc_dob": "ntsmc", "svntsmc_dob": "svntsmc"}
 AXES = ("phi", "theta", "psi")
 # Linear part kd = a w, kp = b w^2 of each family at bandwidth w.
 NOISE_FORM = {"sm": (2.0, 1.0), "pid": (2.5, 2.0), "indi": (2.0, 1.0)}
-AIRFRAME_LAW = {"smc": 0, "ntsmc": 1, "svntsmc": 2, "svntsmc_fa": 3}
+AIRFRAME_LAW = {"smc": 0, "ntsmc": 1, "svntsmc": 2, "svntsmc_fa": 3, "ntsmc_dob": 4, "svntsmc_dob": 5,
+                "smc_dob": 6}
 D2R = math.pi / 180.0
 
 
@@ -155,10 +157,41 @@ def ntsmc_gains(v, w, D):
             "mu": [phi_bl * wi * wi / yi for wi, yi in zip(w, y)]}
 
 
-def sliding_gains(v):
-    """SMC / NTSMC / SVNTSMC / SVNTSMC_FA gains (rule step 3)."""
+def dob_design(v, w):
+    """Disturbance observer per axis (rule step 5): bandwidth L = min(3 w_c, 1 / tau)
+    (faster than the loop, not faster than the rotor lag it cannot see through),
+    low-pass tau_d = tau, clamp at half the torque authority. The estimate lags a
+    disturbance that moves at the loop's rate w_c by about w_c (1 / L + tau_d): the
+    residual the switching gain must still cover is that fraction of D. Its gyro
+    noise (gain L, then the low-pass) takes part of the chattering budget."""
+    tau = v["motor_tau"]
+    L = [min(3.0 * wi, 1.0 / tau, 1.9 / v["dt"]) for wi in w]
+    frac = [min(1.0, wi * (1.0 / Li + tau)) for wi, Li in zip(w, L)]
+    a = min(1.0, v["dt"] / tau)
+    k = 2.0 / math.sqrt(math.pi) / v["dt"] * math.sqrt(2.0 * a * a / (2.0 - a))
+    chat = sum(J * k * Li * v["gyro_noise"] * D2R for J, Li in zip(jprime(v), L))
+    dmax = [0.5 * U / J for U, J in zip(torque_authority(v), jprime(v))]
+    return {"L": L, "tau": tau, "max": dmax, "frac": frac, "chat": chat}
+
+
+def dob_gains(v):
+    """The *_dob laws: their base law's rule on the residual bound, with the
+    observer's noise taken out of the chattering budget."""
+    w0 = bandwidth(v, "sm")
+    obs = dob_design(v, w0)
+    vv = dict(v, chatter=max(v["chatter"] - obs["chat"], 0.1 * v["chatter"]))
+    base = sliding_gains(vv, residual=obs["frac"])
+    out = {}
+    for law, b in DOB_BASE.items():
+        out[law] = dict(base[b], dob_L=obs["L"], dob_tau=obs["tau"], dob_max=obs["max"])
+    return out
+
+
+def sliding_gains(v, residual=(1.0, 1.0, 1.0)):
+    """SMC / NTSMC / SVNTSMC / SVNTSMC_FA gains (rule step 3); residual: the
+    fraction of the bound left to the switching gain (1 without an observer)."""
     w = bandwidth(v, "sm")
-    D = uncertainty_bound(v, w)
+    D = [d * f for d, f in zip(uncertainty_bound(v, w), residual)]
     phi_bl = max(v["margin"] * d / wi for d, wi in zip(D, w))
     base = {"phi_bl": phi_bl, "w": w, "D": D}
     smc = dict(base, lam=list(w), mu=[phi_bl * wi for wi in w])
@@ -184,6 +217,7 @@ def baseline_gains(v):
 def design(v):
     check_inputs(v)
     g = sliding_gains(v)
+    g.update(dob_gains(v))
     g.update(baseline_gains(v))
     return g
 
@@ -199,10 +233,13 @@ def law_lines(law, g):
     if law == "indi":
         return _axes("indi.kp", g["kp"]) + _axes("indi.kd", g["kd"]) + ["indi.filt_hz = %.6g" % g["filt_hz"]]
     out = ["ctrl.phi_bl = %.6g" % g["phi_bl"]] + _axes("ctrl.mu", g["mu"])
-    if law == "smc":
+    if "dob_L" in g:
+        out += _axes("ctrl.dob_L", g["dob_L"]) + ["ctrl.dob_tau = %.6g" % g["dob_tau"]]
+        out += _axes("ctrl.dob_max", g["dob_max"])
+    if "lam" in g:
         return out + _axes("ctrl.lambda", g["lam"])
     out += _axes("ctrl.xi", g["xi"]) + ["ctrl.alpha = %d" % g["alpha"], "ctrl.beta = %d" % g["beta"]]
-    if law in ("svntsmc", "svntsmc_fa"):
+    if "tau_f" in g:
         out += ["ctrl.tau_f = %.6g" % g["tau_f"], "ctrl.f_max = %.6g" % g["f_max"]]
     return out
 
@@ -223,6 +260,8 @@ def airframe_block(law, g, v):
                           % (law, ", ".join(AIRFRAME_LAW)))
     d = [("LAW", "%d" % AIRFRAME_LAW[law]), ("SWITCH", "1"), ("PHI_BL", "%.6g" % g["phi_bl"])]
     keys = [("XI", g.get("xi")), ("MU", g["mu"]), ("LAMBDA", g.get("lam")),
+            ("DOB_L", g.get("dob_L")), ("DOB_TAU", [g["dob_tau"]] * 3 if "dob_tau" in g else None),
+            ("DOB_MAX", g.get("dob_max")),
             ("ALPHA", [g.get("alpha")] * 3 if "alpha" in g else None),
             ("BETA", [g.get("beta")] * 3 if "beta" in g else None)]
     for name, vals in keys:

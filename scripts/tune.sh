@@ -1,0 +1,42 @@
+#!/bin/sh
+# Tune every law's gains with the same search and budget (docs/TUNING.md
+# section 3): tools/smc_tune.py per law on the training + stress draws of
+# SCENARIO, starting from tools/smc_design.py's rule, then held-out report.
+#
+# usage: scripts/tune.sh [BUILD [OUT [EVALS]]]
+#   BUILD  CMake build directory holding sw/sitl/smc_mc (default build)
+#   OUT    output directory (default out/tune): OUT/LAW.ini, OUT/LAW.json, OUT/sections.ini
+#   EVALS  evaluations per law (default 120; the committed gains use 120)
+# Environment: TUNE_LAWS (default: every law), TUNE_SCENARIO (default
+# conf/sitl/mc_paper.ini), TUNE_SETS (extra --set assignments, space-separated),
+# PYTHON (default python3), MC_JOBS (default: all cores).
+set -eu
+cd "$(dirname "$0")/.."
+BUILD=${1:-build}
+OUT=${2:-out/tune}
+EVALS=${3:-120}
+PY=${PYTHON:-python3}
+LAWS=${TUNE_LAWS:-"smc ntsmc svntsmc svntsmc_fa smc_dob ntsmc_dob svntsmc_dob pid indi"}
+SCEN=${TUNE_SCENARIO:-conf/sitl/mc_paper.ini}
+MC="$BUILD/sw/sitl/smc_mc"
+if [ ! -x "$MC" ]; then
+  echo "tune.sh: $MC not found: build first (make)" >&2
+  exit 2
+fi
+JOBS=""
+[ -n "${MC_JOBS:-}" ] && JOBS="--jobs $MC_JOBS"
+SETS=""
+for s in ${TUNE_SETS:-}; do SETS="$SETS --set $s"; done
+mkdir -p "$OUT"
+: > "$OUT/sections.ini"
+for law in $LAWS; do
+  rc=0
+  # shellcheck disable=SC2086
+  "$PY" tools/smc_tune.py --smc-mc "$MC" --scenario "$SCEN" --law "$law" --evals "$EVALS" $JOBS $SETS \
+        --out "$OUT/$law.ini" || rc=$?
+  if [ "$rc" -eq 2 ]; then exit 2; fi
+  [ "$rc" -eq 1 ] && echo "tune.sh: $law: no feasible gains found within $EVALS evaluations" >&2
+  cat "$OUT/$law.ini" >> "$OUT/sections.ini"
+  echo >> "$OUT/sections.ini"
+done
+echo "tune.sh: tuned sections in $OUT/sections.ini"
