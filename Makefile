@@ -7,6 +7,8 @@
 #   make target-test  run the cross-built tests under qemu-arm
 #   make bench        step-cost benchmark
 #   make mc           Monte Carlo robustness campaign and its report
+#   make tune         tune every law's gains (docs/TUNING.md), into $(OUT)/tune
+#   make tuning-report  held-out tables of docs/TUNING.md at five aero scales, into $(OUT)/tuning
 #   make fuzz         libFuzzer runs of the step function and the scenario parser
 #   make install PAPARAZZI_HOME=/path/to/paparazzi
 
@@ -22,7 +24,7 @@ PYTHON     ?= $(shell for p in python3 /usr/bin/python3; do $$p -c 'import matpl
 PAPARAZZI_HOME ?= $(abspath ../shared/paparazzi)
 export PAPARAZZI_HOME
 
-.PHONY: all build test test-host test-asan paper sitl target target-test bench mc fuzz install clean
+.PHONY: all build test test-host test-asan paper sitl target target-test bench mc tune tuning-report fuzz install clean
 
 all: build
 
@@ -67,6 +69,12 @@ bench: build
 
 mc: build
 	PYTHON="$(PYTHON)" scripts/mc.sh $(BUILD) $(OUT)/mc
+
+tune: build
+	PYTHON="$(PYTHON)" scripts/tune.sh $(BUILD) $(OUT)/tune
+
+tuning-report: build
+	PYTHON="$(PYTHON)" scripts/tuning_report.sh $(BUILD) $(OUT)/tuning
 
 fuzz:
 	scripts/fuzz.sh 60

@@ -29,7 +29,7 @@ mkdir -p "$OUT/logs" "$OUT/summaries" "$OUT/plots" "$OUT/sweep"
 run() {
   law=$1; tag=$2; shift 2
   rc=0
-  "$SITL" --scenario "$SCEN" --set run.law="$law" "$@" \
+  "$SITL" --scenario "${RUN_SCEN:-$SCEN}" --set run.law="$law" "$@" \
     --out "$OUT/logs/$tag.csv" --summary "$OUT/summaries/$tag.json" 2>"$OUT/logs/$tag.err" || rc=$?
   if [ "$rc" -eq 2 ]; then cat "$OUT/logs/$tag.err" >&2; exit 2; fi
   if [ "$rc" -eq 1 ]; then echo "  $tag: $(cat "$OUT/logs/$tag.err")"; fi
@@ -114,4 +114,46 @@ with open(os.path.join(out, "metrics.md"), "w") as f:
 print()
 print(text)
 PY
-echo "logs: $OUT/logs  summaries: $OUT/summaries  table: $OUT/metrics.md"
+
+# The paper's gains beside the tuned ones (docs/TUNING.md): every law on the
+# paper scenario with its default gains (paper.ini) and with its tuned gains
+# (conf/sitl/tuned.ini: the same scenario plus one [law.NAME] section per law).
+TUNED=$HERE/conf/sitl/tuned.ini
+LAWS="smc ntsmc svntsmc svntsmc_fa smc_dob ntsmc_dob svntsmc_dob pid indi"
+echo "== paper's gains vs tuned gains ($TUNED): every law"
+for law in $LAWS; do
+  RUN_SCEN=""
+  run "$law" "gains_paper_$law"
+  RUN_SCEN=$TUNED
+  run "$law" "gains_tuned_$law"
+done
+RUN_SCEN=""
+"$PYTHON" "$HERE/tools/plot_sitl.py" --out "$OUT/plots_tuned" --title "Tuned gains (18 m/s wind, roll step 10 deg)" \
+  $(for law in $LAWS; do printf '%s ' "$OUT/logs/gains_tuned_$law.csv=$law"; done) >/dev/null
+echo "plots: $OUT/plots_tuned/{angles,rates,sliding,thrusts,torques}.png"
+"$PYTHON" - "$OUT" $LAWS <<'PY'
+import json, os, sys
+out, laws = sys.argv[1], sys.argv[2:]
+def load(tag):
+    with open(os.path.join(out, "summaries", tag + ".json")) as f:
+        return json.load(f)
+def cell(d, key):
+    if key == "lost":
+        return ("lost at %.2f s" % d["t_end_s"]) if d["diverged"] else "held"
+    if key in ("rms", "max"):
+        return "%.3f" % d["phi"]["rms_err_deg" if key == "rms" else "max_err_after_1s_deg"]
+    return "%.4f" % d["chattering_index"]
+lines = ["| law | paper gains: run | RMS roll (deg) | max roll err after 1 s (deg) | chattering (N m/s) "
+         "| tuned gains: run | RMS roll (deg) | max roll err after 1 s (deg) | chattering (N m/s) |",
+         "|---|---|---|---|---|---|---|---|---|"]
+for law in laws:
+    p, t = load("gains_paper_" + law), load("gains_tuned_" + law)
+    lines.append("| %s | %s |" % (law, " | ".join(cell(d, k) for d in (p, t) for k in ("lost", "rms", "max", "chat"))))
+text = ("## Paper's gains vs tuned gains (conf/sitl/tuned.ini), paper scenario, one run each\n\n" +
+        "\n".join(lines) + "\n")
+with open(os.path.join(out, "metrics_tuned.md"), "w") as f:
+    f.write(text)
+print()
+print(text)
+PY
+echo "logs: $OUT/logs  summaries: $OUT/summaries  tables: $OUT/metrics.md $OUT/metrics_tuned.md"

@@ -39,4 +39,16 @@ for law in $LAWS; do
   cat "$OUT/$law.ini" >> "$OUT/sections.ini"
   echo >> "$OUT/sections.ini"
 done
-echo "tune.sh: tuned sections in $OUT/sections.ini"
+# The tuned campaign: the scenario's keys, every tuned law in mc.laws, and
+# the law sections (conf/sitl/mc_tuned.ini is this file, committed).
+{
+  echo "# Tuned campaign (docs/TUNING.md): $SCEN with every law's tuned gains"
+  echo "# in its [law.NAME] section (scripts/tune.sh, $EVALS evaluations per law)."
+  grep -v '^ *laws *=' "$SCEN"
+  echo
+  echo "[mc]"
+  echo "laws = $(echo $LAWS | tr ' ' ',')"
+  echo
+  cat "$OUT/sections.ini"
+} > "$OUT/mc_tuned.ini"
+echo "tune.sh: tuned sections in $OUT/sections.ini, campaign $OUT/mc_tuned.ini"
