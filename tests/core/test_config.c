@@ -60,6 +60,9 @@ START_TEST(test_defaults)
     ck_assert(c.gains.axis[i].xi == 0.5f);
     ck_assert(c.gains.axis[i].mu == 6.0f);
     ck_assert(c.gains.axis[i].lambda == 5.0f);
+    ck_assert(c.gains.axis[i].dob_L == 30.0f);   /* docs/CONTROL.md 4.5: 1/L = 33 ms */
+    ck_assert(c.gains.axis[i].dob_tau == 0.02f);
+    ck_assert(c.gains.axis[i].dob_max == 200.0f);
     ck_assert(c.u_max[i] == 1.0f);
   }
   ck_assert(c.gains.phi_bl == 1.0f);
@@ -109,8 +112,8 @@ START_TEST(test_err_str)
   ck_assert_ptr_nonnull(smc_err_str((enum smc_err)999));
   ck_assert_ptr_nonnull(smc_err_str((enum smc_err)-1));
   /* distinct reasons for the gain rules */
-  for (int a = SMC_ERR_ALPHA; a <= SMC_ERR_F_MAX; a++) {
-    for (int b = a + 1; b <= SMC_ERR_F_MAX; b++) {
+  for (int a = SMC_ERR_ALPHA; a <= SMC_ERR_DOB_MAX; a++) {
+    for (int b = a + 1; b <= SMC_ERR_DOB_MAX; b++) {
       ck_assert_str_ne(smc_err_str((enum smc_err)a), smc_err_str((enum smc_err)b));
     }
   }
@@ -126,7 +129,8 @@ struct gain_case {
   enum smc_err want;
 };
 
-enum { GF_ALPHA, GF_BETA, GF_XI, GF_MU, GF_LAMBDA, GF_PHI_BL, GF_TAU_F, GF_F_MIN, GF_F_MAX };
+enum { GF_ALPHA, GF_BETA, GF_XI, GF_MU, GF_LAMBDA, GF_PHI_BL, GF_TAU_F, GF_F_MIN, GF_F_MAX,
+       GF_DOB_L, GF_DOB_TAU, GF_DOB_MAX };
 
 static void apply_gain_case(struct smc_gains *g, const struct gain_case *c)
 {
@@ -141,6 +145,9 @@ static void apply_gain_case(struct smc_gains *g, const struct gain_case *c)
     case GF_TAU_F: g->tau_f = (float)c->value; break;
     case GF_F_MIN: g->f_min = (float)c->value; break;
     case GF_F_MAX: g->f_max = (float)c->value; break;
+    case GF_DOB_L: g->axis[a].dob_L = (float)c->value; break;
+    case GF_DOB_TAU: g->axis[a].dob_tau = (float)c->value; break;
+    case GF_DOB_MAX: g->axis[a].dob_max = (float)c->value; break;
     default: break;
   }
 }
@@ -185,6 +192,17 @@ static const struct gain_case k_gain_cases[] = {
   {"f_max inf", -1, GF_F_MAX, (double)INFINITY, SMC_ERR_F_MAX},
   {"f_max NaN", -1, GF_F_MAX, (double)NAN, SMC_ERR_F_MAX},
   {"f_max zero", -1, GF_F_MAX, 0.0, SMC_ERR_F_MAX},
+  {"dob_L zero", 0, GF_DOB_L, 0.0, SMC_ERR_DOB_L},
+  {"dob_L negative", 1, GF_DOB_L, -30.0, SMC_ERR_DOB_L},
+  {"dob_L NaN", 2, GF_DOB_L, (double)NAN, SMC_ERR_DOB_L},
+  {"dob_L inf", 0, GF_DOB_L, (double)INFINITY, SMC_ERR_DOB_L},
+  {"dob_tau negative", 1, GF_DOB_TAU, -0.01, SMC_ERR_DOB_TAU},
+  {"dob_tau NaN", 2, GF_DOB_TAU, (double)NAN, SMC_ERR_DOB_TAU},
+  {"dob_tau inf", 0, GF_DOB_TAU, (double)INFINITY, SMC_ERR_DOB_TAU},
+  {"dob_max zero", 2, GF_DOB_MAX, 0.0, SMC_ERR_DOB_MAX},
+  {"dob_max negative", 0, GF_DOB_MAX, -200.0, SMC_ERR_DOB_MAX},
+  {"dob_max NaN", 1, GF_DOB_MAX, (double)NAN, SMC_ERR_DOB_MAX},
+  {"dob_max inf", 2, GF_DOB_MAX, (double)INFINITY, SMC_ERR_DOB_MAX},
 };
 #define N_GAIN_CASES (sizeof(k_gain_cases) / sizeof(k_gain_cases[0]))
 
@@ -217,7 +235,8 @@ START_TEST(test_gain_rules)
     /* at run time: refused whole, old gains in force, behaviour unchanged */
     struct smc_config cfg;
     smc_config_default(&cfg);
-    cfg.law = SMC_LAW_SVNTSMC;
+    /* every other case on an observer law, whose state must not move either */
+    cfg.law = (i % 2u == 0u) ? SMC_LAW_SVNTSMC : SMC_LAW_SVNTSMC_DOB;
     /* distinct old gains so "old values stay" is not "defaults stay" */
     cfg.gains.axis[1].mu = 7.5f;
     cfg.gains.axis[2].alpha = 5;
@@ -296,6 +315,19 @@ START_TEST(test_gain_rules_order)
   g.f_min = 2.0f;
   g.f_max = 1.5f; /* f_min > 1 is reported before f_max */
   ck_assert_int_eq(smc_gains_validate(&g), SMC_ERR_F_MIN);
+  smc_gains_default(&g);
+  g.f_max = 0.5f;
+  g.axis[0].dob_L = 0.0f; /* the observer rules come after the slope's */
+  ck_assert_int_eq(smc_gains_validate(&g), SMC_ERR_F_MAX);
+  smc_gains_default(&g);
+  g.axis[2].dob_L = -1.0f;
+  g.axis[0].dob_tau = -1.0f;
+  g.axis[0].dob_max = 0.0f; /* rule-major: dob_L of axis 2 before dob_tau of axis 0 */
+  ck_assert_int_eq(smc_gains_validate(&g), SMC_ERR_DOB_L);
+  smc_gains_default(&g);
+  g.axis[1].dob_tau = NAN;
+  g.axis[0].dob_max = NAN;
+  ck_assert_int_eq(smc_gains_validate(&g), SMC_ERR_DOB_TAU);
 }
 END_TEST
 
@@ -418,6 +450,22 @@ START_TEST(test_config_rules)
   ck_assert_int_eq(smc_config_validate(&c), SMC_ERR_DT);
   c.dt = -0.002f;
   ck_assert_int_eq(smc_init(&ctrl, &c), SMC_ERR_DT);
+  /* discrete observer stability (smc_dob.h): dob_L dt < 2 on every axis */
+  smc_config_default(&c);
+  c.gains.axis[1].dob_L = 1000.0f; /* L dt = 2 at 500 Hz */
+  ck_assert_int_eq(smc_gains_validate(&c.gains), SMC_OK); /* needs dt: a config rule */
+  ck_assert_int_eq(smc_config_validate(&c), SMC_ERR_DOB_L_DT);
+  ck_assert_int_eq(smc_init(&ctrl, &c), SMC_ERR_DOB_L_DT);
+  c.gains.axis[1].dob_L = 990.0f; /* L dt = 1.98: stable */
+  ck_assert_int_eq(smc_config_validate(&c), SMC_OK);
+  c.dt = 0.004f; /* the same L at 250 Hz: 3.96 */
+  ck_assert_int_eq(smc_config_validate(&c), SMC_ERR_DOB_L_DT);
+  c.dt = 0.0f; /* a bad dt is named as such, not as an observer problem */
+  ck_assert_int_eq(smc_config_validate(&c), SMC_ERR_DT);
+  smc_config_default(&c);
+  c.gains.axis[0].dob_tau = 0.0f; /* no low-pass: valid */
+  ck_assert_int_eq(smc_config_validate(&c), SMC_OK);
+  ck_assert_int_eq(smc_gains_validate_dt(NULL, 0.002f), SMC_ERR_NULL);
   smc_config_default(&c);
   c.arm_threshold = 0.0f;
   ck_assert_int_eq(smc_config_validate(&c), SMC_ERR_ARM_THRESHOLD);
@@ -448,6 +496,16 @@ START_TEST(test_config_rules)
   ck_assert_int_eq(ctrl.cfg.sw, SMC_SWITCH_SIGN);
   ck_assert_int_eq(smc_set_gains(&ctrl, NULL), SMC_ERR_NULL);
   ck_assert_int_eq(smc_set_limits(&ctrl, NULL), SMC_ERR_NULL);
+  /* at run time the observer's dt rule holds too: refused whole, gains kept */
+  {
+    struct smc_gains g = ctrl.cfg.gains, old = ctrl.cfg.gains;
+    g.axis[2].dob_L = 1200.0f;
+    ck_assert_int_eq(smc_set_gains(&ctrl, &g), SMC_ERR_DOB_L_DT);
+    ck_assert(memcmp(&ctrl.cfg.gains, &old, sizeof old) == 0);
+  }
+  /* the observer laws are laws like the others */
+  ck_assert_int_eq(smc_set_law(&ctrl, SMC_LAW_SMC_DOB, SMC_SWITCH_TANH), SMC_OK);
+  ck_assert_int_eq(ctrl.cfg.law, SMC_LAW_SMC_DOB);
 }
 END_TEST
 

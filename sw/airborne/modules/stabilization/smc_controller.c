@@ -270,6 +270,57 @@ static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES]
   }
 }
 
+/** Slope function and law of every axis: v = law - dhat (spec 4.1-4.3, smc_dob.h). */
+static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_AXES],
+                          const float sp_ddot[SMC_AXES], struct smc_output *o, float v[SMC_AXES])
+{
+  const struct smc_config *cfg = &ctrl->cfg;
+  float th = 0.0f;
+  for (int i = 0; i < SMC_AXES; i++) {
+    if (smc_law_has_slope(cfg->law)) {
+      /* Axes armed on the same tick (entry, law change: the usual case)
+       * share tanh(t / tau_f): bit-identical, two tanhf fewer per tick. */
+      if (i == 0 || slope[i].ticks != slope[i - 1].ticks) {
+        th = smc_slope_tanh(&slope[i], cfg->dt, cfg->gains.tau_f);
+      }
+      smc_slope_eval_tanh(&slope[i], th, cfg->gains.tau_f, &o->f[i], &o->fdot[i]);
+    } else {
+      o->f[i] = 1.0f;
+      o->fdot[i] = 0.0f;
+    }
+    /* x - (+0) == x bit for bit: the laws without observer are unchanged */
+    v[i] = smc_law_axis(cfg->law, cfg->sw, cfg->gains.phi_bl, &ctrl->coeffs[i], o->e[i], o->edot[i],
+                        sp_ddot[i], o->f[i], o->fdot[i], &o->sigma[i]) - o->dhat[i];
+  }
+}
+
+/** Commit a valid tick: slopes, observer, what the next tick's observer needs, the held output. */
+static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_AXES],
+                       const struct smc_dob dob[SMC_AXES], const float v[SMC_AXES],
+                       const float u_inv[SMC_AXES], struct smc_output *o)
+{
+  const struct smc_config *cfg = &ctrl->cfg;
+  for (int i = 0; i < SMC_AXES; i++) {
+    ctrl->slope[i] = slope[i];
+    if (smc_law_has_slope(cfg->law)) {
+      smc_slope_advance(&ctrl->slope[i], cfg->dt, cfg->gains.tau_f);
+    }
+    ctrl->sp_prev[i] = o->sp[i];
+    ctrl->dob[i] = dob[i];
+    ctrl->dob_v_prev[i] = v[i];
+    ctrl->dob_u_inv[i] = u_inv[i];
+    ctrl->dob_u_out[i] = o->u[i];
+  }
+  ctrl->dob_sync = SMC_DOB_SYNC_RUN;
+  ctrl->fb_valid = false; /* consumed: the next report is of this tick's command */
+  ctrl->sp_prev_valid = true;
+  ctrl->arm_mask = 0u;
+  ctrl->bad_run = 0u;
+  o->bad_input_count = ctrl->bad_input_count;
+  ctrl->last = *o;
+  ctrl->last_valid = true;
+}
+
 void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_output *out)
 {
   const struct smc_config *cfg = &ctrl->cfg;
@@ -335,26 +386,11 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
   smc_dob_tick(ctrl, xdot, dob, o.dhat);
 
   float v[SMC_AXES];
-  float th = 0.0f;
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (smc_law_has_slope(cfg->law)) {
-      /* Axes armed on the same tick (entry, law change: the usual case)
-       * share tanh(t / tau_f): bit-identical, two tanhf fewer per tick. */
-      if (i == 0 || slope[i].ticks != slope[i - 1].ticks) {
-        th = smc_slope_tanh(&slope[i], cfg->dt, cfg->gains.tau_f);
-      }
-      smc_slope_eval_tanh(&slope[i], th, cfg->gains.tau_f, &o.f[i], &o.fdot[i]);
-    } else {
-      o.f[i] = 1.0f;
-      o.fdot[i] = 0.0f;
-    }
-    /* x - (+0) == x bit for bit: the laws without observer are unchanged */
-    v[i] = smc_law_axis(cfg->law, cfg->sw, cfg->gains.phi_bl, &ctrl->coeffs[i], o.e[i], o.edot[i],
-                        sp_ddot[i], o.f[i], o.fdot[i], &o.sigma[i]) - o.dhat[i];
-  }
+  smc_eval_laws(ctrl, slope, sp_ddot, &o, v);
   smc_model_torques_trig(&cfg->model, &trig, xdot, in->omr, v, o.u);
 
-  if (!smc_all_finite(o.u, SMC_AXES) || !smc_all_finite(o.sigma, SMC_AXES) || !smc_all_finite(o.dhat, SMC_AXES)) {
+  if (!smc_all_finite(o.u, SMC_AXES) || !smc_all_finite(o.sigma, SMC_AXES) ||
+      !smc_all_finite(o.dhat, SMC_AXES)) {
     smc_reject(ctrl, SMC_STATUS_NUMERIC, out);
     return;
   }
@@ -369,26 +405,7 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
     }
   }
 
-  /* Commit. */
-  for (int i = 0; i < SMC_AXES; i++) {
-    ctrl->slope[i] = slope[i];
-    if (smc_law_has_slope(cfg->law)) {
-      smc_slope_advance(&ctrl->slope[i], cfg->dt, cfg->gains.tau_f);
-    }
-    ctrl->sp_prev[i] = o.sp[i];
-    ctrl->dob[i] = dob[i];
-    ctrl->dob_v_prev[i] = v[i];
-    ctrl->dob_u_inv[i] = u_inv[i];
-    ctrl->dob_u_out[i] = o.u[i];
-  }
-  ctrl->dob_sync = SMC_DOB_SYNC_RUN;
-  ctrl->fb_valid = false; /* consumed: the next report is of this tick's command */
-  ctrl->sp_prev_valid = true;
-  ctrl->arm_mask = 0u;
-  ctrl->bad_run = 0u;
   o.status = status;
-  o.bad_input_count = ctrl->bad_input_count;
-  ctrl->last = o;
-  ctrl->last_valid = true;
+  smc_commit(ctrl, slope, dob, v, u_inv, &o);
   *out = o;
 }
