@@ -37,7 +37,7 @@ const struct golden_field golden_fields[] = {
   GF(status, 1, GOLDEN_BITS),   GF(ubar, 4, GOLDEN_FLOAT),  GF(T, 4, GOLDEN_FLOAT),
   GF(omega, 4, GOLDEN_FLOAT),   GF(cmd, 4, GOLDEN_INT),     GF(mu, 4, GOLDEN_FLOAT),
   GF(omr, 1, GOLDEN_FLOAT),     GF(yaw_scale, 1, GOLDEN_FLOAT), GF(rp_scale, 1, GOLDEN_FLOAT),
-  GF(flags, 1, GOLDEN_BITS),
+  GF(flags, 1, GOLDEN_BITS),   GF(dhat, 3, GOLDEN_FLOAT),
 };
 const size_t golden_field_count = sizeof(golden_fields) / sizeof(golden_fields[0]);
 
@@ -144,6 +144,19 @@ static void golden_config(struct golden_rng *r, uint32_t k, struct smc_config *c
   cfg->hold_ticks = golden_below(r, 3u);
 }
 
+/** An observer-law case: one of the three laws, random observer gains. */
+static void golden_dob_config(struct golden_rng *r, uint32_t k, struct smc_config *cfg)
+{
+  static const enum smc_law laws[3] = { SMC_LAW_NTSMC_DOB, SMC_LAW_SVNTSMC_DOB, SMC_LAW_SMC_DOB };
+  cfg->law = laws[k % 3u];
+  for (int i = 0; i < SMC_AXES; i++) {
+    struct smc_axis_gains *g = &cfg->gains.axis[i];
+    g->dob_L = golden_logu(r, 1.0f, 900.0f); /* L dt <= 1.8 */
+    g->dob_tau = (golden_below(r, 4u) == 0u) ? 0.0f : golden_unif(r, 0.0f, 0.2f);
+    g->dob_max = golden_logu(r, 0.5f, 500.0f);
+  }
+}
+
 /* ---- inputs ---- */
 
 static void golden_input(struct golden_rng *r, struct smc_input *in)
@@ -194,6 +207,34 @@ static void golden_next(struct golden_rng *r, const struct smc_config *cfg, cons
   }
 }
 
+/** Observer history: 1..32 more ticks, each with the mixer's realised
+ *  torques (a random fraction of the command, as under saturation), a
+ *  refused non-finite report, or none. *in ends as the last input. */
+static void golden_dob_history(struct golden_rng *r, struct smc_ctrl *ctrl, struct smc_input *in,
+                               struct smc_output *out, uint32_t *input_hash)
+{
+  const uint32_t ticks = 1u + golden_below(r, 32u);
+  for (uint32_t t = 0; t < ticks; t++) {
+    const uint32_t kind = golden_below(r, 16u);
+    float fb[3];
+    for (int i = 0; i < 3; i++) {
+      fb[i] = out->u[i] * golden_unif(r, 0.2f, 1.0f);
+    }
+    if (kind == 0u) {
+      fb[golden_below(r, 3u)] = NAN;
+    }
+    if (kind < 12u) {
+      golden_hash_bytes(input_hash, fb, sizeof(fb));
+      (void)smc_feedback(ctrl, fb);
+    }
+    struct smc_input next;
+    golden_next(r, &ctrl->cfg, in, &next);
+    smc_step(ctrl, &next, out);
+    golden_hash_bytes(input_hash, &next, sizeof(next));
+    *in = next;
+  }
+}
+
 static void golden_bad(struct golden_rng *r, struct smc_input *in)
 {
   float *w = (float *)in; /* struct smc_input is 16 floats */
@@ -212,6 +253,9 @@ void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash)
   struct golden_rng r = { golden_mix(GOLDEN_SEED ^ (k * 0x2545f491u)) };
   struct smc_config cfg;
   golden_config(&r, k, &cfg);
+  if (k >= GOLDEN_CASES_PAPER) {
+    golden_dob_config(&r, k, &cfg);
+  }
   static struct smc_ctrl ctrl; /* static: keeps the test's stack small */
   if (smc_init(&ctrl, &cfg) != SMC_OK) {
     smc_config_default(&cfg); /* cannot happen for the generated sets; keeps the case defined */
@@ -232,6 +276,9 @@ void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash)
   memset(&out, 0, sizeof(out));
   smc_step(&ctrl, &in, &out);
   golden_hash_bytes(input_hash, &in, sizeof(in));
+  if (k >= GOLDEN_CASES_PAPER) {
+    golden_dob_history(&r, &ctrl, &in, &out, input_hash);
+  }
   if (sc != GOLDEN_ARM_TICK) {
     struct smc_input next;
     golden_next(&r, &cfg, &in, &next);
@@ -260,6 +307,7 @@ void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash)
     rec->fdot[i] = out.fdot[i];
     rec->e[i] = out.e[i];
     rec->edot[i] = out.edot[i];
+    rec->dhat[i] = out.dhat[i];
   }
   rec->status = out.status;
 

@@ -43,8 +43,11 @@
 #include "smc_mixer.h"
 
 #define GOLDEN_MAGIC "SMCGOLD1"
-#define GOLDEN_VERSION 1u
-#define GOLDEN_CASES 10000u
+#define GOLDEN_VERSION 2u
+/** Cases 0 .. GOLDEN_CASES_PAPER - 1: the paper's laws and SVNTSMC_FA (the
+ *  set of version 1, outputs unchanged); the rest: the observer laws. */
+#define GOLDEN_CASES_PAPER 10000u
+#define GOLDEN_CASES 12000u
 #define GOLDEN_SEED 0x51d3c0deu
 
 /** Outputs of one case, all 32-bit words (floats stored by bit pattern). */
@@ -58,6 +61,8 @@ struct golden_rec {
   float mu[4];
   float omr, yaw_scale, rp_scale;
   uint32_t flags;
+  /* smc_step again (version 2): the observer laws' estimate */
+  float dhat[3];
 };
 
 #define GOLDEN_WORDS ((uint32_t)(sizeof(struct golden_rec) / 4u))
