@@ -6,7 +6,10 @@
 Written from the two specs alone, in double precision, with nothing shared
 with the C code (no parser, no law, no plant, no mixer): the `paper` plant
 (Eq. 8) under RK4 with zero-order hold, the three laws of section 4 with the
-f0 table of 4.3, the setpoint clamping of section 6, the test-bed mixer of
+f0 table of 4.3, the disturbance-observer laws (*_dob, docs/CONTROL.md 4.5:
+dhat = z + L xdot, z' = -L (dhat + a) with a the virtual acceleration the
+mixer realised, low-passed with dob_tau, clamped at dob_max), the setpoint
+clamping of section 6, the test-bed mixer of
 section 5, and the run semantics of SITL_INTERFACE.md (row n = state at tick
 n and the command computed from it; Omr estimate from the mixer of tick n-1;
 plant Omr from the mixer of tick n).
@@ -44,7 +47,9 @@ DEFAULTS = {
     "ctrl.xi": "0.5", "ctrl.mu": "6", "ctrl.alpha": "11", "ctrl.beta": "13", "ctrl.lambda": "5",
     "ctrl.phi_bl": "1", "ctrl.tau_f": "1", "ctrl.f_min": "0.1", "ctrl.f_max": "10",
     "ctrl.arm_threshold": "1", "ctrl.T_min": "0.096",
+    "ctrl.dob_L": "30", "ctrl.dob_tau": "0.02", "ctrl.dob_max": "200",
 }
+AXES = ("phi", "theta", "psi")
 # The scenario smc_sitl runs: the contract's ideal case, every other key
 # as above (passed explicitly, so the C defaults are not trusted either).
 FIXED = {"plant.model": "paper", "plant.motor_tau": "0", "plant.T_max": "inf",
@@ -131,6 +136,29 @@ class Controller:
         self.n_arm = [0, 0, 0]
         self.f0 = [1.0, 1.0, 1.0]
         self.n = 0
+        # disturbance observer per axis: internal state, raw and filtered
+        # estimates, and what the last tick commanded (v, torque)
+        self.z, self.raw, self.est = [0.0] * 3, [0.0] * 3, [0.0] * 3
+        self.v_prev, self.u_prev = [0.0] * 3, [0.0] * 3
+        mc2 = model["m"] * model["c"] ** 2
+        self.J = [model["Jxx"] + mc2, model["Jyy"] + mc2, model["Jzz"]]
+
+    def observe(self, i, xdot, u_real):
+        """One observer tick of axis i: the estimate to subtract from v."""
+        L, tau, dmax = self.c["dob_L"][i], self.c["dob_tau"][i], self.c["dob_max"][i]
+        if self.sp_prev is None:  # entry: anchored at a zero estimate
+            self.raw[i] = self.est[i] = 0.0
+            self.z[i] = -L * xdot
+            return 0.0
+        a = self.v_prev[i] + (u_real[i] - self.u_prev[i]) / self.J[i]  # realised acceleration
+        self.z[i] -= L * DT * (self.raw[i] + a)
+        raw = self.z[i] + L * xdot
+        if abs(raw) > dmax:
+            raw = math.copysign(dmax, raw)
+            self.z[i] = raw - L * xdot
+        self.raw[i] = raw
+        self.est[i] += DT / (tau + DT) * (raw - self.est[i])
+        return self.est[i]
 
     def f0_rule(self, e, edot, xi, r):
         """The f0 table of spec 4.3, rows top-down."""
@@ -144,8 +172,9 @@ class Controller:
             return 1.0
         return min(max(raw, self.c["f_min"]), self.c["f_max"])
 
-    def step(self, att, w, sp, spd, spdd, omr):
+    def step(self, att, w, sp, spd, spdd, omr, u_real):
         c, m = self.c, self.m
+        law = c["law"][:-4] if c["law"].endswith("_dob") else c["law"]
         lo = [-math.pi / 3, -math.pi / 3]
         hi = [5 * math.pi / 12, math.pi / 3]
         sp, spd, spdd = list(sp), list(spd), list(spdd)
@@ -171,10 +200,10 @@ class Controller:
                 s_of = lambda s: math.tanh(s / c["phi_bl"])
             else:
                 s_of = lambda s: (s > 0) - (s < 0)
-            if c["law"] == "smc":
+            if law == "smc":
                 s = edot[i] + c["lambda"] * e[i]
                 v[i] = spdd[i] - c["lambda"] * edot[i] - c["mu"] * s_of(s)
-            elif c["law"] == "ntsmc":
+            elif law == "ntsmc":
                 s = e[i] + c["xi"] * sig(edot[i], r)
                 v[i] = spdd[i] - k * (sig(edot[i], 2 - r) + c["mu"] * s_of(s))
             else:
@@ -183,12 +212,14 @@ class Controller:
                 f = self.f0[i] + (1 - self.f0[i]) * th
                 fdot = (1 - self.f0[i]) * (1 - th * th) / c["tau_f"]
                 s = e[i] + f * c["xi"] * sig(edot[i], r)
-                if c["law"] == "svntsmc":
+                if law == "svntsmc":
                     v[i] = spdd[i] - (k / f) * (sig(edot[i], 2 - r) + c["xi"] * fdot * edot[i] + c["mu"] * s_of(s))
                 else:  # svntsmc_fa: the switching term k mu s outside the 1/f factor (spec 4.3 variant)
                     v[i] = spdd[i] - (k / f) * (sig(edot[i], 2 - r) + c["xi"] * fdot * edot[i]) - k * c["mu"] * s_of(s)
                 fs[i] = f
             sigma[i] = s
+            if law != c["law"]:
+                v[i] -= self.observe(i, xdot[i], u_real)
         mc2 = m["m"] * m["c"] ** 2
         mgc = m["m"] * m["g"] * m["c"]
         u = [(m["Jxx"] + mc2) * v[0] + (m["Jzz"] - m["Jyy"] - mc2) * xdot[1] * xdot[2]
@@ -197,6 +228,7 @@ class Controller:
              + m["Jr"] * omr * xdot[0] + mgc * math.sin(att[1]),
              m["Jzz"] * v[2] + (m["Jyy"] - m["Jxx"]) * xdot[0] * xdot[1]]
         self.sp_prev = sp
+        self.v_prev, self.u_prev = v, u
         self.n += 1
         return u, sigma, fs, sp
 
@@ -210,7 +242,11 @@ def mixer_testbed(u, p, t_min):
     u1 = 4.0 * (t_min - min(ub))
     T = [u1 / 4.0 + x for x in ub]
     om = [math.sqrt(x / p["kT"]) for x in T]
-    return u1, T, om[0] - om[1] + om[2] - om[3]
+    # the torques the rotors realise, Eq. 7 of T (the observer laws' feedback)
+    h = math.sqrt(2.0) / 2.0 * p["L"]
+    real = [h * (T[0] - T[1] - T[2] + T[3]), h * (-T[0] - T[1] + T[2] + T[3]),
+            p["kM"] / p["kT"] * (T[0] - T[1] + T[2] - T[3])]
+    return u1, T, om[0] - om[1] + om[2] - om[3], real
 
 
 def simulate(cfg):
@@ -218,6 +254,8 @@ def simulate(cfg):
     cc = {k: float(cfg["ctrl." + k]) for k in ("xi", "mu", "alpha", "beta", "lambda", "phi_bl",
                                                  "tau_f", "f_min", "f_max", "arm_threshold")}
     cc["law"], cc["switch"] = cfg["run.law"], cfg["run.switch"]
+    for k in ("dob_L", "dob_tau", "dob_max"):  # per axis: ctrl.dob_L_phi overrides ctrl.dob_L
+        cc[k] = [float(cfg.get("ctrl.%s_%s" % (k, a), cfg["ctrl." + k])) for a in AXES]
     # the controller's copy of the model: ctrl.<key> where given, else the plant's
     model = {k: float(cfg.get("ctrl." + k, p[k])) for k in p}
     plant, ctrl = Plant(p), Controller(cc, model)
@@ -225,6 +263,7 @@ def simulate(cfg):
     sub = int(cfg["run.substeps"])
     n_ticks = int(round(float(cfg["run.duration"]) / DT))
     omr_est = 0.0
+    u_real = [0.0] * 3
     rows = []
     for n in range(n_ticks):
         t = n * DT
@@ -234,8 +273,8 @@ def simulate(cfg):
             return rows, True  # diverged: the log stops before this tick
         refs = [ref_eval(cfg["ref." + a], t) for a in ("phi", "theta", "psi")]
         u, sigma, fs, sp = ctrl.step(x[:3], body_rates(x), [r[0] for r in refs], [r[1] for r in refs],
-                                     [r[2] for r in refs], omr_est)
-        u1, T, omr = mixer_testbed(u, p, float(cfg["ctrl.T_min"]))
+                                     [r[2] for r in refs], omr_est, u_real)
+        u1, T, omr, u_real = mixer_testbed(u, p, float(cfg["ctrl.T_min"]))
         rows.append([t] + x + [r[0] for r in refs] + [u1] + u + T + sigma + fs)
         for _ in range(sub):
             x = plant.rk4(x, u, omr, DT / sub)

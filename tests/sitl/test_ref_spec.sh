@@ -19,7 +19,7 @@ run() {
   "$PY" "$HERE/ref_spec_sim.py" "$SITL" "$OUT" "$@" || fail=1
 }
 MULTI="run.duration=6 init.phi=-12 init.theta=8 init.psi=170 init.phidot=30 init.thetadot=-20 init.psidot=40 ref.phi=step:10@1 ref.theta=sine:5@0.5 ref.psi=step:-170@2"
-for law in smc ntsmc svntsmc svntsmc_fa; do
+for law in smc ntsmc svntsmc svntsmc_fa ntsmc_dob svntsmc_dob smc_dob; do
   # shellcheck disable=SC2086
   run ${law}_tanh_multi run.law=$law run.switch=tanh $MULTI
   # shellcheck disable=SC2086
@@ -43,6 +43,16 @@ run svntsmc_other_gains run.law=svntsmc run.duration=5 ctrl.alpha=7 ctrl.beta=9 
 # term (Jxx + m c^2 - Jzz) are not hidden by symmetric inertia
 # shellcheck disable=SC2086
 run ntsmc_asym_inertia run.law=ntsmc run.switch=tanh plant.Jxx=1.4e-3 plant.Jyy=2.6e-3 plant.Jzz=3.9e-3 $MULTI
+# observer laws: a model error for the estimate to find, per-axis observer
+# keys, no low-pass, an estimate clamp that binds, the losing CoM error
+for law in ntsmc_dob svntsmc_dob smc_dob; do
+  run ${law}_model_error run.law=$law run.duration=4 plant.c=0.02 plant.Jxx=2.2e-3 plant.Jr=3e-5 \
+      ctrl.c=0.03 ctrl.Jxx=1.8e-3 ctrl.Jr=1.85e-5 ref.theta=step:5@0.5 init.psidot=60 \
+      ctrl.dob_L_phi=60 ctrl.dob_L_theta=15 ctrl.dob_tau_psi=0 ctrl.dob_max_theta=3
+done
+run ntsmc_dob_no_filter_clamped run.law=ntsmc_dob run.duration=4 ctrl.dob_tau=0 ctrl.dob_L=200 \
+    ctrl.dob_max=0.5 plant.c=0.015 ctrl.c=0.03 ref.theta=sine:5@0.5
+run ntsmc_dob_holds_losing_com run.law=ntsmc_dob run.duration=4 plant.c=0.015 ctrl.c=0.03
 # the CoM error that loses the rig (docs/ROBUSTNESS.md): both must diverge at the same tick
 run ntsmc_diverges run.law=ntsmc run.duration=4 plant.c=0.015 ctrl.c=0.03
 exit $fail
