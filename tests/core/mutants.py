@@ -10,7 +10,7 @@ tests/core against it and runs `ctest -LE slow`. Every mutant must be
 KILLED (some core_* test fails). A mutant whose source text is no longer in
 the core is reported NOT APPLIED (the core changed: update the list).
 
-Usage: tests/core/mutants.py [index ...]     (default: all mutants)
+Usage: tests/core/mutants.py [index ...]     (default: all mutants; 50.. are the observer's)
 """
 
 import os
@@ -88,6 +88,23 @@ M=[
  ("mixer: yaw room ignores rp", "smc_mixer.c", "        const float lim = (room - (rp[i] - rp[j])) / dy;", "        const float lim = room / dy + 0.0f * rp[i];"),
  ("law: NTSMC 2-r replaced by r", "smc_law.c", "  const float p2r = (a >= 1e-18f && a <= 1e18f) ? (a * a) / pr : powf(a, c->two_minus_r);", "  const float p2r = pr;"),
  ("law: tanh boundary layer ignored", "smc_math.c", "    return tanhf(sigma / phi_bl);", "    return tanhf(sigma) + 0.0f * phi_bl;"),
+ ("dob: realised acceleration enters z with + sign", "smc_dob.c", "d->z -= c->Ldt * (d->raw + a_prev);", "d->z -= c->Ldt * (d->raw - a_prev);"),
+ ("dob: z not re-anchored at the clamp (windup)", "smc_dob.c", "    d->z = raw - lxd;\n", ""),
+ ("dob: low-pass bypassed", "smc_dob.c", "d->est += c->beta * (raw - d->est);", "d->est = raw;"),
+ ("dob: filter coefficient tau/(tau+2dt)", "smc_dob.c", "c->beta = dt / (g->dob_tau + dt);", "c->beta = dt / (g->dob_tau + 2.0f * dt);"),
+ ("dob: anchor ignores the rate", "smc_dob.c", "d->z = e - c->L * xdot;", "d->z = e;"),
+ ("dob: anchor not clamped", "smc_dob.c", "const float e = smc_clampf(est, -c->dmax, c->dmax);", "const float e = est + 0.0f * c->dmax;"),
+ ("dob: fade drops the estimate at once", "smc_dob.c", "d->est -= c->beta * d->est;", "d->est = 0.0f;"),
+ ("ctrl: mixer feedback ignored", "smc_controller.c", "const float u_real = ctrl->fb_valid ? ctrl->fb_u[i] : ctrl->dob_u_out[i];", "const float u_real = ctrl->dob_u_out[i];"),
+ ("ctrl: shortfall not in the realised acceleration", "smc_controller.c", "const float a_prev = ctrl->dob_v_prev[i] + (u_real - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];", "const float a_prev = ctrl->dob_v_prev[i] + 0.0f * u_real;"),
+ ("ctrl: estimate added to v", "smc_controller.c", "sp_ddot[i], o->f[i], o->fdot[i], &o->sigma[i]) - o->dhat[i];", "sp_ddot[i], o->f[i], o->fdot[i], &o->sigma[i]) + o->dhat[i];"),
+ ("ctrl: J' of the observer without m c^2", "smc_controller.c", "const float j[SMC_AXES] = { m->Jxx + mc2, m->Jyy + mc2, m->Jzz };", "const float j[SMC_AXES] = { m->Jxx, m->Jyy, m->Jzz + 0.0f * mc2 };"),
+ ("ctrl: SAFE keeps the estimate", "smc_controller.c", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_RESET);\n  }", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);\n  }"),
+ ("ctrl: hold does not freeze the estimate", "smc_controller.c", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);\n  } else {", "  } else {"),
+ ("ctrl: switch into an observer law not anchored", "smc_controller.c", "  if (smc_law_has_dob(law) && !smc_law_has_dob(ctrl->cfg.law)) {", "  if (false) {"),
+ ("config: observer L dt <= 2 accepted", "smc_config.c", "if (!(g->axis[i].dob_L * dt < 2.0f)) {", "if (!(g->axis[i].dob_L * dt <= 2.0f)) {"),
+ ("config: dob_tau = 0 refused", "smc_config.c", "g->axis[i].dob_tau >= 0.0f)) {", "g->axis[i].dob_tau > 0.0f)) {"),
+ ("config: SMC_DOB on the NTSMC surface", "smc_config.h", "    case SMC_LAW_SMC_DOB: return SMC_LAW_SMC;", "    case SMC_LAW_SMC_DOB: return SMC_LAW_NTSMC;"),
 ]
 
 

@@ -526,6 +526,62 @@ START_TEST(test_dob_bumpless_switching)
 }
 END_TEST
 
+/* The realised acceleration a = v + (u_real - u_inv) / J' of one tick, seen
+ * through the next update: z moves by -L dt a, so a torque shortfall delta
+ * (mixer feedback, or the core's own u_max clamp) moves dhat by
+ * +L dt delta / J', J' = Jxx + m c^2, Jyy + m c^2, Jzz (the inversion's). */
+START_TEST(test_dob_feedback_closed_form)
+{
+  struct smc_config c;
+  smc_config_default(&c); /* the paper's model: c != 0, Jxx != Jzz */
+  c.law = SMC_LAW_NTSMC_DOB;
+  for (int i = 0; i < 3; i++) {
+    c.gains.axis[i].dob_tau = 0.0f;
+  }
+  const double mc2 = (double)c.model.m * (double)c.model.c * (double)c.model.c;
+  const double J[3] = { (double)c.model.Jxx + mc2, (double)c.model.Jyy + mc2, (double)c.model.Jzz };
+  const double Ldt = 30.0 * (double)DTF;
+  struct smc_input in;
+  memset(&in, 0, sizeof in);
+  in.att[0] = 0.1f;
+  in.att[1] = -0.05f;
+  in.rates[0] = 0.4f;
+  in.rates[1] = 0.2f;
+  in.rates[2] = -0.3f;
+  in.sp[0] = 0.3f;
+  in.omr = 100.0f;
+  static struct smc_ctrl a, b, k;
+  struct smc_output oa, ob, ok;
+  ck_assert_int_eq(smc_init(&a, &c), SMC_OK);
+  ck_assert_int_eq(smc_init(&b, &c), SMC_OK);
+  c.u_max[0] = 1e-3f; /* binds on roll */
+  ck_assert_int_eq(smc_init(&k, &c), SMC_OK);
+  smc_step(&a, &in, &oa);
+  smc_step(&b, &in, &ob);
+  smc_step(&k, &in, &ok);
+  ck_assert(fabsf(oa.u[0]) > 2e-3f);
+  ck_assert(ok.u[0] == copysignf(1e-3f, oa.u[0]));
+  const double clamp_short = (double)oa.u[0] - (double)ok.u[0]; /* commanded - output */
+  const float delta[3] = { 0.01f, -0.004f, 0.002f };
+  float fb[3];
+  for (int i = 0; i < 3; i++) {
+    fb[i] = ob.u[i] - delta[i];
+  }
+  ck_assert(smc_feedback(&b, fb));
+  smc_step(&a, &in, &oa);
+  smc_step(&b, &in, &ob);
+  smc_step(&k, &in, &ok);
+  for (int i = 0; i < 3; i++) {
+    const double want = Ldt * (double)delta[i] / J[i];
+    CK_CLOSE((double)b.dob[i].raw - (double)a.dob[i].raw, want, 1e-4 * fabs(want) + 1e-5);
+  }
+  /* the clamp's shortfall, without any report */
+  const double want_k = Ldt * clamp_short / J[0];
+  CK_CLOSE((double)k.dob[0].raw - (double)a.dob[0].raw, want_k, 1e-4 * fabs(want_k));
+  ck_assert(k.dob[1].raw == a.dob[1].raw && k.dob[2].raw == a.dob[2].raw);
+}
+END_TEST
+
 static Suite *dob_suite(void)
 {
   Suite *s = suite_create("smc_dob");
@@ -537,6 +593,7 @@ static Suite *dob_suite(void)
   tcase_add_test(tc, test_dob_step_constant);
   tcase_add_test(tc, test_dob_sliding_condition);
   tcase_add_test(tc, test_dob_saturation_antiwindup);
+  tcase_add_test(tc, test_dob_feedback_closed_form);
   tcase_add_test(tc, test_dob_hold_and_safe);
   tcase_add_test(tc, test_dob_bumpless_switching);
   suite_add_tcase(s, tc);
