@@ -35,7 +35,7 @@
       <define name="KM" value="1.7e-7" unit="N m s^2" description="drag-torque coefficient kM, M_i = kM Omega_i^2"/>
       <define name="COM_OFFSET" value="3e-2" unit="m" description="c: pivot (centre of rotation) to centre of mass along +z body; 0 in free flight"/>
       <define name="GRAVITY" value="9.81" unit="m/s^2" description="g"/>
-      <define name="LAW" value="1" description="attitude law: 0 SMC, 1 NTSMC, 2 SVNTSMC (slope-varying NTSMC, the paper's), 3 SVNTSMC_FA (slope-varying NTSMC keeping the switching authority k mu; not the paper's)"/>
+      <define name="LAW" value="1" description="attitude law: 0 SMC, 1 NTSMC, 2 SVNTSMC (slope-varying NTSMC, the paper's), 3 SVNTSMC_FA (slope-varying NTSMC keeping the switching authority k mu; not the paper's), 4 NTSMC_DOB, 5 SVNTSMC_DOB, 6 SMC_DOB (the law with a per-axis disturbance observer, DOB_*)"/>
       <define name="SWITCH" value="1" description="switching function: 0 sign(sigma), 1 tanh(sigma/PHI_BL)"/>
       <define name="PHI_BL" value="1.0" description="boundary layer Phi of tanh(sigma/Phi), &gt; 0"/>
       <define name="XI_PHI" value="0.5" description="NTSMC/SVNTSMC surface gain xi, &gt; 0, roll"/>
@@ -53,6 +53,15 @@
       <define name="BETA_PHI" value="13" description="odd integer beta, roll"/>
       <define name="BETA_THETA" value="13" description="odd integer beta, pitch"/>
       <define name="BETA_PSI" value="13" description="odd integer beta, yaw"/>
+      <define name="DOB_L_PHI" value="30.0" unit="1/s" description="disturbance-observer gain L of the *_DOB laws, &gt; 0 and L / PERIODIC_FREQUENCY &lt; 2, roll"/>
+      <define name="DOB_L_THETA" value="30.0" unit="1/s" description="disturbance-observer gain L of the *_DOB laws, &gt; 0 and L / PERIODIC_FREQUENCY &lt; 2, pitch"/>
+      <define name="DOB_L_PSI" value="30.0" unit="1/s" description="disturbance-observer gain L of the *_DOB laws, &gt; 0 and L / PERIODIC_FREQUENCY &lt; 2, yaw"/>
+      <define name="DOB_TAU_PHI" value="0.02" unit="s" description="low-pass time constant of the disturbance estimate, &gt;= 0 (0: none), roll"/>
+      <define name="DOB_TAU_THETA" value="0.02" unit="s" description="low-pass time constant of the disturbance estimate, &gt;= 0 (0: none), pitch"/>
+      <define name="DOB_TAU_PSI" value="0.02" unit="s" description="low-pass time constant of the disturbance estimate, &gt;= 0 (0: none), yaw"/>
+      <define name="DOB_MAX_PHI" value="200.0" unit="rad/s^2" description="clamp of the disturbance estimate, &gt; 0, roll"/>
+      <define name="DOB_MAX_THETA" value="200.0" unit="rad/s^2" description="clamp of the disturbance estimate, &gt; 0, pitch"/>
+      <define name="DOB_MAX_PSI" value="200.0" unit="rad/s^2" description="clamp of the disturbance estimate, &gt; 0, yaw"/>
       <define name="TAU_F" value="1.0" unit="s" description="SVNTSMC slope-function time constant tau_f"/>
       <define name="F_MIN" value="0.1" description="lower clamp of the slope-function start f0, 0 &lt; F_MIN &lt;= 1"/>
       <define name="F_MAX" value="10.0" description="upper clamp of f0 (and f0 of a step from rest), &gt;= 1"/>
@@ -86,7 +95,7 @@
   <settings target="ap|nps">
     <dl_settings>
       <dl_settings name="SMC law">
-        <dl_setting var="stabilization_smc.ctrl.cfg.law" min="0" max="3" step="1" shortname="law" module="stabilization/stabilization_attitude_smc" handler="set_law" param="STABILIZATION_SMC_LAW" persistent="true" values="SMC|NTSMC|SVNTSMC|SVNTSMC_FA"/>
+        <dl_setting var="stabilization_smc.ctrl.cfg.law" min="0" max="6" step="1" shortname="law" module="stabilization/stabilization_attitude_smc" handler="set_law" param="STABILIZATION_SMC_LAW" persistent="true" values="SMC|NTSMC|SVNTSMC|SVNTSMC_FA|NTSMC_DOB|SVNTSMC_DOB|SMC_DOB"/>
         <dl_setting var="stabilization_smc.ctrl.cfg.sw" min="0" max="1" step="1" shortname="switch" module="stabilization/stabilization_attitude_smc" handler="set_switch" param="STABILIZATION_SMC_SWITCH" persistent="true" values="SIGN|TANH"/>
         <dl_setting var="stabilization_smc.ctrl.cfg.gains.phi_bl" min="0.01" max="10" step="0.01" shortname="phi_bl" module="stabilization/stabilization_attitude_smc" handler="set_phi_bl" param="STABILIZATION_SMC_PHI_BL" persistent="true"/>
         <dl_setting var="stabilization_smc.use_ref" min="0" max="1" step="1" shortname="use_ref" module="stabilization/stabilization_attitude_smc" handler="set_use_ref" param="STABILIZATION_SMC_USE_REF" persistent="true" values="OFF|ON" type="uint8"/>
@@ -111,6 +120,17 @@
         <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[2].lambda" min="0.1" max="50" step="0.1" shortname="lambda_psi" module="stabilization/stabilization_attitude_smc" handler="set_lambda_psi" param="STABILIZATION_SMC_LAMBDA_PSI" persistent="true"/>
         <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[2].alpha" min="1" max="99" step="2" shortname="alpha_psi" module="stabilization/stabilization_attitude_smc" handler="set_alpha_psi" param="STABILIZATION_SMC_ALPHA_PSI" persistent="false" type="int32"/>
         <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[2].beta" min="1" max="199" step="2" shortname="beta_psi" module="stabilization/stabilization_attitude_smc" handler="set_beta_psi" param="STABILIZATION_SMC_BETA_PSI" persistent="false" type="int32"/>
+      </dl_settings>
+      <dl_settings name="SMC observer">
+        <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[0].dob_L" min="0.5" max="900" step="0.5" shortname="dob_L_phi" module="stabilization/stabilization_attitude_smc" handler="set_dob_L_phi" param="STABILIZATION_SMC_DOB_L_PHI" persistent="true"/>
+        <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[1].dob_L" min="0.5" max="900" step="0.5" shortname="dob_L_theta" module="stabilization/stabilization_attitude_smc" handler="set_dob_L_theta" param="STABILIZATION_SMC_DOB_L_THETA" persistent="true"/>
+        <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[2].dob_L" min="0.5" max="900" step="0.5" shortname="dob_L_psi" module="stabilization/stabilization_attitude_smc" handler="set_dob_L_psi" param="STABILIZATION_SMC_DOB_L_PSI" persistent="true"/>
+        <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[0].dob_tau" min="0" max="1" step="0.001" shortname="dob_tau_phi" module="stabilization/stabilization_attitude_smc" handler="set_dob_tau_phi" param="STABILIZATION_SMC_DOB_TAU_PHI" persistent="true"/>
+        <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[1].dob_tau" min="0" max="1" step="0.001" shortname="dob_tau_theta" module="stabilization/stabilization_attitude_smc" handler="set_dob_tau_theta" param="STABILIZATION_SMC_DOB_TAU_THETA" persistent="true"/>
+        <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[2].dob_tau" min="0" max="1" step="0.001" shortname="dob_tau_psi" module="stabilization/stabilization_attitude_smc" handler="set_dob_tau_psi" param="STABILIZATION_SMC_DOB_TAU_PSI" persistent="true"/>
+        <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[0].dob_max" min="0.5" max="1000" step="0.5" shortname="dob_max_phi" module="stabilization/stabilization_attitude_smc" handler="set_dob_max_phi" param="STABILIZATION_SMC_DOB_MAX_PHI" persistent="true"/>
+        <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[1].dob_max" min="0.5" max="1000" step="0.5" shortname="dob_max_theta" module="stabilization/stabilization_attitude_smc" handler="set_dob_max_theta" param="STABILIZATION_SMC_DOB_MAX_THETA" persistent="true"/>
+        <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[2].dob_max" min="0.5" max="1000" step="0.5" shortname="dob_max_psi" module="stabilization/stabilization_attitude_smc" handler="set_dob_max_psi" param="STABILIZATION_SMC_DOB_MAX_PSI" persistent="true"/>
       </dl_settings>
       <dl_settings name="SMC slope">
         <dl_setting var="stabilization_smc.ctrl.cfg.gains.tau_f" min="0.05" max="10" step="0.05" shortname="tau_f" module="stabilization/stabilization_attitude_smc" handler="set_tau_f" param="STABILIZATION_SMC_TAU_F" persistent="true"/>

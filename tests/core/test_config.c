@@ -112,8 +112,8 @@ START_TEST(test_err_str)
   ck_assert_ptr_nonnull(smc_err_str((enum smc_err)999));
   ck_assert_ptr_nonnull(smc_err_str((enum smc_err)-1));
   /* distinct reasons for the gain rules */
-  for (int a = SMC_ERR_ALPHA; a <= SMC_ERR_DOB_MAX; a++) {
-    for (int b = a + 1; b <= SMC_ERR_DOB_MAX; b++) {
+  for (int a = SMC_ERR_ALPHA; a < SMC_ERR_COUNT; a++) {
+    for (int b = a + 1; b < SMC_ERR_COUNT; b++) {
       ck_assert_str_ne(smc_err_str((enum smc_err)a), smc_err_str((enum smc_err)b));
     }
   }
@@ -450,6 +450,10 @@ START_TEST(test_config_rules)
   ck_assert_int_eq(smc_config_validate(&c), SMC_ERR_DT);
   c.dt = -0.002f;
   ck_assert_int_eq(smc_init(&ctrl, &c), SMC_ERR_DT);
+  /* the codes of the telemetry stay what they were before the observer */
+  ck_assert_int_eq(SMC_ERR_LIMITS, 20);
+  ck_assert_int_eq(SMC_ERR_MIXER_SCALE, 26);
+  ck_assert_int_eq(SMC_ERR_DOB_L, 27);
   /* discrete observer stability (smc_dob.h): dob_L dt < 2 on every axis */
   smc_config_default(&c);
   c.gains.axis[1].dob_L = 1000.0f; /* L dt = 2 at 500 Hz */

@@ -308,6 +308,8 @@ START_TEST(telemetry_fields)
   ck_assert(p[5] == s->out.e[0] && p[8] == s->out.edot[0]);
   ck_assert(p[11] == s->in.sp_dot[0] && p[14] == s->in.sp_ddot[0]);
   ck_assert(p[17] == s->in.omr && p[20] == 1.0f && p[21] == 2000.0f);
+  ck_assert_int_eq(shim_payload_nb[(shim_payload[0][0] == 1.0f) ? 0 : 1], 25);
+  ck_assert(p[22] == s->out.dhat[0] && p[23] == s->out.dhat[1] && p[24] == s->out.dhat[2]);
   ck_assert(m[1] == (float)smc_motor_mixing.out.flags && m[2] == 1.0f);
   ck_assert(m[3] == smc_motor_mixing.out.T[0] && m[17] == smc_motor_mixing.out.omr);
 
@@ -315,6 +317,36 @@ START_TEST(telemetry_fields)
   for (int i = 0; i < 4; i++) {
     ck_assert_int_eq(shim_motor_mixing[i], smc_motor_mixing.commands[i]);
   }
+}
+END_TEST
+
+/* An observer law through the glue: the SMC mixer's realised torques of the
+ * last tick reach the core (smc_feedback), the estimate is telemetered. */
+START_TEST(observer_law_gets_mixer_feedback)
+{
+  setup();
+  stabilization_attitude_smc_set_law((float)SMC_LAW_NTSMC_DOB);
+  ck_assert_int_eq(stabilization_smc.ctrl.cfg.law, SMC_LAW_NTSMC_DOB);
+  shim_state_set(3.0f * DEG, -2.0f * DEG, 0.5f, 0.2f, -0.1f, 0.3f);
+  for (int n = 0; n < 5; n++) {
+    tick(true, 10.0f * DEG, 1.0f * DEG, 0.4f, 2000);
+  }
+  const float u_mix[3] = { smc_motor_mixing.out.u[1], smc_motor_mixing.out.u[2], smc_motor_mixing.out.u[3] };
+  tick(true, 10.0f * DEG, 1.0f * DEG, 0.4f, 2000);
+  for (int i = 0; i < 3; i++) {
+    ck_assert(stabilization_smc.ctrl.fb_u[i] == u_mix[i]); /* what the mixer realised, reported */
+  }
+  /* the rates do not change while the law commands torque: the observer
+   * reads a disturbance cancelling it, so its estimate is nonzero */
+  ck_assert(stabilization_smc.out.dhat[0] != 0.0f);
+  /* motors off: nothing realised, nothing reported */
+  shim_set_motors_on(false);
+  tick(true, 10.0f * DEG, 1.0f * DEG, 0.4f, 2000);
+  shim_set_motors_on(true);
+  stabilization_smc.ctrl.fb_valid = false;
+  stabilization_smc.ctrl.fb_u[0] = 123.0f;
+  tick(true, 10.0f * DEG, 1.0f * DEG, 0.4f, 2000); /* the mixer ran with motors off last tick */
+  ck_assert(stabilization_smc.ctrl.fb_u[0] == 123.0f);
 }
 END_TEST
 
@@ -372,6 +404,7 @@ int main(void)
   tcase_add_test(tc, ground_holds_reset);
   tcase_add_test(tc, command_steps_arm_their_axis);
   tcase_add_test(tc, enter_is_bumpless);
+  tcase_add_test(tc, observer_law_gets_mixer_feedback);
   tcase_add_test(tc, bad_setpoint_hold_then_safe);
   tcase_add_test(tc, bad_setpoint_on_ground_counted);
   tcase_add_test(tc, quaternion_setpoint);

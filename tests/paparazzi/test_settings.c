@@ -75,6 +75,15 @@ START_TEST(invalid_values_refused_and_kept)
     { "f_max 0.5", stabilization_attitude_smc_set_f_max, 0.5f, SMC_ERR_F_MAX },
     { "f_max inf", stabilization_attitude_smc_set_f_max, INFINITY, SMC_ERR_F_MAX },
     { "law 7 (SMC_LAW_COUNT)", stabilization_attitude_smc_set_law, 7.0f, SMC_ERR_LAW },
+    { "dob_L_phi 0", stabilization_attitude_smc_set_dob_L_phi, 0.0f, SMC_ERR_DOB_L },
+    { "dob_L_theta NaN", stabilization_attitude_smc_set_dob_L_theta, NAN, SMC_ERR_DOB_L },
+    { "dob_L_psi 1000 (L dt = 2)", stabilization_attitude_smc_set_dob_L_psi, 1000.0f, SMC_ERR_DOB_L_DT },
+    { "dob_tau_phi -0.01", stabilization_attitude_smc_set_dob_tau_phi, -0.01f, SMC_ERR_DOB_TAU },
+    { "dob_tau_theta inf", stabilization_attitude_smc_set_dob_tau_theta, INFINITY, SMC_ERR_DOB_TAU },
+    { "dob_tau_psi NaN", stabilization_attitude_smc_set_dob_tau_psi, NAN, SMC_ERR_DOB_TAU },
+    { "dob_max_phi 0", stabilization_attitude_smc_set_dob_max_phi, 0.0f, SMC_ERR_DOB_MAX },
+    { "dob_max_theta -1", stabilization_attitude_smc_set_dob_max_theta, -1.0f, SMC_ERR_DOB_MAX },
+    { "dob_max_psi inf", stabilization_attitude_smc_set_dob_max_psi, INFINITY, SMC_ERR_DOB_MAX },
     { "law 1.5", stabilization_attitude_smc_set_law, 1.5f, SMC_ERR_LAW },
     { "law -1", stabilization_attitude_smc_set_law, -1.0f, SMC_ERR_LAW },
     { "switch 2", stabilization_attitude_smc_set_switch, 2.0f, SMC_ERR_SWITCH },
@@ -138,6 +147,16 @@ START_TEST(valid_values_take_effect)
   stabilization_attitude_smc_set_tau_f(0.5f);
   stabilization_attitude_smc_set_f_min(0.2f);
   stabilization_attitude_smc_set_f_max(4.0f);
+  stabilization_attitude_smc_set_dob_L_theta(60.0f);
+  stabilization_attitude_smc_set_dob_tau_psi(0.0f); /* no low-pass: valid */
+  stabilization_attitude_smc_set_dob_max_phi(50.0f);
+  ck_assert(G.axis[1].dob_L == 60.0f && G.axis[0].dob_L == 30.0f && G.axis[2].dob_L == 30.0f);
+  ck_assert(G.axis[2].dob_tau == 0.0f && G.axis[0].dob_tau == 0.02f);
+  ck_assert(G.axis[0].dob_max == 50.0f && G.axis[1].dob_max == 200.0f);
+  PK_CLOSE(stabilization_smc.ctrl.dob_c[1].Ldt, 60.0 / 500.0, 1e-6);
+  PK_CLOSE(stabilization_smc.ctrl.dob_c[2].beta, 1.0, 0.0);
+  stabilization_attitude_smc_set_law(5.0f);
+  ck_assert_int_eq(stabilization_smc.ctrl.cfg.law, SMC_LAW_SVNTSMC_DOB);
   stabilization_attitude_smc_set_switch(0.0f);
   stabilization_attitude_smc_set_law(0.0f);
   ck_assert(G.axis[1].mu == 8.0f && G.axis[2].lambda == 3.0f && G.phi_bl == 0.2f);

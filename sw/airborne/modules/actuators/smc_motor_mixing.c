@@ -154,3 +154,11 @@ float smc_motor_mixing_get_omr(void)
 {
   return isfinite(smc_motor_mixing.out.omr) ? smc_motor_mixing.out.omr : 0.0f;
 }
+
+bool smc_motor_mixing_get_torques(float u[3])
+{
+  for (int i = 0; i < 3; i++) {
+    u[i] = smc_motor_mixing.out.u[i + 1];
+  }
+  return smc_motor_mixing.motors_on;
+}

@@ -93,6 +93,13 @@ extern void smc_motor_mixing_run(bool motors_on, pprz_t in_cmd[]);
 /** Omr = Omega1 - Omega2 + Omega3 - Omega4 of the last tick, rad/s (0 with motors off). */
 extern float smc_motor_mixing_get_omr(void);
 
+/**
+ * The torques u2, u3, u4 the last tick realised (after desaturation, N m),
+ * the actuator feedback of the observer laws. False (nothing realised)
+ * while the motors are off.
+ */
+extern bool smc_motor_mixing_get_torques(float u[3]);
+
 #ifdef __cplusplus
 }
 #endif

@@ -80,7 +80,8 @@
 #define STABILIZATION_SMC_GRAVITY 9.81     ///< g, m/s^2
 #endif
 
-/* ---- laws (CONTROL_SPEC section 4); law: 0 SMC, 1 NTSMC, 2 SVNTSMC ---- */
+/* ---- laws (CONTROL_SPEC section 4); law: 0 SMC, 1 NTSMC, 2 SVNTSMC, 3 SVNTSMC_FA,
+ * 4 NTSMC_DOB, 5 SVNTSMC_DOB, 6 SMC_DOB (enum smc_law) ---- */
 #ifndef STABILIZATION_SMC_LAW
 #define STABILIZATION_SMC_LAW 1            ///< enum smc_law
 #endif
@@ -135,6 +136,37 @@
 #endif
 #ifndef STABILIZATION_SMC_BETA_PSI
 #define STABILIZATION_SMC_BETA_PSI 13
+#endif
+
+/* ---- disturbance observer of the *_dob laws (law 4, 5, 6; docs/CONTROL.md 4.5);
+ * the defaults are the core's single definition (smc_config.h) ---- */
+#include "smc_config.h"
+#ifndef STABILIZATION_SMC_DOB_L_PHI
+#define STABILIZATION_SMC_DOB_L_PHI SMC_DOB_L_DEFAULT     ///< observer gain L, 1/s, L dt < 2
+#endif
+#ifndef STABILIZATION_SMC_DOB_L_THETA
+#define STABILIZATION_SMC_DOB_L_THETA SMC_DOB_L_DEFAULT
+#endif
+#ifndef STABILIZATION_SMC_DOB_L_PSI
+#define STABILIZATION_SMC_DOB_L_PSI SMC_DOB_L_DEFAULT
+#endif
+#ifndef STABILIZATION_SMC_DOB_TAU_PHI
+#define STABILIZATION_SMC_DOB_TAU_PHI SMC_DOB_TAU_DEFAULT ///< low-pass of the estimate, s (0: none)
+#endif
+#ifndef STABILIZATION_SMC_DOB_TAU_THETA
+#define STABILIZATION_SMC_DOB_TAU_THETA SMC_DOB_TAU_DEFAULT
+#endif
+#ifndef STABILIZATION_SMC_DOB_TAU_PSI
+#define STABILIZATION_SMC_DOB_TAU_PSI SMC_DOB_TAU_DEFAULT
+#endif
+#ifndef STABILIZATION_SMC_DOB_MAX_PHI
+#define STABILIZATION_SMC_DOB_MAX_PHI SMC_DOB_MAX_DEFAULT ///< clamp of the estimate, rad/s^2
+#endif
+#ifndef STABILIZATION_SMC_DOB_MAX_THETA
+#define STABILIZATION_SMC_DOB_MAX_THETA SMC_DOB_MAX_DEFAULT
+#endif
+#ifndef STABILIZATION_SMC_DOB_MAX_PSI
+#define STABILIZATION_SMC_DOB_MAX_PSI SMC_DOB_MAX_DEFAULT
 #endif
 
 /* ---- SVNTSMC slope function (CONTROL_SPEC 4.3) ---- */

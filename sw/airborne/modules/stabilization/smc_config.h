@@ -25,7 +25,8 @@
  *
  * A parameter set is validated as a whole; an invalid set is refused with
  * an error code naming the first rule that failed: rules are checked in the
- * order of the enum below, each rule over axes 0, 1, 2 before the next rule.
+ * order of the enum below, each rule over axes 0, 1, 2 before the next rule
+ * (the observer's rules, last in the enum, are checked where its comment says).
  */
 
 #ifndef SMC_CONFIG_H
@@ -104,16 +105,12 @@ enum smc_err {
   SMC_ERR_TAU_F,            ///< tau_f must be finite and > 0
   SMC_ERR_F_MIN,            ///< 0 < f_min <= 1 violated
   SMC_ERR_F_MAX,            ///< 1 <= f_max (finite) violated
-  SMC_ERR_DOB_L,            ///< observer gain dob_L must be finite and > 0
-  SMC_ERR_DOB_TAU,          ///< observer filter constant dob_tau must be finite and >= 0
-  SMC_ERR_DOB_MAX,          ///< observer clamp dob_max must be finite and > 0
   SMC_ERR_MODEL_MASS,       ///< m must be finite and > 0
   SMC_ERR_MODEL_ARM,        ///< L must be finite and > 0
   SMC_ERR_MODEL_INERTIA,    ///< Jxx, Jyy, Jzz finite > 0, Jr finite >= 0
   SMC_ERR_MODEL_ROTOR,      ///< kT, kM must be finite and > 0
   SMC_ERR_MODEL_COM,        ///< c must be finite, g finite and >= 0
   SMC_ERR_DT,               ///< control period must be finite and > 0
-  SMC_ERR_DOB_L_DT,         ///< discrete observer unstable: need dob_L dt < 2
   SMC_ERR_LIMITS,           ///< setpoint or sanity limits inconsistent
   SMC_ERR_ARM_THRESHOLD,    ///< arming threshold must be finite and > 0
   SMC_ERR_U_MAX,            ///< torque limits must be finite and > 0
@@ -121,6 +118,13 @@ enum smc_err {
   SMC_ERR_MIXER_THRUST,     ///< need 0 <= T_min < T_max (T_max may be +inf)
   SMC_ERR_MIXER_MAP,        ///< command map: full scale > 0 finite, cmd_min < cmd_max
   SMC_ERR_MIXER_SCALE,      ///< L, kT, kM give a non-finite mixer constant or rotor speed
+  /* the observer's rules, appended so that the codes above keep their
+   * numbers (telemetry); checked by smc_gains_validate() right after
+   * SMC_ERR_F_MAX, and DOB_L_DT by smc_config_validate() right after DT */
+  SMC_ERR_DOB_L,            ///< observer gain dob_L must be finite and > 0
+  SMC_ERR_DOB_TAU,          ///< observer filter constant dob_tau must be finite and >= 0
+  SMC_ERR_DOB_MAX,          ///< observer clamp dob_max must be finite and > 0
+  SMC_ERR_DOB_L_DT,         ///< discrete observer unstable: need dob_L dt < 2
   SMC_ERR_COUNT
 };
 

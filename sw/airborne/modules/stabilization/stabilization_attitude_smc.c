@@ -59,9 +59,13 @@
 #if defined(USE_SMC_MOTOR_MIXING) && USE_SMC_MOTOR_MIXING
 #include "modules/actuators/smc_motor_mixing.h"
 #define SMC_GET_OMR() smc_motor_mixing_get_omr()
+/** the torques the SMC mixer realised last tick: the observer laws' actuator feedback */
+#define SMC_GET_REALISED(u) smc_motor_mixing_get_torques(u)
 #else
 /* stock mixer: no rotor-speed estimate, the gyroscopic terms use Omr = 0 */
 #define SMC_GET_OMR() 0.0f
+/* no realised torques: the core takes its own clamped command as realised */
+#define SMC_GET_REALISED(u) ((void)(u), false)
 #endif
 
 #ifndef PERIODIC_FREQUENCY
@@ -102,7 +106,7 @@ static void send_att(struct transport_tx *trans, struct link_device *dev)
 }
 
 /* PAYLOAD_FLOAT, tag 1 (the SMC mixer sends tag 2); layout in docs/PAPARAZZI.md */
-#define SMC_PAYLOAD_NB 22
+#define SMC_PAYLOAD_NB 25
 static void send_payload(struct transport_tx *trans, struct link_device *dev)
 {
   struct StabilizationSmc *s = &stabilization_smc;
@@ -115,7 +119,8 @@ static void send_payload(struct transport_tx *trans, struct link_device *dev)
     s->in.sp_dot[0], s->in.sp_dot[1], s->in.sp_dot[2],
     s->in.sp_ddot[0], s->in.sp_ddot[1], s->in.sp_ddot[2],
     s->in.omr, (float)s->settings_refused, (float)s->last_setting_err,
-    (float)s->in_flight, (float)s->thrust_cmd
+    (float)s->in_flight, (float)s->thrust_cmd,
+    s->out.dhat[0], s->out.dhat[1], s->out.dhat[2]
   };
   pprz_msg_send_PAYLOAD_FLOAT(trans, dev, AC_ID, SMC_PAYLOAD_NB, v);
 }
@@ -147,12 +152,21 @@ void stabilization_attitude_smc_airframe_config(struct smc_config *cfg,
                                     STABILIZATION_SMC_ALPHA_PSI };
   const int32_t beta[SMC_AXES] = { STABILIZATION_SMC_BETA_PHI, STABILIZATION_SMC_BETA_THETA,
                                    STABILIZATION_SMC_BETA_PSI };
+  const float dob_L[SMC_AXES] = { SMC_AF_F(STABILIZATION_SMC_DOB_L_PHI), SMC_AF_F(STABILIZATION_SMC_DOB_L_THETA),
+                                  SMC_AF_F(STABILIZATION_SMC_DOB_L_PSI) };
+  const float dob_tau[SMC_AXES] = { SMC_AF_F(STABILIZATION_SMC_DOB_TAU_PHI), SMC_AF_F(STABILIZATION_SMC_DOB_TAU_THETA),
+                                    SMC_AF_F(STABILIZATION_SMC_DOB_TAU_PSI) };
+  const float dob_max[SMC_AXES] = { SMC_AF_F(STABILIZATION_SMC_DOB_MAX_PHI), SMC_AF_F(STABILIZATION_SMC_DOB_MAX_THETA),
+                                    SMC_AF_F(STABILIZATION_SMC_DOB_MAX_PSI) };
   for (int i = 0; i < SMC_AXES; i++) {
     cfg->gains.axis[i].xi = xi[i];
     cfg->gains.axis[i].mu = mu[i];
     cfg->gains.axis[i].lambda = lambda[i];
     cfg->gains.axis[i].alpha = alpha[i];
     cfg->gains.axis[i].beta = beta[i];
+    cfg->gains.axis[i].dob_L = dob_L[i];
+    cfg->gains.axis[i].dob_tau = dob_tau[i];
+    cfg->gains.axis[i].dob_max = dob_max[i];
   }
   cfg->gains.phi_bl = SMC_AF_F(STABILIZATION_SMC_PHI_BL);
   cfg->gains.tau_f = SMC_AF_F(STABILIZATION_SMC_TAU_F);
@@ -336,6 +350,10 @@ void stabilization_attitude_run(bool in_flight, struct StabilizationSetpoint *sp
     (void)smc_ref_model_step(&s->ref, s->sp_cmd, s->ctrl.cfg.dt, s->in.sp, s->in.sp_dot, s->in.sp_ddot);
   }
 
+  float u_real[SMC_AXES];
+  if (SMC_GET_REALISED(u_real)) {
+    (void)smc_feedback(&s->ctrl, u_real); /* non-finite: refused, the core uses its own command */
+  }
   smc_step(&s->ctrl, &s->in, &s->out);
 
   for (int i = 0; i < SMC_AXES; i++) {
@@ -376,7 +394,7 @@ static bool integral_in(float v, int32_t lo, int32_t hi, int32_t *out)
   return true;
 }
 
-enum smc_gain_field { GAIN_XI, GAIN_MU, GAIN_LAMBDA, GAIN_ALPHA, GAIN_BETA };
+enum smc_gain_field { GAIN_XI, GAIN_MU, GAIN_LAMBDA, GAIN_ALPHA, GAIN_BETA, GAIN_DOB_L, GAIN_DOB_TAU, GAIN_DOB_MAX };
 
 static void set_axis_gain(int axis, enum smc_gain_field f, float v)
 {
@@ -387,6 +405,9 @@ static void set_axis_gain(int axis, enum smc_gain_field f, float v)
     case GAIN_XI: a->xi = v; break;
     case GAIN_MU: a->mu = v; break;
     case GAIN_LAMBDA: a->lambda = v; break;
+    case GAIN_DOB_L: a->dob_L = v; break;   /* the core checks L dt < 2 too */
+    case GAIN_DOB_TAU: a->dob_tau = v; break;
+    case GAIN_DOB_MAX: a->dob_max = v; break;
     case GAIN_ALPHA:
       if (!integral_in(v, 1, 999, &n)) {
         setting_result(SMC_ERR_ALPHA);
@@ -481,3 +502,12 @@ void stabilization_attitude_smc_set_alpha_psi(float v) { set_axis_gain(2, GAIN_A
 void stabilization_attitude_smc_set_beta_phi(float v) { set_axis_gain(0, GAIN_BETA, v); }
 void stabilization_attitude_smc_set_beta_theta(float v) { set_axis_gain(1, GAIN_BETA, v); }
 void stabilization_attitude_smc_set_beta_psi(float v) { set_axis_gain(2, GAIN_BETA, v); }
+void stabilization_attitude_smc_set_dob_L_phi(float v) { set_axis_gain(0, GAIN_DOB_L, v); }
+void stabilization_attitude_smc_set_dob_L_theta(float v) { set_axis_gain(1, GAIN_DOB_L, v); }
+void stabilization_attitude_smc_set_dob_L_psi(float v) { set_axis_gain(2, GAIN_DOB_L, v); }
+void stabilization_attitude_smc_set_dob_tau_phi(float v) { set_axis_gain(0, GAIN_DOB_TAU, v); }
+void stabilization_attitude_smc_set_dob_tau_theta(float v) { set_axis_gain(1, GAIN_DOB_TAU, v); }
+void stabilization_attitude_smc_set_dob_tau_psi(float v) { set_axis_gain(2, GAIN_DOB_TAU, v); }
+void stabilization_attitude_smc_set_dob_max_phi(float v) { set_axis_gain(0, GAIN_DOB_MAX, v); }
+void stabilization_attitude_smc_set_dob_max_theta(float v) { set_axis_gain(1, GAIN_DOB_MAX, v); }
+void stabilization_attitude_smc_set_dob_max_psi(float v) { set_axis_gain(2, GAIN_DOB_MAX, v); }

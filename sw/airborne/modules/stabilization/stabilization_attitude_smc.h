@@ -102,6 +102,16 @@ extern void stabilization_attitude_smc_set_alpha_psi(float v);
 extern void stabilization_attitude_smc_set_beta_phi(float v);
 extern void stabilization_attitude_smc_set_beta_theta(float v);
 extern void stabilization_attitude_smc_set_beta_psi(float v);
+/* disturbance observer of the *_dob laws, per axis (validated by the core) */
+extern void stabilization_attitude_smc_set_dob_L_phi(float v);
+extern void stabilization_attitude_smc_set_dob_L_theta(float v);
+extern void stabilization_attitude_smc_set_dob_L_psi(float v);
+extern void stabilization_attitude_smc_set_dob_tau_phi(float v);
+extern void stabilization_attitude_smc_set_dob_tau_theta(float v);
+extern void stabilization_attitude_smc_set_dob_tau_psi(float v);
+extern void stabilization_attitude_smc_set_dob_max_phi(float v);
+extern void stabilization_attitude_smc_set_dob_max_theta(float v);
+extern void stabilization_attitude_smc_set_dob_max_psi(float v);
 
 #ifdef __cplusplus
 }
