@@ -29,7 +29,9 @@
  *   smc_bench --law LAW --steps N  exactly N steps of LAW, exit 0
  *                                  (for valgrind --tool=callgrind)
  *
- * LAW is smc, ntsmc, svntsmc (smc_step with that law, tanh switch), pid
+ * LAW is smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob
+ * (smc_step with that law, tanh switch; the observer laws get smc_feedback()
+ * every tick), pid
  * (baseline_pid_step, the Paparazzi-style Euler PID) or mixer
  * (smc_mixer_run, test-bed mode). Every law sees the same table of varied
  * inputs, drawn once from an integer PRNG: attitudes, body rates and Omr
@@ -66,12 +68,15 @@ enum bench_law {
   BENCH_SVNTSMC,
   BENCH_SVNTSMC_ARM,
   BENCH_SVNTSMC_FA,
+  BENCH_NTSMC_DOB,
+  BENCH_SVNTSMC_DOB,
+  BENCH_SMC_DOB,
   BENCH_MIXER,
   BENCH_LAW_COUNT
 };
 
 static const char *const bench_names[BENCH_LAW_COUNT] = {
-  "pid", "smc", "ntsmc", "svntsmc", "svntsmc_arm", "svntsmc_fa", "mixer"
+  "pid", "smc", "ntsmc", "svntsmc", "svntsmc_arm", "svntsmc_fa", "ntsmc_dob", "svntsmc_dob", "smc_dob", "mixer"
 };
 
 static struct smc_input bench_in[BENCH_TABLE];
@@ -150,6 +155,9 @@ static int bench_setup(struct bench_ctx *c, enum bench_law law)
     case BENCH_SVNTSMC:
     case BENCH_SVNTSMC_ARM: cfg.law = SMC_LAW_SVNTSMC; break;
     case BENCH_SVNTSMC_FA: cfg.law = SMC_LAW_SVNTSMC_FA; break;
+    case BENCH_NTSMC_DOB: cfg.law = SMC_LAW_NTSMC_DOB; break;
+    case BENCH_SVNTSMC_DOB: cfg.law = SMC_LAW_SVNTSMC_DOB; break;
+    case BENCH_SMC_DOB: cfg.law = SMC_LAW_SMC_DOB; break;
     default: break;
   }
   const enum smc_err err = smc_init(&c->ctrl, &cfg);
@@ -188,6 +196,17 @@ static void bench_run(struct bench_ctx *c, uint32_t n)
     case BENCH_SVNTSMC_FA:
       for (uint32_t s = 0; s < n; s++, k = (k + 1u) & (BENCH_TABLE - 1u)) {
         smc_step(&c->ctrl, &bench_in[k], &c->out);
+        acc += c->out.u[0];
+      }
+      break;
+    case BENCH_NTSMC_DOB:
+    case BENCH_SVNTSMC_DOB:
+    case BENCH_SMC_DOB:
+      /* with the mixer's report every tick, as in flight (the table's
+       * torques stand in for the realised ones) */
+      for (uint32_t s = 0; s < n; s++, k = (k + 1u) & (BENCH_TABLE - 1u)) {
+        smc_step(&c->ctrl, &bench_in[k], &c->out);
+        (void)smc_feedback(&c->ctrl, bench_tau[k]);
         acc += c->out.u[0];
       }
       break;
@@ -242,7 +261,8 @@ static double bench_time(struct bench_ctx *c)
 static void bench_usage(FILE *f)
 {
   fprintf(f, "usage: smc_bench [--law LAW --steps N]\n"
-             "  LAW: pid smc ntsmc svntsmc svntsmc_arm mixer; N: 1..4000000000\n");
+             "  LAW: pid smc ntsmc svntsmc svntsmc_arm svntsmc_fa ntsmc_dob svntsmc_dob smc_dob mixer;\n"
+             "       N: 1..4000000000\n");
 }
 
 int main(int argc, char **argv)
@@ -305,7 +325,8 @@ int main(int argc, char **argv)
   }
   /* Print the laws first, the baseline and the mixer after (pid ratio = 1). */
   static const enum bench_law order[BENCH_LAW_COUNT] = {
-    BENCH_SMC, BENCH_NTSMC, BENCH_SVNTSMC, BENCH_SVNTSMC_ARM, BENCH_SVNTSMC_FA, BENCH_PID, BENCH_MIXER
+    BENCH_SMC, BENCH_NTSMC, BENCH_SVNTSMC, BENCH_SVNTSMC_ARM, BENCH_SVNTSMC_FA, BENCH_NTSMC_DOB,
+    BENCH_SVNTSMC_DOB, BENCH_SMC_DOB, BENCH_PID, BENCH_MIXER
   };
   for (int j = 0; j < BENCH_LAW_COUNT; j++) {
     const int i = (int)order[j];
