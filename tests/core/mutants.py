@@ -46,7 +46,7 @@ M=[
  ("law: SVNTSMC missing xi in fdot term", "smc_law.c", "sig_2r + c->xi * fdot * edot + c->mu", "sig_2r + fdot * edot + c->mu"),
  ("law: SVNTSMC_FA switching divided by f", "smc_law.c", "- c->k * c->mu * smc_switchf(sw, s, phi_bl);", "- (c->k / f) * c->mu * smc_switchf(sw, s, phi_bl);"),
  ("law: SVNTSMC_FA without the fdot term", "smc_law.c", "(c->k / f) * (sig_2r + c->xi * fdot * edot) -", "(c->k / f) * sig_2r -"),
- ("config: SVNTSMC_FA without slope", "smc_config.h", "return b == SMC_LAW_SVNTSMC || b == SMC_LAW_SVNTSMC_FA;", "return b == SMC_LAW_SVNTSMC;"),
+ ("config: SVNTSMC_FA without slope", "smc_config.h", "return law == SMC_LAW_SVNTSMC || law == SMC_LAW_SVNTSMC_FA || law == SMC_LAW_SVNTSMC_DOB;", "return law == SMC_LAW_SVNTSMC || law == SMC_LAW_SVNTSMC_DOB;"),
  ("law: SVNTSMC k not divided by f", "smc_law.c", "(c->k / f) * bracket", "c->k * bracket"),
  ("law: SMC lambda on edot dropped", "smc_law.c", "return xddot_d - c->lambda * edot - c->mu", "return xddot_d - c->mu"),
  ("law: k = beta/(xi alpha)", "smc_law.c", "c->k = (float)g->alpha / (g->xi * (float)g->beta);", "c->k = (float)g->beta / (g->xi * (float)g->alpha);"),

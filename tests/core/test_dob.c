@@ -208,6 +208,62 @@ START_TEST(test_dob_clamp_antiwindup)
 }
 END_TEST
 
+/* ---------------- the laws: their base law's surface and reaching law ---------------- */
+
+/* The base of each observer law, stated here (CONTROL.md 4.5), not taken from the core. */
+static const enum smc_law k_dob_laws[] = { SMC_LAW_NTSMC_DOB, SMC_LAW_SVNTSMC_DOB, SMC_LAW_SMC_DOB };
+static const enum smc_law k_base_laws[] = { SMC_LAW_NTSMC, SMC_LAW_SVNTSMC, SMC_LAW_SMC };
+
+START_TEST(test_dob_laws_are_their_base)
+{
+  struct smc_gains gs;
+  smc_gains_default(&gs);
+  gs.axis[0].lambda = 3.0f; /* SMC and NTSMC differ clearly */
+  struct smc_axis_coeffs c;
+  smc_axis_coeffs_from_gains(&gs.axis[0], &c);
+  const struct ref_axis a = ref_axis_from_gains(&gs.axis[0]);
+  uint64_t seed = 5u;
+  for (int l = 0; l < 3; l++) {
+    for (int n = 0; n < 200; n++) {
+      const double e = ref_rand_range(&seed, -1.0, 1.0), edot = ref_rand_range(&seed, -4.0, 4.0);
+      const double xdd = ref_rand_range(&seed, -5.0, 5.0), f = ref_rand_range(&seed, 0.2, 5.0);
+      const double fdot = ref_rand_range(&seed, -2.0, 2.0);
+      float sg;
+      const float v = smc_law_axis(k_dob_laws[l], SMC_SWITCH_TANH, 1.0f, &c, (float)e, (float)edot, (float)xdd,
+                                   (float)f, (float)fdot, &sg);
+      const struct ref_law r = ref_law_axis(k_base_laws[l], SMC_SWITCH_TANH, 1.0, &a, (double)(float)e,
+                                            (double)(float)edot, (double)(float)xdd, (double)(float)f,
+                                            (double)(float)fdot);
+      CK_CLOSE(sg, r.sigma, 1e-5 * r.sigma_mag + 1e-30);
+      CK_CLOSE(v, r.v, 1e-5 * r.v_mag + 1e-30);
+    }
+  }
+  /* through smc_step: the first tick (estimate 0) is the base law's, bit for bit */
+  for (int l = 0; l < 3; l++) {
+    struct smc_config cfg;
+    smc_config_default(&cfg);
+    static struct smc_ctrl x, y;
+    struct smc_output ox, oy;
+    struct smc_input in;
+    memset(&in, 0, sizeof in);
+    in.att[0] = 0.2f;
+    in.att[1] = -0.1f;
+    in.rates[0] = 1.5f;
+    in.rates[2] = -0.7f;
+    in.sp[0] = 0.5f;
+    in.omr = 50.0f;
+    cfg.law = k_dob_laws[l];
+    ck_assert_int_eq(smc_init(&x, &cfg), SMC_OK);
+    cfg.law = k_base_laws[l];
+    ck_assert_int_eq(smc_init(&y, &cfg), SMC_OK);
+    smc_step(&x, &in, &ox);
+    smc_step(&y, &in, &oy);
+    ck_assert(memcmp(ox.u, oy.u, sizeof ox.u) == 0 && memcmp(ox.sigma, oy.sigma, sizeof ox.sigma) == 0);
+    ck_assert(memcmp(ox.f, oy.f, sizeof ox.f) == 0 && memcmp(ox.fdot, oy.fdot, sizeof ox.fdot) == 0);
+  }
+}
+END_TEST
+
 /* ---------------- closed loop through smc_step ---------------- */
 
 #define RIG_J 2e-3f
@@ -253,27 +309,30 @@ static void rig_input(const struct rig *r, struct smc_input *in)
 
 /* One tick: the controller on the plant's state, then the plant over dt
  * under the held (and possibly saturated) torque plus the disturbance d. */
-static void rig_tick(struct rig *r, const double d[3], struct smc_output *o)
+/* The plant over one tick under the (possibly saturated) torque u plus d. */
+static void rig_plant(struct rig *r, const float u_cmd[3], const double d[3], float uf[3])
 {
-  struct smc_input in;
-  rig_input(r, &in);
-  smc_step(&r->ctrl, &in, o);
-  float uf[3];
   for (int i = 0; i < 3; i++) {
-    const double u = fmax(-r->u_sat, fmin(r->u_sat, (double)o->u[i]));
+    const double u = fmax(-r->u_sat, fmin(r->u_sat, (double)u_cmd[i]));
     r->u_app[i] = u;
     uf[i] = (float)u;
     const double acc = u / (double)RIG_J + d[i];
     r->x[i] += r->xd[i] * DT + 0.5 * acc * DT * DT;
     r->xd[i] += acc * DT;
   }
+}
+
+static void rig_tick(struct rig *r, const double d[3], struct smc_output *o)
+{
+  struct smc_input in;
+  rig_input(r, &in);
+  smc_step(&r->ctrl, &in, o);
+  float uf[3];
+  rig_plant(r, o->u, d, uf);
   if (r->feedback) {
     ck_assert(smc_feedback(&r->ctrl, uf));
   }
 }
-
-static const enum smc_law k_dob_laws[] = { SMC_LAW_NTSMC_DOB, SMC_LAW_SVNTSMC_DOB, SMC_LAW_SMC_DOB };
-static const enum smc_law k_base_laws[] = { SMC_LAW_NTSMC, SMC_LAW_SVNTSMC, SMC_LAW_SMC };
 
 START_TEST(test_dob_step_constant)
 {
@@ -420,9 +479,11 @@ START_TEST(test_dob_hold_and_safe)
   c.hold_ticks = 10u;
   static struct rig r;
   rig_init(&r, &c);
-  const double d[3] = { 3.0, -2.0, 1.0 };
+  /* a moving disturbance, so that the estimate is moving when the input goes bad */
+  double d[3] = { 3.0, -2.0, 1.0 };
   struct smc_output o;
   for (int n = 0; n < 400; n++) {
+    d[0] = 3.0 + 2.0 * sin(8.0 * n * DT);
     rig_tick(&r, d, &o);
   }
   for (int run = 0; run < 2; run++) {
@@ -435,6 +496,8 @@ START_TEST(test_dob_hold_and_safe)
       rig_input(&r, &in);
       in.att[0] = NAN;
       smc_step(&r.ctrl, &in, &o);
+      float uf[3];
+      rig_plant(&r, o.u, d, uf); /* the vehicle moves on under the held (or safe) command */
       CK_REQUIRE(memcmp(frozen, r.ctrl.dob, sizeof frozen) == 0, "estimate moved on bad input");
       if (k < 10) {
         ck_assert(o.status & SMC_STATUS_HOLD);
@@ -452,6 +515,7 @@ START_TEST(test_dob_hold_and_safe)
         ck_assert(o.dhat[i] == 0.0f); /* restarted */
       }
     }
+    d[0] = 3.0;
     for (int n = 0; n < 400; n++) { /* and it converges again */
       rig_tick(&r, d, &o);
     }
@@ -590,6 +654,7 @@ static Suite *dob_suite(void)
   tcase_add_test(tc, test_dob_constant_closed_form);
   tcase_add_test(tc, test_dob_iss_bound);
   tcase_add_test(tc, test_dob_clamp_antiwindup);
+  tcase_add_test(tc, test_dob_laws_are_their_base);
   tcase_add_test(tc, test_dob_step_constant);
   tcase_add_test(tc, test_dob_sliding_condition);
   tcase_add_test(tc, test_dob_saturation_antiwindup);

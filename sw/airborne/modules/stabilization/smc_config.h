@@ -85,8 +85,7 @@ static inline enum smc_law smc_law_base(enum smc_law law)
  *  SVNTSMC laws and the observer law built on SVNTSMC. */
 static inline bool smc_law_has_slope(enum smc_law law)
 {
-  const enum smc_law b = smc_law_base(law);
-  return b == SMC_LAW_SVNTSMC || b == SMC_LAW_SVNTSMC_FA;
+  return law == SMC_LAW_SVNTSMC || law == SMC_LAW_SVNTSMC_FA || law == SMC_LAW_SVNTSMC_DOB;
 }
 
 /** Error codes; SMC_OK is 0, every refusal names the rule that failed. */

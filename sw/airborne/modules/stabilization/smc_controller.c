@@ -294,9 +294,18 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
   }
 }
 
-/** Commit a valid tick: slopes, observer, what the next tick's observer needs, the held output. */
+/** The observer has work this tick: an observer law, or an estimate left to fade.
+ *  Otherwise its state is not touched (the other laws pay three compares). */
+static bool smc_dob_live(const struct smc_ctrl *ctrl)
+{
+  return smc_law_has_dob(ctrl->cfg.law) || ctrl->dob[0].est != 0.0f || ctrl->dob[1].est != 0.0f ||
+         ctrl->dob[2].est != 0.0f;
+}
+
+/** Commit a valid tick: slopes, observer (when live), what the next tick's
+ *  observer needs, the held output. */
 static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_AXES],
-                       const struct smc_dob dob[SMC_AXES], const float v[SMC_AXES],
+                       const struct smc_dob *dob, const float v[SMC_AXES],
                        const float u_inv[SMC_AXES], struct smc_output *o)
 {
   const struct smc_config *cfg = &ctrl->cfg;
@@ -306,10 +315,12 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
       smc_slope_advance(&ctrl->slope[i], cfg->dt, cfg->gains.tau_f);
     }
     ctrl->sp_prev[i] = o->sp[i];
-    ctrl->dob[i] = dob[i];
-    ctrl->dob_v_prev[i] = v[i];
-    ctrl->dob_u_inv[i] = u_inv[i];
-    ctrl->dob_u_out[i] = o->u[i];
+    if (dob != NULL) {
+      ctrl->dob[i] = dob[i];
+      ctrl->dob_v_prev[i] = v[i];
+      ctrl->dob_u_inv[i] = u_inv[i];
+      ctrl->dob_u_out[i] = o->u[i];
+    }
   }
   ctrl->dob_sync = SMC_DOB_SYNC_RUN;
   ctrl->fb_valid = false; /* consumed: the next report is of this tick's command */
@@ -383,21 +394,23 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
   }
 
   struct smc_dob dob[SMC_AXES];
-  smc_dob_tick(ctrl, xdot, dob, o.dhat);
+  const bool dob_live = smc_dob_live(ctrl);
+  if (dob_live) {
+    smc_dob_tick(ctrl, xdot, dob, o.dhat);
+  } else {
+    o.dhat[0] = o.dhat[1] = o.dhat[2] = 0.0f;
+  }
 
   float v[SMC_AXES];
   smc_eval_laws(ctrl, slope, sp_ddot, &o, v);
   smc_model_torques_trig(&cfg->model, &trig, xdot, in->omr, v, o.u);
 
-  if (!smc_all_finite(o.u, SMC_AXES) || !smc_all_finite(o.sigma, SMC_AXES) ||
-      !smc_all_finite(o.dhat, SMC_AXES)) {
+  /* a non-finite estimate makes v and so u non-finite: caught here too */
+  if (!smc_all_finite(o.u, SMC_AXES) || !smc_all_finite(o.sigma, SMC_AXES)) {
     smc_reject(ctrl, SMC_STATUS_NUMERIC, out);
     return;
   }
-  float u_inv[SMC_AXES];
-  for (int i = 0; i < SMC_AXES; i++) {
-    u_inv[i] = o.u[i];
-  }
+  const float u_inv[SMC_AXES] = { o.u[0], o.u[1], o.u[2] }; /* before the clamp: the observer's */
   for (int i = 0; i < SMC_AXES; i++) {
     if (fabsf(o.u[i]) > cfg->u_max[i]) {
       o.u[i] = smc_clampf(o.u[i], -cfg->u_max[i], cfg->u_max[i]);
@@ -406,6 +419,6 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
   }
 
   o.status = status;
-  smc_commit(ctrl, slope, dob, v, u_inv, &o);
+  smc_commit(ctrl, slope, dob_live ? dob : NULL, v, u_inv, &o);
   *out = o;
 }
