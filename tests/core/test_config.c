@@ -60,7 +60,7 @@ START_TEST(test_defaults)
     ck_assert(c.gains.axis[i].xi == 0.5f);
     ck_assert(c.gains.axis[i].mu == 6.0f);
     ck_assert(c.gains.axis[i].lambda == 5.0f);
-    ck_assert(c.gains.axis[i].dob_L == 30.0f);   /* docs/CONTROL.md 4.5: 1/L = 33 ms */
+    ck_assert(c.gains.axis[i].dob_L == 30.0f);   /* docs/CONTROL.md "Disturbance-observer laws": 1/L = 33 ms */
     ck_assert(c.gains.axis[i].dob_tau == 0.02f);
     ck_assert(c.gains.axis[i].dob_max == 200.0f);
     ck_assert(c.u_max[i] == 1.0f);

@@ -21,7 +21,7 @@
 /**
  * @file tests/core/test_dob.c
  * @brief The disturbance observer of the *_dob laws (smc_dob.h,
- *        docs/CONTROL.md 4.5) and the laws built on it.
+ *        docs/CONTROL.md "Disturbance-observer laws") and the laws built on it.
  *
  * Every expected value is derived here from the observer's equations, not
  * from the core's code:
@@ -166,6 +166,50 @@ START_TEST(test_dob_iss_bound)
 }
 END_TEST
 
+/* Gyro noise: white n (std sigma) on xdot, no disturbance. The raw estimate
+ * is L n filtered by (1 - z^-1) / (1 - p z^-1), whose impulse response
+ * L, -L^2 dt p^(k-1) has energy L^2 2 / (2 - L dt); the low-pass (white
+ * gain beta / (2 - beta)) can only attenuate this high-pass noise more
+ * (Chebyshev's integral inequality), so std(dhat_f) <= std(dhat) sqrt(beta / (2 - beta)). */
+START_TEST(test_dob_noise_gain)
+{
+  const float Ls[] = { 30.0f, 200.0f, 30.0f };
+  const float taus[] = { 0.0f, 0.0f, 0.02f };
+  for (size_t k = 0; k < 3; k++) {
+    struct smc_axis_gains g;
+    struct smc_dob_coeffs c;
+    struct smc_dob s;
+    dob_gains(Ls[k], taus[k], 1e4f, &g);
+    smc_dob_coeffs_from_gains(&g, DTF, &c);
+    smc_dob_anchor(&c, &s, 0.0f, 0.0f);
+    uint64_t seed = 99u;
+    const double sigma = 0.2 * REF_PI / 180.0; /* 0.2 deg/s, the campaigns' gyro */
+    double s2r = 0.0, s2f = 0.0;
+    const int n_ticks = 200000;
+    for (int n = 0; n < n_ticks; n++) {
+      const double u1 = ref_rand01(&seed) + 1e-300, u2 = ref_rand01(&seed);
+      const double noise = sigma * sqrt(-2.0 * log(u1)) * cos(2.0 * REF_PI * u2);
+      smc_dob_update(&c, &s, (float)noise, 0.0f);
+      if (n >= 1000) {
+        s2r += (double)s.raw * (double)s.raw;
+        s2f += (double)s.est * (double)s.est;
+      }
+    }
+    const double std_raw = sqrt(s2r / (n_ticks - 1000)), std_f = sqrt(s2f / (n_ticks - 1000));
+    const double Ldt = (double)Ls[k] * DT, beta = DT / ((double)taus[k] + DT);
+    const double want = (double)Ls[k] * sigma * sqrt(2.0 / (2.0 - Ldt));
+    CK_CLOSE(std_raw, want, 0.03 * want);
+    if (taus[k] > 0.0f) {
+      CK_REQUIRE(std_f <= std_raw * sqrt(beta / (2.0 - beta)), "filtered noise %g above the bound %g", std_f,
+                 std_raw * sqrt(beta / (2.0 - beta)));
+      CK_REQUIRE(std_f < 0.3 * std_raw, "the low-pass did not cut the noise (%g vs %g)", std_f, std_raw);
+    } else {
+      CK_CLOSE(std_f, std_raw, 1e-5 * std_raw); /* beta = 1: est = raw up to rounding */
+    }
+  }
+}
+END_TEST
+
 START_TEST(test_dob_clamp_antiwindup)
 {
   struct smc_axis_gains g;
@@ -210,7 +254,7 @@ END_TEST
 
 /* ---------------- the laws: their base law's surface and reaching law ---------------- */
 
-/* The base of each observer law, stated here (CONTROL.md 4.5), not taken from the core. */
+/* The base of each observer law, stated here (CONTROL.md "Disturbance-observer laws"), not taken from the core. */
 static const enum smc_law k_dob_laws[] = { SMC_LAW_NTSMC_DOB, SMC_LAW_SVNTSMC_DOB, SMC_LAW_SMC_DOB };
 static const enum smc_law k_base_laws[] = { SMC_LAW_NTSMC, SMC_LAW_SVNTSMC, SMC_LAW_SMC };
 
@@ -653,6 +697,7 @@ static Suite *dob_suite(void)
   tcase_set_timeout(tc, 120);
   tcase_add_test(tc, test_dob_constant_closed_form);
   tcase_add_test(tc, test_dob_iss_bound);
+  tcase_add_test(tc, test_dob_noise_gain);
   tcase_add_test(tc, test_dob_clamp_antiwindup);
   tcase_add_test(tc, test_dob_laws_are_their_base);
   tcase_add_test(tc, test_dob_step_constant);

@@ -6,7 +6,7 @@
 Written from the two specs alone, in double precision, with nothing shared
 with the C code (no parser, no law, no plant, no mixer): the `paper` plant
 (Eq. 8) under RK4 with zero-order hold, the three laws of section 4 with the
-f0 table of 4.3, the disturbance-observer laws (*_dob, docs/CONTROL.md 4.5:
+f0 table of 4.3, the disturbance-observer laws (*_dob, docs/CONTROL.md "Disturbance-observer laws":
 dhat = z + L xdot, z' = -L (dhat + a) with a the virtual acceleration the
 mixer realised, low-passed with dob_tau, clamped at dob_max), the setpoint
 clamping of section 6, the test-bed mixer of

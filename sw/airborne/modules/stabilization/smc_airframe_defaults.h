@@ -138,7 +138,7 @@
 #define STABILIZATION_SMC_BETA_PSI 13
 #endif
 
-/* ---- disturbance observer of the *_dob laws (law 4, 5, 6; docs/CONTROL.md 4.5);
+/* ---- disturbance observer of the *_dob laws (law 4, 5, 6; docs/CONTROL.md "Disturbance-observer laws");
  * the defaults are the core's single definition (smc_config.h) ---- */
 #include "smc_config.h"
 #ifndef STABILIZATION_SMC_DOB_L_PHI
