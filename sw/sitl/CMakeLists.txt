@@ -11,6 +11,8 @@ add_library(sitl_app STATIC
   sitl_scenario.c
   sitl_controller.c
   sitl_sim.c
+  sitl_preflight.c
+  sitl_output.c
 )
 target_include_directories(sitl_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sitl_app PUBLIC smc_core sitl_physics PkgConfig::INIH m)

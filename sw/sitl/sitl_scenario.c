@@ -39,8 +39,10 @@
 #include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "sitl_controller.h"
+#include "sitl_sim.h" /* SITL_DT */
 
 /* ------------------------------------------------------------------ */
 /* References                                                          */
@@ -72,9 +74,17 @@ void sitl_ref_eval(const struct sitl_ref *r, double t, double *x, double *xdot, 
   *xddot = vdd;
 }
 
-/* Strict number: the whole (whitespace-trimmed) text is one finite double,
- * or "inf"/"+inf" when allow_inf. */
-static bool parse_double(const char *s, bool allow_inf, double *out)
+/** Why a text is not a usable number (parse_number). */
+enum num_why {
+  NUM_OK = 0,
+  NUM_SYNTAX,   ///< not one decimal number
+  NUM_TINY,     ///< nonzero but below the smallest normal double (subnormal or 0)
+  NUM_HUGE      ///< beyond the largest double
+};
+
+/* Strict number: the whole (whitespace-trimmed) text is one finite normal
+ * (or zero) double, or "inf"/"+inf" when allow_inf. */
+static enum num_why parse_number(const char *s, bool allow_inf, double *out)
 {
   char *end = NULL;
   double v;
@@ -82,31 +92,41 @@ static bool parse_double(const char *s, bool allow_inf, double *out)
     s++;
   }
   if (*s == '\0') {
-    return false;
+    return NUM_SYNTAX;
   }
   if (allow_inf && (strcmp(s, "inf") == 0 || strcmp(s, "+inf") == 0)) {
     *out = INFINITY;
-    return true;
+    return NUM_OK;
   }
   /* strtod accepts hex floats, "nan", "infinity": refuse anything non-decimal. */
   for (const char *p = s; *p != '\0'; p++) {
     if (strchr("0123456789+-.eE \t", *p) == NULL) {
-      return false;
+      return NUM_SYNTAX;
     }
   }
   errno = 0;
   v = strtod(s, &end);
-  if (end == s || errno == ERANGE) {
-    return false;
+  if (end == s) {
+    return NUM_SYNTAX;
   }
   while (*end == ' ' || *end == '\t') {
     end++;
   }
-  if (*end != '\0' || !isfinite(v)) {
-    return false;
+  if (*end != '\0') {
+    return NUM_SYNTAX;
+  }
+  /* ERANGE: overflow (+-HUGE_VAL) or underflow (a subnormal or 0 for a
+   * nonzero text); an exact subnormal is refused the same way. */
+  if (errno == ERANGE || !isfinite(v) || (v != 0.0 && !isnormal(v))) {
+    return (isinf(v) || fabs(v) >= 1.0) ? NUM_HUGE : NUM_TINY;
   }
   *out = v;
-  return true;
+  return NUM_OK;
+}
+
+static bool parse_double(const char *s, bool allow_inf, double *out)
+{
+  return parse_number(s, allow_inf, out) == NUM_OK;
 }
 
 /* Strict integer (decimal, optional sign) within [lo, hi]. */
@@ -553,8 +573,9 @@ static void range_text(const struct key_def *k, char *buf, size_t len)
            (k->flags & KF_INF) ? " or inf" : "");
 }
 
-int sitl_scenario_set_kv(struct sitl_scenario *sc, const char *section, const char *key,
-                         const char *value, char *err, size_t errlen)
+/* sitl_scenario_set_kv, also giving the index of the key set in *index. */
+static int set_kv_at(struct sitl_scenario *sc, const char *section, const char *key, const char *value,
+                     char *err, size_t errlen, int *index)
 {
   char ssec[80], skey[80], sval[80], why[160];
   const struct key_def *k;
@@ -577,6 +598,7 @@ int sitl_scenario_set_kv(struct sitl_scenario *sc, const char *section, const ch
     snprintf(err, errlen, "unknown key %s.%s", ssec, skey);
     return 1;
   }
+  *index = (int)(k - keys);
   /* Trim; a '#' starts an inline comment (inih only knows ';'). */
   while (*value == ' ' || *value == '\t') {
     value++;
@@ -603,7 +625,17 @@ int sitl_scenario_set_kv(struct sitl_scenario *sc, const char *section, const ch
     case KT_DOUBLE:
     case KT_DOUBLE3: {
       double v;
-      if (!parse_double(vbuf, (k->flags & KF_INF) != 0, &v)) {
+      enum num_why nw = parse_number(vbuf, (k->flags & KF_INF) != 0, &v);
+      if (nw == NUM_TINY) {
+        snprintf(err, errlen, "%s.%s: bad value '%s' (subnormal: nonzero but below the smallest normal "
+                 "double 2.2e-308; write 0 or a normal number)", ssec, skey, sval);
+        return 1;
+      }
+      if (nw == NUM_HUGE) {
+        snprintf(err, errlen, "%s.%s: bad value '%s' (beyond the largest double 1.8e308)", ssec, skey, sval);
+        return 1;
+      }
+      if (nw != NUM_OK) {
         snprintf(err, errlen, "%s.%s: bad value '%s' (expected a finite number%s)", ssec, skey, sval,
                  (k->flags & KF_INF) ? " or inf" : "");
         return 1;
@@ -718,7 +750,20 @@ int sitl_scenario_set_kv(struct sitl_scenario *sc, const char *section, const ch
   return 1;
 }
 
+int sitl_scenario_set_kv(struct sitl_scenario *sc, const char *section, const char *key,
+                         const char *value, char *err, size_t errlen)
+{
+  int index;
+  return set_kv_at(sc, section, key, value, err, errlen, &index);
+}
+
 int sitl_scenario_set(struct sitl_scenario *sc, const char *assignment, char *err, size_t errlen)
+{
+  return sitl_scenario_set_src(sc, NULL, assignment, err, errlen);
+}
+
+int sitl_scenario_set_src(struct sitl_scenario *sc, struct sitl_sources *src, const char *assignment,
+                          char *err, size_t errlen)
 {
   char buf[512];
   char sarg[80];
@@ -761,11 +806,15 @@ int sitl_scenario_set(struct sitl_scenario *sc, const char *assignment, char *er
     while (l > 0 && k[l - 1] == ' ') {
       k[--l] = '\0';
     }
-    if (sitl_scenario_set_kv(sc, s, k, v, err, errlen) != 0) {
+    int index;
+    if (set_kv_at(sc, s, k, v, err, errlen, &index) != 0) {
       char inner[400];
       snprintf(inner, sizeof inner, "%s", err);
       snprintf(err, errlen, "--set: %s", inner);
       return 1;
+    }
+    if (src != NULL) {
+      src->line[index] = SITL_SRC_SET;
     }
   }
   return 0;
@@ -788,6 +837,8 @@ struct load_ctx {
   int long_line;     ///< first overlong line (0 = none)
   int cur_truncated; ///< the line last handed to inih was truncated
   int failed;        ///< line of the first handler error (0 = none)
+  int read_errno;    ///< errno of a read error (0 = none)
+  struct sitl_sources *src; ///< where to record each key's line, or NULL
   char *err;
   size_t errlen;
 };
@@ -811,6 +862,12 @@ static char *load_reader(char *str, int num, void *stream)
     if (c->fp != NULL) {
       ch = fgetc(c->fp);
       if (ch == EOF) {
+        if (ferror(c->fp)) {
+          /* A read error (EISDIR, EIO) is not the end of the file: stop
+           * feeding inih and let load_common refuse the file. */
+          c->read_errno = (errno != 0) ? errno : EIO;
+          return NULL;
+        }
         break;
       }
     } else {
@@ -868,10 +925,16 @@ static int load_handler(void *user, const char *section, const char *name, const
     c->failed = c->line;
     return 0;
   }
-  if (sitl_scenario_set_kv(c->sc, section, name, value, msg, sizeof msg) != 0) {
-    snprintf(c->err, c->errlen, "%s:%d: %s", c->name, c->line, msg);
-    c->failed = c->line;
-    return 0;
+  {
+    int index;
+    if (set_kv_at(c->sc, section, name, value, msg, sizeof msg, &index) != 0) {
+      snprintf(c->err, c->errlen, "%s:%d: %s", c->name, c->line, msg);
+      c->failed = c->line;
+      return 0;
+    }
+    if (c->src != NULL) {
+      c->src->line[index] = c->line;
+    }
   }
   return 1;
 }
@@ -879,6 +942,11 @@ static int load_handler(void *user, const char *section, const char *name, const
 static int load_common(struct load_ctx *c)
 {
   int rc = ini_parse_stream(load_reader, c, load_handler, c);
+  if (c->read_errno != 0) {
+    snprintf(c->err, c->errlen, "%s: read error after line %d: %s", c->name, c->line,
+             strerror(c->read_errno));
+    return 1;
+  }
   /* inih returns the line of its first error, ours included: a syntax
    * error on an earlier line than our first handler error wins. */
   if (c->failed && !(rc > 0 && rc < c->failed)) {
@@ -907,7 +975,14 @@ static int load_common(struct load_ctx *c)
 
 int sitl_scenario_load_file(struct sitl_scenario *sc, const char *path, char *err, size_t errlen)
 {
+  return sitl_scenario_load_file_src(sc, NULL, path, err, errlen);
+}
+
+int sitl_scenario_load_file_src(struct sitl_scenario *sc, struct sitl_sources *src, const char *path,
+                                char *err, size_t errlen)
+{
   struct load_ctx c;
+  struct stat st;
   int rc;
   memset(&c, 0, sizeof c);
   if (path == NULL) {
@@ -919,10 +994,22 @@ int sitl_scenario_load_file(struct sitl_scenario *sc, const char *path, char *er
     snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     return 1;
   }
+  /* fopen(dir, "rb") succeeds on Linux and its first read fails: say what
+   * it is rather than how reading it failed. */
+  if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+    snprintf(err, errlen, "%s: is a directory (expected an INI scenario file)", path);
+    fclose(c.fp);
+    return 1;
+  }
   c.sc = sc;
+  c.src = src;
   c.name = path;
   c.err = err;
   c.errlen = errlen;
+  errno = 0;
+  if (src != NULL) {
+    src->file = path;
+  }
   rc = load_common(&c);
   fclose(c.fp);
   return rc;
@@ -972,21 +1059,51 @@ void sitl_scenario_resolve(struct sitl_scenario *sc)
 
 int sitl_scenario_check(const struct sitl_scenario *sc, char *err, size_t errlen)
 {
+  return sitl_scenario_check_src(sc, NULL, err, errlen);
+}
+
+/* A physics rule "KEY rule" (sitl_*_validate) as "KEY = VALUE (WHERE): rule". */
+static void decorate_physics(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err,
+                             size_t errlen)
+{
+  char key[64], what[160], rule[256];
+  const char *sp = strchr(err, ' ');
+  size_t n = (sp != NULL) ? (size_t)(sp - err) : 0;
+  if (n == 0 || n >= sizeof key) {
+    return;
+  }
+  memcpy(key, err, n);
+  key[n] = '\0';
+  if (sitl_scenario_value(sc, key, what, sizeof what) != 0) {
+    return; /* not a key of ours (e.g. "dt"): leave the message as it is */
+  }
+  snprintf(rule, sizeof rule, "%s", sp + 1);
+  sitl_scenario_describe(sc, src, key, what, sizeof what);
+  snprintf(err, errlen, "%s: %s", what, rule);
+}
+
+int sitl_scenario_check_src(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err,
+                            size_t errlen)
+{
   struct sitl_scenario r = *sc;
-  char names[256];
+  char names[256], a[160], b[160];
   sitl_scenario_resolve(&r);
   if (sitl_controller_find(r.run.law) == NULL) {
     sitl_controller_names(names, sizeof names);
-    snprintf(err, errlen, "run.law: unknown law '%s' (valid: %s)", r.run.law, names);
+    sitl_scenario_describe(sc, src, "run.law", a, sizeof a);
+    snprintf(err, errlen, "%s: unknown law (valid: %s)", a, names);
     return 1;
   }
   if (!(r.ctrl.T_min < r.ctrl.T_max)) {
-    snprintf(err, errlen, "ctrl.T_min (%g) must be below ctrl.T_max (%g)", r.ctrl.T_min, r.ctrl.T_max);
+    sitl_scenario_describe(sc, src, "ctrl.T_min", a, sizeof a);
+    sitl_scenario_describe(sc, src, "ctrl.T_max", b, sizeof b);
+    snprintf(err, errlen, "%s must be below %s", a, b);
     return 1;
   }
   if (r.ctrl.mixer == 1 && !(r.ctrl.thrust >= 4.0 * r.ctrl.T_min && r.ctrl.thrust <= 4.0 * r.ctrl.T_max)) {
-    snprintf(err, errlen, "ctrl.thrust (%g) must be within [4 ctrl.T_min, 4 ctrl.T_max] in flight mode",
-             r.ctrl.thrust);
+    sitl_scenario_describe(sc, src, "ctrl.thrust", a, sizeof a);
+    snprintf(err, errlen, "%s must be within [4 ctrl.T_min, 4 ctrl.T_max] = [%g, %g] N in flight mode", a,
+             4.0 * r.ctrl.T_min, 4.0 * r.ctrl.T_max);
     return 1;
   }
   /* Physics' own rules (messages name the keys). */
@@ -995,14 +1112,16 @@ int sitl_scenario_check(const struct sitl_scenario *sc, char *err, size_t errlen
       sitl_aero_config_validate(&r.aero, err, errlen) != 0 ||
       sitl_sensors_config_validate(&r.sensors, err, errlen) != 0 ||
       sitl_faults_validate(&r.fault, err, errlen) != 0) {
+    decorate_physics(sc, src, err, errlen);
     return 1;
   }
-  {
-    double n = r.run.duration / 0.002 /* SITL_DT */;
-    if (!(n >= 1.0)) {
-      snprintf(err, errlen, "run.duration (%g s) is shorter than one control tick", r.run.duration);
-      return 1;
-    }
+  /* The run loop's own count, N = round(duration / dt) (SITL_INTERFACE.md):
+   * anything from dt / 2 on gives at least one tick. */
+  if (llround(r.run.duration / SITL_DT) < 1) {
+    sitl_scenario_describe(sc, src, "run.duration", a, sizeof a);
+    snprintf(err, errlen, "%s gives N = round(duration / %g s) = 0 control ticks (need >= %g s)", a,
+             SITL_DT, SITL_DT / 2.0);
+    return 1;
   }
   return 0;
 }
@@ -1114,5 +1233,91 @@ void sitl_scenario_write_keys(FILE *fp)
       snprintf(val, sizeof val, "%s", (keys[i].flags & KF_PLANT) ? "plant's" : "ctrl value");
     }
     fprintf(fp, "%s.%s\t%s\t%s\t%s\n", keys[i].section, keys[i].name, val, keys[i].unit, keys[i].doc);
+  }
+}
+
+/* ------------------------------------------------------------------ */
+/* Where a key's value came from                                       */
+/* ------------------------------------------------------------------ */
+
+/* The table can never outgrow struct sitl_sources (negative size otherwise). */
+typedef char sitl_keys_fit_sources[(NKEYS <= SITL_MAX_KEYS) ? 1 : -1];
+
+void sitl_sources_init(struct sitl_sources *src)
+{
+  memset(src, 0, sizeof *src);
+}
+
+/* Key table entry of "section.name", or NULL. */
+static const struct key_def *find_dotted(const char *key)
+{
+  char sec[32];
+  const char *dot = strchr(key, '.');
+  size_t n = (dot != NULL) ? (size_t)(dot - key) : 0;
+  if (n == 0 || n >= sizeof sec) {
+    return NULL;
+  }
+  memcpy(sec, key, n);
+  sec[n] = '\0';
+  return find_key(sec, dot + 1);
+}
+
+void sitl_sources_where(const struct sitl_sources *src, const char *key, char *buf, size_t len)
+{
+  const struct key_def *k = find_dotted(key);
+  int line;
+  if (src == NULL) {
+    snprintf(buf, len, "%s", "");
+    return;
+  }
+  if (k == NULL) {
+    snprintf(buf, len, "?");
+    return;
+  }
+  line = src->line[k - keys];
+  if (line > 0) {
+    snprintf(buf, len, "%s:%d", src->file != NULL ? src->file : "?", line);
+  } else if (line == SITL_SRC_SET) {
+    snprintf(buf, len, "--set");
+  } else if ((k->flags & KF_PLANT) && strcmp(k->name, "thrust") != 0) {
+    /* Left at the plant's value: that value came from plant.NAME. */
+    char pk[48], pw[160];
+    snprintf(pk, sizeof pk, "plant.%s", k->name);
+    sitl_sources_where(src, pk, pw, sizeof pw);
+    snprintf(buf, len, "default: %s, %s", pk, pw);
+  } else if (k->flags & KF_PLANT) {
+    snprintf(buf, len, "default: ctrl.m * ctrl.g");
+  } else {
+    snprintf(buf, len, "default");
+  }
+}
+
+int sitl_scenario_value(const struct sitl_scenario *sc, const char *key, char *buf, size_t len)
+{
+  const struct key_def *k = find_dotted(key);
+  struct sitl_scenario r = *sc;
+  if (k == NULL) {
+    return 1;
+  }
+  sitl_scenario_resolve(&r);
+  write_value(&r, k, buf, len);
+  return 0;
+}
+
+void sitl_scenario_describe(const struct sitl_scenario *sc, const struct sitl_sources *src,
+                            const char *key, char *buf, size_t len)
+{
+  char val[128], where[200];
+  if (sitl_scenario_value(sc, key, val, sizeof val) != 0) {
+    snprintf(val, sizeof val, "?");
+  }
+  if (val[0] == '\0') {
+    snprintf(val, sizeof val, "(unset)");
+  }
+  sitl_sources_where(src, key, where, sizeof where);
+  if (where[0] != '\0') {
+    snprintf(buf, len, "%s = %s (%s)", key, val, where);
+  } else {
+    snprintf(buf, len, "%s = %s", key, val);
   }
 }

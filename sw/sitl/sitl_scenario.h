@@ -162,6 +162,47 @@ struct sitl_scenario {
 #endif
 };
 
+/** Capacity of struct sitl_sources (checked against the key table at build time). */
+#define SITL_MAX_KEYS 256
+/** A key's value is its default (sitl_sources.line). */
+#define SITL_SRC_DEFAULT 0
+/** A key's value came from --set (sitl_sources.line). */
+#define SITL_SRC_SET (-1)
+
+/**
+ * Where each key's value came from, so that a refusal after loading can say
+ * "FILE:LINE" or "--set" (docs/SITL.md "Bad input"). Kept beside the
+ * scenario, not in it, so that copying a scenario stays cheap.
+ */
+struct sitl_sources {
+  const char *file;        ///< the scenario file (the caller's string), NULL if none
+  int line[SITL_MAX_KEYS]; ///< per key: line (> 0), SITL_SRC_SET or SITL_SRC_DEFAULT
+};
+
+/** Every key at its default, no file. */
+void sitl_sources_init(struct sitl_sources *src);
+
+/**
+ * "FILE:LINE", "--set" or "default" for key (written "section.name"); a ctrl
+ * model key left at the plant's value reads "plant.NAME, FILE:LINE" (or
+ * "plant.NAME, default"). "?" for an unknown key. src may be NULL ("").
+ */
+void sitl_sources_where(const struct sitl_sources *src, const char *key, char *buf, size_t len);
+
+/**
+ * The value key ("section.name") takes in sc, as --print-scenario prints it
+ * (a ctrl model key left at the plant's value prints the plant's value).
+ * 0 = ok, nonzero for an unknown key.
+ */
+int sitl_scenario_value(const struct sitl_scenario *sc, const char *key, char *buf, size_t len);
+
+/**
+ * "KEY = VALUE (WHERE)" for one key, the way every refusal names a key.
+ * WHERE is omitted when src is NULL.
+ */
+void sitl_scenario_describe(const struct sitl_scenario *sc, const struct sitl_sources *src,
+                            const char *key, char *buf, size_t len);
+
 /** Fill every key with its default (documented in docs/SITL.md). */
 void sitl_scenario_defaults(struct sitl_scenario *sc);
 
@@ -172,11 +213,23 @@ void sitl_scenario_defaults(struct sitl_scenario *sc);
  */
 int sitl_scenario_load_file(struct sitl_scenario *sc, const char *path, char *err, size_t errlen);
 
+/**
+ * sitl_scenario_load_file recording in src (may be NULL) the line each key
+ * was read from. A directory or a read error is refused ("FILE: is a
+ * directory", "FILE: read error: reason"), never taken for an empty file.
+ */
+int sitl_scenario_load_file_src(struct sitl_scenario *sc, struct sitl_sources *src, const char *path,
+                                char *err, size_t errlen);
+
 /** Same for INI text (err reads "<string>:LINE: ..."). Never crashes on arbitrary bytes. */
 int sitl_scenario_load_string(struct sitl_scenario *sc, const char *text, char *err, size_t errlen);
 
 /** Apply one "section.key=value" override (the --set syntax). */
 int sitl_scenario_set(struct sitl_scenario *sc, const char *assignment, char *err, size_t errlen);
+
+/** sitl_scenario_set recording in src (may be NULL) that the key came from --set. */
+int sitl_scenario_set_src(struct sitl_scenario *sc, struct sitl_sources *src, const char *assignment,
+                          char *err, size_t errlen);
 
 /** Apply one key by parts (section, key, value); the primitive behind the three above. */
 int sitl_scenario_set_kv(struct sitl_scenario *sc, const char *section, const char *key,
@@ -190,6 +243,10 @@ void sitl_scenario_resolve(struct sitl_scenario *sc);
  * a known run.law). 0 = ok; nonzero with a message naming the keys.
  */
 int sitl_scenario_check(const struct sitl_scenario *sc, char *err, size_t errlen);
+
+/** sitl_scenario_check whose messages give each key's value and source (src may be NULL). */
+int sitl_scenario_check_src(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err,
+                            size_t errlen);
 
 /** Print every key with its current value as an INI file (re-loadable). */
 void sitl_scenario_write_ini(const struct sitl_scenario *sc, FILE *fp);

@@ -88,9 +88,10 @@ static double wrap_pi(double a)
   return a - SITL_PI;
 }
 
-/* Why the true state counts as diverged, or NULL. */
-static const char *diverged_why(const struct sitl_truth *tr)
+/* Why the true state counts as diverged (which quantity, its value), or NULL. */
+static const char *diverged_why(const struct sitl_truth *tr, char *buf, size_t len)
 {
+  static const char *const pqr[3] = {"p", "q", "r"}, *const eul[3] = {"phidot", "thetadot", "psidot"};
   for (int i = 0; i < 3; i++) {
     if (!isfinite(tr->eul[i]) || !isfinite(tr->eul_rates[i]) || !isfinite(tr->pqr[i])) {
       return "non-finite state";
@@ -103,8 +104,11 @@ static const char *diverged_why(const struct sitl_truth *tr)
     return "|theta| > 90 deg";
   }
   for (int i = 0; i < 3; i++) {
-    if (fabs(tr->pqr[i]) > SITL_DIV_RATE || fabs(tr->eul_rates[i]) > SITL_DIV_RATE) {
-      return "a rate > 50 rad/s";
+    bool body = fabs(tr->pqr[i]) > SITL_DIV_RATE;
+    if (body || fabs(tr->eul_rates[i]) > SITL_DIV_RATE) {
+      snprintf(buf, len, "%s = %.4g rad/s (limit |rate| <= %g)", body ? pqr[i] : eul[i],
+               body ? tr->pqr[i] : tr->eul_rates[i], SITL_DIV_RATE);
+      return buf;
     }
   }
   return NULL;
@@ -175,6 +179,7 @@ int sitl_run_ex(const struct sitl_scenario *sc_in, FILE *log, struct sitl_metric
   enum smc_err me;
   int rc = SITL_RUN_OK;
   const char *why = NULL;
+  char why_buf[64];
   long long n;
 
   memset(&m, 0, sizeof m);
@@ -260,7 +265,7 @@ int sitl_run_ex(const struct sitl_scenario *sc_in, FILE *log, struct sitl_metric
     int prc;
 
     sitl_physics_truth(w, &tr);
-    why = diverged_why(&tr);
+    why = diverged_why(&tr, why_buf, sizeof why_buf);
     if (why != NULL) {
       rc = SITL_RUN_DIVERGED;
       break;
@@ -430,7 +435,7 @@ int sitl_run_ex(const struct sitl_scenario *sc_in, FILE *log, struct sitl_metric
   if (rc == SITL_RUN_OK) {
     struct sitl_truth tr;
     sitl_physics_truth(w, &tr);
-    why = diverged_why(&tr);
+    why = diverged_why(&tr, why_buf, sizeof why_buf);
     if (why != NULL) {
       rc = SITL_RUN_DIVERGED;
     }
