@@ -239,10 +239,14 @@ static double bench_time(struct bench_ctx *c)
   return t[BENCH_REPS / 2];
 }
 
+/* The law list comes from bench_names, so a law added there is listed. */
 static void bench_usage(FILE *f)
 {
-  fprintf(f, "usage: smc_bench [--law LAW --steps N]\n"
-             "  LAW: pid smc ntsmc svntsmc svntsmc_arm mixer; N: 1..4000000000\n");
+  fprintf(f, "usage: smc_bench [--law LAW --steps N]\n  LAW:");
+  for (int i = 0; i < BENCH_LAW_COUNT; i++) {
+    fprintf(f, " %s", bench_names[i]);
+  }
+  fprintf(f, "; N: 1..4000000000\n");
 }
 
 int main(int argc, char **argv)

@@ -12,36 +12,80 @@ the output folder:
   thrusts.png   rotor thrusts T1..T4 (mixer output; actual thrusts dotted)
   torques.png   commanded torques u2..u4 and the aerodynamic disturbance torque
 
-usage: plot_sitl.py [--labels A,B,...] [--title TEXT] --out DIR LOG.csv [LOG.csv ...]
+usage: plot_sitl.py [--labels A,B,...] [--title TEXT] [--scenario RESOLVED.ini] --out DIR LOG.csv [LOG.csv ...]
        a log may also be given as LOG.csv=LABEL.
+
+With --scenario (the output of smc_sitl --print-scenario for these runs) the
+gust window is shaded, ctrl.T_min / ctrl.T_max are drawn on the thrust
+panels and a run that stopped before run.duration is marked as diverged
+(without it: a run that stopped before the longest one). A panel where every
+line is zero says so; when the runs' peaks on a panel differ by more than 5x
+its y axis is symmetric-log so the smaller one stays readable.
+Bad input (missing, empty, non-CSV log; an --out that is a file) exits 2
+with one line on stderr; PNGs are replaced only once completely written.
 """
 
 import argparse
+import configparser
+import io
 import math
 import os
 import sys
 
-import matplotlib
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: E402
+    import numpy as np  # noqa: E402
+except ImportError as _e:
+    sys.exit("%s: needs numpy and matplotlib (Debian: python3-matplotlib, /usr/bin/python3): %s" % (
+        os.path.basename(__file__), _e))
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_io import InputError, numeric_columns, prepare_outdir, read_csv_rows, read_text, run_main, write_atomic  # noqa: E402,E501
+
+PROG = "plot_sitl.py"
 R2D = 180.0 / math.pi
 AXES = ("phi", "theta", "psi")
 GREEK = {"phi": r"$\phi$", "theta": r"$\theta$", "psi": r"$\psi$"}
+DT = 0.002  # control period of SITL_INTERFACE.md
+# The first columns of every log (SITL_INTERFACE.md "Log").
+BASE = ("t,phi,theta,psi,phidot,thetadot,psidot,phi_d,theta_d,psi_d,u1,u2,u3,u4,T1,T2,T3,T4,"
+        "sigma1,sigma2,sigma3,f1,f2,f3").split(",")
+RATIO = 5.0  # runs whose peaks differ by more than this get a log axis
 
 
 def load(path):
-    """Columns of a log as a dict of numpy arrays (empty arrays for a header-only log)."""
-    with open(path, "r", encoding="ascii") as fp:
-        header = fp.readline().strip().split(",")
-        data = np.loadtxt(fp, delimiter=",", ndmin=2)
-    if data.size == 0:
-        data = np.zeros((0, len(header)))
-    if data.shape[1] != len(header):
-        raise SystemExit("%s: %d columns in the rows, %d in the header" % (path, data.shape[1], len(header)))
+    """Columns of a log as a dict of numpy arrays; InputError on a bad log."""
+    header, body = read_csv_rows(path, "log", BASE)
+    text = read_text(path, "log")
+    try:
+        data = np.loadtxt(io.StringIO(text), delimiter=",", skiprows=1, ndmin=2)
+    except ValueError:
+        numeric_columns(path, "log", header, body)  # raises with file:line
+        raise
     return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def load_scenario(path):
+    """The resolved scenario's keys as {"section.key": text}; {} without one."""
+    if not path:
+        return {}
+    cp = configparser.ConfigParser(inline_comment_prefixes=("#", ";"))
+    cp.optionxform = str  # keys are case-sensitive (ctrl.T_min)
+    try:
+        cp.read_string(read_text(path, "--scenario"))
+    except configparser.Error as e:
+        raise InputError("--scenario %s: not an INI file: %s" % (path, str(e).splitlines()[0])) from None
+    return {"%s.%s" % (sec, k): v for sec in cp.sections() for k, v in cp.items(sec)}
+
+
+def key_float(sc, key):
+    try:
+        return float(sc.get(key, "nan"))
+    except ValueError:
+        return math.nan
 
 
 def wrap_deg(a):
@@ -53,18 +97,49 @@ def style(k):
     return {"color": colors[k % len(colors)], "lw": 1.2}
 
 
-def finish(fig, axes, title, path):
+def decorate(ax, ctx):
+    """Gust window, divergence marks, zero-panel note and log scale of one time panel."""
+    peaks = []
+    for line in ax.get_lines():
+        y = np.asarray(line.get_ydata(), dtype=float)
+        y = y[np.isfinite(y)]
+        if y.size and not line.get_label().startswith(("_", "T_min", "T_max", "reference")):
+            peaks.append(float(np.max(np.abs(y))))
+    if peaks and max(peaks) == 0.0:
+        ax.text(0.5, 0.5, "zero throughout for every run", transform=ax.transAxes, ha="center",
+                va="center", fontsize=9, color="0.4")
+    nz = [p for p in peaks if p > 0.0]
+    if len(nz) > 1 and max(nz) / min(nz) > RATIO:
+        ax.set_yscale("symlog", linthresh=min(nz) / 10.0)
+        ax.text(0.99, 0.02, "symlog: runs differ > %gx" % RATIO, transform=ax.transAxes, ha="right",
+                va="bottom", fontsize=7, color="0.4")
+    g0, g1 = ctx["gust"]
+    if g1 > g0:
+        ax.axvspan(g0, g1, color="0.85", alpha=0.5, lw=0, label="gust window")
+    for label, t_end, color in ctx["diverged"]:
+        ax.axvline(t_end, color=color, ls="-.", lw=1.0, label="%s diverged at %.2f s" % (label, t_end))
+
+
+def finish(fig, axes, title, path, ctx):
+    handles = {}
     for ax in np.atleast_1d(axes).ravel():
+        decorate(ax, ctx)
         ax.grid(True, alpha=0.3)
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(lab, h)
+    # one legend for the figure: every labelled line of every panel
+    fig.legend(list(handles.values()), list(handles.keys()), loc="lower center", ncol=min(len(handles), 4),
+               fontsize=8, frameon=False)
     if title:
-        fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
+        fig.suptitle(title, fontsize=10)
+    nrows = 1 + (len(handles) - 1) // 4
+    fig.tight_layout(rect=(0, 0.035 * nrows, 1, 1))
+    write_atomic(path, lambda tmp: fig.savefig(tmp, dpi=110, format="png"))
     plt.close(fig)
     print("wrote", path)
 
 
-def plot_angles(runs, title, out):
+def plot_angles(runs, title, out, ctx):
     fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
     for i, ax in enumerate(axes):
         a = AXES[i]
@@ -74,56 +149,63 @@ def plot_angles(runs, title, out):
         d0 = runs[0][1]
         ax.plot(d0["t"], d0[a + "_d"] * R2D, "k--", lw=1.0, label="reference")
         ax.set_ylabel(GREEK[a] + " (deg)")
-    axes[0].legend(loc="best", fontsize=8)
     axes[-1].set_xlabel("t (s)")
-    finish(fig, axes, title + " - Euler angles" if title else "Euler angles", os.path.join(out, "angles.png"))
+    finish(fig, axes, title + " - Euler angles" if title else "Euler angles", os.path.join(out, "angles.png"), ctx)
 
 
-def plot_rates(runs, title, out):
+def plot_rates(runs, title, out, ctx):
     fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
     for i, ax in enumerate(axes):
         a = AXES[i]
         for k, (label, d) in enumerate(runs):
             ax.plot(d["t"], d[a + "dot"] * R2D, label=label, **style(k))
         ax.set_ylabel(r"$\dot{%s}$ (deg/s)" % ("\\" + a))
-    axes[0].legend(loc="best", fontsize=8)
     axes[-1].set_xlabel("t (s)")
-    finish(fig, axes, title + " - Euler rates" if title else "Euler rates", os.path.join(out, "rates.png"))
+    finish(fig, axes, title + " - Euler rates" if title else "Euler rates", os.path.join(out, "rates.png"), ctx)
 
 
-def plot_sliding(runs, title, out):
+def plot_sliding(runs, title, out, ctx):
     fig, axes = plt.subplots(3, 2, figsize=(11, 8), sharex=True)
     for i in range(3):
         for k, (label, d) in enumerate(runs):
             axes[i, 0].plot(d["t"], d["sigma%d" % (i + 1)], label=label, **style(k))
             axes[i, 1].plot(d["t"], d["f%d" % (i + 1)], label=label, **style(k))
-        axes[i, 0].set_ylabel(r"$\sigma_%d$" % (i + 1))
-        axes[i, 1].set_ylabel(r"$f_%d$ (slope function)" % (i + 1))
-    axes[0, 0].legend(loc="best", fontsize=8)
+        # CONTROL_SPEC 4: sigma = e + xi sig(edot)^r is an angle; SMC's edot + lambda e a rate
+        axes[i, 0].set_ylabel(r"$\sigma_%d$ (rad; SMC: rad/s)" % (i + 1))
+        axes[i, 1].set_ylabel(r"$f_%d$ (slope function, 1)" % (i + 1))
     axes[-1, 0].set_xlabel("t (s)")
     axes[-1, 1].set_xlabel("t (s)")
     finish(fig, axes, title + " - sliding variables" if title else "Sliding variables",
-           os.path.join(out, "sliding.png"))
+           os.path.join(out, "sliding.png"), ctx)
 
 
-def plot_thrusts(runs, title, out):
+def plot_thrusts(runs, title, out, ctx):
     fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
+    t_min, t_max = ctx["T_limits"]
     for r in range(4):
         ax = axes[r // 2, r % 2]
         for k, (label, d) in enumerate(runs):
-            ax.plot(d["t"], d["T%d" % (r + 1)], label=label, **style(k))
+            ax.plot(d["t"], d["T%d" % (r + 1)], label=label + " (command)", **style(k))
             act = "Tact%d" % (r + 1)
             if act in d and len(d[act]) > 1 and np.any(np.abs(d[act][1:] - d["T%d" % (r + 1)][:-1]) > 1e-6):
                 # actual thrust differs from the command (rotor lag, limit, fault): show it
-                ax.plot(d["t"], d[act], ls=":", color=style(k)["color"], lw=1.0)
+                ax.plot(d["t"], d[act], ls=":", color=style(k)["color"], lw=1.0, label=label + " (actual)")
+        if math.isfinite(t_min):
+            ax.axhline(t_min, color="r", ls="--", lw=0.8, label="T_min (ctrl.T_min)")
+        top = max(float(np.nanmax(d["T%d" % (r + 1)])) for _, d in runs)
+        if math.isfinite(t_max) and t_max <= 1.5 * top:
+            ax.axhline(t_max, color="r", ls="-", lw=0.8, label="T_max (ctrl.T_max)")
+        elif math.isfinite(t_max):
+            # drawing it would flatten the thrusts: say where it is instead
+            ax.text(0.99, 0.97, "T_max = %g N (off scale)" % t_max, transform=ax.transAxes, ha="right",
+                    va="top", fontsize=8, color="r")
         ax.set_ylabel("T%d (N)" % (r + 1))
-    axes[0, 0].legend(loc="best", fontsize=8)
     axes[1, 0].set_xlabel("t (s)")
     axes[1, 1].set_xlabel("t (s)")
-    finish(fig, axes, title + " - rotor thrusts" if title else "Rotor thrusts", os.path.join(out, "thrusts.png"))
+    finish(fig, axes, title + " - rotor thrusts" if title else "Rotor thrusts", os.path.join(out, "thrusts.png"), ctx)
 
 
-def plot_torques(runs, title, out):
+def plot_torques(runs, title, out, ctx):
     fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
     names = ("u2 (roll)", "u3 (pitch)", "u4 (yaw)")
     dist = ("taud_x", "taud_y", "taud_z")
@@ -132,11 +214,26 @@ def plot_torques(runs, title, out):
             ax.plot(d["t"], d["u%d" % (i + 2)], label=label, **style(k))
         d0 = runs[0][1]
         if dist[i] in d0 and np.any(d0[dist[i]] != 0.0):
-            ax.plot(d0["t"], d0[dist[i]], "k:", lw=1.0, label="disturbance (%s)" % runs[0][0])
+            ax.plot(d0["t"], d0[dist[i]], "k:", lw=1.0, label="disturbance torque (%s run)" % runs[0][0])
         ax.set_ylabel(names[i] + " (N m)")
-    axes[0].legend(loc="best", fontsize=8)
     axes[-1].set_xlabel("t (s)")
-    finish(fig, axes, title + " - torques" if title else "Torques", os.path.join(out, "torques.png"))
+    finish(fig, axes, title + " - torques" if title else "Torques", os.path.join(out, "torques.png"), ctx)
+
+
+def context(runs, sc):
+    """What every panel needs to know: gust window, thrust limits, divergences."""
+    amp, g0, dur = key_float(sc, "wind.gust_amp"), key_float(sc, "wind.gust_start"), key_float(sc, "wind.gust_duration")
+    gust = (g0, g0 + dur) if (math.isfinite(amp) and amp != 0.0 and math.isfinite(g0 + dur)) else (0.0, 0.0)
+    duration = key_float(sc, "run.duration")
+    ends = [float(d["t"][-1]) + DT for _, d in runs]
+    if not math.isfinite(duration):
+        duration = max(ends)
+    div = []
+    for k, ((label, _), end) in enumerate(zip(runs, ends)):
+        if end < duration - 1.5 * DT:
+            div.append((label, end - DT, style(k)["color"]))
+    return {"gust": gust, "diverged": div,
+            "T_limits": (key_float(sc, "ctrl.T_min"), key_float(sc, "ctrl.T_max"))}
 
 
 def main(argv):
@@ -144,6 +241,7 @@ def main(argv):
     ap.add_argument("logs", nargs="+", help="log files (LOG.csv or LOG.csv=LABEL)")
     ap.add_argument("--labels", help="comma-separated labels, one per log")
     ap.add_argument("--title", default="", help="figure title prefix")
+    ap.add_argument("--scenario", default="", help="resolved scenario (smc_sitl --print-scenario) of the runs")
     ap.add_argument("--out", required=True, help="output folder for the PNGs")
     args = ap.parse_args(argv)
 
@@ -153,18 +251,13 @@ def main(argv):
         path, _, label = spec.partition("=")
         if not label:
             label = labels[k] if k < len(labels) else os.path.splitext(os.path.basename(path))[0]
-        d = load(path)
-        if len(d["t"]) == 0:
-            print("warning: %s has no rows" % path, file=sys.stderr)
-        runs.append((label, d))
-    os.makedirs(args.out, exist_ok=True)
-    plot_angles(runs, args.title, args.out)
-    plot_rates(runs, args.title, args.out)
-    plot_sliding(runs, args.title, args.out)
-    plot_thrusts(runs, args.title, args.out)
-    plot_torques(runs, args.title, args.out)
+        runs.append((label, load(path)))
+    ctx = context(runs, load_scenario(args.scenario))
+    prepare_outdir(args.out, "--out")
+    for plot in (plot_angles, plot_rates, plot_sliding, plot_thrusts, plot_torques):
+        plot(runs, args.title, args.out, ctx)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(run_main(PROG, main, sys.argv[1:]))

@@ -1,0 +1,130 @@
+# Copyright (C) 2026 The SMC attitude module authors
+# SPDX-License-Identifier: GPL-2.0-or-later
+"""Input checks and safe outputs shared by plot_sitl.py and mc_report.py.
+
+Every refusal is one line on stderr, "PROG: what: why", never a traceback:
+exit 2 for bad input (missing, empty, non-CSV or truncated file, an output
+path that names a file or has no parent), 1 when writing an output fails.
+Outputs are written to a temporary file beside the target and renamed into
+place only once complete, so a failed run never leaves a half-written plot
+or report over an earlier one.
+"""
+
+import csv
+import math
+import os
+import sys
+import tempfile
+
+
+class InputError(Exception):
+    """Bad input: exit 2."""
+
+
+class OutputError(Exception):
+    """An output could not be written: exit 1."""
+
+
+def run_main(prog, main, argv):
+    """Run main(argv) and turn every failure into one line and an exit code."""
+    try:
+        return main(argv)
+    except InputError as e:
+        print("%s: %s" % (prog, e), file=sys.stderr)
+        return 2
+    except OutputError as e:
+        print("%s: %s" % (prog, e), file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("%s: interrupted (no output replaced)" % prog, file=sys.stderr)
+        return 130
+    except Exception as e:  # noqa: BLE001 - the promise is: never a traceback
+        print("%s: internal error: %s: %s" % (prog, type(e).__name__, str(e).splitlines()[0] if str(e) else ""),
+              file=sys.stderr)
+        return 1
+
+
+def read_text(path, what):
+    """The whole text of an input file; InputError naming it on any problem."""
+    if os.path.isdir(path):
+        raise InputError("%s %s: is a directory" % (what, path))
+    try:
+        with open(path, "r", encoding="ascii", newline="") as f:
+            text = f.read()
+    except FileNotFoundError:
+        raise InputError("%s %s: no such file" % (what, path)) from None
+    except UnicodeDecodeError as e:
+        raise InputError("%s %s: not a CSV text file (byte %d is not ASCII)" % (what, path, e.start)) from None
+    except OSError as e:
+        raise InputError("%s %s: cannot read: %s" % (what, path, e.strerror or e)) from None
+    if not text.strip():
+        raise InputError("%s %s: empty file" % (what, path))
+    return text
+
+
+def read_csv_rows(path, what, required):
+    """Header and rows (lists of strings) of a CSV with the required columns."""
+    text = read_text(path, what)
+    rows = list(csv.reader(text.splitlines()))
+    header = rows[0]
+    missing = [c for c in required if c not in header]
+    if missing:
+        raise InputError("%s %s: not the expected CSV: header lacks column%s %s (first line: '%.60s')" % (
+            what, path, "s" if len(missing) > 1 else "", ", ".join(missing[:4]), text.splitlines()[0]))
+    body = rows[1:]
+    if not body:
+        raise InputError("%s %s: header only, no rows" % (what, path))
+    for n, r in enumerate(body, start=2):
+        if len(r) != len(header):
+            raise InputError("%s %s:%d: %d fields, the header has %d (truncated or not this CSV)" % (
+                what, path, n, len(r), len(header)))
+    return header, body
+
+
+def numeric_columns(path, what, header, body):
+    """Columns as lists of floats; InputError at the first non-number (file:line)."""
+    cols = [[] for _ in header]
+    for n, r in enumerate(body, start=2):
+        for i, v in enumerate(r):
+            try:
+                cols[i].append(float(v))
+            except ValueError:
+                raise InputError("%s %s:%d: column %s: '%.20s' is not a number" % (
+                    what, path, n, header[i], v)) from None
+    return {name: cols[i] for i, name in enumerate(header)}
+
+
+def prepare_outdir(path, opt):
+    """Create the output directory (its parent must exist); InputError otherwise."""
+    if os.path.isdir(path):
+        return
+    if os.path.exists(path):
+        raise InputError("%s %s: exists and is not a directory" % (opt, path))
+    parent = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(parent):
+        raise InputError("%s %s: parent directory %s does not exist (not created: a typo would "
+                         "otherwise build a whole tree)" % (opt, path, parent))
+    try:
+        os.mkdir(path)
+    except OSError as e:
+        raise InputError("%s %s: cannot create: %s" % (opt, path, e.strerror or e)) from None
+
+
+def write_atomic(path, write):
+    """Call write(tmp_path), then rename tmp_path over path; OutputError on failure."""
+    d = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", dir=d)
+    os.close(fd)
+    try:
+        write(tmp)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except OSError as e:
+        raise OutputError("%s: write error: %s (earlier file left untouched)" % (path, e.strerror or e)) from None
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def finite(values):
+    return [x for x in values if math.isfinite(x)]
