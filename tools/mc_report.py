@@ -30,16 +30,23 @@ Needs numpy and matplotlib (Debian python3-matplotlib: /usr/bin/python3).
 """
 
 import argparse
-import csv
 import math
 import os
 import sys
 
-import numpy as np
-import matplotlib
+try:
+    import numpy as np
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: E402
+except ImportError as _e:
+    sys.exit("mc_report: needs numpy and matplotlib (Debian: python3-matplotlib, /usr/bin/python3): %s" % _e)
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_io import ArgParser, prepare_outdir, read_csv_rows, run_main, write_atomic  # noqa: E402
+
+RATIO = 5.0  # laws whose medians differ by more than this get a log axis
 
 # (column, label, unit, format)
 METRICS = [
@@ -65,10 +72,9 @@ def fnum(text):
 
 
 def load(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        sys.exit("mc_report: %s: no runs" % path)
+    need = ["run", "law", "status", "diverged"] + [m[0] for m in METRICS]
+    header, body = read_csv_rows(path, "runs", need)
+    rows = [dict(zip(header, r)) for r in body]
     laws = []
     for r in rows:
         if r["law"] not in laws:
@@ -91,51 +97,71 @@ def completed(rows, law):
     return [r for r in rows if r["law"] == law and r["status"] == "ok"]
 
 
+def box_scale(ax, data):
+    """Log axis when the laws' medians differ by more than RATIO (symlog if a value is <= 0)."""
+    meds = [float(np.median(d)) for d in data if np.isfinite(d).any()]
+    pos = [m for m in meds if m > 0]
+    if len(pos) < 2 or max(pos) / min(pos) <= RATIO:
+        return ""
+    finite = [x for d in data for x in d if math.isfinite(x)]
+    if min(finite) > 0:
+        ax.set_yscale("log")
+    else:
+        ax.set_yscale("symlog", linthresh=min(pos) / 10.0)
+    return "; log axis: medians differ %.0fx" % (max(pos) / min(pos))
+
+
 def write_boxes(rows, laws, outdir, title):
-    files = []
+    """One box plot per metric; a metric zero in every completed run gets a line, not an empty plot."""
+    files, zero = [], []
     for col in BOXES:
         label, unit = next((m[1], m[2]) for m in METRICS if m[0] == col)
         data = []
         for law in laws:
             v = [fnum(r[col]) for r in completed(rows, law)]
             data.append([x for x in v if math.isfinite(x)] or [math.nan])
+        finite = [x for d in data for x in d if math.isfinite(x)]
+        if finite and all(x == 0.0 for x in finite):
+            zero.append(label)
+            continue
         fig, ax = plt.subplots(figsize=(7.0, 4.0), dpi=100)
         ax.boxplot(data, whis=(5, 95), showfliers=True, flierprops=dict(markersize=3))
         ax.set_xticks(range(1, len(laws) + 1))
         ax.set_xticklabels(laws)
         ax.set_ylabel("%s (%s)" % (label, unit))
-        positive = [x for d in data for x in d if math.isfinite(x) and x > 0]
-        finite = [x for d in data for x in d if math.isfinite(x)]
-        if positive and len(positive) == len(finite) and max(positive) / min(positive) > 100:
-            ax.set_yscale("log")
-        ndiv = ["%d div." % sum(1 for r in rows if r["law"] == law and r["diverged"] == "1") for law in laws]
+        note = box_scale(ax, data)
+        ndiv = ["%d/%d diverged" % (sum(1 for r in rows if r["law"] == law and r["diverged"] == "1"),
+                                    sum(1 for r in rows if r["law"] == law)) for law in laws]
         for i, t in enumerate(ndiv):
             ax.annotate(t, (i + 1, 1.0), xycoords=("data", "axes fraction"), ha="center", va="bottom",
-                        fontsize=8, xytext=(0, 2), textcoords="offset points")
-        ax.set_title("%s: %s (completed runs; whiskers 5-95 %%)" % (title, label), fontsize=9, pad=14)
+                        fontsize=8, xytext=(0, 2), textcoords="offset points",
+                        color="r" if not t.startswith("0/") else "0.3")
+        ax.set_title("%s: %s\n(completed runs; box 25-75 %%, whiskers 5-95 %%, dots beyond%s)" % (
+            title, label, note), fontsize=8, pad=14)
         ax.grid(True, axis="y", alpha=0.3)
         fig.tight_layout()
         name = "box_%s.png" % col
-        fig.savefig(os.path.join(outdir, name), metadata={"Software": None})
+        write_atomic(os.path.join(outdir, name),
+                     lambda tmp, fig=fig: fig.savefig(tmp, format="png", metadata={"Software": None}))
         plt.close(fig)
         files.append((name, label))
-    return files
+    return files, zero
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def main(argv):
+    ap = ArgParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", required=True, help="RUNS.csv from smc_mc")
     ap.add_argument("--out", required=True, help="output directory")
     ap.add_argument("--scenario", default="", help="scenario file (named in the report)")
     ap.add_argument("--meta", default="", help="k=v;k=v from smc_mc (seed, spreads, throughput)")
     ap.add_argument("--title", default="", help="report title (default: the scenario's name)")
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
 
     rows, laws = load(a.runs)
-    os.makedirs(a.out, exist_ok=True)
+    prepare_outdir(a.out, "report directory")
     meta = dict(kv.split("=", 1) for kv in a.meta.split(";") if "=" in kv)
     title = a.title or (os.path.splitext(os.path.basename(a.scenario))[0] if a.scenario else "Monte Carlo")
-    boxes = write_boxes(rows, laws, a.out, title)
+    boxes, zero = write_boxes(rows, laws, a.out, title)
 
     runs_per_law = {law: sum(1 for r in rows if r["law"] == law) for law in laws}
     L = []
@@ -243,10 +269,19 @@ def main():
     for name, label in boxes:
         L.append("![%s](%s)" % (label, name))
         L.append("")
-    with open(os.path.join(a.out, "report.md"), "w") as f:
-        f.write("\n".join(L))
-    print("mc_report: wrote %s and %d plots" % (os.path.join(a.out, "report.md"), len(boxes)))
+    for label in zero:
+        L.append("No box plot of the %s: it is 0 in every completed run of every law." % label)
+        L.append("")
+    report = os.path.join(a.out, "report.md")
+
+    def write_report(tmp):
+        with open(tmp, "w") as f:
+            f.write("\n".join(L))
+
+    write_atomic(report, write_report)
+    print("mc_report: wrote %s and %d plots" % (report, len(boxes)))
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run_main("mc_report", main, sys.argv[1:]))

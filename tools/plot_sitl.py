@@ -43,7 +43,7 @@ except ImportError as _e:
         os.path.basename(__file__), _e))
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from tool_io import InputError, numeric_columns, prepare_outdir, read_csv_rows, read_text, run_main, write_atomic  # noqa: E402,E501
+from tool_io import ArgParser, InputError, numeric_columns, prepare_outdir, read_csv_rows, read_text, run_main, write_atomic  # noqa: E402,E501
 
 PROG = "plot_sitl.py"
 R2D = 180.0 / math.pi
@@ -237,7 +237,7 @@ def context(runs, sc):
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = ArgParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("logs", nargs="+", help="log files (LOG.csv or LOG.csv=LABEL)")
     ap.add_argument("--labels", help="comma-separated labels, one per log")
     ap.add_argument("--title", default="", help="figure title prefix")

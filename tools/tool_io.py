@@ -10,6 +10,7 @@ place only once complete, so a failed run never leaves a half-written plot
 or report over an earlier one.
 """
 
+import argparse
 import csv
 import math
 import os
@@ -23,6 +24,13 @@ class InputError(Exception):
 
 class OutputError(Exception):
     """An output could not be written: exit 1."""
+
+
+class ArgParser(argparse.ArgumentParser):
+    """argparse whose usage errors are one line (InputError), not usage + error."""
+
+    def error(self, message):
+        raise InputError("%s (try --help)" % message)
 
 
 def run_main(prog, main, argv):
