@@ -221,7 +221,7 @@ static int run(const struct args *a, const struct sitl_scenario *sc)
     }
   }
   if (rc == SITL_RUN_DIVERGED) {
-    fprintf(stderr, PROG ": run diverged: %s (log written up to there)\n", m.reason);
+    fprintf(stderr, PROG ": run diverged: %s%s\n", m.reason, a->out != NULL ? " (log written up to there)" : "");
     return 1;
   }
   return 0;

@@ -35,3 +35,15 @@ if(Python3_Interpreter_FOUND)
                    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/ref_spec)
   set_tests_properties(sitl_ref_spec PROPERTIES LABELS "sitl")
 endif()
+
+# Bad inputs and failed outputs, one test per case (docs/SITL.md "Bad input
+# and failed outputs"): exit code, one-line message naming key, value and
+# source, and earlier results left untouched.
+foreach(case scenario_dir out_dev_full out_proc out_dir refused_keeps_old failed_write_keeps_old
+             core_key subnormal summary_checked_first equal_outputs result_line duration_rounding
+             divergence_reason)
+  add_test(NAME sitl_bad_${case}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_io.sh ${case} $<TARGET_FILE:smc_sitl>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/../../conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/bad_io)
+  set_tests_properties(sitl_bad_${case} PROPERTIES LABELS "sitl")
+endforeach()

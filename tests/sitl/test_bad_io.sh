@@ -1,0 +1,115 @@
+#!/bin/sh
+# One bad input or output of smc_sitl (docs/SITL.md "Bad input and failed
+# outputs"): its exit code, its one-line message, and that nothing that
+# existed before was touched.
+# usage: test_bad_io.sh CASE SMC_SITL CONF_DIR WORK_DIR
+set -u
+CASE=$1
+SITL=$2
+CONF=$3
+W=$4/$CASE
+rm -rf "$W"
+mkdir -p "$W"
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+# expect CODE NEEDLE CMD...: exit CODE, NEEDLE in a one-line stderr.
+expect() {
+  code=$1; needle=$2; shift 2
+  "$@" >"$W/out.txt" 2>"$W/err.txt"
+  rc=$?
+  if [ "$rc" -ne "$code" ]; then fail "exit $rc, wanted $code: $*"; cat "$W/err.txt"; return; fi
+  if [ -n "$needle" ] && ! grep -qF -- "$needle" "$W/err.txt"; then
+    fail "stderr lacks '$needle': $*"; cat "$W/err.txt"; return
+  fi
+  if [ "$code" -ne 0 ] && [ "$(wc -l <"$W/err.txt")" -ne 1 ]; then fail "not one line: $*"; cat "$W/err.txt"; return; fi
+  echo "ok: $code '$needle'"
+}
+
+# same FILE COPY: FILE is byte-identical to COPY (an earlier result kept).
+same() {
+  if ! cmp -s "$1" "$2"; then fail "$1 was modified"; else echo "ok: $1 untouched"; fi
+}
+
+printf '[run]\nduration = 0.1\n' >"$W/ok.ini"
+printf '[run]\nduration = 0.1\n[ctrl]\nbeta_theta = 25\n' >"$W/order.ini"
+RUN="$SITL --scenario $W/ok.ini"
+
+case "$CASE" in
+  scenario_dir)
+    for d in "$CONF" / .; do
+      expect 2 "$d: is a directory" $SITL --scenario "$d"
+    done ;;
+  out_dev_full)
+    expect 1 "--out /dev/full: write error: No space left on device" $RUN --out /dev/full
+    expect 1 "--summary /dev/full: write error" $RUN --summary /dev/full ;;
+  out_proc)
+    cat /proc/version >"$W/before"
+    expect 2 "--out /proc/version: cannot open" $RUN --out /proc/version
+    cat /proc/version >"$W/after" # procfs sizes read 0: compare what it reads
+    same "$W/after" "$W/before" ;;
+  out_dir)
+    expect 2 "--out $W: is a directory" $RUN --out "$W"
+    expect 2 "--summary $W: is a directory" $RUN --summary "$W" ;;
+  refused_keeps_old)
+    # A gain the core refuses: the earlier log and summary stay as they were.
+    $RUN --out "$W/log.csv" --summary "$W/s.json" || fail "first run"
+    cp "$W/log.csv" "$W/log.bak"; cp "$W/s.json" "$W/s.bak"
+    expect 2 "ctrl.alpha = 12 (--set), roll axis: refused by the core: alpha must be an odd positive integer" \
+      $RUN --set ctrl.alpha=12 --out "$W/log.csv" --summary "$W/s.json"
+    same "$W/log.csv" "$W/log.bak"; same "$W/s.json" "$W/s.bak" ;;
+  failed_write_keeps_old)
+    # The summary cannot be written: neither output replaces its earlier file.
+    $RUN --out "$W/log.csv" || fail "first run"
+    cp "$W/log.csv" "$W/log.bak"
+    expect 1 "--summary /dev/full: write error" $RUN --set run.duration=0.2 --out "$W/log.csv" --summary /dev/full
+    same "$W/log.csv" "$W/log.bak"
+    if ls -a "$W" | grep -q '^\.log\.csv\.'; then fail "temporary file left behind"; fi ;;
+  core_key)
+    expect 2 "ctrl.kT = 0 (--set): refused by the core: kT and kM must be finite and > 0" $RUN --set ctrl.kT=0
+    expect 2 "ctrl.kT = 1e-50 (--set) (0 in single precision): refused by the core" $RUN --set ctrl.kT=1e-50
+    expect 2 "ctrl.alpha = 11 (default), ctrl.beta_theta = 25 ($W/order.ini:4), pitch axis: refused by the core: need alpha < beta < 2 alpha" \
+      $SITL --scenario "$W/order.ini"
+    expect 2 "ctrl.Jyy = -1 (--set): refused by the core: need Jxx, Jyy, Jzz finite > 0" $RUN --set ctrl.Jyy=-1
+    expect 2 "ctrl.T_min = 3 (--set) must be below ctrl.T_max = 2.5 (--set)" $RUN --set ctrl.T_max=2.5 --set ctrl.T_min=3
+    expect 2 "ctrl.T_min = 0.096 (default) must be below ctrl.T_max = 0.05 (default: plant.T_max, --set)" $RUN --set plant.T_max=0.05 ;;
+  subnormal)
+    expect 2 "--set: plant.Jr: bad value '1e-320' (subnormal" $RUN --set plant.Jr=1e-320
+    expect 2 "bad value '1e400' (beyond the largest double" $RUN --set plant.Jr=1e400
+    expect 0 "" $RUN --set plant.Jr=0 --quiet ;;
+  summary_checked_first)
+    # A bad --summary is refused before a long run, and no log is left.
+    expect 2 "--summary $W/nodir/s.json: cannot open" \
+      $RUN --set run.duration=3600 --out "$W/log.csv" --summary "$W/nodir/s.json"
+    [ ! -e "$W/log.csv" ] || fail "a log was written" ;;
+  equal_outputs)
+    cp "$W/ok.ini" "$W/ok.bak"
+    expect 2 "--summary $W/x: same file as --out $W/x" $RUN --out "$W/x" --summary "$W/x"
+    expect 2 "--out $W/ok.ini: same file as --scenario $W/ok.ini" $RUN --out "$W/ok.ini"
+    expect 2 "same file as --scenario" $RUN --summary "$W/../$CASE/ok.ini"
+    expect 2 "--summary -: same file as --out -" $RUN --out - --summary -
+    same "$W/ok.ini" "$W/ok.bak" ;;
+  result_line)
+    $RUN >"$W/o.txt" 2>"$W/e.txt" || fail "run failed"
+    [ "$(wc -l <"$W/o.txt")" -eq 1 ] || fail "stdout is not one line"
+    grep -q '^smc_sitl law=ntsmc plant=paper completed t_end_s=0.1 rms_err_deg=' "$W/o.txt" || { fail "result line"; cat "$W/o.txt"; }
+    $RUN --quiet >"$W/o.txt" || fail "quiet run failed"
+    [ ! -s "$W/o.txt" ] || fail "--quiet printed"
+    $RUN --summary "$W/s.json" >"$W/o.txt" || fail "summary run failed"
+    [ ! -s "$W/o.txt" ] || fail "printed with --summary" ;;
+  duration_rounding)
+    # N = round(duration / 0.002): 0.001 s is one tick, 0.0009 s none.
+    expect 0 "" $RUN --set run.duration=0.001 --out "$W/one.csv"
+    [ "$(wc -l <"$W/one.csv")" -eq 2 ] || fail "0.001 s: not 1 row"
+    expect 0 "" $RUN --set run.duration=0.0031 --out "$W/two.csv"
+    [ "$(wc -l <"$W/two.csv")" -eq 3 ] || fail "0.0031 s: not 2 rows"
+    expect 2 "run.duration = 0.0009 (--set) gives N = round(duration / 0.002 s) = 0 control ticks (need >= 0.001 s)" \
+      $RUN --set run.duration=0.0009 ;;
+  divergence_reason)
+    expect 1 "rad/s (limit |rate| <= 50) at t = " \
+      $SITL --scenario "$CONF/fault_rotor.ini" --set run.law=smc --set run.switch=sign --quiet ;;
+  *)
+    echo "unknown case $CASE"; exit 2 ;;
+esac
+echo "$fails failure(s)"
+[ "$fails" -eq 0 ]
