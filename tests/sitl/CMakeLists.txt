@@ -47,3 +47,16 @@ foreach(case scenario_dir out_dev_full out_proc out_dir refused_keeps_old failed
                    ${CMAKE_CURRENT_SOURCE_DIR}/../../conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/bad_io)
   set_tests_properties(sitl_bad_${case} PROPERTIES LABELS "sitl")
 endforeach()
+
+# The plot and report tools and smc_bench --help on good and bad input: bad
+# input exits 2 with one line (never a traceback); good input gives PNGs.
+# Skipped (77) without a python3 that has matplotlib.
+if(TARGET smc_bench)
+  foreach(case bench_help plot_bad plot_good report_bad report_good)
+    add_test(NAME tools_${case}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_tools.sh ${case} $<TARGET_FILE:smc_sitl>
+                     $<TARGET_FILE:smc_bench> ${CMAKE_CURRENT_SOURCE_DIR}/../../tools
+                     ${CMAKE_CURRENT_BINARY_DIR}/tools)
+    set_tests_properties(tools_${case} PROPERTIES LABELS "sitl" SKIP_RETURN_CODE 77)
+  endforeach()
+endif()

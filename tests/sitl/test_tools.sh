@@ -1,0 +1,118 @@
+#!/bin/sh
+# tools/plot_sitl.py, tools/mc_report.py and smc_bench --help on good and bad
+# input: bad input exits 2 with one line on stderr and no traceback; a good
+# log gives PNGs; a good runs CSV a report (docs/SITL.md "Bad input").
+# usage: test_tools.sh CASE SMC_SITL SMC_BENCH TOOLS_DIR WORK_DIR
+set -u
+CASE=$1
+SITL=$2
+BENCH=$3
+TOOLS=$4
+W=$5/$CASE
+rm -rf "$W"
+mkdir -p "$W"
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+PY=""
+for p in python3 /usr/bin/python3; do
+  if $p -c 'import matplotlib, numpy' >/dev/null 2>&1; then PY=$p; break; fi
+done
+
+# bad NEEDLE CMD...: exit 2, one line on stderr holding NEEDLE, no traceback.
+bad() {
+  needle=$1; shift
+  "$@" >"$W/out.txt" 2>"$W/err.txt"
+  rc=$?
+  if [ "$rc" -ne 2 ]; then fail "exit $rc, wanted 2: $*"; cat "$W/err.txt"; return; fi
+  if [ "$(wc -l <"$W/err.txt")" -ne 1 ] || grep -q Traceback "$W/err.txt"; then
+    fail "not one line: $*"; cat "$W/err.txt"; return
+  fi
+  grep -qF -- "$needle" "$W/err.txt" || { fail "stderr lacks '$needle': $*"; cat "$W/err.txt"; return; }
+  echo "ok: '$needle'"
+}
+
+png() {
+  [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "$1 is not a PNG"
+}
+
+# A small runs CSV with the columns mc_report.py reads; saturation is zero
+# everywhere (no box plot for it), the SMC law diverges once.
+runs_csv() {
+  h="run,law,status,diverged,rms_phi_deg,max_phi_deg,chattering,saturation_time_s,control_effort"
+  h="$h,rms_theta_deg,rms_psi_deg,Jxx,Jyy,Jzz,c,kT,kM,motor_tau,wind_speed,gust_amp,noise_scale"
+  echo "$h"
+  for i in 0 1 2 3 4 5; do
+    echo "$i,smc,ok,0,4.$i,6.$i,0.$i,0,0.01,1,1,1,1,1,1,1,1,1,1,1,1"
+    echo "$i,pid,ok,0,0.$((i + 1)),0.9,0.0$((i + 1)),0,0.02,1,1,1,1,1,1,1,1,1,1,1,1"
+  done
+  echo "6,smc,diverged,1,,,,,,,,1,1,1,1,1,1,1,1,1,1"
+  echo "6,pid,ok,0,0.3,0.9,0.03,0,0.02,1,1,1,1,1,1,1,1,1,1,1,1"
+}
+
+case "$CASE" in
+  bench_help)
+    # Every law the simulator registers is benchmarked and listed, except
+    # the INDI baseline (not benchmarked).
+    "$BENCH" --help >"$W/help.txt" || fail "--help exit"
+    laws=$("$SITL" --scenario /dev/null --set run.law=? 2>&1 | sed -n 's/.*(valid: \(.*\)).*/\1/p' | tr -d ',')
+    [ -n "$laws" ] || fail "no law list from smc_sitl"
+    for l in $laws; do
+      [ "$l" = indi ] && continue
+      grep -q " $l\b" "$W/help.txt" || fail "smc_bench --help omits $l"
+    done
+    echo "laws: $laws" ;;
+  plot_bad)
+    [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
+    : >"$W/empty.csv"
+    printf 'a,b\n1,2\n' >"$W/other.csv"
+    printf '\377\376garbage\n' >"$W/binary.csv"
+    "$SITL" --scenario /dev/null --set run.duration=0.02 --out "$W/ok.csv" || fail "log"
+    head -c 2000 "$W/ok.csv" >"$W/cut.csv"
+    echo x >"$W/file"
+    P="$PY $TOOLS/plot_sitl.py"
+    bad "log $W/none.csv: no such file" $P --out "$W/p" "$W/none.csv"
+    bad "log $W/empty.csv: empty file" $P --out "$W/p" "$W/empty.csv"
+    bad "log $W/other.csv: not the expected CSV" $P --out "$W/p" "$W/other.csv"
+    bad "log $W/binary.csv: not a CSV text file" $P --out "$W/p" "$W/binary.csv"
+    bad "log $W/cut.csv:" $P --out "$W/p" "$W/cut.csv"
+    bad "log $W: is a directory" $P --out "$W/p" "$W"
+    bad "--out $W/file: exists and is not a directory" $P --out "$W/file" "$W/ok.csv"
+    bad "--out $W/no/deep/dir: parent directory $W/no/deep does not exist" $P --out "$W/no/deep/dir" "$W/ok.csv"
+    [ ! -e "$W/no" ] || fail "a directory tree was created"
+    bad "required: --out" $P "$W/ok.csv" ;;
+  plot_good)
+    [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
+    S="$SITL --scenario $(dirname "$TOOLS")/conf/sitl/fault_rotor.ini --set run.duration=4"
+    $S --out "$W/a.csv" || fail "log a"
+    $S --set run.law=smc --set run.switch=sign --set ctrl.mu=0.5 --out "$W/b.csv" 2>/dev/null
+    $S --print-scenario >"$W/r.ini" || fail "print-scenario"
+    $PY "$TOOLS/plot_sitl.py" --scenario "$W/r.ini" --out "$W/p" "$W/a.csv=A" "$W/b.csv=B" >/dev/null || fail "plot exit"
+    for f in angles rates sliding thrusts torques; do png "$W/p/$f.png"; done
+    echo "ok: 5 PNGs" ;;
+  report_bad)
+    [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
+    runs_csv >"$W/runs.csv"
+    : >"$W/empty.csv"
+    echo x >"$W/file"
+    R="$PY $TOOLS/mc_report.py"
+    bad "report directory $W/file: exists and is not a directory" $R --runs "$W/runs.csv" --out "$W/file"
+    bad "parent directory $W/no/deep does not exist" $R --runs "$W/runs.csv" --out "$W/no/deep/dir"
+    [ ! -e "$W/no" ] || fail "a directory tree was created"
+    bad "runs $W/empty.csv: empty file" $R --runs "$W/empty.csv" --out "$W/r"
+    bad "runs $W/none.csv: no such file" $R --runs "$W/none.csv" --out "$W/r"
+    bad "not the expected CSV: header lacks" $R --runs "$W/file" --out "$W/r" ;;
+  report_good)
+    [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
+    runs_csv >"$W/runs.csv"
+    $PY "$TOOLS/mc_report.py" --runs "$W/runs.csv" --out "$W/r" >/dev/null || fail "report exit"
+    grep -q '^| smc | 7 | 1 |' "$W/r/report.md" || fail "smc row: 7 runs, 1 diverged"
+    grep -q 'No box plot of the rotor saturation time' "$W/r/report.md" || fail "zero metric not named"
+    [ ! -e "$W/r/box_saturation_time_s.png" ] || fail "empty saturation box plot"
+    png "$W/r/box_rms_phi_deg.png"
+    echo "ok: report" ;;
+  *)
+    echo "unknown case $CASE"; exit 2 ;;
+esac
+echo "$fails failure(s)"
+[ "$fails" -eq 0 ]
