@@ -38,7 +38,14 @@ run() {
 echo "== paper scenario ($SCEN): NTSMC vs SVNTSMC"
 run ntsmc paper_ntsmc
 run svntsmc paper_svntsmc
-"$PYTHON" "$HERE/tools/plot_sitl.py" --out "$OUT/plots" --title "Paper scenario (18 m/s wind, roll step 10 deg)" \
+# The title states the disturbance scale: the scenario's aero.cd_area over
+# physics' default 0.025 m^2 (the sweep below scales both coefficients alike).
+"$SITL" --scenario "$SCEN" --print-scenario >"$OUT/logs/paper_resolved.ini"
+key() { awk -F' = ' -v s="[$1]" -v k="$2" '$0 == s {in_s = 1; next} /^\[/ {in_s = 0} in_s && $1 == k {print $2}' \
+  "$OUT/logs/paper_resolved.ini"; }
+scale=$(awk "BEGIN{printf \"%.3g\", $(key aero cd_area) / 0.025}")
+title="Paper scenario: $(key wind speed) m/s wind + $(key wind gust_amp) m/s gust, disturbance scale $scale x physics' aero defaults, roll step 10 deg"
+"$PYTHON" "$HERE/tools/plot_sitl.py" --out "$OUT/plots" --title "$title" --scenario "$OUT/logs/paper_resolved.ini" \
   "$OUT/logs/paper_ntsmc.csv=NTSMC" "$OUT/logs/paper_svntsmc.csv=SVNTSMC" >/dev/null
 echo "plots: $OUT/plots/{angles,rates,sliding,thrusts,torques}.png"
 

@@ -153,6 +153,15 @@ static int open_beside(struct sitl_output *o, char *err, size_t errlen)
   fd = mkstemp(o->tmp);
   if (fd < 0) {
     int e = errno;
+    struct stat st;
+    char *x = strrchr(o->tmp, '/');
+    if (x != NULL) {
+      *x = '\0';
+    }
+    if (e == ENOENT && stat(x != NULL ? o->tmp : ".", &st) != 0) {
+      o->tmp[0] = '\0';
+      return refuse(o, "cannot open: its directory does not exist", 0, err, errlen);
+    }
     o->tmp[0] = '\0';
     return refuse(o, "cannot open: cannot create a temporary file beside it", e, err, errlen);
   }
