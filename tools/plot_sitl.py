@@ -110,12 +110,15 @@ def decorate(ax, ctx):
                 va="center", fontsize=9, color="0.4")
     nz = [p for p in peaks if p > 0.0]
     if len(nz) > 1 and max(nz) / min(nz) > RATIO:
-        ax.set_yscale("symlog", linthresh=min(nz) / 10.0)
+        # at most about four decades: a run 1e4 times smaller is zero here
+        ax.set_yscale("symlog", linthresh=max(min(nz) / 10.0, max(nz) * 1e-4))
         ax.text(0.99, 0.02, "symlog: runs differ > %gx" % RATIO, transform=ax.transAxes, ha="right",
                 va="bottom", fontsize=7, color="0.4")
     g0, g1 = ctx["gust"]
     if g1 > g0:
         ax.axvspan(g0, g1, color="0.85", alpha=0.5, lw=0, label="gust window")
+    for key, t in ctx["faults"]:
+        ax.axvline(t, color="0.3", ls="--", lw=0.8, label="fault onset (%s)" % key)
     for label, t_end, color in ctx["diverged"]:
         ax.axvline(t_end, color=color, ls="-.", lw=1.0, label="%s diverged at %.2f s" % (label, t_end))
 
@@ -232,7 +235,14 @@ def context(runs, sc):
     for k, ((label, _), end) in enumerate(zip(runs, ends)):
         if end < duration - 1.5 * DT:
             div.append((label, end - DT, style(k)["color"]))
-    return {"gust": gust, "diverged": div,
+    # fault.* onsets of the faults the scenario switches on (docs/SITL.md section 3)
+    faults = [(t_key, key_float(sc, "fault." + t_key)) for on, t_key in (
+        ("rotor", "rotor_t"), ("gyro_step_p", "gyro_step_t"), ("gyro_step_q", "gyro_step_t"),
+        ("gyro_step_r", "gyro_step_t"), ("stale_ticks", "stale_t"), ("spike_amp", "spike_t"),
+        ("nan_ticks", "nan_t"), ("missed_ticks", "missed_t")) if key_float(sc, "fault." + on) not in (0.0,)
+        and math.isfinite(key_float(sc, "fault." + on))]
+    faults = sorted(set(("fault." + k, t) for k, t in faults if math.isfinite(t)))
+    return {"gust": gust, "diverged": div, "faults": faults,
             "T_limits": (key_float(sc, "ctrl.T_min"), key_float(sc, "ctrl.T_max"))}
 
 
