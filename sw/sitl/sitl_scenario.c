@@ -830,14 +830,12 @@ int sitl_scenario_set_src(struct sitl_scenario *sc, struct sitl_sources *src, co
 struct load_ctx {
   struct sitl_scenario *sc;
   const char *name;  ///< file name or "<string>"
-  FILE *fp;          ///< file source, or NULL
-  const char *text;  ///< string source, or NULL
+  const char *text;  ///< the text (a file is read whole first: sitl_scenario_read_text)
   size_t pos;
   int line;          ///< physical line last handed to inih
   int long_line;     ///< first overlong line (0 = none)
   int cur_truncated; ///< the line last handed to inih was truncated
   int failed;        ///< line of the first handler error (0 = none)
-  int read_errno;    ///< errno of a read error (0 = none)
   struct sitl_sources *src; ///< where to record each key's line, or NULL
   char *err;
   size_t errlen;
@@ -859,30 +857,14 @@ static char *load_reader(char *str, int num, void *stream)
     return NULL;
   }
   for (;;) {
-    if (c->fp != NULL) {
-      ch = fgetc(c->fp);
-      if (ch == EOF) {
-        if (ferror(c->fp)) {
-          /* A read error (EISDIR, EIO) is not the end of the file: stop
-           * feeding inih and let load_common refuse the file. */
-          c->read_errno = (errno != 0) ? errno : EIO;
-          return NULL;
-        }
-        break;
-      }
-    } else {
-      ch = (unsigned char)c->text[c->pos];
-      if (ch == '\0') {
-        break;
-      }
-      c->pos++;
+    ch = (unsigned char)c->text[c->pos];
+    if (ch == '\0') {
+      break;
     }
+    c->pos++;
     any = true;
     if (ch == '\n') {
       break;
-    }
-    if (ch == '\0') {
-      ch = ' '; /* NUL in a file: never let it cut the line silently */
     }
     if (n < cap) {
       str[n++] = (char)ch;
@@ -942,11 +924,6 @@ static int load_handler(void *user, const char *section, const char *name, const
 static int load_common(struct load_ctx *c)
 {
   int rc = ini_parse_stream(load_reader, c, load_handler, c);
-  if (c->read_errno != 0) {
-    snprintf(c->err, c->errlen, "%s: read error after line %d: %s", c->name, c->line,
-             strerror(c->read_errno));
-    return 1;
-  }
   /* inih returns the line of its first error, ours included: a syntax
    * error on an earlier line than our first handler error wins. */
   if (c->failed && !(rc > 0 && rc < c->failed)) {
@@ -981,54 +958,96 @@ int sitl_scenario_load_file(struct sitl_scenario *sc, const char *path, char *er
 int sitl_scenario_load_file_src(struct sitl_scenario *sc, struct sitl_sources *src, const char *path,
                                 char *err, size_t errlen)
 {
-  struct load_ctx c;
-  struct stat st;
+  char *text;
   int rc;
-  memset(&c, 0, sizeof c);
   if (path == NULL) {
     snprintf(err, errlen, "no scenario file given");
     return 1;
   }
-  c.fp = fopen(path, "rb");
-  if (c.fp == NULL) {
-    snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+  text = sitl_scenario_read_text(path, err, errlen);
+  if (text == NULL) {
     return 1;
   }
-  /* fopen(dir, "rb") succeeds on Linux and its first read fails: say what
-   * it is rather than how reading it failed. */
-  if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
-    snprintf(err, errlen, "%s: is a directory (expected an INI scenario file)", path);
-    fclose(c.fp);
-    return 1;
-  }
-  c.sc = sc;
-  c.src = src;
-  c.name = path;
-  c.err = err;
-  c.errlen = errlen;
-  errno = 0;
-  if (src != NULL) {
-    src->file = path;
-  }
-  rc = load_common(&c);
-  fclose(c.fp);
+  rc = sitl_scenario_load_text_src(sc, src, path, text, err, errlen);
+  free(text);
   return rc;
 }
 
 int sitl_scenario_load_string(struct sitl_scenario *sc, const char *text, char *err, size_t errlen)
 {
+  return sitl_scenario_load_text_src(sc, NULL, "<string>", text, err, errlen);
+}
+
+int sitl_scenario_load_text_src(struct sitl_scenario *sc, struct sitl_sources *src, const char *name,
+                                const char *text, char *err, size_t errlen)
+{
   struct load_ctx c;
   memset(&c, 0, sizeof c);
-  if (text == NULL) {
-    snprintf(err, errlen, "<string>: NULL text");
+  if (text == NULL || name == NULL) {
+    snprintf(err, errlen, "%s: NULL text", name != NULL ? name : "<string>");
     return 1;
   }
   c.text = text;
   c.sc = sc;
-  c.name = "<string>";
+  c.src = src;
+  c.name = name;
   c.err = err;
   c.errlen = errlen;
+  if (src != NULL) {
+    src->file = name;
+  }
   return load_common(&c);
+}
+
+/** Largest scenario file read (a scenario is a few KiB; /dev/zero is not one). */
+#define SITL_SCENARIO_MAX_BYTES ((size_t)1 << 20)
+
+char *sitl_scenario_read_text(const char *path, char *err, size_t errlen)
+{
+  struct stat st;
+  size_t len;
+  char *text;
+  FILE *fp;
+  bool bad;
+  /* fopen(dir, "rb") succeeds on Linux and its first read fails: say what
+   * it is rather than how reading it failed. */
+  if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+    snprintf(err, errlen, "%s: is a directory (expected an INI scenario file)", path);
+    return NULL;
+  }
+  fp = fopen(path, "rb");
+  if (fp == NULL) {
+    snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    return NULL;
+  }
+  text = malloc(SITL_SCENARIO_MAX_BYTES + 1u);
+  if (text == NULL) {
+    fclose(fp);
+    snprintf(err, errlen, "%s: out of memory", path);
+    return NULL;
+  }
+  errno = 0;
+  len = fread(text, 1u, SITL_SCENARIO_MAX_BYTES + 1u, fp);
+  bad = true;
+  if (ferror(fp)) {
+    /* A read error (EISDIR, EIO) is not the end of the file. */
+    snprintf(err, errlen, "%s: read error after %zu bytes: %s", path, len, strerror(errno != 0 ? errno : EIO));
+  } else if (len > SITL_SCENARIO_MAX_BYTES) {
+    snprintf(err, errlen, "%s: larger than %zu bytes: not a scenario file", path, SITL_SCENARIO_MAX_BYTES);
+  } else {
+    bad = false;
+  }
+  fclose(fp);
+  if (bad) {
+    free(text);
+    return NULL;
+  }
+  /* A NUL in a file must not end the text silently. */
+  for (size_t i = 0; i < len; i++) {
+    text[i] = (text[i] == '\0') ? ' ' : text[i];
+  }
+  text[len] = '\0';
+  return text;
 }
 
 /* ------------------------------------------------------------------ */

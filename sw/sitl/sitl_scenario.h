@@ -224,6 +224,21 @@ int sitl_scenario_load_file_src(struct sitl_scenario *sc, struct sitl_sources *s
 /** Same for INI text (err reads "<string>:LINE: ..."). Never crashes on arbitrary bytes. */
 int sitl_scenario_load_string(struct sitl_scenario *sc, const char *text, char *err, size_t errlen);
 
+/**
+ * INI text whose errors read "NAME:LINE: ..." and whose keys' lines go to
+ * src (may be NULL): for a caller that edits a file's text before parsing
+ * it (smc_mc takes out mc.laws) but wants messages against the file.
+ */
+int sitl_scenario_load_text_src(struct sitl_scenario *sc, struct sitl_sources *src, const char *name,
+                                const char *text, char *err, size_t errlen);
+
+/**
+ * The whole of a scenario file, NUL-terminated (heap; free() it), NUL bytes
+ * read as spaces; NULL with "PATH: is a directory", "PATH: cannot open:
+ * reason" or "PATH: read error after N bytes: reason" in err.
+ */
+char *sitl_scenario_read_text(const char *path, char *err, size_t errlen);
+
 /** Apply one "section.key=value" override (the --set syntax). */
 int sitl_scenario_set(struct sitl_scenario *sc, const char *assignment, char *err, size_t errlen);
 

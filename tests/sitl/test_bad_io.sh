@@ -39,7 +39,9 @@ case "$CASE" in
   scenario_dir)
     for d in "$CONF" / .; do
       expect 2 "$d: is a directory" $SITL --scenario "$d"
-    done ;;
+    done
+    # an endless file is refused, not read forever
+    expect 2 "/dev/zero: larger than 1048576 bytes: not a scenario file" $SITL --scenario /dev/zero ;;
   out_dev_full)
     expect 1 "--out /dev/full: write error: No space left on device" $RUN --out /dev/full
     expect 1 "--summary /dev/full: write error" $RUN --summary /dev/full ;;
