@@ -574,12 +574,160 @@ static void range_text(const struct key_def *k, char *buf, size_t len)
 }
 
 /* sitl_scenario_set_kv, also giving the index of the key set in *index. */
+/* Parse and store a numeric key (k->type double, int, uint, odd, u64) at dst. */
+static int store_number(const struct key_def *k, char *dst, const char *vbuf, const char *kn, const char *sval,
+                        char *err, size_t errlen)
+{
+  char why[160];
+  switch (k->type) {
+    case KT_DOUBLE:
+    case KT_DOUBLE3: {
+      double v;
+      enum num_why nw = parse_number(vbuf, (k->flags & KF_INF) != 0, &v);
+      if (nw == NUM_TINY) {
+        snprintf(err, errlen, "%s: bad value '%s' (subnormal: nonzero but below the smallest normal "
+                 "double 2.2e-308; write 0 or a normal number)", kn, sval);
+        return 1;
+      }
+      if (nw == NUM_HUGE) {
+        snprintf(err, errlen, "%s: bad value '%s' (beyond the largest double 1.8e308)", kn, sval);
+        return 1;
+      }
+      if (nw != NUM_OK) {
+        snprintf(err, errlen, "%s: bad value '%s' (expected a finite number%s)", kn, sval,
+                 (k->flags & KF_INF) ? " or inf" : "");
+        return 1;
+      }
+      if (!in_range(k, v)) {
+        range_text(k, why, sizeof why);
+        snprintf(err, errlen, "%s: value '%s' out of range %s", kn, sval, why);
+        return 1;
+      }
+      memcpy(dst, &v, sizeof v);
+      if (k->type == KT_DOUBLE3) {
+        memcpy(dst + sizeof v, &v, sizeof v);
+        memcpy(dst + 2 * sizeof v, &v, sizeof v);
+      }
+      return 0;
+    }
+    case KT_INT:
+    case KT_UINT:
+    case KT_ODD: {
+      long long v;
+      if (!parse_int(vbuf, (long long)k->lo, (long long)k->hi, &v)) {
+        snprintf(err, errlen, "%s: bad value '%s' (expected an integer in [%.0f, %.0f])", kn,
+                 sval, k->lo, k->hi);
+        return 1;
+      }
+      if (k->type == KT_INT) {
+        int iv = (int)v;
+        memcpy(dst, &iv, sizeof iv);
+      } else if (k->type == KT_UINT) {
+        unsigned uv = (unsigned)v;
+        memcpy(dst, &uv, sizeof uv);
+      } else {
+        /* Oddness and order are the core's rules (smc_config_validate). */
+        double dv = (double)v;
+        memcpy(dst, &dv, sizeof dv);
+      }
+      return 0;
+    }
+    case KT_U64: {
+      uint64_t v;
+      if (!parse_u64(vbuf, &v)) {
+        snprintf(err, errlen, "%s: bad value '%s' (expected an unsigned integer)", kn, sval);
+        return 1;
+      }
+      memcpy(dst, &v, sizeof v);
+      return 0;
+    }
+    default:
+      break;
+  }
+  snprintf(err, errlen, "%s: internal: not a numeric key", kn);
+  return 1;
+}
+
+/* Parse and store a word key (law, switch, model, mixer, reference) at dst. */
+static int store_word(const struct key_def *k, char *dst, const char *vbuf, const char *kn, const char *sval,
+                      char *err, size_t errlen)
+{
+  char why[160];
+  switch (k->type) {
+    case KT_LAW: {
+      char names[256];
+      if (sitl_controller_find(vbuf) == NULL) {
+        sitl_controller_names(names, sizeof names);
+        snprintf(err, errlen, "%s: unknown law '%s' (valid: %s)", kn, sval, names);
+        return 1;
+      }
+      if (strlen(vbuf) >= SITL_LAW_NAME_MAX) {
+        snprintf(err, errlen, "%s: law name too long", kn);
+        return 1;
+      }
+      memcpy(dst, vbuf, strlen(vbuf) + 1);
+      return 0;
+    }
+    case KT_SWITCH: {
+      int v;
+      if (strcmp(vbuf, "sign") == 0) {
+        v = 0;
+      } else if (strcmp(vbuf, "tanh") == 0) {
+        v = 1;
+      } else {
+        snprintf(err, errlen, "%s: bad value '%s' (expected sign or tanh)", kn, sval);
+        return 1;
+      }
+      memcpy(dst, &v, sizeof v);
+      return 0;
+    }
+    case KT_MODEL: {
+      enum sitl_plant_model v;
+      if (strcmp(vbuf, "paper") == 0) {
+        v = SITL_PLANT_PAPER;
+      } else if (strcmp(vbuf, "full") == 0) {
+        v = SITL_PLANT_FULL;
+      } else {
+        snprintf(err, errlen, "%s: bad value '%s' (expected paper or full)", kn, sval);
+        return 1;
+      }
+      memcpy(dst, &v, sizeof v);
+      return 0;
+    }
+    case KT_MIXER: {
+      int v;
+      if (strcmp(vbuf, "testbed") == 0) {
+        v = 0;
+      } else if (strcmp(vbuf, "flight") == 0) {
+        v = 1;
+      } else {
+        snprintf(err, errlen, "%s: bad value '%s' (expected testbed or flight)", kn, sval);
+        return 1;
+      }
+      memcpy(dst, &v, sizeof v);
+      return 0;
+    }
+    case KT_REF: {
+      struct sitl_ref r;
+      if (sitl_ref_parse(&r, vbuf, why, sizeof why) != 0) {
+        snprintf(err, errlen, "%s: bad value '%s' (%s)", kn, sval, why);
+        return 1;
+      }
+      memcpy(dst, &r, sizeof r);
+      return 0;
+    }
+    default:
+      break;
+  }
+  snprintf(err, errlen, "%s: internal: unknown key type", kn);
+  return 1;
+}
+
 static int set_kv_at(struct sitl_scenario *sc, const char *section, const char *key, const char *value,
                      char *err, size_t errlen, int *index)
 {
-  char ssec[80], skey[80], sval[80], why[160];
+  char ssec[80], skey[80], sval[80];
   const struct key_def *k;
-  char *base = (char *)sc;
   char vbuf[256];
   size_t vn;
 
@@ -621,133 +769,21 @@ static int set_kv_at(struct sitl_scenario *sc, const char *section, const char *
   }
   sanitize(vbuf, sval, sizeof sval);
 
-  switch (k->type) {
-    case KT_DOUBLE:
-    case KT_DOUBLE3: {
-      double v;
-      enum num_why nw = parse_number(vbuf, (k->flags & KF_INF) != 0, &v);
-      if (nw == NUM_TINY) {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (subnormal: nonzero but below the smallest normal "
-                 "double 2.2e-308; write 0 or a normal number)", ssec, skey, sval);
-        return 1;
-      }
-      if (nw == NUM_HUGE) {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (beyond the largest double 1.8e308)", ssec, skey, sval);
-        return 1;
-      }
-      if (nw != NUM_OK) {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (expected a finite number%s)", ssec, skey, sval,
-                 (k->flags & KF_INF) ? " or inf" : "");
-        return 1;
-      }
-      if (!in_range(k, v)) {
-        range_text(k, why, sizeof why);
-        snprintf(err, errlen, "%s.%s: value '%s' out of range %s", ssec, skey, sval, why);
-        return 1;
-      }
-      memcpy(base + k->off, &v, sizeof v);
-      if (k->type == KT_DOUBLE3) {
-        memcpy(base + k->off + sizeof v, &v, sizeof v);
-        memcpy(base + k->off + 2 * sizeof v, &v, sizeof v);
-      }
-      return 0;
-    }
-    case KT_INT:
-    case KT_UINT:
-    case KT_ODD: {
-      long long v;
-      if (!parse_int(vbuf, (long long)k->lo, (long long)k->hi, &v)) {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (expected an integer in [%.0f, %.0f])", ssec, skey,
-                 sval, k->lo, k->hi);
-        return 1;
-      }
-      if (k->type == KT_INT) {
-        int iv = (int)v;
-        memcpy(base + k->off, &iv, sizeof iv);
-      } else if (k->type == KT_UINT) {
-        unsigned uv = (unsigned)v;
-        memcpy(base + k->off, &uv, sizeof uv);
-      } else {
-        /* Oddness and order are the core's rules (smc_config_validate). */
-        double dv = (double)v;
-        memcpy(base + k->off, &dv, sizeof dv);
-      }
-      return 0;
-    }
-    case KT_U64: {
-      uint64_t v;
-      if (!parse_u64(vbuf, &v)) {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (expected an unsigned integer)", ssec, skey, sval);
-        return 1;
-      }
-      memcpy(base + k->off, &v, sizeof v);
-      return 0;
-    }
-    case KT_LAW: {
-      char names[256];
-      if (sitl_controller_find(vbuf) == NULL) {
-        sitl_controller_names(names, sizeof names);
-        snprintf(err, errlen, "%s.%s: unknown law '%s' (valid: %s)", ssec, skey, sval, names);
-        return 1;
-      }
-      if (strlen(vbuf) >= SITL_LAW_NAME_MAX) {
-        snprintf(err, errlen, "%s.%s: law name too long", ssec, skey);
-        return 1;
-      }
-      memcpy(base + k->off, vbuf, strlen(vbuf) + 1);
-      return 0;
-    }
-    case KT_SWITCH: {
-      int v;
-      if (strcmp(vbuf, "sign") == 0) {
-        v = 0;
-      } else if (strcmp(vbuf, "tanh") == 0) {
-        v = 1;
-      } else {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (expected sign or tanh)", ssec, skey, sval);
-        return 1;
-      }
-      memcpy(base + k->off, &v, sizeof v);
-      return 0;
-    }
-    case KT_MODEL: {
-      enum sitl_plant_model v;
-      if (strcmp(vbuf, "paper") == 0) {
-        v = SITL_PLANT_PAPER;
-      } else if (strcmp(vbuf, "full") == 0) {
-        v = SITL_PLANT_FULL;
-      } else {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (expected paper or full)", ssec, skey, sval);
-        return 1;
-      }
-      memcpy(base + k->off, &v, sizeof v);
-      return 0;
-    }
-    case KT_MIXER: {
-      int v;
-      if (strcmp(vbuf, "testbed") == 0) {
-        v = 0;
-      } else if (strcmp(vbuf, "flight") == 0) {
-        v = 1;
-      } else {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (expected testbed or flight)", ssec, skey, sval);
-        return 1;
-      }
-      memcpy(base + k->off, &v, sizeof v);
-      return 0;
-    }
-    case KT_REF: {
-      struct sitl_ref r;
-      if (sitl_ref_parse(&r, vbuf, why, sizeof why) != 0) {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (%s)", ssec, skey, sval, why);
-        return 1;
-      }
-      memcpy(base + k->off, &r, sizeof r);
-      return 0;
+  {
+    char kn[168];
+    snprintf(kn, sizeof kn, "%s.%s", ssec, skey);
+    switch (k->type) {
+      case KT_DOUBLE:
+      case KT_DOUBLE3:
+      case KT_INT:
+      case KT_UINT:
+      case KT_ODD:
+      case KT_U64:
+        return store_number(k, (char *)sc + k->off, vbuf, kn, sval, err, errlen);
+      default:
+        return store_word(k, (char *)sc + k->off, vbuf, kn, sval, err, errlen);
     }
   }
-  snprintf(err, errlen, "%s.%s: internal: unknown key type", ssec, skey);
-  return 1;
 }
 
 int sitl_scenario_set_kv(struct sitl_scenario *sc, const char *section, const char *key,
