@@ -107,6 +107,20 @@ case "$CASE" in
     [ "$(wc -l <"$W/two.csv")" -eq 3 ] || fail "0.0031 s: not 2 rows"
     expect 2 "run.duration = 0.0009 (--set) gives N = round(duration / 0.002 s) = 0 control ticks (need >= 0.001 s)" \
       $RUN --set run.duration=0.0009 ;;
+  interrupt_keeps_old)
+    # SIGINT during a long run: the earlier log stays, no temporary file is left.
+    $RUN --out "$W/log.csv" || fail "first run"
+    cp "$W/log.csv" "$W/log.bak"
+    $RUN --set run.duration=3600 --out "$W/log.csv" --summary "$W/s.json" &
+    pid=$!
+    sleep 0.5
+    kill -INT "$pid"
+    wait "$pid"
+    rc=$?
+    [ "$rc" -ne 0 ] || fail "an interrupted run exited 0"
+    same "$W/log.csv" "$W/log.bak"
+    [ ! -e "$W/s.json" ] || fail "a summary appeared"
+    if ls -a "$W" | grep -q '^\.'"log.csv\.\|^\.s\.json\."; then fail "temporary file left behind"; fi ;;
   divergence_reason)
     expect 1 "rad/s (limit |rate| <= 50) at t = " \
       $SITL --scenario "$CONF/fault_rotor.ini" --set run.law=smc --set run.switch=sign --quiet ;;
