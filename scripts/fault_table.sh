@@ -18,10 +18,15 @@ if [ ! -x "$SITL" ]; then
 fi
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT INT TERM
-LAWS="smc ntsmc svntsmc svntsmc_fa pid indi"
+# Every registered law, in registry order (the list of a refused run.law).
+LAWS=$("$SITL" --scenario /dev/null --set run.law=? 2>&1 | sed -n 's/.*(valid: \(.*\)).*/\1/p' | tr -d ',')
+if [ -z "$LAWS" ]; then
+  echo "fault_table.sh: no law list from $SITL" >&2
+  exit 2
+fi
 
 echo "| fault ($SW) | $(echo $LAWS | sed 's/ / | /g') |"
-echo "|---|---:|---:|---:|---:|---:|---:|"
+echo "|---|$(for l in $LAWS; do printf -- '---:|'; done)"
 for f in rotor gyro_step stale missed spike nan; do
   row="| $f"
   for law in $LAWS; do
