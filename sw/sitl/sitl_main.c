@@ -244,14 +244,19 @@ int main(int argc, char **argv)
     rc = load(&a, &sc, &src);
   }
   free(a.sets);
-  if (rc != 0) {
-    return rc == 1 ? 0 : rc;
-  }
-  if (a.print) {
+  if (rc == 0 && a.print) {
     struct sitl_scenario r = sc;
     sitl_scenario_resolve(&r);
     sitl_scenario_write_ini(&r, stdout);
-    return (fflush(stdout) != 0 || ferror(stdout)) ? fail("stdout: write error") - 1 : 0;
+    rc = 1;
   }
-  return run(&a, &sc);
+  if (rc != 1) {
+    return (rc == 0) ? run(&a, &sc) : rc;
+  }
+  /* --help, --list-keys, --print-scenario: what they printed must have been written. */
+  if (fflush(stdout) != 0 || ferror(stdout)) {
+    fprintf(stderr, PROG ": stdout: write error\n");
+    return 1;
+  }
+  return 0;
 }

@@ -44,7 +44,12 @@ case "$CASE" in
     expect 2 "/dev/zero: larger than 1048576 bytes: not a scenario file" $SITL --scenario /dev/zero ;;
   out_dev_full)
     expect 1 "--out /dev/full: write error: No space left on device" $RUN --out /dev/full
-    expect 1 "--summary /dev/full: write error" $RUN --summary /dev/full ;;
+    expect 1 "--summary /dev/full: write error" $RUN --summary /dev/full
+    expect 1 "--out -: write error" sh -c "$RUN --out - >/dev/full"
+    expect 1 "stdout: write error" sh -c "$RUN >/dev/full" # the result line
+    for opt in --help --list-keys "--scenario $W/ok.ini --print-scenario"; do
+      expect 1 "stdout: write error" sh -c "$SITL $opt >/dev/full"
+    done ;;
   out_proc)
     cat /proc/version >"$W/before"
     expect 2 "--out /proc/version: cannot open" $RUN --out /proc/version
