@@ -121,7 +121,10 @@ def prepare_outdir(path, opt):
 def write_atomic(path, write):
     """Call write(tmp_path), then rename tmp_path over path; OutputError on failure."""
     d = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", dir=d)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", dir=d)
+    except OSError as e:
+        raise OutputError("%s: cannot create a temporary file beside it: %s" % (path, e.strerror or e)) from None
     os.close(fd)
     try:
         write(tmp)
