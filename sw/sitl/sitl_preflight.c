@@ -171,6 +171,32 @@ static void blame_fields(const struct sitl_scenario *sc, const struct sitl_sourc
   }
 }
 
+/* For a code fields[] does not list (a rule the core gains later): every
+ * ctrl key the core's text names ("observer gain dob_L must be ..."). */
+static void blame_by_text(const struct sitl_scenario *sc, const struct sitl_sources *src, enum smc_err e,
+                          char *buf, size_t len)
+{
+  const char *t = smc_err_str(e);
+  size_t used = 0;
+  buf[0] = '\0';
+  while (*t != '\0' && used < len) {
+    char key[48], val[64], one[256];
+    size_t n = strspn(t, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_");
+    if (n == 0) {
+      t++;
+      continue;
+    }
+    snprintf(key, sizeof key, "ctrl.%.*s", (int)(n < 40 ? n : 40), t);
+    t += n;
+    if (sitl_scenario_value(sc, key, val, sizeof val) != 0 || strstr(buf, key) != NULL) {
+      continue;
+    }
+    sitl_scenario_describe(sc, src, key, one, sizeof one);
+    int w = snprintf(buf + used, len - used, "%s%s", used ? ", " : "", one);
+    used = (w < 0) ? len : used + (size_t)w;
+  }
+}
+
 /* The first axis whose own gains give code e (gains copied to every axis);
  * -1 for a code of no per-axis field. */
 static int failing_axis(const struct smc_gains *g, enum smc_err e)
@@ -201,6 +227,9 @@ static int refuse(const struct sitl_scenario *sc, const struct sitl_sources *src
     snprintf(axis_txt, sizeof axis_txt, ", %s axis", axis_name[axis]);
   }
   blame_fields(sc, src, cfg, e, axis < 0 ? 0 : axis, blamed, sizeof blamed);
+  if (blamed[0] == '\0') {
+    blame_by_text(sc, src, e, blamed, sizeof blamed);
+  }
   if (blamed[0] == '\0') {
     snprintf(blamed, sizeof blamed, "ctrl");
   }
