@@ -12,6 +12,8 @@ add_library(sitl_app STATIC
   sitl_controller.c
   sitl_law_sets.c
   sitl_sim.c
+  sitl_preflight.c
+  sitl_output.c
 )
 target_include_directories(sitl_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sitl_app PUBLIC smc_core sitl_physics PkgConfig::INIH m)

@@ -39,9 +39,11 @@
 #include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "sitl_controller.h"
 #include "sitl_law_sets.h"
+#include "sitl_sim.h" /* SITL_DT */
 
 /* ------------------------------------------------------------------ */
 /* References                                                          */
@@ -73,9 +75,17 @@ void sitl_ref_eval(const struct sitl_ref *r, double t, double *x, double *xdot, 
   *xddot = vdd;
 }
 
-/* Strict number: the whole (whitespace-trimmed) text is one finite double,
- * or "inf"/"+inf" when allow_inf. */
-static bool parse_double(const char *s, bool allow_inf, double *out)
+/** Why a text is not a usable number (parse_number). */
+enum num_why {
+  NUM_OK = 0,
+  NUM_SYNTAX,   ///< not one decimal number
+  NUM_TINY,     ///< nonzero but below the smallest normal double (subnormal or 0)
+  NUM_HUGE      ///< beyond the largest double
+};
+
+/* Strict number: the whole (whitespace-trimmed) text is one finite normal
+ * (or zero) double, or "inf"/"+inf" when allow_inf. */
+static enum num_why parse_number(const char *s, bool allow_inf, double *out)
 {
   char *end = NULL;
   double v;
@@ -83,31 +93,41 @@ static bool parse_double(const char *s, bool allow_inf, double *out)
     s++;
   }
   if (*s == '\0') {
-    return false;
+    return NUM_SYNTAX;
   }
   if (allow_inf && (strcmp(s, "inf") == 0 || strcmp(s, "+inf") == 0)) {
     *out = INFINITY;
-    return true;
+    return NUM_OK;
   }
   /* strtod accepts hex floats, "nan", "infinity": refuse anything non-decimal. */
   for (const char *p = s; *p != '\0'; p++) {
     if (strchr("0123456789+-.eE \t", *p) == NULL) {
-      return false;
+      return NUM_SYNTAX;
     }
   }
   errno = 0;
   v = strtod(s, &end);
-  if (end == s || errno == ERANGE) {
-    return false;
+  if (end == s) {
+    return NUM_SYNTAX;
   }
   while (*end == ' ' || *end == '\t') {
     end++;
   }
-  if (*end != '\0' || !isfinite(v)) {
-    return false;
+  if (*end != '\0') {
+    return NUM_SYNTAX;
+  }
+  /* ERANGE: overflow (+-HUGE_VAL) or underflow (a subnormal or 0 for a
+   * nonzero text); an exact subnormal is refused the same way. */
+  if (errno == ERANGE || !isfinite(v) || (v != 0.0 && !isnormal(v))) {
+    return (isinf(v) || fabs(v) >= 1.0) ? NUM_HUGE : NUM_TINY;
   }
   *out = v;
-  return true;
+  return NUM_OK;
+}
+
+static bool parse_double(const char *s, bool allow_inf, double *out)
+{
+  return parse_number(s, allow_inf, out) == NUM_OK;
 }
 
 /* Strict integer (decimal, optional sign) within [lo, hi]. */
@@ -569,12 +589,161 @@ static void range_text(const struct key_def *k, char *buf, size_t len)
            (k->flags & KF_INF) ? " or inf" : "");
 }
 
-int sitl_scenario_set_kv(struct sitl_scenario *sc, const char *section, const char *key,
-                         const char *value, char *err, size_t errlen)
+/* sitl_scenario_set_kv, also giving the index of the key set in *index. */
+/* Parse and store a numeric key (k->type double, int, uint, odd, u64) at dst. */
+static int store_number(const struct key_def *k, char *dst, const char *vbuf, const char *kn, const char *sval,
+                        char *err, size_t errlen)
 {
-  char ssec[80], skey[80], sval[80], why[160];
+  char why[160];
+  switch (k->type) {
+    case KT_DOUBLE:
+    case KT_DOUBLE3: {
+      double v;
+      enum num_why nw = parse_number(vbuf, (k->flags & KF_INF) != 0, &v);
+      if (nw == NUM_TINY) {
+        snprintf(err, errlen, "%s: bad value '%s' (subnormal: nonzero but below the smallest normal "
+                 "double 2.2e-308; write 0 or a normal number)", kn, sval);
+        return 1;
+      }
+      if (nw == NUM_HUGE) {
+        snprintf(err, errlen, "%s: bad value '%s' (beyond the largest double 1.8e308)", kn, sval);
+        return 1;
+      }
+      if (nw != NUM_OK) {
+        snprintf(err, errlen, "%s: bad value '%s' (expected a finite number%s)", kn, sval,
+                 (k->flags & KF_INF) ? " or inf" : "");
+        return 1;
+      }
+      if (!in_range(k, v)) {
+        range_text(k, why, sizeof why);
+        snprintf(err, errlen, "%s: value '%s' out of range %s", kn, sval, why);
+        return 1;
+      }
+      memcpy(dst, &v, sizeof v);
+      if (k->type == KT_DOUBLE3) {
+        memcpy(dst + sizeof v, &v, sizeof v);
+        memcpy(dst + 2 * sizeof v, &v, sizeof v);
+      }
+      return 0;
+    }
+    case KT_INT:
+    case KT_UINT:
+    case KT_ODD: {
+      long long v;
+      if (!parse_int(vbuf, (long long)k->lo, (long long)k->hi, &v)) {
+        snprintf(err, errlen, "%s: bad value '%s' (expected an integer in [%.0f, %.0f])", kn,
+                 sval, k->lo, k->hi);
+        return 1;
+      }
+      if (k->type == KT_INT) {
+        int iv = (int)v;
+        memcpy(dst, &iv, sizeof iv);
+      } else if (k->type == KT_UINT) {
+        unsigned uv = (unsigned)v;
+        memcpy(dst, &uv, sizeof uv);
+      } else {
+        /* Oddness and order are the core's rules (smc_config_validate). */
+        double dv = (double)v;
+        memcpy(dst, &dv, sizeof dv);
+      }
+      return 0;
+    }
+    case KT_U64: {
+      uint64_t v;
+      if (!parse_u64(vbuf, &v)) {
+        snprintf(err, errlen, "%s: bad value '%s' (expected an unsigned integer)", kn, sval);
+        return 1;
+      }
+      memcpy(dst, &v, sizeof v);
+      return 0;
+    }
+    default:
+      break;
+  }
+  snprintf(err, errlen, "%s: internal: not a numeric key", kn);
+  return 1;
+}
+
+/* Parse and store a word key (law, switch, model, mixer, reference) at dst. */
+static int store_word(const struct key_def *k, char *dst, const char *vbuf, const char *kn, const char *sval,
+                      char *err, size_t errlen)
+{
+  char why[160];
+  switch (k->type) {
+    case KT_LAW: {
+      char names[256];
+      if (sitl_controller_find(vbuf) == NULL) {
+        sitl_controller_names(names, sizeof names);
+        snprintf(err, errlen, "%s: unknown law '%s' (valid: %s)", kn, sval, names);
+        return 1;
+      }
+      if (strlen(vbuf) >= SITL_LAW_NAME_MAX) {
+        snprintf(err, errlen, "%s: law name too long", kn);
+        return 1;
+      }
+      memcpy(dst, vbuf, strlen(vbuf) + 1);
+      return 0;
+    }
+    case KT_SWITCH: {
+      int v;
+      if (strcmp(vbuf, "sign") == 0) {
+        v = 0;
+      } else if (strcmp(vbuf, "tanh") == 0) {
+        v = 1;
+      } else {
+        snprintf(err, errlen, "%s: bad value '%s' (expected sign or tanh)", kn, sval);
+        return 1;
+      }
+      memcpy(dst, &v, sizeof v);
+      return 0;
+    }
+    case KT_MODEL: {
+      enum sitl_plant_model v;
+      if (strcmp(vbuf, "paper") == 0) {
+        v = SITL_PLANT_PAPER;
+      } else if (strcmp(vbuf, "full") == 0) {
+        v = SITL_PLANT_FULL;
+      } else {
+        snprintf(err, errlen, "%s: bad value '%s' (expected paper or full)", kn, sval);
+        return 1;
+      }
+      memcpy(dst, &v, sizeof v);
+      return 0;
+    }
+    case KT_MIXER: {
+      int v;
+      if (strcmp(vbuf, "testbed") == 0) {
+        v = 0;
+      } else if (strcmp(vbuf, "flight") == 0) {
+        v = 1;
+      } else {
+        snprintf(err, errlen, "%s: bad value '%s' (expected testbed or flight)", kn, sval);
+        return 1;
+      }
+      memcpy(dst, &v, sizeof v);
+      return 0;
+    }
+    case KT_REF: {
+      struct sitl_ref r;
+      if (sitl_ref_parse(&r, vbuf, why, sizeof why) != 0) {
+        snprintf(err, errlen, "%s: bad value '%s' (%s)", kn, sval, why);
+        return 1;
+      }
+      memcpy(dst, &r, sizeof r);
+      return 0;
+    }
+    default:
+      break;
+  }
+  snprintf(err, errlen, "%s: internal: unknown key type", kn);
+  return 1;
+}
+
+static int set_kv_at(struct sitl_scenario *sc, const char *section, const char *key, const char *value,
+                     char *err, size_t errlen, int *index)
+{
+  char ssec[80], skey[80], sval[80];
   const struct key_def *k;
-  char *base = (char *)sc;
   char vbuf[256];
   size_t vn;
 
@@ -593,6 +762,7 @@ int sitl_scenario_set_kv(struct sitl_scenario *sc, const char *section, const ch
     snprintf(err, errlen, "unknown key %s.%s", ssec, skey);
     return 1;
   }
+  *index = (int)(k - keys);
   /* Trim; a '#' starts an inline comment (inih only knows ';'). */
   while (*value == ' ' || *value == '\t') {
     value++;
@@ -615,126 +785,37 @@ int sitl_scenario_set_kv(struct sitl_scenario *sc, const char *section, const ch
   }
   sanitize(vbuf, sval, sizeof sval);
 
-  switch (k->type) {
-    case KT_DOUBLE:
-    case KT_DOUBLE3: {
-      double v;
-      if (!parse_double(vbuf, (k->flags & KF_INF) != 0, &v)) {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (expected a finite number%s)", ssec, skey, sval,
-                 (k->flags & KF_INF) ? " or inf" : "");
-        return 1;
-      }
-      if (!in_range(k, v)) {
-        range_text(k, why, sizeof why);
-        snprintf(err, errlen, "%s.%s: value '%s' out of range %s", ssec, skey, sval, why);
-        return 1;
-      }
-      memcpy(base + k->off, &v, sizeof v);
-      if (k->type == KT_DOUBLE3) {
-        memcpy(base + k->off + sizeof v, &v, sizeof v);
-        memcpy(base + k->off + 2 * sizeof v, &v, sizeof v);
-      }
-      return 0;
-    }
-    case KT_INT:
-    case KT_UINT:
-    case KT_ODD: {
-      long long v;
-      if (!parse_int(vbuf, (long long)k->lo, (long long)k->hi, &v)) {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (expected an integer in [%.0f, %.0f])", ssec, skey,
-                 sval, k->lo, k->hi);
-        return 1;
-      }
-      if (k->type == KT_INT) {
-        int iv = (int)v;
-        memcpy(base + k->off, &iv, sizeof iv);
-      } else if (k->type == KT_UINT) {
-        unsigned uv = (unsigned)v;
-        memcpy(base + k->off, &uv, sizeof uv);
-      } else {
-        /* Oddness and order are the core's rules (smc_config_validate). */
-        double dv = (double)v;
-        memcpy(base + k->off, &dv, sizeof dv);
-      }
-      return 0;
-    }
-    case KT_U64: {
-      uint64_t v;
-      if (!parse_u64(vbuf, &v)) {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (expected an unsigned integer)", ssec, skey, sval);
-        return 1;
-      }
-      memcpy(base + k->off, &v, sizeof v);
-      return 0;
-    }
-    case KT_LAW: {
-      char names[256];
-      if (sitl_controller_find(vbuf) == NULL) {
-        sitl_controller_names(names, sizeof names);
-        snprintf(err, errlen, "%s.%s: unknown law '%s' (valid: %s)", ssec, skey, sval, names);
-        return 1;
-      }
-      if (strlen(vbuf) >= SITL_LAW_NAME_MAX) {
-        snprintf(err, errlen, "%s.%s: law name too long", ssec, skey);
-        return 1;
-      }
-      memcpy(base + k->off, vbuf, strlen(vbuf) + 1);
-      return 0;
-    }
-    case KT_SWITCH: {
-      int v;
-      if (strcmp(vbuf, "sign") == 0) {
-        v = 0;
-      } else if (strcmp(vbuf, "tanh") == 0) {
-        v = 1;
-      } else {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (expected sign or tanh)", ssec, skey, sval);
-        return 1;
-      }
-      memcpy(base + k->off, &v, sizeof v);
-      return 0;
-    }
-    case KT_MODEL: {
-      enum sitl_plant_model v;
-      if (strcmp(vbuf, "paper") == 0) {
-        v = SITL_PLANT_PAPER;
-      } else if (strcmp(vbuf, "full") == 0) {
-        v = SITL_PLANT_FULL;
-      } else {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (expected paper or full)", ssec, skey, sval);
-        return 1;
-      }
-      memcpy(base + k->off, &v, sizeof v);
-      return 0;
-    }
-    case KT_MIXER: {
-      int v;
-      if (strcmp(vbuf, "testbed") == 0) {
-        v = 0;
-      } else if (strcmp(vbuf, "flight") == 0) {
-        v = 1;
-      } else {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (expected testbed or flight)", ssec, skey, sval);
-        return 1;
-      }
-      memcpy(base + k->off, &v, sizeof v);
-      return 0;
-    }
-    case KT_REF: {
-      struct sitl_ref r;
-      if (sitl_ref_parse(&r, vbuf, why, sizeof why) != 0) {
-        snprintf(err, errlen, "%s.%s: bad value '%s' (%s)", ssec, skey, sval, why);
-        return 1;
-      }
-      memcpy(base + k->off, &r, sizeof r);
-      return 0;
+  {
+    char kn[168];
+    snprintf(kn, sizeof kn, "%s.%s", ssec, skey);
+    switch (k->type) {
+      case KT_DOUBLE:
+      case KT_DOUBLE3:
+      case KT_INT:
+      case KT_UINT:
+      case KT_ODD:
+      case KT_U64:
+        return store_number(k, (char *)sc + k->off, vbuf, kn, sval, err, errlen);
+      default:
+        return store_word(k, (char *)sc + k->off, vbuf, kn, sval, err, errlen);
     }
   }
-  snprintf(err, errlen, "%s.%s: internal: unknown key type", ssec, skey);
-  return 1;
+}
+
+int sitl_scenario_set_kv(struct sitl_scenario *sc, const char *section, const char *key,
+                         const char *value, char *err, size_t errlen)
+{
+  int index;
+  return set_kv_at(sc, section, key, value, err, errlen, &index);
 }
 
 int sitl_scenario_set(struct sitl_scenario *sc, const char *assignment, char *err, size_t errlen)
+{
+  return sitl_scenario_set_src(sc, NULL, assignment, err, errlen);
+}
+
+int sitl_scenario_set_src(struct sitl_scenario *sc, struct sitl_sources *src, const char *assignment,
+                          char *err, size_t errlen)
 {
   char buf[512];
   char sarg[80];
@@ -777,11 +858,15 @@ int sitl_scenario_set(struct sitl_scenario *sc, const char *assignment, char *er
     while (l > 0 && k[l - 1] == ' ') {
       k[--l] = '\0';
     }
-    if (sitl_scenario_set_kv(sc, s, k, v, err, errlen) != 0) {
+    int index;
+    if (set_kv_at(sc, s, k, v, err, errlen, &index) != 0) {
       char inner[400];
       snprintf(inner, sizeof inner, "%s", err);
       snprintf(err, errlen, "--set: %s", inner);
       return 1;
+    }
+    if (src != NULL) {
+      src->line[index] = SITL_SRC_SET;
     }
   }
   return 0;
@@ -797,13 +882,13 @@ int sitl_scenario_set(struct sitl_scenario *sc, const char *assignment, char *er
 struct load_ctx {
   struct sitl_scenario *sc;
   const char *name;  ///< file name or "<string>"
-  FILE *fp;          ///< file source, or NULL
-  const char *text;  ///< string source, or NULL
+  const char *text;  ///< the text (a file is read whole first: sitl_scenario_read_text)
   size_t pos;
   int line;          ///< physical line last handed to inih
   int long_line;     ///< first overlong line (0 = none)
   int cur_truncated; ///< the line last handed to inih was truncated
   int failed;        ///< line of the first handler error (0 = none)
+  struct sitl_sources *src; ///< where to record each key's line, or NULL
   char *err;
   size_t errlen;
 };
@@ -824,24 +909,14 @@ static char *load_reader(char *str, int num, void *stream)
     return NULL;
   }
   for (;;) {
-    if (c->fp != NULL) {
-      ch = fgetc(c->fp);
-      if (ch == EOF) {
-        break;
-      }
-    } else {
-      ch = (unsigned char)c->text[c->pos];
-      if (ch == '\0') {
-        break;
-      }
-      c->pos++;
+    ch = (unsigned char)c->text[c->pos];
+    if (ch == '\0') {
+      break;
     }
+    c->pos++;
     any = true;
     if (ch == '\n') {
       break;
-    }
-    if (ch == '\0') {
-      ch = ' '; /* NUL in a file: never let it cut the line silently */
     }
     if (n < cap) {
       str[n++] = (char)ch;
@@ -884,12 +959,22 @@ static int load_handler(void *user, const char *section, const char *name, const
     c->failed = c->line;
     return 0;
   }
-  const int law_scoped = strncmp(section, SITL_LAW_SECTION_PREFIX, strlen(SITL_LAW_SECTION_PREFIX)) == 0;
-  if ((law_scoped ? sitl_law_sets_add(c->sc, section, name, value, msg, sizeof msg)
-                  : sitl_scenario_set_kv(c->sc, section, name, value, msg, sizeof msg)) != 0) {
-    snprintf(c->err, c->errlen, "%s:%d: %s", c->name, c->line, msg);
-    c->failed = c->line;
-    return 0;
+  if (strncmp(section, SITL_LAW_SECTION_PREFIX, strlen(SITL_LAW_SECTION_PREFIX)) == 0) {
+    if (sitl_law_sets_add(c->sc, section, name, value, msg, sizeof msg) != 0) {
+      snprintf(c->err, c->errlen, "%s:%d: %s", c->name, c->line, msg);
+      c->failed = c->line;
+      return 0;
+    }
+  } else {
+    int index;
+    if (set_kv_at(c->sc, section, name, value, msg, sizeof msg, &index) != 0) {
+      snprintf(c->err, c->errlen, "%s:%d: %s", c->name, c->line, msg);
+      c->failed = c->line;
+      return 0;
+    }
+    if (c->src != NULL) {
+      c->src->line[index] = c->line;
+    }
   }
   return 1;
 }
@@ -925,41 +1010,102 @@ static int load_common(struct load_ctx *c)
 
 int sitl_scenario_load_file(struct sitl_scenario *sc, const char *path, char *err, size_t errlen)
 {
-  struct load_ctx c;
+  return sitl_scenario_load_file_src(sc, NULL, path, err, errlen);
+}
+
+int sitl_scenario_load_file_src(struct sitl_scenario *sc, struct sitl_sources *src, const char *path,
+                                char *err, size_t errlen)
+{
+  char *text;
   int rc;
-  memset(&c, 0, sizeof c);
   if (path == NULL) {
     snprintf(err, errlen, "no scenario file given");
     return 1;
   }
-  c.fp = fopen(path, "rb");
-  if (c.fp == NULL) {
-    snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+  text = sitl_scenario_read_text(path, err, errlen);
+  if (text == NULL) {
     return 1;
   }
-  c.sc = sc;
-  c.name = path;
-  c.err = err;
-  c.errlen = errlen;
-  rc = load_common(&c);
-  fclose(c.fp);
+  rc = sitl_scenario_load_text_src(sc, src, path, text, err, errlen);
+  free(text);
   return rc;
 }
 
 int sitl_scenario_load_string(struct sitl_scenario *sc, const char *text, char *err, size_t errlen)
 {
+  return sitl_scenario_load_text_src(sc, NULL, "<string>", text, err, errlen);
+}
+
+int sitl_scenario_load_text_src(struct sitl_scenario *sc, struct sitl_sources *src, const char *name,
+                                const char *text, char *err, size_t errlen)
+{
   struct load_ctx c;
   memset(&c, 0, sizeof c);
-  if (text == NULL) {
-    snprintf(err, errlen, "<string>: NULL text");
+  if (text == NULL || name == NULL) {
+    snprintf(err, errlen, "%s: NULL text", name != NULL ? name : "<string>");
     return 1;
   }
   c.text = text;
   c.sc = sc;
-  c.name = "<string>";
+  c.src = src;
+  c.name = name;
   c.err = err;
   c.errlen = errlen;
+  if (src != NULL) {
+    src->file = name;
+  }
   return load_common(&c);
+}
+
+/** Largest scenario file read (a scenario is a few KiB; /dev/zero is not one). */
+#define SITL_SCENARIO_MAX_BYTES ((size_t)1 << 20)
+
+char *sitl_scenario_read_text(const char *path, char *err, size_t errlen)
+{
+  struct stat st;
+  size_t len;
+  char *text;
+  FILE *fp;
+  bool bad;
+  /* fopen(dir, "rb") succeeds on Linux and its first read fails: say what
+   * it is rather than how reading it failed. */
+  if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+    snprintf(err, errlen, "%s: is a directory (expected an INI scenario file)", path);
+    return NULL;
+  }
+  fp = fopen(path, "rb");
+  if (fp == NULL) {
+    snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    return NULL;
+  }
+  text = malloc(SITL_SCENARIO_MAX_BYTES + 1u);
+  if (text == NULL) {
+    fclose(fp);
+    snprintf(err, errlen, "%s: out of memory", path);
+    return NULL;
+  }
+  errno = 0;
+  len = fread(text, 1u, SITL_SCENARIO_MAX_BYTES + 1u, fp);
+  bad = true;
+  if (ferror(fp)) {
+    /* A read error (EISDIR, EIO) is not the end of the file. */
+    snprintf(err, errlen, "%s: read error after %zu bytes: %s", path, len, strerror(errno != 0 ? errno : EIO));
+  } else if (len > SITL_SCENARIO_MAX_BYTES) {
+    snprintf(err, errlen, "%s: larger than %zu bytes: not a scenario file", path, SITL_SCENARIO_MAX_BYTES);
+  } else {
+    bad = false;
+  }
+  fclose(fp);
+  if (bad) {
+    free(text);
+    return NULL;
+  }
+  /* A NUL in a file must not end the text silently. */
+  for (size_t i = 0; i < len; i++) {
+    text[i] = (text[i] == '\0') ? ' ' : text[i];
+  }
+  text[len] = '\0';
+  return text;
 }
 
 /* ------------------------------------------------------------------ */
@@ -990,21 +1136,51 @@ void sitl_scenario_resolve(struct sitl_scenario *sc)
 
 int sitl_scenario_check(const struct sitl_scenario *sc, char *err, size_t errlen)
 {
+  return sitl_scenario_check_src(sc, NULL, err, errlen);
+}
+
+/* A physics rule "KEY rule" (sitl_*_validate) as "KEY = VALUE (WHERE): rule". */
+static void decorate_physics(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err,
+                             size_t errlen)
+{
+  char key[64], what[160], rule[256];
+  const char *sp = strchr(err, ' ');
+  size_t n = (sp != NULL) ? (size_t)(sp - err) : 0;
+  if (n == 0 || n >= sizeof key) {
+    return;
+  }
+  memcpy(key, err, n);
+  key[n] = '\0';
+  if (sitl_scenario_value(sc, key, what, sizeof what) != 0) {
+    return; /* not a key of ours (e.g. "dt"): leave the message as it is */
+  }
+  snprintf(rule, sizeof rule, "%s", sp + 1);
+  sitl_scenario_describe(sc, src, key, what, sizeof what);
+  snprintf(err, errlen, "%s: %s", what, rule);
+}
+
+int sitl_scenario_check_src(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err,
+                            size_t errlen)
+{
   struct sitl_scenario r = *sc;
-  char names[256];
+  char names[256], a[160], b[160];
   sitl_scenario_resolve(&r);
   if (sitl_controller_find(r.run.law) == NULL) {
     sitl_controller_names(names, sizeof names);
-    snprintf(err, errlen, "run.law: unknown law '%s' (valid: %s)", r.run.law, names);
+    sitl_scenario_describe(sc, src, "run.law", a, sizeof a);
+    snprintf(err, errlen, "%s: unknown law (valid: %s)", a, names);
     return 1;
   }
   if (!(r.ctrl.T_min < r.ctrl.T_max)) {
-    snprintf(err, errlen, "ctrl.T_min (%g) must be below ctrl.T_max (%g)", r.ctrl.T_min, r.ctrl.T_max);
+    sitl_scenario_describe(sc, src, "ctrl.T_min", a, sizeof a);
+    sitl_scenario_describe(sc, src, "ctrl.T_max", b, sizeof b);
+    snprintf(err, errlen, "%s must be below %s", a, b);
     return 1;
   }
   if (r.ctrl.mixer == 1 && !(r.ctrl.thrust >= 4.0 * r.ctrl.T_min && r.ctrl.thrust <= 4.0 * r.ctrl.T_max)) {
-    snprintf(err, errlen, "ctrl.thrust (%g) must be within [4 ctrl.T_min, 4 ctrl.T_max] in flight mode",
-             r.ctrl.thrust);
+    sitl_scenario_describe(sc, src, "ctrl.thrust", a, sizeof a);
+    snprintf(err, errlen, "%s must be within [4 ctrl.T_min, 4 ctrl.T_max] = [%g, %g] N in flight mode", a,
+             4.0 * r.ctrl.T_min, 4.0 * r.ctrl.T_max);
     return 1;
   }
   /* Physics' own rules (messages name the keys). */
@@ -1013,14 +1189,16 @@ int sitl_scenario_check(const struct sitl_scenario *sc, char *err, size_t errlen
       sitl_aero_config_validate(&r.aero, err, errlen) != 0 ||
       sitl_sensors_config_validate(&r.sensors, err, errlen) != 0 ||
       sitl_faults_validate(&r.fault, err, errlen) != 0) {
+    decorate_physics(sc, src, err, errlen);
     return 1;
   }
-  {
-    double n = r.run.duration / 0.002 /* SITL_DT */;
-    if (!(n >= 1.0)) {
-      snprintf(err, errlen, "run.duration (%g s) is shorter than one control tick", r.run.duration);
-      return 1;
-    }
+  /* The run loop's own count, N = round(duration / dt) (SITL_INTERFACE.md):
+   * anything from dt / 2 on gives at least one tick. */
+  if (llround(r.run.duration / SITL_DT) < 1) {
+    sitl_scenario_describe(sc, src, "run.duration", a, sizeof a);
+    snprintf(err, errlen, "%s gives N = round(duration / %g s) = 0 control ticks (need >= %g s)", a,
+             SITL_DT, SITL_DT / 2.0);
+    return 1;
   }
   return 0;
 }
@@ -1133,5 +1311,91 @@ void sitl_scenario_write_keys(FILE *fp)
       snprintf(val, sizeof val, "%s", (keys[i].flags & KF_PLANT) ? "plant's" : "ctrl value");
     }
     fprintf(fp, "%s.%s\t%s\t%s\t%s\n", keys[i].section, keys[i].name, val, keys[i].unit, keys[i].doc);
+  }
+}
+
+/* ------------------------------------------------------------------ */
+/* Where a key's value came from                                       */
+/* ------------------------------------------------------------------ */
+
+/* The table can never outgrow struct sitl_sources (negative size otherwise). */
+typedef char sitl_keys_fit_sources[(NKEYS <= SITL_MAX_KEYS) ? 1 : -1];
+
+void sitl_sources_init(struct sitl_sources *src)
+{
+  memset(src, 0, sizeof *src);
+}
+
+/* Key table entry of "section.name", or NULL. */
+static const struct key_def *find_dotted(const char *key)
+{
+  char sec[32];
+  const char *dot = strchr(key, '.');
+  size_t n = (dot != NULL) ? (size_t)(dot - key) : 0;
+  if (n == 0 || n >= sizeof sec) {
+    return NULL;
+  }
+  memcpy(sec, key, n);
+  sec[n] = '\0';
+  return find_key(sec, dot + 1);
+}
+
+void sitl_sources_where(const struct sitl_sources *src, const char *key, char *buf, size_t len)
+{
+  const struct key_def *k = find_dotted(key);
+  int line;
+  if (src == NULL) {
+    snprintf(buf, len, "%s", "");
+    return;
+  }
+  if (k == NULL) {
+    snprintf(buf, len, "?");
+    return;
+  }
+  line = src->line[k - keys];
+  if (line > 0) {
+    snprintf(buf, len, "%s:%d", src->file != NULL ? src->file : "?", line);
+  } else if (line == SITL_SRC_SET) {
+    snprintf(buf, len, "--set");
+  } else if ((k->flags & KF_PLANT) && strcmp(k->name, "thrust") != 0) {
+    /* Left at the plant's value: that value came from plant.NAME. */
+    char pk[48], pw[160];
+    snprintf(pk, sizeof pk, "plant.%s", k->name);
+    sitl_sources_where(src, pk, pw, sizeof pw);
+    snprintf(buf, len, "default: %s, %s", pk, pw);
+  } else if (k->flags & KF_PLANT) {
+    snprintf(buf, len, "default: ctrl.m * ctrl.g");
+  } else {
+    snprintf(buf, len, "default");
+  }
+}
+
+int sitl_scenario_value(const struct sitl_scenario *sc, const char *key, char *buf, size_t len)
+{
+  const struct key_def *k = find_dotted(key);
+  struct sitl_scenario r = *sc;
+  if (k == NULL) {
+    return 1;
+  }
+  sitl_scenario_resolve(&r);
+  write_value(&r, k, buf, len);
+  return 0;
+}
+
+void sitl_scenario_describe(const struct sitl_scenario *sc, const struct sitl_sources *src,
+                            const char *key, char *buf, size_t len)
+{
+  char val[128], where[200];
+  if (sitl_scenario_value(sc, key, val, sizeof val) != 0) {
+    snprintf(val, sizeof val, "?");
+  }
+  if (val[0] == '\0') {
+    snprintf(val, sizeof val, "(unset)");
+  }
+  sitl_sources_where(src, key, where, sizeof where);
+  if (where[0] != '\0') {
+    snprintf(buf, len, "%s = %s (%s)", key, val, where);
+  } else {
+    snprintf(buf, len, "%s = %s", key, val);
   }
 }
