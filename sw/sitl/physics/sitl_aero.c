@@ -93,11 +93,16 @@ void sitl_aero_torque(const struct sitl_aero_config *c, const double v[3], const
   tau[1] += c->z_hub * Fr[0];
 }
 
+void sitl_aero_rotate_to_body(const double R[3][3], const double v_ned[3], double v_body[3])
+{
+  for (int i = 0; i < 3; i++) {
+    v_body[i] = R[0][i] * v_ned[0] + R[1][i] * v_ned[1] + R[2][i] * v_ned[2];
+  }
+}
+
 void sitl_aero_ned_to_body(const double eul[3], const double v_ned[3], double v_body[3])
 {
   double R[3][3];
   sitl_kin_dcm(eul, R);
-  for (int i = 0; i < 3; i++) {
-    v_body[i] = R[0][i] * v_ned[0] + R[1][i] * v_ned[1] + R[2][i] * v_ned[2];
-  }
+  sitl_aero_rotate_to_body(R, v_ned, v_body);
 }

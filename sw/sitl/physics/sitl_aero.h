@@ -77,6 +77,9 @@ void sitl_aero_torque(const struct sitl_aero_config *c, const double v_body[3], 
 /** v_body = R(eul)^T v_ned (ZYX Euler angles, rad). */
 void sitl_aero_ned_to_body(const double eul[3], const double v_ned[3], double v_body[3]);
 
+/** v_body = R^T v_ned for a body -> NED rotation R (sitl_kin_dcm()). */
+void sitl_aero_rotate_to_body(const double R[3][3], const double v_ned[3], double v_body[3]);
+
 #ifdef __cplusplus
 }
 #endif

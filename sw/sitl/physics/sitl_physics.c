@@ -124,15 +124,21 @@ void sitl_physics_measure(struct sitl_physics *w, struct sitl_measurement *m)
   sitl_sensors_sample(&w->sensors, w->plant.x.eul, pqr, m);
 }
 
-/** Aerodynamic torque of the wind at a stage (sitl_dist_fn). */
+/** Aerodynamic torque of the wind at a stage (sitl_dist_fn); k may be NULL. */
 static void aero_dist(void *ctx, double t, const struct sitl_plant *pl, const struct sitl_plant_state *x,
-                      const double T[SITL_ROTORS], double tau_d[3])
+                      const struct sitl_kin_trig *k, const double T[SITL_ROTORS], double tau_d[3])
 {
   const struct sitl_physics *w = (const struct sitl_physics *)ctx;
   (void)pl;
-  double v_ned[3], v_b[3];
+  struct sitl_kin_trig kx;
+  if (k == NULL) {
+    sitl_kin_trig_of(x->eul, &kx);
+    k = &kx;
+  }
+  double v_ned[3], v_b[3], R[3][3];
   sitl_wind_velocity(&w->wind, t, v_ned);
-  sitl_aero_ned_to_body(x->eul, v_ned, v_b);
+  sitl_kin_dcm_trig(k, x->eul[2], R);
+  sitl_aero_rotate_to_body(R, v_ned, v_b);
   sitl_aero_torque(&w->c.aero, v_b, T, tau_d);
 }
 
@@ -161,7 +167,7 @@ void sitl_physics_truth(const struct sitl_physics *w, struct sitl_truth *tr)
   tr->Omr = sitl_plant_omr(&pl->x);
   if (w->wind_on) {
     sitl_wind_velocity(&w->wind, tr->t, tr->v_air_ned);
-    aero_dist((void *)(uintptr_t)w, tr->t, pl, &pl->x, tr->T, tr->tau_d);
+    aero_dist((void *)(uintptr_t)w, tr->t, pl, &pl->x, NULL, tr->T, tr->tau_d);
   }
 }
 

@@ -30,9 +30,6 @@
 #include <stdio.h>
 #include <string.h>
 
-/** Packed state length: 3 angles, 3 rates, 4 rotor speeds. */
-#define NX 10
-
 void sitl_plant_params_default(struct sitl_plant_params *p)
 {
   p->model = SITL_PLANT_PAPER;
@@ -92,6 +89,9 @@ int sitl_plant_init(struct sitl_plant *pl, const struct sitl_plant_params *p, ch
   pl->p = *p;
   pl->Jxp = p->Jxx + p->m * p->c * p->c;
   pl->Jyp = p->Jyy + p->m * p->c * p->c;
+  pl->k_yz_x = (pl->Jyp - p->Jzz) / pl->Jxp;
+  pl->k_zx_y = (p->Jzz - pl->Jxp) / pl->Jyp;
+  pl->k_xy_z = (p->Jxx - p->Jyy) / p->Jzz;
   for (int i = 0; i < SITL_ROTORS; i++) {
     pl->eff[i] = 1.0;
   }
@@ -111,14 +111,28 @@ void sitl_plant_input_init(struct sitl_plant_input *in)
 
 /* ---- kinematics (CONTROL_SPEC section 1) ---- */
 
+void sitl_kin_trig_of(const double eul[3], struct sitl_kin_trig *k)
+{
+  k->sf = sin(eul[0]);
+  k->cf = cos(eul[0]);
+  k->st = sin(eul[1]);
+  k->ct = cos(eul[1]);
+}
+
+/* Euler rates from body rates, given sin/cos of phi and theta and tan(theta). */
+static void kin_euler_rates_trig(const struct sitl_kin_trig *k, double tt, const double pqr[3], double xd[3])
+{
+  const double a = pqr[1] * k->sf + pqr[2] * k->cf;
+  xd[0] = pqr[0] + a * tt;
+  xd[1] = pqr[1] * k->cf - pqr[2] * k->sf;
+  xd[2] = a / k->ct;
+}
+
 void sitl_kin_euler_rates(const double eul[3], const double pqr[3], double xd[3])
 {
-  const double sp = sin(eul[0]), cp = cos(eul[0]);
-  const double ct = cos(eul[1]), tt = tan(eul[1]);
-  const double a = pqr[1] * sp + pqr[2] * cp;
-  xd[0] = pqr[0] + a * tt;
-  xd[1] = pqr[1] * cp - pqr[2] * sp;
-  xd[2] = a / ct;
+  struct sitl_kin_trig k;
+  sitl_kin_trig_of(eul, &k);
+  kin_euler_rates_trig(&k, tan(eul[1]), pqr, xd);
 }
 
 void sitl_kin_body_rates(const double eul[3], const double xd[3], double pqr[3])
@@ -134,11 +148,10 @@ void sitl_kin_body_rates(const double eul[3], const double xd[3], double pqr[3])
   pqr[2] = -xd[1] * sp + xd[2] * cp * ct;
 }
 
-void sitl_kin_dcm(const double eul[3], double R[3][3])
+void sitl_kin_dcm_trig(const struct sitl_kin_trig *k, double psi, double R[3][3])
 {
-  const double sf = sin(eul[0]), cf = cos(eul[0]);
-  const double st = sin(eul[1]), ct = cos(eul[1]);
-  const double ss = sin(eul[2]), cs = cos(eul[2]);
+  const double sf = k->sf, cf = k->cf, st = k->st, ct = k->ct;
+  const double ss = sin(psi), cs = cos(psi);
   /* R = Rz(psi) Ry(theta) Rx(phi), body -> NED */
   R[0][0] = ct * cs;
   R[0][1] = sf * st * cs - cf * ss;
@@ -149,6 +162,13 @@ void sitl_kin_dcm(const double eul[3], double R[3][3])
   R[2][0] = -st;
   R[2][1] = sf * ct;
   R[2][2] = cf * ct;
+}
+
+void sitl_kin_dcm(const double eul[3], double R[3][3])
+{
+  struct sitl_kin_trig k;
+  sitl_kin_trig_of(eul, &k);
+  sitl_kin_dcm_trig(&k, eul[2], R);
 }
 
 void sitl_plant_set_attitude(struct sitl_plant *pl, const double eul[3], const double eul_rates[3])
@@ -232,8 +252,53 @@ void sitl_plant_torques(const struct sitl_plant_params *p, const double T[SITL_R
   tau[2] = (p->kM / p->kT) * (T[0] - T[1] + T[2] - T[3]);
 }
 
-void sitl_plant_deriv(const struct sitl_plant *pl, double t, const struct sitl_plant_state *x,
-                      const struct sitl_plant_input *in, struct sitl_plant_state *dx)
+/* Eq. 8 of CONTROL_SPEC, exactly, plus tau_d / J' per axis. The constant
+ * factors (J' differences over J') are the plant's precomputed ones: the
+ * expression is evaluated left to right, so (a / b) * c * d is the same
+ * double whether a / b is computed here or at init. */
+static void deriv_paper(const struct sitl_plant *pl, const struct sitl_plant_state *x, double Omr,
+                        const double tau[3], const double td[3], struct sitl_plant_state *dx)
+{
+  const struct sitl_plant_params *p = &pl->p;
+  const double Jxp = pl->Jxp, Jyp = pl->Jyp, Jzz = p->Jzz;
+  const double mgc = p->m * p->g * p->c;
+  const double fd = x->rate[0], td_ = x->rate[1], sd = x->rate[2];
+  for (int i = 0; i < 3; i++) {
+    dx->eul[i] = x->rate[i];
+  }
+  dx->rate[0] = pl->k_yz_x * td_ * sd + p->Jr * Omr / Jxp * td_ + tau[0] / Jxp
+                - mgc * sin(x->eul[0]) / Jxp + td[0] / Jxp;
+  dx->rate[1] = pl->k_zx_y * fd * sd - p->Jr * Omr / Jyp * fd + tau[1] / Jyp
+                - mgc * sin(x->eul[1]) / Jyp + td[1] / Jyp;
+  dx->rate[2] = pl->k_xy_z * fd * td_ + tau[2] / Jzz + td[2] / Jzz;
+}
+
+/* Jp omegadot = tau + tau_g + tau_d - omega x (Jp omega) - omega x h,
+ * h = [0, 0, -Jr Omr]; Euler rates by the exact kinematics. */
+static void deriv_full(const struct sitl_plant *pl, const struct sitl_plant_state *x, const struct sitl_kin_trig *k,
+                       double Omr, const double tau[3], const double td[3], struct sitl_plant_state *dx)
+{
+  const struct sitl_plant_params *p = &pl->p;
+  const double Jxp = pl->Jxp, Jyp = pl->Jyp, Jzz = p->Jzz;
+  const double mgc = p->m * p->g * p->c;
+  const double w[3] = { x->rate[0], x->rate[1], x->rate[2] };
+  const double Jw[3] = { Jxp * w[0], Jyp * w[1], Jzz * w[2] };
+  const double hz = -p->Jr * Omr;
+  const double wxJw[3] = { w[1] * Jw[2] - w[2] * Jw[1], w[2] * Jw[0] - w[0] * Jw[2], w[0] * Jw[1] - w[1] * Jw[0] };
+  const double wxh[3] = { w[1] * hz, -w[0] * hz, 0.0 };
+  const double tg[3] = { -mgc * k->sf * k->ct, -mgc * k->st, 0.0 };
+  const double Jd[3] = { Jxp, Jyp, Jzz };
+  for (int i = 0; i < 3; i++) {
+    dx->rate[i] = (tau[i] + tg[i] + td[i] - wxJw[i] - wxh[i]) / Jd[i];
+  }
+  kin_euler_rates_trig(k, tan(x->eul[1]), w, dx->eul);
+}
+
+/* The derivative with the commanded rotor speeds of the tick given
+ * (they are constant over the tick: computed once by sitl_plant_tick()). */
+static void plant_deriv(const struct sitl_plant *pl, double t, const struct sitl_plant_state *x,
+                        const struct sitl_plant_input *in, const double Om_cmd[SITL_ROTORS],
+                        struct sitl_plant_state *dx)
 {
   const struct sitl_plant_params *p = &pl->p;
   double T[SITL_ROTORS];
@@ -248,84 +313,96 @@ void sitl_plant_deriv(const struct sitl_plant *pl, double t, const struct sitl_p
     sitl_plant_torques(p, T, tau);
   }
 
+  struct sitl_kin_trig k;
+  const bool full = (p->model != SITL_PLANT_PAPER);
+  if (full) {
+    sitl_kin_trig_of(x->eul, &k);
+  }
   double td[3] = { in->tau_d[0], in->tau_d[1], in->tau_d[2] };
   if (in->dist != NULL) {
     double extra[3] = { 0.0, 0.0, 0.0 };
-    in->dist(in->dist_ctx, t, pl, x, T, extra);
+    in->dist(in->dist_ctx, t, pl, x, full ? &k : NULL, T, extra);
     for (int i = 0; i < 3; i++) {
       td[i] += extra[i];
     }
   }
 
   const double Omr = isfinite(in->Omr) ? in->Omr : sitl_plant_omr(x);
-  const double Jxp = pl->Jxp, Jyp = pl->Jyp, Jzz = p->Jzz;
-  const double mgc = p->m * p->g * p->c;
-
-  if (p->model == SITL_PLANT_PAPER) {
-    /* CONTROL_SPEC Eq. 8, exactly, plus tau_d / J' per axis. */
-    const double fd = x->rate[0], td_ = x->rate[1], sd = x->rate[2];
-    for (int i = 0; i < 3; i++) {
-      dx->eul[i] = x->rate[i];
-    }
-    dx->rate[0] = (Jyp - Jzz) / Jxp * td_ * sd + p->Jr * Omr / Jxp * td_ + tau[0] / Jxp
-                  - mgc * sin(x->eul[0]) / Jxp + td[0] / Jxp;
-    dx->rate[1] = (Jzz - Jxp) / Jyp * fd * sd - p->Jr * Omr / Jyp * fd + tau[1] / Jyp
-                  - mgc * sin(x->eul[1]) / Jyp + td[1] / Jyp;
-    dx->rate[2] = (p->Jxx - p->Jyy) / Jzz * fd * td_ + tau[2] / Jzz + td[2] / Jzz;
+  if (full) {
+    deriv_full(pl, x, &k, Omr, tau, td, dx);
   } else {
-    /* Jp omegadot = tau + tau_g + tau_d - omega x (Jp omega) - omega x h,
-     * h = [0, 0, -Jr Omr]. */
-    const double w[3] = { x->rate[0], x->rate[1], x->rate[2] };
-    const double Jw[3] = { Jxp * w[0], Jyp * w[1], Jzz * w[2] };
-    const double hz = -p->Jr * Omr;
-    const double wxJw[3] = { w[1] * Jw[2] - w[2] * Jw[1], w[2] * Jw[0] - w[0] * Jw[2], w[0] * Jw[1] - w[1] * Jw[0] };
-    const double wxh[3] = { w[1] * hz, -w[0] * hz, 0.0 };
-    const double tg[3] = { -mgc * sin(x->eul[0]) * cos(x->eul[1]), -mgc * sin(x->eul[1]), 0.0 };
-    const double Jd[3] = { Jxp, Jyp, Jzz };
-    for (int i = 0; i < 3; i++) {
-      dx->rate[i] = (tau[i] + tg[i] + td[i] - wxJw[i] - wxh[i]) / Jd[i];
-    }
-    sitl_kin_euler_rates(x->eul, w, dx->eul);
+    deriv_paper(pl, x, Omr, tau, td, dx);
   }
 
   for (int i = 0; i < SITL_ROTORS; i++) {
     if (p->motor_tau > 0.0) {
-      dx->Omega[i] = (sitl_plant_omega_cmd(p, in->T_cmd[i]) - x->Omega[i]) / p->motor_tau;
+      dx->Omega[i] = (Om_cmd[i] - x->Omega[i]) / p->motor_tau;
     } else {
       dx->Omega[i] = 0.0; /* algebraic: held at Omega_cmd by sitl_plant_tick() */
     }
   }
 }
 
-static void pack(const struct sitl_plant_state *s, double v[NX])
+static void omega_cmds(const struct sitl_plant_params *p, const struct sitl_plant_input *in,
+                       double Om_cmd[SITL_ROTORS])
 {
-  for (int i = 0; i < 3; i++) {
-    v[i] = s->eul[i];
-    v[3 + i] = s->rate[i];
-  }
   for (int i = 0; i < SITL_ROTORS; i++) {
-    v[6 + i] = s->Omega[i];
+    Om_cmd[i] = sitl_plant_omega_cmd(p, in->T_cmd[i]);
   }
 }
 
-static void unpack(const double v[NX], struct sitl_plant_state *s)
+void sitl_plant_deriv(const struct sitl_plant *pl, double t, const struct sitl_plant_state *x,
+                      const struct sitl_plant_input *in, struct sitl_plant_state *dx)
+{
+  double Om_cmd[SITL_ROTORS];
+  omega_cmds(&pl->p, in, Om_cmd);
+  plant_deriv(pl, t, x, in, Om_cmd, dx);
+}
+
+/* y = x + a k over the packed state (the RK4 stages). */
+static void state_axpy(const struct sitl_plant_state *x, double a, const struct sitl_plant_state *k,
+                       struct sitl_plant_state *y)
 {
   for (int i = 0; i < 3; i++) {
-    s->eul[i] = v[i];
-    s->rate[i] = v[3 + i];
+    y->eul[i] = x->eul[i] + a * k->eul[i];
+    y->rate[i] = x->rate[i] + a * k->rate[i];
   }
   for (int i = 0; i < SITL_ROTORS; i++) {
-    s->Omega[i] = v[6 + i];
+    y->Omega[i] = x->Omega[i] + a * k->Omega[i];
   }
 }
 
-static void eval(const struct sitl_plant *pl, double t, const double v[NX],
-                 const struct sitl_plant_input *in, double dv[NX])
+/* x += h / 6 (k1 + 2 k2 + 2 k3 + k4), one element at a time as written. */
+static double rk4_mix(double x, double h6, double k1, double k2, double k3, double k4)
 {
-  struct sitl_plant_state s, ds;
-  unpack(v, &s);
-  sitl_plant_deriv(pl, t, &s, in, &ds);
-  pack(&ds, dv);
+  return x + h6 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+static void state_rk4(struct sitl_plant_state *x, double h, const struct sitl_plant_state k[4])
+{
+  const double h6 = h / 6.0;
+  for (int i = 0; i < 3; i++) {
+    x->eul[i] = rk4_mix(x->eul[i], h6, k[0].eul[i], k[1].eul[i], k[2].eul[i], k[3].eul[i]);
+    x->rate[i] = rk4_mix(x->rate[i], h6, k[0].rate[i], k[1].rate[i], k[2].rate[i], k[3].rate[i]);
+  }
+  for (int i = 0; i < SITL_ROTORS; i++) {
+    x->Omega[i] = rk4_mix(x->Omega[i], h6, k[0].Omega[i], k[1].Omega[i], k[2].Omega[i], k[3].Omega[i]);
+  }
+}
+
+static bool state_finite(const struct sitl_plant_state *x)
+{
+  for (int i = 0; i < 3; i++) {
+    if (!isfinite(x->eul[i]) || !isfinite(x->rate[i])) {
+      return false;
+    }
+  }
+  for (int i = 0; i < SITL_ROTORS; i++) {
+    if (!isfinite(x->Omega[i])) {
+      return false;
+    }
+  }
+  return true;
 }
 
 int sitl_plant_tick(struct sitl_plant *pl, const struct sitl_plant_input *in, double dt, int substeps)
@@ -333,43 +410,31 @@ int sitl_plant_tick(struct sitl_plant *pl, const struct sitl_plant_input *in, do
   if (substeps < 1) {
     substeps = 1;
   }
+  double Om_cmd[SITL_ROTORS];
+  omega_cmds(&pl->p, in, Om_cmd);
   if (!(pl->p.motor_tau > 0.0)) {
     for (int i = 0; i < SITL_ROTORS; i++) {
-      pl->x.Omega[i] = sitl_plant_omega_cmd(&pl->p, in->T_cmd[i]);
+      pl->x.Omega[i] = Om_cmd[i];
     }
   }
   const double h = dt / (double)substeps;
   const double t0 = pl->t;
-  double x[NX], k1[NX], k2[NX], k3[NX], k4[NX], y[NX];
-  pack(&pl->x, x);
+  struct sitl_plant_state x = pl->x, y, k[4];
   for (int s = 0; s < substeps; s++) {
     const double t = t0 + (double)s * h;
     if (in->substep != NULL) {
       in->substep(in->substep_ctx, t, h);
     }
-    eval(pl, t, x, in, k1);
-    for (int i = 0; i < NX; i++) {
-      y[i] = x[i] + 0.5 * h * k1[i];
-    }
-    eval(pl, t + 0.5 * h, y, in, k2);
-    for (int i = 0; i < NX; i++) {
-      y[i] = x[i] + 0.5 * h * k2[i];
-    }
-    eval(pl, t + 0.5 * h, y, in, k3);
-    for (int i = 0; i < NX; i++) {
-      y[i] = x[i] + h * k3[i];
-    }
-    eval(pl, t + h, y, in, k4);
-    for (int i = 0; i < NX; i++) {
-      x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    }
+    plant_deriv(pl, t, &x, in, Om_cmd, &k[0]);
+    state_axpy(&x, 0.5 * h, &k[0], &y);
+    plant_deriv(pl, t + 0.5 * h, &y, in, Om_cmd, &k[1]);
+    state_axpy(&x, 0.5 * h, &k[1], &y);
+    plant_deriv(pl, t + 0.5 * h, &y, in, Om_cmd, &k[2]);
+    state_axpy(&x, h, &k[2], &y);
+    plant_deriv(pl, t + h, &y, in, Om_cmd, &k[3]);
+    state_rk4(&x, h, k);
   }
-  unpack(x, &pl->x);
+  pl->x = x;
   pl->t = t0 + dt;
-  for (int i = 0; i < NX; i++) {
-    if (!isfinite(x[i])) {
-      return -1;
-    }
-  }
-  return 0;
+  return state_finite(&x) ? 0 : -1;
 }

@@ -101,17 +101,32 @@ struct sitl_plant_state {
 struct sitl_plant;
 
 /**
+ * sin and cos of the roll and pitch angles of a state, computed once per
+ * derivative evaluation and shared by the kinematics, gravity and the
+ * aerodynamic disturbance (the same libm calls on the same arguments, so
+ * sharing them changes no bit of the result).
+ */
+struct sitl_kin_trig {
+  double sf, cf; ///< sin(phi), cos(phi)
+  double st, ct; ///< sin(theta), cos(theta)
+};
+
+/** sin/cos of eul[0], eul[1]. */
+void sitl_kin_trig_of(const double eul[3], struct sitl_kin_trig *k);
+
+/**
  * Disturbance-torque callback, evaluated at every RK4 stage.
  * @param ctx    user pointer (sitl_plant_input.dist_ctx)
  * @param t      stage time, s
  * @param pl     the plant (parameters, efficiencies; its state is the tick's start)
  * @param x      the stage state
+ * @param k      sin/cos of x's roll and pitch, or NULL (then compute them from x)
  * @param T      actual rotor thrusts at the stage, N (eff_i kT Omega_i^2)
  * @param tau_d  out: body-axis torque, N m, added to the input's tau_d
  */
 typedef void (*sitl_dist_fn)(void *ctx, double t, const struct sitl_plant *pl,
-                             const struct sitl_plant_state *x, const double T[SITL_ROTORS],
-                             double tau_d[3]);
+                             const struct sitl_plant_state *x, const struct sitl_kin_trig *k,
+                             const double T[SITL_ROTORS], double tau_d[3]);
 
 /**
  * Substep callback: called once at the start of every RK4 substep, before
@@ -151,6 +166,9 @@ struct sitl_plant {
   double eff[SITL_ROTORS];    ///< rotor efficiency factors, >= 0 (1 nominal)
   double Jxp;                 ///< Jx' = Jxx + m c^2 (derived)
   double Jyp;                 ///< Jy' = Jyy + m c^2 (derived)
+  double k_yz_x;              ///< (Jy' - Jzz) / Jx' of Eq. 8 (derived)
+  double k_zx_y;              ///< (Jzz - Jx') / Jy' of Eq. 8 (derived)
+  double k_xy_z;              ///< (Jxx - Jyy) / Jzz of Eq. 8 (derived)
 };
 
 /** CONTROL_SPEC section 2 defaults, model PAPER, motor_tau 0, T_max INFINITY. */
@@ -238,6 +256,9 @@ void sitl_kin_body_rates(const double eul[3], const double eul_rates[3], double 
 
 /** Rotation matrix body -> NED of ZYX Euler angles, row-major R[3][3] (v_ned = R v_body). */
 void sitl_kin_dcm(const double eul[3], double R[3][3]);
+
+/** sitl_kin_dcm() from the roll/pitch sin/cos k and the yaw angle psi. */
+void sitl_kin_dcm_trig(const struct sitl_kin_trig *k, double psi, double R[3][3]);
 
 #ifdef __cplusplus
 }

@@ -200,6 +200,14 @@ static void channel_step(struct sitl_dryden_channel *ch, double h)
   }
 }
 
+/* The turbulence output of the channels' current state. */
+static void wind_output(struct sitl_wind *w)
+{
+  for (int i = 0; i < 3; i++) {
+    w->uvw[i] = (w->ch[i].sigma > 0.0) ? channel_output(&w->ch[i]) : 0.0;
+  }
+}
+
 int sitl_wind_init(struct sitl_wind *w, const struct sitl_wind_config *c, uint64_t seed, char *err, size_t n)
 {
   if (sitl_wind_config_validate(c, err, n) != 0) {
@@ -237,6 +245,7 @@ int sitl_wind_init(struct sitl_wind *w, const struct sitl_wind_config *c, uint64
     channel_init(&w->ch[i], (i == 0) ? 1 : 2, w->sigma[i], w->L[i] / w->V, seed, streams[i]);
   }
   w->t = 0.0;
+  wind_output(w);
   return 0;
 }
 
@@ -249,12 +258,13 @@ void sitl_wind_step(struct sitl_wind *w, double h)
     channel_step(&w->ch[i], h);
   }
   w->t += h;
+  wind_output(w);
 }
 
 void sitl_wind_turbulence(const struct sitl_wind *w, double uvw[3])
 {
   for (int i = 0; i < 3; i++) {
-    uvw[i] = (w->ch[i].sigma > 0.0) ? channel_output(&w->ch[i]) : 0.0;
+    uvw[i] = w->uvw[i];
   }
 }
 

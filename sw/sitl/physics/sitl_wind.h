@@ -104,6 +104,8 @@ struct sitl_wind {
   double e_v[3];                   ///< unit lateral turbulence axis, NED
   struct sitl_dryden_channel ch[3]; ///< u, v, w channels
   double t;                        ///< time of the turbulence state, s
+  double uvw[3];                   ///< turbulence output of the current state, m/s (cached: it is
+                                   ///< read at every RK4 stage and changes only at sitl_wind_step())
 };
 
 /** Defaults: no wind, from 270 deg, turbulence and scale by the MIL rules at 10 m, no gust. */

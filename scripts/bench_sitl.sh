@@ -1,0 +1,86 @@
+#!/bin/sh
+# Copyright (C) 2026 The SMC attitude module authors
+# SPDX-License-Identifier: GPL-2.0-or-later
+#
+# Simulator throughput (make bench-sitl; figures in docs/SCALING.md):
+#  1. smc_mc runs per second: conf/sitl/mc_paper.ini (full plant, 18 m/s wind,
+#     turbulence, gust, sensor noise, plant spreads), 5 s runs, one law
+#     (ntsmc), no report, on J threads;
+#  2. smc_sitl simulated seconds per wall second (x real time), whole process
+#     included (start-up, scenario, run), best of R repeats, no log:
+#       paper      the ideal paper plant (Eq. 8) of tests/sitl/ref_spec_sim.py
+#       full+wind  conf/sitl/paper.ini (full rigid body, wind, gust, aero)
+#  3. the same paper case simulated by the independent double-precision Python
+#     reference tests/sitl/ref_spec_sim.py, in this invocation, and the ratio.
+# The machine may be shared: compare figures of one invocation, or pair runs
+# of two builds (BUILD=a then BUILD=b, back to back).
+#
+# usage: scripts/bench_sitl.sh [BUILD [JOBS [RUNS [REPEAT]]]]
+#   BUILD  build directory holding sw/sitl/smc_mc and smc_sitl (default build)
+#   JOBS   smc_mc threads (default: all cores)
+#   RUNS   smc_mc runs (default 2000)
+#   REPEAT smc_sitl repeats, the best counts (default 5)
+# Environment: PYTHON (default python3).
+set -eu
+cd "$(dirname "$0")/.."
+BUILD=${1:-build}
+JOBS=${2:-$(nproc 2>/dev/null || echo 2)}
+RUNS=${3:-2000}
+REPEAT=${4:-5}
+PY=${PYTHON:-python3}
+MC="$BUILD/sw/sitl/smc_mc"
+SITL="$BUILD/sw/sitl/smc_sitl"
+for b in "$MC" "$SITL"; do
+  [ -x "$b" ] || { echo "bench_sitl: $b not found: build first (make)" >&2; exit 2; }
+done
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT INT TERM
+now() { date +%s.%N; }
+DUR=20 # simulated seconds per smc_sitl run
+
+# 1. Monte Carlo throughput (smc_mc prints its own wall time and runs/s).
+line=$("$MC" --scenario conf/sitl/mc_paper.ini --set run.duration=5 --set mc.laws=ntsmc \
+        --runs "$RUNS" --jobs "$JOBS" --seed 1 --out "$TMP/runs.csv" | head -1)
+rps=$(echo "$line" | sed -n 's/.*: \([0-9.]*\) runs\/s.*/\1/p')
+echo "bench_sitl smc_mc scenario=mc_paper law=ntsmc duration_s=5 runs=$RUNS jobs=$JOBS runs_per_s=$rps"
+
+# 2. smc_sitl, best of REPEAT whole-process runs.
+PAPER_SETS="--set plant.model=paper --set plant.motor_tau=0 --set plant.T_max=inf --set wind.speed=0 \
+  --set wind.gust_amp=0 --set ctrl.mixer=testbed --set run.law=ntsmc --set run.duration=$DUR"
+best_xrt() {
+  best=""
+  r=0
+  while [ "$r" -lt "$REPEAT" ]; do
+    t0=$(now)
+    # shellcheck disable=SC2068
+    "$SITL" $@ --summary "$TMP/s.json" >/dev/null
+    t1=$(now)
+    x=$(echo "$t0 $t1 $DUR" | awk '{ printf "%.1f", $3 / ($2 - $1) }')
+    best=$(echo "$best $x" | awk '{ print ($1 == "" || $2 > $1) ? $2 : $1 }')
+    r=$((r + 1))
+  done
+  echo "$best"
+}
+# shellcheck disable=SC2086
+xp=$(best_xrt --scenario conf/sitl/ideal.ini $PAPER_SETS)
+xf=$(best_xrt --scenario conf/sitl/paper.ini --set run.duration=$DUR)
+echo "bench_sitl smc_sitl preset=paper sim_s=$DUR x_real_time=$xp"
+echo "bench_sitl smc_sitl preset=full+wind sim_s=$DUR x_real_time=$xf"
+
+# 3. The Python reference on the same paper case (simulation only, no I/O).
+xpy=$("$PY" - "$DUR" <<'EOF'
+import sys, time
+sys.path.insert(0, "tests/sitl")
+import ref_spec_sim as r
+cfg = dict(r.DEFAULTS)
+cfg.update(r.FIXED)
+cfg["run.duration"] = sys.argv[1]
+t0 = time.perf_counter()
+rows, diverged = r.simulate(cfg)
+wall = time.perf_counter() - t0
+print("%.2f" % (float(sys.argv[1]) / wall))
+EOF
+)
+ratio=$(echo "$xp $xpy" | awk '{ printf "%.0f", $1 / $2 }')
+echo "bench_sitl python_ref preset=paper sim_s=$DUR x_real_time=$xpy"
+echo "bench_sitl ratio smc_sitl/python_ref paper=$ratio"
