@@ -129,6 +129,32 @@ struct acc {
   uint64_t n;
 };
 
+/** One run being flown: its configuration, controller, world and state. */
+struct run {
+  struct sitl_scenario sc;           ///< resolved copy of the scenario
+  const struct sitl_controller_ops *ops;
+  void *ctrl;
+  struct sitl_physics *w;
+  struct smc_mixer_config mcfg;
+  float thrust;
+  long long n_missed0;               ///< first missed tick, -1 = none
+  struct smc_mixer_output mix;       ///< held across ticks (missed ticks)
+  struct sitl_ctrl_out co;           ///< held across ticks (missed ticks)
+  float omr_est;                     ///< mixer Omr of the previous tick
+  struct acc a;
+  uint32_t missed_ticks;
+};
+
+/** What one tick computed (the log row and the metrics read it). */
+struct tick {
+  double t;
+  bool missed;
+  float omr_in;
+  struct sitl_truth tr;
+  struct sitl_measurement meas;
+  double xd[3], xdd[3], xddd[3];
+};
+
 static bool is_step(const struct sitl_ref *r)
 {
   return r->kind == SITL_REF_STEP && r->amp_deg != 0.0;
@@ -142,10 +168,366 @@ static void write_header(FILE *log)
   fputc('\n', log);
 }
 
-static void cfg_error(char *err, size_t errlen, const char *msg)
+static int cfg_error(char *err, size_t errlen, const char *msg)
 {
   if (err != NULL && errlen > 0) {
     snprintf(err, errlen, "%s", msg);
+  }
+  return SITL_RUN_CONFIG;
+}
+
+static void run_free(struct run *r)
+{
+  if (r->ctrl != NULL) {
+    r->ops->destroy(r->ctrl);
+  }
+  free(r->w);
+  r->ctrl = NULL;
+  r->w = NULL;
+}
+
+/* The physics configuration of the scenario (validated by the caller). */
+static void physics_config(const struct sitl_scenario *sc, struct sitl_physics_config *pc)
+{
+  sitl_physics_config_default(pc);
+  pc->plant = sc->plant;
+  pc->wind = sc->wind;
+  pc->aero = sc->aero;
+  pc->sensors = sc->sensors;
+  pc->faults = sc->fault;
+  pc->seed = sc->run.seed;
+  pc->dt = SITL_DT;
+  pc->substeps = sc->run.substeps;
+}
+
+/**
+ * Everything before the first tick: resolve and check the scenario,
+ * validate the mixer and the physics, create the controller, initialise
+ * the world. @return SITL_RUN_OK or SITL_RUN_CONFIG (err filled, r freed).
+ */
+static int run_setup(struct run *r, const struct sitl_scenario *sc_in, char *err, size_t errlen)
+{
+  struct sitl_physics_config pc;
+  char msg[400];
+  memset(r, 0, sizeof *r);
+  r->sc = *sc_in;
+  sitl_scenario_resolve(&r->sc);
+  if (sitl_scenario_check(&r->sc, msg, sizeof msg) != 0) {
+    return cfg_error(err, errlen, msg);
+  }
+  r->ops = sitl_controller_find(r->sc.run.law);
+  sitl_scenario_mixer_config(&r->sc, &r->mcfg);
+  const enum smc_err me = smc_mixer_config_validate(&r->mcfg);
+  if (me != SMC_OK) {
+    snprintf(msg, sizeof msg, "ctrl.T_min/ctrl.T_max/ctrl.thrust: mixer refused: %s", smc_err_str(me));
+    return cfg_error(err, errlen, msg);
+  }
+  r->thrust = (float)r->sc.ctrl.thrust;
+  physics_config(&r->sc, &pc);
+  if (sitl_physics_config_validate(&pc, msg, sizeof msg) != 0) {
+    return cfg_error(err, errlen, msg);
+  }
+  r->ctrl = r->ops->create(&r->sc, msg, sizeof msg);
+  if (r->ctrl == NULL) {
+    return cfg_error(err, errlen, msg);
+  }
+  r->w = calloc(1, sizeof *r->w);
+  if (r->w == NULL) {
+    run_free(r);
+    return cfg_error(err, errlen, "out of memory");
+  }
+  const struct sitl_init_cfg *in = &r->sc.init;
+  const double eul0[3] = { in->phi * D2R, in->theta * D2R, in->psi * D2R };
+  const double rates0[3] = { in->phidot * D2R, in->thetadot * D2R, in->psidot * D2R };
+  if (sitl_physics_init(r->w, &pc, eul0, rates0, msg, sizeof msg) != 0) {
+    run_free(r);
+    return cfg_error(err, errlen, msg);
+  }
+  r->n_missed0 = (r->sc.loop_fault.missed_ticks > 0) ? sitl_time_to_tick(r->sc.loop_fault.missed_t, SITL_DT) : -1;
+  for (int i = 0; i < 3; i++) {
+    r->a.last_out[i] = NAN;
+    r->a.over[i] = 0.0;
+  }
+  return SITL_RUN_OK;
+}
+
+int sitl_run_check(const struct sitl_scenario *sc, char *err, size_t errlen)
+{
+  struct run *r = malloc(sizeof *r);
+  if (r == NULL) {
+    return cfg_error(err, errlen, "out of memory");
+  }
+  const int rc = run_setup(r, sc, err, errlen);
+  run_free(r);
+  free(r);
+  return rc;
+}
+
+/* Steps 2-3 of a tick: sensors, setpoints, controller and mixer (or the
+ * held command of a missed tick); at tick 0 the rotors start at the first
+ * command. */
+static void tick_control(struct run *r, long long n, struct tick *k)
+{
+  k->t = (double)n * SITL_DT;
+  k->missed = (r->n_missed0 >= 0 && n >= r->n_missed0 &&
+               n < r->n_missed0 + (long long)r->sc.loop_fault.missed_ticks);
+  k->omr_in = r->omr_est;
+  sitl_physics_measure(r->w, &k->meas);
+  for (int i = 0; i < 3; i++) {
+    sitl_ref_eval(&r->sc.ref[i], k->t, &k->xd[i], &k->xdd[i], &k->xddd[i]);
+  }
+  if (!k->missed) {
+    struct smc_input in;
+    for (int i = 0; i < 3; i++) {
+      in.att[i] = (float)k->meas.eul[i];
+      in.rates[i] = (float)k->meas.pqr[i];
+      in.sp[i] = (float)k->xd[i];
+      in.sp_dot[i] = (float)k->xdd[i];
+      in.sp_ddot[i] = (float)k->xddd[i];
+    }
+    in.omr = k->omr_in;
+    r->ops->step(r->ctrl, &in, &r->co);
+    smc_mixer_run(&r->mcfg, r->thrust, r->co.u, r->co.safe != 0, &r->mix);
+  } else {
+    r->missed_ticks++;
+  }
+  if (n == 0) {
+    /* The rig's rotors are spinning at the first command when the run
+     * starts, not at rest (a lagged rotor from rest would be a start-up
+     * transient of the rig, not of the controller). Row 0 then shows
+     * those rotors and the disturbance torque that goes with them. */
+    double T0[SITL_ROTORS];
+    for (int i = 0; i < SITL_ROTORS; i++) {
+      T0[i] = r->mix.T[i];
+    }
+    sitl_physics_set_rotors(r->w, T0);
+    sitl_physics_truth(r->w, &k->tr);
+  }
+}
+
+/* Whether a rotor was limited at this tick (docs/SITL.md "saturation"). */
+static bool tick_saturated(const struct run *r)
+{
+  const struct smc_mixer_output *mix = &r->mix;
+  bool sat = (mix->flags & (SMC_MIX_COLLECTIVE_MOVED | SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED)) != 0;
+  for (int i = 0; i < SITL_ROTORS; i++) {
+    const double Tr = mix->T[i];
+    if (isfinite(r->mcfg.T_max) && Tr >= (double)r->mcfg.T_max * (1.0 - 1e-6)) {
+      sat = true;
+    }
+    if (r->mcfg.mode == SMC_MIXER_FLIGHT && Tr <= (double)r->mcfg.T_min * (1.0 + 1e-6)) {
+      sat = true;
+    }
+    if (Tr > r->sc.plant.T_max) {
+      sat = true; /* the plant clips what the mixer asked */
+    }
+  }
+  return sat;
+}
+
+/* Error metrics of one axis at this tick. */
+static void tick_axis_metrics(struct run *r, const struct tick *k, int i, long long n)
+{
+  struct acc *a = &r->a;
+  const struct sitl_ref *ref = &r->sc.ref[i];
+  double e = k->tr.eul[i] - k->xd[i];
+  const double u = r->co.u[i];
+  if (i == 2) {
+    e = wrap_pi(e);
+  }
+  a->sum_e2[i] += e * e;
+  a->dist_sum[i] += k->tr.tau_d[i];
+  if (fabs(k->tr.tau_d[i]) > a->dist_max[i]) {
+    a->dist_max[i] = fabs(k->tr.tau_d[i]);
+  }
+  if (k->t >= 1.0 - 1e-9) {
+    if (fabs(e) > a->max_e_1s[i]) {
+      a->max_e_1s[i] = fabs(e);
+    }
+    a->has_1s = true;
+  }
+  if (is_step(ref) && k->t >= ref->param - 1e-12) {
+    const double A = fabs(ref->amp_deg) * D2R;
+    const double s = (ref->amp_deg > 0.0) ? 1.0 : -1.0;
+    a->out_at_end[i] = fabs(e) > 0.02 * A;
+    if (a->out_at_end[i]) {
+      a->last_out[i] = k->t;
+    }
+    if (s * e > a->over[i]) {
+      a->over[i] = s * e;
+    }
+  }
+  a->effort += u * u * SITL_DT;
+  if (n > 0) {
+    a->tv += fabs((double)r->co.u[i] - (double)a->u_prev[i]);
+  }
+  a->u_prev[i] = r->co.u[i];
+}
+
+/* The running metrics of this row. */
+static void tick_metrics(struct run *r, const struct tick *k, long long n)
+{
+  struct acc *a = &r->a;
+  const bool bad = (r->co.status & (SMC_STATUS_BAD_STATE | SMC_STATUS_BAD_SETPOINT | SMC_STATUS_NUMERIC)) != 0;
+  if (tick_saturated(r)) {
+    a->sat_ticks += 1.0;
+  }
+  if (bad && !a->bad_prev && !k->missed) {
+    a->bad_events++;
+  }
+  if (!k->missed) {
+    a->bad_prev = bad;
+  }
+  for (int i = 0; i < 3; i++) {
+    tick_axis_metrics(r, k, i, n);
+  }
+  a->n++;
+}
+
+static void put_vec(FILE *log, const double *v, int n)
+{
+  for (int i = 0; i < n; i++) {
+    put_num(log, v[i]);
+  }
+}
+
+static void put_vecf(FILE *log, const float *v, int n)
+{
+  for (int i = 0; i < n; i++) {
+    put_num(log, v[i]);
+  }
+}
+
+/* Row n of the log (SITL_INTERFACE.md columns, then docs/SITL.md's). */
+static void tick_log(FILE *log, const struct run *r, const struct tick *k)
+{
+  const struct sitl_truth *tr = &k->tr;
+  fprintf(log, "%.9g", k->t);
+  put_vec(log, tr->eul, 3);
+  put_vec(log, tr->eul_rates, 3);
+  put_vec(log, k->xd, 3);
+  put_num(log, r->mix.u[0]);
+  put_vecf(log, r->co.u, 3);
+  put_vecf(log, r->mix.T, SITL_ROTORS);
+  put_vecf(log, r->co.sigma, 3);
+  put_vecf(log, r->co.f, 3);
+  put_vec(log, tr->pqr, 3);
+  fprintf(log, ",%u,%u,%u,%d", (unsigned)r->co.status, (unsigned)r->co.bad_input_count, (unsigned)r->mix.flags,
+          k->missed ? 1 : 0);
+  put_num(log, k->omr_in);
+  put_num(log, tr->Omr);
+  put_vec(log, k->meas.eul, 3);
+  put_vec(log, k->meas.pqr, 3);
+  fprintf(log, ",%u", k->meas.flags);
+  put_vec(log, tr->v_air_ned, 3);
+  put_vec(log, tr->tau_d, 3);
+  put_vec(log, tr->T, SITL_ROTORS);
+  fputc('\n', log);
+}
+
+/* Step 4 of a tick: the plant over [t, t + dt). Torques for the ideal case
+ * are exactly the controller's, unless the mixer had to give some up (then
+ * what the rotors really give). @return sitl_physics_step()'s code. */
+static int tick_plant(struct run *r)
+{
+  double T_cmd[SITL_ROTORS], u_plant[3];
+  for (int i = 0; i < SITL_ROTORS; i++) {
+    T_cmd[i] = (double)r->mix.T[i];
+  }
+  const bool reduced = (r->mix.flags & (SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED | SMC_MIX_SAFE |
+                                        SMC_MIX_BAD_INPUT)) != 0;
+  for (int i = 0; i < 3; i++) {
+    u_plant[i] = reduced ? (double)r->mix.u[i + 1] : (double)r->co.u[i];
+  }
+  return sitl_physics_step(r->w, T_cmd, u_plant);
+}
+
+/* The tick loop. *n_out = ticks done; @return the divergence reason or NULL. */
+static const char *run_loop(struct run *r, FILE *log, long long *n_out)
+{
+  const long long n_ticks = llround(r->sc.run.duration / SITL_DT);
+  const char *why = NULL;
+  long long n;
+  for (n = 0; n < n_ticks; n++) {
+    struct tick k;
+    sitl_physics_truth(r->w, &k.tr);
+    why = diverged_why(&k.tr);
+    if (why != NULL) {
+      break;
+    }
+    tick_control(r, n, &k);
+    tick_metrics(r, &k, n);
+    const int prc = tick_plant(r);
+    if (log != NULL) {
+      tick_log(log, r, &k);
+    }
+    r->omr_est = r->mix.omr;
+    if (prc != 0) {
+      why = "non-finite state";
+      n++;
+      break;
+    }
+  }
+  if (why == NULL) {
+    struct sitl_truth tr;
+    sitl_physics_truth(r->w, &tr);
+    why = diverged_why(&tr);
+  }
+  *n_out = n;
+  return why;
+}
+
+/* Step metrics of one axis at the end of the run. */
+static void axis_step_metrics(const struct run *r, int i, int rc, struct sitl_axis_metrics *x)
+{
+  const struct acc *a = &r->a;
+  const struct sitl_ref *ref = &r->sc.ref[i];
+  if (is_step(ref) && a->n > 0 && (double)(a->n - 1) * SITL_DT >= ref->param - 1e-12) {
+    const double A = fabs(ref->amp_deg);
+    x->step_deg = A;
+    if (a->out_at_end[i] || rc != SITL_RUN_OK) {
+      x->settling_time_s = NAN; /* never settled within the run */
+    } else if (isnan(a->last_out[i])) {
+      x->settling_time_s = 0.0;
+    } else {
+      x->settling_time_s = a->last_out[i] + SITL_DT - ref->param;
+    }
+    x->overshoot_pct = a->over[i] * R2D / A * 100.0;
+  } else {
+    x->step_deg = NAN;
+    x->settling_time_s = NAN;
+    x->overshoot_pct = NAN;
+  }
+}
+
+/* The summary metrics from the running sums. */
+static void run_metrics(const struct run *r, int rc, const char *why, long long n, struct sitl_metrics *m)
+{
+  const struct acc *a = &r->a;
+  memset(m, 0, sizeof *m);
+  for (int i = 0; i < 3; i++) {
+    struct sitl_axis_metrics *x = &m->axis[i];
+    x->rms_err_deg = (a->n > 0) ? sqrt(a->sum_e2[i] / (double)a->n) * R2D : (double)NAN;
+    x->max_err_after_1s_deg = a->has_1s ? a->max_e_1s[i] * R2D : (double)NAN;
+    x->dist_mean_Nm = (a->n > 0) ? a->dist_sum[i] / (double)a->n : 0.0;
+    x->dist_max_abs_Nm = a->dist_max[i];
+    axis_step_metrics(r, i, rc, x);
+  }
+  m->control_effort = a->effort;
+  m->t_end = (double)a->n * SITL_DT;
+  m->chattering = (m->t_end > 0.0) ? a->tv / m->t_end : 0.0;
+  m->saturation_time_s = a->sat_ticks * SITL_DT;
+  m->bad_input_events = a->bad_events;
+  m->bad_input_ticks = r->co.bad_input_count;
+  m->missed_ticks = r->missed_ticks;
+  m->diverged = (rc == SITL_RUN_DIVERGED);
+  m->duration = r->sc.run.duration;
+  m->ticks = a->n;
+  m->seed = r->sc.run.seed;
+  snprintf(m->law, sizeof m->law, "%s", r->sc.run.law);
+  snprintf(m->plant, sizeof m->plant, "%s", r->sc.plant.model == SITL_PLANT_FULL ? "full" : "paper");
+  if (why != NULL) {
+    snprintf(m->reason, sizeof m->reason, "%s at t = %.3f s", why, (double)n * SITL_DT);
   }
 }
 
@@ -157,332 +539,29 @@ int sitl_run(const struct sitl_scenario *sc, FILE *log, struct sitl_metrics *out
 int sitl_run_ex(const struct sitl_scenario *sc_in, FILE *log, struct sitl_metrics *out,
                 char *err, size_t errlen)
 {
-  struct sitl_scenario sc = *sc_in;
-  const struct sitl_controller_ops *ops;
-  struct sitl_physics_config pc;
-  struct sitl_physics *w = NULL;
-  struct smc_mixer_config mcfg;
-  struct smc_mixer_output mix;
-  struct sitl_ctrl_out co;
-  struct acc a;
-  struct sitl_metrics m;
-  char msg[400];
-  void *ctrl = NULL;
-  double eul0[3], rates0[3];
-  long long n_ticks, n_missed0 = -1;
-  float omr_est = 0.0f;
-  float thrust;
-  enum smc_err me;
-  int rc = SITL_RUN_OK;
-  const char *why = NULL;
-  long long n;
-
-  memset(&m, 0, sizeof m);
-  memset(&a, 0, sizeof a);
-  memset(&co, 0, sizeof co);
-  memset(&mix, 0, sizeof mix);
-
-  sitl_scenario_resolve(&sc);
-  if (sitl_scenario_check(&sc, msg, sizeof msg) != 0) {
-    cfg_error(err, errlen, msg);
+  struct run *r = malloc(sizeof *r);
+  if (r == NULL) {
+    return cfg_error(err, errlen, "out of memory");
+  }
+  if (run_setup(r, sc_in, err, errlen) != SITL_RUN_OK) {
+    free(r);
     return SITL_RUN_CONFIG;
-  }
-  ops = sitl_controller_find(sc.run.law);
-  sitl_scenario_mixer_config(&sc, &mcfg);
-  me = smc_mixer_config_validate(&mcfg);
-  if (me != SMC_OK) {
-    snprintf(msg, sizeof msg, "ctrl.T_min/ctrl.T_max/ctrl.thrust: mixer refused: %s", smc_err_str(me));
-    cfg_error(err, errlen, msg);
-    return SITL_RUN_CONFIG;
-  }
-  thrust = (float)sc.ctrl.thrust;
-
-  sitl_physics_config_default(&pc);
-  pc.plant = sc.plant;
-  pc.wind = sc.wind;
-  pc.aero = sc.aero;
-  pc.sensors = sc.sensors;
-  pc.faults = sc.fault;
-  pc.seed = sc.run.seed;
-  pc.dt = SITL_DT;
-  pc.substeps = sc.run.substeps;
-  if (sitl_physics_config_validate(&pc, msg, sizeof msg) != 0) {
-    cfg_error(err, errlen, msg);
-    return SITL_RUN_CONFIG;
-  }
-
-  ctrl = ops->create(&sc, msg, sizeof msg);
-  if (ctrl == NULL) {
-    cfg_error(err, errlen, msg);
-    return SITL_RUN_CONFIG;
-  }
-  w = calloc(1, sizeof *w);
-  if (w == NULL) {
-    ops->destroy(ctrl);
-    cfg_error(err, errlen, "out of memory");
-    return SITL_RUN_CONFIG;
-  }
-  eul0[0] = sc.init.phi * D2R;
-  eul0[1] = sc.init.theta * D2R;
-  eul0[2] = sc.init.psi * D2R;
-  rates0[0] = sc.init.phidot * D2R;
-  rates0[1] = sc.init.thetadot * D2R;
-  rates0[2] = sc.init.psidot * D2R;
-  if (sitl_physics_init(w, &pc, eul0, rates0, msg, sizeof msg) != 0) {
-    ops->destroy(ctrl);
-    free(w);
-    cfg_error(err, errlen, msg);
-    return SITL_RUN_CONFIG;
-  }
-
-  n_ticks = llround(sc.run.duration / SITL_DT);
-  if (sc.loop_fault.missed_ticks > 0) {
-    n_missed0 = sitl_time_to_tick(sc.loop_fault.missed_t, SITL_DT);
-  }
-  for (int i = 0; i < 3; i++) {
-    a.last_out[i] = NAN;
-    a.over[i] = 0.0;
   }
   if (log != NULL) {
     write_header(log);
   }
-  ops->enter(ctrl);
-
-  for (n = 0; n < n_ticks; n++) {
-    struct sitl_truth tr;
-    struct sitl_measurement meas;
-    struct smc_input in;
-    double xd[3], xdd[3], xddd[3];
-    double T_cmd[SITL_ROTORS], u_plant[3];
-    double t = (double)n * SITL_DT;
-    bool missed = (n_missed0 >= 0 && n >= n_missed0 && n < n_missed0 + (long long)sc.loop_fault.missed_ticks);
-    float omr_in = omr_est;
-    int prc;
-
-    sitl_physics_truth(w, &tr);
-    why = diverged_why(&tr);
-    if (why != NULL) {
-      rc = SITL_RUN_DIVERGED;
-      break;
-    }
-    sitl_physics_measure(w, &meas);
-    for (int i = 0; i < 3; i++) {
-      sitl_ref_eval(&sc.ref[i], t, &xd[i], &xdd[i], &xddd[i]);
-    }
-    if (!missed) {
-      for (int i = 0; i < 3; i++) {
-        in.att[i] = (float)meas.eul[i];
-        in.rates[i] = (float)meas.pqr[i];
-        in.sp[i] = (float)xd[i];
-        in.sp_dot[i] = (float)xdd[i];
-        in.sp_ddot[i] = (float)xddd[i];
-      }
-      in.omr = omr_in;
-      ops->step(ctrl, &in, &co);
-      smc_mixer_run(&mcfg, thrust, co.u, co.safe != 0, &mix);
-    } else {
-      m.missed_ticks++;
-    }
-    if (n == 0) {
-      /* The rig's rotors are spinning at the first command when the run
-       * starts, not at rest (a lagged rotor from rest would be a start-up
-       * transient of the rig, not of the controller). Row 0 then shows
-       * those rotors and the disturbance torque that goes with them. */
-      double T0[SITL_ROTORS];
-      for (int r = 0; r < SITL_ROTORS; r++) {
-        T0[r] = mix.T[r];
-      }
-      sitl_physics_set_rotors(w, T0);
-      sitl_physics_truth(w, &tr);
-    }
-    for (int r = 0; r < SITL_ROTORS; r++) {
-      T_cmd[r] = (double)mix.T[r];
-    }
-    /* Torques for the ideal case: exactly the controller's, unless the mixer
-     * had to give some up (then what the rotors really give). */
-    for (int i = 0; i < 3; i++) {
-      bool reduced = (mix.flags & (SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED | SMC_MIX_SAFE |
-                                   SMC_MIX_BAD_INPUT)) != 0;
-      u_plant[i] = reduced ? (double)mix.u[i + 1] : (double)co.u[i];
-    }
-
-    /* Metrics of this row. */
-    {
-      bool sat = (mix.flags & (SMC_MIX_COLLECTIVE_MOVED | SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED)) != 0;
-      bool bad = (co.status & (SMC_STATUS_BAD_STATE | SMC_STATUS_BAD_SETPOINT | SMC_STATUS_NUMERIC)) != 0;
-      for (int r = 0; r < SITL_ROTORS; r++) {
-        double Tr = mix.T[r];
-        if (isfinite(mcfg.T_max) && Tr >= (double)mcfg.T_max * (1.0 - 1e-6)) {
-          sat = true;
-        }
-        if (mcfg.mode == SMC_MIXER_FLIGHT && Tr <= (double)mcfg.T_min * (1.0 + 1e-6)) {
-          sat = true;
-        }
-        if (Tr > sc.plant.T_max) {
-          sat = true; /* the plant clips what the mixer asked */
-        }
-      }
-      if (sat) {
-        a.sat_ticks += 1.0;
-      }
-      if (bad && !a.bad_prev && !missed) {
-        a.bad_events++;
-      }
-      if (!missed) {
-        a.bad_prev = bad;
-      }
-      for (int i = 0; i < 3; i++) {
-        double e = tr.eul[i] - xd[i];
-        double u = co.u[i];
-        if (i == 2) {
-          e = wrap_pi(e);
-        }
-        a.sum_e2[i] += e * e;
-        a.dist_sum[i] += tr.tau_d[i];
-        if (fabs(tr.tau_d[i]) > a.dist_max[i]) {
-          a.dist_max[i] = fabs(tr.tau_d[i]);
-        }
-        if (t >= 1.0 - 1e-9) {
-          if (fabs(e) > a.max_e_1s[i]) {
-            a.max_e_1s[i] = fabs(e);
-          }
-          a.has_1s = true;
-        }
-        if (is_step(&sc.ref[i]) && t >= sc.ref[i].param - 1e-12) {
-          double A = fabs(sc.ref[i].amp_deg) * D2R;
-          double s = (sc.ref[i].amp_deg > 0.0) ? 1.0 : -1.0;
-          a.out_at_end[i] = fabs(e) > 0.02 * A;
-          if (a.out_at_end[i]) {
-            a.last_out[i] = t;
-          }
-          if (s * e > a.over[i]) {
-            a.over[i] = s * e;
-          }
-        }
-        a.effort += u * u * SITL_DT;
-        if (n > 0) {
-          a.tv += fabs((double)co.u[i] - (double)a.u_prev[i]);
-        }
-        a.u_prev[i] = co.u[i];
-      }
-      a.n++;
-    }
-
-    prc = sitl_physics_step(w, T_cmd, u_plant);
-
-    if (log != NULL) {
-      fprintf(log, "%.9g", t);
-      for (int i = 0; i < 3; i++) {
-        put_num(log, tr.eul[i]);
-      }
-      for (int i = 0; i < 3; i++) {
-        put_num(log, tr.eul_rates[i]);
-      }
-      for (int i = 0; i < 3; i++) {
-        put_num(log, xd[i]);
-      }
-      put_num(log, mix.u[0]);
-      for (int i = 0; i < 3; i++) {
-        put_num(log, co.u[i]);
-      }
-      for (int r = 0; r < SITL_ROTORS; r++) {
-        put_num(log, mix.T[r]);
-      }
-      for (int i = 0; i < 3; i++) {
-        put_num(log, co.sigma[i]);
-      }
-      for (int i = 0; i < 3; i++) {
-        put_num(log, co.f[i]);
-      }
-      for (int i = 0; i < 3; i++) {
-        put_num(log, tr.pqr[i]);
-      }
-      fprintf(log, ",%u,%u,%u,%d", (unsigned)co.status, (unsigned)co.bad_input_count, (unsigned)mix.flags,
-              missed ? 1 : 0);
-      put_num(log, omr_in);
-      put_num(log, tr.Omr);
-      for (int i = 0; i < 3; i++) {
-        put_num(log, meas.eul[i]);
-      }
-      for (int i = 0; i < 3; i++) {
-        put_num(log, meas.pqr[i]);
-      }
-      fprintf(log, ",%u", meas.flags);
-      for (int i = 0; i < 3; i++) {
-        put_num(log, tr.v_air_ned[i]);
-      }
-      for (int i = 0; i < 3; i++) {
-        put_num(log, tr.tau_d[i]);
-      }
-      for (int r = 0; r < SITL_ROTORS; r++) {
-        put_num(log, tr.T[r]);
-      }
-      fputc('\n', log);
-    }
-    omr_est = mix.omr;
-    if (prc != 0) {
-      why = "non-finite state";
-      rc = SITL_RUN_DIVERGED;
-      n++;
-      break;
-    }
-  }
-  if (rc == SITL_RUN_OK) {
-    struct sitl_truth tr;
-    sitl_physics_truth(w, &tr);
-    why = diverged_why(&tr);
-    if (why != NULL) {
-      rc = SITL_RUN_DIVERGED;
-    }
-  }
+  r->ops->enter(r->ctrl);
+  long long n = 0;
+  const char *why = run_loop(r, log, &n);
+  const int rc = (why != NULL) ? SITL_RUN_DIVERGED : SITL_RUN_OK;
   if (log != NULL) {
     fflush(log);
   }
-
-  /* Metrics. */
-  for (int i = 0; i < 3; i++) {
-    struct sitl_axis_metrics *x = &m.axis[i];
-    x->rms_err_deg = (a.n > 0) ? sqrt(a.sum_e2[i] / (double)a.n) * R2D : (double)NAN;
-    x->max_err_after_1s_deg = a.has_1s ? a.max_e_1s[i] * R2D : (double)NAN;
-    x->dist_mean_Nm = (a.n > 0) ? a.dist_sum[i] / (double)a.n : 0.0;
-    x->dist_max_abs_Nm = a.dist_max[i];
-    if (is_step(&sc.ref[i]) && a.n > 0 && (double)(a.n - 1) * SITL_DT >= sc.ref[i].param - 1e-12) {
-      double A = fabs(sc.ref[i].amp_deg);
-      x->step_deg = A;
-      if (a.out_at_end[i] || rc != SITL_RUN_OK) {
-        x->settling_time_s = NAN; /* never settled within the run */
-      } else if (isnan(a.last_out[i])) {
-        x->settling_time_s = 0.0;
-      } else {
-        x->settling_time_s = a.last_out[i] + SITL_DT - sc.ref[i].param;
-      }
-      x->overshoot_pct = a.over[i] * R2D / A * 100.0;
-    } else {
-      x->step_deg = NAN;
-      x->settling_time_s = NAN;
-      x->overshoot_pct = NAN;
-    }
-  }
-  m.control_effort = a.effort;
-  m.t_end = (double)a.n * SITL_DT;
-  m.chattering = (m.t_end > 0.0) ? a.tv / m.t_end : 0.0;
-  m.saturation_time_s = a.sat_ticks * SITL_DT;
-  m.bad_input_events = a.bad_events;
-  m.bad_input_ticks = co.bad_input_count;
-  m.diverged = (rc == SITL_RUN_DIVERGED);
-  m.duration = sc.run.duration;
-  m.ticks = a.n;
-  m.seed = sc.run.seed;
-  snprintf(m.law, sizeof m.law, "%s", sc.run.law);
-  snprintf(m.plant, sizeof m.plant, "%s", sc.plant.model == SITL_PLANT_FULL ? "full" : "paper");
-  if (why != NULL) {
-    snprintf(m.reason, sizeof m.reason, "%s at t = %.3f s", why, (double)n * SITL_DT);
-  }
   if (out != NULL) {
-    *out = m;
+    run_metrics(r, rc, why, n, out);
   }
-  ops->destroy(ctrl);
-  free(w);
+  run_free(r);
+  free(r);
   return rc;
 }
 

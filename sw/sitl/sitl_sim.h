@@ -85,6 +85,13 @@ struct sitl_metrics {
 int sitl_run_ex(const struct sitl_scenario *sc, FILE *log, struct sitl_metrics *out,
                 char *err, size_t errlen);
 
+/**
+ * Everything sitl_run_ex() checks before its first tick (scenario, mixer,
+ * physics, controller creation), without flying: SITL_RUN_OK, or
+ * SITL_RUN_CONFIG with the same reason in err as sitl_run_ex() would give.
+ */
+int sitl_run_check(const struct sitl_scenario *sc, char *err, size_t errlen);
+
 /** sitl_run_ex without an error buffer (the reason goes nowhere). */
 int sitl_run(const struct sitl_scenario *sc, FILE *log, struct sitl_metrics *out);
 
