@@ -1,0 +1,157 @@
+/*
+ * Copyright (C) 2026 The SMC attitude module authors
+ *
+ * This file is part of paparazzi.
+ *
+ * paparazzi is free software; you can redistribute it and/or modify
+ * it under the terms of the GNU General Public License as published by
+ * the Free Software Foundation; either version 2, or (at your option)
+ * any later version.
+ *
+ * paparazzi is distributed in the hope that it will be useful,
+ * but WITHOUT ANY WARRANTY; without even the implied warranty of
+ * MERCHANTABILITY or FITNESS FOR A PARTICULAR PURPOSE.  See the
+ * GNU General Public License for more details.
+ *
+ * You should have received a copy of the GNU General Public License
+ * along with paparazzi; see the file COPYING.  If not, see
+ * <http://www.gnu.org/licenses/>.
+ */
+
+/**
+ * @file sw/sitl/mc/mc.h
+ * @brief smc_mc internals: the campaign, its options and the modules that
+ *        share them (draws, CSV rows, output files, the worker pool, merge).
+ *
+ * A campaign is nlaws x runs jobs; job j is law j / count, run first + j %
+ * count, where [first, first + count) is the shard's slice of the run
+ * indices (all of them without --shard). Rows are written in job order
+ * (law-major), which is the order of the single-process file, so shards
+ * merged law by law give the same bytes.
+ */
+
+#ifndef MC_H
+#define MC_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+#include "sitl_controller.h"
+#include "sitl_scenario.h"
+#include "sitl_sim.h"
+
+#define MC_MAX_LAWS 16
+#define MC_MAX_SETS 256
+#define MC_MAX_RUNS 10000000L /* per law; memory does not grow with it (rows are streamed) */
+#define MC_MAX_PARTS 1000
+#define MC_ERR_LEN 1024
+#define MC_PATH_LEN 4096
+#define MC_ROW_LEN 1024
+
+/** Exit codes (docs/ROBUSTNESS.md "Exit status"). */
+#define MC_EXIT_OK 0
+#define MC_EXIT_IO 1      ///< an output could not be written
+#define MC_EXIT_INPUT 2   ///< bad usage, scenario, configuration or input file
+#define MC_EXIT_SIGNAL 130 ///< stopped by SIGINT/SIGTERM (finished rows kept)
+
+/** The command line. */
+struct mc_opts {
+  const char *scenario, *out, *report;
+  const char *sets[MC_MAX_SETS];
+  int nsets;
+  long runs;           ///< runs per law, -1 = not given
+  long jobs;           ///< threads, 0 = all cores
+  uint64_t seed;
+  int shard_k, shard_n; ///< --shard K/N (1 <= K <= N), 1/1 without
+  int resume;          ///< --resume
+  int merge;           ///< --merge
+  const char *parts[MC_MAX_PARTS]; ///< --merge inputs
+  int nparts;
+};
+
+/** A resolved campaign (or one shard of it). */
+struct mc_campaign {
+  struct sitl_scenario base;       ///< resolved nominal scenario
+  const struct sitl_controller_ops *laws[MC_MAX_LAWS];
+  int nlaws;
+  long runs;                       ///< runs per law of the whole campaign
+  uint64_t seed;
+  int shard_k, shard_n;
+  long first, count;               ///< this shard's run indices [first, first + count)
+  uint64_t hash;                   ///< scenario identity (mc_campaign_hash)
+  char scenario[MC_PATH_LEN];      ///< --scenario as given (named in the report)
+  char sets[300];                  ///< the --set list for the report ("a.b=1 c.d=2")
+};
+
+/** What was drawn for run i (identical for every law). */
+struct mc_draw {
+  uint64_t seed;       ///< run.seed of the variant
+  double Jxx, Jyy, Jzz, c, kT, kM, motor_tau;
+  double wind_speed;   ///< mean wind, m/s
+  double gust_amp;     ///< 1-cosine gust peak, m/s (scaled with the wind)
+  double noise_scale;  ///< factor on the configured sensor noise
+};
+
+/* mc_cli.c */
+int mc_parse_args(int argc, char **argv, struct mc_opts *o);
+void mc_usage(FILE *fp);
+
+/* mc_setup.c: scenario, laws, shard slice, validation before any run. */
+int mc_setup(const struct mc_opts *o, struct mc_campaign *c);
+uint64_t mc_campaign_hash(const struct mc_campaign *c);
+
+/* mc_draw.c */
+void mc_make_draw(const struct sitl_scenario *base, uint64_t S, long i, struct mc_draw *d);
+void mc_apply_draw(const struct sitl_scenario *base, const struct mc_draw *d, struct sitl_scenario *sc);
+
+/* mc_csv.c */
+extern const char mc_csv_header[];
+int mc_csv_row(char *buf, size_t len, const char *law, long i, const struct mc_draw *d, int rc,
+               const struct sitl_metrics *m);
+int mc_csv_row_key(const char *line, char *law, size_t lawlen, long *run, int *diverged);
+int mc_csv_row_is(const char *line, const char *law, long run, int *diverged);
+
+/* mc_out.c: output files (docs/ROBUSTNESS.md "Output files"). */
+struct mc_out {
+  char path[MC_PATH_LEN]; ///< the target (--out)
+  char tmp[MC_PATH_LEN];  ///< what is written: PATH.partial (PATH itself in direct mode)
+  char meta[MC_PATH_LEN]; ///< the campaign identity beside tmp: PATH.partial.meta
+  FILE *fp;
+  int direct;             ///< target is not a regular file (a device, a pipe): written in place
+  long rows;              ///< rows in the file
+  int created;            ///< this invocation created tmp (removed again if it holds no row)
+};
+int mc_out_prepare(struct mc_out *o, const char *path, const char *scenario);
+int mc_out_create(struct mc_out *o, const struct mc_campaign *c);
+int mc_out_resume(struct mc_out *o, const struct mc_campaign *c, long div[MC_MAX_LAWS]);
+int mc_out_line(struct mc_out *o, const char *line);
+int mc_out_commit(struct mc_out *o, const struct mc_campaign *c);
+void mc_out_close(struct mc_out *o);
+int mc_check_report_dir(const char *dir);
+
+/** The identity of a campaign file, from its .meta sidecar. */
+struct mc_meta {
+  uint64_t hash, seed;
+  long runs, first, count;
+  int shard_k, shard_n;
+  char laws[512];
+  char scenario[MC_PATH_LEN];
+  char report[1024];          ///< fixed part of the report's --meta
+};
+void mc_meta_of(const struct mc_campaign *c, struct mc_meta *m);
+int mc_meta_write(const char *path, const struct mc_meta *m);
+int mc_meta_read(const char *path, struct mc_meta *m, char *err, size_t errlen);
+
+/* mc_pool.c: the workers and the in-order writer. */
+extern volatile int mc_stop_signal;
+void mc_install_signals(void);
+int mc_pool_run(const struct mc_campaign *c, struct mc_out *out, long jobs, long div[MC_MAX_LAWS],
+                long *threads, long *refused, double *wall);
+
+/* mc_merge.c */
+int mc_merge(const struct mc_opts *o);
+
+/* smc_mc.c */
+int mc_report(const char *csv, const char *dir, const char *scenario, const char *meta);
+
+#endif /* MC_H */

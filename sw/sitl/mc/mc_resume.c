@@ -1,0 +1,129 @@
+/*
+ * Copyright (C) 2026 The SMC attitude module authors
+ *
+ * This file is part of paparazzi.
+ *
+ * paparazzi is free software; you can redistribute it and/or modify
+ * it under the terms of the GNU General Public License as published by
+ * the Free Software Foundation; either version 2, or (at your option)
+ * any later version.
+ *
+ * paparazzi is distributed in the hope that it will be useful,
+ * but WITHOUT ANY WARRANTY; without even the implied warranty of
+ * MERCHANTABILITY or FITNESS FOR A PARTICULAR PURPOSE.  See the
+ * GNU General Public License for more details.
+ *
+ * You should have received a copy of the GNU General Public License
+ * along with paparazzi; see the file COPYING.  If not, see
+ * <http://www.gnu.org/licenses/>.
+ */
+
+/**
+ * @file sw/sitl/mc/mc_resume.c
+ * @brief --resume: reopen PATH.partial of an interrupted campaign, check it
+ *        is this campaign's (its .meta: scenario hash, seed, runs, laws,
+ *        shard), keep its complete rows (each checked to be the row of its
+ *        place: law and run index), cut a torn last line, and append from
+ *        there. The rows kept were written by the same program from the same
+ *        draws, so the finished file has the bytes of an uninterrupted run.
+ */
+
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/types.h>
+#include <unistd.h>
+
+#include "mc.h"
+
+/* The partial file's campaign must be this one. */
+static int same_campaign(const struct mc_out *o, const struct mc_campaign *c)
+{
+  struct mc_meta want, got;
+  char err[MC_ERR_LEN];
+  mc_meta_of(c, &want);
+  if (mc_meta_read(o->meta, &got, err, sizeof err) != 0) {
+    fprintf(stderr, "smc_mc: --resume: %s\n", err);
+    return MC_EXIT_INPUT;
+  }
+  if (got.hash != want.hash || got.seed != want.seed || got.runs != want.runs ||
+      strcmp(got.laws, want.laws) != 0 || got.shard_k != want.shard_k || got.shard_n != want.shard_n) {
+    fprintf(stderr,
+            "smc_mc: --resume: %s belongs to another campaign (scenario hash %016llx, seed %llu, %ld runs, "
+            "laws %s, shard %d/%d; this one: %016llx, %llu, %ld, %s, %d/%d)\n",
+            o->tmp, (unsigned long long)got.hash, (unsigned long long)got.seed, got.runs, got.laws,
+            got.shard_k, got.shard_n, (unsigned long long)want.hash, (unsigned long long)want.seed,
+            want.runs, want.laws, want.shard_k, want.shard_n);
+    return MC_EXIT_INPUT;
+  }
+  return 0;
+}
+
+/* Read and check the rows; *keep = bytes of the header and the good rows. */
+static int scan_rows(struct mc_out *o, const struct mc_campaign *c, long div[MC_MAX_LAWS], off_t *keep)
+{
+  char *line = NULL;
+  size_t cap = 0u;
+  ssize_t n = getline(&line, &cap, o->fp);
+  const long total = (long)c->nlaws * c->count;
+  int rc = 0;
+  if (n < 0 || strcmp(line, mc_csv_header) != 0) {
+    fprintf(stderr, "smc_mc: --resume: %s: not a runs file (header differs)\n", o->tmp);
+    free(line);
+    return MC_EXIT_INPUT;
+  }
+  *keep = (off_t)n;
+  o->rows = 0;
+  while ((n = getline(&line, &cap, o->fp)) > 0 && line[n - 1] == '\n') {
+    const long j = o->rows;
+    const int k = (int)(j / (c->count > 0 ? c->count : 1));
+    int d = 0;
+    if (j >= total || mc_csv_row_is(line, c->laws[k]->name, c->first + j % c->count, &d) != 0) {
+      fprintf(stderr, "smc_mc: --resume: %s:%ld: not the row expected there (%s run %ld)\n", o->tmp, j + 2,
+              j < total ? c->laws[k]->name : "none", j < total ? c->first + j % c->count : -1L);
+      rc = MC_EXIT_INPUT;
+      break;
+    }
+    div[k] += d;
+    *keep += (off_t)n;
+    o->rows++;
+  }
+  free(line);
+  return rc;
+}
+
+/** @return 0 (o->rows rows kept, positioned to append) or an exit code. */
+int mc_out_resume(struct mc_out *o, const struct mc_campaign *c, long div[MC_MAX_LAWS])
+{
+  if (o->direct) {
+    fprintf(stderr, "smc_mc: --resume: --out %s is not a regular file\n", o->path);
+    return MC_EXIT_INPUT;
+  }
+  if (access(o->tmp, F_OK) != 0) {
+    fprintf(stderr, "smc_mc: --resume: no %s: starting from the first run\n", o->tmp);
+    return mc_out_create(o, c);
+  }
+  int rc = same_campaign(o, c);
+  if (rc != 0) {
+    return rc;
+  }
+  o->fp = fopen(o->tmp, "r+");
+  if (o->fp == NULL) {
+    fprintf(stderr, "smc_mc: --resume: cannot open %s: %s\n", o->tmp, strerror(errno));
+    return MC_EXIT_IO;
+  }
+  off_t keep = 0;
+  rc = scan_rows(o, c, div, &keep);
+  if (rc == 0 && (fflush(o->fp) != 0 || ftruncate(fileno(o->fp), keep) != 0 || fseeko(o->fp, keep, SEEK_SET) != 0)) {
+    fprintf(stderr, "smc_mc: --resume: cannot cut %s after its last complete row: %s\n", o->tmp, strerror(errno));
+    rc = MC_EXIT_IO;
+  }
+  if (rc != 0) {
+    fclose(o->fp);
+    o->fp = NULL;
+    return rc;
+  }
+  return 0;
+}
