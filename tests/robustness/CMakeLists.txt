@@ -30,6 +30,11 @@ if(TARGET smc_mc)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_mc.sh $<TARGET_FILE:smc_mc>
                    ${PROJECT_SOURCE_DIR}/conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/mc)
   set_tests_properties(robustness_mc PROPERTIES LABELS "robustness")
+  # Streaming, interrupt + resume, shards + merge, refusals before any run.
+  add_test(NAME robustness_mc_stream
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_mc_stream.sh $<TARGET_FILE:smc_mc>
+                   ${PROJECT_SOURCE_DIR}/conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/mc_stream)
+  set_tests_properties(robustness_mc_stream PROPERTIES LABELS "robustness")
 endif()
 
 # Fuzz corpus replay: the libFuzzer harnesses' inputs through the normal
