@@ -19,6 +19,7 @@ HOST_PKGS=(
   valgrind                              # instruction counts (smc_bench)
   gcc-arm-linux-gnueabihf g++-arm-linux-gnueabihf binutils-arm-linux-gnueabihf  # Cortex-A8 target
   qemu-user-static                      # run the target tests under emulation
+  slurm-wlm munge                       # Monte Carlo shards on Slurm (scripts/mc_slurm.sh, its CTest)
 )
 # check for armhf comes through Debian multiarch.
 ARM_PKGS=(check:armhf libsubunit-dev:armhf)
