@@ -301,8 +301,10 @@ static void plant_deriv(const struct sitl_plant *pl, double t, const struct sitl
                         struct sitl_plant_state *dx)
 {
   const struct sitl_plant_params *p = &pl->p;
-  double T[SITL_ROTORS];
-  sitl_plant_rotor_thrusts(pl, x, T);
+  double T[SITL_ROTORS] = { 0.0, 0.0, 0.0, 0.0 };
+  if (!in->torque_override || in->dist != NULL) { /* the thrusts feed Eq. 7 or the disturbance */
+    sitl_plant_rotor_thrusts(pl, x, T);
+  }
 
   double tau[3];
   if (in->torque_override) {

@@ -179,10 +179,11 @@ void sitl_sensors_sample(struct sitl_sensors *s, const double eul[3], const doub
 
   struct sitl_measurement m;
   m.flags = 0u;
-  /* 2. noise (drawn every tick so the streams never shift), bias, faults */
+  /* 2. noise (drawn every tick, so the stream of a run is fixed by its seed;
+   * a zero noise draws nothing: its stream feeds nothing else), bias, faults */
   for (int i = 0; i < 3; i++) {
-    const double ng = sitl_rng_gauss(&s->rng_gyro);
-    const double na = sitl_rng_gauss(&s->rng_att);
+    const double ng = (s->c.gyro_noise != 0.0) ? sitl_rng_gauss(&s->rng_gyro) : 0.0;
+    const double na = (s->c.att_noise != 0.0) ? sitl_rng_gauss(&s->rng_att) : 0.0;
     m.pqr[i] = s->buf_pqr[ds][i] + (s->c.gyro_noise * ng + s->c.gyro_bias[i]) * DEG;
     m.eul[i] = s->buf_eul[ds][i] + s->c.att_noise * na * DEG;
   }
