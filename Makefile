@@ -6,6 +6,7 @@
 #   make target       cross-build the airborne code and its tests for the Cortex-A8
 #   make target-test  run the cross-built tests under qemu-arm
 #   make bench        step-cost benchmark
+#   make bench-sitl   simulator throughput: smc_mc runs/s, smc_sitl x real time, against the Python reference
 #   make mc           Monte Carlo robustness campaign and its report
 #   make fuzz         libFuzzer runs of the step function and the scenario parser
 #   make install PAPARAZZI_HOME=/path/to/paparazzi
@@ -22,7 +23,7 @@ PYTHON     ?= $(shell for p in python3 /usr/bin/python3; do $$p -c 'import matpl
 PAPARAZZI_HOME ?= $(abspath ../shared/paparazzi)
 export PAPARAZZI_HOME
 
-.PHONY: all build test test-host test-asan paper sitl target target-test bench mc fuzz install clean
+.PHONY: all build test test-host test-asan paper sitl target target-test bench bench-sitl mc fuzz install clean
 
 all: build
 
@@ -64,6 +65,9 @@ target-test:
 
 bench: build
 	$(BUILD)/bench/smc_bench
+
+bench-sitl: build
+	scripts/bench_sitl.sh $(BUILD) $(JOBS)
 
 mc: build
 	PYTHON="$(PYTHON)" scripts/mc.sh $(BUILD) $(OUT)/mc

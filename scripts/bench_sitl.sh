@@ -19,14 +19,16 @@
 #   BUILD  build directory holding sw/sitl/smc_mc and smc_sitl (default build)
 #   JOBS   smc_mc threads (default: all cores)
 #   RUNS   smc_mc runs (default 2000)
-#   REPEAT smc_sitl repeats, the best counts (default 5)
-# Environment: PYTHON (default python3).
+#   REPEAT smc_sitl repeats, the best counts (default 3)
+# Environment: PYTHON (default python3); BENCH_IR=1 also prints the instructions
+# per control tick of both smc_sitl presets under valgrind (callgrind): a
+# figure that does not depend on the machine's load.
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
 JOBS=${2:-$(nproc 2>/dev/null || echo 2)}
 RUNS=${3:-2000}
-REPEAT=${4:-5}
+REPEAT=${4:-3}
 PY=${PYTHON:-python3}
 MC="$BUILD/sw/sitl/smc_mc"
 SITL="$BUILD/sw/sitl/smc_sitl"
@@ -36,7 +38,8 @@ done
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT INT TERM
 now() { date +%s.%N; }
-DUR=20 # simulated seconds per smc_sitl run
+DUR=60   # simulated seconds per smc_sitl run (start-up is then a few per cent)
+PYDUR=10 # the same case in Python, shorter (x real time does not depend on it)
 
 # 1. Monte Carlo throughput (smc_mc prints its own wall time and runs/s).
 line=$("$MC" --scenario conf/sitl/mc_paper.ini --set run.duration=5 --set mc.laws=ntsmc \
@@ -68,7 +71,7 @@ echo "bench_sitl smc_sitl preset=paper sim_s=$DUR x_real_time=$xp"
 echo "bench_sitl smc_sitl preset=full+wind sim_s=$DUR x_real_time=$xf"
 
 # 3. The Python reference on the same paper case (simulation only, no I/O).
-xpy=$("$PY" - "$DUR" <<'EOF'
+xpy=$("$PY" - "$PYDUR" <<'EOF'
 import sys, time
 sys.path.insert(0, "tests/sitl")
 import ref_spec_sim as r
@@ -82,5 +85,20 @@ print("%.2f" % (float(sys.argv[1]) / wall))
 EOF
 )
 ratio=$(echo "$xp $xpy" | awk '{ printf "%.0f", $1 / $2 }')
-echo "bench_sitl python_ref preset=paper sim_s=$DUR x_real_time=$xpy"
+echo "bench_sitl python_ref preset=paper sim_s=$PYDUR x_real_time=$xpy"
 echo "bench_sitl ratio smc_sitl/python_ref paper=$ratio"
+
+# 4. Optional: instructions per tick (whole process / ticks), load-independent.
+if [ "${BENCH_IR:-0}" = 1 ] && command -v valgrind >/dev/null; then
+  ir_per_tick() {
+    # shellcheck disable=SC2068
+    valgrind --tool=callgrind --callgrind-out-file="$TMP/cg" "$SITL" $@ --set run.duration=10 \
+             --summary "$TMP/s.json" >/dev/null 2>&1
+    awk '/^summary:/ { printf "%.0f", $2 / 5000 }' "$TMP/cg"
+  }
+  # shellcheck disable=SC2086
+  ip=$(ir_per_tick --scenario conf/sitl/ideal.ini $PAPER_SETS)
+  iff=$(ir_per_tick --scenario conf/sitl/paper.ini)
+  echo "bench_sitl smc_sitl preset=paper instructions_per_tick=$ip"
+  echo "bench_sitl smc_sitl preset=full+wind instructions_per_tick=$iff"
+fi
