@@ -95,6 +95,8 @@ struct mc_draw {
 /* mc_cli.c */
 int mc_parse_args(int argc, char **argv, struct mc_opts *o);
 void mc_usage(FILE *fp);
+/** "smc_mc: MESSAGE" on stderr; @return code. */
+int mc_fail(int code, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* mc_setup.c: scenario, laws, shard slice, validation before any run. */
 int mc_setup(const struct mc_opts *o, struct mc_campaign *c);

@@ -92,18 +92,36 @@ static int parse_shard(const char *s, int *k, int *n)
   return 0;
 }
 
+/* "smc_mc: MESSAGE", the usage too when asked; @return code. */
+static int vfail(int code, int usage, const char *fmt, va_list ap)
+{
+  fprintf(stderr, "smc_mc: ");
+  vfprintf(stderr, fmt, ap);
+  fputc('\n', stderr);
+  if (usage) {
+    mc_usage(stderr);
+  }
+  return code;
+}
+
+int mc_fail(int code, const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  code = vfail(code, 0, fmt, ap);
+  va_end(ap);
+  return code;
+}
+
 static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 static int usage_error(const char *fmt, ...)
 {
   va_list ap;
   va_start(ap, fmt);
-  fprintf(stderr, "smc_mc: ");
-  vfprintf(stderr, fmt, ap);
+  const int code = vfail(MC_EXIT_INPUT, 1, fmt, ap);
   va_end(ap);
-  fputc('\n', stderr);
-  mc_usage(stderr);
-  return MC_EXIT_INPUT;
+  return code;
 }
 
 /* One option that takes a value; @return 0 or an exit code. */

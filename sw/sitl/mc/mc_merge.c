@@ -33,7 +33,6 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include <errno.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -45,19 +44,6 @@ struct part {
   FILE *fp;
 };
 
-static int merge_fail(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-
-static int merge_fail(const char *fmt, ...)
-{
-  va_list ap;
-  va_start(ap, fmt);
-  fprintf(stderr, "smc_mc: --merge: ");
-  vfprintf(stderr, fmt, ap);
-  va_end(ap);
-  fputc('\n', stderr);
-  return MC_EXIT_INPUT;
-}
-
 /* Read every part's .meta and check they are the shards 1..N of one campaign. */
 static int check_parts(struct part *pt, int n)
 {
@@ -65,17 +51,17 @@ static int check_parts(struct part *pt, int n)
   for (int i = 0; i < n; i++) {
     snprintf(meta, sizeof meta, "%s.meta", pt[i].path);
     if (mc_meta_read(meta, &pt[i].m, err, sizeof err) != 0) {
-      return merge_fail("%s (each part needs the .meta smc_mc --shard wrote beside it)", err);
+      return mc_fail(MC_EXIT_INPUT, "--merge: %s (each part needs the .meta smc_mc --shard wrote beside it)", err);
     }
     const struct mc_meta *a = &pt[0].m, *b = &pt[i].m;
     if (b->hash != a->hash || b->seed != a->seed || b->runs != a->runs || b->shard_n != a->shard_n ||
         strcmp(b->laws, a->laws) != 0) {
-      return merge_fail("%s is not of the campaign of the first part (scenario hash, seed, runs, laws or "
+      return mc_fail(MC_EXIT_INPUT, "--merge: %s is not of the campaign of the first part (scenario hash, seed, runs, laws or "
                         "shard count differ)", pt[i].path);
     }
   }
   if (n != pt[0].m.shard_n) {
-    return merge_fail("%s: the campaign has %d shards: give each once", pt[0].path, pt[0].m.shard_n);
+    return mc_fail(MC_EXIT_INPUT, "--merge: %s: the campaign has %d shards: give each once", pt[0].path, pt[0].m.shard_n);
   }
   for (int i = 0; i < n; i++) { /* sort by shard; a duplicate shows as two equal K */
     for (int j = i + 1; j < n; j++) {
@@ -90,7 +76,7 @@ static int check_parts(struct part *pt, int n)
     const struct mc_meta *m = &pt[i].m;
     const long first = m->runs * (i) / n, count = m->runs * (i + 1) / n - first;
     if (m->shard_k != i + 1 || m->first != first || m->count != count) {
-      return merge_fail("shard %d missing or given twice (see %s)", i + 1, pt[i].path);
+      return mc_fail(MC_EXIT_INPUT, "--merge: shard %d missing or given twice (see %s)", i + 1, pt[i].path);
     }
   }
   return 0;
@@ -137,7 +123,7 @@ static int merge_rows(struct part *pt, int n, struct mc_out *out, char **line, s
   for (int i = 0; i < n; i++) {
     pt[i].fp = fopen(pt[i].path, "r");
     if (pt[i].fp == NULL || getline(line, cap, pt[i].fp) <= 0 || strcmp(*line, mc_csv_header) != 0) {
-      return merge_fail("%s: cannot open, or not a runs file", pt[i].path);
+      return mc_fail(MC_EXIT_INPUT, "--merge: %s: cannot open, or not a runs file", pt[i].path);
     }
   }
   for (int k = 0; k < nl; k++) {
@@ -152,7 +138,7 @@ static int merge_rows(struct part *pt, int n, struct mc_out *out, char **line, s
   }
   for (int i = 0; i < n; i++) {
     if (getline(line, cap, pt[i].fp) > 0) {
-      return merge_fail("%s: rows beyond its shard's", pt[i].path);
+      return mc_fail(MC_EXIT_INPUT, "--merge: %s: rows beyond its shard's", pt[i].path);
     }
   }
   return 0;
