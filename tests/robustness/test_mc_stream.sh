@@ -2,7 +2,7 @@
 # Copyright (C) 2026 The SMC attitude module authors
 # SPDX-License-Identifier: GPL-2.0-or-later
 #
-# smc_mc output files (docs/ROBUSTNESS.md "Output files", docs/SCALING.md):
+# smc_mc output files (docs/SCALING.md section 2, docs/SCALING.md):
 #  - rows are streamed, in run order, to OUT.partial while the campaign runs;
 #  - SIGINT / SIGTERM: exit 130, the finished rows kept; --resume ends with
 #    the bytes of an uninterrupted campaign (any --jobs);
@@ -120,6 +120,8 @@ grep -q "diverged" "$W/out.txt" && fail "a refused configuration was counted as 
 [ "$(cat "$W/old.csv")" = "earlier result" ] || fail "a refused configuration touched the old --out"
 [ -e "$W/old.csv.partial" ] && fail "a refused configuration left a .partial"
 
+check2 2 "cannot read" "$MC" --scenario / --runs 1 --out "$W/e.csv"
+
 # Outputs checked before any run; every write checked.
 # shellcheck disable=SC2086
 check2 1 "/dev/full: write failed" "$MC" $short --out /dev/full
@@ -137,5 +139,6 @@ check2 1 "its parent must exist" "$MC" $short --out "$W/r.csv" --report "$W/no/s
 [ -e "$W/r.csv" ] && fail "--report refused, but the campaign ran"
 # shellcheck disable=SC2086
 check2 2 "not a directory" "$MC" $short --out "$W/r.csv" --report "$W/ref.csv"
+check2 1 "/dev/full: write failed" "$MC" --merge --out /dev/full "$W/p1.csv" "$W/p3.csv" "$W/p2.csv"
 echo "$fails failure(s)"
 [ "$fails" -eq 0 ]

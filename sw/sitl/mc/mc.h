@@ -48,7 +48,7 @@
 #define MC_PATH_LEN 4096
 #define MC_ROW_LEN 1024
 
-/** Exit codes (docs/ROBUSTNESS.md "Exit status"). */
+/** Exit codes (docs/SCALING.md section 2). */
 #define MC_EXIT_OK 0
 #define MC_EXIT_IO 1      ///< an output could not be written
 #define MC_EXIT_INPUT 2   ///< bad usage, scenario, configuration or input file
@@ -113,7 +113,7 @@ int mc_csv_row(char *buf, size_t len, const char *law, long i, const struct mc_d
 int mc_csv_row_key(const char *line, char *law, size_t lawlen, long *run, int *diverged);
 int mc_csv_row_is(const char *line, const char *law, long run, int *diverged);
 
-/* mc_out.c: output files (docs/ROBUSTNESS.md "Output files"). */
+/* mc_out.c: output files (docs/SCALING.md section 2). */
 struct mc_out {
   char path[MC_PATH_LEN]; ///< the target (--out)
   char tmp[MC_PATH_LEN];  ///< what is written: PATH.partial (PATH itself in direct mode)

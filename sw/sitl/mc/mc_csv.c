@@ -20,7 +20,7 @@
 
 /**
  * @file sw/sitl/mc/mc_csv.c
- * @brief One row of the runs CSV (docs/ROBUSTNESS.md "Columns"), formatted
+ * @brief One row of the runs CSV (docs/ROBUSTNESS.md), formatted
  *        into a buffer so that it is written, flushed and checked at once,
  *        and the key of a row read back (resume, merge).
  */

@@ -20,7 +20,7 @@
 
 /**
  * @file sw/sitl/mc/mc_out.c
- * @brief smc_mc's output files (docs/ROBUSTNESS.md "Output files").
+ * @brief smc_mc's output files (docs/SCALING.md section 2).
  *
  * Rows are streamed to PATH.partial (beside PATH, so the final rename stays
  * on one file system), each written and flushed as soon as the rows before
