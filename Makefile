@@ -6,6 +6,7 @@
 #   make target       cross-build the airborne code and its tests for the Cortex-A8
 #   make target-test  run the cross-built tests under qemu-arm
 #   make bench        step-cost benchmark
+#   make bench-sitl   simulator throughput: smc_mc runs/s, smc_sitl x real time, against the Python reference
 #   make mc           Monte Carlo robustness campaign and its report
 #   make tune         tune every law's gains (docs/TUNING.md), into $(OUT)/tune
 #   make tuning-report  held-out tables of docs/TUNING.md at five aero scales, into $(OUT)/tuning
@@ -24,7 +25,7 @@ PYTHON     ?= $(shell for p in python3 /usr/bin/python3; do $$p -c 'import matpl
 PAPARAZZI_HOME ?= $(abspath ../shared/paparazzi)
 export PAPARAZZI_HOME
 
-.PHONY: all build test test-host test-asan paper sitl target target-test bench mc tune tuning-report fuzz install clean
+.PHONY: all build test test-host test-asan paper sitl target target-test bench bench-sitl mc tune tuning-report fuzz install clean
 
 all: build
 
@@ -66,6 +67,9 @@ target-test:
 
 bench: build
 	$(BUILD)/bench/smc_bench
+
+bench-sitl: build
+	scripts/bench_sitl.sh $(BUILD) $(JOBS)
 
 mc: build
 	PYTHON="$(PYTHON)" scripts/mc.sh $(BUILD) $(OUT)/mc
