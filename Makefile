@@ -9,6 +9,10 @@
 #   make mc           Monte Carlo robustness campaign and its report
 #   make fuzz         libFuzzer runs of the step function and the scenario parser
 #   make install PAPARAZZI_HOME=/path/to/paparazzi
+#   make ppz-build    real Paparazzi: ap and nps firmware of the example airframes
+#                     (vendored Paparazzi in build-ppz/ unless PAPARAZZI_HOME is given)
+#   make nps-test     NPS flights of the free-flight airframe, every law vs int_quat and INDI
+#                     (NPS_SHORT=1: the short version CI runs)
 
 BUILD      ?= build
 BUILD_ASAN ?= build-asan
@@ -19,9 +23,12 @@ CMAKE      ?= cmake
 CTEST      ?= ctest
 # A Python that has matplotlib (Debian's python3-matplotlib lives in /usr/bin/python3).
 PYTHON     ?= $(shell for p in python3 /usr/bin/python3; do $$p -c 'import matplotlib' >/dev/null 2>&1 && { echo $$p; break; }; done)
+# ppz-build / nps-test use a user's PAPARAZZI_HOME only when it was given
+PPZ_HOME_ENV := $(if $(filter environment command%,$(origin PAPARAZZI_HOME)),PAPARAZZI_HOME=$(PAPARAZZI_HOME),-u PAPARAZZI_HOME)
 PAPARAZZI_HOME ?= $(abspath ../shared/paparazzi)
 export PAPARAZZI_HOME
 
+.PHONY: ppz-build nps-test
 .PHONY: all build test test-host test-asan paper sitl target target-test bench mc fuzz install clean
 
 all: build
@@ -73,6 +80,12 @@ fuzz:
 
 install:
 	scripts/install_paparazzi.sh "$(PAPARAZZI_HOME)"
+
+ppz-build:
+	env $(PPZ_HOME_ENV) JOBS=$(JOBS) scripts/ppz_build.sh
+
+nps-test:
+	env $(PPZ_HOME_ENV) NPS_SHORT=$(NPS_SHORT) PYTHON="$(PYTHON)" scripts/nps_test.sh $(OUT)/nps
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_ARM)

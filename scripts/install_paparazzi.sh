@@ -9,7 +9,12 @@
 #       reference model, the stabilization glue and the airframe defaults
 #   sw/airborne/modules/actuators/      the SMC motor-mixing module
 #   conf/modules/                       stabilization_smc.xml, smc_motor_mixing.xml
-#   conf/airframes/                     smc_testbed_ardrone2.xml (example)
+#   conf/modules/                       smc_nps_truth.xml (NPS-only truth telemetry)
+#   conf/airframes/                     smc_testbed_ardrone2.xml, smc_ardrone2.xml (examples)
+#   conf/flight_plans/, conf/telemetry/ the NPS step flight plan, the telemetry file
+# and merges conf/messages/smc_messages.xml (the modules' own messages) into
+# conf/messages.xml, Paparazzi's custom messages file, when the tree has
+# pprzlink's message definitions.
 # Then add to an airframe: <module name="stabilization" type="smc"/> and
 # <module name="smc_motor_mixing"/> (see docs/PAPARAZZI.md).
 #
@@ -75,9 +80,15 @@ sw/airborne/modules/stabilization/stabilization_attitude_smc.c
 sw/airborne/modules/stabilization/stabilization_attitude_smc.h
 sw/airborne/modules/actuators/smc_motor_mixing.c
 sw/airborne/modules/actuators/smc_motor_mixing.h
+sw/airborne/modules/stabilization/smc_nps_truth.c
+sw/airborne/modules/stabilization/smc_nps_truth.h
 conf/modules/stabilization_smc.xml
 conf/modules/smc_motor_mixing.xml
+conf/modules/smc_nps_truth.xml
 conf/airframes/smc_testbed_ardrone2.xml
+conf/airframes/smc_ardrone2.xml
+conf/flight_plans/smc_nps_steps.xml
+conf/telemetry/smc_rotorcraft.xml
 "
 
 # check everything first: install all or nothing
@@ -107,6 +118,17 @@ for f in $FILES; do
   fi
   n=$((n + 1))
 done
+# the modules' messages: conf/messages.xml (custom messages, used by
+# Paparazzi's build instead of pprzlink's when it exists)
+PPRZLINK_MSG=$PH/sw/ext/pprzlink/message_definitions/v1.0/messages.xml
+if [ -f "$PPRZLINK_MSG" ]; then
+  base=$PPRZLINK_MSG
+  [ -f "$PH/conf/messages.xml" ] && base=$PH/conf/messages.xml
+  echo "merge   $PH/conf/messages.xml (conf/messages/smc_messages.xml into $base)"
+  if [ $DRY -eq 0 ]; then
+    python3 "$SRC/scripts/merge_messages.py" "$SRC/conf/messages/smc_messages.xml" "$base" "$PH/conf/messages.xml" >/dev/null
+  fi
+fi
 if [ $DRY -eq 1 ]; then
   echo "dry run: $n files would be installed into $PH"
 else

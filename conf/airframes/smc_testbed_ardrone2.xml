@@ -54,13 +54,14 @@
     <servo name="BOTTOM_LEFT" no="3" min="0" neutral="1" max="500"/>
   </servos>
 
-  <!-- ardrone2: NW (CW), NE (CCW), SE (CW), SW (CCW) = the paper's rotors 4, 3, 2, 1 -->
+  <!-- the mixer writes actuators_pprz[] in servo order (section SMC_MOTOR_MIXING
+       maps the paper's rotors 1-4 to the servos): the servos and NPS read it -->
   <command_laws>
     <call fun="smc_motor_mixing_run(autopilot_get_motors_on(),values)"/>
-    <set servo="TOP_LEFT" value="smc_motor_mixing.commands[SMC_MOTOR_FRONT_LEFT]"/>
-    <set servo="TOP_RIGHT" value="smc_motor_mixing.commands[SMC_MOTOR_FRONT_RIGHT]"/>
-    <set servo="BOTTOM_RIGHT" value="smc_motor_mixing.commands[SMC_MOTOR_REAR_RIGHT]"/>
-    <set servo="BOTTOM_LEFT" value="smc_motor_mixing.commands[SMC_MOTOR_REAR_LEFT]"/>
+    <set servo="TOP_LEFT" value="actuators_pprz[SERVO_TOP_LEFT_IDX]"/>
+    <set servo="TOP_RIGHT" value="actuators_pprz[SERVO_TOP_RIGHT_IDX]"/>
+    <set servo="BOTTOM_RIGHT" value="actuators_pprz[SERVO_BOTTOM_RIGHT_IDX]"/>
+    <set servo="BOTTOM_LEFT" value="actuators_pprz[SERVO_BOTTOM_LEFT_IDX]"/>
   </command_laws>
 
   <!-- the paper's test bed (CONTROL_SPEC section 2), SI units (no unit attribute:
@@ -115,6 +116,11 @@
 
   <section name="SMC_MOTOR_MIXING" prefix="SMC_MOTOR_MIXING_">
     <define name="MAP_THRUST" value="0" description="motor command linear in rotor speed"/>
+    <!-- ardrone2: NW (CW), NE (CCW), SE (CW), SW (CCW) = the paper's rotors 4, 3, 2, 1 -->
+    <define name="SERVO_REAR_LEFT" value="SERVO_BOTTOM_LEFT_IDX"/>
+    <define name="SERVO_REAR_RIGHT" value="SERVO_BOTTOM_RIGHT_IDX"/>
+    <define name="SERVO_FRONT_RIGHT" value="SERVO_TOP_RIGHT_IDX"/>
+    <define name="SERVO_FRONT_LEFT" value="SERVO_TOP_LEFT_IDX"/>
   </section>
 
   <!-- the RC setpoint limits of the stock reader (stabilization_attitude_read_rc) -->
@@ -156,6 +162,8 @@
   <section name="SIMULATOR" prefix="NPS_">
     <define name="ACTUATOR_NAMES" value="nw_motor, ne_motor, se_motor, sw_motor" type="string[]"/>
     <define name="JSBSIM_MODEL" value="simple_ardrone2" type="string"/>
+    <!-- the SMC mixer is not motor_mixing: NPS reads actuators_pprz[] -->
+    <define name="NO_MOTOR_MIXING" value="TRUE"/>
   </section>
 
   <!-- the rig is flown in attitude mode only -->

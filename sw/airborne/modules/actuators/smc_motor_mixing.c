@@ -31,6 +31,45 @@
 #include <math.h>
 #include <string.h>
 
+#if defined(ACTUATORS_NB) && ACTUATORS_NB
+#include "modules/actuators/actuators.h"
+
+/* the rotor -> servo map must name distinct servos of the airframe */
+#if (SMC_MOTOR_MIXING_SERVO_REAR_LEFT < 0) || (SMC_MOTOR_MIXING_SERVO_REAR_LEFT >= ACTUATORS_NB) || \
+    (SMC_MOTOR_MIXING_SERVO_REAR_RIGHT < 0) || (SMC_MOTOR_MIXING_SERVO_REAR_RIGHT >= ACTUATORS_NB) || \
+    (SMC_MOTOR_MIXING_SERVO_FRONT_RIGHT < 0) || (SMC_MOTOR_MIXING_SERVO_FRONT_RIGHT >= ACTUATORS_NB) || \
+    (SMC_MOTOR_MIXING_SERVO_FRONT_LEFT < 0) || (SMC_MOTOR_MIXING_SERVO_FRONT_LEFT >= ACTUATORS_NB)
+#error "SMC_MOTOR_MIXING_SERVO_*: every rotor's servo index must be in [0, ACTUATORS_NB)"
+#endif
+#if (SMC_MOTOR_MIXING_SERVO_REAR_LEFT == SMC_MOTOR_MIXING_SERVO_REAR_RIGHT) || \
+    (SMC_MOTOR_MIXING_SERVO_REAR_LEFT == SMC_MOTOR_MIXING_SERVO_FRONT_RIGHT) || \
+    (SMC_MOTOR_MIXING_SERVO_REAR_LEFT == SMC_MOTOR_MIXING_SERVO_FRONT_LEFT) || \
+    (SMC_MOTOR_MIXING_SERVO_REAR_RIGHT == SMC_MOTOR_MIXING_SERVO_FRONT_RIGHT) || \
+    (SMC_MOTOR_MIXING_SERVO_REAR_RIGHT == SMC_MOTOR_MIXING_SERVO_FRONT_LEFT) || \
+    (SMC_MOTOR_MIXING_SERVO_FRONT_RIGHT == SMC_MOTOR_MIXING_SERVO_FRONT_LEFT)
+#error "SMC_MOTOR_MIXING_SERVO_*: two rotors are mapped to the same servo"
+#endif
+
+/** Servo index of each rotor (index = rotor number - 1). */
+static const uint8_t smc_servo_of_rotor[SMC_MOTOR_MIXING_NB_MOTOR] = {
+  SMC_MOTOR_MIXING_SERVO_REAR_LEFT, SMC_MOTOR_MIXING_SERVO_REAR_RIGHT,
+  SMC_MOTOR_MIXING_SERVO_FRONT_RIGHT, SMC_MOTOR_MIXING_SERVO_FRONT_LEFT
+};
+
+/** Hand the motor commands to Paparazzi the way it expects a controller
+ *  that computes per-actuator commands to do it (actuators.h): in
+ *  actuators_pprz[], servo order. The command_laws set the servos from it
+ *  and NPS (NPS_NO_MOTOR_MIXING) feeds it to the flight dynamics. */
+static void publish_commands(void)
+{
+  for (int i = 0; i < SMC_MOTOR_MIXING_NB_MOTOR; i++) {
+    actuators_pprz[smc_servo_of_rotor[i]] = (int16_t)smc_motor_mixing.commands[i];
+  }
+}
+#else
+static void publish_commands(void) {}
+#endif
+
 struct SmcMotorMixing smc_motor_mixing;
 
 #if defined(PERIODIC_TELEMETRY) && PERIODIC_TELEMETRY
@@ -123,6 +162,7 @@ void smc_motor_mixing_run(bool motors_on, pprz_t in_cmd[])
   m->motors_on = motors_on;
   if (!motors_on || in_cmd == NULL) {
     set_stopped();
+    publish_commands();
     return;
   }
 
@@ -142,9 +182,14 @@ void smc_motor_mixing_run(bool motors_on, pprz_t in_cmd[])
     Bound(c, 0, MAX_PPRZ); /* the core already guarantees it; cheap belt and braces */
     m->commands[i] = c;
   }
-  if (m->out.flags & (SMC_MIX_COLLECTIVE_MOVED | SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED)) {
+  /* a collective raised to idle (requested below 4 T_min: motors on, no
+   * thrust) gives nothing up; only a real compromise counts */
+  const bool idle_floor = m->u1_sp < 4.0f * m->cfg.T_min;
+  const uint32_t given_up = (idle_floor ? 0u : SMC_MIX_COLLECTIVE_MOVED) | SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED;
+  if (m->out.flags & given_up) {
     m->nb_saturation++;
   }
+  publish_commands();
   if (m->out.flags & (SMC_MIX_SAFE | SMC_MIX_BAD_INPUT)) {
     m->nb_safe++;
   }

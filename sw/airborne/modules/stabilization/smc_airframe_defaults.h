@@ -178,6 +178,11 @@
 #ifndef STABILIZATION_SMC_T_MAX
 #define STABILIZATION_SMC_T_MAX 2.5        ///< maximum rotor thrust, N
 #endif
+#ifndef STABILIZATION_SMC_IN_FLIGHT_THRUST
+/** flight mode: collective (N) under which the laws are held reset with zero
+ *  torque even when Paparazzi reports in_flight (every rotor at idle) */
+#define STABILIZATION_SMC_IN_FLIGHT_THRUST (4.0f * SMC_AF_F(STABILIZATION_SMC_T_MIN))
+#endif
 #ifndef STABILIZATION_SMC_U_MAX_ROLL
 /** roll torque at |cmd| = MAX_PPRZ, N m: (sqrt2/2) L 2 (T_max - T_min) */
 #define STABILIZATION_SMC_U_MAX_ROLL (0.70710678f * SMC_AF_F(STABILIZATION_SMC_ARM) * 2.0f * \
@@ -266,6 +271,20 @@ static inline float smc_af_u_max(float u)
 #endif
 #ifndef SMC_MOTOR_MIXING_STOP_MOTOR
 #define SMC_MOTOR_MIXING_STOP_MOTOR (-MAX_PPRZ) ///< motor command when the motors are off
+#endif
+/* servo index (airframe servos section, SERVO_<NAME>_IDX) of each rotor of
+ * CONTROL_SPEC Eq. 7: the mixer writes actuators_pprz[] in servo order */
+#ifndef SMC_MOTOR_MIXING_SERVO_REAR_LEFT
+#define SMC_MOTOR_MIXING_SERVO_REAR_LEFT 0   ///< servo of rotor 1 (CCW)
+#endif
+#ifndef SMC_MOTOR_MIXING_SERVO_REAR_RIGHT
+#define SMC_MOTOR_MIXING_SERVO_REAR_RIGHT 1  ///< servo of rotor 2 (CW)
+#endif
+#ifndef SMC_MOTOR_MIXING_SERVO_FRONT_RIGHT
+#define SMC_MOTOR_MIXING_SERVO_FRONT_RIGHT 2 ///< servo of rotor 3 (CCW)
+#endif
+#ifndef SMC_MOTOR_MIXING_SERVO_FRONT_LEFT
+#define SMC_MOTOR_MIXING_SERVO_FRONT_LEFT 3  ///< servo of rotor 4 (CW)
 #endif
 
 #endif /* SMC_AIRFRAME_DEFAULTS_H */

@@ -252,6 +252,20 @@ void stabilization_attitude_enter(void)
   stabilization_smc.sp_cmd_prev_valid = false;
 }
 
+bool stabilization_attitude_smc_laws_active(bool in_flight, int32_t thrust_cmd)
+{
+  if (stabilization_smc.testbed) {
+    /* The rig never takes off, and Paparazzi's in-flight detector watches the
+     * thrust command, which the test-bed mixer ignores: the laws run
+     * whenever the motors are on. */
+    return autopilot_get_motors_on();
+  }
+  /* Flight: in_flight decides, and a collective at idle or below (motors
+   * spinning on the ground, throttle cut) holds the laws as well. */
+  const float u1 = (float)thrust_cmd / (float)MAX_PPRZ * SMC_AF_F(SMC_MOTOR_MIXING_THRUST_FULL);
+  return in_flight && u1 >= SMC_AF_F(STABILIZATION_SMC_IN_FLIGHT_THRUST);
+}
+
 bool stabilization_attitude_smc_safe(void)
 {
   return (stabilization_smc.out.status & SMC_STATUS_SAFE) != 0u;
@@ -274,12 +288,10 @@ void stabilization_attitude_run(bool in_flight, struct StabilizationSetpoint *sp
   s->in.rates[1] = rates->q;
   s->in.rates[2] = rates->r;
   s->in.omr = SMC_GET_OMR();
-  /* The rig never takes off, and Paparazzi's in-flight detector watches the
-   * thrust command, which the test-bed mixer ignores: in test-bed mode the
-   * laws run whenever the motors are on. In flight mode, in_flight decides. */
-  if (s->testbed) {
-    in_flight = autopilot_get_motors_on();
-  }
+  int32_t th = th_sp_to_thrust_i(thrust, 0, THRUST_AXIS_Z);
+  Bound(th, 0, MAX_PPRZ);
+  s->thrust_cmd = th;
+  in_flight = stabilization_attitude_smc_laws_active(in_flight, th);
   s->in_flight = in_flight ? 1u : 0u;
 
   const float raw[SMC_AXES] = { sp_e.phi, sp_e.theta, sp_e.psi };
@@ -339,11 +351,10 @@ void stabilization_attitude_run(bool in_flight, struct StabilizationSetpoint *sp
   smc_step(&s->ctrl, &s->in, &s->out);
 
   for (int i = 0; i < SMC_AXES; i++) {
-    s->cmd[i] = torque_to_cmd(s->out.u[i], s->u_max[i]);
+    /* held laws make no torque: on the ground the mixer must not raise the
+     * collective to make one (stock stabilizations likewise reset there) */
+    s->cmd[i] = in_flight ? torque_to_cmd(s->out.u[i], s->u_max[i]) : 0;
   }
-  int32_t th = th_sp_to_thrust_i(thrust, 0, THRUST_AXIS_Z);
-  Bound(th, 0, MAX_PPRZ);
-  s->thrust_cmd = th;
 
   cmd[COMMAND_ROLL] = s->cmd[0];
   cmd[COMMAND_PITCH] = s->cmd[1];

@@ -76,6 +76,14 @@ extern struct StabilizationSmc stabilization_smc;
 extern void stabilization_attitude_smc_airframe_config(struct smc_config *cfg,
     struct smc_ref_params *ref, float u_max[SMC_AXES]);
 
+/**
+ * Whether the laws run this tick (else they are held reset with zero torque).
+ * Test bed: the motors are on. Flight: in_flight and the collective
+ * thrust_cmd / MAX_PPRZ * SMC_MOTOR_MIXING_THRUST_FULL is at least
+ * STABILIZATION_SMC_IN_FLIGHT_THRUST.
+ */
+extern bool stabilization_attitude_smc_laws_active(bool in_flight, int32_t thrust_cmd);
+
 /** true while the core outputs its safe command (the mixer then outputs its safe thrust). */
 extern bool stabilization_attitude_smc_safe(void);
 
