@@ -33,7 +33,6 @@ PPZ_AIRCRAFT_ALL=("${PPZ_AIRCRAFTS[@]}" ${PPZ_EXTRA_AIRCRAFTS:-})
 ppz_aircraft_entry() {
   local name=$1 id=$2 airframe fp
   airframe="airframes/$name.xml"
-  [ -f "$PAPARAZZI_HOME/conf/airframes/nps/$name.xml" ] && airframe="airframes/nps/$name.xml"
   fp="flight_plans/rotorcraft_basic.xml"
   case $name in smc_ardrone2*) fp="flight_plans/smc_nps_steps.xml" ;; esac
   cat <<EOF

@@ -20,15 +20,21 @@
   <description>ardrone2 free flight: SMC-family attitude control (SVNTSMC_FA), flight-mode SMC mixer, 512 Hz</description>
 
   <firmware name="rotorcraft">
-    <target name="ap" board="ardrone2"/>
+    <target name="ap" board="ardrone2">
+      <module name="telemetry" type="transparent_udp"/>
+    </target>
     <target name="nps" board="pc">
+      <!-- telemetry to the local machine only (the logger of make nps-test) -->
+      <module name="telemetry" type="nps">
+        <configure name="MODEM_HOST" value="127.0.0.1"/>
+        <configure name="MODEM_BROADCAST" value="FALSE"/>
+      </module>
       <module name="fdm" type="jsbsim"/>
       <module name="smc_nps_truth"/>
     </target>
 
     <configure name="PERIODIC_FREQUENCY" value="512"/>
 
-    <module name="telemetry" type="transparent_udp"/>
     <module name="radio_control" type="datalink"/>
     <module name="actuators" type="ardrone2"/>
     <module name="imu" type="ardrone2"/>

@@ -19,14 +19,20 @@
   <description>Paper 3-DOF test bed: SVNTSMC attitude control, minimum-thrust mixer, 500 Hz, ardrone2 board</description>
 
   <firmware name="rotorcraft">
-    <target name="ap" board="ardrone2"/>
+    <target name="ap" board="ardrone2">
+      <module name="telemetry" type="transparent_udp"/>
+    </target>
     <target name="nps" board="pc">
+      <!-- telemetry to the local machine only (the logger of make nps-test) -->
+      <module name="telemetry" type="nps">
+        <configure name="MODEM_HOST" value="127.0.0.1"/>
+        <configure name="MODEM_BROADCAST" value="FALSE"/>
+      </module>
       <module name="fdm" type="jsbsim"/>
     </target>
 
     <configure name="PERIODIC_FREQUENCY" value="500"/>
 
-    <module name="telemetry" type="transparent_udp"/>
     <module name="radio_control" type="datalink"/>
     <module name="actuators" type="ardrone2"/>
     <module name="imu" type="ardrone2"/>

@@ -13,15 +13,21 @@
       desaturates (collective first, then yaw, then roll and pitch together),
       and writes one command per motor in [0, MAX_PPRZ], linear in the rotor
       speed (or the thrust). Motors off: every command is STOP_MOTOR.
-      Call it from the airframe's command_laws:
+      It hands the motor commands to Paparazzi in actuators_pprz[], servo
+      order (SERVO_* below map the rotors to the servos), the way Paparazzi
+      expects a controller with per-actuator outputs to do: the servos are set
+      from it in the command_laws, and NPS (NPS_NO_MOTOR_MIXING) feeds it to
+      the flight dynamics:
         call fun="smc_motor_mixing_run(autopilot_get_motors_on(),values)"
-        set servo="..." value="smc_motor_mixing.commands[SMC_MOTOR_FRONT_LEFT]"
-      (indices SMC_MOTOR_REAR_LEFT, SMC_MOTOR_REAR_RIGHT, SMC_MOTOR_FRONT_RIGHT,
-      SMC_MOTOR_FRONT_LEFT; rear-left and front-right spin counter-clockwise
-      seen from above, the others clockwise: the ardrone2 layout).
-      Telemetry: MOTOR_MIXING (per-motor commands) and PAYLOAD_FLOAT tagged 2
-      (desaturation flags, motors on, thrusts, rotor speeds, achieved u1..u4,
-      yaw and roll/pitch scale factors, Omr, saturation and safe counters).
+        set servo="TOP_LEFT" value="actuators_pprz[SERVO_TOP_LEFT_IDX]"
+      (rotor order in smc_motor_mixing.commands[]: SMC_MOTOR_REAR_LEFT,
+      SMC_MOTOR_REAR_RIGHT, SMC_MOTOR_FRONT_RIGHT, SMC_MOTOR_FRONT_LEFT;
+      rear-left and front-right spin counter-clockwise seen from above, the
+      others clockwise: the ardrone2 layout).
+      Telemetry: MOTOR_MIXING (per-motor commands) and the module's own
+      SMC_MIXER (conf/messages/smc_messages.xml: desaturation flags, motors
+      on, thrusts, achieved u1..u4, Omr, motor commands, saturation and safe
+      counters).
       It also provides the rotor-speed estimate Omr that stabilization_smc
       uses in the gyroscopic terms. The rotor and torque-scaling values are
       shared with stabilization_smc (section STABILIZATION_SMC).
@@ -32,6 +38,10 @@
       <define name="THRUST_FULL" value="10.0" unit="N" description="collective u1 at COMMAND_THRUST = MAX_PPRZ (flight mode); default 4 STABILIZATION_SMC_T_MAX"/>
       <define name="FAILSAFE_THRUST" value="0.384" unit="N" description="collective of the safe command in flight mode (test bed: every rotor at T_MIN); default 4 STABILIZATION_SMC_T_MIN, which suits the rig only: set it (a little under hover) before free flight"/>
       <define name="STOP_MOTOR" value="-MAX_PPRZ" description="motor command when the motors are off"/>
+      <define name="SERVO_REAR_LEFT" value="0" description="servo index (SERVO_name_IDX of the airframe) of rotor 1: the mixer writes actuators_pprz[] in servo order; ardrone2: SERVO_BOTTOM_LEFT_IDX"/>
+      <define name="SERVO_REAR_RIGHT" value="1" description="servo index of rotor 2; ardrone2: SERVO_BOTTOM_RIGHT_IDX"/>
+      <define name="SERVO_FRONT_RIGHT" value="2" description="servo index of rotor 3; ardrone2: SERVO_TOP_RIGHT_IDX"/>
+      <define name="SERVO_FRONT_LEFT" value="3" description="servo index of rotor 4; ardrone2: SERVO_TOP_LEFT_IDX"/>
     </section>
     <section name="STABILIZATION_SMC" prefix="STABILIZATION_SMC_">
       <define name="TESTBED" value="1" unit="bool" description="1: test-bed collective (Eq. 38), 0: collective from COMMAND_THRUST"/>

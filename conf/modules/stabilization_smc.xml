@@ -16,11 +16,13 @@
       the boundary layer and the slope function through dl_settings whose
       handlers validate the whole gain set; a refused value keeps the gains
       in force and the GCS reads the kept value back.
-      Telemetry: STAB_ATTITUDE_FLOAT (attitude, reference, sigma in sum_err,
-      torques in delta_*_fb, slope function f in delta_*_ff, commands,
-      commanded attitude in est_*_d) and PAYLOAD_FLOAT tagged 1 (status,
-      bad-input counter, law, errors, reference derivatives, Omr, refused
-      settings); see docs/PAPARAZZI.md.
+      Telemetry: the module's own SMC_ATTITUDE (conf/messages/smc_messages.xml,
+      merged into conf/messages.xml by the install: time, law, laws active,
+      status, bad-input counter, commanded attitude, reference x_d, attitude,
+      body rates, errors, sigma, slope function f, torques u2..u4, commands);
+      see docs/PAPARAZZI.md.
+      The law is an airframe define by its enum smc_law name
+      (LAW = SMC_LAW_SVNTSMC_FA, ...), or its number.
       All airframe values are SI (rad, rad/s, N, N m); defaults are the
       paper's 3-DOF test bed.
     </description>
@@ -63,6 +65,7 @@
       <define name="THETA_MAX" value="1.0471976" unit="rad" description="pitch setpoint upper limit (pi/3)"/>
       <define name="HOLD_TICKS" value="10" unit="ticks" description="bad input: ticks the last valid command is held before the safe command"/>
       <define name="TESTBED" value="1" unit="bool" description="1 (TRUE): 3-DOF test bed (laws run while motors on, Eq. 38 collective); 0 (FALSE): flight (in_flight, COMMAND_THRUST collective)"/>
+      <define name="IN_FLIGHT_THRUST" value="0.384" unit="N" description="flight mode: collective (COMMAND_THRUST / MAX_PPRZ * SMC_MOTOR_MIXING_THRUST_FULL) under which the laws are held reset with zero torque even when Paparazzi reports in_flight; default 4 T_MIN (every rotor at idle)"/>
       <define name="T_MIN" value="0.096" unit="N" description="minimum rotor thrust"/>
       <define name="T_MAX" value="2.5" unit="N" description="maximum rotor thrust"/>
       <define name="U_MAX_ROLL" value="0.6119" unit="N m" description="roll torque at |COMMAND_ROLL| = MAX_PPRZ (torque scaling); default (sqrt2/2) ARM 2 (T_MAX - T_MIN), the most two rotors at T_MAX and two at T_MIN can give"/>

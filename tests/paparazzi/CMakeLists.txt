@@ -73,3 +73,20 @@ set_tests_properties(pprz_real_headers PROPERTIES SKIP_RETURN_CODE 77 LABELS pap
 # make install: files land at the matching paths; non-Paparazzi dirs refused.
 add_test(NAME pprz_install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PPRZ_REPO})
 set_tests_properties(pprz_install PROPERTIES LABELS paparazzi)
+
+# tools/ppz_log_plot.py: a sample flight log written by the test, and the NPS
+# flight logs of make nps-test when they exist (needs matplotlib and numpy).
+set(PPZ_PLOT_PY "")
+foreach(py ${Python3_EXECUTABLE} /usr/bin/python3 python3)
+  if(NOT PPZ_PLOT_PY AND py)
+    execute_process(COMMAND ${py} -c "import matplotlib, numpy" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(PPZ_PLOT_PY ${py})
+    endif()
+  endif()
+endforeach()
+if(PPZ_PLOT_PY)
+  add_test(NAME pprz_log_plot COMMAND ${PPZ_PLOT_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_ppz_log_plot.py
+           ${PPRZ_REPO} ${PPRZ_REPO}/out/nps/logs)
+  set_tests_properties(pprz_log_plot PROPERTIES LABELS paparazzi)
+endif()

@@ -38,7 +38,7 @@ if [ -f "$PL/messages.h" ]; then
       sed -e 's/[[:space:]][[:space:]]*/ /g' -e 's/( /(/' -e 's/\*_/*/g'
   }
   msgid() { sed -n "s/^#define PPRZ_MSG_ID_$2 \([0-9][0-9]*\).*/\1/p" "$1" | head -n 1; }
-  for msg in STAB_ATTITUDE_FLOAT PAYLOAD_FLOAT MOTOR_MIXING; do
+  for msg in SMC_ATTITUDE SMC_MIXER MOTOR_MIXING; do
     real=$(sig "$PL/telemetry/$msg.h" "$msg")
     shim=$(sig "$SHIM_TM" "$msg")
     if [ -z "$real" ] || [ "$real" != "$shim" ]; then

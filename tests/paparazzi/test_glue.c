@@ -281,35 +281,47 @@ START_TEST(telemetry_fields)
   for (int n = 0; n < 5; n++) {
     tick(true, 10.0f * DEG, 1.0f * DEG, 0.4f, 2000);
   }
-  ck_assert_int_eq(shim_telemetry_send(PPRZ_MSG_ID_STAB_ATTITUDE_FLOAT), 1);
+  /* SMC_ATTITUDE: every field under its own name, in the order of
+   * conf/messages/smc_messages.xml */
+  ck_assert_int_eq(shim_telemetry_send(PPRZ_MSG_ID_SMC_ATTITUDE), 1);
   const struct StabilizationSmc *s = &stabilization_smc;
-  const float want[21] = { 0.2f, -0.1f, 0.3f, 3.0f * DEG, -2.0f * DEG, 0.5f,
+  ck_assert_uint_eq(s->ticks, 5u);
+  PK_CLOSE(shim_smc_att_time, 5.0f / 500.0f, 1e-7);
+  const float want[24] = { 10.0f * DEG, 1.0f * DEG, 0.4f,
                            s->out.sp[0], s->out.sp[1], s->out.sp[2],
+                           3.0f * DEG, -2.0f * DEG, 0.5f, 0.2f, -0.1f, 0.3f,
+                           s->out.e[0], s->out.e[1], s->out.e[2],
                            s->out.sigma[0], s->out.sigma[1], s->out.sigma[2],
-                           s->out.u[0], s->out.u[1], s->out.u[2],
                            s->out.f[0], s->out.f[1], s->out.f[2],
-                           10.0f * DEG, 1.0f * DEG, 0.4f };
-  for (int i = 0; i < 21; i++) {
-    ck_assert_msg(shim_stab_att_f[i] == want[i], "STAB_ATTITUDE_FLOAT field %d", i);
+                           s->out.u[0], s->out.u[1], s->out.u[2] };
+  for (int i = 0; i < 24; i++) {
+    ck_assert_msg(shim_smc_att_f[i] == want[i], "SMC_ATTITUDE float %d: %g, expected %g", i,
+                  (double)shim_smc_att_f[i], (double)want[i]);
   }
-  ck_assert_int_eq(shim_stab_att_i[0], cmd[COMMAND_ROLL]);
-  ck_assert_int_eq(shim_stab_att_i[1], cmd[COMMAND_PITCH]);
-  ck_assert_int_eq(shim_stab_att_i[2], cmd[COMMAND_YAW]);
+  ck_assert_uint_eq(shim_smc_att_u[0], SMC_LAW_NTSMC);
+  ck_assert_uint_eq(shim_smc_att_u[1], 1u);
+  ck_assert_uint_eq(shim_smc_att_u[2], s->out.status);
+  ck_assert_uint_eq(shim_smc_att_u[3], s->out.bad_input_count);
+  ck_assert_int_eq(shim_smc_att_cmd[0], cmd[COMMAND_ROLL]);
+  ck_assert_int_eq(shim_smc_att_cmd[1], cmd[COMMAND_PITCH]);
+  ck_assert_int_eq(shim_smc_att_cmd[2], cmd[COMMAND_YAW]);
+  ck_assert_int_eq(shim_smc_att_cmd[3], 2000);
 
-  /* PAYLOAD_FLOAT: the glue (tag 1) and the mixer (tag 2) */
-  ck_assert_int_eq(shim_telemetry_send(PPRZ_MSG_ID_PAYLOAD_FLOAT), 2);
-  ck_assert_int_eq(shim_payload_count, 2);
-  const float *p = (shim_payload[0][0] == 1.0f) ? shim_payload[0] : shim_payload[1];
-  const float *m = (shim_payload[0][0] == 2.0f) ? shim_payload[0] : shim_payload[1];
-  ck_assert(p[0] == 1.0f && m[0] == 2.0f);
-  ck_assert(p[1] == (float)s->out.status);
-  ck_assert(p[2] == (float)s->out.bad_input_count);
-  ck_assert(p[3] == (float)SMC_LAW_NTSMC && p[4] == (float)SMC_SWITCH_TANH);
-  ck_assert(p[5] == s->out.e[0] && p[8] == s->out.edot[0]);
-  ck_assert(p[11] == s->in.sp_dot[0] && p[14] == s->in.sp_ddot[0]);
-  ck_assert(p[17] == s->in.omr && p[20] == 1.0f && p[21] == 2000.0f);
-  ck_assert(m[1] == (float)smc_motor_mixing.out.flags && m[2] == 1.0f);
-  ck_assert(m[3] == smc_motor_mixing.out.T[0] && m[17] == smc_motor_mixing.out.omr);
+  /* SMC_MIXER */
+  ck_assert_int_eq(shim_telemetry_send(PPRZ_MSG_ID_SMC_MIXER), 1);
+  const struct SmcMotorMixing *mm = &smc_motor_mixing;
+  for (int i = 0; i < 4; i++) {
+    ck_assert(shim_smc_mix_f[i] == mm->out.T[i] && shim_smc_mix_f[4 + i] == mm->out.u[i]);
+    ck_assert_int_eq(shim_smc_mix_cmd[i], mm->commands[i]);
+  }
+  ck_assert(shim_smc_mix_f[8] == mm->out.omr);
+  ck_assert_uint_eq(shim_smc_mix_u[0], mm->out.flags);
+  ck_assert_uint_eq(shim_smc_mix_u[1], 1u);
+  ck_assert_uint_eq(shim_smc_mix_u[2], mm->nb_saturation);
+  ck_assert_uint_eq(shim_smc_mix_u[3], mm->nb_safe);
+  /* the repurposed stock messages are gone */
+  ck_assert_int_eq(shim_telemetry_send(237), 0);
+  ck_assert_int_eq(shim_telemetry_send(130), 0);
 
   ck_assert_int_eq(shim_telemetry_send(PPRZ_MSG_ID_MOTOR_MIXING), 1);
   for (int i = 0; i < 4; i++) {

@@ -34,14 +34,20 @@
 
 #define DEG 0.017453292519943295f
 
-static void tick(bool in_flight, float phi)
+static int32_t cmd[COMMANDS_NB];
+
+static void tick_thrust(bool in_flight, float phi, int32_t thrust)
 {
   struct FloatEulers e = { phi, 0.0f, 0.0f };
   struct StabilizationSetpoint sp = stab_sp_from_eulers_f(&e);
-  struct ThrustSetpoint th = th_sp_from_thrust_i(5000, THRUST_AXIS_Z);
-  int32_t cmd[COMMANDS_NB];
+  struct ThrustSetpoint th = th_sp_from_thrust_i(thrust, THRUST_AXIS_Z);
   stabilization_attitude_run(in_flight, &sp, &th, cmd);
-  ck_assert_int_eq(cmd[COMMAND_THRUST], 5000);
+  ck_assert_int_eq(cmd[COMMAND_THRUST], thrust);
+}
+
+static void tick(bool in_flight, float phi)
+{
+  tick_thrust(in_flight, phi, 5000);
 }
 
 START_TEST(in_flight_false_holds)
@@ -57,6 +63,8 @@ START_TEST(in_flight_false_holds)
     ck_assert_uint_eq(stabilization_smc.out.status & (7u << SMC_STATUS_ARM_SHIFT), 7u << SMC_STATUS_ARM_SHIFT);
     PK_CLOSE(stabilization_smc.in.sp[0], 1.0f * DEG, 1e-7);
     ck_assert(stabilization_smc.in.sp_ddot[0] == 0.0f);
+    /* held laws make no torque (the mixer would raise the collective for it) */
+    ck_assert(cmd[COMMAND_ROLL] == 0 && cmd[COMMAND_PITCH] == 0 && cmd[COMMAND_YAW] == 0);
   }
   tick(true, 10.0f * DEG);
   ck_assert(stabilization_smc.in.sp_ddot[0] > 0.0f);
@@ -65,11 +73,36 @@ START_TEST(in_flight_false_holds)
 }
 END_TEST
 
+/* in_flight with the collective at idle or below (motors spinning on the
+ * ground, throttle cut) holds the laws too: IN_FLIGHT_THRUST defaults to
+ * 4 T_MIN = 0.384 N, THRUST_FULL to 4 T_MAX = 10 N, so the boundary is
+ * 0.384 / 10 * 9600 = 368.6 counts. */
+START_TEST(idle_collective_holds)
+{
+  shim_state_set(1.0f * DEG, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f);
+  stabilization_attitude_init();
+  shim_set_motors_on(true);
+  stabilization_attitude_enter();
+  ck_assert(!stabilization_attitude_smc_laws_active(true, 368));
+  ck_assert(stabilization_attitude_smc_laws_active(true, 369));
+  ck_assert(!stabilization_attitude_smc_laws_active(false, 9600));
+  for (int n = 0; n < 10; n++) {
+    tick_thrust(true, 10.0f * DEG, 0);
+    ck_assert_uint_eq(stabilization_smc.in_flight, 0u);
+    ck_assert(cmd[COMMAND_ROLL] == 0 && cmd[COMMAND_PITCH] == 0 && cmd[COMMAND_YAW] == 0);
+  }
+  tick_thrust(true, 10.0f * DEG, 369);
+  ck_assert_uint_eq(stabilization_smc.in_flight, 1u);
+  ck_assert_int_ne(cmd[COMMAND_ROLL], 0); /* the reference leaves 1 deg for 10 deg: the law acts */
+}
+END_TEST
+
 int main(void)
 {
   Suite *s = suite_create("pprz_glue_flight");
   TCase *tc = tcase_create("glue_flight");
   tcase_add_test(tc, in_flight_false_holds);
+  tcase_add_test(tc, idle_collective_holds);
   suite_add_tcase(s, tc);
   return pk_run(s);
 }

@@ -32,6 +32,7 @@
 #include "generated/airframe.h"
 #include "modules/actuators/smc_motor_mixing.h"
 #include "modules/stabilization/stabilization_attitude_smc.h"
+#include "modules/actuators/actuators.h"
 
 #include <string.h>
 
@@ -121,6 +122,30 @@ START_TEST(commands_back_to_torques)
 }
 END_TEST
 
+/* Delivery: every motor command reaches actuators_pprz[] at the servo the
+ * airframe maps its rotor to (here the ardrone2 map 1-4 -> servos 3, 2, 1, 0,
+ * shim airframe.h), the order NPS feeds to JSBSim; motors off gives the stop
+ * command there too. */
+START_TEST(commands_delivered_in_servo_order)
+{
+  setup();
+  const int servo[4] = { SERVO_BOTTOM_LEFT_IDX, SERVO_BOTTOM_RIGHT_IDX, SERVO_TOP_RIGHT_IDX, SERVO_TOP_LEFT_IDX };
+  memset(actuators_pprz, 0, sizeof(actuators_pprz));
+  run(true, 2000, -1000, 500, 7000);
+  int distinct = 0;
+  for (int i = 0; i < 4; i++) {
+    ck_assert_int_eq(actuators_pprz[servo[i]], smc_motor_mixing.commands[i]);
+    distinct += (i > 0 && smc_motor_mixing.commands[i] != smc_motor_mixing.commands[i - 1]) ? 1 : 0;
+  }
+  ck_assert_int_gt(distinct, 0); /* the commands differ, so the order is tested */
+  ck_assert_int_ne(actuators_pprz[0], smc_motor_mixing.commands[0]);
+  run(false, 2000, -1000, 500, 7000);
+  for (int i = 0; i < 4; i++) {
+    ck_assert_int_eq(actuators_pprz[i], -MAX_PPRZ);
+  }
+}
+END_TEST
+
 /* Rotor numbering: positive roll torque raises rotors 1 and 4 (the left
  * ones), positive pitch 3 and 4 (front), positive yaw 1 and 3. */
 START_TEST(rotor_layout)
@@ -181,6 +206,7 @@ int main(void)
   tcase_add_test(tc, motors_off_stop);
   tcase_add_test(tc, commands_back_to_torques);
   tcase_add_test(tc, rotor_layout);
+  tcase_add_test(tc, commands_delivered_in_servo_order);
   tcase_add_test(tc, saturation_gives_up_yaw_first);
   tcase_add_test(tc, extreme_commands_stay_in_range);
   suite_add_tcase(s, tc);

@@ -5,7 +5,7 @@
 #     glue header as stabilization_attitude_smc_<handler>(float);
 #  2. every airframe define with a default in smc_airframe_defaults.h is
 #     documented in the <doc> of one of the two module XML files;
-#  3. every define of the example airframe's STABILIZATION_SMC_ and
+#  3. every define of the example airframes' STABILIZATION_SMC_ and
 #     SMC_MOTOR_MIXING_ sections is one the code reads (a typo there would
 #     otherwise be silently replaced by its default).
 #   check_consistency.sh REPO_ROOT
@@ -15,7 +15,7 @@ MOD=$R/conf/modules/stabilization_smc.xml
 MIX=$R/conf/modules/smc_motor_mixing.xml
 HDR=$R/sw/airborne/modules/stabilization/stabilization_attitude_smc.h
 DEF=$R/sw/airborne/modules/stabilization/smc_airframe_defaults.h
-AF=$R/conf/airframes/smc_testbed_ardrone2.xml
+AFS="$R/conf/airframes/smc_testbed_ardrone2.xml $R/conf/airframes/smc_ardrone2.xml"
 status=0
 
 handlers=$(grep -o 'handler="[a-z_0-9]*"' "$MOD" | sed 's/handler="\(.*\)"/\1/' | sort -u)
@@ -44,6 +44,7 @@ done
 echo "$nd airframe defines checked for documentation"
 
 na=0
+for AF in $AFS; do
 for prefix in STABILIZATION_SMC_ SMC_MOTOR_MIXING_; do
   names=$(sed -n "/<section name=\"${prefix%_}\"/,/<\/section>/p" "$AF" | grep -o '<define name="[A-Z_0-9]*"' | sed 's/<define name="\(.*\)"/\1/')
   for n in $names; do
@@ -53,6 +54,7 @@ for prefix in STABILIZATION_SMC_ SMC_MOTOR_MIXING_; do
       status=1
     fi
   done
+done
 done
 echo "$na example-airframe defines checked against the code"
 exit $status

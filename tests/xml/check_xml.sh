@@ -3,6 +3,10 @@
 #   conf/modules/*.xml   -> $PAPARAZZI_HOME/conf/modules/module.dtd
 #   conf/airframes/*.xml -> $PAPARAZZI_HOME/conf/airframes/airframe.dtd
 #   conf/settings/*.xml  -> $PAPARAZZI_HOME/conf/settings/settings.dtd
+#   conf/flight_plans/*.xml, conf/telemetry/*.xml -> flight_plans/flight_plan.dtd,
+#       telemetry/telemetry.dtd when PAPARAZZI_HOME has them (a full tree),
+#       else well-formedness only (the shared partial home has no such DTD)
+#   conf/messages/*.xml  -> well-formed, every message with a distinct name and id
 # (elsewhere: by root element, module / airframe / settings).
 #   check_xml.sh REPO_ROOT
 # PAPARAZZI_HOME comes from the environment at test time; default the shared
@@ -27,6 +31,29 @@ for f in $(find "$REPO/conf" -name '*.xml' | sort); do
     */conf/modules/*) dtd=modules/module ;;
     */conf/airframes/*) dtd=airframes/airframe ;;
     */conf/settings/*) dtd=settings/settings ;;
+    */conf/flight_plans/*|*/conf/telemetry/*)
+      case "$f" in */conf/flight_plans/*) dtd=flight_plans/flight_plan ;; *) dtd=telemetry/telemetry ;; esac
+      if [ ! -f "$PH/conf/$dtd.dtd" ]; then
+        if xmllint --noout "$f"; then
+          echo "ok   $f (well-formed; no $dtd.dtd in $PH)"
+        else
+          echo "FAIL $f (not well-formed)"; status=1
+        fi
+        n=$((n + 1))
+        continue
+      fi ;;
+    */conf/messages/*)
+      nm=$(xmllint --xpath 'count(//message)' "$f" 2>/dev/null || echo 0)
+      ids=$(xmllint --xpath '//message/@id' "$f" 2>/dev/null | tr ' ' '\n' | grep -c . || true)
+      uids=$(xmllint --xpath '//message/@id' "$f" 2>/dev/null | tr ' ' '\n' | grep . | sort -u | wc -l)
+      unames=$(xmllint --xpath '//message/@name' "$f" 2>/dev/null | tr ' ' '\n' | grep . | sort -u | wc -l)
+      if [ "$nm" -gt 0 ] && [ "$ids" -eq "$nm" ] && [ "$uids" -eq "$nm" ] && [ "$unames" -eq "$nm" ]; then
+        echo "ok   $f ($nm messages, distinct names and ids)"
+      else
+        echo "FAIL $f: $nm messages, $uids distinct ids, $unames distinct names"; status=1
+      fi
+      n=$((n + 1))
+      continue ;;
     *)
       root=$(xmllint --xpath 'name(/*)' "$f" 2>/dev/null)
       case "$root" in

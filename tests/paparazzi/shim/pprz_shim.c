@@ -30,6 +30,7 @@
 #include "autopilot.h"
 #include "paparazzi.h"
 #include "modules/datalink/telemetry.h"
+#include "modules/actuators/actuators.h"
 
 #include <math.h>
 #include <string.h>
@@ -146,11 +147,16 @@ struct periodic_telemetry pprz_telemetry;
 static struct { uint8_t id; telemetry_cb cb; } shim_cbs[SHIM_MAX_CBS];
 static int shim_nb_cbs;
 
-float shim_stab_att_f[21];
-int32_t shim_stab_att_i[3];
-float shim_payload[2][32];
-int shim_payload_nb[2];
-int shim_payload_count;
+/* Paparazzi's actuators.c: the PPRZ command of each actuator, servo order */
+int16_t actuators_pprz[ACTUATORS_NB];
+
+float shim_smc_att_time;
+float shim_smc_att_f[24];
+uint32_t shim_smc_att_u[4];
+int32_t shim_smc_att_cmd[4];
+float shim_smc_mix_f[9];
+uint32_t shim_smc_mix_u[4];
+int16_t shim_smc_mix_cmd[4];
 int16_t shim_motor_mixing[8];
 int shim_motor_mixing_nb;
 
@@ -170,7 +176,6 @@ int shim_telemetry_send(uint8_t id)
   struct transport_tx tr = { 0 };
   struct link_device dev = { 0 };
   int n = 0;
-  shim_payload_count = 0;
   for (int i = 0; i < shim_nb_cbs; i++) {
     if (shim_cbs[i].id == id) {
       shim_cbs[i].cb(&tr, &dev);
@@ -180,41 +185,42 @@ int shim_telemetry_send(uint8_t id)
   return n;
 }
 
-void pprz_msg_send_STAB_ATTITUDE_FLOAT(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
-    float *est_p, float *est_q, float *est_r, float *est_phi, float *est_theta, float *est_psi,
-    float *ref_phi, float *ref_theta, float *ref_psi, float *sum_err_phi, float *sum_err_theta, float *sum_err_psi,
-    float *delta_a_fb, float *delta_e_fb, float *delta_r_fb, float *delta_a_ff, float *delta_e_ff, float *delta_r_ff,
-    int32_t *delta_a, int32_t *delta_e, int32_t *delta_r, float *est_p_d, float *est_q_d, float *est_r_d)
+void pprz_msg_send_SMC_ATTITUDE(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, float *time, uint8_t *law, uint8_t *active, uint16_t *status, uint32_t *bad_input, float *att_cmd, float *att_ref, float *att, float *rates, float *err, float *sigma, float *slope, float *u, int32_t *cmd)
 {
   (void)trans;
   (void)dev;
   (void)ac_id;
-  const float *f[21] = { est_p, est_q, est_r, est_phi, est_theta, est_psi, ref_phi, ref_theta, ref_psi,
-                         sum_err_phi, sum_err_theta, sum_err_psi, delta_a_fb, delta_e_fb, delta_r_fb,
-                         delta_a_ff, delta_e_ff, delta_r_ff, est_p_d, est_q_d, est_r_d };
-  for (int i = 0; i < 21; i++) {
-    shim_stab_att_f[i] = *f[i];
+  const float *arr[8] = { att_cmd, att_ref, att, rates, err, sigma, slope, u };
+  shim_smc_att_time = *time;
+  for (int k = 0; k < 8; k++) {
+    for (int i = 0; i < 3; i++) {
+      shim_smc_att_f[3 * k + i] = arr[k][i];
+    }
   }
-  shim_stab_att_i[0] = *delta_a;
-  shim_stab_att_i[1] = *delta_e;
-  shim_stab_att_i[2] = *delta_r;
+  shim_smc_att_u[0] = *law;
+  shim_smc_att_u[1] = *active;
+  shim_smc_att_u[2] = *status;
+  shim_smc_att_u[3] = *bad_input;
+  for (int i = 0; i < 4; i++) {
+    shim_smc_att_cmd[i] = cmd[i];
+  }
 }
 
-void pprz_msg_send_PAYLOAD_FLOAT(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
-                                 uint8_t nb_values, float *values)
+void pprz_msg_send_SMC_MIXER(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, uint8_t *flags, uint8_t *motors_on, float *thrust, float *u, float *omr, int16_t *motor_cmd, uint32_t *nb_saturation, uint32_t *nb_safe)
 {
   (void)trans;
   (void)dev;
   (void)ac_id;
-  if (shim_payload_count >= 2) {
-    return;
+  for (int i = 0; i < 4; i++) {
+    shim_smc_mix_f[i] = thrust[i];
+    shim_smc_mix_f[4 + i] = u[i];
+    shim_smc_mix_cmd[i] = motor_cmd[i];
   }
-  int n = nb_values > 32 ? 32 : nb_values;
-  for (int i = 0; i < n; i++) {
-    shim_payload[shim_payload_count][i] = values[i];
-  }
-  shim_payload_nb[shim_payload_count] = nb_values;
-  shim_payload_count++;
+  shim_smc_mix_f[8] = *omr;
+  shim_smc_mix_u[0] = *flags;
+  shim_smc_mix_u[1] = *motors_on;
+  shim_smc_mix_u[2] = *nb_saturation;
+  shim_smc_mix_u[3] = *nb_safe;
 }
 
 void pprz_msg_send_MOTOR_MIXING(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,

@@ -85,20 +85,18 @@ static void send_motor_mixing(struct transport_tx *trans, struct link_device *de
   pprz_msg_send_MOTOR_MIXING(trans, dev, AC_ID, SMC_MOTOR_MIXING_NB_MOTOR, motors);
 }
 
-/* PAYLOAD_FLOAT, tag 2 (the SMC stabilization sends tag 1); layout in docs/PAPARAZZI.md */
-#define SMC_MIX_PAYLOAD_NB 20
-static void send_payload(struct transport_tx *trans, struct link_device *dev)
+/* SMC_MIXER (conf/messages/smc_messages.xml): the mixer's own message */
+static void send_smc_mixer(struct transport_tx *trans, struct link_device *dev)
 {
-  const struct SmcMotorMixing *m = &smc_motor_mixing;
-  float v[SMC_MIX_PAYLOAD_NB] = {
-    2.0f, (float)m->out.flags, m->motors_on ? 1.0f : 0.0f,
-    m->out.T[0], m->out.T[1], m->out.T[2], m->out.T[3],
-    m->out.omega[0], m->out.omega[1], m->out.omega[2], m->out.omega[3],
-    m->out.u[0], m->out.u[1], m->out.u[2], m->out.u[3],
-    m->out.yaw_scale, m->out.rp_scale, m->out.omr,
-    (float)m->nb_saturation, (float)m->nb_safe
-  };
-  pprz_msg_send_PAYLOAD_FLOAT(trans, dev, AC_ID, SMC_MIX_PAYLOAD_NB, v);
+  struct SmcMotorMixing *m = &smc_motor_mixing;
+  uint8_t flags = (uint8_t)m->out.flags;
+  uint8_t on = m->motors_on ? 1u : 0u;
+  int16_t motors[SMC_MOTOR_MIXING_NB_MOTOR];
+  for (int i = 0; i < SMC_MOTOR_MIXING_NB_MOTOR; i++) {
+    motors[i] = (int16_t)m->commands[i];
+  }
+  pprz_msg_send_SMC_MIXER(trans, dev, AC_ID, &flags, &on, m->out.T, m->out.u, &m->out.omr, motors,
+                          &m->nb_saturation, &m->nb_safe);
 }
 #endif
 
@@ -152,7 +150,7 @@ void smc_motor_mixing_init(void)
 
 #if defined(PERIODIC_TELEMETRY) && PERIODIC_TELEMETRY
   register_periodic_telemetry(DefaultPeriodic, PPRZ_MSG_ID_MOTOR_MIXING, send_motor_mixing);
-  register_periodic_telemetry(DefaultPeriodic, PPRZ_MSG_ID_PAYLOAD_FLOAT, send_payload);
+  register_periodic_telemetry(DefaultPeriodic, PPRZ_MSG_ID_SMC_MIXER, send_smc_mixer);
 #endif
 }
 

@@ -84,40 +84,20 @@ static int32_t torque_to_cmd(float u, float u_max)
 #if defined(PERIODIC_TELEMETRY) && PERIODIC_TELEMETRY
 #include "modules/datalink/telemetry.h"
 
-/* STAB_ATTITUDE_FLOAT: est_* measured rates and attitude, ref_* x_d used by
- * the law, sum_err_* sigma, delta_*_fb torques u2..u4 (N m), delta_*_ff the
- * slope function f, delta_* the commands, est_*_d the commanded attitude. */
-static void send_att(struct transport_tx *trans, struct link_device *dev)
+/* SMC_ATTITUDE (conf/messages/smc_messages.xml): the law's own message,
+ * every field under its own name (docs/PAPARAZZI.md section 7) */
+static void send_smc_attitude(struct transport_tx *trans, struct link_device *dev)
 {
   struct StabilizationSmc *s = &stabilization_smc;
-  pprz_msg_send_STAB_ATTITUDE_FLOAT(trans, dev, AC_ID,
-                                    &s->in.rates[0], &s->in.rates[1], &s->in.rates[2],
-                                    &s->in.att[0], &s->in.att[1], &s->in.att[2],
-                                    &s->out.sp[0], &s->out.sp[1], &s->out.sp[2],
-                                    &s->out.sigma[0], &s->out.sigma[1], &s->out.sigma[2],
-                                    &s->out.u[0], &s->out.u[1], &s->out.u[2],
-                                    &s->out.f[0], &s->out.f[1], &s->out.f[2],
-                                    &s->cmd[0], &s->cmd[1], &s->cmd[2],
-                                    &s->sp_cmd[0], &s->sp_cmd[1], &s->sp_cmd[2]);
-}
-
-/* PAYLOAD_FLOAT, tag 1 (the SMC mixer sends tag 2); layout in docs/PAPARAZZI.md */
-#define SMC_PAYLOAD_NB 22
-static void send_payload(struct transport_tx *trans, struct link_device *dev)
-{
-  struct StabilizationSmc *s = &stabilization_smc;
-  float v[SMC_PAYLOAD_NB] = {
-    1.0f,
-    (float)s->out.status, (float)s->out.bad_input_count,
-    (float)s->ctrl.cfg.law, (float)s->ctrl.cfg.sw,
-    s->out.e[0], s->out.e[1], s->out.e[2],
-    s->out.edot[0], s->out.edot[1], s->out.edot[2],
-    s->in.sp_dot[0], s->in.sp_dot[1], s->in.sp_dot[2],
-    s->in.sp_ddot[0], s->in.sp_ddot[1], s->in.sp_ddot[2],
-    s->in.omr, (float)s->settings_refused, (float)s->last_setting_err,
-    (float)s->in_flight, (float)s->thrust_cmd
-  };
-  pprz_msg_send_PAYLOAD_FLOAT(trans, dev, AC_ID, SMC_PAYLOAD_NB, v);
+  float t = (float)s->ticks * s->ctrl.cfg.dt;
+  uint8_t law = (uint8_t)s->ctrl.cfg.law;
+  uint8_t active = s->in_flight;
+  uint16_t status = (uint16_t)s->out.status;
+  uint32_t bad = s->out.bad_input_count;
+  int32_t cmd[4] = { s->cmd[0], s->cmd[1], s->cmd[2], s->thrust_cmd };
+  pprz_msg_send_SMC_ATTITUDE(trans, dev, AC_ID, &t, &law, &active, &status, &bad,
+                             s->sp_cmd, s->out.sp, s->in.att, s->in.rates, s->out.e,
+                             s->out.sigma, s->out.f, s->out.u, cmd);
 }
 #endif
 
@@ -238,8 +218,7 @@ void stabilization_attitude_init(void)
   s->testbed = (STABILIZATION_SMC_TESTBED) ? 1u : 0u;
 
 #if defined(PERIODIC_TELEMETRY) && PERIODIC_TELEMETRY
-  register_periodic_telemetry(DefaultPeriodic, PPRZ_MSG_ID_STAB_ATTITUDE_FLOAT, send_att);
-  register_periodic_telemetry(DefaultPeriodic, PPRZ_MSG_ID_PAYLOAD_FLOAT, send_payload);
+  register_periodic_telemetry(DefaultPeriodic, PPRZ_MSG_ID_SMC_ATTITUDE, send_smc_attitude);
 #endif
 }
 
@@ -280,6 +259,7 @@ void stabilization_attitude_run(bool in_flight, struct StabilizationSetpoint *sp
   struct FloatEulers sp_e = stab_sp_to_eulers_f(sp);
   struct FloatEulers *att = stateGetNedToBodyEulers_f();
   struct FloatRates *rates = stateGetBodyRates_f();
+  s->ticks++;
 
   s->in.att[0] = att->phi;
   s->in.att[1] = att->theta;

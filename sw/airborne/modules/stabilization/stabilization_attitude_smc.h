@@ -67,6 +67,7 @@ struct StabilizationSmc {
   uint32_t settings_refused;     ///< number of settings refused since init
   int32_t last_setting_err;      ///< enum smc_err of the last refused setting (0: none)
   int32_t init_err;              ///< enum smc_err of the airframe configuration (0: valid)
+  uint32_t ticks;                ///< control ticks since init (SMC_ATTITUDE time = ticks dt)
 };
 
 /** The instance; the dl_settings variables are fields of it. */

@@ -42,18 +42,14 @@ extern struct periodic_telemetry pprz_telemetry;
  * check_real_headers.sh compares them and the sender prototypes below with a
  * generated pprzlink when one is installed */
 #define PPRZ_MSG_ID_MOTOR_MIXING 112
-#define PPRZ_MSG_ID_PAYLOAD_FLOAT 237
-#define PPRZ_MSG_ID_STAB_ATTITUDE_FLOAT 130
+/* the SMC modules' own messages (conf/messages/smc_messages.xml) */
+#define PPRZ_MSG_ID_SMC_ATTITUDE 192
+#define PPRZ_MSG_ID_SMC_MIXER 194
 
 extern int8_t register_periodic_telemetry(struct periodic_telemetry *_pt, uint8_t _id, telemetry_cb _cb);
 
-extern void pprz_msg_send_STAB_ATTITUDE_FLOAT(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
-    float *est_p, float *est_q, float *est_r, float *est_phi, float *est_theta, float *est_psi,
-    float *ref_phi, float *ref_theta, float *ref_psi, float *sum_err_phi, float *sum_err_theta, float *sum_err_psi,
-    float *delta_a_fb, float *delta_e_fb, float *delta_r_fb, float *delta_a_ff, float *delta_e_ff, float *delta_r_ff,
-    int32_t *delta_a, int32_t *delta_e, int32_t *delta_r, float *est_p_d, float *est_q_d, float *est_r_d);
-extern void pprz_msg_send_PAYLOAD_FLOAT(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
-                                        uint8_t nb_values, float *values);
+extern void pprz_msg_send_SMC_ATTITUDE(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, float *time, uint8_t *law, uint8_t *active, uint16_t *status, uint32_t *bad_input, float *att_cmd, float *att_ref, float *att, float *rates, float *err, float *sigma, float *slope, float *u, int32_t *cmd);
+extern void pprz_msg_send_SMC_MIXER(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, uint8_t *flags, uint8_t *motors_on, float *thrust, float *u, float *omr, int16_t *motor_cmd, uint32_t *nb_saturation, uint32_t *nb_safe);
 extern void pprz_msg_send_MOTOR_MIXING(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
                                        uint8_t nb_values, int16_t *values);
 
@@ -61,13 +57,17 @@ extern void pprz_msg_send_MOTOR_MIXING(struct transport_tx *trans, struct link_d
 #define SHIM_MAX_CBS 8
 /** Call every registered callback of message id; returns how many ran. */
 extern int shim_telemetry_send(uint8_t id);
-/** Last STAB_ATTITUDE_FLOAT: 18 floats, 3 int32, 3 floats, in argument order. */
-extern float shim_stab_att_f[21];
-extern int32_t shim_stab_att_i[3];
-/** Every PAYLOAD_FLOAT sent since the last shim_telemetry_send(): first value is the tag. */
-extern float shim_payload[2][32];
-extern int shim_payload_nb[2];
-extern int shim_payload_count;
+/** Last SMC_ATTITUDE: time, then the 8 float[3] arrays in order (att_cmd ..
+ *  u) as 24 floats; law, active, status, bad_input; cmd[4]. */
+extern float shim_smc_att_time;
+extern float shim_smc_att_f[24];
+extern uint32_t shim_smc_att_u[4];
+extern int32_t shim_smc_att_cmd[4];
+/** Last SMC_MIXER: thrust[4], u[4], omr as 9 floats; flags, motors_on,
+ *  nb_saturation, nb_safe; motor_cmd[4]. */
+extern float shim_smc_mix_f[9];
+extern uint32_t shim_smc_mix_u[4];
+extern int16_t shim_smc_mix_cmd[4];
 extern int16_t shim_motor_mixing[8];
 extern int shim_motor_mixing_nb;
 

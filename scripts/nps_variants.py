@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""Write the NPS comparison airframes derived from the free-flight airframe.
+
+    nps_variants.py BASE_AIRFRAME OUT_DIR NAME:CONTROLLER:WIND ...
+
+CONTROLLER is an SMC-family law name (smc, ntsmc, svntsmc, svntsmc_fa, ...:
+the airframe gets LAW = SMC_LAW_<NAME>, so a law added to enum smc_law needs
+no change here) or one of Paparazzi's stock controllers "int_quat" and
+"indi_simple" (stock motor_mixing instead of the SMC modules, gains below
+derived from the same JSBSim model). WIND is 0 or a wind speed in m/s (NPS
+wind from the west, Milspec turbulence of the base airframe's severity).
+Everything else (model, guidance, flight plan, telemetry) is the base
+airframe's, so every flight differs in the controller and the wind only.
+"""
+import os
+import re
+import sys
+
+# Paparazzi's stock ardrone2 attitude gains (conf/airframes/examples/ardrone2.xml),
+# tuned on the same JSBSim model simple_ardrone2
+INT_QUAT = """
+  <section name="STABILIZATION_ATTITUDE" prefix="STABILIZATION_ATTITUDE_">
+    <define name="SP_MAX_PHI" value="45" unit="deg"/>
+    <define name="SP_MAX_THETA" value="45" unit="deg"/>
+    <define name="SP_MAX_R" value="600" unit="deg/s"/>
+    <define name="DEADBAND_A" value="0"/>
+    <define name="DEADBAND_E" value="0"/>
+    <define name="DEADBAND_R" value="250"/>
+    <define name="REF_OMEGA_P" value="450" unit="deg/s"/>
+    <define name="REF_ZETA_P" value="0.9"/>
+    <define name="REF_MAX_P" value="600." unit="deg/s"/>
+    <define name="REF_MAX_PDOT" value="RadOfDeg(8000.)"/>
+    <define name="REF_OMEGA_Q" value="450" unit="deg/s"/>
+    <define name="REF_ZETA_Q" value="0.9"/>
+    <define name="REF_MAX_Q" value="600." unit="deg/s"/>
+    <define name="REF_MAX_QDOT" value="RadOfDeg(8000.)"/>
+    <define name="REF_OMEGA_R" value="200" unit="deg/s"/>
+    <define name="REF_ZETA_R" value="0.9"/>
+    <define name="REF_MAX_R" value="300." unit="deg/s"/>
+    <define name="REF_MAX_RDOT" value="RadOfDeg(4000.)"/>
+    <define name="PHI_PGAIN" value="850"/>
+    <define name="PHI_DGAIN" value="425"/>
+    <define name="PHI_IGAIN" value="0"/>
+    <define name="THETA_PGAIN" value="850"/>
+    <define name="THETA_DGAIN" value="425"/>
+    <define name="THETA_IGAIN" value="0"/>
+    <define name="PSI_PGAIN" value="1000"/>
+    <define name="PSI_DGAIN" value="700"/>
+    <define name="PSI_IGAIN" value="0"/>
+    <define name="PHI_DDGAIN" value="0"/>
+    <define name="THETA_DDGAIN" value="0"/>
+    <define name="PSI_DDGAIN" value="100"/>
+  </section>
+"""
+
+# INDI (simple): effectiveness of one command count on the model, with the
+# stock QUAD_X mixer (every motor moves by the command):
+#   G1_P = G1_Q = 4 (1.5569 N / 9600) 0.1237 m / 6.779e-3 kg m^2 = 0.0118
+#   G1_R = 4 (1.5569 N / 9600) 0.1 m / 1.3558e-2 kg m^2     = 0.0048
+# reference gains and filters of Paparazzi's bebop2_indi example
+INDI = """
+  <section name="STABILIZATION_ATTITUDE_INDI" prefix="STABILIZATION_INDI_">
+    <define name="G1_P" value="0.0118"/>
+    <define name="G1_Q" value="0.0118"/>
+    <define name="G1_R" value="0.0048"/>
+    <define name="REF_ERR_P" value="170.0"/>
+    <define name="REF_ERR_Q" value="170.0"/>
+    <define name="REF_ERR_R" value="170.0"/>
+    <define name="REF_RATE_P" value="14.3"/>
+    <define name="REF_RATE_Q" value="14.3"/>
+    <define name="REF_RATE_R" value="14.3"/>
+    <define name="FILT_CUTOFF" value="3.2"/>
+    <define name="ACT_FREQ_P" value="31.7"/>
+    <define name="ACT_FREQ_Q" value="31.7"/>
+    <define name="ACT_FREQ_R" value="31.7"/>
+    <define name="USE_ADAPTIVE" value="FALSE"/>
+    <define name="ADAPTIVE_MU" value="0.0001"/>
+  </section>
+"""
+
+STOCK_MIXING = """
+  <section name="MIXING" prefix="MOTOR_MIXING_">
+    <define name="TYPE" value="QUAD_X"/>
+  </section>
+
+  <command_laws>
+    <call fun="motor_mixing_run(autopilot_get_motors_on(),FALSE,values)"/>
+    <set servo="TOP_LEFT" value="motor_mixing.commands[MOTOR_FRONT_LEFT]"/>
+    <set servo="TOP_RIGHT" value="motor_mixing.commands[MOTOR_FRONT_RIGHT]"/>
+    <set servo="BOTTOM_RIGHT" value="motor_mixing.commands[MOTOR_BACK_RIGHT]"/>
+    <set servo="BOTTOM_LEFT" value="motor_mixing.commands[MOTOR_BACK_LEFT]"/>
+  </command_laws>
+"""
+
+
+def fail(msg):
+    sys.exit("nps_variants: " + msg)
+
+
+def remove_section(s, name):
+    return re.sub(r'\n  <section name="%s".*?</section>\n' % name, "\n", s, flags=re.S)
+
+
+def stock(s, ctrl):
+    s = s.replace('<module name="stabilization" type="smc"/>', '<module name="stabilization" type="%s"/>' % ctrl)
+    s = s.replace('<module name="smc_motor_mixing"/>', '<module name="motor_mixing"/>')
+    s = re.sub(r"\n  <command_laws>.*?</command_laws>\n", "\n", s, flags=re.S)
+    for sec in ("STABILIZATION_SMC", "SMC_MOTOR_MIXING", "STABILIZATION_ATTITUDE"):
+        s = remove_section(s, sec)
+    s = s.replace('    <define name="NO_MOTOR_MIXING" value="TRUE"/>\n', "")
+    # the setpoint limits of STABILIZATION_ATTITUDE are read by INDI too
+    extra = STOCK_MIXING + INT_QUAT + (INDI if ctrl == "indi_simple" else "")
+    return s.replace("\n  <section name=\"IMU\"", extra + "\n  <section name=\"IMU\"", 1)
+
+
+def variant(base, name, ctrl, wind):
+    s = base.replace('<airframe name="smc_ardrone2">', '<airframe name="%s">' % name)
+    if ctrl in ("int_quat", "indi_simple"):
+        s = stock(s, ctrl)
+    else:
+        if not re.fullmatch(r"[a-z][a-z0-9_]*", ctrl):
+            fail("controller '%s' is neither a law name nor int_quat/indi_simple" % ctrl)
+        s, n = re.subn(r'<define name="LAW" value="[^"]*"', '<define name="LAW" value="SMC_LAW_%s"' % ctrl.upper(), s)
+        if n != 1:
+            fail("base airframe has %d LAW defines, expected 1" % n)
+    if wind > 0:
+        s = s.replace('<define name="JSBSIM_MODEL"', '<define name="WIND_SPEED" value="%g"/>\n'
+                      '    <define name="WIND_DIR" value="4.712389"/>\n    <define name="JSBSIM_MODEL"' % wind, 1)
+    return s
+
+
+def main(argv):
+    if len(argv) < 4:
+        fail("usage: nps_variants.py BASE_AIRFRAME OUT_DIR NAME:CONTROLLER:WIND ...")
+    base = open(argv[1]).read()
+    os.makedirs(argv[2], exist_ok=True)
+    for spec in argv[3:]:
+        try:
+            name, ctrl, wind = spec.split(":")
+            wind = float(wind)
+        except ValueError:
+            fail("bad variant '%s' (NAME:CONTROLLER:WIND)" % spec)
+        with open(os.path.join(argv[2], name + ".xml"), "w") as f:
+            f.write(variant(base, name, ctrl, wind))
+
+
+if __name__ == "__main__":
+    main(sys.argv)

@@ -1,0 +1,146 @@
+#!/usr/bin/env python3
+"""Summary of the NPS comparison flights (scripts/nps_test.sh).
+
+    nps_summary.py OUT_DIR "SMC_LAWS" NAME:CONTROLLER:WIND ...
+
+Reads OUT_DIR/logs/NAME.data (Paparazzi .data logs with SMC_NPS_TRUTH),
+measures each flight from the first attitude step (|setpoint| > 5 deg in
+roll or pitch) over the 34 s of steps: RMS roll and pitch error and the largest roll or
+pitch error, against the AHRS estimate and against JSBSim's true attitude,
+and whether it crashed (no data, true height under 0.3 m or |roll|, |pitch|
+over 60 deg in that window, or the log ending before it does). Writes
+OUT_DIR/summary.json, OUT_DIR/summary.md and OUT_DIR/<NAME>.png (roll,
+pitch, yaw: setpoint, estimate, truth). Exit 1 if a flight of a law in
+SMC_LAWS crashed.
+"""
+import json
+import math
+import os
+import sys
+
+STEP_DEG = 5.0      # setpoint magnitude that marks the first step
+WINDOW_S = 34.0     # the steps of smc_nps_steps.xml: 8 x 3 s roll/pitch, 2 x 5 s yaw
+
+
+def read_truth(path):
+    """Rows of SMC_NPS_TRUTH: dict of lists (time, sp, est, true, alt)."""
+    rows = {"t": [], "sp": [], "est": [], "true": [], "alt": [], "in_flight": []}
+    if not os.path.isfile(path):
+        return rows
+    with open(path) as f:
+        for line in f:
+            p = line.split()
+            if len(p) < 3 or p[2] != "SMC_NPS_TRUTH":
+                continue
+            try:
+                v = p[3:]
+                rows["t"].append(float(v[0]))
+                rows["in_flight"].append(int(v[1]))
+                rows["sp"].append([float(x) for x in v[3].split(",")])
+                rows["est"].append([float(x) for x in v[4].split(",")])
+                rows["true"].append([float(x) for x in v[5].split(",")])
+                rows["alt"].append(float(v[7]))
+            except (IndexError, ValueError):
+                continue  # a truncated last line
+    return rows
+
+
+def wrap(a):
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def measure(rows):
+    deg = 180.0 / math.pi
+    t = rows["t"]
+    start = next((i for i, sp in enumerate(rows["sp"])
+                  if max(abs(sp[0]), abs(sp[1])) * deg > STEP_DEG), None)
+    res = {"samples": len(t)}
+    if start is None:
+        res["crashed"] = True
+        res["reason"] = "no attitude step reached" if t else "no data"
+        return res
+    stop = next((i for i in range(start, len(t)) if t[i] > t[start] + WINDOW_S), len(t))
+    idx = range(start, stop)
+    res["t_window_s"] = [round(t[start], 3), round(t[stop - 1], 3)]
+    for src in ("est", "true"):
+        e = [[wrap(rows[src][i][k] - rows["sp"][i][k]) * deg for k in range(3)] for i in idx]
+        n = len(e)
+        sfx = "" if src == "est" else "_truth"
+        res["rms_roll_deg" + sfx] = round(math.sqrt(sum(x[0] ** 2 for x in e) / n), 3)
+        res["rms_pitch_deg" + sfx] = round(math.sqrt(sum(x[1] ** 2 for x in e) / n), 3)
+        res["max_err_deg" + sfx] = round(max(max(abs(x[0]), abs(x[1])) for x in e), 3)
+        res["max_yaw_err_deg" + sfx] = round(max(abs(x[2]) for x in e), 3)
+    low = min(rows["alt"][i] for i in idx)
+    tilt = max(max(abs(rows["true"][i][0]), abs(rows["true"][i][1])) for i in idx) * deg
+    res["min_alt_m"] = round(low, 3)
+    res["max_tilt_deg"] = round(tilt, 2)
+    reasons = []
+    if low < 0.3:
+        reasons.append("height %.2f m" % low)
+    if tilt > 60.0:
+        reasons.append("tilt %.0f deg" % tilt)
+    if t[-1] - t[start] < WINDOW_S:
+        reasons.append("log ends %.1f s after the first step" % (t[-1] - t[start]))
+    res["crashed"] = bool(reasons)
+    if reasons:
+        res["reason"] = ", ".join(reasons)
+    return res
+
+
+def plot(rows, title, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    deg = 180.0 / math.pi
+    fig, ax = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
+    for k, lab in enumerate(("roll", "pitch", "yaw")):
+        for src, style in (("sp", "k--"), ("est", "b-"), ("true", "r-")):
+            ax[k].plot(rows["t"], [r[k] * deg for r in rows[src]], style, lw=1,
+                       label={"sp": "setpoint", "est": "AHRS estimate", "true": "JSBSim truth"}[src])
+        ax[k].set_ylabel(lab + " (deg)")
+        ax[k].grid(True, alpha=0.3)
+    ax[0].legend(loc="upper right", fontsize=8)
+    ax[0].set_title(title)
+    ax[2].set_xlabel("time (s)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def table(flights):
+    cols = ("law", "wind", "crashed", "rms_roll_deg", "rms_pitch_deg", "max_err_deg",
+            "rms_roll_deg_truth", "rms_pitch_deg_truth", "max_err_deg_truth", "max_yaw_err_deg")
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    for f in flights:
+        lines.append("| " + " | ".join(str(f.get(c, "-")) for c in cols) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv):
+    if len(argv) < 4:
+        sys.exit("usage: nps_summary.py OUT_DIR \"SMC_LAWS\" NAME:CONTROLLER:WIND ...")
+    out, laws = argv[1], argv[2].split()
+    flights = []
+    for spec in argv[3:]:
+        name, ctrl, wind = spec.split(":")
+        rows = read_truth(os.path.join(out, "logs", name + ".data"))
+        f = {"law": ctrl, "wind": float(wind) > 0, "wind_mps": float(wind), "aircraft": name}
+        f.update(measure(rows))
+        flights.append(f)
+        if rows["t"]:
+            plot(rows, "%s, %s" % (ctrl, "wind %g m/s + turbulence" % float(wind) if float(wind) > 0 else "no wind"),
+                 os.path.join(out, name + ".png"))
+    with open(os.path.join(out, "summary.json"), "w") as fh:
+        json.dump({"flights": flights}, fh, indent=1)
+    with open(os.path.join(out, "summary.md"), "w") as fh:
+        fh.write(table(flights))
+    sys.stdout.write(table(flights))
+    bad = [f["aircraft"] for f in flights if f["law"] in laws and f["crashed"]]
+    if bad:
+        print("nps_summary: SMC-family flights crashed: " + ", ".join(bad), file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,0 +1,146 @@
+#!/usr/bin/env python3
+# Copyright (C) 2026 The SMC attitude module authors
+# SPDX-License-Identifier: GPL-2.0-or-later
+"""Plot a Paparazzi flight log of the SMC modules like a SITL log.
+
+Reads a Paparazzi .data flight log (lines "<time> <ac_id> <MSG> <fields>",
+arrays comma-separated: what Paparazzi's server, or tools/ppz/udp_data_logger.py
+for NPS, writes) with the SMC_ATTITUDE and SMC_MIXER messages, turns them into
+the columns of an smc_sitl log (t, phi..psi, phi_d.., Euler rates, sigma1..3,
+f1..3, T1..T4, u2..u4) and draws the same figures as tools/plot_sitl.py
+(angles, rates, sliding, thrusts, torques), so a real or NPS flight and a
+SITL run can be laid side by side (several logs overlay; a SITL .csv may be
+mixed in).
+
+The field order comes from the .log next to the .data (the message
+definitions Paparazzi's server stores there) when it exists, else from the
+project's conf/messages/smc_messages.xml.
+
+usage: ppz_log_plot.py [--title TEXT] [--ac AC_ID] --out DIR LOG.data[=LABEL] [SITL.csv[=LABEL] ...]
+"""
+
+import argparse
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_sitl  # noqa: E402  (the figures are plot_sitl's own)
+
+MESSAGES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "conf", "messages", "smc_messages.xml")
+WANTED = ("SMC_ATTITUDE", "SMC_MIXER")
+
+
+def field_specs(data_path):
+    """{MSG: [(field, is_array), ...]} from the .log beside the .data, else the project's XML."""
+    log = os.path.splitext(data_path)[0] + ".log"
+    src = log if os.path.isfile(log) else MESSAGES
+    try:
+        root = ET.parse(src).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise SystemExit("ppz_log_plot: cannot read the message definitions in %s: %s" % (src, e))
+    specs = {}
+    for m in root.iter("message"):
+        if m.get("name") in WANTED:
+            specs[m.get("name")] = [(f.get("name"), "[" in f.get("type", "")) for f in m.findall("field")]
+    missing = [w for w in WANTED if w not in specs]
+    if missing:
+        raise SystemExit("ppz_log_plot: %s defines no %s" % (src, ", ".join(missing)))
+    return specs
+
+
+def parse_data(path, ac_id=None):
+    """{MSG: {"_t": [log times], field: [values]}} of the SMC messages of one aircraft."""
+    specs = field_specs(path)
+    out = {m: {"_t": []} for m in WANTED}
+    with open(path, "r", encoding="ascii", errors="replace") as fp:
+        for n, line in enumerate(fp, 1):
+            p = line.split()
+            if len(p) < 3 or p[2] not in specs or (ac_id is not None and p[1] != str(ac_id)):
+                continue
+            spec = specs[p[2]]
+            if len(p) - 3 != len(spec):
+                continue  # truncated line (log cut while writing)
+            try:
+                vals = [[float(x) for x in v.split(",")] if arr else float(v)
+                        for (name, arr), v in zip(spec, p[3:])]
+            except ValueError:
+                raise SystemExit("ppz_log_plot: %s line %d: a field of %s is not a number" % (path, n, p[2]))
+            d = out[p[2]]
+            d["_t"].append(float(p[0]))
+            for (name, _), v in zip(spec, vals):
+                d.setdefault(name, []).append(v)
+    if not out["SMC_ATTITUDE"]["_t"]:
+        raise SystemExit("ppz_log_plot: %s has no SMC_ATTITUDE message%s" %
+                         (path, "" if ac_id is None else " of aircraft %s" % ac_id))
+    return out
+
+
+def euler_rates(att, rates):
+    """Body rates p, q, r to Euler rates (CONTROL_SPEC 1, the core's conversion)."""
+    phi, theta = att[:, 0], att[:, 1]
+    p, q, r = rates[:, 0], rates[:, 1], rates[:, 2]
+    ct = np.cos(theta)
+    phid = p + np.tan(theta) * (np.sin(phi) * q + np.cos(phi) * r)
+    thetad = np.cos(phi) * q - np.sin(phi) * r
+    psid = (np.sin(phi) * q + np.cos(phi) * r) / ct
+    return phid, thetad, psid
+
+
+def to_sitl_columns(msgs):
+    """The columns of an smc_sitl log, from the two SMC messages."""
+    a = msgs["SMC_ATTITUDE"]
+    att = np.array(a["att"])
+    ref = np.array(a["att_ref"])
+    d = {"t": np.array(a["time"])}
+    for i, ax in enumerate(plot_sitl.AXES):
+        d[ax] = att[:, i]
+        d[ax + "_d"] = ref[:, i]
+    d["phidot"], d["thetadot"], d["psidot"] = euler_rates(att, np.array(a["rates"]))
+    sig, f, u = np.array(a["sigma"]), np.array(a["slope"]), np.array(a["u"])
+    for i in range(3):
+        d["sigma%d" % (i + 1)] = sig[:, i]
+        d["f%d" % (i + 1)] = f[:, i]
+        d["u%d" % (i + 2)] = u[:, i]
+    m = msgs["SMC_MIXER"]
+    if m["_t"]:
+        # the mixer message has no clock of its own: map its log time onto the
+        # control time through the attitude messages' (log time, time) pairs
+        tm = np.interp(np.array(m["_t"]), np.array(a["_t"]), d["t"])
+        thr = np.array(m["thrust"])
+        for r in range(4):
+            d["T%d" % (r + 1)] = np.interp(d["t"], tm, thr[:, r])
+    else:
+        for r in range(4):
+            d["T%d" % (r + 1)] = np.full_like(d["t"], np.nan)
+    return d
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("logs", nargs="+", help="LOG.data (Paparazzi) or LOG.csv (smc_sitl), optionally =LABEL")
+    ap.add_argument("--title", default="", help="figure title prefix")
+    ap.add_argument("--ac", default=None, help="aircraft id to keep (default: every line)")
+    ap.add_argument("--out", required=True, help="output folder for the PNGs")
+    args = ap.parse_args(argv)
+    runs = []
+    for spec in args.logs:
+        path, _, label = spec.partition("=")
+        label = label or os.path.splitext(os.path.basename(path))[0]
+        if path.endswith(".csv"):
+            runs.append((label, plot_sitl.load(path)))
+        else:
+            runs.append((label, to_sitl_columns(parse_data(path, args.ac))))
+    os.makedirs(args.out, exist_ok=True)
+    plot_sitl.plot_angles(runs, args.title, args.out)
+    plot_sitl.plot_rates(runs, args.title, args.out)
+    plot_sitl.plot_sliding(runs, args.title, args.out)
+    plot_sitl.plot_thrusts(runs, args.title, args.out)
+    plot_sitl.plot_torques(runs, args.title, args.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
