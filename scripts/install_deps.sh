@@ -19,6 +19,11 @@ HOST_PKGS=(
   valgrind                              # instruction counts (smc_bench)
   gcc-arm-linux-gnueabihf g++-arm-linux-gnueabihf binutils-arm-linux-gnueabihf  # Cortex-A8 target
   qemu-user-static                      # run the target tests under emulation
+  # real Paparazzi build (make ppz-build: ground generators, ardrone2 firmware)
+  ocaml ocaml-findlib ocamlbuild libxml-light-ocaml-dev libocamlnet-ocaml-dev libocamlnet-ssl-ocaml-dev
+  libglib2.0-dev libpcre3-dev patch file gcc-arm-linux-gnueabi g++-arm-linux-gnueabi
+  libgsl-dev libsdl1.2-dev              # NPS simulator (JSBSim is built from ../shared/vendor)
+  python3-lxml                          # pprzlink's Python library (NPS flight logger)
 )
 # check for armhf comes through Debian multiarch.
 ARM_PKGS=(check:armhf libsubunit-dev:armhf)

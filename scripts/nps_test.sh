@@ -21,6 +21,7 @@ set -euo pipefail
 
 SRC=$(cd "$(dirname "$0")/.." && pwd)
 OUT=${1:-$SRC/out/nps}
+mkdir -p "$OUT" && OUT=$(cd "$OUT" && pwd)
 # the SMC-family laws flown: one list, a new law is one more name
 NPS_LAWS=${NPS_LAWS:-smc ntsmc svntsmc svntsmc_fa}
 NPS_STOCK=${NPS_STOCK:-int_quat indi_simple}

@@ -57,12 +57,14 @@ INT_QUAT = """
 # stock QUAD_X mixer (every motor moves by the command):
 #   G1_P = G1_Q = 4 (1.5569 N / 9600) 0.1237 m / 6.779e-3 kg m^2 = 0.0118
 #   G1_R = 4 (1.5569 N / 9600) 0.1 m / 1.3558e-2 kg m^2     = 0.0048
+#   G2_R = 0 (no rotor inertia in the model)
 # reference gains and filters of Paparazzi's bebop2_indi example
 INDI = """
   <section name="STABILIZATION_ATTITUDE_INDI" prefix="STABILIZATION_INDI_">
     <define name="G1_P" value="0.0118"/>
     <define name="G1_Q" value="0.0118"/>
     <define name="G1_R" value="0.0048"/>
+    <define name="G2_R" value="0.0"/>
     <define name="REF_ERR_P" value="170.0"/>
     <define name="REF_ERR_Q" value="170.0"/>
     <define name="REF_ERR_R" value="170.0"/>

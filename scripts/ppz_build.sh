@@ -50,12 +50,18 @@ extract_paparazzi() {
   touch "$PPZ_BUILD/paparazzi.stamp"
 }
 
+# fresh_source ARCHIVE DIR: DIR (under build-ppz/src) extracted anew from ARCHIVE
+fresh_source() {
+  need_archive "$1"
+  rm -rf "$PPZ_BUILD/src/$2" && mkdir -p "$PPZ_BUILD/src"
+  tar -xzf "$VENDOR/$1" -C "$PPZ_BUILD/src"
+  [ -d "$PPZ_BUILD/src/$2" ] || die "$VENDOR/$1 has no top directory $2"
+}
+
 build_ivy_c() {
   [ -f "$PPZ_PREFIX/ivy-c.stamp" ] && return 0
-  need_archive ivy-c-4fe8d4c.tar.gz
   local d="$PPZ_BUILD/src/ivy-c"
-  rm -rf "$d" && mkdir -p "$PPZ_BUILD/src"
-  tar -xzf "$VENDOR/ivy-c-4fe8d4c.tar.gz" -C "$PPZ_BUILD/src"
+  fresh_source ivy-c-4fe8d4c.tar.gz ivy-c
   # static libraries only (PIC): nothing to find at run time
   make -C "$d/src" PREFIX="$PPZ_PREFIX" libivy.a libglibivy.a pkgconf >"$d/build.log" 2>&1 ||
     { tail -20 "$d/build.log"; die "ivy-c build failed (log $d/build.log)"; }
@@ -73,10 +79,8 @@ build_ivy_c() {
 
 build_ivy_ocaml() {
   [ -f "$PPZ_PREFIX/ivy-ocaml.stamp" ] && return 0
-  need_archive ivy-ocaml-1.3.1.tar.gz
   local d="$PPZ_BUILD/src/ivy-ocaml"
-  rm -rf "$d" && mkdir -p "$PPZ_BUILD/src"
-  tar -xzf "$VENDOR/ivy-ocaml-1.3.1.tar.gz" -C "$PPZ_BUILD/src"
+  fresh_source ivy-ocaml-1.3.1.tar.gz ivy-ocaml
   # OCaml >= 4.10 strings are immutable (safe-string): the project's patch
   patch -d "$d" -p1 <"$SRC/scripts/patches/ivy-ocaml-safe-string.patch" >/dev/null
   mkdir -p "$PPZ_OCAMLPATH"

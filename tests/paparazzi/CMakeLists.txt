@@ -90,3 +90,8 @@ if(PPZ_PLOT_PY)
            ${PPRZ_REPO} ${PPRZ_REPO}/out/nps/logs)
   set_tests_properties(pprz_log_plot PROPERTIES LABELS paparazzi)
 endif()
+
+# The real firmware of make ppz-build links the SMC modules and not the stock
+# ones (nm); skipped without a ppz-build.
+add_test(NAME pprz_ap_elf COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_ap_elf.sh ${PPRZ_REPO})
+set_tests_properties(pprz_ap_elf PROPERTIES LABELS paparazzi SKIP_RETURN_CODE 77)

@@ -26,8 +26,13 @@
  * Called from the airframe's command_laws, like motor_mixing_run():
  *
  *     <call fun="smc_motor_mixing_run(autopilot_get_motors_on(),values)"/>
- *     <set servo="FRONT_LEFT" value="smc_motor_mixing.commands[SMC_MOTOR_FRONT_LEFT]"/>
+ *     <set servo="TOP_LEFT" value="actuators_pprz[SERVO_TOP_LEFT_IDX]"/>
  *     ...
+ *
+ * The commands are handed over in actuators_pprz[] (Paparazzi's per-actuator
+ * command array, servo order; SMC_MOTOR_MIXING_SERVO_* map the rotors to the
+ * servos), which the command_laws set the servos from and which NPS feeds to
+ * the flight dynamics when the airframe defines NPS_NO_MOTOR_MIXING.
  *
  * It turns cmd[COMMAND_ROLL/PITCH/YAW] back into the torques u2..u4 (the
  * inverse of the scaling of stabilization_attitude_smc, same airframe

@@ -11,17 +11,8 @@
 #define COMMAND_YAW 2
 #define COMMAND_THRUST 3
 #define COMMANDS_NB 4
-/* the ardrone2 servos; the SMC mixer writes actuators_pprz[] in this order
- * (rotors 1-4 = BOTTOM_LEFT, BOTTOM_RIGHT, TOP_RIGHT, TOP_LEFT: not the
- * identity, so a mix-up of rotor and servo order shows) */
-#define SERVO_TOP_LEFT_IDX 0
-#define SERVO_TOP_RIGHT_IDX 1
-#define SERVO_BOTTOM_RIGHT_IDX 2
-#define SERVO_BOTTOM_LEFT_IDX 3
+/* four servos: actuators.h declares actuators_pprz[], which the SMC mixer
+ * writes (its default rotor -> servo map 0..3 applies) */
 #define ACTUATORS_NB 4
-#define SMC_MOTOR_MIXING_SERVO_REAR_LEFT SERVO_BOTTOM_LEFT_IDX
-#define SMC_MOTOR_MIXING_SERVO_REAR_RIGHT SERVO_BOTTOM_RIGHT_IDX
-#define SMC_MOTOR_MIXING_SERVO_FRONT_RIGHT SERVO_TOP_RIGHT_IDX
-#define SMC_MOTOR_MIXING_SERVO_FRONT_LEFT SERVO_TOP_LEFT_IDX
 #define PERIODIC_FREQUENCY 500
 #endif
