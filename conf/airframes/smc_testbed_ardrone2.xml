@@ -19,14 +19,20 @@
   <description>Paper 3-DOF test bed: SVNTSMC attitude control, minimum-thrust mixer, 500 Hz, ardrone2 board</description>
 
   <firmware name="rotorcraft">
-    <target name="ap" board="ardrone2"/>
+    <target name="ap" board="ardrone2">
+      <module name="telemetry" type="transparent_udp"/>
+    </target>
     <target name="nps" board="pc">
+      <!-- telemetry to the local machine only (the logger of make nps-test) -->
+      <module name="telemetry" type="nps">
+        <configure name="MODEM_HOST" value="127.0.0.1"/>
+        <configure name="MODEM_BROADCAST" value="FALSE"/>
+      </module>
       <module name="fdm" type="jsbsim"/>
     </target>
 
     <configure name="PERIODIC_FREQUENCY" value="500"/>
 
-    <module name="telemetry" type="transparent_udp"/>
     <module name="radio_control" type="datalink"/>
     <module name="actuators" type="ardrone2"/>
     <module name="imu" type="ardrone2"/>
@@ -54,13 +60,14 @@
     <servo name="BOTTOM_LEFT" no="3" min="0" neutral="1" max="500"/>
   </servos>
 
-  <!-- ardrone2: NW (CW), NE (CCW), SE (CW), SW (CCW) = the paper's rotors 4, 3, 2, 1 -->
+  <!-- the mixer writes actuators_pprz[] in servo order (section SMC_MOTOR_MIXING
+       maps the paper's rotors 1-4 to the servos): the servos and NPS read it -->
   <command_laws>
     <call fun="smc_motor_mixing_run(autopilot_get_motors_on(),values)"/>
-    <set servo="TOP_LEFT" value="smc_motor_mixing.commands[SMC_MOTOR_FRONT_LEFT]"/>
-    <set servo="TOP_RIGHT" value="smc_motor_mixing.commands[SMC_MOTOR_FRONT_RIGHT]"/>
-    <set servo="BOTTOM_RIGHT" value="smc_motor_mixing.commands[SMC_MOTOR_REAR_RIGHT]"/>
-    <set servo="BOTTOM_LEFT" value="smc_motor_mixing.commands[SMC_MOTOR_REAR_LEFT]"/>
+    <set servo="TOP_LEFT" value="actuators_pprz[SERVO_TOP_LEFT_IDX]"/>
+    <set servo="TOP_RIGHT" value="actuators_pprz[SERVO_TOP_RIGHT_IDX]"/>
+    <set servo="BOTTOM_RIGHT" value="actuators_pprz[SERVO_BOTTOM_RIGHT_IDX]"/>
+    <set servo="BOTTOM_LEFT" value="actuators_pprz[SERVO_BOTTOM_LEFT_IDX]"/>
   </command_laws>
 
   <!-- the paper's test bed (CONTROL_SPEC section 2), SI units (no unit attribute:
@@ -115,6 +122,11 @@
 
   <section name="SMC_MOTOR_MIXING" prefix="SMC_MOTOR_MIXING_">
     <define name="MAP_THRUST" value="0" description="motor command linear in rotor speed"/>
+    <!-- ardrone2: NW (CW), NE (CCW), SE (CW), SW (CCW) = the paper's rotors 4, 3, 2, 1 -->
+    <define name="SERVO_REAR_LEFT" value="SERVO_BOTTOM_LEFT_IDX"/>
+    <define name="SERVO_REAR_RIGHT" value="SERVO_BOTTOM_RIGHT_IDX"/>
+    <define name="SERVO_FRONT_RIGHT" value="SERVO_TOP_RIGHT_IDX"/>
+    <define name="SERVO_FRONT_LEFT" value="SERVO_TOP_LEFT_IDX"/>
   </section>
 
   <!-- the RC setpoint limits of the stock reader (stabilization_attitude_read_rc) -->
@@ -156,6 +168,8 @@
   <section name="SIMULATOR" prefix="NPS_">
     <define name="ACTUATOR_NAMES" value="nw_motor, ne_motor, se_motor, sw_motor" type="string[]"/>
     <define name="JSBSIM_MODEL" value="simple_ardrone2" type="string"/>
+    <!-- the SMC mixer is not motor_mixing: NPS reads actuators_pprz[] -->
+    <define name="NO_MOTOR_MIXING" value="TRUE"/>
   </section>
 
   <!-- the rig is flown in attitude mode only -->

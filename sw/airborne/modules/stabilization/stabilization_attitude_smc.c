@@ -88,41 +88,20 @@ static int32_t torque_to_cmd(float u, float u_max)
 #if defined(PERIODIC_TELEMETRY) && PERIODIC_TELEMETRY
 #include "modules/datalink/telemetry.h"
 
-/* STAB_ATTITUDE_FLOAT: est_* measured rates and attitude, ref_* x_d used by
- * the law, sum_err_* sigma, delta_*_fb torques u2..u4 (N m), delta_*_ff the
- * slope function f, delta_* the commands, est_*_d the commanded attitude. */
-static void send_att(struct transport_tx *trans, struct link_device *dev)
+/* SMC_ATTITUDE (conf/messages/smc_messages.xml): the law's own message,
+ * every field under its own name (docs/PAPARAZZI.md section 7) */
+static void send_smc_attitude(struct transport_tx *trans, struct link_device *dev)
 {
   struct StabilizationSmc *s = &stabilization_smc;
-  pprz_msg_send_STAB_ATTITUDE_FLOAT(trans, dev, AC_ID,
-                                    &s->in.rates[0], &s->in.rates[1], &s->in.rates[2],
-                                    &s->in.att[0], &s->in.att[1], &s->in.att[2],
-                                    &s->out.sp[0], &s->out.sp[1], &s->out.sp[2],
-                                    &s->out.sigma[0], &s->out.sigma[1], &s->out.sigma[2],
-                                    &s->out.u[0], &s->out.u[1], &s->out.u[2],
-                                    &s->out.f[0], &s->out.f[1], &s->out.f[2],
-                                    &s->cmd[0], &s->cmd[1], &s->cmd[2],
-                                    &s->sp_cmd[0], &s->sp_cmd[1], &s->sp_cmd[2]);
-}
-
-/* PAYLOAD_FLOAT, tag 1 (the SMC mixer sends tag 2); layout in docs/PAPARAZZI.md */
-#define SMC_PAYLOAD_NB 25
-static void send_payload(struct transport_tx *trans, struct link_device *dev)
-{
-  struct StabilizationSmc *s = &stabilization_smc;
-  float v[SMC_PAYLOAD_NB] = {
-    1.0f,
-    (float)s->out.status, (float)s->out.bad_input_count,
-    (float)s->ctrl.cfg.law, (float)s->ctrl.cfg.sw,
-    s->out.e[0], s->out.e[1], s->out.e[2],
-    s->out.edot[0], s->out.edot[1], s->out.edot[2],
-    s->in.sp_dot[0], s->in.sp_dot[1], s->in.sp_dot[2],
-    s->in.sp_ddot[0], s->in.sp_ddot[1], s->in.sp_ddot[2],
-    s->in.omr, (float)s->settings_refused, (float)s->last_setting_err,
-    (float)s->in_flight, (float)s->thrust_cmd,
-    s->out.dhat[0], s->out.dhat[1], s->out.dhat[2]
-  };
-  pprz_msg_send_PAYLOAD_FLOAT(trans, dev, AC_ID, SMC_PAYLOAD_NB, v);
+  float t = (float)s->ticks * s->ctrl.cfg.dt;
+  uint8_t law = (uint8_t)s->ctrl.cfg.law;
+  uint8_t active = s->in_flight;
+  uint16_t status = (uint16_t)s->out.status;
+  uint32_t bad = s->out.bad_input_count;
+  int32_t cmd[4] = { s->cmd[0], s->cmd[1], s->cmd[2], s->thrust_cmd };
+  pprz_msg_send_SMC_ATTITUDE(trans, dev, AC_ID, &t, &law, &active, &status, &bad,
+                             s->sp_cmd, s->out.sp, s->in.att, s->in.rates, s->out.e,
+                             s->out.sigma, s->out.f, s->out.u, cmd, s->out.dhat);
 }
 #endif
 
@@ -252,8 +231,7 @@ void stabilization_attitude_init(void)
   s->testbed = (STABILIZATION_SMC_TESTBED) ? 1u : 0u;
 
 #if defined(PERIODIC_TELEMETRY) && PERIODIC_TELEMETRY
-  register_periodic_telemetry(DefaultPeriodic, PPRZ_MSG_ID_STAB_ATTITUDE_FLOAT, send_att);
-  register_periodic_telemetry(DefaultPeriodic, PPRZ_MSG_ID_PAYLOAD_FLOAT, send_payload);
+  register_periodic_telemetry(DefaultPeriodic, PPRZ_MSG_ID_SMC_ATTITUDE, send_smc_attitude);
 #endif
 }
 
@@ -264,6 +242,20 @@ void stabilization_attitude_enter(void)
   smc_enter(&stabilization_smc.ctrl);
   ref_restart_from_state();
   stabilization_smc.sp_cmd_prev_valid = false;
+}
+
+bool stabilization_attitude_smc_laws_active(bool in_flight, int32_t thrust_cmd)
+{
+  if (stabilization_smc.testbed) {
+    /* The rig never takes off, and Paparazzi's in-flight detector watches the
+     * thrust command, which the test-bed mixer ignores: the laws run
+     * whenever the motors are on. */
+    return autopilot_get_motors_on();
+  }
+  /* Flight: in_flight decides, and a collective at idle or below (motors
+   * spinning on the ground, throttle cut) holds the laws as well. */
+  const float u1 = (float)thrust_cmd / (float)MAX_PPRZ * SMC_AF_F(SMC_MOTOR_MIXING_THRUST_FULL);
+  return in_flight && u1 >= SMC_AF_F(STABILIZATION_SMC_IN_FLIGHT_THRUST);
 }
 
 bool stabilization_attitude_smc_safe(void)
@@ -280,6 +272,7 @@ void stabilization_attitude_run(bool in_flight, struct StabilizationSetpoint *sp
   struct FloatEulers sp_e = stab_sp_to_eulers_f(sp);
   struct FloatEulers *att = stateGetNedToBodyEulers_f();
   struct FloatRates *rates = stateGetBodyRates_f();
+  s->ticks++;
 
   s->in.att[0] = att->phi;
   s->in.att[1] = att->theta;
@@ -288,12 +281,10 @@ void stabilization_attitude_run(bool in_flight, struct StabilizationSetpoint *sp
   s->in.rates[1] = rates->q;
   s->in.rates[2] = rates->r;
   s->in.omr = SMC_GET_OMR();
-  /* The rig never takes off, and Paparazzi's in-flight detector watches the
-   * thrust command, which the test-bed mixer ignores: in test-bed mode the
-   * laws run whenever the motors are on. In flight mode, in_flight decides. */
-  if (s->testbed) {
-    in_flight = autopilot_get_motors_on();
-  }
+  int32_t th = th_sp_to_thrust_i(thrust, 0, THRUST_AXIS_Z);
+  Bound(th, 0, MAX_PPRZ);
+  s->thrust_cmd = th;
+  in_flight = stabilization_attitude_smc_laws_active(in_flight, th);
   s->in_flight = in_flight ? 1u : 0u;
 
   const float raw[SMC_AXES] = { sp_e.phi, sp_e.theta, sp_e.psi };
@@ -357,11 +348,10 @@ void stabilization_attitude_run(bool in_flight, struct StabilizationSetpoint *sp
   smc_step(&s->ctrl, &s->in, &s->out);
 
   for (int i = 0; i < SMC_AXES; i++) {
-    s->cmd[i] = torque_to_cmd(s->out.u[i], s->u_max[i]);
+    /* held laws make no torque: on the ground the mixer must not raise the
+     * collective to make one (stock stabilizations likewise reset there) */
+    s->cmd[i] = in_flight ? torque_to_cmd(s->out.u[i], s->u_max[i]) : 0;
   }
-  int32_t th = th_sp_to_thrust_i(thrust, 0, THRUST_AXIS_Z);
-  Bound(th, 0, MAX_PPRZ);
-  s->thrust_cmd = th;
 
   cmd[COMMAND_ROLL] = s->cmd[0];
   cmd[COMMAND_PITCH] = s->cmd[1];

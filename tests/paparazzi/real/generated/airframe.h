@@ -11,5 +11,8 @@
 #define COMMAND_YAW 2
 #define COMMAND_THRUST 3
 #define COMMANDS_NB 4
+/* four servos: actuators.h declares actuators_pprz[], which the SMC mixer
+ * writes (its default rotor -> servo map 0..3 applies) */
+#define ACTUATORS_NB 4
 #define PERIODIC_FREQUENCY 500
 #endif
