@@ -20,6 +20,7 @@ usage: ppz_log_plot.py [--title TEXT] [--ac AC_ID] --out DIR LOG.data[=LABEL] [S
 """
 
 import argparse
+import math
 import os
 import sys
 import xml.etree.ElementTree as ET
@@ -134,11 +135,12 @@ def main(argv):
         else:
             runs.append((label, to_sitl_columns(parse_data(path, args.ac))))
     os.makedirs(args.out, exist_ok=True)
-    plot_sitl.plot_angles(runs, args.title, args.out)
-    plot_sitl.plot_rates(runs, args.title, args.out)
-    plot_sitl.plot_sliding(runs, args.title, args.out)
-    plot_sitl.plot_thrusts(runs, args.title, args.out)
-    plot_sitl.plot_torques(runs, args.title, args.out)
+    # A flight log has no scenario: no gust window, no fault onsets, and runs
+    # of different lengths are flights, not divergences.
+    ctx = {"gust": (0.0, 0.0), "diverged": [], "faults": [], "T_limits": (math.nan, math.nan)}
+    for plot in (plot_sitl.plot_angles, plot_sitl.plot_rates, plot_sitl.plot_sliding,
+                 plot_sitl.plot_thrusts, plot_sitl.plot_torques):
+        plot(runs, args.title, args.out, ctx)
     return 0
 
 

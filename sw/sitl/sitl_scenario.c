@@ -1280,21 +1280,42 @@ static void write_value(const struct sitl_scenario *sc, const struct key_def *k,
   }
 }
 
+/* True when section sec already appears in keys[0..i-1]. */
+static bool section_seen_before(size_t i, const char *sec)
+{
+  for (size_t j = 0; j < i; j++) {
+    if (strcmp(keys[j].section, sec) == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+static void write_key_line(const struct sitl_scenario *sc, const struct key_def *k, FILE *fp)
+{
+  char val[128];
+  write_value(sc, k, val, sizeof val);
+  if (val[0] == '\0') {
+    fprintf(fp, "; %s = (%s)\n", k->name, (k->flags & KF_PLANT) ? "plant's value" : "per-axis: ctrl value");
+  } else {
+    fprintf(fp, "%s = %s\n", k->name, val);
+  }
+}
+
+/* One [section] per section name, in the order of first appearance, even
+ * where the key table lists a section's keys in two places (the baselines'
+ * per-axis keys follow their all-axes keys), so the output is a valid INI. */
 void sitl_scenario_write_ini(const struct sitl_scenario *sc, FILE *fp)
 {
-  const char *cur = "";
-  char val[128];
   for (size_t i = 0; i < NKEYS; i++) {
-    if (strcmp(cur, keys[i].section) != 0) {
-      cur = keys[i].section;
-      fprintf(fp, "%s[%s]\n", i == 0 ? "" : "\n", cur);
+    if (section_seen_before(i, keys[i].section)) {
+      continue;
     }
-    write_value(sc, &keys[i], val, sizeof val);
-    if (val[0] == '\0') {
-      fprintf(fp, "; %s = (%s)\n", keys[i].name,
-              (keys[i].flags & KF_PLANT) ? "plant's value" : "per-axis: ctrl value");
-    } else {
-      fprintf(fp, "%s = %s\n", keys[i].name, val);
+    fprintf(fp, "%s[%s]\n", i == 0 ? "" : "\n", keys[i].section);
+    for (size_t j = i; j < NKEYS; j++) {
+      if (strcmp(keys[j].section, keys[i].section) == 0) {
+        write_key_line(sc, &keys[j], fp);
+      }
     }
   }
   sitl_law_sets_write(sc, fp);

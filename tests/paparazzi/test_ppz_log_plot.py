@@ -50,9 +50,9 @@ def write_sample(path):
             t = k * 0.01
             att, _, rates = traj(t)
             log_t = 0.5 + t / 4.0  # a logger clock four times faster, offset
-            f.write("%r 32 SMC_ATTITUDE %r 3 1 0 0 %s %s %s %s %s %s %s %s %s\n" % (
+            f.write("%r 32 SMC_ATTITUDE %r 3 1 0 0 %s %s %s %s %s %s %s %s %s %s\n" % (
                 log_t, t, arr(att), arr(att), arr(att), arr(rates), arr((0, 0, 0)),
-                arr((0.1 * t, 0.2, 0.3)), arr((1, 1, 1)), arr((0.01, 0.02, 0.03)), "10,20,30,5000"))
+                arr((0.1 * t, 0.2, 0.3)), arr((1, 1, 1)), arr((0.01, 0.02, 0.03)), "10,20,30,5000", arr((0.0, 0.0, 0.0))))
             if k % 2 == 0:
                 f.write("%r 32 SMC_MIXER 0 1 %s %s 0.0 1,2,3,4 0 0\n" % (
                     log_t, arr([thrust(t, i) for i in range(4)]), arr((3.9, 0.01, 0.02, 0.03))))
