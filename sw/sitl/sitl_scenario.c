@@ -411,6 +411,15 @@ static const struct key_def keys[] = {
 
 #define NKEYS (sizeof keys / sizeof keys[0])
 
+/** A float default of the core as the decimal it was written as (0.02f is
+ *  0.0199999996 in double; 7 significant digits give back "0.02"). */
+static double sitl_float_default(float f)
+{
+  char buf[32];
+  snprintf(buf, sizeof buf, "%.7g", (double)f);
+  return strtod(buf, NULL);
+}
+
 void sitl_scenario_defaults(struct sitl_scenario *sc)
 {
   memset(sc, 0, sizeof *sc);
@@ -458,9 +467,9 @@ void sitl_scenario_defaults(struct sitl_scenario *sc)
     smc_config_default(&core);
     sc->ctrl.hold_ticks = core.hold_ticks;
     /* the observer's defaults are the core's (one definition) */
-    sc->ctrl.dob_L.all = (double)core.gains.axis[0].dob_L;
-    sc->ctrl.dob_tau.all = (double)core.gains.axis[0].dob_tau;
-    sc->ctrl.dob_max.all = (double)core.gains.axis[0].dob_max;
+    sc->ctrl.dob_L.all = sitl_float_default(core.gains.axis[0].dob_L);
+    sc->ctrl.dob_tau.all = sitl_float_default(core.gains.axis[0].dob_tau);
+    sc->ctrl.dob_max.all = sitl_float_default(core.gains.axis[0].dob_max);
   }
   sc->ctrl.T_min = 0.096;
   sc->ctrl.T_max = NAN;
