@@ -70,6 +70,23 @@ static void dob_gains(float L, float tau, float dmax, struct smc_axis_gains *g)
   g->dob_max = dmax;
 }
 
+/** One observer under test, with its discrete constants computed here. */
+struct dob_case {
+  struct smc_dob_coeffs c;
+  struct smc_dob s;
+  double Ldt;  ///< L dt
+  double beta; ///< dt / (tau + dt)
+};
+
+static void dob_case_init(float L, float tau, float dmax, struct dob_case *k)
+{
+  struct smc_axis_gains g;
+  dob_gains(L, tau, dmax, &g);
+  smc_dob_coeffs_from_gains(&g, DTF, &k->c);
+  k->Ldt = (double)L * (double)DTF;
+  k->beta = (double)DTF / ((double)tau + (double)DTF);
+}
+
 /** filtered error of the cascade, constant d, both estimates from 0 */
 static double cascade_eps(double d, double p, double q, double beta, int n)
 {
@@ -87,13 +104,11 @@ START_TEST(test_dob_constant_closed_form)
   const float Ls[] = { 30.0f, 30.0f, 500.0f, 800.0f, 5.0f, 120.0f };
   const float taus[] = { 0.02f, 0.0f, 0.0f, 0.01f, 0.1f, 0.005f };
   for (size_t k = 0; k < sizeof Ls / sizeof Ls[0]; k++) {
-    struct smc_axis_gains g;
-    struct smc_dob_coeffs c;
+    struct dob_case o;
+    dob_case_init(Ls[k], taus[k], 1e4f, &o);
+    const struct smc_dob_coeffs c = o.c;
     struct smc_dob s;
-    dob_gains(Ls[k], taus[k], 1e4f, &g);
-    smc_dob_coeffs_from_gains(&g, DTF, &c);
-    const double Ldt = (double)Ls[k] * (double)DTF;
-    const double beta = (double)DTF / ((double)taus[k] + (double)DTF);
+    const double Ldt = o.Ldt, beta = o.beta;
     const double p = 1.0 - Ldt, q = 1.0 - beta;
     const double d = 7.3;
     double xdot = 0.4, xdot_max = 0.4;
@@ -124,14 +139,12 @@ START_TEST(test_dob_iss_bound)
   const float Ls[] = { 30.0f, 80.0f, 700.0f };
   const float taus[] = { 0.0f, 0.02f, 0.005f };
   for (size_t k = 0; k < sizeof Ls / sizeof Ls[0]; k++) {
-    struct smc_axis_gains g;
-    struct smc_dob_coeffs c;
+    struct dob_case o;
+    dob_case_init(Ls[k], taus[k], 1e4f, &o);
+    const struct smc_dob_coeffs c = o.c;
     struct smc_dob s;
-    dob_gains(Ls[k], taus[k], 1e4f, &g);
-    smc_dob_coeffs_from_gains(&g, DTF, &c);
-    const double Ldt = (double)Ls[k] * (double)DTF;
-    const double beta = (double)DTF / ((double)taus[k] + (double)DTF);
-    const double p = fabs(1.0 - Ldt), q = 1.0 - beta;
+    const double beta = o.beta;
+    const double p = fabs(1.0 - o.Ldt), q = 1.0 - beta;
     uint64_t seed = 77u + k;
     double xdot = 0.0, d_prev = 0.0, walk = 0.0;
     smc_dob_anchor(&c, &s, 0.0f, 0.0f);
@@ -176,11 +189,10 @@ START_TEST(test_dob_noise_gain)
   const float Ls[] = { 30.0f, 200.0f, 30.0f };
   const float taus[] = { 0.0f, 0.0f, 0.02f };
   for (size_t k = 0; k < 3; k++) {
-    struct smc_axis_gains g;
-    struct smc_dob_coeffs c;
+    struct dob_case o;
+    dob_case_init(Ls[k], taus[k], 1e4f, &o);
+    const struct smc_dob_coeffs c = o.c;
     struct smc_dob s;
-    dob_gains(Ls[k], taus[k], 1e4f, &g);
-    smc_dob_coeffs_from_gains(&g, DTF, &c);
     smc_dob_anchor(&c, &s, 0.0f, 0.0f);
     uint64_t seed = 99u;
     const double sigma = 0.2 * REF_PI / 180.0; /* 0.2 deg/s, the campaigns' gyro */
@@ -196,7 +208,7 @@ START_TEST(test_dob_noise_gain)
       }
     }
     const double std_raw = sqrt(s2r / (n_ticks - 1000)), std_f = sqrt(s2f / (n_ticks - 1000));
-    const double Ldt = (double)Ls[k] * DT, beta = DT / ((double)taus[k] + DT);
+    const double Ldt = o.Ldt, beta = o.beta;
     const double want = (double)Ls[k] * sigma * sqrt(2.0 / (2.0 - Ldt));
     CK_CLOSE(std_raw, want, 0.03 * want);
     if (taus[k] > 0.0f) {
