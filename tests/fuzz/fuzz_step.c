@@ -85,6 +85,9 @@ static void fuzz_gains(struct fz_reader *r, struct smc_gains *g)
     g->axis[i].xi = fz_float(r, 20.0f);
     g->axis[i].mu = fz_float(r, 50.0f);
     g->axis[i].lambda = fz_float(r, 50.0f);
+    g->axis[i].dob_L = fz_float(r, 1200.0f); /* beyond L dt = 2 sometimes */
+    g->axis[i].dob_tau = fz_float(r, 1.0f);
+    g->axis[i].dob_max = fz_float(r, 500.0f);
   }
   g->phi_bl = fz_float(r, 5.0f);
   g->tau_f = fz_float(r, 5.0f);
@@ -218,6 +221,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                "non-finite sigma/f/fdot", tick);
     fz_require(finite_n(out.e, SMC_AXES) && finite_n(out.edot, SMC_AXES) && finite_n(out.sp, SMC_AXES),
                "non-finite e/edot/sp", tick);
+    for (int i = 0; i < SMC_AXES; i++) {
+      /* a held output repeats the estimate of its tick, whatever dob_max is now */
+      fz_require(isfinite(out.dhat[i]) && ((out.status & SMC_STATUS_HOLD) != 0u ||
+                                           fabsf(out.dhat[i]) <= ctrl.cfg.gains.axis[i].dob_max),
+                 "disturbance estimate not finite or beyond dob_max", tick);
+    }
 
     const float u1_sp = fz_float(&r, 8.0f);
     struct smc_mixer_output mo;
@@ -230,6 +239,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     fz_require(finite_n(mo.u, 4) && isfinite(mo.omr), "non-finite achieved torque or Omr", tick);
     omr = mo.omr;
+    /* the observer laws' actuator feedback: usually the mixer's, sometimes arbitrary */
+    if (op & 0x04u) {
+      const float fb[3] = { fz_float(&r, 1e6f), fz_float(&r, 1e6f), fz_float(&r, 1e6f) };
+      (void)smc_feedback(&ctrl, fb);
+    } else {
+      (void)smc_feedback(&ctrl, &mo.u[1]);
+    }
   }
   return 0;
 }

@@ -65,6 +65,7 @@ float smc_dob_update(const struct smc_dob_coeffs *c, struct smc_dob *d, float xd
 float smc_dob_fade(const struct smc_dob_coeffs *c, struct smc_dob *d)
 {
   d->est -= c->beta * d->est;
+  d->est = smc_clampf(d->est, -c->dmax, c->dmax); /* dob_max may have been lowered since */
   if (fabsf(d->est) < SMC_DOB_FLUSH) {
     d->est = 0.0f;
   }
