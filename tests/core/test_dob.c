@@ -428,52 +428,67 @@ START_TEST(test_dob_step_constant)
 }
 END_TEST
 
-/* sigma sigmadot <= 0 outside the band k mu |tanh(sigma / Phi)| <= E, E the
- * ISS bound of the estimate, under a disturbance larger than k mu. */
+/* sigma sigmadot <= 0 outside the band K |tanh(sigma / Phi)| <= E, E the ISS
+ * bound of the estimate and K the law's switching authority (mu; k mu;
+ * k mu / f), under a disturbance larger than K: each observer law keeps the
+ * reaching condition there, its base law loses it. */
+static void sigma_of_law(enum smc_law base, const struct ref_axis *a, double e, double edot, double eddot,
+                         double f, double fdot, double *sg, double *sd, double *K)
+{
+  if (base == SMC_LAW_SMC) {
+    *sg = edot + a->lambda * e;
+    *sd = eddot + a->lambda * edot;
+    *K = a->mu;
+    return;
+  }
+  *sg = e + f * a->xi * ref_sig(edot, a->r);
+  *sd = edot + fdot * a->xi * ref_sig(edot, a->r) + f * a->xi * a->r * pow(fabs(edot), a->r - 1.0) * eddot;
+  *K = a->k * a->mu / f;
+}
+
 START_TEST(test_dob_sliding_condition)
 {
-  for (int with_dob = 1; with_dob >= 0; with_dob--) {
-    struct smc_config c;
-    rig_config(&c, with_dob ? SMC_LAW_NTSMC_DOB : SMC_LAW_NTSMC);
-    static struct rig r;
-    rig_init(&r, &c);
-    const struct ref_axis a = ref_axis_from_gains(&c.gains.axis[0]);
-    const double kmu = a.k * a.mu, Phi = (double)c.gains.phi_bl;
-    const double Ldt = 30.0 * (double)DTF, beta = (double)DTF / (0.02 + (double)DTF);
-    const double p = 1.0 - Ldt, q = 1.0 - beta;
-    double B = 0.0, Be = 0.0, d_prev = 0.0;
-    int checked = 0, violated = 0;
-    struct smc_output o;
-    for (int n = 0; n < 5000; n++) {
-      const double d0 = 12.0 * sin(3.0 * n * DT); /* > k mu = 10.15: the base law cannot hold it */
-      const double d[3] = { d0, 0.0, 0.0 };
-      /* ISS bound of this tick's filtered estimate against d_n (test_dob_iss_bound) */
-      const double dd = fabs(d0 - d_prev);
-      B = (n == 0) ? fabs(d0) : p * B + dd + 1e-4;
-      Be = (n == 0) ? fabs(d0) : q * (Be + dd) + beta * B + 1e-4;
-      const double e = r.x[0], edot = r.xd[0];
-      rig_tick(&r, d, &o);
-      /* sigmadot at the sample from the plant: edot + xi r |edot|^(r-1) (u/J + d) */
-      const double sg = e + a.xi * ref_sig(edot, a.r);
-      const double sd = edot + a.xi * a.r * pow(fabs(edot), a.r - 1.0) * (r.u_app[0] / (double)RIG_J + d0);
-      const double E = with_dob ? Be : fabs(d0);
-      const double band = (E < kmu) ? Phi * atanh(E / kmu) : (double)INFINITY;
-      if (fabs(sg) > band * 1.01 + 1e-4) {
-        checked++;
-        if (sg * sd > 1e-6 * fabs(sg)) {
-          violated++;
+  for (int l = 0; l < 3; l++) {
+    for (int with_dob = 1; with_dob >= 0; with_dob--) {
+      struct smc_config c;
+      rig_config(&c, with_dob ? k_dob_laws[l] : k_base_laws[l]);
+      static struct rig r;
+      rig_init(&r, &c);
+      const struct ref_axis a = ref_axis_from_gains(&c.gains.axis[0]);
+      const double Phi = (double)c.gains.phi_bl;
+      const double Ldt = 30.0 * (double)DTF, beta = (double)DTF / (0.02 + (double)DTF);
+      const double p = 1.0 - Ldt, q = 1.0 - beta;
+      double B = 0.0, Be = 0.0, d_prev = 0.0;
+      int checked = 0, violated = 0;
+      struct smc_output o;
+      for (int n = 0; n < 5000; n++) {
+        const double d0 = 12.0 * sin(3.0 * n * DT); /* > mu = 6 and k mu = 10.15 */
+        const double d[3] = { d0, 0.0, 0.0 };
+        /* ISS bound of this tick's filtered estimate against d_n (test_dob_iss_bound) */
+        const double dd = fabs(d0 - d_prev);
+        B = (n == 0) ? fabs(d0) : p * B + dd + 1e-4;
+        Be = (n == 0) ? fabs(d0) : q * (Be + dd) + beta * B + 1e-4;
+        const double e = r.x[0], edot = r.xd[0];
+        rig_tick(&r, d, &o);
+        /* sigmadot at the sample, from the plant: eddot = u / J + d */
+        double sg, sd, K;
+        sigma_of_law(k_base_laws[l], &a, e, edot, r.u_app[0] / (double)RIG_J + d0, (double)o.f[0],
+                     (double)o.fdot[0], &sg, &sd, &K);
+        const double band = (Be < K) ? Phi * atanh(Be / K) : (double)INFINITY;
+        if (fabs(sg) > band * 1.01 + 1e-4) {
+          checked++;
+          if (sg * sd > 1e-6 * fabs(sg)) {
+            violated++;
+          }
         }
+        d_prev = d0;
       }
-      if (!with_dob && fabs(sg) > 0.2 && sg * sd > 0.0) {
-        violated++; /* the base law: outside the observer law's band, reaching lost */
+      if (with_dob) {
+        CK_REQUIRE(checked > 0 && violated == 0, "law %d: %d of %d ticks outside the band violate", l,
+                   violated, checked);
+      } else {
+        CK_REQUIRE(violated > 0, "base law %d never loses the reaching condition: the check cannot fail", l);
       }
-      d_prev = d0;
-    }
-    if (with_dob) {
-      ck_assert_int_gt(checked, 0);
-      ck_assert_int_eq(violated, 0);
-    } else {
-      ck_assert_int_gt(violated, 0); /* the check above can fail */
     }
   }
 }
