@@ -105,13 +105,16 @@ def decorate(ax, ctx):
         y = y[np.isfinite(y)]
         if y.size and not line.get_label().startswith(("_", "T_min", "T_max", "reference")):
             peaks.append(float(np.max(np.abs(y))))
+    notes = []
     if peaks and max(peaks) == 0.0:
         ax.text(0.5, 0.5, "zero throughout for every run", transform=ax.transAxes, ha="center",
                 va="center", fontsize=9, color="0.4")
+        notes.append("zero panel")
     nz = [p for p in peaks if p > 0.0]
     if len(nz) > 1 and max(nz) / min(nz) > RATIO:
         # at most about four decades: a run 1e4 times smaller is zero here
         ax.set_yscale("symlog", linthresh=max(min(nz) / 10.0, max(nz) * 1e-4))
+        notes.append("symlog panel")
         ax.text(0.99, 0.02, "symlog: runs differ > %gx" % RATIO, transform=ax.transAxes, ha="right",
                 va="bottom", fontsize=7, color="0.4")
     g0, g1 = ctx["gust"]
@@ -121,12 +124,13 @@ def decorate(ax, ctx):
         ax.axvline(t, color="0.3", ls="--", lw=0.8, label="fault onset (%s)" % key)
     for label, t_end, color in ctx["diverged"]:
         ax.axvline(t_end, color=color, ls="-.", lw=1.0, label="%s diverged at %.2f s" % (label, t_end))
+    return notes
 
 
 def finish(fig, axes, title, path, ctx):
-    handles = {}
+    handles, notes = {}, []
     for ax in np.atleast_1d(axes).ravel():
-        decorate(ax, ctx)
+        notes += decorate(ax, ctx)
         ax.grid(True, alpha=0.3)
         for h, lab in zip(*ax.get_legend_handles_labels()):
             handles.setdefault(lab, h)
@@ -139,7 +143,9 @@ def finish(fig, axes, title, path, ctx):
     fig.tight_layout(rect=(0, 0.035 * nrows, 1, 1))
     write_atomic(path, lambda tmp: fig.savefig(tmp, dpi=110, format="png"))
     plt.close(fig)
-    print("wrote", path)
+    # what was drawn, in one line (tests read it): legend entries, special panels
+    extra = ["%d %ss" % (notes.count(n), n) for n in sorted(set(notes))]
+    print("wrote %s: %s" % (path, "; ".join(list(handles.keys()) + extra)))
 
 
 def plot_angles(runs, title, out, ctx):
