@@ -82,6 +82,10 @@ static const struct field fields[] = {
   {SMC_ERR_MODEL_COM, "c", AT_CFG, CFF(model.c), FR_FINITE},
   {SMC_ERR_MODEL_COM, "g", AT_CFG, CFF(model.g), FR_NONNEG},
   {SMC_ERR_ARM_THRESHOLD, "arm_threshold", AT_CFG, CFF(arm_threshold), FR_POS},
+  {SMC_ERR_DOB_L, "dob_L", AT_AXIS, AXF(dob_L), FR_POS},
+  {SMC_ERR_DOB_L_DT, "dob_L", AT_AXIS, AXF(dob_L), FR_JOINT},
+  {SMC_ERR_DOB_TAU, "dob_tau", AT_AXIS, AXF(dob_tau), FR_NONNEG},
+  {SMC_ERR_DOB_MAX, "dob_max", AT_AXIS, AXF(dob_max), FR_POS},
   {SMC_ERR_MIXER_THRUST, "T_min", AT_MIXER, 0, FR_JOINT},
   {SMC_ERR_MIXER_THRUST, "T_max", AT_MIXER, 0, FR_JOINT},
   {SMC_ERR_MIXER_THRUST, "thrust", AT_MIXER, 0, FR_JOINT},
@@ -199,18 +203,19 @@ static void blame_by_text(const struct sitl_scenario *sc, const struct sitl_sour
 
 /* The first axis whose own gains give code e (gains copied to every axis);
  * -1 for a code of no per-axis field. */
-static int failing_axis(const struct smc_gains *g, enum smc_err e)
+static int failing_axis(const struct smc_config *cfg, enum smc_err e)
 {
+  const struct smc_gains *g = &cfg->gains;
   bool per_axis = false;
   for (size_t i = 0; i < NFIELDS; i++) {
     per_axis = per_axis || (fields[i].err == e && fields[i].at == AT_AXIS);
   }
   for (int i = 0; per_axis && i < SMC_AXES; i++) {
-    struct smc_gains one = *g;
+    struct smc_config one = *cfg; /* whole config: some rules need dt (dob_L dt < 2) */
     for (int j = 0; j < SMC_AXES; j++) {
-      one.axis[j] = g->axis[i];
+      one.gains.axis[j] = g->axis[i];
     }
-    if (smc_gains_validate(&one) == e) {
+    if (smc_config_validate(&one) == e) {
       return i;
     }
   }
@@ -222,7 +227,7 @@ static int refuse(const struct sitl_scenario *sc, const struct sitl_sources *src
                   const struct smc_config *cfg, enum smc_err e, char *err, size_t errlen)
 {
   char blamed[600], axis_txt[48] = "";
-  int axis = failing_axis(&cfg->gains, e);
+  int axis = failing_axis(cfg, e);
   if (axis >= 0) {
     snprintf(axis_txt, sizeof axis_txt, ", %s axis", axis_name[axis]);
   }

@@ -78,6 +78,10 @@ case "$CASE" in
     expect 2 "ctrl.alpha = 11 (default), ctrl.beta_theta = 25 ($W/order.ini:4), pitch axis: refused by the core: need alpha < beta < 2 alpha" \
       $SITL --scenario "$W/order.ini"
     expect 2 "ctrl.Jyy = -1 (--set): refused by the core: need Jxx, Jyy, Jzz finite > 0" $RUN --set ctrl.Jyy=-1
+    expect 2 "ctrl.dob_L_theta = 1500 (--set), pitch axis: refused by the core: discrete observer unstable: need dob_L * dt < 2" \
+      $RUN --set run.law=ntsmc_dob --set ctrl.dob_L_theta=1500
+    expect 2 "ctrl.dob_max_psi = 0 (--set), yaw axis: refused by the core: observer clamp dob_max must be finite and > 0" \
+      $RUN --set run.law=ntsmc_dob --set ctrl.dob_max_psi=0
     expect 2 "ctrl.T_min = 3 (--set) must be below ctrl.T_max = 2.5 (--set)" $RUN --set ctrl.T_max=2.5 --set ctrl.T_min=3
     expect 2 "ctrl.T_min = 0.096 (default) must be below ctrl.T_max = 0.05 (default: plant.T_max, --set)" $RUN --set plant.T_max=0.05 ;;
   subnormal)
