@@ -125,8 +125,12 @@ static void print_summary(const struct mc_campaign *c, const struct mc_out *out,
 static int finish(const struct mc_campaign *c, struct mc_out *out, int rc, long refused)
 {
   if (rc == MC_EXIT_SIGNAL) {
-    fprintf(stderr, "smc_mc: interrupted: %ld of %ld rows kept in %s; rerun with --resume to finish\n",
-            out->rows, (long)c->nlaws * c->count, out->tmp);
+    if (out->rows > 0 || !out->created) {
+      fprintf(stderr, "smc_mc: interrupted: %ld of %ld rows kept in %s; rerun with --resume to finish\n",
+              out->rows, (long)c->nlaws * c->count, out->tmp);
+    } else {
+      fprintf(stderr, "smc_mc: interrupted before the first row: nothing written\n");
+    }
     mc_out_close(out);
     return rc;
   }
@@ -157,10 +161,10 @@ int main(int argc, char **argv)
   if (o.merge) {
     return mc_merge(&o);
   }
+  mc_install_signals(); /* from here a signal stops the campaign cleanly (before its first run too) */
   if ((rc = mc_setup(&o, &c)) != 0 || (rc = open_outputs(&o, &c, &out, div)) != 0) {
     return rc;
   }
-  mc_install_signals();
   const long before = out.rows;
   const long jobs = (o.jobs > 0) ? o.jobs : mc_cores();
   rc = mc_pool_run(&c, &out, jobs, div, &threads, &refused, &wall);
