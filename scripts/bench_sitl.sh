@@ -37,38 +37,45 @@ for b in "$MC" "$SITL"; do
 done
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT INT TERM
-now() { date +%s.%N; }
 DUR=60   # simulated seconds per smc_sitl run (start-up is then a few per cent)
 PYDUR=10 # the same case in Python, shorter (x real time does not depend on it)
 
-# 1. Monte Carlo throughput (smc_mc prints its own wall time and runs/s).
-line=$("$MC" --scenario conf/sitl/mc_paper.ini --set run.duration=5 --set mc.laws=ntsmc \
-        --runs "$RUNS" --jobs "$JOBS" --seed 1 --out "$TMP/runs.csv" | head -1)
-rps=$(echo "$line" | sed -n 's/.*: \([0-9.]*\) runs\/s.*/\1/p')
-echo "bench_sitl smc_mc scenario=mc_paper law=ntsmc duration_s=5 runs=$RUNS jobs=$JOBS runs_per_s=$rps"
+# Best wall and best CPU (user + sys) seconds of N runs of a command: on a
+# shared machine the CPU figure is the steadier one.
+best_times() { # N COMMAND...
+  "$PY" - "$@" <<'EOF2'
+import resource, subprocess, sys, time
+best_w = best_c = float("inf")
+for _ in range(int(sys.argv[1])):
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    subprocess.run(sys.argv[2:], check=True, stdout=subprocess.DEVNULL)
+    w = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    c = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    best_w, best_c = min(best_w, w), min(best_c, c)
+print("%.6f %.6f" % (best_w, best_c))
+EOF2
+}
+# 1. Monte Carlo throughput: runs per wall second on JOBS threads, and per
+# CPU second of one core (times JOBS: what JOBS idle cores would give).
+tm=$(best_times 1 "$MC" --scenario conf/sitl/mc_paper.ini --set run.duration=5 --set mc.laws=ntsmc \
+     --runs "$RUNS" --jobs "$JOBS" --seed 1 --out "$TMP/runs.csv")
+echo "bench_sitl smc_mc scenario=mc_paper law=ntsmc duration_s=5 runs=$RUNS jobs=$JOBS" \
+     "$(echo "$RUNS $JOBS $tm" | awk '{ printf "runs_per_s=%.1f runs_per_s_cpu=%.1f", $1 / $3, $2 * $1 / $4 }')"
 
 # 2. smc_sitl, best of REPEAT whole-process runs.
 PAPER_SETS="--set plant.model=paper --set plant.motor_tau=0 --set plant.T_max=inf --set wind.speed=0 \
   --set wind.gust_amp=0 --set ctrl.mixer=testbed --set run.law=ntsmc --set run.duration=$DUR"
-best_xrt() {
-  best=""
-  r=0
-  while [ "$r" -lt "$REPEAT" ]; do
-    t0=$(now)
-    # shellcheck disable=SC2068
-    "$SITL" $@ --summary "$TMP/s.json" >/dev/null
-    t1=$(now)
-    x=$(echo "$t0 $t1 $DUR" | awk '{ printf "%.1f", $3 / ($2 - $1) }')
-    best=$(echo "$best $x" | awk '{ print ($1 == "" || $2 > $1) ? $2 : $1 }')
-    r=$((r + 1))
-  done
-  echo "$best"
+xrt() { # DUR "wall cpu" -> "x_wall x_cpu"
+  echo "$1 $2" | awk '{ printf "x_real_time=%.1f x_real_time_cpu=%.1f", $1 / $2, $1 / $3 }'
 }
 # shellcheck disable=SC2086
-xp=$(best_xrt --scenario conf/sitl/ideal.ini $PAPER_SETS)
-xf=$(best_xrt --scenario conf/sitl/paper.ini --set run.duration=$DUR)
-echo "bench_sitl smc_sitl preset=paper sim_s=$DUR x_real_time=$xp"
-echo "bench_sitl smc_sitl preset=full+wind sim_s=$DUR x_real_time=$xf"
+tp=$(best_times "$REPEAT" "$SITL" --scenario conf/sitl/ideal.ini $PAPER_SETS --summary "$TMP/s.json")
+tf=$(best_times "$REPEAT" "$SITL" --scenario conf/sitl/paper.ini --set run.duration=$DUR --summary "$TMP/s.json")
+xp=$(echo "$DUR $tp" | awk '{ printf "%.1f", $1 / $2 }')
+echo "bench_sitl smc_sitl preset=paper sim_s=$DUR $(xrt "$DUR" "$tp")"
+echo "bench_sitl smc_sitl preset=full+wind sim_s=$DUR $(xrt "$DUR" "$tf")"
 
 # 3. The Python reference on the same paper case (simulation only, no I/O).
 xpy=$("$PY" - "$PYDUR" <<'EOF'
@@ -78,15 +85,16 @@ import ref_spec_sim as r
 cfg = dict(r.DEFAULTS)
 cfg.update(r.FIXED)
 cfg["run.duration"] = sys.argv[1]
-t0 = time.perf_counter()
+t0 = time.process_time()
 rows, diverged = r.simulate(cfg)
-wall = time.perf_counter() - t0
+wall = time.process_time() - t0
 print("%.2f" % (float(sys.argv[1]) / wall))
 EOF
 )
-ratio=$(echo "$xp $xpy" | awk '{ printf "%.0f", $1 / $2 }')
-echo "bench_sitl python_ref preset=paper sim_s=$PYDUR x_real_time=$xpy"
-echo "bench_sitl ratio smc_sitl/python_ref paper=$ratio"
+xpc=$(echo "$DUR $tp" | awk '{ printf "%.1f", $1 / $3 }')
+ratio=$(echo "$xpc $xpy" | awk '{ printf "%.0f", $1 / $2 }')
+echo "bench_sitl python_ref preset=paper sim_s=$PYDUR x_real_time_cpu=$xpy"
+echo "bench_sitl ratio smc_sitl/python_ref paper_cpu=$ratio"
 
 # 4. Optional: instructions per tick (whole process / ticks), load-independent.
 if [ "${BENCH_IR:-0}" = 1 ] && command -v valgrind >/dev/null; then
