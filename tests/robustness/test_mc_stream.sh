@@ -84,6 +84,16 @@ for k in 1 2 3; do
 done
 "$MC" --merge --out "$W/merged.csv" "$W/p3.csv" "$W/p1.csv" "$W/p2.csv" >/dev/null || fail "merge"
 cmp -s "$W/ref.csv" "$W/merged.csv" || fail "merged shards differ from one campaign"
+PY=${PYTHON:-/usr/bin/python3}
+if "$PY" -c 'import matplotlib, numpy' >/dev/null 2>&1; then # --report on a merged file
+  PYTHON=$PY "$MC" --merge --out "$W/merged_r.csv" --report "$W/rep" "$W/p1.csv" "$W/p2.csv" "$W/p3.csv" \
+    >/dev/null || fail "merge with --report"
+  for law in ntsmc pid; do
+    grep -q "^| $law | 300 |" "$W/rep/report.md" || fail "merged report lacks the $law row"
+  done
+else
+  echo "skip: no matplotlib for $PY (--report on a merged file)"
+fi
 check2() { # want-exit want-message command...
   want_rc=$1 want=$2
   shift 2
