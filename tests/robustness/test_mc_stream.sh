@@ -84,6 +84,11 @@ for k in 1 2 3; do
 done
 "$MC" --merge --out "$W/merged.csv" "$W/p3.csv" "$W/p1.csv" "$W/p2.csv" >/dev/null || fail "merge"
 cmp -s "$W/ref.csv" "$W/merged.csv" || fail "merged shards differ from one campaign"
+# a requeued shard whose part is complete has nothing to do (the part untouched)
+cp "$W/p2.csv" "$W/p2.bak"
+# shellcheck disable=SC2086
+"$MC" $C --shard 2/3 --resume --out "$W/p2.csv" > "$W/out.txt" || fail "--resume of a finished shard"
+grep -q "is complete" "$W/out.txt" && cmp -s "$W/p2.csv" "$W/p2.bak" || fail "--resume of a finished shard redid it"
 PY=${PYTHON:-/usr/bin/python3}
 if "$PY" -c 'import matplotlib, numpy' >/dev/null 2>&1; then # --report on a merged file
   PYTHON=$PY "$MC" --merge --out "$W/merged_r.csv" --report "$W/rep" "$W/p1.csv" "$W/p2.csv" "$W/p3.csv" \

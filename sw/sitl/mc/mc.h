@@ -53,6 +53,7 @@
 #define MC_EXIT_IO 1      ///< an output could not be written
 #define MC_EXIT_INPUT 2   ///< bad usage, scenario, configuration or input file
 #define MC_EXIT_SIGNAL 130 ///< stopped by SIGINT/SIGTERM (finished rows kept)
+#define MC_RESUME_DONE (-2) ///< mc_out_resume(): the shard part is already complete (not an exit code)
 
 /** The command line. */
 struct mc_opts {
@@ -143,6 +144,7 @@ struct mc_meta {
 void mc_meta_of(const struct mc_campaign *c, struct mc_meta *m);
 int mc_meta_write(const char *path, const struct mc_meta *m);
 int mc_meta_read(const char *path, struct mc_meta *m, char *err, size_t errlen);
+int mc_meta_same(const struct mc_meta *a, const struct mc_meta *b, int same_shard);
 
 /* mc_pool.c: the workers and the in-order writer. */
 extern volatile int mc_stop_signal;

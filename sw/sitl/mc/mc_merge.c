@@ -54,8 +54,7 @@ static int check_parts(struct part *pt, int n)
       return mc_fail(MC_EXIT_INPUT, "--merge: %s (each part needs the .meta smc_mc --shard wrote beside it)", err);
     }
     const struct mc_meta *a = &pt[0].m, *b = &pt[i].m;
-    if (b->hash != a->hash || b->seed != a->seed || b->runs != a->runs || b->shard_n != a->shard_n ||
-        strcmp(b->laws, a->laws) != 0) {
+    if (!mc_meta_same(a, b, 0)) {
       return mc_fail(MC_EXIT_INPUT, "--merge: %s is not of the campaign of the first part (scenario hash, seed, runs, laws or "
                         "shard count differ)", pt[i].path);
     }

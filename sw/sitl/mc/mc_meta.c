@@ -154,3 +154,10 @@ int mc_meta_read(const char *path, struct mc_meta *m, char *err, size_t errlen)
   }
   return 0;
 }
+
+/** 1 when a and b name the same campaign (and, if same_shard, the same shard of it). */
+int mc_meta_same(const struct mc_meta *a, const struct mc_meta *b, int same_shard)
+{
+  return a->hash == b->hash && a->seed == b->seed && a->runs == b->runs && a->shard_n == b->shard_n &&
+         strcmp(a->laws, b->laws) == 0 && (!same_shard || a->shard_k == b->shard_k);
+}

@@ -48,8 +48,7 @@ static int same_campaign(const struct mc_out *o, const struct mc_campaign *c)
     fprintf(stderr, "smc_mc: --resume: %s\n", err);
     return MC_EXIT_INPUT;
   }
-  if (got.hash != want.hash || got.seed != want.seed || got.runs != want.runs ||
-      strcmp(got.laws, want.laws) != 0 || got.shard_k != want.shard_k || got.shard_n != want.shard_n) {
+  if (!mc_meta_same(&got, &want, 1)) {
     fprintf(stderr,
             "smc_mc: --resume: %s belongs to another campaign (scenario hash %016llx, seed %llu, %ld runs, "
             "laws %s, shard %d/%d; this one: %016llx, %llu, %ld, %s, %d/%d)\n",
@@ -94,6 +93,32 @@ static int scan_rows(struct mc_out *o, const struct mc_campaign *c, long div[MC_
   return rc;
 }
 
+/* A finished shard part of this very campaign (PATH.meta matches, every
+ * row there): a requeued shard job has nothing left to do. */
+static int part_complete(const struct mc_out *o, const struct mc_campaign *c)
+{
+  char meta[MC_PATH_LEN + 8], err[MC_ERR_LEN], line[64];
+  struct mc_meta want, got;
+  long lines = 0;
+  if (c->shard_n < 2) {
+    return 0; /* a whole campaign's file has no .meta: it is redone (and replaced only when done) */
+  }
+  snprintf(meta, sizeof meta, "%s.meta", o->path);
+  mc_meta_of(c, &want);
+  if (mc_meta_read(meta, &got, err, sizeof err) != 0 || !mc_meta_same(&got, &want, 1)) {
+    return 0;
+  }
+  FILE *fp = fopen(o->path, "r");
+  if (fp == NULL) {
+    return 0;
+  }
+  while (fgets(line, sizeof line, fp) != NULL) {
+    lines += (strchr(line, '\n') != NULL);
+  }
+  fclose(fp);
+  return lines == 1 + (long)c->nlaws * c->count;
+}
+
 /** @return 0 (o->rows rows kept, positioned to append) or an exit code. */
 int mc_out_resume(struct mc_out *o, const struct mc_campaign *c, long div[MC_MAX_LAWS])
 {
@@ -102,6 +127,9 @@ int mc_out_resume(struct mc_out *o, const struct mc_campaign *c, long div[MC_MAX
     return MC_EXIT_INPUT;
   }
   if (access(o->tmp, F_OK) != 0) {
+    if (part_complete(o, c)) {
+      return MC_RESUME_DONE;
+    }
     fprintf(stderr, "smc_mc: --resume: no %s: starting from the first run\n", o->tmp);
     return mc_out_create(o, c);
   }

@@ -163,6 +163,10 @@ int main(int argc, char **argv)
   }
   mc_install_signals(); /* from here a signal stops the campaign cleanly (before its first run too) */
   if ((rc = mc_setup(&o, &c)) != 0 || (rc = open_outputs(&o, &c, &out, div)) != 0) {
+    if (rc == MC_RESUME_DONE) {
+      printf("smc_mc: %s is complete (its .meta names this campaign): nothing to run\n", o.out);
+      rc = 0;
+    }
     return rc;
   }
   const long before = out.rows;
