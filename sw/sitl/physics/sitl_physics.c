@@ -128,17 +128,21 @@ void sitl_physics_measure(struct sitl_physics *w, struct sitl_measurement *m)
 static void aero_dist(void *ctx, double t, const struct sitl_plant *pl, const struct sitl_plant_state *x,
                       const struct sitl_kin_trig *k, const double T[SITL_ROTORS], double tau_d[3])
 {
-  const struct sitl_physics *w = (const struct sitl_physics *)ctx;
+  struct sitl_physics *w = (struct sitl_physics *)ctx;
   (void)pl;
   struct sitl_kin_trig kx;
   if (k == NULL) {
     sitl_kin_trig_of(x->eul, &kx);
     k = &kx;
   }
-  double v_ned[3], v_b[3], R[3][3];
-  sitl_wind_velocity(&w->wind, t, v_ned);
+  if (!w->v_wind_valid || w->v_wind_t != t) {
+    sitl_wind_velocity(&w->wind, t, w->v_wind);
+    w->v_wind_t = t;
+    w->v_wind_valid = true;
+  }
+  double v_b[3], R[3][3];
   sitl_kin_dcm_trig(k, x->eul[2], R);
-  sitl_aero_rotate_to_body(R, v_ned, v_b);
+  sitl_aero_rotate_to_body(R, w->v_wind, v_b);
   sitl_aero_torque(&w->c.aero, v_b, T, tau_d);
 }
 
@@ -148,6 +152,7 @@ static void wind_substep(void *ctx, double t, double h)
   struct sitl_physics *w = (struct sitl_physics *)ctx;
   (void)t;
   sitl_wind_step(&w->wind, h);
+  w->v_wind_valid = false; /* the turbulence moved */
 }
 
 void sitl_physics_truth(const struct sitl_physics *w, struct sitl_truth *tr)

@@ -91,6 +91,11 @@ struct sitl_physics {
   long n;                       ///< next tick to integrate
   bool ideal;                   ///< sitl_physics_is_ideal(&c)
   bool wind_on;                 ///< any wind (steady, turbulence or gust)
+  /* The wind velocity of the last RK4 stage: the two middle stages of a
+   * substep are at the same time with the same turbulence state. */
+  bool v_wind_valid;            ///< v_wind holds the wind at v_wind_t
+  double v_wind_t;              ///< its time, s
+  double v_wind[3];             ///< NED, m/s
 };
 
 /** Defaults of every part; seed 1, dt 0.002, 4 substeps. */
