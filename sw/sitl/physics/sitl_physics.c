@@ -124,6 +124,16 @@ void sitl_physics_measure(struct sitl_physics *w, struct sitl_measurement *m)
   sitl_sensors_sample(&w->sensors, w->plant.x.eul, pqr, m);
 }
 
+/* Aerodynamic torque in the wind v_ned at attitude x (k: its roll/pitch sin/cos). */
+static void aero_torque_at(const struct sitl_physics *w, const double v_ned[3], const struct sitl_plant_state *x,
+                           const struct sitl_kin_trig *k, const double T[SITL_ROTORS], double tau_d[3])
+{
+  double v_b[3], R[3][3];
+  sitl_kin_dcm_trig(k, x->eul[2], R);
+  sitl_aero_rotate_to_body(R, v_ned, v_b);
+  sitl_aero_torque(&w->c.aero, v_b, T, tau_d);
+}
+
 /** Aerodynamic torque of the wind at a stage (sitl_dist_fn); k may be NULL. */
 static void aero_dist(void *ctx, double t, const struct sitl_plant *pl, const struct sitl_plant_state *x,
                       const struct sitl_kin_trig *k, const double T[SITL_ROTORS], double tau_d[3])
@@ -140,10 +150,7 @@ static void aero_dist(void *ctx, double t, const struct sitl_plant *pl, const st
     w->v_wind_t = t;
     w->v_wind_valid = true;
   }
-  double v_b[3], R[3][3];
-  sitl_kin_dcm_trig(k, x->eul[2], R);
-  sitl_aero_rotate_to_body(R, w->v_wind, v_b);
-  sitl_aero_torque(&w->c.aero, v_b, T, tau_d);
+  aero_torque_at(w, w->v_wind, x, k, T, tau_d);
 }
 
 /** Turbulence advanced at the plant step (sitl_substep_fn). */
@@ -171,8 +178,10 @@ void sitl_physics_truth(const struct sitl_physics *w, struct sitl_truth *tr)
   sitl_plant_rotor_thrusts(pl, &pl->x, tr->T);
   tr->Omr = sitl_plant_omr(&pl->x);
   if (w->wind_on) {
+    struct sitl_kin_trig k;
+    sitl_kin_trig_of(pl->x.eul, &k);
     sitl_wind_velocity(&w->wind, tr->t, tr->v_air_ned);
-    aero_dist((void *)(uintptr_t)w, tr->t, pl, &pl->x, NULL, tr->T, tr->tau_d);
+    aero_torque_at(w, tr->v_air_ned, &pl->x, &k, tr->T, tr->tau_d);
   }
 }
 
