@@ -75,7 +75,7 @@ static char *read_text(const char *path, char *err, size_t errlen)
 {
   FILE *fp = fopen(path, "rb");
   if (fp == NULL) {
-    snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    snprintf(err, errlen, "--scenario %s: cannot open: %s", path, strerror(errno));
     return NULL;
   }
   size_t cap = 8192u, len = 0u, got;
@@ -94,7 +94,7 @@ static char *read_text(const char *path, char *err, size_t errlen)
   const int bad = ferror(fp);
   fclose(fp);
   if (text == NULL || bad) {
-    snprintf(err, errlen, "%.900s: %s", path, text == NULL ? "out of memory" : "cannot read (a directory?)");
+    snprintf(err, errlen, "--scenario %.900s: %s", path, text == NULL ? "out of memory" : "cannot read it (a directory?)");
     free(text);
     return NULL;
   }
