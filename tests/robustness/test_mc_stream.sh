@@ -136,6 +136,12 @@ grep -q "diverged" "$W/out.txt" && fail "a refused configuration was counted as 
 [ -e "$W/old.csv.partial" ] && fail "a refused configuration left a .partial"
 
 check2 2 "cannot read" "$MC" --scenario / --runs 1 --out "$W/e.csv"
+# Refusals name the key as written, its axis, value and source, as smc_sitl's do.
+# shellcheck disable=SC2086
+check2 2 "ctrl.kT = 0 (--set): refused by the core: kT and kM must be finite and > 0" "$MC" $short --out "$W/k.csv" --set ctrl.kT=0
+# shellcheck disable=SC2086
+check2 2 "ctrl.dob_L_theta = 1500 (--set), pitch axis: refused by the core" "$MC" $short --out "$W/k.csv" \
+  --set mc.laws=ntsmc_dob --set ctrl.dob_L_theta=1500
 
 # Outputs checked before any run; every write checked.
 # shellcheck disable=SC2086

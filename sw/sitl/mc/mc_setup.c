@@ -30,11 +30,11 @@
 
 #define _POSIX_C_SOURCE 200809L
 
-#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "mc.h"
+#include "sitl_preflight.h"
 
 /** Parse a comma-separated list of law names into c->laws; 0 ok. */
 static int mc_parse_laws(struct mc_campaign *c, const char *list, char *err, size_t errlen)
@@ -68,38 +68,6 @@ static int mc_parse_laws(struct mc_campaign *c, const char *list, char *err, siz
     return 1;
   }
   return 0;
-}
-
-/* The file's text, NUL-terminated (caller frees), or NULL with err. */
-static char *read_text(const char *path, char *err, size_t errlen)
-{
-  FILE *fp = fopen(path, "rb");
-  if (fp == NULL) {
-    snprintf(err, errlen, "--scenario %s: cannot open: %s", path, strerror(errno));
-    return NULL;
-  }
-  size_t cap = 8192u, len = 0u, got;
-  char *text = malloc(cap);
-  while (text != NULL && (got = fread(text + len, 1u, cap - len - 1u, fp)) > 0u) {
-    len += got;
-    if (len + 1u >= cap) {
-      char *nt = realloc(text, cap * 2u);
-      if (nt == NULL) {
-        free(text);
-      }
-      text = nt;
-      cap *= 2u;
-    }
-  }
-  const int bad = ferror(fp);
-  fclose(fp);
-  if (text == NULL || bad) {
-    snprintf(err, errlen, "--scenario %.900s: %s", path, text == NULL ? "out of memory" : "cannot read it (a directory?)");
-    free(text);
-    return NULL;
-  }
-  text[len] = '\0';
-  return text;
 }
 
 /* Take "laws = ..." out of [mc] (blanked, so line numbers stay right). */
@@ -142,28 +110,24 @@ static void take_laws(char *text, char *laws, size_t lawslen)
  * Load the scenario file, taking out the one key the scenario parser does
  * not know, mc.laws (a string list); errors are reported against FILE.
  */
-static int mc_load_scenario(struct sitl_scenario *sc, const char *path, char *laws, size_t lawslen,
-                            char *err, size_t errlen)
+static int mc_load_scenario(struct sitl_scenario *sc, struct sitl_sources *src, const char *path, char *laws,
+                            size_t lawslen, char *err, size_t errlen)
 {
-  char *text = read_text(path, err, errlen);
+  char msg[MC_ERR_LEN / 2];
+  char *text = sitl_scenario_read_text(path, msg, sizeof msg); /* refuses directories, read errors */
   if (text == NULL) {
+    snprintf(err, errlen, "--scenario %s: cannot read it: %s", path, msg);
     return 1;
   }
   take_laws(text, laws, lawslen);
-  const int rc = sitl_scenario_load_string(sc, text, err, errlen);
+  const int rc = sitl_scenario_load_text_src(sc, src, path, text, err, errlen);
   free(text);
-  const char *tag = "<string>";
-  if (rc != 0 && strncmp(err, tag, strlen(tag)) == 0) {
-    char tmp[MC_ERR_LEN];
-    snprintf(tmp, sizeof tmp, "%s%s", path, err + strlen(tag)); /* "<string>:LINE:" -> "FILE:LINE:" */
-    snprintf(err, errlen, "%s", tmp);
-  }
   return rc;
 }
 
 /* --set overrides (mc.laws among them); @return 0 or 1 with err. */
-static int apply_sets(const struct mc_opts *o, struct mc_campaign *c, char *laws, size_t lawslen,
-                      char *err, size_t errlen)
+static int apply_sets(const struct mc_opts *o, struct mc_campaign *c, struct sitl_sources *src, char *laws,
+                      size_t lawslen, char *err, size_t errlen)
 {
   for (int s = 0; s < o->nsets; s++) {
     if (strncmp(o->sets[s], "mc.laws=", 8u) == 0) {
@@ -171,7 +135,7 @@ static int apply_sets(const struct mc_opts *o, struct mc_campaign *c, char *laws
       continue;
     }
     char msg[MC_ERR_LEN / 2];
-    if (sitl_scenario_set(&c->base, o->sets[s], msg, sizeof msg) != 0) {
+    if (sitl_scenario_set_src(&c->base, src, o->sets[s], msg, sizeof msg) != 0) {
       /* the parser's message may already name --set */
       snprintf(err, errlen, "%s%s", strncmp(msg, "--set", 5u) == 0 ? "" : "--set: ", msg);
       return 1;
@@ -237,20 +201,38 @@ static int check_configs(const struct mc_campaign *c, char *err, size_t errlen)
   return 0;
 }
 
+/* Every law on the scenario as loaded, refused the way smc_sitl refuses it:
+ * the key as written, its value, its source and the rule (sitl_preflight). */
+static int preflight_laws(const struct mc_campaign *c, const struct sitl_sources *src, char *err, size_t errlen)
+{
+  char msg[MC_ERR_LEN / 2];
+  for (int k = 0; k < c->nlaws; k++) {
+    struct sitl_scenario sc = c->base;
+    snprintf(sc.run.law, sizeof sc.run.law, "%s", c->laws[k]->name);
+    if (sitl_preflight(&sc, src, msg, sizeof msg) != 0) {
+      snprintf(err, errlen, "law %s: configuration refused (no run made): %s", c->laws[k]->name, msg);
+      return 1;
+    }
+  }
+  return 0;
+}
+
 /** @return 0, or MC_EXIT_INPUT with the reason on stderr. */
 int mc_setup(const struct mc_opts *o, struct mc_campaign *c)
 {
   char err[MC_ERR_LEN], laws[512] = "";
   sitl_scenario_defaults(&c->base);
-  if (mc_load_scenario(&c->base, o->scenario, laws, sizeof laws, err, sizeof err) != 0 ||
-      apply_sets(o, c, laws, sizeof laws, err, sizeof err) != 0) {
+  struct sitl_sources src; /* where each key came from, for the refusals */
+  sitl_sources_init(&src);
+  if (mc_load_scenario(&c->base, &src, o->scenario, laws, sizeof laws, err, sizeof err) != 0 ||
+      apply_sets(o, c, &src, laws, sizeof laws, err, sizeof err) != 0) {
     fprintf(stderr, "smc_mc: %s\n", err);
     return MC_EXIT_INPUT;
   }
   if (laws[0] == '\0') {
     default_laws(laws, sizeof laws); /* every registered law */
   }
-  if (mc_parse_laws(c, laws, err, sizeof err) != 0 || sitl_scenario_check(&c->base, err, sizeof err) != 0) {
+  if (mc_parse_laws(c, laws, err, sizeof err) != 0 || preflight_laws(c, &src, err, sizeof err) != 0) {
     fprintf(stderr, "smc_mc: %s\n", err);
     return MC_EXIT_INPUT;
   }
