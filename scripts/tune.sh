@@ -5,7 +5,8 @@
 #
 # usage: scripts/tune.sh [BUILD [OUT [EVALS]]]
 #   BUILD  CMake build directory holding sw/sitl/smc_mc (default build)
-#   OUT    output directory (default out/tune): OUT/LAW.ini, OUT/LAW.json, OUT/sections.ini
+#   OUT    output directory (default out/tune): OUT/LAW.ini, OUT/LAW.json, OUT/sections.ini,
+#          OUT/mc_tuned.ini and OUT/tuned.ini (committed as conf/sitl/mc_tuned.ini, tuned.ini)
 #   EVALS  evaluations per law (default 120; the committed gains use 120)
 # Environment: TUNE_LAWS (default: every law), TUNE_SCENARIO (default
 # conf/sitl/mc_paper.ini), TUNE_SETS (extra --set assignments, space-separated),
@@ -42,13 +43,26 @@ done
 # The tuned campaign: the scenario's keys, every tuned law in mc.laws, and
 # the law sections (conf/sitl/mc_tuned.ini is this file, committed).
 {
-  echo "# Tuned campaign (docs/TUNING.md): $SCEN with every law's tuned gains"
-  echo "# in its [law.NAME] section (scripts/tune.sh, $EVALS evaluations per law)."
-  grep -v '^ *laws *=' "$SCEN"
+  echo "# Tuned campaign (docs/TUNING.md): $SCEN (its keys below, its leading"
+  echo "# comment dropped) with every law in mc.laws and each law's tuned gains in"
+  echo "# its [law.NAME] section (scripts/tune.sh, $EVALS evaluations per law):"
+  echo "#   build/sw/sitl/smc_mc --scenario conf/sitl/mc_tuned.ini --runs 200 --seed 1 --out runs.csv"
+  echo "# Held-out tables at five aero scales: scripts/tuning_report.sh."
+  sed '1,/^\[/{/^#/d}' "$SCEN" | grep -v '^ *laws *='
+
   echo
   echo "[mc]"
   echo "laws = $(echo $LAWS | tr ' ' ',')"
   echo
   cat "$OUT/sections.ini"
 } > "$OUT/mc_tuned.ini"
-echo "tune.sh: tuned sections in $OUT/sections.ini, campaign $OUT/mc_tuned.ini"
+# The single-run file: the paper scenario with the same sections.
+{
+  echo "# The paper scenario (conf/sitl/paper.ini, its keys below) with every law's"
+  echo "# tuned gains in its [law.NAME] section (docs/TUNING.md, scripts/tune.sh):"
+  echo "#   build/sw/sitl/smc_sitl --scenario conf/sitl/tuned.ini --set run.law=smc_dob --out log.csv"
+  sed '1,/^\[/{/^#/d}' conf/sitl/paper.ini
+  echo
+  cat "$OUT/sections.ini"
+} > "$OUT/tuned.ini"
+echo "tune.sh: tuned sections in $OUT/sections.ini, campaign $OUT/mc_tuned.ini, single runs $OUT/tuned.ini"

@@ -62,7 +62,8 @@ def _col(rows, key):
 def law_stats(rows, law):
     """Statistics of one law: lost draws; over the completed draws the median and
     p95 of the RMS roll error, p95 of the max roll error after 1 s, median
-    chattering and effort, and the largest rotor saturation time."""
+    chattering and effort, the largest rotor saturation time, and the p95
+    max pitch and yaw errors after 1 s (held at 0 here)."""
     mine = [r for r in rows if r["law"] == law]
     if not mine:
         raise CampaignError("law %s: no rows" % law)
@@ -71,6 +72,8 @@ def law_stats(rows, law):
     return {"law": law, "n": len(mine), "lost": len(mine) - len(ok),
             "rms_med": quantile(rms, 0.5), "rms_p95": quantile(rms, 0.95),
             "max_p95": quantile(_col(ok, "max_phi_deg"), 0.95),
+            "max_theta_p95": quantile(_col(ok, "max_theta_deg"), 0.95),
+            "max_psi_p95": quantile(_col(ok, "max_psi_deg"), 0.95),
             "chat_med": quantile(_col(ok, "chattering"), 0.5),
             "effort_med": quantile(_col(ok, "control_effort"), 0.5),
             "sat_max": max(_col(ok, "saturation_time_s") or [0.0])}

@@ -14,7 +14,8 @@ space from a start point (default: tools/smc_design.py's rule), on
 under constraints: no lost draw, no rotor saturation, median chattering of
 the training set <= --chatter-max (default: the paper-gains PID's on the
 same training draws). Objective (deg): training median + p95 RMS roll error
-+ p95 max roll error after 1 s, plus stress p95 RMS + p95 max error.
++ p95 max roll error after 1 s, plus stress p95 RMS + p95 max error, plus
+the training p95 max pitch and yaw errors after 1 s.
 Then reports the tuned gains on HELD-OUT draws (--holdout-seed, full
 scenario duration). Writes a [law.NAME] section (sitl_law_sets.h) and a
 JSON record of the search.
@@ -138,6 +139,10 @@ def scenario_c(text):
 
 def score(tr, st, chatter_max):
     perf = tr["rms_med"] + tr["rms_p95"] + tr["max_p95"] + st["rms_p95"] + st["max_p95"]
+    # Pitch and yaw are held at 0 in this experiment; without these terms the
+    # search buys roll gain with chattering budget taken from near-zero pitch
+    # and yaw gains (it did: INDI kp_theta 3.8 1/s^2), a vehicle nobody flies.
+    perf += tr["max_theta_p95"] + tr["max_psi_p95"]
     viol = (tr["lost"] + st["lost"]) + 10.0 * (tr["sat_max"] + st["sat_max"])
     viol += max(0.0, tr["chat_med"] - chatter_max) / max(chatter_max, 1e-9) * 10.0
     if not math.isfinite(perf):
