@@ -82,3 +82,23 @@ def law_stats(rows, law):
 def aero_sets(scale):
     """--set of aero scale s: aero.cd_area = 0.025 s, aero.k_flap = 0.001 s (physics' defaults x s)."""
     return ["aero.cd_area=%.6g" % (0.025 * scale), "aero.k_flap=%.6g" % (0.001 * scale)]
+
+
+def parse_section(text, law):
+    """Ordered (key, value) pairs of the [law.NAME] section in INI text
+    (the last occurrence of a key wins, as in the scenario parser)."""
+    out, cur = [], None
+    for raw in text.splitlines():
+        line = raw.split("#")[0].split(";")[0].strip()
+        if line.startswith("[") and line.endswith("]"):
+            cur = line[1:-1].strip()
+        elif cur == "law." + law and "=" in line:
+            k, v = (x.strip() for x in line.split("=", 1))
+            try:
+                val = float(v)
+            except ValueError:
+                raise ValueError("[law.%s] %s = %r: not a number" % (law, k, v))
+            out = [(a, b) for a, b in out if a != k] + [(k, val)]
+    if not out:
+        raise ValueError("no [law.%s] section with keys" % law)
+    return out

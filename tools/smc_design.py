@@ -37,7 +37,11 @@ The rule, per axis i (roll, pitch, yaw), J'_i = Jxx + m c^2, Jyy + m c^2, Jzz:
 import argparse
 import configparser
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import smc_campaign  # noqa: E402
 
 LAWS = ("smc", "ntsmc", "svntsmc", "svntsmc_fa", "smc_dob", "ntsmc_dob", "svntsmc_dob", "pid", "indi")
 DOB_BASE = {"smc_dob": "smc", "ntsmc_dob": "ntsmc", "svntsmc_dob": "svntsmc"}
@@ -260,7 +264,7 @@ def airframe_block(law, g, v):
                           % (law, ", ".join(AIRFRAME_LAW)))
     d = [("LAW", "%d" % AIRFRAME_LAW[law]), ("SWITCH", "1"), ("PHI_BL", "%.6g" % g["phi_bl"])]
     keys = [("XI", g.get("xi")), ("MU", g["mu"]), ("LAMBDA", g.get("lam")),
-            ("DOB_L", g.get("dob_L")), ("DOB_TAU", [g["dob_tau"]] * 3 if "dob_tau" in g else None),
+            ("DOB_L", g.get("dob_L")), ("DOB_TAU", [g["dob_tau"]] * 3 if "dob_tau" in g else g.get("dob_tau3")),
             ("DOB_MAX", g.get("dob_max")),
             ("ALPHA", [g.get("alpha")] * 3 if "alpha" in g else None),
             ("BETA", [g.get("beta")] * 3 if "beta" in g else None)]
@@ -269,12 +273,38 @@ def airframe_block(law, g, v):
             d.append(("%s_%s" % (name, a), "%d" % x if isinstance(x, int) else "%.6g" % x))
     if "tau_f" in g:
         d += [("TAU_F", "%.6g" % g["tau_f"]), ("F_MAX", "%.6g" % g["f_max"])]
-    lines = ['  <section name="STABILIZATION_SMC" prefix="STABILIZATION_SMC_">',
-             "    <!-- tools/smc_design.py: bandwidth %s 1/s, bound D = %s rad/s^2 -->"
-             % (" / ".join("%.3g" % x for x in g["w"]), " / ".join("%.3g" % x for x in g["D"]))]
+    lines = ['  <section name="STABILIZATION_SMC" prefix="STABILIZATION_SMC_">']
+    if "w" in g:
+        lines.append("    <!-- tools/smc_design.py: bandwidth %s 1/s, bound D = %s rad/s^2 -->"
+                     % (" / ".join("%.3g" % x for x in g["w"]), " / ".join("%.3g" % x for x in g["D"])))
     lines += ['    <define name="%s" value="%s"/>' % kv for kv in d]
     lines.append("  </section>")
     return "\n".join(lines)
+
+
+def gains_from_section(pairs):
+    """The gain dict of airframe_block() from a [law.NAME] section's
+    (key, value) pairs (e.g. a tuned one): per-axis keys per axis, an all-axes
+    key for the axes without an override."""
+    flat = dict(pairs)
+    g = {}
+    names = {"mu": "mu", "lambda": "lam", "xi": "xi", "dob_L": "dob_L", "dob_max": "dob_max",
+             "dob_tau": "dob_tau3"}
+    for key, dst in names.items():
+        vals = [flat.get("ctrl.%s_%s" % (key, a), flat.get("ctrl." + key)) for a in AXES]
+        if any(x is not None for x in vals):
+            if any(x is None for x in vals):
+                raise DesignError("ctrl.%s: set for some axes only (give ctrl.%s too)" % (key, key))
+            g[dst] = vals
+    for key in ("phi_bl", "tau_f", "f_max"):
+        if "ctrl." + key in flat:
+            g[key] = flat["ctrl." + key]
+    for key in ("alpha", "beta"):
+        if "ctrl." + key in flat:
+            g[key] = int(flat["ctrl." + key])
+    if "phi_bl" not in g or "mu" not in g:
+        raise DesignError("the section has no ctrl.phi_bl or ctrl.mu: not a sliding-mode law's gains")
+    return g
 
 
 def summary(v, gains):
@@ -326,6 +356,8 @@ def parse_args(argv):
     ap.add_argument("--laws", default=",".join(LAWS), help="laws of the INI block")
     ap.add_argument("--airframe-law", default="ntsmc", help="law of the airframe block")
     ap.add_argument("--format", choices=("ini", "xml", "both"), default="both")
+    ap.add_argument("--from-ini", help="print the airframe block of --airframe-law's [law.NAME] section "
+                    "of this INI (e.g. conf/sitl/mc_tuned.ini) instead of designing")
     a = ap.parse_args(argv)
     if a.scenario:
         read_scenario(a.scenario, d)
@@ -338,6 +370,11 @@ def parse_args(argv):
 def main(argv=None):
     try:
         a, v = parse_args(sys.argv[1:] if argv is None else argv)
+        if a.from_ini:
+            with open(a.from_ini) as f:
+                pairs = smc_campaign.parse_section(f.read(), a.airframe_law)
+            print(airframe_block(a.airframe_law, gains_from_section(pairs), v))
+            return 0
         gains = design(v)
         laws = [x for x in a.laws.split(",") if x]
         for law in laws:
@@ -348,7 +385,7 @@ def main(argv=None):
             print(ini_block(gains, laws))
         if a.format in ("xml", "both"):
             print(airframe_block(a.airframe_law, gains[a.airframe_law] if a.airframe_law in gains else {}, v))
-    except DesignError as e:
+    except (DesignError, ValueError, OSError) as e:
         print("smc_design: %s" % e, file=sys.stderr)
         return 2
     return 0

@@ -41,28 +41,13 @@ class TuneError(RuntimeError):
     pass
 
 
-def parse_section(text, law):
-    """Ordered (key, value) of the [law.NAME] section in INI text."""
-    out, cur = [], None
-    for raw in text.splitlines():
-        line = raw.split("#")[0].split(";")[0].strip()
-        if line.startswith("[") and line.endswith("]"):
-            cur = line[1:-1].strip()
-        elif cur == "law." + law and "=" in line:
-            k, v = (x.strip() for x in line.split("=", 1))
-            out.append((k, float(v)))
-    if not out:
-        raise TuneError("no [law.%s] section with keys" % law)
-    return out
-
-
 def start_point(args, law):
     if args.start == "design":
         v = smc_design.vehicle_defaults()
         smc_design.read_scenario(args.scenario, v)
-        return parse_section(smc_design.ini_block(smc_design.design(v), [law]), law)
+        return mc.parse_section(smc_design.ini_block(smc_design.design(v), [law]), law)
     with open(args.start) as f:
-        return parse_section(f.read(), law)
+        return mc.parse_section(f.read(), law)
 
 
 def section_text(law, params):
@@ -265,7 +250,7 @@ def main(argv=None):
     a = parse_args(sys.argv[1:] if argv is None else argv)
     try:
         params, rec = tune(a)
-    except (TuneError, mc.CampaignError, smc_design.DesignError) as e:
+    except (TuneError, mc.CampaignError, smc_design.DesignError, ValueError) as e:
         print("smc_tune: %s" % e, file=sys.stderr)
         return 2
     with open(a.out, "w") as f:

@@ -16,7 +16,7 @@
 
 <airframe name="smc_testbed_ardrone2">
 
-  <description>Paper 3-DOF test bed: SVNTSMC attitude control, minimum-thrust mixer, 500 Hz, ardrone2 board</description>
+  <description>Paper 3-DOF test bed: SMC_DOB attitude control with tuned gains (docs/TUNING.md), minimum-thrust mixer, 500 Hz, ardrone2 board</description>
 
   <firmware name="rotorcraft">
     <target name="ap" board="ardrone2"/>
@@ -68,9 +68,15 @@
   <section name="STABILIZATION_SMC" prefix="STABILIZATION_SMC_">
     <define name="TESTBED" value="TRUE"/>
     <define name="USE_REF" value="FALSE"/>
-    <define name="LAW" value="2" description="SVNTSMC"/>
+    <!-- the best tuned law for this rig (docs/TUNING.md section 4; held-out 18 m/s
+         campaign conf/sitl/mc_tuned.ini): SMC with a per-axis disturbance observer.
+         The defines below are printed by tools/smc_design.py (options from-ini and
+         airframe-law, docs/TUNING.md section 4) from the [law.smc_dob] section.
+         The paper's law and gains: LAW 2, PHI_BL 1, MU_* 6, LAMBDA_* 5, no DOB_*.
+         PHI_BL is shared by every law: after switching law in flight, set it too. -->
+    <define name="LAW" value="6" description="SMC_DOB"/>
     <define name="SWITCH" value="1" description="tanh(sigma / PHI_BL)"/>
-    <define name="PHI_BL" value="1.0"/>
+    <define name="PHI_BL" value="2.10905"/>
 
     <define name="MASS" value="0.42" description="kg"/>
     <define name="ARM" value="0.18" description="m"/>
@@ -88,12 +94,21 @@
     <define name="XI_PHI" value="0.5"/>
     <define name="XI_THETA" value="0.5"/>
     <define name="XI_PSI" value="0.5"/>
-    <define name="MU_PHI" value="6.0"/>
-    <define name="MU_THETA" value="6.0"/>
-    <define name="MU_PSI" value="6.0"/>
-    <define name="LAMBDA_PHI" value="5.0"/>
-    <define name="LAMBDA_THETA" value="5.0"/>
-    <define name="LAMBDA_PSI" value="5.0"/>
+    <define name="MU_PHI" value="21.7208"/>
+    <define name="MU_THETA" value="21.7208"/>
+    <define name="MU_PSI" value="9.19104"/>
+    <define name="LAMBDA_PHI" value="20.5976"/>
+    <define name="LAMBDA_THETA" value="10.2988"/>
+    <define name="LAMBDA_PSI" value="6.16302"/>
+    <define name="DOB_L_PHI" value="32.9454"/>
+    <define name="DOB_L_THETA" value="65.8908"/>
+    <define name="DOB_L_PSI" value="2.49281"/>
+    <define name="DOB_TAU_PHI" value="0.01"/>
+    <define name="DOB_TAU_THETA" value="0.01"/>
+    <define name="DOB_TAU_PSI" value="0.01"/>
+    <define name="DOB_MAX_PHI" value="140.486"/>
+    <define name="DOB_MAX_THETA" value="140.486"/>
+    <define name="DOB_MAX_PSI" value="15.2549"/>
     <define name="ALPHA_PHI" value="11"/>
     <define name="ALPHA_THETA" value="11"/>
     <define name="ALPHA_PSI" value="11"/>

@@ -148,6 +148,26 @@ class DesignedGains(unittest.TestCase):
             sd.airframe_block("pid", self.g["pid"], self.v)
 
 
+class FromSection(unittest.TestCase):
+    def test_round_trip(self):
+        # design -> [law.NAME] text -> parsed back -> same airframe defines
+        v = vehicle()
+        g = sd.design(v)
+        for law in ("smc", "ntsmc_dob", "svntsmc"):
+            pairs = sd.smc_campaign.parse_section(sd.ini_block(g, [law]), law)
+            back = sd.airframe_block(law, sd.gains_from_section(pairs), v).splitlines()
+            direct = sd.airframe_block(law, g[law], v).splitlines()
+            self.assertEqual(back, [direct[0]] + direct[2:])  # minus the design comment
+
+    def test_all_axes_key_and_refusals(self):
+        g = sd.gains_from_section([("ctrl.phi_bl", 2.0), ("ctrl.mu", 5.0), ("ctrl.mu_psi", 3.0)])
+        self.assertEqual(g["mu"], [5.0, 5.0, 3.0])
+        with self.assertRaises(sd.DesignError):
+            sd.gains_from_section([("ctrl.phi_bl", 2.0), ("ctrl.mu_phi", 5.0)])
+        with self.assertRaises(sd.DesignError):
+            sd.gains_from_section([("pid.p1", 5.0)])
+
+
 class BadInput(unittest.TestCase):
     def test_refused(self):
         for kw, name in ((dict(Jxx=-1.0), "Jxx"), (dict(c_spread=1.0), "c_spread"), (dict(alpha=12), "alpha"),
