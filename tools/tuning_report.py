@@ -13,6 +13,7 @@ usage: tuning_report.py --smc-mc build/sw/sitl/smc_mc --out DIR
 Writes DIR/scale_S/runs.csv per scale and DIR/tables.md; prints the tables."""
 
 import argparse
+import csv
 import os
 import sys
 import time
@@ -52,48 +53,51 @@ def table(stats):
     return "\n".join(out)
 
 
-def admissible(s, pid):
-    return s["lost"] == 0 and s["sat_max"] == 0 and s["chat_med"] <= pid["chat_med"]
-
-
-def goal_reading(scale, stats):
-    """One paragraph: best admissible sliding-mode-family law against PID and INDI."""
-    by = {s["law"]: s for s in stats}
-    if "pid" not in by or "indi" not in by:
-        return "(no pid/indi in the campaign: no Goal reading)"
-    pid, indi = by["pid"], by["indi"]
+def pick_candidate(stats):
+    """Best sliding-mode-family law: no lost draw and no saturation first, then the
+    smallest median + p95 RMS + p95 max roll error after 1 s (chattering is
+    reported against the PID's, not used to choose)."""
     fam = [s for s in stats if s["law"] in SM_FAMILY]
-    adm = [s for s in fam if admissible(s, pid)]
-    pool = adm or [s for s in fam if s["lost"] == 0] or fam
-    best = min(pool, key=lambda s: (s["lost"], s["rms_p95"] + s["rms_med"] + s["max_p95"]))
-    tag = "admissible (no lost draw, no saturation, chattering <= PID's)" if adm else \
-        "NOT admissible (%s)" % why_not(best, pid)
-    parts = ["best sliding-mode-family law at scale %g: **%s**, %s." % (scale, best["law"], tag)]
+    if not fam:
+        return None
+    return min(fam, key=lambda s: (s["lost"] > 0, s["sat_max"] > 0, s["rms_med"] + s["rms_p95"] + s["max_p95"]))
+
+
+def goal_reading(scale, stats, candidate):
+    """One paragraph: the candidate law (best at the first scale) against PID and INDI."""
+    by = {s["law"]: s for s in stats}
+    if "pid" not in by or "indi" not in by or candidate not in by:
+        return "(no pid/indi or no %s in the campaign: no Goal reading)" % candidate
+    pid, indi, best = by["pid"], by["indi"], by[candidate]
+    parts = ["**%s** (best sliding-mode-family law at the first scale): %d lost, saturation %s s, chattering "
+             "%.3f N m/s vs PID %.3f (%s), INDI %.3f." % (candidate, best["lost"], fmt(best["sat_max"], 3),
+                                                        best["chat_med"], pid["chat_med"],
+                                                        ratio(best["chat_med"], pid["chat_med"]), indi["chat_med"])]
     for k, name in (("rms_med", "median RMS"), ("rms_p95", "p95 RMS"), ("max_p95", "p95 max after 1 s")):
         parts.append("%s %s vs PID %s (%s), INDI %s (%s)." % (
             name, fmt(best[k]), fmt(pid[k]), ratio(best[k], pid[k]), fmt(indi[k]), ratio(best[k], indi[k])))
     if scale >= 1.0:
-        half = best["max_p95"] <= 0.5 * indi["max_p95"]
-        parts.append("Scale-1.0 goal (no lost draw and p95 max error after 1 s <= half of INDI's %s): %s."
-                     % (fmt(0.5 * indi["max_p95"]), "met" if (half and best["lost"] == 0) else "NOT met"))
+        ok = best["lost"] == 0 and best["max_p95"] <= 0.5 * indi["max_p95"]
+        parts.append("Scale-1.0 goal (no lost draw, p95 max error after 1 s <= half of INDI's, %s): %s."
+                     % (fmt(0.5 * indi["max_p95"]), "met" if ok else "NOT met"))
+    other = pick_candidate(stats)
+    if other is not None and other["law"] != candidate:
+        parts.append("(At this scale the best is %s: RMS %s / %s, max %s.)"
+                     % (other["law"], fmt(other["rms_med"]), fmt(other["rms_p95"]), fmt(other["max_p95"])))
     return " ".join(parts)
-
-
-def why_not(s, pid):
-    w = []
-    if s["lost"]:
-        w.append("%d lost" % s["lost"])
-    if s["sat_max"] > 0:
-        w.append("saturates %.3g s" % s["sat_max"])
-    if s["chat_med"] > pid["chat_med"]:
-        w.append("chattering %.3f > PID %.3f" % (s["chat_med"], pid["chat_med"]))
-    return ", ".join(w) or "?"
 
 
 def ratio(a, b):
     if not (b > 0) or a != a:
         return "-"
     return "%.2fx" % (a / b)
+
+
+def campaign(a, laws, scale, path):
+    if a.reuse and os.path.exists(path):
+        with open(path, newline="") as f:
+            return list(csv.DictReader(f))
+    return mc.run_smc_mc(a.smc_mc, a.scenario, laws, a.runs, a.seed, mc.aero_sets(scale), a.jobs, csv_path=path)
 
 
 def main(argv=None):
@@ -106,6 +110,7 @@ def main(argv=None):
     ap.add_argument("--scales", default="0.02,0.1,0.2,0.5,1")
     ap.add_argument("--label", default="tuned gains")
     ap.add_argument("--jobs", type=int, default=None)
+    ap.add_argument("--reuse", action="store_true", help="read DIR/scale_S/runs.csv if present instead of running")
     a = ap.parse_args(argv)
     try:
         scales = [float(x) for x in a.scales.split(",")]
@@ -114,6 +119,7 @@ def main(argv=None):
     if not os.access(a.smc_mc, os.X_OK):
         ap.error("--smc-mc %s: not an executable (build first: make)" % a.smc_mc)
     laws = laws_of(a.scenario)
+    candidate = None
     text = ["# Held-out campaign tables (%s)\n" % a.label,
             "`%s`, %d draws per law, seed %d; generated by tools/tuning_report.py.\n"
             % (a.scenario, a.runs, a.seed)]
@@ -122,15 +128,17 @@ def main(argv=None):
         os.makedirs(d, exist_ok=True)
         t0 = time.monotonic()
         try:
-            rows = mc.run_smc_mc(a.smc_mc, a.scenario, laws, a.runs, a.seed, mc.aero_sets(s), a.jobs,
-                                 csv_path=os.path.join(d, "runs.csv"))
+            rows = campaign(a, laws, s, os.path.join(d, "runs.csv"))
         except mc.CampaignError as e:
             print("tuning_report: %s" % e, file=sys.stderr)
             return 2
         stats = [mc.law_stats(rows, law) for law in laws]
+        if candidate is None:
+            best = pick_candidate(stats)
+            candidate = best["law"] if best else ""
         text += ["## Aero scale %g (aero.cd_area = %.6g, aero.k_flap = %.6g)\n" % (s, 0.025 * s, 0.001 * s),
-                 table(stats), "", goal_reading(s, stats), "",
-                 "(%d runs in %.0f s)\n" % (len(rows), time.monotonic() - t0)]
+                 table(stats), "", goal_reading(s, stats, candidate), "",
+                 "(%d runs, %.0f s)\n" % (len(rows), time.monotonic() - t0)]
     out = "\n".join(text)
     with open(os.path.join(a.out, "tables.md"), "w") as f:
         f.write(out)
