@@ -138,7 +138,7 @@ def main(argv=None):
             candidate = best["law"] if best else ""
         text += ["## Aero scale %g (aero.cd_area = %.6g, aero.k_flap = %.6g)\n" % (s, 0.025 * s, 0.001 * s),
                  table(stats), "", goal_reading(s, stats, candidate), "",
-                 "(%d runs, %.0f s)\n" % (len(rows), time.monotonic() - t0)]
+                 "(%d runs%s)\n" % (len(rows), "" if a.reuse else ", %.0f s" % (time.monotonic() - t0))]
     out = "\n".join(text)
     with open(os.path.join(a.out, "tables.md"), "w") as f:
         f.write(out)
