@@ -51,8 +51,8 @@ done
   sed '1,/^\[/{/^#/d}' "$SCEN" | grep -v '^ *laws *='
 
   echo
-  echo "[mc]"
-  echo "laws = $(echo $LAWS | tr ' ' ',')"
+  echo "# mc.laws is left at its default, every registered law (smc_mc), so that"
+  echo "# smc_sitl, which has no mc.laws key, runs this file too."
   echo
   cat "$OUT/sections.ini"
 } > "$OUT/mc_tuned.ini"

@@ -26,8 +26,7 @@ mkdir -p "$OUT/tuned" "$OUT/paper"
 "$PY" tools/tuning_report.py --smc-mc "$BUILD/sw/sitl/smc_mc" --scenario conf/sitl/mc_tuned.ini \
       --runs "$RUNS" --seed "$SEED" --scales "$SCALES" --label "tuned gains" $JOBS --out "$OUT/tuned"
 # The paper's gains (and the observer laws' defaults) on the same draws.
-PAPER="$OUT/paper/mc_paper_all.ini"
-{ grep -v '^ *laws *=' conf/sitl/mc_paper.ini; echo; echo "[mc]"; grep '^laws *=' conf/sitl/mc_tuned.ini; } > "$PAPER"
+PAPER=conf/sitl/mc_paper.ini
 # shellcheck disable=SC2086
 "$PY" tools/tuning_report.py --smc-mc "$BUILD/sw/sitl/smc_mc" --scenario "$PAPER" \
       --runs "$RUNS" --seed "$SEED" --scales "$SCALES" --label "paper's gains, observer defaults" $JOBS \

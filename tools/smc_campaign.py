@@ -30,13 +30,15 @@ def quantile(xs, q):
 
 
 def run_smc_mc(smc_mc, scenario, laws, runs, seed, sets=(), jobs=None, csv_path=None):
-    """Run one campaign; returns the CSV rows (dicts). sets: "section.key=value" strings."""
+    """Run one campaign; returns the CSV rows (dicts). sets: "section.key=value" strings;
+    laws: a list, or None for the campaign's own mc.laws."""
     own = csv_path is None
     if own:
         fd, csv_path = tempfile.mkstemp(prefix="smc_tune_", suffix=".csv")
         os.close(fd)
-    cmd = [smc_mc, "--scenario", scenario, "--runs", str(runs), "--seed", str(seed),
-           "--out", csv_path, "--set", "mc.laws=" + ",".join(laws)]
+    cmd = [smc_mc, "--scenario", scenario, "--runs", str(runs), "--seed", str(seed), "--out", csv_path]
+    if laws:  # None: the campaign's mc.laws (default every registered law)
+        cmd += ["--set", "mc.laws=" + ",".join(laws)]
     if jobs:
         cmd += ["--jobs", str(jobs)]
     for s in sets:

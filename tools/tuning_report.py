@@ -26,7 +26,7 @@ BASELINES = ("pid", "indi")
 
 
 def laws_of(path):
-    """mc.laws of the campaign file ([mc] laws = ...), in order."""
+    """mc.laws of the campaign file ([mc] laws = ...), or None: every registered law."""
     sec = None
     with open(path) as f:
         for raw in f:
@@ -35,7 +35,16 @@ def laws_of(path):
                 sec = line.strip("[]").strip()
             elif sec == "mc" and line.replace(" ", "").startswith("laws="):
                 return [x.strip() for x in line.split("=", 1)[1].split(",") if x.strip()]
-    raise SystemExit("tuning_report: %s: no [mc] laws = ... line" % path)
+    return None
+
+
+def laws_in(rows):
+    """Laws of a runs.csv in their order."""
+    out = []
+    for r in rows:
+        if r["law"] not in out:
+            out.append(r["law"])
+    return out
 
 
 def fmt(x, nd=2):
@@ -132,7 +141,7 @@ def main(argv=None):
         except mc.CampaignError as e:
             print("tuning_report: %s" % e, file=sys.stderr)
             return 2
-        stats = [mc.law_stats(rows, law) for law in laws]
+        stats = [mc.law_stats(rows, law) for law in (laws or laws_in(rows))]
         if candidate is None:
             best = pick_candidate(stats)
             candidate = best["law"] if best else ""
