@@ -3,7 +3,9 @@
 # (conf/sitl/paper.ini) with NTSMC and with SVNTSMC, write logs, JSON
 # summaries and PNG plots (the paper's Figs. 3-6) to OUT, and print a
 # side-by-side table of the metrics; then a sensitivity sweep of the same
-# scenario over the disturbance scale and the switching function.
+# scenario over the disturbance scale and the switching function; then every
+# law with the paper's gains and with its tuned gains (conf/sitl/tuned.ini,
+# docs/TUNING.md) side by side: logs, summaries, plots_tuned/, metrics_tuned.md.
 #
 # usage: scripts/paper.sh [BUILD_DIR] [OUT_DIR]      (defaults: build out)
 #        PYTHON=/usr/bin/python3 (a Python with matplotlib and numpy)
