@@ -30,13 +30,15 @@ def quantile(xs, q):
 
 
 def run_smc_mc(smc_mc, scenario, laws, runs, seed, sets=(), jobs=None, csv_path=None):
-    """Run one campaign; returns the CSV rows (dicts). sets: "section.key=value" strings."""
+    """Run one campaign; returns the CSV rows (dicts). sets: "section.key=value" strings;
+    laws: a list, or None for the campaign's own mc.laws."""
     own = csv_path is None
     if own:
         fd, csv_path = tempfile.mkstemp(prefix="smc_tune_", suffix=".csv")
         os.close(fd)
-    cmd = [smc_mc, "--scenario", scenario, "--runs", str(runs), "--seed", str(seed),
-           "--out", csv_path, "--set", "mc.laws=" + ",".join(laws)]
+    cmd = [smc_mc, "--scenario", scenario, "--runs", str(runs), "--seed", str(seed), "--out", csv_path]
+    if laws:  # None: the campaign's mc.laws (default every registered law)
+        cmd += ["--set", "mc.laws=" + ",".join(laws)]
     if jobs:
         cmd += ["--jobs", str(jobs)]
     for s in sets:
@@ -62,7 +64,8 @@ def _col(rows, key):
 def law_stats(rows, law):
     """Statistics of one law: lost draws; over the completed draws the median and
     p95 of the RMS roll error, p95 of the max roll error after 1 s, median
-    chattering and effort, and the largest rotor saturation time."""
+    chattering and effort, the largest rotor saturation time, and the p95
+    max pitch and yaw errors after 1 s (held at 0 here)."""
     mine = [r for r in rows if r["law"] == law]
     if not mine:
         raise CampaignError("law %s: no rows" % law)
@@ -71,6 +74,8 @@ def law_stats(rows, law):
     return {"law": law, "n": len(mine), "lost": len(mine) - len(ok),
             "rms_med": quantile(rms, 0.5), "rms_p95": quantile(rms, 0.95),
             "max_p95": quantile(_col(ok, "max_phi_deg"), 0.95),
+            "max_theta_p95": quantile(_col(ok, "max_theta_deg"), 0.95),
+            "max_psi_p95": quantile(_col(ok, "max_psi_deg"), 0.95),
             "chat_med": quantile(_col(ok, "chattering"), 0.5),
             "effort_med": quantile(_col(ok, "control_effort"), 0.5),
             "sat_max": max(_col(ok, "saturation_time_s") or [0.0])}
@@ -79,3 +84,23 @@ def law_stats(rows, law):
 def aero_sets(scale):
     """--set of aero scale s: aero.cd_area = 0.025 s, aero.k_flap = 0.001 s (physics' defaults x s)."""
     return ["aero.cd_area=%.6g" % (0.025 * scale), "aero.k_flap=%.6g" % (0.001 * scale)]
+
+
+def parse_section(text, law):
+    """Ordered (key, value) pairs of the [law.NAME] section in INI text
+    (the last occurrence of a key wins, as in the scenario parser)."""
+    out, cur = [], None
+    for raw in text.splitlines():
+        line = raw.split("#")[0].split(";")[0].strip()
+        if line.startswith("[") and line.endswith("]"):
+            cur = line[1:-1].strip()
+        elif cur == "law." + law and "=" in line:
+            k, v = (x.strip() for x in line.split("=", 1))
+            try:
+                val = float(v)
+            except ValueError:
+                raise ValueError("[law.%s] %s = %r: not a number" % (law, k, v))
+            out = [(a, b) for a, b in out if a != k] + [(k, val)]
+    if not out:
+        raise ValueError("no [law.%s] section with keys" % law)
+    return out

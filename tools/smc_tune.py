@@ -14,7 +14,8 @@ space from a start point (default: tools/smc_design.py's rule), on
 under constraints: no lost draw, no rotor saturation, median chattering of
 the training set <= --chatter-max (default: the paper-gains PID's on the
 same training draws). Objective (deg): training median + p95 RMS roll error
-+ p95 max roll error after 1 s, plus stress p95 RMS + p95 max error.
++ p95 max roll error after 1 s, plus stress p95 RMS + p95 max error, plus
+the training p95 max pitch and yaw errors after 1 s.
 Then reports the tuned gains on HELD-OUT draws (--holdout-seed, full
 scenario duration). Writes a [law.NAME] section (sitl_law_sets.h) and a
 JSON record of the search.
@@ -40,28 +41,13 @@ class TuneError(RuntimeError):
     pass
 
 
-def parse_section(text, law):
-    """Ordered (key, value) of the [law.NAME] section in INI text."""
-    out, cur = [], None
-    for raw in text.splitlines():
-        line = raw.split("#")[0].split(";")[0].strip()
-        if line.startswith("[") and line.endswith("]"):
-            cur = line[1:-1].strip()
-        elif cur == "law." + law and "=" in line:
-            k, v = (x.strip() for x in line.split("=", 1))
-            out.append((k, float(v)))
-    if not out:
-        raise TuneError("no [law.%s] section with keys" % law)
-    return out
-
-
 def start_point(args, law):
     if args.start == "design":
         v = smc_design.vehicle_defaults()
         smc_design.read_scenario(args.scenario, v)
-        return parse_section(smc_design.ini_block(smc_design.design(v), [law]), law)
+        return mc.parse_section(smc_design.ini_block(smc_design.design(v), [law]), law)
     with open(args.start) as f:
-        return parse_section(f.read(), law)
+        return mc.parse_section(f.read(), law)
 
 
 def section_text(law, params):
@@ -138,6 +124,10 @@ def scenario_c(text):
 
 def score(tr, st, chatter_max):
     perf = tr["rms_med"] + tr["rms_p95"] + tr["max_p95"] + st["rms_p95"] + st["max_p95"]
+    # Pitch and yaw are held at 0 in this experiment; without these terms the
+    # search buys roll gain with chattering budget taken from near-zero pitch
+    # and yaw gains (it did: INDI kp_theta 3.8 1/s^2), a vehicle nobody flies.
+    perf += tr["max_theta_p95"] + tr["max_psi_p95"]
     viol = (tr["lost"] + st["lost"]) + 10.0 * (tr["sat_max"] + st["sat_max"])
     viol += max(0.0, tr["chat_med"] - chatter_max) / max(chatter_max, 1e-9) * 10.0
     if not math.isfinite(perf):
@@ -260,7 +250,7 @@ def main(argv=None):
     a = parse_args(sys.argv[1:] if argv is None else argv)
     try:
         params, rec = tune(a)
-    except (TuneError, mc.CampaignError, smc_design.DesignError) as e:
+    except (TuneError, mc.CampaignError, smc_design.DesignError, ValueError) as e:
         print("smc_tune: %s" % e, file=sys.stderr)
         return 2
     with open(a.out, "w") as f:
