@@ -137,7 +137,9 @@ for law in $LAWS; do
   run "$law" "gains_tuned_$law"
 done
 RUN_SCEN=""
-"$PYTHON" "$HERE/tools/plot_sitl.py" --out "$OUT/plots_tuned" --title "Tuned gains (18 m/s wind, roll step 10 deg)" \
+"$SITL" --scenario "$TUNED" --print-scenario >"$OUT/logs/tuned_resolved.ini"
+"$PYTHON" "$HERE/tools/plot_sitl.py" --out "$OUT/plots_tuned" --scenario "$OUT/logs/tuned_resolved.ini" \
+  --title "Tuned gains: $(key wind speed) m/s wind + $(key wind gust_amp) m/s gust, disturbance scale $scale x physics' aero defaults, roll step 10 deg" \
   $(for law in $LAWS; do printf '%s ' "$OUT/logs/gains_tuned_$law.csv=$law"; done) >/dev/null
 echo "plots: $OUT/plots_tuned/{angles,rates,sliding,thrusts,torques}.png"
 "$PYTHON" - "$OUT" $LAWS <<'PY'
