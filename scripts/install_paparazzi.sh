@@ -112,7 +112,8 @@ for f in $FILES; do
     what="new    "
   fi
   echo "$what $dst"
-  if [ $DRY -eq 0 ]; then
+  # an identical file is left alone (its date too: no needless firmware rebuild)
+  if [ $DRY -eq 0 ] && [ "$what" != "same   " ]; then
     mkdir -p "$(dirname "$dst")"
     cp "$SRC/$f" "$dst"
   fi
@@ -126,7 +127,8 @@ if [ -f "$PPRZLINK_MSG" ]; then
   [ -f "$PH/conf/messages.xml" ] && base=$PH/conf/messages.xml
   echo "merge   $PH/conf/messages.xml (conf/messages/smc_messages.xml into $base)"
   if [ $DRY -eq 0 ]; then
-    python3 "$SRC/scripts/merge_messages.py" "$SRC/conf/messages/smc_messages.xml" "$base" "$PH/conf/messages.xml" >/dev/null
+    python3 "$SRC/scripts/merge_messages.py" "$SRC/conf/messages/smc_messages.xml" "$base" "$PH/conf/messages.xml" >/dev/null ||
+      { echo "install_paparazzi: merging the messages into $PH/conf/messages.xml failed" >&2; exit 1; }
   fi
 fi
 if [ $DRY -eq 1 ]; then

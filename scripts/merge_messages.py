@@ -9,6 +9,7 @@ named by its root's "class" attribute and are appended otherwise. An id
 already used by another message of that class is refused (exit 2, nothing
 written). Idempotent: merging twice gives the same file.
 """
+import os
 import sys
 import xml.etree.ElementTree as ET
 
@@ -46,9 +47,15 @@ def main(argv):
         cls.append(m)
     head = text[:text.find("<protocol")]  # keep the XML declaration and DOCTYPE
     body = ET.tostring(base, encoding="unicode")
+    merged = head + body + "\n"
+    try:
+        with open(out_path, encoding="utf-8") as f:
+            if f.read() == merged:
+                return  # unchanged: keep its date (no needless header regeneration)
+    except OSError:
+        pass
     with open(out_path + ".tmp", "w", encoding="utf-8") as f:
-        f.write(head + body + "\n")
-    import os
+        f.write(merged)
     os.replace(out_path + ".tmp", out_path)
     print("merge_messages: %d messages (%s) into %s" % (len(new), ", ".join(sorted(names)), out_path))
 

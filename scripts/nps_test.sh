@@ -27,7 +27,7 @@ NPS_LAWS=${NPS_LAWS:-smc ntsmc svntsmc svntsmc_fa}
 NPS_STOCK=${NPS_STOCK:-int_quat indi_simple}
 NPS_WIND=${NPS_WIND:-4}                 # m/s, from the west, with Milspec turbulence
 NPS_TIME_FACTOR=${NPS_TIME_FACTOR:-4}
-NPS_SIM_SECONDS=${NPS_SIM_SECONDS:-54}  # simulated time of one flight (steps end ~46 s)
+NPS_SIM_SECONDS=${NPS_SIM_SECONDS:-66}  # simulated time of one flight (steps end ~56 s)
 NPS_SHORT=${NPS_SHORT:-}
 NPS_SHORT_WIND=${NPS_SHORT_WIND:-svntsmc_fa int_quat}
 PYTHON=${PYTHON:-/usr/bin/python3}
@@ -58,7 +58,9 @@ PPZ_TARGETS=nps "$SRC/scripts/ppz_build.sh" "${names[@]}" >"$OUT/logs/build.log"
   { tail -20 "$OUT/logs/build.log"; echo "nps_test: building the variants failed" >&2; exit 1; }
 echo "nps_test: ${#names[@]} NPS variants built in $(( $(date +%s) - t0 )) s"
 
-wall=$(awk -v s="$NPS_SIM_SECONDS" -v f="$NPS_TIME_FACTOR" 'BEGIN { printf "%.1f", s / f + 3 }')
+# wall-time limit: three times what the time factor promises (the logger
+# stops as soon as the aircraft's clock reaches NPS_SIM_SECONDS)
+wall=$(awk -v s="$NPS_SIM_SECONDS" -v f="$NPS_TIME_FACTOR" 'BEGIN { printf "%.1f", 3 * s / f + 10 }')
 sim_pid=""
 cleanup() { [ -n "$sim_pid" ] && kill "$sim_pid" 2>/dev/null || true; }
 trap cleanup EXIT
@@ -66,7 +68,8 @@ for v in "${variants[@]}"; do
   name=${v%%:*}
   sim="$PAPARAZZI_HOME/var/aircrafts/$name/nps/simsitl"
   t1=$(date +%s)
-  "$PYTHON" "$SRC/tools/ppz/udp_data_logger.py" "$OUT/logs/$name.data" "$wall" 2>"$OUT/logs/$name.logger" &
+  "$PYTHON" "$SRC/tools/ppz/udp_data_logger.py" "$OUT/logs/$name.data" "$wall" \
+    --sim-seconds "$NPS_SIM_SECONDS" 2>"$OUT/logs/$name.logger" &
   logger_pid=$!
   sleep 0.5
   (cd "$PAPARAZZI_HOME" && exec "$sim" --norc --nodisplay --ivy_bus "$IVY_BUS" \
@@ -76,6 +79,6 @@ for v in "${variants[@]}"; do
   kill "$sim_pid" 2>/dev/null || true
   wait "$sim_pid" 2>/dev/null || true
   sim_pid=""
-  echo "nps_test: $name flown ($(( $(date +%s) - t1 )) s, $(wc -l <"$OUT/logs/$name.data") messages)"
+  echo "nps_test: $name flown ($(( $(date +%s) - t1 )) s, $(tail -1 "$OUT/logs/$name.logger" | sed 's/^udp_data_logger: //'))"
 done
 "$PYTHON" "$SRC/tools/ppz/nps_summary.py" "$OUT" "$NPS_LAWS" "${variants[@]}"

@@ -137,7 +137,8 @@ write_conf() {
     done
     echo '</conf>'
   } >"$conf.tmp"
-  mv "$conf.tmp" "$conf"
+  # unchanged: keep its date (Paparazzi regenerates every aircraft's files otherwise)
+  if cmp -s "$conf.tmp" "$conf"; then rm -f "$conf.tmp"; else mv "$conf.tmp" "$conf"; fi
 }
 
 ground() {

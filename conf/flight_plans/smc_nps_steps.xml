@@ -4,9 +4,10 @@
   Attitude steps for the NPS comparison flights (make nps-test): no RC, no GCS.
   MODE_STARTUP is AP_MODE_NAV, the flight plan starts the motors
   (NavResurrect), takes off to 3 m, holds hover, then commands roll and pitch
-  steps of +-15 deg (3 s each, altitude held) and a 90 deg heading step and
-  back (5 s each, roll and pitch held at 0), 34 s in all; tools/ppz/nps_summary.py
-  measures from the first step (|setpoint| > 5 deg) over these 34 s.
+  steps of +-15 deg (4 s each: stage_time counts whole seconds, "> 3" ends
+  after 4), altitude held, and a 90 deg heading step and back (6 s each,
+  roll and pitch held at 0), 44 s in all; tools/ppz/nps_summary.py measures
+  from the first step (|setpoint| > 5 deg) over these 44 s.
 -->
 <flight_plan alt="150" ground_alt="147" lat0="43 33 50.83" lon0="1 28 52.61" max_dist_from_home="200" name="SMC NPS attitude steps" security_height="1">
   <header>
@@ -54,8 +55,11 @@
       <call_once fun="nav_set_heading_deg(0)"/>
       <attitude roll="0" pitch="0" vmode="alt" height="3.0" until="stage_time @GT 5"/>
     </block>
+    <!-- level, altitude held, no position recovery: after 44 s of steps the
+         vehicle is some 20 m away, and NAV's position hold would then ask
+         for 40 deg banks (with any controller) -->
     <block name="end">
-      <stay wp="CLIMB" height="3.0"/>
+      <attitude roll="0" pitch="0" vmode="alt" height="3.0" until="FALSE"/>
     </block>
   </blocks>
 </flight_plan>

@@ -12,7 +12,7 @@
   <message name="SMC_ATTITUDE" id="192">
     <description>Sliding-mode attitude law (stabilization_smc), one control tick</description>
     <field name="time" type="float" unit="s">sys_time of the tick</field>
-    <field name="law" type="uint8" values="SMC|NTSMC|SVNTSMC|SVNTSMC_FA">law in force (enum smc_law)</field>
+    <field name="law" type="uint8">law in force (enum smc_law: 0 SMC, 1 NTSMC, 2 SVNTSMC, 3 SVNTSMC_FA, ...)</field>
     <field name="active" type="uint8" values="HELD|ACTIVE">laws running (1) or held reset on ground (0)</field>
     <field name="status" type="uint16">status bits SMC_STATUS_* of the core</field>
     <field name="bad_input" type="uint32">ticks with rejected input since init</field>

@@ -59,4 +59,32 @@ done
 # a second install is idempotent
 sh "$S" "$P" > "$T/out2" || fail "re-install failed"
 grep -q "^replace" "$T/out2" && fail "re-install replaced identical files"
+
+# the modules' messages are merged into conf/messages.xml when the tree has
+# pprzlink's definitions: kept stock messages, the three SMC ones, idempotent,
+# an id clash refused naming both messages
+ML=$P/sw/ext/pprzlink/message_definitions/v1.0
+mkdir -p "$ML"
+cat > "$ML/messages.xml" <<'XML'
+<?xml version="1.0"?>
+<!DOCTYPE protocol SYSTEM "messages.dtd">
+<protocol>
+  <msg_class name="telemetry" id="1">
+    <message name="AUTOPILOT_VERSION" id="1"><field name="version" type="uint32"/></message>
+  </msg_class>
+</protocol>
+XML
+sh "$S" "$P" > "$T/out3" || fail "install with pprzlink messages failed: $(cat "$T/out3")"
+M=$P/conf/messages.xml
+for m in AUTOPILOT_VERSION SMC_ATTITUDE SMC_MIXER SMC_NPS_TRUTH; do
+  [ "$(grep -c "name=\"$m\"" "$M")" -eq 1 ] || fail "$m not exactly once in the merged $M"
+  n=$((n + 1))
+done
+grep -q '<!DOCTYPE protocol' "$M" || fail "merged messages.xml lost its DOCTYPE"
+cp "$M" "$T/m1"
+sh "$S" "$P" > /dev/null || fail "second install with messages failed"
+cmp -s "$M" "$T/m1" || fail "merging twice changed conf/messages.xml"
+sed 's/name="AUTOPILOT_VERSION" id="1"/name="AUTOPILOT_VERSION" id="192"/' "$T/m1" > "$M"
+sh "$S" "$P" > "$T/out4" 2>&1 && fail "an id clash was accepted"
+grep -q "id 192 of SMC_ATTITUDE is already AUTOPILOT_VERSION" "$T/out4" || fail "unclear id-clash refusal: $(cat "$T/out4")"
 echo "OK: $n checks"

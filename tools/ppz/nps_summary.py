@@ -5,10 +5,11 @@
 
 Reads OUT_DIR/logs/NAME.data (Paparazzi .data logs with SMC_NPS_TRUTH),
 measures each flight from the first attitude step (|setpoint| > 5 deg in
-roll or pitch) over the 34 s of steps: RMS roll and pitch error and the largest roll or
+roll or pitch) over the 44 s of steps: RMS roll and pitch error and the largest roll or
 pitch error, against the AHRS estimate and against JSBSim's true attitude,
 and whether it crashed (no data, true height under 0.3 m or |roll|, |pitch|
-over 60 deg in that window, or the log ending before it does). Writes
+over 60 deg from the first step to the end of the log, or the log ending
+before the window does). Writes
 OUT_DIR/summary.json, OUT_DIR/summary.md and OUT_DIR/<NAME>.png (roll,
 pitch, yaw: setpoint, estimate, truth). Exit 1 if a flight of a law in
 SMC_LAWS crashed.
@@ -19,7 +20,8 @@ import os
 import sys
 
 STEP_DEG = 5.0      # setpoint magnitude that marks the first step
-WINDOW_S = 34.0     # the steps of smc_nps_steps.xml: 8 x 3 s roll/pitch, 2 x 5 s yaw
+WINDOW_S = 44.0     # the steps of smc_nps_steps.xml: 8 x 4 s roll/pitch, 2 x 6 s yaw
+                    # (stage_time counts whole seconds: "until stage_time > 3" lasts 4 s)
 
 
 def read_truth(path):
@@ -70,8 +72,10 @@ def measure(rows):
         res["rms_pitch_deg" + sfx] = round(math.sqrt(sum(x[1] ** 2 for x in e) / n), 3)
         res["max_err_deg" + sfx] = round(max(max(abs(x[0]), abs(x[1])) for x in e), 3)
         res["max_yaw_err_deg" + sfx] = round(max(abs(x[2]) for x in e), 3)
-    low = min(rows["alt"][i] for i in idx)
-    tilt = max(max(abs(rows["true"][i][0]), abs(rows["true"][i][1])) for i in idx) * deg
+    # a crash anywhere after the first step counts, not only in the window
+    rest = range(start, len(t))
+    low = min(rows["alt"][i] for i in rest)
+    tilt = max(max(abs(rows["true"][i][0]), abs(rows["true"][i][1])) for i in rest) * deg
     res["min_alt_m"] = round(low, 3)
     res["max_tilt_deg"] = round(tilt, 2)
     reasons = []
