@@ -8,8 +8,12 @@
   after 4), altitude held, and a 90 deg heading step and back (6 s each,
   roll and pitch held at 0), 44 s in all; tools/ppz/nps_summary.py measures
   from the first step (|setpoint| > 5 deg) over these 44 s.
+  max_dist_from_home is large on purpose: with 4 m/s of wind and the steps
+  the vehicle drifts some 200 m in a flight, and the "too far from home"
+  switch to AP_MODE_HOME then asks for 40 deg banks at full collective
+  (every controller hit the ground there in a first version).
 -->
-<flight_plan alt="150" ground_alt="147" lat0="43 33 50.83" lon0="1 28 52.61" max_dist_from_home="200" name="SMC NPS attitude steps" security_height="1">
+<flight_plan alt="150" ground_alt="147" lat0="43 33 50.83" lon0="1 28 52.61" max_dist_from_home="1000" name="SMC NPS attitude steps" security_height="1">
   <header>
 #include "autopilot.h"
   </header>
