@@ -5,8 +5,10 @@
 
 Reads OUT_DIR/logs/NAME.data (Paparazzi .data logs with SMC_NPS_TRUTH),
 measures each flight from the first attitude step (|setpoint| > 5 deg in
-roll or pitch) over the 44 s of steps: RMS roll and pitch error and the largest roll or
-pitch error, against the AHRS estimate and against JSBSim's true attitude,
+roll or pitch) over the 44 s of steps: RMS roll and pitch error, the largest roll or
+pitch error, and the RMS roll/pitch error over the "hold" samples (setpoint
+unchanged for 2 s: the step response is over, wind and bias remain),
+against the AHRS estimate and against JSBSim's true attitude,
 and whether it crashed (no data, true height under 0.3 m or |roll|, |pitch|
 over 60 deg from the first step to the end of the log, or the log ending
 before the window does). Writes
@@ -20,6 +22,7 @@ import os
 import sys
 
 STEP_DEG = 5.0      # setpoint magnitude that marks the first step
+HOLD_S = 2.0        # a setpoint unchanged this long: the step response is over
 WINDOW_S = 44.0     # the steps of smc_nps_steps.xml: 8 x 4 s roll/pitch, 2 x 6 s yaw
                     # (stage_time counts whole seconds: "until stage_time > 3" lasts 4 s)
 
@@ -64,14 +67,26 @@ def measure(rows):
     stop = next((i for i in range(start, len(t)) if t[i] > t[start] + WINDOW_S), len(t))
     idx = range(start, stop)
     res["t_window_s"] = [round(t[start], 3), round(t[stop - 1], 3)]
+    # "hold" samples: the setpoint has not moved for HOLD_S (the step's
+    # transient is over): what is left there is disturbance and bias
+    hold, last, prev = [], t[start], rows["sp"][start]
+    for i in idx:
+        if max(abs(wrap(rows["sp"][i][k] - prev[k])) for k in range(3)) * deg > 0.5:
+            last = t[i]
+        prev = rows["sp"][i]
+        if t[i] - last > HOLD_S:
+            hold.append(i)
     for src in ("est", "true"):
         e = [[wrap(rows[src][i][k] - rows["sp"][i][k]) * deg for k in range(3)] for i in idx]
+        eh = [[wrap(rows[src][i][k] - rows["sp"][i][k]) * deg for k in range(2)] for i in hold]
         n = len(e)
         sfx = "" if src == "est" else "_truth"
         res["rms_roll_deg" + sfx] = round(math.sqrt(sum(x[0] ** 2 for x in e) / n), 3)
         res["rms_pitch_deg" + sfx] = round(math.sqrt(sum(x[1] ** 2 for x in e) / n), 3)
         res["max_err_deg" + sfx] = round(max(max(abs(x[0]), abs(x[1])) for x in e), 3)
         res["max_yaw_err_deg" + sfx] = round(max(abs(x[2]) for x in e), 3)
+        if eh:
+            res["rms_hold_deg" + sfx] = round(math.sqrt(sum(x[0] ** 2 + x[1] ** 2 for x in eh) / (2 * len(eh))), 3)
     # a crash anywhere after the first step counts, not only in the window
     rest = range(start, len(t))
     low = min(rows["alt"][i] for i in rest)
@@ -112,8 +127,9 @@ def plot(rows, title, path):
 
 
 def table(flights):
-    cols = ("law", "wind", "crashed", "rms_roll_deg", "rms_pitch_deg", "max_err_deg",
-            "rms_roll_deg_truth", "rms_pitch_deg_truth", "max_err_deg_truth", "max_yaw_err_deg")
+    cols = ("law", "wind", "crashed", "rms_roll_deg", "rms_pitch_deg", "max_err_deg", "rms_hold_deg",
+            "rms_roll_deg_truth", "rms_pitch_deg_truth", "max_err_deg_truth", "rms_hold_deg_truth",
+            "max_yaw_err_deg")
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for f in flights:
         lines.append("| " + " | ".join(str(f.get(c, "-")) for c in cols) + " |")
