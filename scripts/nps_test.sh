@@ -23,13 +23,13 @@ SRC=$(cd "$(dirname "$0")/.." && pwd)
 OUT=${1:-$SRC/out/nps}
 mkdir -p "$OUT" && OUT=$(cd "$OUT" && pwd)
 # the SMC-family laws flown: one list, a new law is one more name
-NPS_LAWS=${NPS_LAWS:-smc ntsmc svntsmc svntsmc_fa}
+NPS_LAWS=${NPS_LAWS:-smc ntsmc svntsmc svntsmc_fa smc_dob ntsmc_dob svntsmc_dob}
 NPS_STOCK=${NPS_STOCK:-int_quat indi_simple}
 NPS_WIND=${NPS_WIND:-4}                 # m/s, from the west, with Milspec turbulence
 NPS_TIME_FACTOR=${NPS_TIME_FACTOR:-4}
 NPS_SIM_SECONDS=${NPS_SIM_SECONDS:-66}  # simulated time of one flight (steps end ~56 s)
 NPS_SHORT=${NPS_SHORT:-}
-NPS_SHORT_WIND=${NPS_SHORT_WIND:-svntsmc_fa int_quat}
+NPS_SHORT_WIND=${NPS_SHORT_WIND:-smc_dob int_quat}
 PYTHON=${PYTHON:-/usr/bin/python3}
 [ -n "$PYTHON" ] || PYTHON=python3
 IVY_BUS=127.255.255.255:2099

@@ -17,7 +17,7 @@
 
 <airframe name="smc_ardrone2">
 
-  <description>ardrone2 free flight: SMC-family attitude control (SVNTSMC_FA), flight-mode SMC mixer, 512 Hz</description>
+  <description>ardrone2 free flight: SMC-family attitude control (SMC_DOB), flight-mode SMC mixer, 512 Hz</description>
 
   <firmware name="rotorcraft">
     <target name="ap" board="ardrone2">
@@ -77,7 +77,7 @@
   <section name="STABILIZATION_SMC" prefix="STABILIZATION_SMC_">
     <define name="TESTBED" value="FALSE"/>
     <define name="USE_REF" value="TRUE"/>
-    <define name="LAW" value="SMC_LAW_SVNTSMC_FA" description="any enum smc_law name"/>
+    <define name="LAW" value="SMC_LAW_SMC_DOB" description="any enum smc_law name"/>
     <define name="SWITCH" value="1" description="tanh(sigma / PHI_BL)"/>
     <define name="PHI_BL" value="1.0"/>
 
