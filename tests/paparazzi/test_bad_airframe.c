@@ -22,8 +22,9 @@
  * @file tests/paparazzi/test_bad_airframe.c
  * @brief Invalid airframe values (built with STABILIZATION_SMC_XI_PHI=-1
  *        and STABILIZATION_SMC_T_MAX=INFINITY): the stabilization refuses
- *        its configuration with the right code and flies the paper
- *        defaults; the infinite torque scale is replaced by the same
+ *        its configuration with the right code and outputs the core's
+ *        safe command (zero torque, SMC_STATUS_UNCONFIGURED) every tick,
+ *        with sane (paper default) fields kept; the infinite torque scale is replaced by the same
  *        fallback on both sides, so commands still map back to the torques;
  *        the mixer refuses its configuration (T_FULL infinite) and uses the
  *        paper's; nothing non-finite comes out.
@@ -70,6 +71,11 @@ START_TEST(refused_and_safe_defaults)
     }
   }
   PK_CLOSE(stabilization_smc.out.u[0], (float)cmd[COMMAND_ROLL] / 9600.0f, 0.5 / 9600.0);
+  /* a refused configuration does not fly: the core's safe command every tick */
+  ck_assert(stabilization_smc.out.status & SMC_STATUS_UNCONFIGURED);
+  for (int i = 0; i < 3; i++) {
+    ck_assert(stabilization_smc.out.u[i] == 0.0f);
+  }
 }
 END_TEST
 

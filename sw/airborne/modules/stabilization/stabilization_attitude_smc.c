@@ -203,8 +203,9 @@ void stabilization_attitude_init(void)
 
   memset(s, 0, sizeof(*s));
   stabilization_attitude_smc_airframe_config(&cfg, &refp, s->u_max);
-  /* an invalid airframe configuration is refused and the core falls back to
-   * the paper defaults (smc_init); the code is kept for telemetry. The
+  /* an invalid airframe configuration is refused: the core keeps sane default
+   * fields but does not fly, every step is its safe command (zero torque,
+   * SMC_STATUS_UNCONFIGURED, CONTROL_SPEC 6); the code is kept for telemetry. The
    * command scale s->u_max stays the (sanitised) airframe one, the one the
    * mixer inverts. */
   s->init_err = (int32_t)smc_init(&s->ctrl, &cfg);
