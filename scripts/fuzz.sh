@@ -26,10 +26,16 @@ mkdir -p "$B"
 
 CORE=sw/airborne/modules/stabilization
 SITL=sw/sitl
+# The core's sources are the ones its CMake library lists (the same bytes
+# that fly), not a glob: the directory also holds Paparazzi-only modules.
+CORE_SRCS=$(sed -n '/^add_library(smc_core STATIC/,/^)/{/^  smc_.*\.c$/p}' $CORE/CMakeLists.txt |
+  sed "s|^ *|$CORE/|")
+[ -n "$CORE_SRCS" ] || { echo "fuzz.sh: no core sources found in $CORE/CMakeLists.txt" >&2; exit 1; }
+CORE_SRCS="$CORE_SRCS $CORE/smc_ref_model.c"
 CFLAGS="-g -O1 -std=c99 -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -I$CORE -Itests/fuzz"
 
 build_step() {
-  "$CLANG" $CFLAGS tests/fuzz/fuzz_step.c $CORE/smc_*.c -lm -o "$B/fuzz_step"
+  "$CLANG" $CFLAGS tests/fuzz/fuzz_step.c $CORE_SRCS -lm -o "$B/fuzz_step"
 }
 
 build_scenario() {
@@ -40,7 +46,7 @@ build_scenario() {
   "$CLANG" $CFLAGS -D_POSIX_C_SOURCE=200809L $defs -I$SITL -I$SITL/physics -I$SITL/baselines \
     $(pkg-config --cflags inih) \
     tests/fuzz/fuzz_scenario.c $SITL/sitl_scenario.c $SITL/sitl_controller.c $SITL/sitl_law_sets.c $SITL/sitl_sim.c \
-    $SITL/physics/*.c $SITL/baselines/*.c $CORE/smc_*.c \
+    $SITL/physics/*.c $SITL/baselines/*.c $CORE_SRCS \
     $(pkg-config --libs inih) -lm -o "$B/fuzz_scenario"
 }
 
