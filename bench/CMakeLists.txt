@@ -1,4 +1,4 @@
-# Step-cost benchmark (issue 5; interface in SITL_INTERFACE.md "Companion programs").
+# Step-cost benchmark (issue 5; interface in docs/spec/SITL_INTERFACE.md "Companion programs").
 # Not a test: `make bench` runs it, scripts/perf_report.sh takes its figures.
 # The PID baseline lives with the SITL baselines; the cross build has no SITL,
 # so add that library here when nobody else did.
@@ -16,7 +16,7 @@ target_link_libraries(test_baseline_pid PRIVATE sitl_baselines PkgConfig::BENCH_
 add_test(NAME baseline_pid COMMAND test_baseline_pid)
 set_tests_properties(baseline_pid PROPERTIES LABELS "baseline")
 
-# The benchmark's fixed command line (SITL_INTERFACE.md): N steps of every law
+# The benchmark's fixed command line (docs/spec/SITL_INTERFACE.md): N steps of every law
 # run and exit 0; bad arguments exit 2 with a message. No timing is asserted.
 foreach(law smc ntsmc svntsmc svntsmc_arm svntsmc_fa pid mixer)
   add_test(NAME bench_cli_${law} COMMAND smc_bench --law ${law} --steps 1000)

@@ -21,7 +21,7 @@
 
 /**
  * @file bench/smc_bench.c
- * @brief Step-cost benchmark of the sliding-mode core (SITL_INTERFACE.md,
+ * @brief Step-cost benchmark of the sliding-mode core (docs/spec/SITL_INTERFACE.md,
  *        "Companion programs"; not a test, nothing here is asserted).
  *
  *   smc_bench                      one line per law:

@@ -49,8 +49,8 @@ PROG = "plot_sitl.py"
 R2D = 180.0 / math.pi
 AXES = ("phi", "theta", "psi")
 GREEK = {"phi": r"$\phi$", "theta": r"$\theta$", "psi": r"$\psi$"}
-DT = 0.002  # control period of SITL_INTERFACE.md
-# The first columns of every log (SITL_INTERFACE.md "Log").
+DT = 0.002  # control period of docs/spec/SITL_INTERFACE.md
+# The first columns of every log (docs/spec/SITL_INTERFACE.md "Log").
 BASE = ("t,phi,theta,psi,phidot,thetadot,psidot,phi_d,theta_d,psi_d,u1,u2,u3,u4,T1,T2,T3,T4,"
         "sigma1,sigma2,sigma3,f1,f2,f3").split(",")
 RATIO = 5.0  # runs whose peaks differ by more than this get a log axis

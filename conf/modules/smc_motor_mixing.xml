@@ -5,7 +5,7 @@
     <description>
       The paper's quadrotor mixer (minimum-thrust collective, Eqs. 36-38 of
       "Robust Attitude Control for Quadrotors with External Disturbances",
-      docs/CONTROL_SPEC.md section 5) as a replacement for motor_mixing.
+      docs/spec/CONTROL_SPEC.md section 5) as a replacement for motor_mixing.
       It turns COMMAND_ROLL/PITCH/YAW back into the torques u2..u4 (inverse
       of the scaling of stabilization_smc: u = cmd / MAX_PPRZ * U_MAX), takes
       the collective from COMMAND_THRUST (flight mode, full scale THRUST_FULL)

@@ -5,7 +5,7 @@
     <description>
       Sliding-mode attitude stabilization for rotorcraft (SMC, NTSMC and
       slope-varying NTSMC), after "Robust Attitude Control for Quadrotors with
-      External Disturbances", with the corrections of docs/CONTROL_SPEC.md.
+      External Disturbances", with the corrections of docs/spec/CONTROL_SPEC.md.
       Replaces the stock attitude controllers (stabilization_int_quat, ...):
       implements stabilization_attitude_enter/run of
       firmwares/rotorcraft/stabilization/stabilization_attitude.h.

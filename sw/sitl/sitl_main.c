@@ -20,7 +20,7 @@
 
 /**
  * @file sitl/sitl_main.c
- * @brief smc_sitl: the command line of SITL_INTERFACE.md over sitl_app.
+ * @brief smc_sitl: the command line of docs/spec/SITL_INTERFACE.md over sitl_app.
  *
  *   smc_sitl --scenario FILE [--set SECTION.KEY=VALUE ...] [--out LOG.csv] [--summary SUMMARY.json] [--quiet]
  *   smc_sitl --list-keys | --help

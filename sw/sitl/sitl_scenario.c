@@ -1201,7 +1201,7 @@ int sitl_scenario_check_src(const struct sitl_scenario *sc, const struct sitl_so
     decorate_physics(sc, src, err, errlen);
     return 1;
   }
-  /* The run loop's own count, N = round(duration / dt) (SITL_INTERFACE.md):
+  /* The run loop's own count, N = round(duration / dt) (docs/spec/SITL_INTERFACE.md):
    * anything from dt / 2 on gives at least one tick. */
   if (llround(r.run.duration / SITL_DT) < 1) {
     sitl_scenario_describe(sc, src, "run.duration", a, sizeof a);

@@ -21,7 +21,7 @@
 /**
  * @file sitl/sitl_scenario.h
  * @brief SITL scenario: every configuration key of the host simulator
- *        (SITL_INTERFACE.md "Keys"), its defaults, and a strict INI parser.
+ *        (docs/spec/SITL_INTERFACE.md "Keys"), its defaults, and a strict INI parser.
  *
  * Values are stored in the units of the keys (degrees for init.* angles,
  * wind.direction, ctrl.arm_threshold and the sensors/faults of physics; SI
@@ -61,7 +61,7 @@ extern "C" {
 /** Longest accepted run.law name (including the NUL). */
 #define SITL_LAW_NAME_MAX 32
 
-/** Reference kinds (SITL_INTERFACE.md "References"). */
+/** Reference kinds (docs/spec/SITL_INTERFACE.md "References"). */
 enum sitl_ref_kind {
   SITL_REF_CONST = 0, ///< const:A   -> A
   SITL_REF_STEP = 1,  ///< step:A@T0 -> 0 for t < T0, A for t >= T0

@@ -22,7 +22,7 @@
  * @file sitl/sitl_sim.c
  * @brief The closed loop of one SITL run: sensors -> controller (the
  *        airborne core, unchanged) -> mixer -> plant, at 500 Hz, with the
- *        row semantics of SITL_INTERFACE.md, plus the run's metrics.
+ *        row semantics of docs/spec/SITL_INTERFACE.md, plus the run's metrics.
  *
  * Per tick n (t = n dt), in this order:
  *  1. the true state at t is read and checked for divergence;
@@ -53,7 +53,7 @@
 #define D2R (SITL_PI / 180.0)
 #define R2D (180.0 / SITL_PI)
 
-/** Divergence limits (SITL_INTERFACE.md): |phi|, |theta| <= 90 deg, rates <= 50 rad/s. */
+/** Divergence limits (docs/spec/SITL_INTERFACE.md): |phi|, |theta| <= 90 deg, rates <= 50 rad/s. */
 #define SITL_DIV_ANGLE (SITL_PI / 2.0)
 #define SITL_DIV_RATE 50.0
 
@@ -411,7 +411,7 @@ static void put_vecf(FILE *log, const float *v, int n)
   }
 }
 
-/* Row n of the log (SITL_INTERFACE.md columns, then docs/SITL.md's). */
+/* Row n of the log (docs/spec/SITL_INTERFACE.md columns, then docs/SITL.md's). */
 static void tick_log(FILE *log, const struct run *r, const struct tick *k)
 {
   const struct sitl_truth *tr = &k->tr;

@@ -20,7 +20,7 @@
 
 /**
  * @file sitl/sitl_sim.h
- * @brief One closed-loop SITL run (SITL_INTERFACE.md "Semantics of a run")
+ * @brief One closed-loop SITL run (docs/spec/SITL_INTERFACE.md "Semantics of a run")
  *        and its summary metrics.
  *
  * sitl_run() has no globals and allocates per run, so independent runs may
@@ -98,7 +98,7 @@ int sitl_run(const struct sitl_scenario *sc, FILE *log, struct sitl_metrics *out
 /** The metrics as one JSON object (NaN as null), newline-terminated. */
 void sitl_metrics_write_json(const struct sitl_metrics *m, FILE *fp);
 
-/** The exact first 24 columns of the log header (SITL_INTERFACE.md). */
+/** The exact first 24 columns of the log header (docs/spec/SITL_INTERFACE.md). */
 extern const char sitl_log_header_base[];
 
 #ifdef __cplusplus

@@ -27,7 +27,7 @@ add_test(NAME sitl_scenarios
 set_tests_properties(sitl_scenarios PROPERTIES LABELS "sitl")
 
 # smc_sitl against an independent double-precision reference simulation of
-# CONTROL_SPEC.md + SITL_INTERFACE.md (Python standard library only).
+# docs/spec/CONTROL_SPEC.md + docs/spec/SITL_INTERFACE.md (Python standard library only).
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
   add_test(NAME sitl_ref_spec

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # Copyright (C) 2026 The SMC attitude module authors
 # SPDX-License-Identifier: GPL-2.0-or-later
-"""Independent reference simulation of CONTROL_SPEC.md + SITL_INTERFACE.md.
+"""Independent reference simulation of docs/spec/CONTROL_SPEC.md + docs/spec/SITL_INTERFACE.md.
 
 Written from the two specs alone, in double precision, with nothing shared
 with the C code (no parser, no law, no plant, no mixer): the `paper` plant
@@ -10,7 +10,7 @@ f0 table of 4.3, the disturbance-observer laws (*_dob, docs/CONTROL.md "Disturba
 dhat = z + L xdot, z' = -L (dhat + a) with a the virtual acceleration the
 mixer realised, low-passed with dob_tau, clamped at dob_max), the setpoint
 clamping of section 6, the test-bed mixer of
-section 5, and the run semantics of SITL_INTERFACE.md (row n = state at tick
+section 5, and the run semantics of docs/spec/SITL_INTERFACE.md (row n = state at tick
 n and the command computed from it; Omr estimate from the mixer of tick n-1;
 plant Omr from the mixer of tick n).
 

@@ -1,5 +1,5 @@
 #!/bin/sh
-# CLI contract of smc_sitl (SITL_INTERFACE.md): exit codes and one-line
+# CLI contract of smc_sitl (docs/spec/SITL_INTERFACE.md): exit codes and one-line
 # messages naming the key/file/line; partial log on divergence; exact header.
 # usage: test_cli.sh SMC_SITL CONF_DIR WORK_DIR
 set -u

@@ -3,8 +3,8 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 #
 # smc_sitl against an independent reference simulation of the specs
-# (ref_spec_sim.py, double precision, written from CONTROL_SPEC.md and
-# SITL_INTERFACE.md alone): every law, both switching functions, all three
+# (ref_spec_sim.py, double precision, written from docs/spec/CONTROL_SPEC.md and
+# docs/spec/SITL_INTERFACE.md alone): every law, both switching functions, all three
 # axes, tilted spinning starts, setpoint steps that re-arm SVNTSMC and steps
 # below the threshold that must not, clamped setpoints, yaw across +-pi,
 # a controller model that differs from the plant, other gains and substeps.

@@ -161,7 +161,7 @@ START_TEST(t_defaults)
   struct sitl_scenario sc;
   struct smc_config cfg;
   sitl_scenario_defaults(&sc);
-  /* CONTROL_SPEC section 2 and SITL_INTERFACE.md defaults */
+  /* CONTROL_SPEC section 2 and docs/spec/SITL_INTERFACE.md defaults */
   ck_assert_str_eq(sc.run.law, "ntsmc");
   ck_assert_int_eq(sc.run.substeps, 4);
   ck_assert(sc.plant.model == SITL_PLANT_PAPER);

@@ -1,5 +1,5 @@
 # Monte Carlo robustness campaign (docs/ROBUSTNESS.md, docs/SCALING.md):
-# build/sw/sitl/smc_mc, fixed interface in SITL_INTERFACE.md.
+# build/sw/sitl/smc_mc, fixed interface in docs/spec/SITL_INTERFACE.md.
 # Works both through add_subdirectory(mc) from sw/sitl and through include()
 # (tests/robustness does that when sw/sitl has not added it), hence the
 # CMAKE_CURRENT_LIST_DIR paths.

@@ -20,7 +20,7 @@
 
 /**
  * @file sw/sitl/mc/smc_mc.c
- * @brief Monte Carlo robustness campaign (SITL_INTERFACE.md "Companion
+ * @brief Monte Carlo robustness campaign (docs/spec/SITL_INTERFACE.md "Companion
  *        programs"): N randomised variants of a scenario per law, run on J
  *        threads, one CSV row per run streamed in run order, resumable,
  *        shardable, optional Markdown/PNG report.

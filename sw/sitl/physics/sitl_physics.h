@@ -38,7 +38,7 @@
  * is evaluated at the stage time) and, when the configuration is the ideal
  * case (sitl_physics_is_ideal()) and u != NULL, passes u2..u4 to the plant
  * unchanged (torque override), with Omr from the rotor speeds, which with
- * motor_tau = 0 are exactly those implied by T_cmd (SITL_INTERFACE.md).
+ * motor_tau = 0 are exactly those implied by T_cmd (docs/spec/SITL_INTERFACE.md).
  */
 
 #ifndef SITL_PHYSICS_H
@@ -105,7 +105,7 @@ void sitl_physics_config_default(struct sitl_physics_config *c);
 int sitl_physics_config_validate(const struct sitl_physics_config *c, char *err, size_t n);
 
 /**
- * The ideal case of SITL_INTERFACE.md: PAPER, motor_tau = 0, T_max = inf,
+ * The ideal case of docs/spec/SITL_INTERFACE.md: PAPER, motor_tau = 0, T_max = inf,
  * no wind (speed, turbulence and gust all zero), no sensor effect, no fault.
  */
 bool sitl_physics_is_ideal(const struct sitl_physics_config *c);

@@ -139,7 +139,7 @@ typedef void (*sitl_substep_fn)(void *ctx, double t, double h);
 struct sitl_plant_input {
   double T_cmd[SITL_ROTORS]; ///< commanded rotor thrusts from the mixer, N
   /**
-   * Torque override (the ideal-case contract of SITL_INTERFACE.md): when
+   * Torque override (the ideal-case contract of docs/spec/SITL_INTERFACE.md): when
    * true, the torques reaching the rigid body are exactly tau[] (plus the
    * disturbance) instead of Eq. 7 of the actual thrusts; the rotor states
    * still follow T_cmd (for Omr and for the log).
