@@ -29,6 +29,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_sitl  # noqa: E402  (the figures are plot_sitl's own)
+from tool_io import ArgParser, InputError, prepare_outdir, run_main  # noqa: E402
 
 MESSAGES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "conf", "messages", "smc_messages.xml")
 WANTED = ("SMC_ATTITUDE", "SMC_MIXER")
@@ -41,22 +42,28 @@ def field_specs(data_path):
     try:
         root = ET.parse(src).getroot()
     except (OSError, ET.ParseError) as e:
-        raise SystemExit("ppz_log_plot: cannot read the message definitions in %s: %s" % (src, e))
+        raise InputError("cannot read the message definitions in %s: %s" % (src, e))
     specs = {}
     for m in root.iter("message"):
         if m.get("name") in WANTED:
             specs[m.get("name")] = [(f.get("name"), "[" in f.get("type", "")) for f in m.findall("field")]
     missing = [w for w in WANTED if w not in specs]
     if missing:
-        raise SystemExit("ppz_log_plot: %s defines no %s" % (src, ", ".join(missing)))
+        raise InputError("%s defines no %s" % (src, ", ".join(missing)))
     return specs
 
 
 def parse_data(path, ac_id=None):
     """{MSG: {"_t": [log times], field: [values]}} of the SMC messages of one aircraft."""
+    if not os.path.isfile(path):
+        raise InputError("%s: no such flight log (a .data file)" % path)
     specs = field_specs(path)
     out = {m: {"_t": []} for m in WANTED}
-    with open(path, "r", encoding="ascii", errors="replace") as fp:
+    try:
+        fp = open(path, "r", encoding="ascii", errors="replace")
+    except OSError as e:
+        raise InputError("%s: cannot read: %s" % (path, e.strerror or e)) from None
+    with fp:
         for n, line in enumerate(fp, 1):
             p = line.split()
             if len(p) < 3 or p[2] not in specs or (ac_id is not None and p[1] != str(ac_id)):
@@ -68,13 +75,13 @@ def parse_data(path, ac_id=None):
                 vals = [[float(x) for x in v.split(",")] if arr else float(v)
                         for (name, arr), v in zip(spec, p[3:])]
             except ValueError:
-                raise SystemExit("ppz_log_plot: %s line %d: a field of %s is not a number" % (path, n, p[2]))
+                raise InputError("%s line %d: a field of %s is not a number" % (path, n, p[2]))
             d = out[p[2]]
             d["_t"].append(float(p[0]))
             for (name, _), v in zip(spec, vals):
                 d.setdefault(name, []).append(v)
     if not out["SMC_ATTITUDE"]["_t"]:
-        raise SystemExit("ppz_log_plot: %s has no SMC_ATTITUDE message%s" %
+        raise InputError("%s has no SMC_ATTITUDE message%s" %
                          (path, "" if ac_id is None else " of aircraft %s" % ac_id))
     return out
 
@@ -120,7 +127,7 @@ def to_sitl_columns(msgs):
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = ArgParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("logs", nargs="+", help="LOG.data (Paparazzi) or LOG.csv (smc_sitl), optionally =LABEL")
     ap.add_argument("--title", default="", help="figure title prefix")
     ap.add_argument("--ac", default=None, help="aircraft id to keep (default: every line)")
@@ -134,7 +141,7 @@ def main(argv):
             runs.append((label, plot_sitl.load(path)))
         else:
             runs.append((label, to_sitl_columns(parse_data(path, args.ac))))
-    os.makedirs(args.out, exist_ok=True)
+    prepare_outdir(args.out, "--out")
     # A flight log has no scenario: no gust window, no fault onsets, and runs
     # of different lengths are flights, not divergences.
     ctx = {"gust": (0.0, 0.0), "diverged": [], "faults": [], "T_limits": (math.nan, math.nan)}
@@ -145,4 +152,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(run_main("ppz_log_plot", main, sys.argv[1:]))

@@ -16,11 +16,13 @@ refused naming the line; the five figures of plot_sitl.py are written.
 import math
 import os
 import shutil
+import subprocess
 import sys
 import tempfile
 
 REPO = sys.argv[1]
-sys.path.insert(0, os.path.join(REPO, "tools"))
+TOOLS = os.path.join(REPO, "tools")
+sys.path.insert(0, TOOLS)
 import ppz_log_plot  # noqa: E402
 
 A, B, C, W = 0.2, 0.1, 0.3, 2.0  # phi = A sin wt, theta = B cos wt, psi = C t
@@ -94,8 +96,16 @@ def main(tmp):
     try:
         ppz_log_plot.parse_data(bad)
         check(False, "a malformed field was accepted")
-    except SystemExit as e:
+    except ppz_log_plot.InputError as e:
         check("line 4" in str(e) and "SMC_ATTITUDE" in str(e), "unclear refusal: %s" % e)
+    # the command line: bad input is exit 2 and one line, never a traceback
+    for args, want in (([os.path.join(tmp, "missing.data")], "no such flight log"),
+                       ([bad], "line 4"), ([os.path.join(tmp, "nodir", "x.data")], "no such flight log")):
+        r = subprocess.run([sys.executable, os.path.join(TOOLS, "ppz_log_plot.py"), "--out", os.path.join(tmp, "e")]
+                           + args, capture_output=True, text=True)
+        lines = r.stderr.strip().splitlines()
+        check(r.returncode == 2 and len(lines) == 1 and want in lines[0] and "Traceback" not in r.stderr,
+              "ppz_log_plot %s: exit %d, stderr %r" % (args, r.returncode, r.stderr))
 
     out = os.path.join(tmp, "fig")
     ppz_log_plot.main(["--out", out, "--title", "sample", data + "=sample"])
