@@ -99,7 +99,7 @@ int sitl_law_sets_add(struct sitl_scenario *sc, const char *section, const char 
   return 0;
 }
 
-int sitl_law_sets_apply(struct sitl_scenario *sc, char *err, size_t errlen)
+int sitl_law_sets_apply(struct sitl_scenario *sc, struct sitl_sources *src, char *err, size_t errlen)
 {
   const struct sitl_law_sets *ls = &sc->law_sets;
   for (unsigned i = 0; i < ls->n && i < SITL_LAW_SETS_MAX; i++) {
@@ -107,7 +107,7 @@ int sitl_law_sets_apply(struct sitl_scenario *sc, char *err, size_t errlen)
       continue;
     }
     char msg[300];
-    if (sitl_scenario_set(sc, ls->kv[i], msg, sizeof msg) != 0) {
+    if (sitl_scenario_set_marked(sc, src, ls->kv[i], SITL_SRC_LAW, msg, sizeof msg) != 0) {
       snprintf(err, errlen, "[law.%s] %s", ls->law[i], msg);
       return 1;
     }

@@ -43,6 +43,7 @@ extern "C" {
 #include <stdio.h>
 
 struct sitl_scenario;
+struct sitl_sources;
 
 /** Prefix of a law-scoped section: [law.NAME]. */
 #define SITL_LAW_SECTION_PREFIX "law."
@@ -55,8 +56,12 @@ struct sitl_scenario;
 int sitl_law_sets_add(struct sitl_scenario *sc, const char *section, const char *key, const char *value,
                       char *err, size_t errlen);
 
-/** Apply the assignments of the section of sc->run.law, in file order; 0 = ok. */
-int sitl_law_sets_apply(struct sitl_scenario *sc, char *err, size_t errlen);
+/**
+ * Apply the assignments of the section of sc->run.law, in file order; 0 = ok.
+ * src (may be NULL) records each key so applied as SITL_SRC_LAW, so that a
+ * refusal names the [law.NAME] section as the key's source.
+ */
+int sitl_law_sets_apply(struct sitl_scenario *sc, struct sitl_sources *src, char *err, size_t errlen);
 
 /** Print the law sections back as INI (after sitl_scenario_write_ini's sections). */
 void sitl_law_sets_write(const struct sitl_scenario *sc, FILE *fp);

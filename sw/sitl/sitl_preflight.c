@@ -32,6 +32,7 @@
 #include <string.h>
 
 #include "sitl_controller.h"
+#include "sitl_law_sets.h"
 
 /** Where the core reads a field from (struct smc_config, per axis, or the mixer). */
 enum field_at { AT_AXIS, AT_CFG, AT_MIXER };
@@ -242,7 +243,8 @@ static int refuse(const struct sitl_scenario *sc, const struct sitl_sources *src
   return 1;
 }
 
-int sitl_preflight(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err, size_t errlen)
+/* The checks of sitl_preflight on the scenario as the law flies it. */
+static int preflight_law(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err, size_t errlen)
 {
   struct sitl_scenario r = *sc;
   struct smc_config cfg;
@@ -281,4 +283,22 @@ int sitl_preflight(const struct sitl_scenario *sc, const struct sitl_sources *sr
   sitl_scenario_describe(sc, src, "run.law", err, errlen);
   snprintf(err + strlen(err), errlen - strlen(err), ": %s", msg);
   return 1;
+}
+
+int sitl_preflight(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err, size_t errlen)
+{
+  /* The run applies the law's [law.NAME] keys over the shared ones before it
+   * checks anything (sitl_sim.c run_setup): so do the checks here, with
+   * those keys' source recorded, so a refusal names them as written. */
+  struct sitl_scenario s = *sc;
+  struct sitl_sources ls;
+  if (src != NULL) {
+    ls = *src;
+  } else {
+    sitl_sources_init(&ls);
+  }
+  if (sitl_law_sets_apply(&s, &ls, err, errlen) != 0) {
+    return 1;
+  }
+  return preflight_law(&s, src != NULL ? &ls : NULL, err, errlen);
 }

@@ -826,6 +826,12 @@ int sitl_scenario_set(struct sitl_scenario *sc, const char *assignment, char *er
 int sitl_scenario_set_src(struct sitl_scenario *sc, struct sitl_sources *src, const char *assignment,
                           char *err, size_t errlen)
 {
+  return sitl_scenario_set_marked(sc, src, assignment, SITL_SRC_SET, err, errlen);
+}
+
+int sitl_scenario_set_marked(struct sitl_scenario *sc, struct sitl_sources *src, const char *assignment,
+                             int mark, char *err, size_t errlen)
+{
   char buf[512];
   char sarg[80];
   char *dot, *eq;
@@ -875,7 +881,7 @@ int sitl_scenario_set_src(struct sitl_scenario *sc, struct sitl_sources *src, co
       return 1;
     }
     if (src != NULL) {
-      src->line[index] = SITL_SRC_SET;
+      src->line[index] = mark;
     }
   }
   return 0;
@@ -1387,6 +1393,8 @@ void sitl_sources_where(const struct sitl_sources *src, const char *key, char *b
     snprintf(buf, len, "%s:%d", src->file != NULL ? src->file : "?", line);
   } else if (line == SITL_SRC_SET) {
     snprintf(buf, len, "--set");
+  } else if (line == SITL_SRC_LAW) {
+    snprintf(buf, len, "[law.NAME]"); /* sitl_scenario_describe names the law */
   } else if ((k->flags & KF_PLANT) && strcmp(k->name, "thrust") != 0) {
     /* Left at the plant's value: that value came from plant.NAME. */
     char pk[48], pw[160];
@@ -1422,7 +1430,12 @@ void sitl_scenario_describe(const struct sitl_scenario *sc, const struct sitl_so
   if (val[0] == '\0') {
     snprintf(val, sizeof val, "(unset)");
   }
-  sitl_sources_where(src, key, where, sizeof where);
+  const struct key_def *k = find_dotted(key);
+  if (src != NULL && k != NULL && src->line[k - keys] == SITL_SRC_LAW) {
+    snprintf(where, sizeof where, "[law.%s]", sc->run.law);
+  } else {
+    sitl_sources_where(src, key, where, sizeof where);
+  }
   if (where[0] != '\0') {
     snprintf(buf, len, "%s = %s (%s)", key, val, where);
   } else {

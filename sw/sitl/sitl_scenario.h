@@ -179,6 +179,8 @@ struct sitl_scenario {
 #define SITL_SRC_DEFAULT 0
 /** A key's value came from --set (sitl_sources.line). */
 #define SITL_SRC_SET (-1)
+/** A key's value came from the running law's [law.NAME] section (sitl_law_sets_apply). */
+#define SITL_SRC_LAW (-2)
 
 /**
  * Where each key's value came from, so that a refusal after loading can say
@@ -256,6 +258,10 @@ int sitl_scenario_set(struct sitl_scenario *sc, const char *assignment, char *er
 /** sitl_scenario_set recording in src (may be NULL) that the key came from --set. */
 int sitl_scenario_set_src(struct sitl_scenario *sc, struct sitl_sources *src, const char *assignment,
                           char *err, size_t errlen);
+
+/** sitl_scenario_set_src recording the source as mark (SITL_SRC_SET or SITL_SRC_LAW). */
+int sitl_scenario_set_marked(struct sitl_scenario *sc, struct sitl_sources *src, const char *assignment,
+                             int mark, char *err, size_t errlen);
 
 /** Apply one key by parts (section, key, value); the primitive behind the three above. */
 int sitl_scenario_set_kv(struct sitl_scenario *sc, const char *section, const char *key,

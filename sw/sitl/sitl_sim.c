@@ -218,7 +218,7 @@ static int run_setup(struct run *r, const struct sitl_scenario *sc_in, char *err
   memset(r, 0, sizeof *r);
   r->sc = *sc_in;
   /* This law's [law.NAME] keys (sitl_law_sets.h) win over the shared ones. */
-  if (sitl_law_sets_apply(&r->sc, msg, sizeof msg) != 0) {
+  if (sitl_law_sets_apply(&r->sc, NULL, msg, sizeof msg) != 0) {
     return cfg_error(err, errlen, msg);
   }
   sitl_scenario_resolve(&r->sc);

@@ -33,6 +33,7 @@ same() {
 
 printf '[run]\nduration = 0.1\n' >"$W/ok.ini"
 printf '[run]\nduration = 0.1\n[ctrl]\nbeta_theta = 25\n' >"$W/order.ini"
+printf '[run]\nduration = 0.1\nlaw = ntsmc\n[law.ntsmc]\nctrl.alpha = 13\n' >"$W/lawsec.ini"
 RUN="$SITL --scenario $W/ok.ini"
 
 case "$CASE" in
@@ -77,6 +78,9 @@ case "$CASE" in
     expect 2 "ctrl.kT = 1e-50 (--set) (0 in single precision): refused by the core" $RUN --set ctrl.kT=1e-50
     expect 2 "ctrl.alpha = 11 (default), ctrl.beta_theta = 25 ($W/order.ini:4), pitch axis: refused by the core: need alpha < beta < 2 alpha" \
       $SITL --scenario "$W/order.ini"
+    # a [law.NAME] key is checked before the run too, and named with its section
+    expect 2 "ctrl.alpha = 13 ([law.ntsmc]), ctrl.beta = 13 (default), roll axis: refused by the core: need alpha < beta < 2 alpha" \
+      $SITL --scenario "$W/lawsec.ini"
     expect 2 "ctrl.Jyy = -1 (--set): refused by the core: need Jxx, Jyy, Jzz finite > 0" $RUN --set ctrl.Jyy=-1
     expect 2 "ctrl.dob_L_theta = 1500 (--set), pitch axis: refused by the core: discrete observer unstable: need dob_L * dt < 2" \
       $RUN --set run.law=ntsmc_dob --set ctrl.dob_L_theta=1500
