@@ -43,10 +43,16 @@ run svntsmc paper_svntsmc
 # The title states the disturbance scale: the scenario's aero.cd_area over
 # physics' default 0.025 m^2 (the sweep below scales both coefficients alike).
 "$SITL" --scenario "$SCEN" --print-scenario >"$OUT/logs/paper_resolved.ini"
+# KEY of [SECTION] in a resolved scenario FILE (default: the paper scenario's).
 key() { awk -F' = ' -v s="[$1]" -v k="$2" '$0 == s {in_s = 1; next} /^\[/ {in_s = 0} in_s && $1 == k {print $2}' \
-  "$OUT/logs/paper_resolved.ini"; }
-scale=$(awk "BEGIN{printf \"%.3g\", $(key aero cd_area) / 0.025}")
-title="Paper scenario: $(key wind speed) m/s wind + $(key wind gust_amp) m/s gust, disturbance scale $scale x physics' aero defaults, roll step 10 deg"
+  "${3:-$OUT/logs/paper_resolved.ini}"; }
+# The plot title of a resolved scenario FILE: wind, gust and disturbance scale.
+scenario_title() {
+  local scale
+  scale=$(awk "BEGIN{printf \"%.3g\", $(key aero cd_area "$1") / 0.025}")
+  echo "$(key wind speed "$1") m/s wind + $(key wind gust_amp "$1") m/s gust, disturbance scale $scale x physics' aero defaults, roll step 10 deg"
+}
+title="Paper scenario: $(scenario_title "$OUT/logs/paper_resolved.ini")"
 "$PYTHON" "$HERE/tools/plot_sitl.py" --out "$OUT/plots" --title "$title" --scenario "$OUT/logs/paper_resolved.ini" \
   "$OUT/logs/paper_ntsmc.csv=NTSMC" "$OUT/logs/paper_svntsmc.csv=SVNTSMC" >/dev/null
 echo "plots: $OUT/plots/{angles,rates,sliding,thrusts,torques}.png"
@@ -139,7 +145,7 @@ done
 RUN_SCEN=""
 "$SITL" --scenario "$TUNED" --print-scenario >"$OUT/logs/tuned_resolved.ini"
 "$PYTHON" "$HERE/tools/plot_sitl.py" --out "$OUT/plots_tuned" --scenario "$OUT/logs/tuned_resolved.ini" \
-  --title "Tuned gains: $(key wind speed) m/s wind + $(key wind gust_amp) m/s gust, disturbance scale $scale x physics' aero defaults, roll step 10 deg" \
+  --title "Tuned gains: $(scenario_title "$OUT/logs/tuned_resolved.ini")" \
   $(for law in $LAWS; do printf '%s ' "$OUT/logs/gains_tuned_$law.csv=$law"; done) >/dev/null
 echo "plots: $OUT/plots_tuned/{angles,rates,sliding,thrusts,torques}.png"
 "$PYTHON" - "$OUT" $LAWS <<'PY'
