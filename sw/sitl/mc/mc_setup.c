@@ -22,10 +22,10 @@
  * @file sw/sitl/mc/mc_setup.c
  * @brief The campaign from the command line: scenario (with mc.laws), --set
  *        overrides, laws, shard slice, and every refusal BEFORE any run: the
- *        nominal configuration of each law and the drawn plant of each run
- *        go through the same checks a run makes (sitl_run_check), so a
- *        refused configuration is reported once, up front, never counted as
- *        a run.
+ *        nominal configuration of each law goes through smc_sitl's checks
+ *        (sitl_preflight, naming the key), the drawn plant of each run
+ *        through the run's own setup (sitl_run_check), so a refused
+ *        configuration is reported once, up front, never counted as a run.
  */
 
 #define _POSIX_C_SOURCE 200809L
@@ -175,18 +175,13 @@ static void report_sets(const struct mc_opts *o, char *buf, size_t len)
   }
 }
 
-/* Every law on the nominal scenario, every drawn variant of this shard. */
+/* Every drawn variant of this shard, through the run's own setup (every law
+ * on the nominal scenario was checked by preflight_laws already; the draws
+ * change the plant, not the controllers). */
 static int check_configs(const struct mc_campaign *c, char *err, size_t errlen)
 {
   struct sitl_scenario sc = c->base;
   char msg[MC_ERR_LEN / 2];
-  for (int k = 0; k < c->nlaws; k++) {
-    snprintf(sc.run.law, sizeof sc.run.law, "%s", c->laws[k]->name);
-    if (sitl_run_check(&sc, msg, sizeof msg) != SITL_RUN_OK) {
-      snprintf(err, errlen, "law %s: configuration refused (no run made): %s", c->laws[k]->name, msg);
-      return 1;
-    }
-  }
   for (long i = c->first; i < c->first + c->count; i++) {
     struct mc_draw d;
     mc_make_draw(&c->base, c->seed, i, &d);
