@@ -8,7 +8,16 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/CMakeLists.txt)
 endif()
 
 add_library(sitl_app STATIC
-  sitl_scenario.c
+  sitl_scenario_keys.c
+  sitl_scenario_number.c
+  sitl_scenario_ref.c
+  sitl_scenario_defaults.c
+  sitl_scenario_store.c
+  sitl_scenario_load.c
+  sitl_scenario_check.c
+  sitl_scenario_print.c
+  sitl_scenario_sources.c
+  sitl_law_names.c
   sitl_controller.c
   sitl_law_sets.c
   sitl_sim.c

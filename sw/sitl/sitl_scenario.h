@@ -33,14 +33,22 @@
  * plant's values. A Monte Carlo driver that perturbs the plant but wants a
  * nominal controller calls sitl_scenario_resolve() BEFORE perturbing.
  *
+ * The controller's defaults (gains, observer, slope function, arming
+ * threshold, hold, T_min, law, switch) are the core's single definition
+ * (smc_defaults.h, smc_config.h), not retyped here.
+ *
  * Extension points (no edit of this file needed):
  *  - sitl_mc_keys.def: the [mc] section (Monte Carlo spreads), an X-macro
  *    list SITL_MC_KEY(name, default, lo, hi, unit, doc); each entry becomes
  *    a double field sc->mc.name and a key mc.name accepting lo <= v <= hi.
- *  - baselines/sitl_baseline_keys.def (optional, compiled in when CMake
- *    finds it and defines SITL_HAVE_BASELINE_KEYS): SITL_BASELINE_KEY(section,
- *    name, default, lo, hi, unit, doc) -> field sc->bl.section_name, key
+ *  - baselines/sitl_baseline_keys.def: SITL_BASELINE_KEY(section, name,
+ *    default, lo, hi, unit, doc) -> field sc->bl.section_name, key
  *    section.name; each new section name is accepted.
+ *
+ * The scenario is plain data and its parsing, the lowest layer of the
+ * simulator: it knows the controller registry only through the names run.law
+ * accepts (sitl_law_names.h). Implementation: sitl_scenario_*.c, one concept
+ * per file (sitl_scenario_keys.h lists them).
  *
  * The parser never crashes on arbitrary input; every error is one line that
  * names the key (and file:line for files).
@@ -57,6 +65,12 @@ extern "C" {
 #include <stdint.h>
 #include <stdio.h>
 #include "sitl_physics.h" /* plant, wind, aero, sensor and fault configurations */
+#include "smc_math.h"     /* enum smc_switch */
+#include "smc_mixer.h"    /* enum smc_mixer_mode, smc_config.h, smc_defaults.h */
+
+/** Control period of the simulator, s: the core's default period (500 Hz);
+ *  run.duration counts N = round(duration / SITL_DT) ticks. */
+#define SITL_DT SMC_DEFAULT_DT
 
 /** Longest accepted run.law name (including the NUL). */
 #define SITL_LAW_NAME_MAX 32
@@ -85,16 +99,16 @@ int sitl_ref_parse(struct sitl_ref *r, const char *text, char *err, size_t errle
 void sitl_ref_format(const struct sitl_ref *r, char *buf, size_t len);
 
 /** [run] */
-struct sitl_run_cfg {
-  char law[SITL_LAW_NAME_MAX]; ///< run.law: a name of the controller registry (sitl_controller.h)
-  int sw;                      ///< run.switch: enum smc_switch (0 sign, 1 tanh)
+struct sitl_run_config {
+  char law[SITL_LAW_NAME_MAX]; ///< run.law: a name of the controller registry (sitl_law_names.h)
+  enum smc_switch sw;          ///< run.switch: sign or tanh
   double duration;             ///< run.duration, s
   uint64_t seed;               ///< run.seed
   int substeps;                ///< run.substeps, RK4 steps per control tick (>= 1)
 };
 
 /** [init] (degrees, deg/s) */
-struct sitl_init_cfg {
+struct sitl_init_config {
   double phi, theta, psi;
   double phidot, thetadot, psidot;
 };
@@ -106,7 +120,7 @@ struct sitl_gain3 {
 };
 
 /** [ctrl] */
-struct sitl_ctrl_cfg {
+struct sitl_ctrl_config {
   struct sitl_gain3 xi, mu, alpha, beta, lambda; ///< alpha, beta hold integers
   struct sitl_gain3 dob_L, dob_tau, dob_max;     ///< disturbance observer of the *_dob laws
   double phi_bl;        ///< boundary layer Phi of tanh(sigma/Phi)
@@ -116,7 +130,7 @@ struct sitl_ctrl_cfg {
   double T_min;         ///< N
   double T_max;         ///< N, NaN = plant.T_max, may be inf
   double thrust;        ///< flight-mode collective, N, NaN = ctrl.m * ctrl.g
-  int mixer;            ///< enum smc_mixer_mode (0 testbed, 1 flight)
+  enum smc_mixer_mode mixer; ///< ctrl.mixer: testbed or flight
   /** The controller's model copy; NaN = the plant's value. */
   double m, L, Jxx, Jyy, Jzz, Jr, kT, kM, c, g;
 };
@@ -128,22 +142,20 @@ struct sitl_loop_faults {
 };
 
 /** [mc]: Monte Carlo spreads, generated from sitl_mc_keys.def. */
-struct sitl_mc_cfg {
+struct sitl_mc_config {
 #define SITL_MC_KEY(name, def, lo, hi, unit, doc) double name;
 #include "sitl_mc_keys.def"
 #undef SITL_MC_KEY
   int unused_; ///< keeps the struct non-empty
 };
 
-#ifdef SITL_HAVE_BASELINE_KEYS
 /** Baseline controllers' keys, generated from baselines/sitl_baseline_keys.def. */
-struct sitl_baseline_cfg {
+struct sitl_baseline_config {
 #define SITL_BASELINE_KEY(section, name, def, lo, hi, unit, doc) double section##_##name;
 #include "baselines/sitl_baseline_keys.def"
 #undef SITL_BASELINE_KEY
   int unused_;
 };
-#endif
 
 /** [law.NAME] sections (sitl_law_sets.h): "SECTION.KEY=VALUE" per law, in file order. */
 #define SITL_LAW_SETS_MAX 128
@@ -156,20 +168,18 @@ struct sitl_law_sets {
 
 /** A whole scenario. Plain data: copy it by assignment. */
 struct sitl_scenario {
-  struct sitl_run_cfg run;
+  struct sitl_run_config run;
   struct sitl_plant_params plant;     ///< [plant] (physics' struct; SI)
-  struct sitl_init_cfg init;
+  struct sitl_init_config init;
   struct sitl_ref ref[3];             ///< [ref] phi, theta, psi
-  struct sitl_ctrl_cfg ctrl;          ///< [ctrl]
+  struct sitl_ctrl_config ctrl;       ///< [ctrl]
   struct sitl_wind_config wind;       ///< [wind] (physics' struct, units of the keys)
   struct sitl_aero_config aero;       ///< [aero] (physics' struct)
   struct sitl_sensors_config sensors; ///< [sensors] (physics' struct, deg, deg/s)
   struct sitl_faults fault;           ///< [fault] (physics' struct) ...
   struct sitl_loop_faults loop_fault; ///< ... and fault.missed_* (the run loop's)
-  struct sitl_mc_cfg mc;
-#ifdef SITL_HAVE_BASELINE_KEYS
-  struct sitl_baseline_cfg bl;
-#endif
+  struct sitl_mc_config mc;           ///< [mc]
+  struct sitl_baseline_config bl;     ///< [pid], [indi], ...
   struct sitl_law_sets law_sets; ///< [law.NAME] sections, applied by the run loop
 };
 

@@ -246,7 +246,7 @@ static int run_setup(struct run *r, const struct sitl_scenario *sc_in, char *err
     run_free(r);
     return cfg_error(err, errlen, "out of memory");
   }
-  const struct sitl_init_cfg *in = &r->sc.init;
+  const struct sitl_init_config *in = &r->sc.init;
   const double eul0[3] = { in->phi * D2R, in->theta * D2R, in->psi * D2R };
   const double rates0[3] = { in->phidot * D2R, in->thetadot * D2R, in->psidot * D2R };
   if (sitl_physics_init(r->w, &pc, eul0, rates0, msg, sizeof msg) != 0) {

@@ -38,8 +38,7 @@ extern "C" {
 #include <stdio.h>
 #include "sitl_scenario.h"
 
-/** Control period: 500 Hz. */
-#define SITL_DT 0.002
+/* The control period SITL_DT (500 Hz) is the scenario's (sitl_scenario.h). */
 
 /** Return codes of sitl_run (also the process exit codes of smc_sitl). */
 #define SITL_RUN_OK 0       ///< completed

@@ -108,7 +108,7 @@ static void *pid_create(const struct sitl_scenario *sc, char *err, size_t errlen
   }
   /* Per-axis poles: place each axis with its own poles and keep that axis
    * (the same arithmetic as one call, so unset overrides are bit-identical). */
-  const struct sitl_baseline_cfg *b = &sc->bl;
+  const struct sitl_baseline_config *b = &sc->bl;
   const double p1[3] = { b->pid_p1_phi, b->pid_p1_theta, b->pid_p1_psi };
   const double p2[3] = { b->pid_p2_phi, b->pid_p2_theta, b->pid_p2_psi };
   const double p3[3] = { b->pid_p3_phi, b->pid_p3_theta, b->pid_p3_psi };
@@ -187,7 +187,7 @@ static void *indi_create(const struct sitl_scenario *sc, char *err, size_t errle
   p.J[0] = m->Jxx + m->m * m->c * m->c;
   p.J[1] = m->Jyy + m->m * m->c * m->c;
   p.J[2] = m->Jzz;
-  const struct sitl_baseline_cfg *b = &sc->bl;
+  const struct sitl_baseline_config *b = &sc->bl;
   const double kp[3] = { b->indi_kp_phi, b->indi_kp_theta, b->indi_kp_psi };
   const double kd[3] = { b->indi_kd_phi, b->indi_kd_theta, b->indi_kd_psi };
   for (int i = 0; i < 3; i++) {

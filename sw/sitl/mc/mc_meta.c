@@ -40,7 +40,7 @@
 
 void mc_meta_of(const struct mc_campaign *c, struct mc_meta *m)
 {
-  const struct sitl_mc_cfg *s = &c->base.mc;
+  const struct sitl_mc_config *s = &c->base.mc;
   size_t used = 0u;
   memset(m, 0, sizeof *m);
   m->hash = c->hash;

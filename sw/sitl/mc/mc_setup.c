@@ -233,11 +233,9 @@ int mc_setup(const struct mc_opts *o, struct mc_campaign *c)
   }
   /* Nominal controller: fix its model copy before the plant is perturbed. */
   sitl_scenario_resolve(&c->base);
-#ifdef SITL_HAVE_BASELINE_KEYS
   if (c->base.bl.indi_act_tau < 0.0) {
     c->base.bl.indi_act_tau = c->base.plant.motor_tau;
   }
-#endif
   c->runs = o->runs;
   c->seed = o->seed;
   c->shard_k = o->shard_k;

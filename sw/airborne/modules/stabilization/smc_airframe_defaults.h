@@ -25,6 +25,13 @@
  *        CONTROL_SPEC section 2). Shared by both modules so that the torque
  *        scaling of the commands is the same on both sides.
  *
+ * The defaults the core shares (model, gains, observer, slope function,
+ * limits, hold, rotor thrusts) are not retyped here: each is the core's one
+ * definition in smc_defaults.h, the value smc_config_default() and the SITL
+ * scenario use too (tests/xml/test_defaults.c compares them with the module
+ * XML). Only the modules' own defines (reference model, torque scaling,
+ * servo map) have their number here.
+ *
  * Include after "generated/airframe.h". Every value may be overridden in the
  * airframe file, section prefix STABILIZATION_SMC_ (and SMC_MOTOR_MIXING_
  * for the mixer-only ones). SI units everywhere (rad, rad/s, N, N m, kg, m).
@@ -45,159 +52,159 @@
 #ifndef SMC_AIRFRAME_DEFAULTS_H
 #define SMC_AIRFRAME_DEFAULTS_H
 
+#include "smc_config.h" /* the core's defaults (smc_defaults.h), enum smc_law, enum smc_switch */
+
 /** An airframe value as a float (the generator writes double literals). */
 #define SMC_AF_F(x) ((float)(x))
 
 /* ---- vehicle model (CONTROL_SPEC section 2) ---- */
 #ifndef STABILIZATION_SMC_MASS
-#define STABILIZATION_SMC_MASS 0.42        ///< m, kg
+#define STABILIZATION_SMC_MASS SMC_DEFAULT_MASS ///< m, kg
 #endif
 #ifndef STABILIZATION_SMC_ARM
-#define STABILIZATION_SMC_ARM 0.18         ///< L, rotor to centre, m
+#define STABILIZATION_SMC_ARM SMC_DEFAULT_ARM ///< L, rotor to centre, m
 #endif
 #ifndef STABILIZATION_SMC_JXX
-#define STABILIZATION_SMC_JXX 1.8e-3       ///< kg m^2
+#define STABILIZATION_SMC_JXX SMC_DEFAULT_JXX ///< kg m^2
 #endif
 #ifndef STABILIZATION_SMC_JYY
-#define STABILIZATION_SMC_JYY 1.8e-3       ///< kg m^2
+#define STABILIZATION_SMC_JYY SMC_DEFAULT_JYY ///< kg m^2
 #endif
 #ifndef STABILIZATION_SMC_JZZ
-#define STABILIZATION_SMC_JZZ 4.7e-3       ///< kg m^2
+#define STABILIZATION_SMC_JZZ SMC_DEFAULT_JZZ ///< kg m^2
 #endif
 #ifndef STABILIZATION_SMC_JR
-#define STABILIZATION_SMC_JR 1.85e-5       ///< rotor inertia, kg m^2 (0: no gyroscopic terms)
+#define STABILIZATION_SMC_JR SMC_DEFAULT_JR ///< rotor inertia, kg m^2 (0: no gyroscopic terms)
 #endif
 #ifndef STABILIZATION_SMC_KT
-#define STABILIZATION_SMC_KT 5.7e-6        ///< thrust coefficient, N s^2
+#define STABILIZATION_SMC_KT SMC_DEFAULT_KT ///< thrust coefficient, N s^2
 #endif
 #ifndef STABILIZATION_SMC_KM
-#define STABILIZATION_SMC_KM 1.7e-7        ///< drag-torque coefficient, N m s^2
+#define STABILIZATION_SMC_KM SMC_DEFAULT_KM ///< drag-torque coefficient, N m s^2
 #endif
 #ifndef STABILIZATION_SMC_COM_OFFSET
-#define STABILIZATION_SMC_COM_OFFSET 3e-2  ///< c, pivot to CoM along +z body, m (0 in free flight)
+#define STABILIZATION_SMC_COM_OFFSET SMC_DEFAULT_COM ///< c, pivot to CoM along +z body, m (0 in free flight)
 #endif
 #ifndef STABILIZATION_SMC_GRAVITY
-#define STABILIZATION_SMC_GRAVITY 9.81     ///< g, m/s^2
+#define STABILIZATION_SMC_GRAVITY SMC_DEFAULT_GRAVITY ///< g, m/s^2
 #endif
 
 /* ---- laws (CONTROL_SPEC section 4); law: 0 SMC, 1 NTSMC, 2 SVNTSMC, 3 SVNTSMC_FA,
  * 4 NTSMC_DOB, 5 SVNTSMC_DOB, 6 SMC_DOB (enum smc_law) ---- */
 #ifndef STABILIZATION_SMC_LAW
-#define STABILIZATION_SMC_LAW 1            ///< enum smc_law
+#define STABILIZATION_SMC_LAW SMC_DEFAULT_LAW ///< enum smc_law
 #endif
 #ifndef STABILIZATION_SMC_SWITCH
-#define STABILIZATION_SMC_SWITCH 1         ///< 0 sign(sigma), 1 tanh(sigma/Phi)
+#define STABILIZATION_SMC_SWITCH SMC_DEFAULT_SWITCH ///< 0 sign(sigma), 1 tanh(sigma/Phi)
 #endif
 #ifndef STABILIZATION_SMC_PHI_BL
-#define STABILIZATION_SMC_PHI_BL 1.0       ///< boundary layer Phi
+#define STABILIZATION_SMC_PHI_BL SMC_DEFAULT_PHI_BL ///< boundary layer Phi
 #endif
 
 #ifndef STABILIZATION_SMC_XI_PHI
-#define STABILIZATION_SMC_XI_PHI 0.5
+#define STABILIZATION_SMC_XI_PHI SMC_DEFAULT_XI
 #endif
 #ifndef STABILIZATION_SMC_XI_THETA
-#define STABILIZATION_SMC_XI_THETA 0.5
+#define STABILIZATION_SMC_XI_THETA SMC_DEFAULT_XI
 #endif
 #ifndef STABILIZATION_SMC_XI_PSI
-#define STABILIZATION_SMC_XI_PSI 0.5
+#define STABILIZATION_SMC_XI_PSI SMC_DEFAULT_XI
 #endif
 #ifndef STABILIZATION_SMC_MU_PHI
-#define STABILIZATION_SMC_MU_PHI 6.0
+#define STABILIZATION_SMC_MU_PHI SMC_DEFAULT_MU
 #endif
 #ifndef STABILIZATION_SMC_MU_THETA
-#define STABILIZATION_SMC_MU_THETA 6.0
+#define STABILIZATION_SMC_MU_THETA SMC_DEFAULT_MU
 #endif
 #ifndef STABILIZATION_SMC_MU_PSI
-#define STABILIZATION_SMC_MU_PSI 6.0
+#define STABILIZATION_SMC_MU_PSI SMC_DEFAULT_MU
 #endif
 #ifndef STABILIZATION_SMC_LAMBDA_PHI
-#define STABILIZATION_SMC_LAMBDA_PHI 5.0   ///< 1/s
+#define STABILIZATION_SMC_LAMBDA_PHI SMC_DEFAULT_LAMBDA ///< 1/s
 #endif
 #ifndef STABILIZATION_SMC_LAMBDA_THETA
-#define STABILIZATION_SMC_LAMBDA_THETA 5.0 ///< 1/s
+#define STABILIZATION_SMC_LAMBDA_THETA SMC_DEFAULT_LAMBDA ///< 1/s
 #endif
 #ifndef STABILIZATION_SMC_LAMBDA_PSI
-#define STABILIZATION_SMC_LAMBDA_PSI 5.0   ///< 1/s
+#define STABILIZATION_SMC_LAMBDA_PSI SMC_DEFAULT_LAMBDA ///< 1/s
 #endif
 #ifndef STABILIZATION_SMC_ALPHA_PHI
-#define STABILIZATION_SMC_ALPHA_PHI 11     ///< odd, alpha < beta < 2 alpha
+#define STABILIZATION_SMC_ALPHA_PHI SMC_DEFAULT_ALPHA ///< odd, alpha < beta < 2 alpha
 #endif
 #ifndef STABILIZATION_SMC_ALPHA_THETA
-#define STABILIZATION_SMC_ALPHA_THETA 11
+#define STABILIZATION_SMC_ALPHA_THETA SMC_DEFAULT_ALPHA
 #endif
 #ifndef STABILIZATION_SMC_ALPHA_PSI
-#define STABILIZATION_SMC_ALPHA_PSI 11
+#define STABILIZATION_SMC_ALPHA_PSI SMC_DEFAULT_ALPHA
 #endif
 #ifndef STABILIZATION_SMC_BETA_PHI
-#define STABILIZATION_SMC_BETA_PHI 13      ///< odd
+#define STABILIZATION_SMC_BETA_PHI SMC_DEFAULT_BETA ///< odd
 #endif
 #ifndef STABILIZATION_SMC_BETA_THETA
-#define STABILIZATION_SMC_BETA_THETA 13
+#define STABILIZATION_SMC_BETA_THETA SMC_DEFAULT_BETA
 #endif
 #ifndef STABILIZATION_SMC_BETA_PSI
-#define STABILIZATION_SMC_BETA_PSI 13
+#define STABILIZATION_SMC_BETA_PSI SMC_DEFAULT_BETA
 #endif
 
-/* ---- disturbance observer of the *_dob laws (law 4, 5, 6; docs/CONTROL.md "Disturbance-observer laws");
- * the defaults are the core's single definition (smc_config.h) ---- */
-#include "smc_config.h"
+/* ---- disturbance observer of the *_dob laws (law 4, 5, 6; docs/CONTROL.md "Disturbance-observer laws") ---- */
 #ifndef STABILIZATION_SMC_DOB_L_PHI
-#define STABILIZATION_SMC_DOB_L_PHI SMC_DOB_L_DEFAULT     ///< observer gain L, 1/s, L dt < 2
+#define STABILIZATION_SMC_DOB_L_PHI SMC_DEFAULT_DOB_L ///< observer gain L, 1/s, L dt < 2
 #endif
 #ifndef STABILIZATION_SMC_DOB_L_THETA
-#define STABILIZATION_SMC_DOB_L_THETA SMC_DOB_L_DEFAULT
+#define STABILIZATION_SMC_DOB_L_THETA SMC_DEFAULT_DOB_L
 #endif
 #ifndef STABILIZATION_SMC_DOB_L_PSI
-#define STABILIZATION_SMC_DOB_L_PSI SMC_DOB_L_DEFAULT
+#define STABILIZATION_SMC_DOB_L_PSI SMC_DEFAULT_DOB_L
 #endif
 #ifndef STABILIZATION_SMC_DOB_TAU_PHI
-#define STABILIZATION_SMC_DOB_TAU_PHI SMC_DOB_TAU_DEFAULT ///< low-pass of the estimate, s (0: none)
+#define STABILIZATION_SMC_DOB_TAU_PHI SMC_DEFAULT_DOB_TAU ///< low-pass of the estimate, s (0: none)
 #endif
 #ifndef STABILIZATION_SMC_DOB_TAU_THETA
-#define STABILIZATION_SMC_DOB_TAU_THETA SMC_DOB_TAU_DEFAULT
+#define STABILIZATION_SMC_DOB_TAU_THETA SMC_DEFAULT_DOB_TAU
 #endif
 #ifndef STABILIZATION_SMC_DOB_TAU_PSI
-#define STABILIZATION_SMC_DOB_TAU_PSI SMC_DOB_TAU_DEFAULT
+#define STABILIZATION_SMC_DOB_TAU_PSI SMC_DEFAULT_DOB_TAU
 #endif
 #ifndef STABILIZATION_SMC_DOB_MAX_PHI
-#define STABILIZATION_SMC_DOB_MAX_PHI SMC_DOB_MAX_DEFAULT ///< clamp of the estimate, rad/s^2
+#define STABILIZATION_SMC_DOB_MAX_PHI SMC_DEFAULT_DOB_MAX ///< clamp of the estimate, rad/s^2
 #endif
 #ifndef STABILIZATION_SMC_DOB_MAX_THETA
-#define STABILIZATION_SMC_DOB_MAX_THETA SMC_DOB_MAX_DEFAULT
+#define STABILIZATION_SMC_DOB_MAX_THETA SMC_DEFAULT_DOB_MAX
 #endif
 #ifndef STABILIZATION_SMC_DOB_MAX_PSI
-#define STABILIZATION_SMC_DOB_MAX_PSI SMC_DOB_MAX_DEFAULT
+#define STABILIZATION_SMC_DOB_MAX_PSI SMC_DEFAULT_DOB_MAX
 #endif
 
 /* ---- SVNTSMC slope function (CONTROL_SPEC 4.3) ---- */
 #ifndef STABILIZATION_SMC_TAU_F
-#define STABILIZATION_SMC_TAU_F 1.0        ///< s
+#define STABILIZATION_SMC_TAU_F SMC_DEFAULT_TAU_F ///< s
 #endif
 #ifndef STABILIZATION_SMC_F_MIN
-#define STABILIZATION_SMC_F_MIN 0.1
+#define STABILIZATION_SMC_F_MIN SMC_DEFAULT_F_MIN
 #endif
 #ifndef STABILIZATION_SMC_F_MAX
-#define STABILIZATION_SMC_F_MAX 10.0
+#define STABILIZATION_SMC_F_MAX SMC_DEFAULT_F_MAX
 #endif
 #ifndef STABILIZATION_SMC_ARM_THRESHOLD
-#define STABILIZATION_SMC_ARM_THRESHOLD 0.017453293 ///< setpoint step that re-arms an axis, rad (1 deg)
+#define STABILIZATION_SMC_ARM_THRESHOLD SMC_DEFAULT_ARM_THRESHOLD ///< setpoint step that re-arms an axis, rad (1 deg)
 #endif
 
 /* ---- command limits (CONTROL_SPEC sections 2 and 6) ---- */
 #ifndef STABILIZATION_SMC_PHI_MIN
-#define STABILIZATION_SMC_PHI_MIN -1.0471976      ///< rad (-pi/3)
+#define STABILIZATION_SMC_PHI_MIN SMC_DEFAULT_PHI_MIN ///< rad (-pi/3)
 #endif
 #ifndef STABILIZATION_SMC_PHI_MAX
 #define STABILIZATION_SMC_PHI_MAX 1.3089969       ///< rad (5 pi/12)
 #endif
 #ifndef STABILIZATION_SMC_THETA_MIN
-#define STABILIZATION_SMC_THETA_MIN -1.0471976    ///< rad (-pi/3)
+#define STABILIZATION_SMC_THETA_MIN SMC_DEFAULT_THETA_MIN ///< rad (-pi/3)
 #endif
 #ifndef STABILIZATION_SMC_THETA_MAX
-#define STABILIZATION_SMC_THETA_MAX 1.0471976     ///< rad (pi/3)
+#define STABILIZATION_SMC_THETA_MAX SMC_DEFAULT_THETA_MAX ///< rad (pi/3)
 #endif
 #ifndef STABILIZATION_SMC_HOLD_TICKS
-#define STABILIZATION_SMC_HOLD_TICKS 10           ///< ticks the last command is held on bad input
+#define STABILIZATION_SMC_HOLD_TICKS SMC_DEFAULT_HOLD_TICKS ///< ticks the last command is held on bad input
 #endif
 
 /* ---- rotors, mode, torque scaling ---- */
@@ -205,10 +212,10 @@
 #define STABILIZATION_SMC_TESTBED 1        ///< 1: 3-DOF test bed (Eq. 38 collective), 0: flight
 #endif
 #ifndef STABILIZATION_SMC_T_MIN
-#define STABILIZATION_SMC_T_MIN 0.096      ///< minimum rotor thrust, N
+#define STABILIZATION_SMC_T_MIN SMC_DEFAULT_T_MIN ///< minimum rotor thrust, N
 #endif
 #ifndef STABILIZATION_SMC_T_MAX
-#define STABILIZATION_SMC_T_MAX 2.5        ///< maximum rotor thrust, N
+#define STABILIZATION_SMC_T_MAX SMC_DEFAULT_T_MAX ///< maximum rotor thrust, N
 #endif
 #ifndef STABILIZATION_SMC_IN_FLIGHT_THRUST
 /** flight mode: collective (N) under which the laws are held reset with zero

@@ -20,16 +20,14 @@
 
 /**
  * @file modules/stabilization/smc_config.c
- * @brief Defaults (CONTROL_SPEC section 2) and validation (section 6).
+ * @brief Defaults (CONTROL_SPEC section 2; the values are smc_defaults.h) and
+ *        validation (section 6).
  */
 
 #include "smc_config.h"
 
 #include <math.h>
 #include <stddef.h>
-
-/** One degree in radians. */
-#define SMC_DEG 0.017453292519943295f
 
 static const char *const smc_err_text[SMC_ERR_COUNT] = {
   [SMC_OK] = "ok",
@@ -75,42 +73,42 @@ const char *smc_err_str(enum smc_err err)
 
 void smc_model_default(struct smc_model *m)
 {
-  m->m = 0.42f;
-  m->L = 0.18f;
-  m->Jxx = 1.8e-3f;
-  m->Jyy = 1.8e-3f;
-  m->Jzz = 4.7e-3f;
-  m->Jr = 1.85e-5f;
-  m->kT = 5.7e-6f;
-  m->kM = 1.7e-7f;
-  m->c = 3e-2f;
-  m->g = 9.81f;
+  m->m = SMC_DEFAULT_F(SMC_DEFAULT_MASS);
+  m->L = SMC_DEFAULT_F(SMC_DEFAULT_ARM);
+  m->Jxx = SMC_DEFAULT_F(SMC_DEFAULT_JXX);
+  m->Jyy = SMC_DEFAULT_F(SMC_DEFAULT_JYY);
+  m->Jzz = SMC_DEFAULT_F(SMC_DEFAULT_JZZ);
+  m->Jr = SMC_DEFAULT_F(SMC_DEFAULT_JR);
+  m->kT = SMC_DEFAULT_F(SMC_DEFAULT_KT);
+  m->kM = SMC_DEFAULT_F(SMC_DEFAULT_KM);
+  m->c = SMC_DEFAULT_F(SMC_DEFAULT_COM);
+  m->g = SMC_DEFAULT_F(SMC_DEFAULT_GRAVITY);
 }
 
 void smc_gains_default(struct smc_gains *g)
 {
   for (int i = 0; i < SMC_AXES; i++) {
-    g->axis[i].alpha = 11;
-    g->axis[i].beta = 13;
-    g->axis[i].xi = 0.5f;
-    g->axis[i].mu = 6.0f;
-    g->axis[i].lambda = 5.0f;
+    g->axis[i].alpha = SMC_DEFAULT_ALPHA;
+    g->axis[i].beta = SMC_DEFAULT_BETA;
+    g->axis[i].xi = SMC_DEFAULT_F(SMC_DEFAULT_XI);
+    g->axis[i].mu = SMC_DEFAULT_F(SMC_DEFAULT_MU);
+    g->axis[i].lambda = SMC_DEFAULT_F(SMC_DEFAULT_LAMBDA);
     g->axis[i].dob_L = SMC_DOB_L_DEFAULT;
     g->axis[i].dob_tau = SMC_DOB_TAU_DEFAULT;
     g->axis[i].dob_max = SMC_DOB_MAX_DEFAULT;
   }
-  g->phi_bl = 1.0f;
-  g->tau_f = 1.0f;
-  g->f_min = 0.1f;
-  g->f_max = 10.0f;
+  g->phi_bl = SMC_DEFAULT_F(SMC_DEFAULT_PHI_BL);
+  g->tau_f = SMC_DEFAULT_F(SMC_DEFAULT_TAU_F);
+  g->f_min = SMC_DEFAULT_F(SMC_DEFAULT_F_MIN);
+  g->f_max = SMC_DEFAULT_F(SMC_DEFAULT_F_MAX);
 }
 
 void smc_limits_default(struct smc_limits *l)
 {
-  l->phi_min = -SMC_PI / 3.0f;
-  l->phi_max = 5.0f * SMC_PI / 12.0f;
-  l->theta_min = -SMC_PI / 3.0f;
-  l->theta_max = SMC_PI / 3.0f;
+  l->phi_min = SMC_DEFAULT_PHI_MIN;
+  l->phi_max = SMC_DEFAULT_PHI_MAX;
+  l->theta_min = SMC_DEFAULT_THETA_MIN;
+  l->theta_max = SMC_DEFAULT_THETA_MAX;
   l->angle_max = SMC_PI;
   l->theta_state_max = 89.0f * SMC_DEG;
   l->heading_max = 1000.0f;
@@ -125,13 +123,13 @@ void smc_config_default(struct smc_config *c)
   smc_model_default(&c->model);
   smc_gains_default(&c->gains);
   smc_limits_default(&c->limits);
-  c->law = SMC_LAW_NTSMC;
-  c->sw = SMC_SWITCH_TANH;
-  c->dt = 0.002f;
-  c->arm_threshold = 1.0f * SMC_DEG;
-  c->hold_ticks = 10u;
+  c->law = SMC_DEFAULT_LAW;
+  c->sw = SMC_DEFAULT_SWITCH;
+  c->dt = SMC_DEFAULT_F(SMC_DEFAULT_DT);
+  c->arm_threshold = SMC_DEFAULT_ARM_THRESHOLD;
+  c->hold_ticks = (uint32_t)SMC_DEFAULT_HOLD_TICKS;
   for (int i = 0; i < SMC_AXES; i++) {
-    c->u_max[i] = 1.0f;
+    c->u_max[i] = SMC_DEFAULT_F(SMC_DEFAULT_U_MAX);
   }
 }
 

@@ -39,16 +39,17 @@ extern "C" {
 #include <stdbool.h>
 #include <stdint.h>
 #include "smc_math.h"
+#include "smc_defaults.h"
 
 /** Number of controlled axes (roll, pitch, yaw). */
 #define SMC_AXES 3
 
-/** Default disturbance-observer gain L, 1/s (estimate time constant 1/L = 33 ms). */
-#define SMC_DOB_L_DEFAULT 30.0f
-/** Default low-pass time constant of the estimate, s. */
-#define SMC_DOB_TAU_DEFAULT 0.02f
-/** Default clamp of the estimate, rad/s^2. */
-#define SMC_DOB_MAX_DEFAULT 200.0f
+/** Default disturbance-observer gain L, 1/s, float (smc_defaults.h). */
+#define SMC_DOB_L_DEFAULT SMC_DEFAULT_F(SMC_DEFAULT_DOB_L)
+/** Default low-pass time constant of the estimate, s, float. */
+#define SMC_DOB_TAU_DEFAULT SMC_DEFAULT_F(SMC_DEFAULT_DOB_TAU)
+/** Default clamp of the estimate, rad/s^2, float. */
+#define SMC_DOB_MAX_DEFAULT SMC_DEFAULT_F(SMC_DEFAULT_DOB_MAX)
 
 /** The three attitude laws of CONTROL_SPEC section 4, and one variant. */
 enum smc_law {
@@ -63,6 +64,10 @@ enum smc_law {
   SMC_LAW_SMC_DOB = 6,     ///< SMC + per-axis disturbance observer
   SMC_LAW_COUNT
 };
+
+/** Default law and switching function: the paper's NTSMC with tanh(sigma). */
+#define SMC_DEFAULT_LAW SMC_LAW_NTSMC
+#define SMC_DEFAULT_SWITCH SMC_SWITCH_TANH
 
 /** True for the laws with a disturbance observer (the enum keeps them last). */
 static inline bool smc_law_has_dob(enum smc_law law)
@@ -194,7 +199,7 @@ struct smc_config {
 /** The paper's test-bed model (CONTROL_SPEC section 2). */
 void smc_model_default(struct smc_model *m);
 /** The paper's gains (xi 0.5, mu 6, alpha 11, beta 13, lambda 5, Phi 1, tau_f 1, f 0.1..10)
- *  and the observer's (dob_L, dob_tau, dob_max: SMC_DOB_*_DEFAULT). */
+ *  and the observer's (dob_L, dob_tau, dob_max), all from smc_defaults.h. */
 void smc_gains_default(struct smc_gains *g);
 /** The paper's command limits and the default sanity bounds. */
 void smc_limits_default(struct smc_limits *l);

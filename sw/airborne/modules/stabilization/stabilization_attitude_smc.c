@@ -105,22 +105,9 @@ static void send_smc_attitude(struct transport_tx *trans, struct link_device *de
 }
 #endif
 
-void stabilization_attitude_smc_airframe_config(struct smc_config *cfg,
-    struct smc_ref_params *ref, float u_max[SMC_AXES])
+/** The airframe's per-axis gains (STABILIZATION_SMC_<GAIN>_<AXIS>) into g. */
+static void airframe_axis_gains(struct smc_gains *g)
 {
-  smc_config_default(cfg);
-
-  cfg->model.m = SMC_AF_F(STABILIZATION_SMC_MASS);
-  cfg->model.L = SMC_AF_F(STABILIZATION_SMC_ARM);
-  cfg->model.Jxx = SMC_AF_F(STABILIZATION_SMC_JXX);
-  cfg->model.Jyy = SMC_AF_F(STABILIZATION_SMC_JYY);
-  cfg->model.Jzz = SMC_AF_F(STABILIZATION_SMC_JZZ);
-  cfg->model.Jr = SMC_AF_F(STABILIZATION_SMC_JR);
-  cfg->model.kT = SMC_AF_F(STABILIZATION_SMC_KT);
-  cfg->model.kM = SMC_AF_F(STABILIZATION_SMC_KM);
-  cfg->model.c = SMC_AF_F(STABILIZATION_SMC_COM_OFFSET);
-  cfg->model.g = SMC_AF_F(STABILIZATION_SMC_GRAVITY);
-
   const float xi[SMC_AXES] = { SMC_AF_F(STABILIZATION_SMC_XI_PHI), SMC_AF_F(STABILIZATION_SMC_XI_THETA),
                                SMC_AF_F(STABILIZATION_SMC_XI_PSI) };
   const float mu[SMC_AXES] = { SMC_AF_F(STABILIZATION_SMC_MU_PHI), SMC_AF_F(STABILIZATION_SMC_MU_THETA),
@@ -138,15 +125,53 @@ void stabilization_attitude_smc_airframe_config(struct smc_config *cfg,
   const float dob_max[SMC_AXES] = { SMC_AF_F(STABILIZATION_SMC_DOB_MAX_PHI), SMC_AF_F(STABILIZATION_SMC_DOB_MAX_THETA),
                                     SMC_AF_F(STABILIZATION_SMC_DOB_MAX_PSI) };
   for (int i = 0; i < SMC_AXES; i++) {
-    cfg->gains.axis[i].xi = xi[i];
-    cfg->gains.axis[i].mu = mu[i];
-    cfg->gains.axis[i].lambda = lambda[i];
-    cfg->gains.axis[i].alpha = alpha[i];
-    cfg->gains.axis[i].beta = beta[i];
-    cfg->gains.axis[i].dob_L = dob_L[i];
-    cfg->gains.axis[i].dob_tau = dob_tau[i];
-    cfg->gains.axis[i].dob_max = dob_max[i];
+    g->axis[i].xi = xi[i];
+    g->axis[i].mu = mu[i];
+    g->axis[i].lambda = lambda[i];
+    g->axis[i].alpha = alpha[i];
+    g->axis[i].beta = beta[i];
+    g->axis[i].dob_L = dob_L[i];
+    g->axis[i].dob_tau = dob_tau[i];
+    g->axis[i].dob_max = dob_max[i];
   }
+}
+
+/** The airframe's reference-model parameters (STABILIZATION_SMC_REF_*) into ref. */
+static void airframe_ref_params(struct smc_ref_params *ref)
+{
+  const float omega[SMC_REF_AXES] = { SMC_AF_F(STABILIZATION_SMC_REF_OMEGA_P), SMC_AF_F(STABILIZATION_SMC_REF_OMEGA_Q),
+                                      SMC_AF_F(STABILIZATION_SMC_REF_OMEGA_R) };
+  const float zeta[SMC_REF_AXES] = { SMC_AF_F(STABILIZATION_SMC_REF_ZETA_P), SMC_AF_F(STABILIZATION_SMC_REF_ZETA_Q),
+                                     SMC_AF_F(STABILIZATION_SMC_REF_ZETA_R) };
+  const float max_rate[SMC_REF_AXES] = { SMC_AF_F(STABILIZATION_SMC_REF_MAX_P), SMC_AF_F(STABILIZATION_SMC_REF_MAX_Q),
+                                         SMC_AF_F(STABILIZATION_SMC_REF_MAX_R) };
+  const float max_accel[SMC_REF_AXES] = { SMC_AF_F(STABILIZATION_SMC_REF_MAX_PDOT), SMC_AF_F(STABILIZATION_SMC_REF_MAX_QDOT),
+                                          SMC_AF_F(STABILIZATION_SMC_REF_MAX_RDOT) };
+  for (int i = 0; i < SMC_REF_AXES; i++) {
+    ref->axis[i].omega = omega[i];
+    ref->axis[i].zeta = zeta[i];
+    ref->axis[i].max_rate = max_rate[i];
+    ref->axis[i].max_accel = max_accel[i];
+  }
+}
+
+void stabilization_attitude_smc_airframe_config(struct smc_config *cfg,
+    struct smc_ref_params *ref, float u_max[SMC_AXES])
+{
+  smc_config_default(cfg);
+
+  cfg->model.m = SMC_AF_F(STABILIZATION_SMC_MASS);
+  cfg->model.L = SMC_AF_F(STABILIZATION_SMC_ARM);
+  cfg->model.Jxx = SMC_AF_F(STABILIZATION_SMC_JXX);
+  cfg->model.Jyy = SMC_AF_F(STABILIZATION_SMC_JYY);
+  cfg->model.Jzz = SMC_AF_F(STABILIZATION_SMC_JZZ);
+  cfg->model.Jr = SMC_AF_F(STABILIZATION_SMC_JR);
+  cfg->model.kT = SMC_AF_F(STABILIZATION_SMC_KT);
+  cfg->model.kM = SMC_AF_F(STABILIZATION_SMC_KM);
+  cfg->model.c = SMC_AF_F(STABILIZATION_SMC_COM_OFFSET);
+  cfg->model.g = SMC_AF_F(STABILIZATION_SMC_GRAVITY);
+
+  airframe_axis_gains(&cfg->gains);
   cfg->gains.phi_bl = SMC_AF_F(STABILIZATION_SMC_PHI_BL);
   cfg->gains.tau_f = SMC_AF_F(STABILIZATION_SMC_TAU_F);
   cfg->gains.f_min = SMC_AF_F(STABILIZATION_SMC_F_MIN);
@@ -170,21 +195,7 @@ void stabilization_attitude_smc_airframe_config(struct smc_config *cfg,
     /* the core's final clamp is the torque that maps to MAX_PPRZ */
     cfg->u_max[i] = u_max[i];
   }
-
-  const float omega[SMC_REF_AXES] = { SMC_AF_F(STABILIZATION_SMC_REF_OMEGA_P), SMC_AF_F(STABILIZATION_SMC_REF_OMEGA_Q),
-                                      SMC_AF_F(STABILIZATION_SMC_REF_OMEGA_R) };
-  const float zeta[SMC_REF_AXES] = { SMC_AF_F(STABILIZATION_SMC_REF_ZETA_P), SMC_AF_F(STABILIZATION_SMC_REF_ZETA_Q),
-                                     SMC_AF_F(STABILIZATION_SMC_REF_ZETA_R) };
-  const float max_rate[SMC_REF_AXES] = { SMC_AF_F(STABILIZATION_SMC_REF_MAX_P), SMC_AF_F(STABILIZATION_SMC_REF_MAX_Q),
-                                         SMC_AF_F(STABILIZATION_SMC_REF_MAX_R) };
-  const float max_accel[SMC_REF_AXES] = { SMC_AF_F(STABILIZATION_SMC_REF_MAX_PDOT), SMC_AF_F(STABILIZATION_SMC_REF_MAX_QDOT),
-                                          SMC_AF_F(STABILIZATION_SMC_REF_MAX_RDOT) };
-  for (int i = 0; i < SMC_REF_AXES; i++) {
-    ref->axis[i].omega = omega[i];
-    ref->axis[i].zeta = zeta[i];
-    ref->axis[i].max_rate = max_rate[i];
-    ref->axis[i].max_accel = max_accel[i];
-  }
+  airframe_ref_params(ref);
 }
 
 /** Restart the reference model at rest from the measured attitude. */

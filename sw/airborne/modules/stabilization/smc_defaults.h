@@ -1,0 +1,100 @@
+/*
+ * Copyright (C) 2026 The SMC attitude module authors
+ *
+ * This file is part of paparazzi.
+ *
+ * paparazzi is free software; you can redistribute it and/or modify
+ * it under the terms of the GNU General Public License as published by
+ * the Free Software Foundation; either version 2, or (at your option)
+ * any later version.
+ *
+ * paparazzi is distributed in the hope that it will be useful,
+ * but WITHOUT ANY WARRANTY; without even the implied warranty of
+ * MERCHANTABILITY or FITNESS FOR A PARTICULAR PURPOSE.  See the
+ * GNU General Public License for more details.
+ *
+ * You should have received a copy of the GNU General Public License
+ * along with paparazzi; see the file COPYING.  If not, see
+ * <http://www.gnu.org/licenses/>.
+ */
+
+/**
+ * @file modules/stabilization/smc_defaults.h
+ * @brief The one definition of every parameter default of the core: the
+ *        paper's 3-DOF test bed and gains (CONTROL_SPEC section 2), the
+ *        observer's, the mixer's rotor limits, the command limits and the
+ *        bad-input hold (CONTROL_SPEC section 6).
+ *
+ * Read by smc_config_default() and smc_mixer_config_default() (float), by
+ * the airframe defaults of the Paparazzi modules (smc_airframe_defaults.h,
+ * double literals as the airframe generator writes them) and by the SITL
+ * scenario's defaults (double). The numbers are plain decimal tokens so that
+ * every user gets the value it always had: SMC_DEFAULT_F(SMC_DEFAULT_XI) is
+ * the float literal 0.5f, SMC_DEFAULT_XI the double 0.5; a float user never
+ * rounds through double. tests/xml/test_defaults.c compares these values
+ * with the module XML's documented defaults.
+ *
+ * No Paparazzi header, no code: a header of constants.
+ */
+
+#ifndef SMC_DEFAULTS_H
+#define SMC_DEFAULTS_H
+
+#include "smc_math.h" /* SMC_PI */
+
+/** A default token as a float literal: SMC_DEFAULT_F(0.42) is 0.42f. */
+#define SMC_DEFAULT_F(x) SMC_DEFAULT_F_(x)
+#define SMC_DEFAULT_F_(x) x##f
+
+#ifndef SMC_DEG
+/** One degree in radians, float. */
+#define SMC_DEG 0.017453292519943295f
+#endif
+
+/* ---- the paper's test-bed model (CONTROL_SPEC section 2), SI ---- */
+#define SMC_DEFAULT_MASS 0.42    ///< m, kg
+#define SMC_DEFAULT_ARM 0.18     ///< L, rotor to centre, m
+#define SMC_DEFAULT_JXX 1.8e-3   ///< kg m^2
+#define SMC_DEFAULT_JYY 1.8e-3   ///< kg m^2
+#define SMC_DEFAULT_JZZ 4.7e-3   ///< kg m^2
+#define SMC_DEFAULT_JR 1.85e-5   ///< rotor inertia, kg m^2
+#define SMC_DEFAULT_KT 5.7e-6    ///< thrust coefficient, N s^2
+#define SMC_DEFAULT_KM 1.7e-7    ///< drag-torque coefficient, N m s^2
+#define SMC_DEFAULT_COM 3e-2     ///< c, pivot to CoM along +z body, m
+#define SMC_DEFAULT_GRAVITY 9.81 ///< g, m/s^2
+
+/* ---- the paper's gains (CONTROL_SPEC section 4), every axis ---- */
+#define SMC_DEFAULT_ALPHA 11     ///< odd, alpha < beta < 2 alpha
+#define SMC_DEFAULT_BETA 13      ///< odd
+#define SMC_DEFAULT_XI 0.5       ///< NTSMC surface gain
+#define SMC_DEFAULT_MU 6.0       ///< switching gain
+#define SMC_DEFAULT_LAMBDA 5.0   ///< SMC surface slope, 1/s
+#define SMC_DEFAULT_PHI_BL 1.0   ///< boundary layer Phi (the paper's tanh(sigma))
+#define SMC_DEFAULT_TAU_F 1.0    ///< slope-function time constant, s (spec 4.3)
+#define SMC_DEFAULT_F_MIN 0.1    ///< lower clamp of f0
+#define SMC_DEFAULT_F_MAX 10.0   ///< upper clamp of f0
+
+/* ---- disturbance observer of the *_dob laws (docs/CONTROL.md) ---- */
+#define SMC_DEFAULT_DOB_L 30.0   ///< observer gain, 1/s (estimate time constant 33 ms)
+#define SMC_DEFAULT_DOB_TAU 0.02 ///< low-pass time constant of the estimate, s
+#define SMC_DEFAULT_DOB_MAX 200.0 ///< clamp of the estimate, rad/s^2
+
+/* ---- run-time parameters (CONTROL_SPEC sections 4.3 and 6) ---- */
+#define SMC_DEFAULT_DT 0.002     ///< control period, s (500 Hz)
+#define SMC_DEFAULT_ARM_THRESHOLD_DEG 1.0 ///< setpoint step that re-arms an SVNTSMC axis, deg
+/** The same in rad, float (what the core stores). */
+#define SMC_DEFAULT_ARM_THRESHOLD (SMC_DEFAULT_F(SMC_DEFAULT_ARM_THRESHOLD_DEG) * SMC_DEG)
+#define SMC_DEFAULT_HOLD_TICKS 10 ///< ticks the last valid command is held on bad input
+#define SMC_DEFAULT_U_MAX 1.0    ///< final torque clamp per axis, N m
+
+/* ---- command limits (CONTROL_SPEC sections 2 and 6), rad, float ---- */
+#define SMC_DEFAULT_PHI_MIN (-SMC_PI / 3.0f)         ///< -pi/3
+#define SMC_DEFAULT_PHI_MAX (5.0f * SMC_PI / 12.0f)  ///< 5 pi/12
+#define SMC_DEFAULT_THETA_MIN (-SMC_PI / 3.0f)       ///< -pi/3
+#define SMC_DEFAULT_THETA_MAX (SMC_PI / 3.0f)        ///< pi/3
+
+/* ---- the mixer's rotor limits (CONTROL_SPEC section 5) ---- */
+#define SMC_DEFAULT_T_MIN 0.096  ///< minimum rotor thrust, N
+#define SMC_DEFAULT_T_MAX 2.5    ///< maximum rotor thrust, N
+
+#endif /* SMC_DEFAULTS_H */

@@ -1,0 +1,113 @@
+/*
+ * Copyright (C) 2026 The SMC attitude module authors
+ *
+ * This file is part of paparazzi.
+ *
+ * paparazzi is free software; you can redistribute it and/or modify
+ * it under the terms of the GNU General Public License as published by
+ * the Free Software Foundation; either version 2, or (at your option)
+ * any later version.
+ *
+ * paparazzi is distributed in the hope that it will be useful,
+ * but WITHOUT ANY WARRANTY; without even the implied warranty of
+ * MERCHANTABILITY or FITNESS FOR A PARTICULAR PURPOSE.  See the
+ * GNU General Public License for more details.
+ *
+ * You should have received a copy of the GNU General Public License
+ * along with paparazzi; see the file COPYING.  If not, see
+ * <http://www.gnu.org/licenses/>.
+ */
+
+/**
+ * @file sitl/sitl_scenario_defaults.c
+ * @brief Every scenario key at its default.
+ */
+
+#include "sitl_scenario.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "smc_config.h" /* the core's defaults: smc_defaults.h, SMC_DEFAULT_LAW, SMC_DEFAULT_SWITCH */
+
+/** run.law's default: the name of the core's SMC_DEFAULT_LAW (the registry's
+ *  name of SMC_LAW_NTSMC; tests/xml/test_defaults.c checks the pair). */
+#define SITL_DEFAULT_LAW_NAME "ntsmc"
+
+/* [ctrl]: the core's gains, observer, slope function, arming threshold,
+ * hold and the mixer's T_min (smc_defaults.h, the one definition shared
+ * with the airframe defaults); no per-axis override; the controller's model
+ * copy and the mixer's T_max and collective are the plant's (NaN). */
+static void ctrl_defaults(struct sitl_ctrl_config *k)
+{
+  struct sitl_gain3 *const per_axis[] = { &k->xi, &k->mu, &k->alpha, &k->beta, &k->lambda,
+                                          &k->dob_L, &k->dob_tau, &k->dob_max };
+  for (size_t g = 0; g < sizeof per_axis / sizeof per_axis[0]; g++) {
+    for (int i = 0; i < 3; i++) {
+      per_axis[g]->axis[i] = NAN;
+    }
+  }
+  k->xi.all = SMC_DEFAULT_XI;
+  k->mu.all = SMC_DEFAULT_MU;
+  k->alpha.all = SMC_DEFAULT_ALPHA;
+  k->beta.all = SMC_DEFAULT_BETA;
+  k->lambda.all = SMC_DEFAULT_LAMBDA;
+  k->dob_L.all = SMC_DEFAULT_DOB_L;
+  k->dob_tau.all = SMC_DEFAULT_DOB_TAU;
+  k->dob_max.all = SMC_DEFAULT_DOB_MAX;
+  k->phi_bl = SMC_DEFAULT_PHI_BL;
+  k->tau_f = SMC_DEFAULT_TAU_F;
+  k->f_min = SMC_DEFAULT_F_MIN;
+  k->f_max = SMC_DEFAULT_F_MAX;
+  k->arm_threshold = SMC_DEFAULT_ARM_THRESHOLD_DEG;
+  k->hold_ticks = SMC_DEFAULT_HOLD_TICKS;
+  k->T_min = SMC_DEFAULT_T_MIN;
+  k->T_max = NAN;
+  k->thrust = NAN;
+  k->mixer = SMC_MIXER_TESTBED;
+  k->m = NAN;
+  k->L = NAN;
+  k->Jxx = NAN;
+  k->Jyy = NAN;
+  k->Jzz = NAN;
+  k->Jr = NAN;
+  k->kT = NAN;
+  k->kM = NAN;
+  k->c = NAN;
+  k->g = NAN;
+}
+
+void sitl_scenario_defaults(struct sitl_scenario *sc)
+{
+  memset(sc, 0, sizeof *sc);
+  snprintf(sc->run.law, sizeof sc->run.law, "%s", SITL_DEFAULT_LAW_NAME);
+  sc->run.sw = SMC_DEFAULT_SWITCH; /* tanh, the paper's tanh(sigma) with Phi = 1 */
+  sc->run.duration = 10.0;
+  sc->run.seed = 1;
+  sc->run.substeps = 4;
+
+  /* CONTROL_SPEC section 2, and physics' defaults for the environment
+   * (no wind, no sensor effect, no fault: the paper plant, ideal). */
+  sitl_plant_params_default(&sc->plant);
+  sitl_wind_config_default(&sc->wind);
+  sitl_aero_config_default(&sc->aero);
+  sitl_sensors_config_default(&sc->sensors);
+  sitl_faults_default(&sc->fault);
+  sc->loop_fault.missed_ticks = 0;
+  sc->loop_fault.missed_t = 0.0;
+
+  for (int i = 0; i < 3; i++) {
+    sc->ref[i].kind = SITL_REF_CONST;
+    sc->ref[i].amp_deg = 0.0;
+    sc->ref[i].param = 0.0;
+  }
+  ctrl_defaults(&sc->ctrl);
+
+#define SITL_MC_KEY(nm, def, lo, hi, unit, doc) sc->mc.nm = (def);
+#include "sitl_mc_keys.def"
+#undef SITL_MC_KEY
+#define SITL_BASELINE_KEY(sec, nm, def, lo, hi, unit, doc) sc->bl.sec##_##nm = (def);
+#include "baselines/sitl_baseline_keys.def"
+#undef SITL_BASELINE_KEY
+}

@@ -1,0 +1,191 @@
+/*
+ * Copyright (C) 2026 The SMC attitude module authors
+ *
+ * This file is part of paparazzi.
+ *
+ * paparazzi is free software; you can redistribute it and/or modify
+ * it under the terms of the GNU General Public License as published by
+ * the Free Software Foundation; either version 2, or (at your option)
+ * any later version.
+ *
+ * paparazzi is distributed in the hope that it will be useful,
+ * but WITHOUT ANY WARRANTY; without even the implied warranty of
+ * MERCHANTABILITY or FITNESS FOR A PARTICULAR PURPOSE.  See the
+ * GNU General Public License for more details.
+ *
+ * You should have received a copy of the GNU General Public License
+ * along with paparazzi; see the file COPYING.  If not, see
+ * <http://www.gnu.org/licenses/>.
+ */
+
+/**
+ * @file sitl/sitl_scenario_keys.c
+ * @brief The table of every scenario key: section, name, type, field, range and
+ *        documentation (docs/spec/SITL_INTERFACE.md "Keys"), and its lookups.
+ */
+
+#include "sitl_scenario_keys.h"
+
+#include <string.h>
+
+/** Where a key lives in struct sitl_scenario. */
+#define OFF(field) offsetof(struct sitl_scenario, field)
+
+const struct sitl_key_def sitl_keys[] = {
+  /* run */
+  {"run", "law", KT_LAW, OFF(run.law), 0, 0, 0, "", "control law: smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob or a registered baseline"},
+  {"run", "switch", KT_SWITCH, OFF(run.sw), 0, 0, 0, "", "switching function s(sigma): sign or tanh (tanh(sigma/ctrl.phi_bl))"},
+  {"run", "duration", KT_DOUBLE, OFF(run.duration), 0, 3600, KF_LO_OPEN, "s", "simulated time; N = round(duration / 0.002) ticks"},
+  {"run", "seed", KT_U64, OFF(run.seed), 0, 0, 0, "", "seeds every random source (turbulence, sensors)"},
+  {"run", "substeps", KT_INT, OFF(run.substeps), 1, 1000, 0, "", "RK4 steps per control tick"},
+  /* plant */
+  {"plant", "model", KT_MODEL, OFF(plant.model), 0, 0, 0, "", "paper: CONTROL_SPEC Eq. 8; full: rigid body about the pivot"},
+  {"plant", "m", KT_DOUBLE, OFF(plant.m), 0, SITL_KEY_BIG, KF_LO_OPEN, "kg", "mass"},
+  {"plant", "L", KT_DOUBLE, OFF(plant.L), 0, SITL_KEY_BIG, KF_LO_OPEN, "m", "rotor arm (rotor to centre)"},
+  {"plant", "Jxx", KT_DOUBLE, OFF(plant.Jxx), 0, SITL_KEY_BIG, KF_LO_OPEN, "kg m^2", "inertia about body x"},
+  {"plant", "Jyy", KT_DOUBLE, OFF(plant.Jyy), 0, SITL_KEY_BIG, KF_LO_OPEN, "kg m^2", "inertia about body y"},
+  {"plant", "Jzz", KT_DOUBLE, OFF(plant.Jzz), 0, SITL_KEY_BIG, KF_LO_OPEN, "kg m^2", "inertia about body z"},
+  {"plant", "Jr", KT_DOUBLE, OFF(plant.Jr), 0, SITL_KEY_BIG, 0, "kg m^2", "rotor inertia (0: no gyroscopic term)"},
+  {"plant", "kT", KT_DOUBLE, OFF(plant.kT), 0, SITL_KEY_BIG, KF_LO_OPEN, "N s^2", "thrust coefficient T = kT Omega^2"},
+  {"plant", "kM", KT_DOUBLE, OFF(plant.kM), 0, SITL_KEY_BIG, KF_LO_OPEN, "N m s^2", "drag-torque coefficient M = kM Omega^2"},
+  {"plant", "c", KT_DOUBLE, OFF(plant.c), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "m", "pivot to CoM along +z body (CoM below pivot when > 0)"},
+  {"plant", "g", KT_DOUBLE, OFF(plant.g), 0, SITL_KEY_BIG, 0, "m/s^2", "gravity"},
+  {"plant", "motor_tau", KT_DOUBLE, OFF(plant.motor_tau), 0, 10, 0, "s", "first-order rotor-speed lag (0 = none)"},
+  {"plant", "T_max", KT_DOUBLE, OFF(plant.T_max), 0, SITL_KEY_BIG, KF_LO_OPEN | KF_INF, "N", "per-rotor thrust limit of the plant (inf = none)"},
+  /* init */
+  {"init", "phi", KT_DOUBLE, OFF(init.phi), -90, 90, KF_LO_OPEN | KF_HI_OPEN, "deg", "initial roll"},
+  {"init", "theta", KT_DOUBLE, OFF(init.theta), -90, 90, KF_LO_OPEN | KF_HI_OPEN, "deg", "initial pitch"},
+  {"init", "psi", KT_DOUBLE, OFF(init.psi), -180, 180, 0, "deg", "initial yaw"},
+  {"init", "phidot", KT_DOUBLE, OFF(init.phidot), -2000, 2000, 0, "deg/s", "initial roll rate (Euler)"},
+  {"init", "thetadot", KT_DOUBLE, OFF(init.thetadot), -2000, 2000, 0, "deg/s", "initial pitch rate (Euler)"},
+  {"init", "psidot", KT_DOUBLE, OFF(init.psidot), -2000, 2000, 0, "deg/s", "initial yaw rate (Euler)"},
+  /* ref */
+  {"ref", "phi", KT_REF, OFF(ref[0]), 0, 0, 0, "deg", "roll reference: const:A, step:A@T0 or sine:A@F"},
+  {"ref", "theta", KT_REF, OFF(ref[1]), 0, 0, 0, "deg", "pitch reference"},
+  {"ref", "psi", KT_REF, OFF(ref[2]), 0, 0, 0, "deg", "yaw reference"},
+  /* ctrl gains: all-axes keys then per-axis overrides */
+#define GAIN3(nm, type, lo, hi, fl, unit, doc)                                                 \
+  {"ctrl", #nm, type, OFF(ctrl.nm.all), lo, hi, fl, unit, doc " (all axes)"},                  \
+  {"ctrl", #nm "_phi", type, OFF(ctrl.nm.axis[0]), lo, hi, fl, unit, doc " (roll; overrides ctrl." #nm ")"}, \
+  {"ctrl", #nm "_theta", type, OFF(ctrl.nm.axis[1]), lo, hi, fl, unit, doc " (pitch)"},        \
+  {"ctrl", #nm "_psi", type, OFF(ctrl.nm.axis[2]), lo, hi, fl, unit, doc " (yaw)"}
+  GAIN3(xi, KT_DOUBLE, -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "NTSMC surface gain xi"),
+  GAIN3(mu, KT_DOUBLE, -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "switching gain mu"),
+  GAIN3(alpha, KT_ODD, -1e6, 1e6, 0, "", "alpha, odd, alpha < beta < 2 alpha"),
+  GAIN3(beta, KT_ODD, -1e6, 1e6, 0, "", "beta, odd"),
+  GAIN3(lambda, KT_DOUBLE, -SITL_KEY_BIG, SITL_KEY_BIG, 0, "1/s", "SMC surface slope lambda"),
+  GAIN3(dob_L, KT_DOUBLE, -SITL_KEY_BIG, SITL_KEY_BIG, 0, "1/s", "disturbance-observer gain L of the *_dob laws, L dt < 2"),
+  GAIN3(dob_tau, KT_DOUBLE, -SITL_KEY_BIG, SITL_KEY_BIG, 0, "s", "low-pass time constant of the disturbance estimate (0: none)"),
+  GAIN3(dob_max, KT_DOUBLE, -SITL_KEY_BIG, SITL_KEY_BIG, 0, "rad/s^2", "clamp of the disturbance estimate"),
+#undef GAIN3
+  {"ctrl", "phi_bl", KT_DOUBLE, OFF(ctrl.phi_bl), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "boundary layer Phi of tanh(sigma/Phi)"},
+  {"ctrl", "tau_f", KT_DOUBLE, OFF(ctrl.tau_f), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "s", "SVNTSMC slope-function time constant"},
+  {"ctrl", "f_min", KT_DOUBLE, OFF(ctrl.f_min), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "SVNTSMC lower clamp of f0"},
+  {"ctrl", "f_max", KT_DOUBLE, OFF(ctrl.f_max), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "SVNTSMC upper clamp of f0 (f0 of a step from rest)"},
+  {"ctrl", "arm_threshold", KT_DOUBLE, OFF(ctrl.arm_threshold), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "deg", "setpoint step that re-arms an SVNTSMC axis"},
+  {"ctrl", "hold_ticks", KT_UINT, OFF(ctrl.hold_ticks), 0, 1e6, 0, "ticks", "ticks the last valid command is held on bad input"},
+  {"ctrl", "T_min", KT_DOUBLE, OFF(ctrl.T_min), 0, SITL_KEY_BIG, 0, "N", "minimum rotor thrust of the mixer"},
+  {"ctrl", "T_max", KT_DOUBLE, OFF(ctrl.T_max), 0, SITL_KEY_BIG, KF_LO_OPEN | KF_INF | KF_PLANT, "N", "maximum rotor thrust of the mixer (default plant.T_max)"},
+  {"ctrl", "thrust", KT_DOUBLE, OFF(ctrl.thrust), 0, SITL_KEY_BIG, KF_PLANT, "N", "flight-mode collective u1 (default ctrl.m * ctrl.g)"},
+  {"ctrl", "mixer", KT_MIXER, OFF(ctrl.mixer), 0, 0, 0, "", "mixer mode: testbed (u1 = 4 (T_min - min ubar)) or flight (u1 = ctrl.thrust)"},
+  {"ctrl", "m", KT_DOUBLE, OFF(ctrl.m), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "kg", "controller's model: mass (default plant.m)"},
+  {"ctrl", "L", KT_DOUBLE, OFF(ctrl.L), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "m", "controller's model: arm"},
+  {"ctrl", "Jxx", KT_DOUBLE, OFF(ctrl.Jxx), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "kg m^2", "controller's model: Jxx"},
+  {"ctrl", "Jyy", KT_DOUBLE, OFF(ctrl.Jyy), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "kg m^2", "controller's model: Jyy"},
+  {"ctrl", "Jzz", KT_DOUBLE, OFF(ctrl.Jzz), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "kg m^2", "controller's model: Jzz"},
+  {"ctrl", "Jr", KT_DOUBLE, OFF(ctrl.Jr), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "kg m^2", "controller's model: Jr"},
+  {"ctrl", "kT", KT_DOUBLE, OFF(ctrl.kT), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "N s^2", "controller's model: kT"},
+  {"ctrl", "kM", KT_DOUBLE, OFF(ctrl.kM), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "N m s^2", "controller's model: kM"},
+  {"ctrl", "c", KT_DOUBLE, OFF(ctrl.c), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "m", "controller's model: c"},
+  {"ctrl", "g", KT_DOUBLE, OFF(ctrl.g), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "m/s^2", "controller's model: g"},
+  /* wind (physics: sitl_wind.h; validated there too) */
+  {"wind", "speed", KT_DOUBLE, OFF(wind.speed), 0, 100, 0, "m/s", "mean wind speed (0 = no wind)"},
+  {"wind", "direction", KT_DOUBLE, OFF(wind.direction), -360, 360, 0, "deg", "direction the wind blows FROM, clockwise from north (270: from the west, pushes toward +y = roll axis at psi = 0)"},
+  {"wind", "turb_sigma", KT_DOUBLE, OFF(wind.turb_sigma), -1, 50, 0, "m/s", "Dryden intensity per component; -1 = MIL-HDBK-1797 low-altitude rule from wind.speed; 0 = off"},
+  {"wind", "turb_L", KT_DOUBLE, OFF(wind.turb_L), -1, 1e5, 0, "m", "Dryden length scale L_u = L_v (L_w = L/2); -1 = MIL-HDBK-1797 rule from wind.turb_alt"},
+  {"wind", "turb_alt", KT_DOUBLE, OFF(wind.turb_alt), 0, 1e4, KF_LO_OPEN, "m", "altitude of the MIL-HDBK-1797 rules"},
+  {"wind", "gust_amp", KT_DOUBLE, OFF(wind.gust_amp), -100, 100, 0, "m/s", "1-cosine gust peak speed along the mean wind (0 = no gust)"},
+  {"wind", "gust_start", KT_DOUBLE, OFF(wind.gust_start), 0, SITL_KEY_BIG, 0, "s", "gust start time"},
+  {"wind", "gust_duration", KT_DOUBLE, OFF(wind.gust_duration), 0, SITL_KEY_BIG, KF_LO_OPEN, "s", "gust duration"},
+  /* aero (physics: sitl_aero.h) */
+  {"aero", "rho", KT_DOUBLE, OFF(aero.rho), 0, 10, 0, "kg/m^3", "air density"},
+  {"aero", "cd_area", KT_DOUBLE, OFF(aero.cd_area), 0, 10, 0, "m^2", "frame drag area Cd A"},
+  {"aero", "cp_z", KT_DOUBLE, OFF(aero.cp_z), -10, 10, 0, "m", "centre of pressure along +z body from the pivot"},
+  {"aero", "k_flap", KT_DOUBLE, OFF(aero.k_flap), 0, 1, 0, "N m/(N m/s)", "blade-flapping moment per N of thrust per m/s of in-plane airspeed"},
+  {"aero", "k_rd", KT_DOUBLE, OFF(aero.k_rd), 0, 1, 0, "1/(m/s)", "rotor-drag force per N of thrust per m/s of in-plane airspeed (0: lumped in k_flap)"},
+  {"aero", "z_hub", KT_DOUBLE, OFF(aero.z_hub), -10, 10, 0, "m", "rotor-plane offset along +z body from the pivot"},
+  /* sensors (physics: sitl_sensors.h) */
+  {"sensors", "gyro_noise", KT_DOUBLE, OFF(sensors.gyro_noise), 0, 1e4, 0, "deg/s", "gyro white-noise standard deviation per axis and sample"},
+  {"sensors", "gyro_bias", KT_DOUBLE3, OFF(sensors.gyro_bias), -1e4, 1e4, 0, "deg/s", "gyro bias, all three axes"},
+  {"sensors", "gyro_bias_p", KT_DOUBLE, OFF(sensors.gyro_bias[0]), -1e4, 1e4, 0, "deg/s", "gyro bias, p"},
+  {"sensors", "gyro_bias_q", KT_DOUBLE, OFF(sensors.gyro_bias[1]), -1e4, 1e4, 0, "deg/s", "gyro bias, q"},
+  {"sensors", "gyro_bias_r", KT_DOUBLE, OFF(sensors.gyro_bias[2]), -1e4, 1e4, 0, "deg/s", "gyro bias, r"},
+  {"sensors", "att_noise", KT_DOUBLE, OFF(sensors.att_noise), 0, 90, 0, "deg", "attitude-estimate white-noise standard deviation per angle"},
+  {"sensors", "delay", KT_INT, OFF(sensors.delay), 0, SITL_SENSORS_MAX_DELAY, 0, "ticks", "measurement delay"},
+  /* faults (physics: sitl_sensors.h; missed_* is the run loop's) */
+  {"fault", "rotor", KT_INT, OFF(fault.rotor), 0, 4, 0, "", "failing rotor 1..4 (0 = none)"},
+  {"fault", "rotor_eff", KT_DOUBLE, OFF(fault.rotor_eff), 0, 1, 0, "1", "remaining efficiency (thrust and drag torque) of that rotor"},
+  {"fault", "rotor_t", KT_DOUBLE, OFF(fault.rotor_t), 0, SITL_KEY_BIG, 0, "s", "rotor fault onset"},
+  {"fault", "gyro_step", KT_DOUBLE3, OFF(fault.gyro_step), -1e4, 1e4, 0, "deg/s", "gyro bias step, all three axes"},
+  {"fault", "gyro_step_p", KT_DOUBLE, OFF(fault.gyro_step[0]), -1e4, 1e4, 0, "deg/s", "gyro bias step, p"},
+  {"fault", "gyro_step_q", KT_DOUBLE, OFF(fault.gyro_step[1]), -1e4, 1e4, 0, "deg/s", "gyro bias step, q"},
+  {"fault", "gyro_step_r", KT_DOUBLE, OFF(fault.gyro_step[2]), -1e4, 1e4, 0, "deg/s", "gyro bias step, r"},
+  {"fault", "gyro_step_t", KT_DOUBLE, OFF(fault.gyro_step_t), 0, SITL_KEY_BIG, 0, "s", "gyro step onset"},
+  {"fault", "stale_ticks", KT_INT, OFF(fault.stale_ticks), 0, 1e7, 0, "ticks", "sensor outputs frozen for this many ticks"},
+  {"fault", "stale_t", KT_DOUBLE, OFF(fault.stale_t), 0, SITL_KEY_BIG, 0, "s", "stale-sensor onset"},
+  {"fault", "spike_amp", KT_DOUBLE, OFF(fault.spike_amp), -1e7, 1e7, 0, "deg/s", "one-tick spike added to p, q, r (0 = none)"},
+  {"fault", "spike_t", KT_DOUBLE, OFF(fault.spike_t), 0, SITL_KEY_BIG, 0, "s", "first spike"},
+  {"fault", "spike_period", KT_DOUBLE, OFF(fault.spike_period), 0, SITL_KEY_BIG, 0, "s", "spike period (0 = a single spike)"},
+  {"fault", "nan_ticks", KT_INT, OFF(fault.nan_ticks), 0, 1e7, 0, "ticks", "attitude estimate NaN for this many ticks"},
+  {"fault", "nan_t", KT_DOUBLE, OFF(fault.nan_t), 0, SITL_KEY_BIG, 0, "s", "NaN-estimate onset"},
+  {"fault", "missed_ticks", KT_UINT, OFF(loop_fault.missed_ticks), 0, 1e7, 0, "ticks", "control ticks skipped from fault.missed_t (previous command held)"},
+  {"fault", "missed_t", KT_DOUBLE, OFF(loop_fault.missed_t), 0, SITL_KEY_BIG, 0, "s", "first skipped control tick"},
+  /* mc */
+#define SITL_MC_KEY(nm, def, lo, hi, unit, doc) {"mc", #nm, KT_DOUBLE, OFF(mc.nm), lo, hi, 0, unit, doc},
+#include "sitl_mc_keys.def"
+#undef SITL_MC_KEY
+  /* baselines (pid, indi, ...) */
+#define SITL_BASELINE_KEY(sec, nm, def, lo, hi, unit, doc) \
+  {#sec, #nm, KT_DOUBLE, OFF(bl.sec##_##nm), lo, hi, 0, unit, doc},
+#include "baselines/sitl_baseline_keys.def"
+#undef SITL_BASELINE_KEY
+};
+
+const size_t sitl_nkeys = sizeof sitl_keys / sizeof sitl_keys[0];
+
+/* The table can never outgrow struct sitl_sources (negative size otherwise). */
+typedef char sitl_keys_fit_sources[(sizeof sitl_keys / sizeof sitl_keys[0] <= SITL_MAX_KEYS) ? 1 : -1];
+
+bool sitl_key_section_known(const char *section)
+{
+  for (size_t i = 0; i < sitl_nkeys; i++) {
+    if (strcmp(sitl_keys[i].section, section) == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+const struct sitl_key_def *sitl_key_find(const char *section, const char *name)
+{
+  for (size_t i = 0; i < sitl_nkeys; i++) {
+    if (strcmp(sitl_keys[i].section, section) == 0 && strcmp(sitl_keys[i].name, name) == 0) {
+      return &sitl_keys[i];
+    }
+  }
+  return NULL;
+}
+
+/* Key table entry of "section.name", or NULL. */
+const struct sitl_key_def *sitl_key_find_dotted(const char *key)
+{
+  char sec[32];
+  const char *dot = strchr(key, '.');
+  size_t n = (dot != NULL) ? (size_t)(dot - key) : 0;
+  if (n == 0 || n >= sizeof sec) {
+    return NULL;
+  }
+  memcpy(sec, key, n);
+  sec[n] = '\0';
+  return sitl_key_find(sec, dot + 1);
+}

@@ -1,0 +1,165 @@
+/*
+ * Copyright (C) 2026 The SMC attitude module authors
+ *
+ * This file is part of paparazzi.
+ *
+ * paparazzi is free software; you can redistribute it and/or modify
+ * it under the terms of the GNU General Public License as published by
+ * the Free Software Foundation; either version 2, or (at your option)
+ * any later version.
+ *
+ * paparazzi is distributed in the hope that it will be useful,
+ * but WITHOUT ANY WARRANTY; without even the implied warranty of
+ * MERCHANTABILITY or FITNESS FOR A PARTICULAR PURPOSE.  See the
+ * GNU General Public License for more details.
+ *
+ * You should have received a copy of the GNU General Public License
+ * along with paparazzi; see the file COPYING.  If not, see
+ * <http://www.gnu.org/licenses/>.
+ */
+
+/**
+ * @file sitl/sitl_scenario_print.c
+ * @brief A scenario as text: one key's value, the whole scenario as INI
+ *        (--print-scenario), the key reference (--list-keys).
+ */
+
+#include "sitl_scenario.h"
+
+#include <math.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sitl_law_sets.h"
+#include "sitl_scenario_keys.h"
+
+const char *sitl_key_word_switch(int v)
+{
+  return (v == (int)SMC_SWITCH_SIGN) ? "sign" : "tanh";
+}
+
+const char *sitl_key_word_model(int v)
+{
+  return (v == (int)SITL_PLANT_FULL) ? "full" : "paper";
+}
+
+const char *sitl_key_word_mixer(int v)
+{
+  return (v == (int)SMC_MIXER_FLIGHT) ? "flight" : "testbed";
+}
+
+/* A double key's text: "" for NaN (unset), "inf", or the shortest exact decimal. */
+static void double_text(double v, char *buf, size_t len)
+{
+  if (isnan(v)) {
+    snprintf(buf, len, "%s", "");
+  } else if (isinf(v)) {
+    snprintf(buf, len, "inf");
+  } else {
+    sitl_fmt_double(v, buf, len);
+  }
+}
+
+void sitl_key_value_text(const struct sitl_scenario *sc, const struct sitl_key_def *k, char *buf, size_t len)
+{
+  const char *at = (const char *)sc + k->off;
+  switch (k->type) {
+    case KT_DOUBLE:
+    case KT_DOUBLE3:
+    case KT_ODD:
+      double_text(*(const double *)(const void *)at, buf, len);
+      break;
+    case KT_INT:
+      snprintf(buf, len, "%d", *(const int *)(const void *)at);
+      break;
+    case KT_UINT:
+      snprintf(buf, len, "%u", *(const unsigned *)(const void *)at);
+      break;
+    case KT_U64:
+      snprintf(buf, len, "%llu", (unsigned long long)*(const uint64_t *)(const void *)at);
+      break;
+    case KT_LAW:
+      snprintf(buf, len, "%s", at);
+      break;
+    case KT_SWITCH:
+      snprintf(buf, len, "%s", sitl_key_word_switch((int)*(const enum smc_switch *)(const void *)at));
+      break;
+    case KT_MODEL:
+      snprintf(buf, len, "%s", sitl_key_word_model((int)*(const enum sitl_plant_model *)(const void *)at));
+      break;
+    case KT_MIXER:
+      snprintf(buf, len, "%s", sitl_key_word_mixer((int)*(const enum smc_mixer_mode *)(const void *)at));
+      break;
+    case KT_REF:
+      sitl_ref_format((const struct sitl_ref *)(const void *)at, buf, len);
+      break;
+  }
+}
+
+/* True when section sec already appears in sitl_keys[0..i-1]. */
+static bool section_seen_before(size_t i, const char *sec)
+{
+  for (size_t j = 0; j < i; j++) {
+    if (strcmp(sitl_keys[j].section, sec) == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+static void write_key_line(const struct sitl_scenario *sc, const struct sitl_key_def *k, FILE *fp)
+{
+  char val[128];
+  sitl_key_value_text(sc, k, val, sizeof val);
+  if (val[0] == '\0') {
+    fprintf(fp, "; %s = (%s)\n", k->name, (k->flags & KF_PLANT) ? "plant's value" : "per-axis: ctrl value");
+  } else {
+    fprintf(fp, "%s = %s\n", k->name, val);
+  }
+}
+
+/* One [section] per section name, in the order of first appearance, even
+ * where the key table lists a section's keys in two places (the baselines'
+ * per-axis keys follow their all-axes keys), so the output is a valid INI. */
+void sitl_scenario_write_ini(const struct sitl_scenario *sc, FILE *fp)
+{
+  for (size_t i = 0; i < sitl_nkeys; i++) {
+    if (section_seen_before(i, sitl_keys[i].section)) {
+      continue;
+    }
+    fprintf(fp, "%s[%s]\n", i == 0 ? "" : "\n", sitl_keys[i].section);
+    for (size_t j = i; j < sitl_nkeys; j++) {
+      if (strcmp(sitl_keys[j].section, sitl_keys[i].section) == 0) {
+        write_key_line(sc, &sitl_keys[j], fp);
+      }
+    }
+  }
+  sitl_law_sets_write(sc, fp);
+}
+
+void sitl_scenario_write_keys(FILE *fp)
+{
+  struct sitl_scenario d;
+  char val[128];
+  sitl_scenario_defaults(&d);
+  for (size_t i = 0; i < sitl_nkeys; i++) {
+    sitl_key_value_text(&d, &sitl_keys[i], val, sizeof val);
+    if (val[0] == '\0') {
+      snprintf(val, sizeof val, "%s", (sitl_keys[i].flags & KF_PLANT) ? "plant's" : "ctrl value");
+    }
+    fprintf(fp, "%s.%s\t%s\t%s\t%s\n", sitl_keys[i].section, sitl_keys[i].name, val, sitl_keys[i].unit, sitl_keys[i].doc);
+  }
+}
+
+int sitl_scenario_value(const struct sitl_scenario *sc, const char *key, char *buf, size_t len)
+{
+  const struct sitl_key_def *k = sitl_key_find_dotted(key);
+  struct sitl_scenario r = *sc;
+  if (k == NULL) {
+    return 1;
+  }
+  sitl_scenario_resolve(&r);
+  sitl_key_value_text(&r, k, buf, len);
+  return 0;
+}
