@@ -69,7 +69,7 @@
       <define name="F_MAX" value="10.0" description="upper clamp of f0 (and f0 of a step from rest), &gt;= 1"/>
       <define name="ARM_THRESHOLD" value="0.017453293" unit="rad" description="commanded step that re-arms an axis (1 deg)"/>
       <define name="PHI_MIN" value="-1.0471976" unit="rad" description="roll setpoint lower limit (-pi/3)"/>
-      <define name="PHI_MAX" value="1.3089969" unit="rad" description="roll setpoint upper limit (5 pi/12)"/>
+      <define name="PHI_MAX" value="1.308997" unit="rad" description="roll setpoint upper limit (5 pi/12)"/>
       <define name="THETA_MIN" value="-1.0471976" unit="rad" description="pitch setpoint lower limit (-pi/3)"/>
       <define name="THETA_MAX" value="1.0471976" unit="rad" description="pitch setpoint upper limit (pi/3)"/>
       <define name="HOLD_TICKS" value="10" unit="ticks" description="bad input: ticks the last valid command is held before the safe command"/>

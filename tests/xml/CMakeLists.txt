@@ -5,3 +5,14 @@ get_filename_component(PPRZ_XML_REPO ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 add_test(NAME pprz_xml_dtd COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_xml.sh ${PPRZ_XML_REPO})
 add_test(NAME pprz_xml_consistency COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_consistency.sh ${PPRZ_XML_REPO})
 set_tests_properties(pprz_xml_dtd pprz_xml_consistency PROPERTIES LABELS "paparazzi;xml")
+
+# One definition per parameter default, compared by value: core, airframe
+# defaults, SITL scenario, module XML (test_defaults.c). Host only (it reads
+# the scenario's defaults).
+if(TARGET sitl_app)
+  add_executable(test_defaults test_defaults.c)
+  target_include_directories(test_defaults PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
+  target_link_libraries(test_defaults PRIVATE sitl_app PkgConfig::CHECK m)
+  add_test(NAME defaults_one_definition COMMAND test_defaults ${PPRZ_XML_REPO})
+  set_tests_properties(defaults_one_definition PROPERTIES LABELS "xml")
+endif()
