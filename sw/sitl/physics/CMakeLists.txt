@@ -8,6 +8,8 @@ add_library(sitl_physics STATIC
   sitl_physics.c
 )
 target_include_directories(sitl_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The paper's test-bed constants: one definition, the core's smc_defaults.h (header only).
+target_include_directories(sitl_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../airborne/modules/stabilization)
 target_link_libraries(sitl_physics PUBLIC m)
 # No contraction: the same seed gives the same bytes on every host.
 target_compile_options(sitl_physics PRIVATE -ffp-contract=off)

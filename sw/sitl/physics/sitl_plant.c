@@ -30,19 +30,22 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "smc_defaults.h" /* the paper's test bed (CONTROL_SPEC section 2) */
+
 void sitl_plant_params_default(struct sitl_plant_params *p)
 {
   p->model = SITL_PLANT_PAPER;
-  p->m = 0.42;
-  p->L = 0.18;
-  p->Jxx = 1.8e-3;
-  p->Jyy = 1.8e-3;
-  p->Jzz = 4.7e-3;
-  p->Jr = 1.85e-5;
-  p->kT = 5.7e-6;
-  p->kM = 1.7e-7;
-  p->c = 3e-2;
-  p->g = 9.81;
+  /* the paper's test bed, the one definition the controller's model uses too */
+  p->m = SMC_DEFAULT_MASS;
+  p->L = SMC_DEFAULT_ARM;
+  p->Jxx = SMC_DEFAULT_JXX;
+  p->Jyy = SMC_DEFAULT_JYY;
+  p->Jzz = SMC_DEFAULT_JZZ;
+  p->Jr = SMC_DEFAULT_JR;
+  p->kT = SMC_DEFAULT_KT;
+  p->kM = SMC_DEFAULT_KM;
+  p->c = SMC_DEFAULT_COM;
+  p->g = SMC_DEFAULT_GRAVITY;
   p->motor_tau = 0.0;
   p->T_max = (double)INFINITY;
 }
