@@ -105,25 +105,26 @@ static void send_smc_attitude(struct transport_tx *trans, struct link_device *de
 }
 #endif
 
+/** The three per-axis airframe values STABILIZATION_SMC_<G>_PHI, _THETA, _PSI as floats. */
+#define SMC_AF_AXES(G) { SMC_AF_F(STABILIZATION_SMC_##G##_PHI), SMC_AF_F(STABILIZATION_SMC_##G##_THETA), \
+                         SMC_AF_F(STABILIZATION_SMC_##G##_PSI) }
+/** The reference-model values STABILIZATION_SMC_REF_<G>P<S>, ...Q<S>, ...R<S> as floats. */
+#define SMC_AF_PQR(G, S) { SMC_AF_F(STABILIZATION_SMC_REF_##G##P##S), SMC_AF_F(STABILIZATION_SMC_REF_##G##Q##S), \
+                           SMC_AF_F(STABILIZATION_SMC_REF_##G##R##S) }
+
 /** The airframe's per-axis gains (STABILIZATION_SMC_<GAIN>_<AXIS>) into g. */
 static void airframe_axis_gains(struct smc_gains *g)
 {
-  const float xi[SMC_AXES] = { SMC_AF_F(STABILIZATION_SMC_XI_PHI), SMC_AF_F(STABILIZATION_SMC_XI_THETA),
-                               SMC_AF_F(STABILIZATION_SMC_XI_PSI) };
-  const float mu[SMC_AXES] = { SMC_AF_F(STABILIZATION_SMC_MU_PHI), SMC_AF_F(STABILIZATION_SMC_MU_THETA),
-                               SMC_AF_F(STABILIZATION_SMC_MU_PSI) };
-  const float lambda[SMC_AXES] = { SMC_AF_F(STABILIZATION_SMC_LAMBDA_PHI), SMC_AF_F(STABILIZATION_SMC_LAMBDA_THETA),
-                                   SMC_AF_F(STABILIZATION_SMC_LAMBDA_PSI) };
+  const float xi[SMC_AXES] = SMC_AF_AXES(XI);
+  const float mu[SMC_AXES] = SMC_AF_AXES(MU);
+  const float lambda[SMC_AXES] = SMC_AF_AXES(LAMBDA);
   const int32_t alpha[SMC_AXES] = { STABILIZATION_SMC_ALPHA_PHI, STABILIZATION_SMC_ALPHA_THETA,
                                     STABILIZATION_SMC_ALPHA_PSI };
   const int32_t beta[SMC_AXES] = { STABILIZATION_SMC_BETA_PHI, STABILIZATION_SMC_BETA_THETA,
                                    STABILIZATION_SMC_BETA_PSI };
-  const float dob_L[SMC_AXES] = { SMC_AF_F(STABILIZATION_SMC_DOB_L_PHI), SMC_AF_F(STABILIZATION_SMC_DOB_L_THETA),
-                                  SMC_AF_F(STABILIZATION_SMC_DOB_L_PSI) };
-  const float dob_tau[SMC_AXES] = { SMC_AF_F(STABILIZATION_SMC_DOB_TAU_PHI), SMC_AF_F(STABILIZATION_SMC_DOB_TAU_THETA),
-                                    SMC_AF_F(STABILIZATION_SMC_DOB_TAU_PSI) };
-  const float dob_max[SMC_AXES] = { SMC_AF_F(STABILIZATION_SMC_DOB_MAX_PHI), SMC_AF_F(STABILIZATION_SMC_DOB_MAX_THETA),
-                                    SMC_AF_F(STABILIZATION_SMC_DOB_MAX_PSI) };
+  const float dob_L[SMC_AXES] = SMC_AF_AXES(DOB_L);
+  const float dob_tau[SMC_AXES] = SMC_AF_AXES(DOB_TAU);
+  const float dob_max[SMC_AXES] = SMC_AF_AXES(DOB_MAX);
   for (int i = 0; i < SMC_AXES; i++) {
     g->axis[i].xi = xi[i];
     g->axis[i].mu = mu[i];
@@ -139,14 +140,10 @@ static void airframe_axis_gains(struct smc_gains *g)
 /** The airframe's reference-model parameters (STABILIZATION_SMC_REF_*) into ref. */
 static void airframe_ref_params(struct smc_ref_params *ref)
 {
-  const float omega[SMC_REF_AXES] = { SMC_AF_F(STABILIZATION_SMC_REF_OMEGA_P), SMC_AF_F(STABILIZATION_SMC_REF_OMEGA_Q),
-                                      SMC_AF_F(STABILIZATION_SMC_REF_OMEGA_R) };
-  const float zeta[SMC_REF_AXES] = { SMC_AF_F(STABILIZATION_SMC_REF_ZETA_P), SMC_AF_F(STABILIZATION_SMC_REF_ZETA_Q),
-                                     SMC_AF_F(STABILIZATION_SMC_REF_ZETA_R) };
-  const float max_rate[SMC_REF_AXES] = { SMC_AF_F(STABILIZATION_SMC_REF_MAX_P), SMC_AF_F(STABILIZATION_SMC_REF_MAX_Q),
-                                         SMC_AF_F(STABILIZATION_SMC_REF_MAX_R) };
-  const float max_accel[SMC_REF_AXES] = { SMC_AF_F(STABILIZATION_SMC_REF_MAX_PDOT), SMC_AF_F(STABILIZATION_SMC_REF_MAX_QDOT),
-                                          SMC_AF_F(STABILIZATION_SMC_REF_MAX_RDOT) };
+  const float omega[SMC_REF_AXES] = SMC_AF_PQR(OMEGA_, );
+  const float zeta[SMC_REF_AXES] = SMC_AF_PQR(ZETA_, );
+  const float max_rate[SMC_REF_AXES] = SMC_AF_PQR(MAX_, );
+  const float max_accel[SMC_REF_AXES] = SMC_AF_PQR(MAX_, DOT);
   for (int i = 0; i < SMC_REF_AXES; i++) {
     ref->axis[i].omega = omega[i];
     ref->axis[i].zeta = zeta[i];
