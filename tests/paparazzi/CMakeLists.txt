@@ -13,6 +13,7 @@ if(NOT TARGET sitl_physics)
   file(GLOB PPRZ_PHYSICS_SRC ${PPRZ_REPO}/sw/sitl/physics/*.c)
   add_library(pprz_sitl_physics STATIC ${PPRZ_PHYSICS_SRC})
   target_include_directories(pprz_sitl_physics PUBLIC ${PPRZ_REPO}/sw/sitl/physics)
+  target_include_directories(pprz_sitl_physics PRIVATE ${PPRZ_REPO}/sw/airborne/modules/stabilization) # smc_defaults.h
   target_link_libraries(pprz_sitl_physics PUBLIC m)
   target_compile_options(pprz_sitl_physics PRIVATE -ffp-contract=off)
   set(PPRZ_PHYSICS pprz_sitl_physics)
