@@ -22,7 +22,7 @@
  * @file sitl/sitl_scenario_keys.h
  * @brief Inside the scenario (not for its users): the key table that the
  *        parser, the printer, the sources and the key reference all read, so
- *        they cannot disagree, and the helpers those files share.
+ *        they cannot disagree, and the functions those files share.
  *
  * Files: sitl_scenario_keys.c (the table, lookups), sitl_scenario_number.c
  * (strict numbers, shortest round-trip formatting), sitl_scenario_store.c
