@@ -8,6 +8,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/CMakeLists.txt)
 endif()
 
 add_library(sitl_app STATIC
+  sitl_law.c
   sitl_scenario.c
   sitl_controller.c
   sitl_law_sets.c
