@@ -28,7 +28,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "sitl_controller.h"
+#include "sitl_law.h"
 #include "sitl_scenario.h"
 
 /* Sections a law may not scope: they describe the plant, the environment or
@@ -53,8 +53,8 @@ int sitl_law_sets_add(struct sitl_scenario *sc, const char *section, const char 
   sitl_scenario_sanitize(section, ssec, sizeof ssec);
   sitl_scenario_sanitize(key, skey, sizeof skey);
   const char *law = section + strlen(SITL_LAW_SECTION_PREFIX);
-  if (sitl_controller_find(law) == NULL) {
-    sitl_controller_names(names, sizeof names);
+  if (!sitl_law_find(law, NULL)) {
+    sitl_law_names(names, sizeof names);
     snprintf(err, errlen, "[%s]: unknown law in section name (valid: %s)", ssec, names);
     return 1;
   }

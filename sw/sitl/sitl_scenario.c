@@ -41,7 +41,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "sitl_controller.h"
+#include "sitl_law.h"
+#include "smc_controller.h" /* smc_config_default(): the core's gain defaults */
 #include "sitl_law_sets.h"
 #include "sitl_sim.h" /* SITL_DT */
 
@@ -681,8 +682,8 @@ static int store_word(const struct key_def *k, char *dst, const char *vbuf, cons
   switch (k->type) {
     case KT_LAW: {
       char names[256];
-      if (sitl_controller_find(vbuf) == NULL) {
-        sitl_controller_names(names, sizeof names);
+      if (!sitl_law_find(vbuf, NULL)) {
+        sitl_law_names(names, sizeof names);
         snprintf(err, errlen, "%s: unknown law '%s' (valid: %s)", kn, sval, names);
         return 1;
       }
@@ -1180,8 +1181,8 @@ int sitl_scenario_check_src(const struct sitl_scenario *sc, const struct sitl_so
   struct sitl_scenario r = *sc;
   char names[256], a[160], b[160];
   sitl_scenario_resolve(&r);
-  if (sitl_controller_find(r.run.law) == NULL) {
-    sitl_controller_names(names, sizeof names);
+  if (!sitl_law_find(r.run.law, NULL)) {
+    sitl_law_names(names, sizeof names);
     sitl_scenario_describe(sc, src, "run.law", a, sizeof a);
     snprintf(err, errlen, "%s: unknown law (valid: %s)", a, names);
     return 1;
