@@ -40,12 +40,12 @@ build_step() {
 
 build_scenario() {
   defs=""
-  [ -f $SITL/baselines/sitl_baselines.h ] && defs="$defs -DSITL_HAVE_BASELINES=1"
   [ -f $SITL/baselines/sitl_baseline_keys.def ] && defs="$defs -DSITL_HAVE_BASELINE_KEYS=1"
   # shellcheck disable=SC2046
   "$CLANG" $CFLAGS -D_POSIX_C_SOURCE=200809L $defs -I$SITL -I$SITL/physics -I$SITL/baselines \
     $(pkg-config --cflags inih) \
-    tests/fuzz/fuzz_scenario.c $SITL/sitl_law.c $SITL/sitl_scenario.c $SITL/sitl_controller.c $SITL/sitl_law_sets.c $SITL/sitl_sim.c \
+    tests/fuzz/fuzz_scenario.c $SITL/sitl_law.c $SITL/sitl_scenario.c $SITL/sitl_law_sets.c \
+    $SITL/sitl_config.c $SITL/sitl_smc_ops.c $SITL/sitl_controller.c $SITL/sitl_sim.c \
     $SITL/physics/*.c $SITL/baselines/*.c $CORE_SRCS \
     $(pkg-config --libs inih) -lm -o "$B/fuzz_scenario"
 }

@@ -1,37 +1,47 @@
 # Host SITL simulator: the airborne core (smc_core, unchanged) against the
-# C plant of physics/, driven by scenarios (docs/SITL.md).
+# C plant of physics/, driven by scenarios (docs/SITL.md). Libraries in the
+# order of the data flow, each using only those above it
+# (docs/SITL.md "Source layout"):
+#   sitl_physics     plant, wind, aero, sensors, faults (physics/)
+#   sitl_scenario    the scenario: data, defaults, parsing; the law names (sitl_laws.def)
+#   sitl_config      scenario -> core and mixer configurations
+#   sitl_baselines   the PID and INDI algorithms (baselines/; also benchmarked)
+#   sitl_controllers every law's adapter and the registry of controllers
+#   sitl_app         the simulator: run loop, preflight, outputs
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/CMakeLists.txt)
-  add_subdirectory(physics)
-endif()
+add_subdirectory(physics)
 
-add_library(sitl_app STATIC
+add_library(sitl_scenario STATIC
   sitl_law.c
   sitl_scenario.c
-  sitl_controller.c
   sitl_law_sets.c
+)
+target_include_directories(sitl_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sitl_scenario PUBLIC smc_core sitl_physics PkgConfig::INIH m)
+# The baseline keys are always compiled in; this define goes once the last
+# #ifdef SITL_HAVE_BASELINE_KEYS has left the sources.
+target_compile_definitions(sitl_scenario PUBLIC SITL_HAVE_BASELINE_KEYS=1)
+
+add_library(sitl_config STATIC sitl_config.c)
+target_link_libraries(sitl_config PUBLIC sitl_scenario smc_core m)
+
+# sitl_baselines (algorithms) and sitl_baseline_ops (their adapters).
+add_subdirectory(baselines)
+
+add_library(sitl_controllers STATIC
+  sitl_smc_ops.c
+  sitl_controller.c
+)
+target_link_libraries(sitl_controllers PUBLIC sitl_config sitl_baseline_ops)
+
+add_library(sitl_app STATIC
   sitl_sim.c
   sitl_preflight.c
   sitl_output.c
 )
-target_include_directories(sitl_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sitl_app PUBLIC smc_core sitl_physics PkgConfig::INIH m)
-
-# Baseline controllers (helper "robust"): their library, and, when their
-# registry header exists, their ops in our registry and their keys in our
-# scenario (see sitl_controller.h / sitl_scenario.h).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/baselines/CMakeLists.txt)
-  add_subdirectory(baselines)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/baselines/sitl_baselines.h)
-    target_compile_definitions(sitl_app PUBLIC SITL_HAVE_BASELINES=1)
-    target_link_libraries(sitl_app PUBLIC sitl_baselines)
-  endif()
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/baselines/sitl_baseline_keys.def)
-    target_compile_definitions(sitl_app PUBLIC SITL_HAVE_BASELINE_KEYS=1)
-  endif()
-endif()
+target_link_libraries(sitl_app PUBLIC sitl_controllers sitl_physics m)
 
 add_executable(smc_sitl sitl_main.c)
 target_link_libraries(smc_sitl PRIVATE sitl_app)

@@ -270,7 +270,7 @@ static int preflight_law(const struct sitl_scenario *sc, const struct sitl_sourc
     return refuse(sc, src, &cfg, e, err, errlen);
   }
   /* The law's own constructor, as the run will call it. */
-  ops = sitl_controller_find(r.run.law);
+  ops = sitl_controller_find(r.run.law)->ops; /* run.law checked above */
   ctrl = ops->create(&r, msg, sizeof msg);
   if (ctrl != NULL) {
     ops->destroy(ctrl);

@@ -225,7 +225,7 @@ static int run_setup(struct run *r, const struct sitl_scenario *sc_in, char *err
   if (sitl_scenario_check(&r->sc, msg, sizeof msg) != 0) {
     return cfg_error(err, errlen, msg);
   }
-  r->ops = sitl_controller_find(r->sc.run.law);
+  r->ops = sitl_controller_find(r->sc.run.law)->ops; /* run.law checked above */
   sitl_scenario_mixer_config(&r->sc, &r->mcfg);
   const enum smc_err me = smc_mixer_config_validate(&r->mcfg);
   if (me != SMC_OK) {

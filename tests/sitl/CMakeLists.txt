@@ -42,6 +42,22 @@ target_link_libraries(test_tuning_keys PRIVATE sitl_app PkgConfig::CHECK m)
 add_test(NAME sitl_tuning_keys COMMAND test_tuning_keys)
 set_tests_properties(sitl_tuning_keys PROPERTIES LABELS "sitl")
 
+# The registry of controllers: one row per law, names both ways, adapters.
+add_executable(test_controller_registry test_controller_registry.c)
+target_include_directories(test_controller_registry PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+target_link_libraries(test_controller_registry PRIVATE sitl_controllers PkgConfig::CHECK m)
+add_test(NAME sitl_controller_registry COMMAND test_controller_registry)
+set_tests_properties(sitl_controller_registry PROPERTIES LABELS "sitl")
+
+# The SITL libraries depend one way, bottom first (sw/sitl/CMakeLists.txt).
+set(SITL_LAYERS "")
+foreach(lib smc_core sitl_physics sitl_scenario sitl_config sitl_baselines sitl_baseline_ops
+            sitl_controllers sitl_app)
+  list(APPEND SITL_LAYERS "${lib}=$<TARGET_FILE:${lib}>")
+endforeach()
+add_test(NAME sitl_layers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.sh ${SITL_LAYERS})
+set_tests_properties(sitl_layers PROPERTIES LABELS "sitl")
+
 # Bad inputs and failed outputs, one test per case (docs/SITL.md "Bad input
 # and failed outputs"): exit code, one-line message naming key, value and
 # source, and earlier results left untouched.

@@ -58,8 +58,9 @@ static void scen(struct sitl_scenario *sc, const char *text)
 static void first_tick(const struct sitl_scenario *sc, const char *law, double u[3])
 {
   char err[512];
-  const struct sitl_controller_ops *ops = sitl_controller_find(law);
-  ck_assert_ptr_nonnull(ops);
+  const struct sitl_controller *row = sitl_controller_find(law);
+  ck_assert_ptr_nonnull(row);
+  const struct sitl_controller_ops *ops = row->ops;
   void *c = ops->create(sc, err, sizeof err);
   ck_assert_msg(c != NULL, "%s: %s", law, err);
   ops->enter(c);

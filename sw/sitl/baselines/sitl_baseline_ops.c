@@ -21,8 +21,13 @@
 /**
  * @file sw/sitl/baselines/sitl_baseline_ops.c
  * @brief Adapters of the PID and INDI baselines to the SITL controller ops
- *        (sitl_controller.h), configured from the [pid] and [indi] keys and
- *        the controller's nominal model copy (ctrl.*).
+ *        (sitl_controller_ops.h; run.law = pid, indi), configured from the
+ *        [pid] and [indi] keys and the controller's nominal model copy (ctrl.*).
+ *
+ * Both take their nominal model from the controller's copy (ctrl.*), never
+ * from the plant, so a Monte Carlo run that perturbs the plant keeps them
+ * nominal like the sliding-mode laws. Their keys are the [pid] and [indi]
+ * sections (sitl_baseline_keys.def).
  *
  * Both adapters apply the core's bad-input policy (CONTROL_SPEC section 6)
  * on top of the baselines' own hold: after ctrl.hold_ticks consecutive
@@ -30,12 +35,11 @@
  * command, so a fault scenario compares like with like.
  */
 
-#include "sitl_baselines.h"
+#include "sitl_controller_ops.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "baseline_indi.h"
 #include "baseline_pid.h"
@@ -54,7 +58,7 @@ static void bl_policy_apply(struct bl_policy *pol, bool ok, uint32_t bad_count, 
   }
   out->bad_input_count = bad_count;
   out->status = 0u;
-  out->safe = 0;
+  out->safe = false;
   if (ok) {
     pol->bad_run = 0u;
     return;
@@ -66,23 +70,23 @@ static void bl_policy_apply(struct bl_policy *pol, bool ok, uint32_t bad_count, 
       out->u[i] = 0.0f;
     }
     out->status |= SMC_STATUS_SAFE;
-    out->safe = 1;
+    out->safe = true;
   } else {
     out->status |= SMC_STATUS_HOLD;
   }
 }
 
-/* Controller's nominal model and period, validated; 0 on success. */
-static int bl_model(const struct sitl_scenario *sc, const char *who, struct smc_config *cfg, char *err,
+/* Controller's nominal model and period, validated; false (err filled) if refused. */
+static bool bl_model(const struct sitl_scenario *sc, const char *who, struct smc_config *cfg, char *err,
                     size_t errlen)
 {
   sitl_scenario_smc_config(sc, SMC_LAW_SMC, cfg);
   enum smc_err e = smc_model_validate(&cfg->model);
   if (e != SMC_OK) {
     snprintf(err, errlen, "%s: controller model (ctrl.*) refused: %s", who, smc_err_str(e));
-    return 1;
+    return false;
   }
-  return 0;
+  return true;
 }
 
 /* Per-axis key: the NAME_phi/_theta/_psi override when set, else NAME. */
@@ -103,7 +107,7 @@ struct sitl_pid {
 static void *pid_create(const struct sitl_scenario *sc, char *err, size_t errlen)
 {
   struct smc_config cfg;
-  if (bl_model(sc, "pid", &cfg, err, errlen) != 0) {
+  if (!bl_model(sc, "pid", &cfg, err, errlen)) {
     return NULL;
   }
   /* Per-axis poles: place each axis with its own poles and keep that axis
@@ -159,7 +163,7 @@ static void bl_destroy(void *self)
   free(self);
 }
 
-const struct sitl_controller_ops sitl_pid_ops = { "pid", pid_create, pid_enter, pid_step, bl_destroy, NULL };
+const struct sitl_controller_ops sitl_pid_ops = { pid_create, pid_enter, pid_step, bl_destroy, NULL };
 
 /* ------------------------------------------------------------------ */
 /* INDI                                                                */
@@ -177,7 +181,7 @@ struct sitl_indi {
 static void *indi_create(const struct sitl_scenario *sc, char *err, size_t errlen)
 {
   struct smc_config cfg;
-  if (bl_model(sc, "indi", &cfg, err, errlen) != 0) {
+  if (!bl_model(sc, "indi", &cfg, err, errlen)) {
     return NULL;
   }
   const struct smc_model *m = &cfg.model;
@@ -246,11 +250,11 @@ static void indi_step(void *self, const struct smc_input *in, struct sitl_ctrl_o
    * actuator commands after the mixer), so saturation does not wind up
    * the increment. */
   struct smc_mixer_output mo;
-  smc_mixer_run(&s->mc, s->thrust, out->u, out->safe != 0, &mo);
+  smc_mixer_run(&s->mc, s->thrust, out->u, out->safe, &mo);
   for (int i = 0; i < 3; i++) {
     s->applied[i] = isfinite(mo.u[i + 1]) ? mo.u[i + 1] : 0.0f;
   }
   s->have_applied = true;
 }
 
-const struct sitl_controller_ops sitl_indi_ops = { "indi", indi_create, indi_enter, indi_step, bl_destroy, NULL };
+const struct sitl_controller_ops sitl_indi_ops = { indi_create, indi_enter, indi_step, bl_destroy, NULL };

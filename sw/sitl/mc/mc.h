@@ -73,7 +73,7 @@ struct mc_opts {
 /** A resolved campaign (or one shard of it). */
 struct mc_campaign {
   struct sitl_scenario base;       ///< resolved nominal scenario
-  const struct sitl_controller_ops *laws[MC_MAX_LAWS];
+  const struct sitl_controller *laws[MC_MAX_LAWS]; ///< registry rows
   int nlaws;
   long runs;                       ///< runs per law of the whole campaign
   uint64_t seed;

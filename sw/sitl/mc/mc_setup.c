@@ -44,7 +44,7 @@ static int mc_parse_laws(struct mc_campaign *c, const char *list, char *err, siz
   c->nlaws = 0;
   char *save = NULL;
   for (char *tok = strtok_r(buf, ", \t\r", &save); tok != NULL; tok = strtok_r(NULL, ", \t\r", &save)) {
-    const struct sitl_controller_ops *ops = sitl_controller_find(tok);
+    const struct sitl_controller *ops = sitl_controller_find(tok);
     if (ops == NULL) {
       char names[256];
       sitl_controller_names(names, sizeof names);

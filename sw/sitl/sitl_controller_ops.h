@@ -1,0 +1,89 @@
+/*
+ * Copyright (C) 2026 The SMC attitude module authors
+ *
+ * This file is part of paparazzi.
+ *
+ * paparazzi is free software; you can redistribute it and/or modify
+ * it under the terms of the GNU General Public License as published by
+ * the Free Software Foundation; either version 2, or (at your option)
+ * any later version.
+ *
+ * paparazzi is distributed in the hope that it will be useful,
+ * but WITHOUT ANY WARRANTY; without even the implied warranty of
+ * MERCHANTABILITY or FITNESS FOR A PARTICULAR PURPOSE.  See the
+ * GNU General Public License for more details.
+ *
+ * You should have received a copy of the GNU General Public License
+ * along with paparazzi; see the file COPYING.  If not, see
+ * <http://www.gnu.org/licenses/>.
+ */
+
+/**
+ * @file sitl/sitl_controller_ops.h
+ * @brief What a SITL controller adapter implements: create from the
+ *        scenario, enter, step, destroy, and the mixer's feedback.
+ *
+ * The sliding-mode laws wrap the airborne core (sitl_smc_ops.c), the
+ * baselines their algorithms (baselines/sitl_baseline_ops.c); the registry
+ * (sitl_controller.h) lists them, one row of sitl_laws.def each. Adapters
+ * derive their configuration from the scenario through sitl_config.h and
+ * never see the simulator.
+ *
+ * An instance is created per run (heap, host only) and only touched by the
+ * thread flying that run: no globals, re-entrant.
+ */
+
+#ifndef SITL_CONTROLLER_OPS_H
+#define SITL_CONTROLLER_OPS_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include "sitl_config.h"
+
+/** What a controller returns each tick. */
+struct sitl_ctrl_out {
+  float u[3];              ///< torques u2, u3, u4 requested, N m
+  float sigma[3];          ///< sliding variables (or the law's nearest analogue; 0 if none)
+  float f[3];              ///< slope function, 1 for laws without one
+  uint32_t status;         ///< SMC_STATUS_* bits (baselines: same meaning where applicable)
+  uint32_t bad_input_count; ///< ticks with rejected input since init
+  bool safe;               ///< ask the mixer for its safe command
+};
+
+/** Operations of one law. */
+struct sitl_controller_ops {
+  /**
+   * Create an instance from the scenario (already resolved: no NaN model
+   * keys). Returns NULL on a refused configuration, with a one-line reason in
+   * err naming the rule or key (for the core: smc_err_str()).
+   */
+  void *(*create)(const struct sitl_scenario *sc, char *err, size_t errlen);
+  /** Enter (arm) the controller; called once before the first step. */
+  void (*enter)(void *self);
+  /** One control tick (inputs as the flight computer sees them). */
+  void (*step)(void *self, const struct smc_input *in, struct sitl_ctrl_out *out);
+  /** Free the instance (NULL is accepted). */
+  void (*destroy)(void *self);
+  /**
+   * Actuator feedback, optional (NULL: not used): the torques u2, u3, u4 the
+   * simulator's mixer realised for the command of this tick, reported after
+   * the mixer run and before the next step (none on a missed tick).
+   */
+  void (*feedback)(void *self, const float u_real[3]);
+};
+
+/** The adapter of every row of sitl_laws.def (sitl_smc_ops.c, baselines/sitl_baseline_ops.c). */
+#define SITL_LAW(id, name, ops) extern const struct sitl_controller_ops ops;
+#include "sitl_laws.def"
+#undef SITL_LAW
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SITL_CONTROLLER_OPS_H */

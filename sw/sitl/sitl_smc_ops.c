@@ -1,0 +1,106 @@
+/*
+ * Copyright (C) 2026 The SMC attitude module authors
+ *
+ * This file is part of paparazzi.
+ *
+ * paparazzi is free software; you can redistribute it and/or modify
+ * it under the terms of the GNU General Public License as published by
+ * the Free Software Foundation; either version 2, or (at your option)
+ * any later version.
+ *
+ * paparazzi is distributed in the hope that it will be useful,
+ * but WITHOUT ANY WARRANTY; without even the implied warranty of
+ * MERCHANTABILITY or FITNESS FOR A PARTICULAR PURPOSE.  See the
+ * GNU General Public License for more details.
+ *
+ * You should have received a copy of the GNU General Public License
+ * along with paparazzi; see the file COPYING.  If not, see
+ * <http://www.gnu.org/licenses/>.
+ */
+
+/**
+ * @file sitl/sitl_smc_ops.c
+ * @brief The sliding-mode laws as SITL controllers: the airborne core
+ *        (smc_controller.h) unchanged, one ops per core law.
+ */
+
+#include "sitl_controller_ops.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+
+struct sitl_smc {
+  struct smc_ctrl core;
+};
+
+static void *smc_create_law(const struct sitl_scenario *sc, enum smc_law law, char *err, size_t errlen)
+{
+  struct smc_config cfg;
+  struct sitl_smc *s;
+  enum smc_err e;
+  sitl_scenario_smc_config(sc, law, &cfg);
+  e = smc_config_validate(&cfg);
+  if (e != SMC_OK) {
+    snprintf(err, errlen, "ctrl: configuration refused by the core: %s", smc_err_str(e));
+    return NULL;
+  }
+  s = calloc(1, sizeof *s);
+  if (s == NULL) {
+    snprintf(err, errlen, "out of memory");
+    return NULL;
+  }
+  e = smc_init(&s->core, &cfg);
+  if (e != SMC_OK) {
+    snprintf(err, errlen, "ctrl: configuration refused by the core: %s", smc_err_str(e));
+    free(s);
+    return NULL;
+  }
+  return s;
+}
+
+static void smc_feedback_op(void *self, const float u_real[3])
+{
+  (void)smc_feedback(&((struct sitl_smc *)self)->core, u_real); /* refused: the core uses its own command */
+}
+
+static void smc_enter_op(void *self)
+{
+  smc_enter(&((struct sitl_smc *)self)->core);
+}
+
+static void smc_step_op(void *self, const struct smc_input *in, struct sitl_ctrl_out *out)
+{
+  struct smc_output o;
+  smc_step(&((struct sitl_smc *)self)->core, in, &o);
+  for (int i = 0; i < 3; i++) {
+    out->u[i] = o.u[i];
+    out->sigma[i] = o.sigma[i];
+    out->f[i] = o.f[i];
+  }
+  out->status = o.status;
+  out->bad_input_count = o.bad_input_count;
+  out->safe = (o.status & SMC_STATUS_SAFE) != 0;
+}
+
+static void smc_destroy_op(void *self)
+{
+  free(self);
+}
+
+/* One ops per core law, differing only in the law they create. Every core
+ * law takes the mixer's realised torques (only the observer laws use them). */
+#define SITL_SMC_OPS(ops, law)                                                       \
+  static void *ops##_create(const struct sitl_scenario *sc, char *err, size_t errlen) \
+  {                                                                                  \
+    return smc_create_law(sc, law, err, errlen);                                     \
+  }                                                                                  \
+  const struct sitl_controller_ops ops = { ops##_create, smc_enter_op, smc_step_op,  \
+                                           smc_destroy_op, smc_feedback_op }
+SITL_SMC_OPS(sitl_smc_ops, SMC_LAW_SMC);
+SITL_SMC_OPS(sitl_ntsmc_ops, SMC_LAW_NTSMC);
+SITL_SMC_OPS(sitl_svntsmc_ops, SMC_LAW_SVNTSMC);
+SITL_SMC_OPS(sitl_svntsmc_fa_ops, SMC_LAW_SVNTSMC_FA);
+SITL_SMC_OPS(sitl_ntsmc_dob_ops, SMC_LAW_NTSMC_DOB);
+SITL_SMC_OPS(sitl_svntsmc_dob_ops, SMC_LAW_SVNTSMC_DOB);
+SITL_SMC_OPS(sitl_smc_dob_ops, SMC_LAW_SMC_DOB);
+#undef SITL_SMC_OPS
