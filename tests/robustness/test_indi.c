@@ -49,8 +49,8 @@ START_TEST(test_filter_matches_closed_form)
   /* Drive the gyro filter with a unit step on p (the first sample, at 0,
    * initialises it at rest; from tick 1 on the input is 1). With the state
    * pinned to 0 attitude error, the ZOH discretisation is exact for a step. */
-  struct baseline_indi_params p;
-  baseline_indi_params_default(&p);
+  struct baseline_indi_config p;
+  baseline_indi_config_default(&p);
   struct baseline_indi indi;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_OK);
   float u[3];
@@ -77,8 +77,8 @@ START_TEST(test_increment_formula)
   /* Settle the filters on constant inputs, then one step must give
    * u = u_f + J (nu - omegadot_f) with u_f = u0, omegadot_f = 0 and
    * nu = -kp e (rates 0, reference at rest). */
-  struct baseline_indi_params p;
-  baseline_indi_params_default(&p);
+  struct baseline_indi_config p;
+  baseline_indi_config_default(&p);
   struct baseline_indi indi;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_OK);
   const float att[3] = { 0.1f, -0.05f, 0.2f };
@@ -104,7 +104,7 @@ END_TEST
  * the command through a first-order lag (the rotor), integrated with 20
  * Euler substeps per tick. Returns the roll at every tick in phi_log.
  */
-static void roll_loop(const struct baseline_indi_params *p, double plant_tau, double d, double phi_d,
+static void roll_loop(const struct baseline_indi_config *p, double plant_tau, double d, double phi_d,
                       int ticks, double *phi_log)
 {
   struct baseline_indi indi;
@@ -141,8 +141,8 @@ START_TEST(test_closed_loop_matches_pd_closed_form)
 {
   /* Without disturbance, INDI with fast filters makes e'' + kd e' + kp e = 0:
    * e(0) = -phi_d, e'(0) = 0, poles -5 and -6: e = e0 (6 e^-5t - 5 e^-6t). */
-  struct baseline_indi_params p;
-  baseline_indi_params_default(&p);
+  struct baseline_indi_config p;
+  baseline_indi_config_default(&p);
   const int ticks = 1500;
   double *log = malloc(sizeof(double) * ticks);
   const double phi_d = 0.1745;
@@ -165,8 +165,8 @@ START_TEST(test_rejects_unknown_torque)
   /* A constant unknown torque d: a PD with the same gains would settle at
    * e = d / (Jx kp) = 0.306 rad; INDI measures d through omegadot_f and
    * settles at zero error, also with a rotor lag 50 % off its model. */
-  struct baseline_indi_params p;
-  baseline_indi_params_default(&p);
+  struct baseline_indi_config p;
+  baseline_indi_config_default(&p);
   const double d = 0.02;
   const int ticks = 2500;
   double *log = malloc(sizeof(double) * ticks);
@@ -187,8 +187,8 @@ END_TEST
 
 START_TEST(test_bad_input_holds_and_counts)
 {
-  struct baseline_indi_params p;
-  baseline_indi_params_default(&p);
+  struct baseline_indi_config p;
+  baseline_indi_config_default(&p);
   struct baseline_indi indi;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_OK);
   const float att[3] = { 0.1f, 0.0f, 0.0f };
@@ -224,24 +224,24 @@ END_TEST
 
 START_TEST(test_params_refused)
 {
-  struct baseline_indi_params p;
+  struct baseline_indi_config p;
   struct baseline_indi indi;
-  baseline_indi_params_default(&p);
+  baseline_indi_config_default(&p);
   p.J[1] = 0.0f;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_J);
-  baseline_indi_params_default(&p);
+  baseline_indi_config_default(&p);
   p.kd[2] = -1.0f;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_GAIN);
-  baseline_indi_params_default(&p);
+  baseline_indi_config_default(&p);
   p.filt_zeta = NAN;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_FILTER);
-  baseline_indi_params_default(&p);
+  baseline_indi_config_default(&p);
   p.act_tau = -0.1f;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_ACT);
-  baseline_indi_params_default(&p);
+  baseline_indi_config_default(&p);
   p.dt = 0.0f;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_DT);
-  baseline_indi_params_default(&p);
+  baseline_indi_config_default(&p);
   p.u_max[0] = INFINITY;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_U_MAX);
   ck_assert_int_eq(baseline_indi_init(NULL, &p), BASELINE_INDI_ERR_NULL);

@@ -53,7 +53,7 @@ const char *baseline_indi_err_str(enum baseline_indi_err err)
   }
 }
 
-void baseline_indi_params_default(struct baseline_indi_params *p)
+void baseline_indi_config_default(struct baseline_indi_config *p)
 {
   /* Paper test bed (CONTROL_SPEC section 2): Jx' = Jxx + m c^2. */
   const float m = 0.42f, c = 3e-2f;
@@ -150,7 +150,7 @@ static void indi_discretise(double wn, double zeta, double dt, float fa[2][2], f
 }
 
 enum baseline_indi_err baseline_indi_init(struct baseline_indi *indi,
-                                          const struct baseline_indi_params *p)
+                                          const struct baseline_indi_config *p)
 {
   if (indi == NULL || p == NULL) {
     return BASELINE_INDI_ERR_NULL;
@@ -254,7 +254,7 @@ bool baseline_indi_step(struct baseline_indi *indi, const float att[3], const fl
     }
     return false;
   }
-  const struct baseline_indi_params *p = &indi->p;
+  const struct baseline_indi_config *p = &indi->p;
 
   /* Applied torque of the previous tick: what drove the plant up to now. */
   float applied[3];

@@ -63,7 +63,7 @@ extern "C" {
 #include <stdint.h>
 
 /** Configuration of the INDI baseline; SI units. */
-struct baseline_indi_params {
+struct baseline_indi_config {
   float J[3];       ///< G^-1: nominal Jx' = Jxx + m c^2, Jy' = Jyy + m c^2, Jzz (kg m^2)
   float kp[3];      ///< attitude PD proportional gain per axis (1/s^2)
   float kd[3];      ///< attitude PD derivative gain per axis (1/s)
@@ -97,7 +97,7 @@ struct baseline_indi_lpf2 {
 
 /** One INDI instance; all state lives here. */
 struct baseline_indi {
-  struct baseline_indi_params p;   ///< validated parameters
+  struct baseline_indi_config p;   ///< validated configuration
   float fa[2][2];                  ///< exact ZOH discretisation of the filter: x+ = fa x + fb u
   float fb[2];
   float act_k;                     ///< 1 - exp(-dt / act_tau) (1 when act_tau = 0)
@@ -118,11 +118,11 @@ struct baseline_indi {
  * (wn = 50.27 rad/s, zeta = 0.7071, Paparazzi's stabilization_indi default
  * cutoff), act_tau = 0.02 s, dt = 0.002 s, u_max = 1 N m.
  */
-void baseline_indi_params_default(struct baseline_indi_params *p);
+void baseline_indi_config_default(struct baseline_indi_config *p);
 
 /** Validate and initialise; on error *indi is zeroed and the code returned. */
 enum baseline_indi_err baseline_indi_init(struct baseline_indi *indi,
-                                          const struct baseline_indi_params *p);
+                                          const struct baseline_indi_config *p);
 
 /** Forget the filter and actuator state (e.g. on entering the controller). */
 void baseline_indi_reset(struct baseline_indi *indi);

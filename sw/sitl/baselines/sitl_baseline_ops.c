@@ -185,8 +185,8 @@ static void *indi_create(const struct sitl_scenario *sc, char *err, size_t errle
     return NULL;
   }
   const struct smc_model *m = &cfg.model;
-  struct baseline_indi_params p;
-  baseline_indi_params_default(&p);
+  struct baseline_indi_config p;
+  baseline_indi_config_default(&p);
   /* G^-1: the nominal inertia about the pivot (CONTROL_SPEC section 2). */
   p.J[0] = m->Jxx + m->m * m->c * m->c;
   p.J[1] = m->Jyy + m->m * m->c * m->c;
