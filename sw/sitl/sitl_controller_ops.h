@@ -72,7 +72,8 @@ struct sitl_controller_ops {
   /**
    * Actuator feedback, optional (NULL: not used): the torques u2, u3, u4 the
    * simulator's mixer realised for the command of this tick, reported after
-   * the mixer run and before the next step (none on a missed tick).
+   * the mixer run and before the next step (none on a missed tick). The
+   * only way an adapter learns what was realised: none runs a mixer.
    */
   void (*feedback)(void *self, const float u_real[3]);
 };

@@ -299,7 +299,7 @@ static void tick_control(struct run *r, long long n, struct tick *k)
     r->ops->step(r->ctrl, &in, &r->co);
     smc_mixer_run(&r->mcfg, r->thrust, r->co.u, r->co.safe != 0, &r->mix);
     if (r->ops->feedback != NULL) {
-      r->ops->feedback(r->ctrl, &r->mix.u[1]); /* realised u2..u4 (anti-windup of the observer laws) */
+      r->ops->feedback(r->ctrl, &r->mix.u[1]); /* realised u2..u4 (observer laws, INDI actuator model) */
     }
   } else {
     r->missed_ticks++;

@@ -22,7 +22,8 @@
  * @file tests/sitl/test_controller_registry.c
  * @brief The registry of SITL controllers (sitl_controller.h, sitl_laws.def):
  *        one row per law and baseline, names resolving both ways, each core
- *        row flying its own core law.
+ *        row flying its own core law, and INDI's actuator model fed only by
+ *        the feedback op.
  */
 
 #include <check.h>
@@ -192,6 +193,52 @@ START_TEST(t_core_rows_fly_their_law)
 }
 END_TEST
 
+/* Two INDI ticks: the second's torque after feeding back real (NULL: nothing). */
+static void indi_second_tick(const float *real, float u[3])
+{
+  char err[256];
+  struct sitl_scenario sc;
+  sitl_scenario_defaults(&sc);
+  sitl_scenario_resolve(&sc);
+  const struct sitl_controller *row = sitl_controller_find("indi");
+  ck_assert_ptr_nonnull(row->ops->feedback);
+  void *c = row->ops->create(&sc, err, sizeof err);
+  CK_REQUIRE(c != NULL, "indi: %s", err);
+  row->ops->enter(c);
+  struct smc_input in;
+  struct sitl_ctrl_out out;
+  input_at(0, &in);
+  row->ops->step(c, &in, &out);
+  if (real != NULL) {
+    row->ops->feedback(c, real);
+  }
+  input_at(1, &in);
+  row->ops->step(c, &in, &out);
+  memcpy(u, out.u, 3 * sizeof u[0]);
+  row->ops->destroy(c);
+}
+
+START_TEST(t_indi_uses_the_realised_torques)
+{
+  const float r1[3] = { 0.01f, -0.02f, 0.005f }, r2[3] = { 0.02f, -0.02f, 0.005f };
+  const float zero[3] = { 0.0f, 0.0f, 0.0f }, nan3[3] = { NAN, NAN, NAN };
+  float a[3], b[3], c[3], d[3], e[3];
+  indi_second_tick(r1, a);
+  indi_second_tick(r2, b);
+  indi_second_tick(r1, c);
+  indi_second_tick(zero, d);
+  indi_second_tick(nan3, e);
+  ck_assert(memcmp(a, c, sizeof a) == 0);   /* deterministic */
+  ck_assert(a[0] != b[0]);                  /* roll's realised torque moved roll's command */
+  ck_assert(a[1] == b[1] && a[2] == b[2]);  /* and nothing else (diagonal G) */
+  ck_assert(memcmp(d, e, sizeof d) == 0);   /* a non-finite report counts as nothing realised */
+  for (int i = 0; i < 3; i++) {
+    CK_FINITE(a[i]);
+    CK_FINITE(e[i]);
+  }
+}
+END_TEST
+
 int main(void)
 {
   Suite *s = suite_create("controller_registry");
@@ -201,6 +248,7 @@ int main(void)
   tcase_add_test(tc, t_names_resolve_both_ways);
   tcase_add_test(tc, t_names_list);
   tcase_add_test(tc, t_core_rows_fly_their_law);
+  tcase_add_test(tc, t_indi_uses_the_realised_torques);
   suite_add_tcase(s, tc);
   return test_run_suite(s);
 }

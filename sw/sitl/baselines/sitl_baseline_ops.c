@@ -172,10 +172,8 @@ const struct sitl_controller_ops sitl_pid_ops = { pid_create, pid_enter, pid_ste
 struct sitl_indi {
   struct baseline_indi indi;
   struct bl_policy pol;
-  struct smc_mixer_config mc; ///< the controller's copy of the mixer
-  float thrust;               ///< flight-mode collective
-  float applied[3];           ///< torques the mixer realised from the last command
-  bool have_applied;
+  float applied[3];  ///< torques the mixer realised from the last command (feedback)
+  bool have_applied; ///< false until the first feedback
 };
 
 static void *indi_create(const struct sitl_scenario *sc, char *err, size_t errlen)
@@ -217,16 +215,6 @@ static void *indi_create(const struct sitl_scenario *sc, char *err, size_t errle
     free(s);
     return NULL;
   }
-  sitl_scenario_mixer_config(sc, &s->mc);
-  enum smc_err me = smc_mixer_config_validate(&s->mc);
-  if (me != SMC_OK) {
-    snprintf(err, errlen, "indi: mixer configuration refused: %s", smc_err_str(me));
-    free(s);
-    return NULL;
-  }
-  struct sitl_scenario r = *sc;
-  sitl_scenario_resolve(&r);
-  s->thrust = (float)r.ctrl.thrust;
   s->pol.hold_ticks = cfg.hold_ticks;
   return s;
 }
@@ -245,16 +233,18 @@ static void indi_step(void *self, const struct smc_input *in, struct sitl_ctrl_o
   bool ok = baseline_indi_step(&s->indi, in->att, in->rates, in->sp, in->sp_dot, in->sp_ddot,
                                s->have_applied ? s->applied : NULL, out->u);
   bl_policy_apply(&s->pol, ok, s->indi.bad_input_count, out);
-  /* The actuator model is driven by what the rotors can realise: run the
-   * controller's copy of the mixer on the command (a real INDI sees the
-   * actuator commands after the mixer), so saturation does not wind up
-   * the increment. */
-  struct smc_mixer_output mo;
-  smc_mixer_run(&s->mc, s->thrust, out->u, out->safe, &mo);
+}
+
+/* The actuator model is driven by what the rotors realised (a real INDI sees
+ * the actuator commands after the mixer), so saturation does not wind up the
+ * increment: the simulator's mixer reports it after each commanded tick. */
+static void indi_feedback(void *self, const float u_real[3])
+{
+  struct sitl_indi *s = self;
   for (int i = 0; i < 3; i++) {
-    s->applied[i] = isfinite(mo.u[i + 1]) ? mo.u[i + 1] : 0.0f;
+    s->applied[i] = isfinite(u_real[i]) ? u_real[i] : 0.0f;
   }
   s->have_applied = true;
 }
 
-const struct sitl_controller_ops sitl_indi_ops = { indi_create, indi_enter, indi_step, bl_destroy, NULL };
+const struct sitl_controller_ops sitl_indi_ops = { indi_create, indi_enter, indi_step, bl_destroy, indi_feedback };
