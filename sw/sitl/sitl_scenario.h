@@ -47,7 +47,7 @@
  *
  * The scenario is plain data and its parsing, the lowest layer of the
  * simulator: it knows the controller registry only through the names run.law
- * accepts (sitl_law_names.h). Implementation: sitl_scenario_*.c, one concept
+ * accepts (sitl_law.h). Implementation: sitl_scenario_*.c, one concept
  * per file (sitl_scenario_keys.h lists them).
  *
  * The parser never crashes on arbitrary input; every error is one line that
@@ -100,7 +100,7 @@ void sitl_ref_format(const struct sitl_ref *r, char *buf, size_t len);
 
 /** [run] */
 struct sitl_run_config {
-  char law[SITL_LAW_NAME_MAX]; ///< run.law: a name of the controller registry (sitl_law_names.h)
+  char law[SITL_LAW_NAME_MAX]; ///< run.law: a name of the controller registry (sitl_law.h)
   enum smc_switch sw;          ///< run.switch: sign or tanh
   double duration;             ///< run.duration, s
   uint64_t seed;               ///< run.seed

@@ -30,7 +30,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "sitl_law_names.h"
+#include "sitl_law.h"
 
 void sitl_scenario_resolve(struct sitl_scenario *sc)
 {
@@ -85,7 +85,7 @@ int sitl_scenario_check_src(const struct sitl_scenario *sc, const struct sitl_so
   struct sitl_scenario r = *sc;
   char names[256], a[160], b[160];
   sitl_scenario_resolve(&r);
-  if (!sitl_law_name_known(r.run.law)) {
+  if (!sitl_law_find(r.run.law, NULL)) {
     sitl_law_names(names, sizeof names);
     sitl_scenario_describe(sc, src, "run.law", a, sizeof a);
     snprintf(err, errlen, "%s: unknown law (valid: %s)", a, names);

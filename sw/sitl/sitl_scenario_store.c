@@ -31,7 +31,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "sitl_law_names.h"
+#include "sitl_law.h"
 #include "sitl_scenario_keys.h"
 
 /* Print a possibly hostile string safely: printable ASCII only, bounded. */
@@ -152,11 +152,11 @@ static int store_integer(const struct sitl_key_def *k, char *dst, const char *vb
   return 0;
 }
 
-/* run.law: a name the controller registry knows (sitl_law_names.h). */
+/* run.law: a name the controller registry knows (sitl_law.h). */
 static int store_law(char *dst, const char *vbuf, const char *kn, const char *sval, char *err, size_t errlen)
 {
   char names[256];
-  if (!sitl_law_name_known(vbuf)) {
+  if (!sitl_law_find(vbuf, NULL)) {
     sitl_law_names(names, sizeof names);
     snprintf(err, errlen, "%s: unknown law '%s' (valid: %s)", kn, sval, names);
     return 1;

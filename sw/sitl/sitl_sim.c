@@ -225,7 +225,7 @@ static int run_setup(struct run *r, const struct sitl_scenario *sc_in, char *err
   if (sitl_scenario_check(&r->sc, msg, sizeof msg) != 0) {
     return cfg_error(err, errlen, msg);
   }
-  r->ops = sitl_controller_find(r->sc.run.law);
+  r->ops = sitl_controller_find(r->sc.run.law)->ops; /* run.law checked above */
   sitl_scenario_mixer_config(&r->sc, &r->mcfg);
   const enum smc_err me = smc_mixer_config_validate(&r->mcfg);
   if (me != SMC_OK) {
@@ -299,7 +299,7 @@ static void tick_control(struct run *r, long long n, struct tick *k)
     r->ops->step(r->ctrl, &in, &r->co);
     smc_mixer_run(&r->mcfg, r->thrust, r->co.u, r->co.safe != 0, &r->mix);
     if (r->ops->feedback != NULL) {
-      r->ops->feedback(r->ctrl, &r->mix.u[1]); /* realised u2..u4 (anti-windup of the observer laws) */
+      r->ops->feedback(r->ctrl, &r->mix.u[1]); /* realised u2..u4 (observer laws, INDI actuator model) */
     }
   } else {
     r->missed_ticks++;

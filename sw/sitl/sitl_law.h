@@ -19,18 +19,14 @@
  */
 
 /**
- * @file sitl/sitl_law_names.h
- * @brief The names run.law accepts, for the scenario's parser and checks.
- *
- * Why a seam of its own: the scenario is the lowest layer of the simulator
- * (plain data and parsing) and must not include the controller registry
- * (sitl_controller.h), which itself builds controllers from a scenario.
- * The scenario asks only these two questions; sitl_law_names.c answers them
- * from the registry's table.
+ * @file sitl/sitl_law.h
+ * @brief The run.law names of the SITL (sitl_laws.def) as an enum: what the
+ *        scenario needs to check run.law and [law.NAME], without the
+ *        controllers (sitl_controller.h builds its registry on the same list).
  */
 
-#ifndef SITL_LAW_NAMES_H
-#define SITL_LAW_NAMES_H
+#ifndef SITL_LAW_H
+#define SITL_LAW_H
 
 #ifdef __cplusplus
 extern "C" {
@@ -39,14 +35,28 @@ extern "C" {
 #include <stdbool.h>
 #include <stddef.h>
 
-/** True when name is a law of the controller registry (a valid run.law). */
-bool sitl_law_name_known(const char *name);
+/** One value per row of sitl_laws.def, in its order. */
+enum sitl_law {
+#define SITL_LAW(id, name, ops) SITL_LAW_##id,
+#include "sitl_laws.def"
+#undef SITL_LAW
+  SITL_LAW_COUNT ///< number of laws, not a law
+};
 
-/** The valid names, "smc, ntsmc, svntsmc[, ...]", into buf (always NUL-terminated). */
+/** run.law name of law ("?" out of range). */
+const char *sitl_law_name(enum sitl_law law);
+
+/**
+ * Whether name (NULL accepted: false) is a run.law name; if so and law is
+ * not NULL, its enum value is stored there.
+ */
+bool sitl_law_find(const char *name, enum sitl_law *law);
+
+/** "smc, ntsmc, svntsmc[, ...]" into buf (always NUL-terminated), for messages. */
 void sitl_law_names(char *buf, size_t len);
 
 #ifdef __cplusplus
 }
 #endif
 
-#endif /* SITL_LAW_NAMES_H */
+#endif /* SITL_LAW_H */
