@@ -29,7 +29,10 @@
       on, thrusts, achieved u1..u4, Omr, motor commands, saturation and safe
       counters).
       It also provides the rotor-speed estimate Omr that stabilization_smc
-      uses in the gyroscopic terms. The rotor and torque-scaling values are
+      uses in the gyroscopic terms and the torques it realised (the observer
+      laws' actuator feedback). Data flows one way: stabilization_smc reads
+      both and pushes its safe request in (smc_motor_mixing_set_safe); this
+      module reads nothing of the stabilization. The rotor and torque-scaling values are
       shared with stabilization_smc (section STABILIZATION_SMC).
     </description>
     <section name="SMC_MOTOR_MIXING" prefix="SMC_MOTOR_MIXING_">

@@ -41,6 +41,16 @@ function(pprz_modules name)
   target_link_libraries(${name} PUBLIC smc_core m)
 endfunction()
 
+# The mixer alone, without the stabilization glue: it links only if the
+# mixer reads nothing of the stabilization (its safe request is pushed in).
+add_library(pprz_mod_mixer STATIC
+  ${PPRZ_AIRBORNE}/modules/actuators/smc_motor_mixing.c
+  ${PPRZ_SHIM}/pprz_shim.c)
+target_include_directories(pprz_mod_mixer PUBLIC ${PPRZ_SHIM} ${PPRZ_AIRBORNE} ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(pprz_mod_mixer PUBLIC PERIODIC_TELEMETRY=1 USE_SMC_MOTOR_MIXING=1)
+target_compile_options(pprz_mod_mixer PRIVATE -ffp-contract=off)
+target_link_libraries(pprz_mod_mixer PUBLIC smc_core m)
+
 pprz_modules(pprz_mod_bypass STABILIZATION_SMC_USE_REF=0)
 pprz_modules(pprz_mod_ref)
 pprz_modules(pprz_mod_flight STABILIZATION_SMC_TESTBED=0 SMC_MOTOR_MIXING_FAILSAFE_THRUST=4.0)
@@ -58,7 +68,7 @@ pprz_test(pprz_ref_model test_ref_model.c pprz_mod_ref)
 pprz_test(pprz_glue_loop test_glue_loop.c pprz_mod_bypass ${PPRZ_PHYSICS})
 pprz_test(pprz_glue test_glue.c pprz_mod_ref ${PPRZ_PHYSICS})
 pprz_test(pprz_settings test_settings.c pprz_mod_ref)
-pprz_test(pprz_mixer_testbed test_mixer_module.c pprz_mod_ref)
+pprz_test(pprz_mixer_testbed test_mixer_module.c pprz_mod_mixer)
 pprz_test(pprz_mixer_flight test_mixer_flight.c pprz_mod_flight)
 pprz_test(pprz_glue_flight test_glue_flight.c pprz_mod_flight)
 pprz_test(pprz_bad_airframe test_bad_airframe.c pprz_mod_bad)

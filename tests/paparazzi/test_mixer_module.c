@@ -24,14 +24,16 @@
  *        stop commands; commands are turned back into the glue's torques
  *        and reach the rotors exactly (Eq. 7 of the thrusts, checked in
  *        double), with the least collective (Eq. 38); motor commands follow
- *        the Omega map; saturation flags and counter; Omr getter.
+ *        the Omega map; saturation flags and counter; Omr getter; the
+ *        safe request pushed in by smc_motor_mixing_set_safe(). Linked
+ *        without the stabilization glue (pprz_mod_mixer): the mixer must
+ *        not read the stabilization, data flows one way.
  */
 
 #include "pprz_test_util.h"
 
 #include "generated/airframe.h"
 #include "modules/actuators/smc_motor_mixing.h"
-#include "modules/stabilization/stabilization_attitude_smc.h"
 #include "modules/actuators/actuators.h"
 
 #include <string.h>
@@ -40,8 +42,7 @@ static const double L = 0.18, KT = 5.7e-6, KM = 1.7e-7, TMIN = 0.096, TMAX = 2.5
 
 static void setup(void)
 {
-  stabilization_attitude_init(); /* not safe: the mixer runs normally */
-  smc_motor_mixing_init();
+  smc_motor_mixing_init(); /* not safe: the mixer runs normally */
 }
 
 static void run(bool on, int roll, int pitch, int yaw, int thrust)
@@ -181,6 +182,31 @@ START_TEST(saturation_gives_up_yaw_first)
 }
 END_TEST
 
+/* The safe request is the stabilization's, pushed in: while set, every
+ * rotor gets the test bed's safe thrust T_min whatever the commands, and the
+ * tick is counted; cleared, the mixer mixes again; init clears it. */
+START_TEST(safe_request_pushed_in)
+{
+  setup();
+  ck_assert(!smc_motor_mixing.safe);
+  smc_motor_mixing_set_safe(true);
+  run(true, 3000, -2000, 1000, 5000);
+  ck_assert(smc_motor_mixing.out.flags & SMC_MIX_SAFE);
+  for (int i = 0; i < 4; i++) {
+    PK_CLOSE(smc_motor_mixing.out.T[i], TMIN, 1e-7);
+  }
+  ck_assert_uint_eq(smc_motor_mixing.nb_safe, 1u);
+  smc_motor_mixing_set_safe(false);
+  run(true, 3000, -2000, 1000, 5000);
+  ck_assert((smc_motor_mixing.out.flags & SMC_MIX_SAFE) == 0u);
+  ck_assert(smc_motor_mixing.out.T[0] != smc_motor_mixing.out.T[1]);
+  ck_assert_uint_eq(smc_motor_mixing.nb_safe, 1u);
+  smc_motor_mixing_set_safe(true);
+  smc_motor_mixing_init();
+  ck_assert(!smc_motor_mixing.safe);
+}
+END_TEST
+
 START_TEST(extreme_commands_stay_in_range)
 {
   setup();
@@ -208,6 +234,7 @@ int main(void)
   tcase_add_test(tc, rotor_layout);
   tcase_add_test(tc, commands_delivered_in_servo_order);
   tcase_add_test(tc, saturation_gives_up_yaw_first);
+  tcase_add_test(tc, safe_request_pushed_in);
   tcase_add_test(tc, extreme_commands_stay_in_range);
   suite_add_tcase(s, tc);
   return pk_run(s);

@@ -26,7 +26,6 @@
 
 #include "modules/actuators/smc_motor_mixing.h"
 #include "modules/stabilization/smc_airframe_defaults.h"
-#include "modules/stabilization/stabilization_attitude_smc.h"
 
 #include <math.h>
 #include <string.h>
@@ -172,8 +171,7 @@ void smc_motor_mixing_run(bool motors_on, pprz_t in_cmd[])
   Bound(th, 0, MAX_PPRZ);
   m->u1_sp = (float)th / (float)MAX_PPRZ * m->thrust_full;
 
-  const bool safe = stabilization_attitude_smc_safe();
-  smc_mixer_run(&m->cfg, m->u1_sp, m->tau, safe, &m->out);
+  smc_mixer_run(&m->cfg, m->u1_sp, m->tau, m->safe, &m->out);
 
   for (int i = 0; i < SMC_MOTOR_MIXING_NB_MOTOR; i++) {
     int32_t c = m->out.cmd[i];
@@ -191,6 +189,11 @@ void smc_motor_mixing_run(bool motors_on, pprz_t in_cmd[])
   if (m->out.flags & (SMC_MIX_SAFE | SMC_MIX_BAD_INPUT)) {
     m->nb_safe++;
   }
+}
+
+void smc_motor_mixing_set_safe(bool safe)
+{
+  smc_motor_mixing.safe = safe;
 }
 
 float smc_motor_mixing_get_omr(void)

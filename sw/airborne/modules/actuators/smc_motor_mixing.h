@@ -42,6 +42,12 @@
  * in rotor speed (or thrust). Motors off: every command is
  * SMC_MOTOR_MIXING_STOP_MOTOR (-MAX_PPRZ by default), as motor_mixing does.
  *
+ * Data flows one way, as PX4's rate controller gets its saturation status
+ * through a setter: this module includes no stabilization header. The
+ * stabilization pushes its safe request in with smc_motor_mixing_set_safe()
+ * every tick, and reads back what was realised (smc_motor_mixing_get_omr(),
+ * smc_motor_mixing_get_torques()) to hand it to the core itself.
+ *
  * Rotor numbering is the one of CONTROL_SPEC Eq. 7 (X frame, FRD body):
  * rotor 1 rear-left and 3 front-right spin counter-clockwise seen from
  * above, 2 rear-right and 4 front-left clockwise (the ardrone2 layout).
@@ -78,6 +84,7 @@ struct SmcMotorMixing {
   float tau[3];                  ///< torques requested in the last tick, N m
   float u1_sp;                   ///< collective requested in the last tick (flight mode), N
   bool motors_on;                ///< motors_on of the last tick
+  bool safe;                     ///< safe command requested (smc_motor_mixing_set_safe), used by the next tick
   uint32_t nb_saturation;        ///< ticks where desaturation gave something up
   uint32_t nb_safe;              ///< ticks with the safe command
   int32_t init_err;              ///< enum smc_err of the airframe configuration (0: valid)
@@ -94,6 +101,13 @@ extern void smc_motor_mixing_init(void);
  * @param in_cmd    the command vector (values of the command_laws)
  */
 extern void smc_motor_mixing_run(bool motors_on, pprz_t in_cmd[]);
+
+/**
+ * The stabilization's safe request: while true, every tick outputs the
+ * mixer's safe thrust (CONTROL_SPEC 6) instead of mixing the torques.
+ * Pushed by the stabilization after each of its steps; false after init.
+ */
+extern void smc_motor_mixing_set_safe(bool safe);
 
 /** Omr = Omega1 - Omega2 + Omega3 - Omega4 of the last tick, rad/s (0 with motors off). */
 extern float smc_motor_mixing_get_omr(void);

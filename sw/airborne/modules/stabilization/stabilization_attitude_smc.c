@@ -38,7 +38,10 @@
  *     (CONTROL_SPEC 4.3). With it off, the raw setpoint goes to the core,
  *     which arms on its steps itself;
  *  4. smc_step() with the measured body rates (the core converts them to
- *     Euler rates, CONTROL_SPEC 1) and the Omr estimate of the SMC mixer;
+ *     Euler rates, CONTROL_SPEC 1) and the Omr estimate of the SMC mixer,
+ *     after handing the core the torques the mixer realised last tick
+ *     (smc_feedback); then the core's safe request is pushed to the mixer
+ *     (smc_motor_mixing_set_safe): the mixer never reads this module;
  *  5. cmd[axis] = u / u_max * MAX_PPRZ, rounded, clamped.
  */
 
@@ -56,16 +59,25 @@
 #include <math.h>
 #include <string.h>
 
+/* The actuator interface, one way: this glue reads the SMC mixer's
+ * realised outputs and pushes its safe request to it; the mixer includes no
+ * stabilization header (PX4's rate controller gets its saturation status
+ * the same way, through a setter). */
 #if defined(USE_SMC_MOTOR_MIXING) && USE_SMC_MOTOR_MIXING
 #include "modules/actuators/smc_motor_mixing.h"
-#define SMC_GET_OMR() smc_motor_mixing_get_omr()
-/** the torques the SMC mixer realised last tick: the observer laws' actuator feedback */
-#define SMC_GET_REALISED(u) smc_motor_mixing_get_torques(u)
+/** Omr estimate of the SMC mixer's last tick, for the gyroscopic terms. */
+static float mixer_omr(void) { return smc_motor_mixing_get_omr(); }
+/** The torques the SMC mixer realised last tick: the observer laws' actuator feedback. */
+static bool mixer_realised(float u[SMC_AXES]) { return smc_motor_mixing_get_torques(u); }
+/** The core's safe request, for the mixer's next tick (its safe thrust). */
+static void mixer_set_safe(bool safe) { smc_motor_mixing_set_safe(safe); }
 #else
 /* stock mixer: no rotor-speed estimate, the gyroscopic terms use Omr = 0 */
-#define SMC_GET_OMR() 0.0f
+static float mixer_omr(void) { return 0.0f; }
 /* no realised torques: the core takes its own clamped command as realised */
-#define SMC_GET_REALISED(u) ((void)(u), false)
+static bool mixer_realised(float u[SMC_AXES]) { (void)u; return false; }
+/* the stock mixer has no safe thrust to switch to */
+static void mixer_set_safe(bool safe) { (void)safe; }
 #endif
 
 #ifndef PERIODIC_FREQUENCY
@@ -230,6 +242,7 @@ void stabilization_attitude_init(void)
   }
   s->use_ref = (STABILIZATION_SMC_USE_REF) ? 1u : 0u;
   s->testbed = (STABILIZATION_SMC_TESTBED) ? 1u : 0u;
+  mixer_set_safe(stabilization_attitude_smc_safe()); /* not safe: nothing stepped yet */
 
 #if defined(PERIODIC_TELEMETRY) && PERIODIC_TELEMETRY
   register_periodic_telemetry(DefaultPeriodic, PPRZ_MSG_ID_SMC_ATTITUDE, send_smc_attitude);
@@ -264,102 +277,147 @@ bool stabilization_attitude_smc_safe(void)
   return (stabilization_smc.out.status & SMC_STATUS_SAFE) != 0u;
 }
 
-void stabilization_attitude_run(bool in_flight, struct StabilizationSetpoint *sp,
-                                struct ThrustSetpoint *thrust, int32_t *cmd)
+/** Measured state, Omr and thrust into s->in / s->thrust_cmd; returns
+ *  whether the laws run this tick (stabilization_attitude_smc_laws_active). */
+static bool read_inputs(struct StabilizationSmc *s, bool in_flight, struct ThrustSetpoint *thrust)
 {
-  struct StabilizationSmc *s = &stabilization_smc;
-  const struct smc_limits *lim = &s->ctrl.cfg.limits;
-
-  struct FloatEulers sp_e = stab_sp_to_eulers_f(sp);
   struct FloatEulers *att = stateGetNedToBodyEulers_f();
   struct FloatRates *rates = stateGetBodyRates_f();
-  s->ticks++;
-
   s->in.att[0] = att->phi;
   s->in.att[1] = att->theta;
   s->in.att[2] = att->psi;
   s->in.rates[0] = rates->p;
   s->in.rates[1] = rates->q;
   s->in.rates[2] = rates->r;
-  s->in.omr = SMC_GET_OMR();
+  s->in.omr = mixer_omr();
   int32_t th = th_sp_to_thrust_i(thrust, 0, THRUST_AXIS_Z);
   Bound(th, 0, MAX_PPRZ);
   s->thrust_cmd = th;
-  in_flight = stabilization_attitude_smc_laws_active(in_flight, th);
-  s->in_flight = in_flight ? 1u : 0u;
+  const bool active = stabilization_attitude_smc_laws_active(in_flight, th);
+  s->in_flight = active ? 1u : 0u;
+  return active;
+}
 
-  const float raw[SMC_AXES] = { sp_e.phi, sp_e.theta, sp_e.psi };
-  const bool sp_ok = smc_all_finite(raw, SMC_AXES);
-  if (sp_ok) {
-    s->sp_cmd[0] = smc_clampf(raw[0], lim->phi_min, lim->phi_max);
-    s->sp_cmd[1] = smc_clampf(raw[1], lim->theta_min, lim->theta_max);
-    s->sp_cmd[2] = smc_wrap_pi(raw[2]);
+/** Step 1: the commanded attitude, clamped to the command limits
+ *  (CONTROL_SPEC 6), yaw wrapped. A non-finite setpoint leaves s->sp_cmd
+ *  as it was and returns false. */
+static bool command_from_setpoint(struct StabilizationSmc *s, const float raw[SMC_AXES])
+{
+  const struct smc_limits *lim = &s->ctrl.cfg.limits;
+  if (!smc_all_finite(raw, SMC_AXES)) {
+    return false;
   }
+  s->sp_cmd[0] = smc_clampf(raw[0], lim->phi_min, lim->phi_max);
+  s->sp_cmd[1] = smc_clampf(raw[1], lim->theta_min, lim->theta_max);
+  s->sp_cmd[2] = smc_wrap_pi(raw[2]);
+  return true;
+}
 
-  if (!in_flight) {
-    /* on ground: hold the slope functions and the reference at rest */
+/** Step 3: re-arm every axis whose command moved by more than
+ *  arm_threshold since the last tick (yaw the shortest way round). */
+static void arm_axes_on_step(struct StabilizationSmc *s)
+{
+  for (int i = 0; i < SMC_AXES; i++) {
+    float step = s->sp_cmd[i] - s->sp_cmd_prev[i];
+    if (i == 2) {
+      step = smc_wrap_pi(step);
+    }
+    if (fabsf(step) > s->ctrl.cfg.arm_threshold) {
+      smc_arm_axis(&s->ctrl, i);
+    }
+  }
+}
+
+/** Steps 2-3: on ground the laws and the reference are held at rest; in
+ *  flight with the reference model on, command steps re-arm their axes.
+ *  A valid command is remembered for the next tick's step detection. */
+static void arm_from_command(struct StabilizationSmc *s, bool active, bool sp_ok)
+{
+  if (!active) {
     smc_enter(&s->ctrl);
     ref_restart_from_state();
     s->sp_cmd_prev_valid = false;
-  } else if (s->use_ref && sp_ok) {
-    if (s->sp_cmd_prev_valid) {
-      for (int i = 0; i < SMC_AXES; i++) {
-        float step = s->sp_cmd[i] - s->sp_cmd_prev[i];
-        if (i == 2) {
-          step = smc_wrap_pi(step);
-        }
-        if (fabsf(step) > s->ctrl.cfg.arm_threshold) {
-          smc_arm_axis(&s->ctrl, i);
-        }
-      }
-    }
+  } else if (s->use_ref && sp_ok && s->sp_cmd_prev_valid) {
+    arm_axes_on_step(s);
   }
   if (sp_ok) {
     for (int i = 0; i < SMC_AXES; i++) {
       s->sp_cmd_prev[i] = s->sp_cmd[i];
     }
-    s->sp_cmd_prev_valid = in_flight;
+    s->sp_cmd_prev_valid = active;
   }
+}
 
+/** The core's setpoint x_d = x, at rest (zero derivatives). */
+static void setpoint_at_rest(struct smc_input *in, const float x[SMC_AXES])
+{
+  for (int i = 0; i < SMC_AXES; i++) {
+    in->sp[i] = x[i];
+    in->sp_dot[i] = 0.0f;
+    in->sp_ddot[i] = 0.0f;
+  }
+}
+
+/** The setpoint the core gets: the reference model's output in flight, its
+ *  state at rest on ground, or the raw setpoint. */
+static void core_setpoint(struct StabilizationSmc *s, bool active, bool sp_ok, const float raw[SMC_AXES])
+{
   if (!sp_ok || !s->use_ref) {
     /* bypass, or a bad setpoint: the raw setpoint goes to the core as the
      * core alone would get it (a bad one makes it hold, then output its
      * safe command, and count the event, CONTROL_SPEC 6) */
-    for (int i = 0; i < SMC_AXES; i++) {
-      s->in.sp[i] = raw[i];
-      s->in.sp_dot[i] = 0.0f;
-      s->in.sp_ddot[i] = 0.0f;
-    }
-  } else if (!in_flight) {
+    setpoint_at_rest(&s->in, raw);
+  } else if (!active) {
     /* on ground the reference is held at rest on the measured attitude */
-    for (int i = 0; i < SMC_AXES; i++) {
-      s->in.sp[i] = s->ref.x[i];
-      s->in.sp_dot[i] = 0.0f;
-      s->in.sp_ddot[i] = 0.0f;
-    }
+    setpoint_at_rest(&s->in, s->ref.x);
   } else {
     /* dt is the validated control period, so the step cannot refuse */
     (void)smc_ref_model_step(&s->ref, s->sp_cmd, s->ctrl.cfg.dt, s->in.sp, s->in.sp_dot, s->in.sp_ddot);
   }
+}
 
+/** Step 4: the mixer's realised torques handed to the core, the law's
+ *  step, and the core's safe request pushed to the mixer. */
+static void step_core(struct StabilizationSmc *s)
+{
   float u_real[SMC_AXES];
-  if (SMC_GET_REALISED(u_real)) {
+  if (mixer_realised(u_real)) {
     (void)smc_feedback(&s->ctrl, u_real); /* non-finite: refused, the core uses its own command */
   }
   smc_step(&s->ctrl, &s->in, &s->out);
+  mixer_set_safe(stabilization_attitude_smc_safe());
+}
 
+/** Step 5: torques to cmd[COMMAND_ROLL/PITCH/YAW], and the thrust. */
+static void write_commands(struct StabilizationSmc *s, bool active, int32_t *cmd)
+{
   for (int i = 0; i < SMC_AXES; i++) {
     /* held laws make no torque: on the ground the mixer must not raise the
      * collective to make one (stock stabilizations likewise reset there) */
-    s->cmd[i] = in_flight ? torque_to_cmd(s->out.u[i], s->u_max[i]) : 0;
+    s->cmd[i] = active ? torque_to_cmd(s->out.u[i], s->u_max[i]) : 0;
   }
-
   cmd[COMMAND_ROLL] = s->cmd[0];
   cmd[COMMAND_PITCH] = s->cmd[1];
   cmd[COMMAND_YAW] = s->cmd[2];
   /* flight mode: the mixer turns it into u1; test-bed mode: the mixer
    * ignores it and uses the least collective of Eq. 38 */
-  cmd[COMMAND_THRUST] = th;
+  cmd[COMMAND_THRUST] = s->thrust_cmd;
+}
+
+void stabilization_attitude_run(bool in_flight, struct StabilizationSetpoint *sp,
+                                struct ThrustSetpoint *thrust, int32_t *cmd)
+{
+  struct StabilizationSmc *s = &stabilization_smc;
+  const struct FloatEulers sp_e = stab_sp_to_eulers_f(sp);
+  const float raw[SMC_AXES] = { sp_e.phi, sp_e.theta, sp_e.psi };
+  s->ticks++;
+
+  const bool active = read_inputs(s, in_flight, thrust);
+  const bool sp_ok = command_from_setpoint(s, raw);
+  arm_from_command(s, active, sp_ok);
+  core_setpoint(s, active, sp_ok, raw);
+  step_core(s);
+  write_commands(s, active, cmd);
 }
 
 /* ------------------------------------------------------------------ */
