@@ -63,6 +63,7 @@ fi
 FILES="
 sw/airborne/modules/stabilization/smc_math.c
 sw/airborne/modules/stabilization/smc_math.h
+sw/airborne/modules/stabilization/smc_units.h
 sw/airborne/modules/stabilization/smc_config.c
 sw/airborne/modules/stabilization/smc_config.h
 sw/airborne/modules/stabilization/smc_slope.c
