@@ -30,11 +30,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "smc_units.h"
+
 #ifdef SITL_HAVE_BASELINES
 #include "baselines/sitl_baselines.h"
 #endif
 
-#define SITL_D2R (3.14159265358979323846 / 180.0)
 
 static float pick(const struct sitl_gain3 *g, int axis)
 {
@@ -80,8 +81,8 @@ void sitl_scenario_smc_config(const struct sitl_scenario *sc_in, enum smc_law la
   cfg->gains.f_max = (float)sc.ctrl.f_max;
   cfg->law = law;
   cfg->sw = (sc.run.sw == 0) ? SMC_SWITCH_SIGN : SMC_SWITCH_TANH;
-  cfg->dt = 0.002f;
-  cfg->arm_threshold = (float)(sc.ctrl.arm_threshold * SITL_D2R);
+  cfg->dt = SMC_PERIOD_S;
+  cfg->arm_threshold = (float)(sc.ctrl.arm_threshold * SMC_DEG2RAD_D);
   cfg->hold_ticks = sc.ctrl.hold_ticks;
 }
 

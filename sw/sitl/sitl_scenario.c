@@ -44,16 +44,15 @@
 #include "sitl_controller.h"
 #include "sitl_law_sets.h"
 #include "sitl_sim.h" /* SITL_DT */
+#include "smc_units.h"
 
 /* ------------------------------------------------------------------ */
 /* References                                                          */
 /* ------------------------------------------------------------------ */
 
-#define SITL_DEG2RAD (3.14159265358979323846 / 180.0)
-
 void sitl_ref_eval(const struct sitl_ref *r, double t, double *x, double *xdot, double *xddot)
 {
-  double a = r->amp_deg * SITL_DEG2RAD;
+  double a = r->amp_deg * SMC_DEG2RAD_D;
   double vx = 0.0, vd = 0.0, vdd = 0.0;
   switch (r->kind) {
     case SITL_REF_CONST:
@@ -63,7 +62,7 @@ void sitl_ref_eval(const struct sitl_ref *r, double t, double *x, double *xdot, 
       vx = (t >= r->param) ? a : 0.0;
       break;
     case SITL_REF_SINE: {
-      double w = 2.0 * 3.14159265358979323846 * r->param;
+      double w = 2.0 * SMC_PI_D * r->param;
       vx = a * sin(w * t);
       vd = a * w * cos(w * t);
       vdd = -a * w * w * sin(w * t);

@@ -48,13 +48,10 @@
 #include "sitl_law_sets.h"
 #include "sitl_physics.h"
 #include "smc_mixer.h"
-
-#define SITL_PI 3.14159265358979323846
-#define D2R (SITL_PI / 180.0)
-#define R2D (180.0 / SITL_PI)
+#include "smc_units.h"
 
 /** Divergence limits (docs/spec/SITL_INTERFACE.md): |phi|, |theta| <= 90 deg, rates <= 50 rad/s. */
-#define SITL_DIV_ANGLE (SITL_PI / 2.0)
+#define SITL_DIV_ANGLE (SMC_PI_D / 2.0)
 #define SITL_DIV_RATE 50.0
 
 const char sitl_log_header_base[] =
@@ -75,18 +72,6 @@ static void put_num(FILE *fp, double v)
   } else {
     fprintf(fp, ",%.9g", v);
   }
-}
-
-static double wrap_pi(double a)
-{
-  if (!isfinite(a)) {
-    return a;
-  }
-  a = fmod(a + SITL_PI, 2.0 * SITL_PI);
-  if (a <= 0.0) {
-    a += 2.0 * SITL_PI;
-  }
-  return a - SITL_PI;
 }
 
 /* Why the true state counts as diverged (which quantity, its value), or NULL. */
@@ -247,8 +232,8 @@ static int run_setup(struct run *r, const struct sitl_scenario *sc_in, char *err
     return cfg_error(err, errlen, "out of memory");
   }
   const struct sitl_init_cfg *in = &r->sc.init;
-  const double eul0[3] = { in->phi * D2R, in->theta * D2R, in->psi * D2R };
-  const double rates0[3] = { in->phidot * D2R, in->thetadot * D2R, in->psidot * D2R };
+  const double eul0[3] = { in->phi * SMC_DEG2RAD_D, in->theta * SMC_DEG2RAD_D, in->psi * SMC_DEG2RAD_D };
+  const double rates0[3] = { in->phidot * SMC_DEG2RAD_D, in->thetadot * SMC_DEG2RAD_D, in->psidot * SMC_DEG2RAD_D };
   if (sitl_physics_init(r->w, &pc, eul0, rates0, msg, sizeof msg) != 0) {
     run_free(r);
     return cfg_error(err, errlen, msg);
@@ -346,7 +331,7 @@ static void tick_axis_metrics(struct run *r, const struct tick *k, int i, long l
   double e = k->tr.eul[i] - k->xd[i];
   const double u = r->co.u[i];
   if (i == 2) {
-    e = wrap_pi(e);
+    e = smc_wrap_pi_d(e);
   }
   a->sum_e2[i] += e * e;
   a->dist_sum[i] += k->tr.tau_d[i];
@@ -360,7 +345,7 @@ static void tick_axis_metrics(struct run *r, const struct tick *k, int i, long l
     a->has_1s = true;
   }
   if (is_step(ref) && k->t >= ref->param - 1e-12) {
-    const double A = fabs(ref->amp_deg) * D2R;
+    const double A = fabs(ref->amp_deg) * SMC_DEG2RAD_D;
     const double s = (ref->amp_deg > 0.0) ? 1.0 : -1.0;
     a->out_at_end[i] = fabs(e) > 0.02 * A;
     if (a->out_at_end[i]) {
@@ -505,7 +490,7 @@ static void axis_step_metrics(const struct run *r, int i, int rc, struct sitl_ax
     } else {
       x->settling_time_s = a->last_out[i] + SITL_DT - ref->param;
     }
-    x->overshoot_pct = a->over[i] * R2D / A * 100.0;
+    x->overshoot_pct = a->over[i] * SMC_RAD2DEG_D / A * 100.0;
   } else {
     x->step_deg = NAN;
     x->settling_time_s = NAN;
@@ -520,8 +505,8 @@ static void run_metrics(const struct run *r, int rc, const char *why, long long 
   memset(m, 0, sizeof *m);
   for (int i = 0; i < 3; i++) {
     struct sitl_axis_metrics *x = &m->axis[i];
-    x->rms_err_deg = (a->n > 0) ? sqrt(a->sum_e2[i] / (double)a->n) * R2D : (double)NAN;
-    x->max_err_after_1s_deg = a->has_1s ? a->max_e_1s[i] * R2D : (double)NAN;
+    x->rms_err_deg = (a->n > 0) ? sqrt(a->sum_e2[i] / (double)a->n) * SMC_RAD2DEG_D : (double)NAN;
+    x->max_err_after_1s_deg = a->has_1s ? a->max_e_1s[i] * SMC_RAD2DEG_D : (double)NAN;
     x->dist_mean_Nm = (a->n > 0) ? a->dist_sum[i] / (double)a->n : 0.0;
     x->dist_max_abs_Nm = a->dist_max[i];
     axis_step_metrics(r, i, rc, x);

@@ -37,9 +37,10 @@ extern "C" {
 #include <stdint.h>
 #include <stdio.h>
 #include "sitl_scenario.h"
+#include "smc_units.h"
 
-/** Control period: 500 Hz. */
-#define SITL_DT 0.002
+/** Control period: 500 Hz (smc_units.h). */
+#define SITL_DT SMC_PERIOD_S_D
 
 /** Return codes of sitl_run (also the process exit codes of smc_sitl). */
 #define SITL_RUN_OK 0       ///< completed

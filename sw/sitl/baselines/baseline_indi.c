@@ -25,6 +25,8 @@
  */
 
 #include "baseline_indi.h"
+#include "smc_math.h"
+#include "smc_units.h"
 
 #include <math.h>
 #include <string.h>
@@ -67,10 +69,10 @@ void baseline_indi_params_default(struct baseline_indi_params *p)
     p->kd[i] = 11.0f;
     p->u_max[i] = 1.0f;
   }
-  p->filt_wn = 2.0f * 3.14159265358979f * 8.0f; /* 8 Hz, Paparazzi's INDI default cutoff */
+  p->filt_wn = 2.0f * SMC_PI * 8.0f; /* 8 Hz, Paparazzi's INDI default cutoff */
   p->filt_zeta = 0.70710678f;                   /* second-order Butterworth */
   p->act_tau = 0.02f;
-  p->dt = 0.002f;
+  p->dt = SMC_PERIOD_S;
 }
 
 static bool fin_pos(float x)
@@ -223,13 +225,6 @@ static bool all_bounded(const float *v, int n, float bound)
   return true;
 }
 
-static float wrap_pi(float a)
-{
-  /* remainder() keeps the work bounded for any finite input. */
-  float w = (float)remainder((double)a, 2.0 * 3.14159265358979323846);
-  return (w <= -3.14159265f) ? w + 6.28318531f : w;
-}
-
 static bool indi_input_ok(const float att[3], const float rates[3], const float sp[3],
                           const float sp_dot[3], const float sp_ddot[3], const float *u_applied)
 {
@@ -292,7 +287,7 @@ bool baseline_indi_step(struct baseline_indi *indi, const float att[3], const fl
   float e[3], v[3];
   e[0] = att[0] - sp[0];
   e[1] = att[1] - sp[1];
-  e[2] = wrap_pi(att[2] - sp[2]);
+  e[2] = smc_wrap_pi(att[2] - sp[2]);
   for (int i = 0; i < 3; i++) {
     v[i] = sp_ddot[i] - p->kp[i] * e[i] - p->kd[i] * (xdot[i] - sp_dot[i]);
   }

@@ -36,6 +36,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "smc_units.h"
 
 #include "baseline_indi.h"
 #include "baseline_pid.h"
@@ -195,7 +196,7 @@ static void *indi_create(const struct sitl_scenario *sc, char *err, size_t errle
     p.kd[i] = bl_axis(b->indi_kd, kd[i]);
     p.u_max[i] = (float)b->indi_u_max;
   }
-  p.filt_wn = (float)(2.0 * 3.14159265358979323846 * sc->bl.indi_filt_hz);
+  p.filt_wn = (float)(2.0 * SMC_PI_D * sc->bl.indi_filt_hz);
   p.filt_zeta = (float)sc->bl.indi_filt_zeta;
   /* The actuator model is the nominal rotor lag: plant.motor_tau unless set.
    * (smc_mc fixes indi.act_tau to the nominal value before drawing the plant.) */

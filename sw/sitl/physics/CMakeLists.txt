@@ -8,6 +8,8 @@ add_library(sitl_physics STATIC
   sitl_physics.c
 )
 target_include_directories(sitl_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# the units header (smc_units.h) is shared with the airborne core
+target_include_directories(sitl_physics PRIVATE ${PROJECT_SOURCE_DIR}/sw/airborne/modules/stabilization)
 target_link_libraries(sitl_physics PUBLIC m)
 # No contraction: the same seed gives the same bytes on every host.
 target_compile_options(sitl_physics PRIVATE -ffp-contract=off)

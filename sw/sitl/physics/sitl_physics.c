@@ -28,6 +28,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include "smc_units.h"
 
 void sitl_physics_config_default(struct sitl_physics_config *c)
 {
@@ -38,7 +39,7 @@ void sitl_physics_config_default(struct sitl_physics_config *c)
   sitl_sensors_config_default(&c->sensors);
   sitl_faults_default(&c->faults);
   c->seed = 1u;
-  c->dt = 0.002;
+  c->dt = SMC_PERIOD_S_D;
   c->substeps = 4;
 }
 

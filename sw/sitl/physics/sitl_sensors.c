@@ -29,10 +29,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-#define DEG (M_PI / 180.0)
+#include "smc_units.h"
 
 void sitl_sensors_config_default(struct sitl_sensors_config *c)
 {
@@ -184,19 +181,19 @@ void sitl_sensors_sample(struct sitl_sensors *s, const double eul[3], const doub
   for (int i = 0; i < 3; i++) {
     const double ng = (s->c.gyro_noise != 0.0) ? sitl_rng_gauss(&s->rng_gyro) : 0.0;
     const double na = (s->c.att_noise != 0.0) ? sitl_rng_gauss(&s->rng_att) : 0.0;
-    m.pqr[i] = s->buf_pqr[ds][i] + (s->c.gyro_noise * ng + s->c.gyro_bias[i]) * DEG;
-    m.eul[i] = s->buf_eul[ds][i] + s->c.att_noise * na * DEG;
+    m.pqr[i] = s->buf_pqr[ds][i] + (s->c.gyro_noise * ng + s->c.gyro_bias[i]) * SMC_DEG2RAD_D;
+    m.eul[i] = s->buf_eul[ds][i] + s->c.att_noise * na * SMC_DEG2RAD_D;
   }
   if (s->n_step >= 0 && n >= s->n_step) {
     for (int i = 0; i < 3; i++) {
-      m.pqr[i] += s->f.gyro_step[i] * DEG;
+      m.pqr[i] += s->f.gyro_step[i] * SMC_DEG2RAD_D;
     }
     m.flags |= SITL_MEAS_GYRO_STEP;
   }
   if (s->n_spike >= 0 && n >= s->n_spike &&
       (n == s->n_spike || (s->spike_every > 0 && (n - s->n_spike) % s->spike_every == 0))) {
     for (int i = 0; i < 3; i++) {
-      m.pqr[i] += s->f.spike_amp * DEG;
+      m.pqr[i] += s->f.spike_amp * SMC_DEG2RAD_D;
     }
     m.flags |= SITL_MEAS_SPIKE;
   }

@@ -29,9 +29,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
+#include "smc_units.h"
 
 /** Feet per metre conversion of the MIL-HDBK-1797 formulas. */
 #define FT_PER_M (1.0 / 0.3048)
@@ -233,7 +231,7 @@ int sitl_wind_init(struct sitl_wind *w, const struct sitl_wind_config *c, uint64
   } else {
     w->L[0] = w->L[1] = w->L[2] = c->turb_L;
   }
-  const double dir = c->direction * M_PI / 180.0;
+  const double dir = c->direction * SMC_PI_D / 180.0;
   w->d[0] = -cos(dir);
   w->d[1] = -sin(dir);
   w->d[2] = 0.0;
@@ -277,7 +275,7 @@ double sitl_wind_gust(const struct sitl_wind_config *c, double t)
   if (s < 0.0 || s > c->gust_duration) {
     return 0.0;
   }
-  return 0.5 * c->gust_amp * (1.0 - cos(2.0 * M_PI * s / c->gust_duration));
+  return 0.5 * c->gust_amp * (1.0 - cos(2.0 * SMC_PI_D * s / c->gust_duration));
 }
 
 void sitl_wind_velocity(const struct sitl_wind *w, double t, double v[3])
