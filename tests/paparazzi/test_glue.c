@@ -40,7 +40,9 @@
 
 #include <string.h>
 
-#define DEG 0.017453292519943295f
+#include "modules/stabilization/smc_units.h"
+
+#define DEG SMC_DEG2RAD
 
 static int32_t cmd[COMMANDS_NB];
 

@@ -32,7 +32,9 @@
 #include "autopilot.h"
 #include "modules/stabilization/stabilization_attitude_smc.h"
 
-#define DEG 0.017453292519943295f
+#include "modules/stabilization/smc_units.h"
+
+#define DEG SMC_DEG2RAD
 
 static int32_t cmd[COMMANDS_NB];
 

@@ -49,7 +49,9 @@
 
 #define N_TICKS 1500 /* 3 s at 500 Hz */
 static const double DT = 0.002;
-#define DEG (3.14159265358979323846 / 180.0)
+#include "modules/stabilization/smc_units.h"
+
+#define DEG SMC_DEG2RAD_D
 
 struct traj {
   double eul[N_TICKS][3];

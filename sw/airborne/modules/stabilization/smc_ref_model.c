@@ -25,22 +25,28 @@
  */
 
 #include "smc_ref_model.h"
+#include "smc_units.h"
 
 #include <math.h>
 #include <stddef.h>
 
-/** pi as a float (kept local: this file needs no other core header). */
-#define SMC_REF_PI 3.14159265358979323846f
-
-/** Wrap to (-pi, pi]; finite input, bounded work (fmodf, no loop). */
+/**
+ * Wrap to (-pi, pi]; finite input, bounded work (fmodf, no loop). The float
+ * twin of smc_wrap_pi_d (smc_units.h), same formula and convention. Not the
+ * core's smc_wrap_pi: the addition of pi rounds an in-range yaw to the
+ * float grid of a + pi (steps up to 4.8e-7 rad), smc_wrap_pi does not, so the flown
+ * reference (and the firmware's NPS results) would change: in a glue trace
+ * of 7 laws x 4000 ticks the setpoint moves by up to 8e-6 rad and the
+ * switching laws' commands follow.
+ */
 static float ref_wrap_pi(float a)
 {
-  const float two_pi = 2.0f * SMC_REF_PI;
-  float w = fmodf(a + SMC_REF_PI, two_pi); /* in (-2pi, 2pi) */
+  const float two_pi = 2.0f * SMC_PI;
+  float w = fmodf(a + SMC_PI, two_pi); /* in (-2pi, 2pi) */
   if (w <= 0.0f) {
-    w += two_pi;                          /* in (0, 2pi] */
+    w += two_pi;                       /* in (0, 2pi] */
   }
-  return w - SMC_REF_PI;                  /* in (-pi, pi] */
+  return w - SMC_PI;                   /* in (-pi, pi] */
 }
 
 static float ref_clampf(float x, float lo, float hi)

@@ -32,7 +32,9 @@
  * edges (scenario keys, reports).
  *
  * The float wrap to (-pi, pi] is smc_wrap_pi() (smc_math.h); the double one
- * below follows the same convention. No Paparazzi header is included.
+ * below follows the same convention. The reference model keeps a float twin
+ * of the double one's formula (smc_ref_model.c says why). No Paparazzi
+ * header is included.
  */
 
 #ifndef SMC_UNITS_H
