@@ -74,6 +74,19 @@ pprz_test(pprz_mixer_flight test_mixer_flight.c pprz_mod_flight)
 pprz_test(pprz_glue_flight test_glue_flight.c pprz_mod_flight)
 pprz_test(pprz_bad_airframe test_bad_airframe.c pprz_mod_bad)
 
+# Golden run of the glue and the mixer module, bit for bit, per airframe
+# configuration (host only: under qemu the Cortex-A8's libm may round
+# differently, which the golden vectors bound there too). The hashes were
+# produced by the code before the one-way mixer interface and are unchanged.
+if(NOT CMAKE_CROSSCOMPILING)
+  foreach(cfg "ref;0x2bd63f503e024c59" "bypass;0x0fd4ac1dcd143f60" "flight;0xf21e5d8ca16aab39")
+    list(GET cfg 0 mod)
+    list(GET cfg 1 h)
+    pprz_test(pprz_glue_golden_${mod} test_glue_golden.c pprz_mod_${mod})
+    target_compile_definitions(pprz_glue_golden_${mod} PRIVATE GLUE_GOLDEN_HASH=${h}ull)
+  endforeach()
+endif()
+
 # Compile both modules against the real Paparazzi headers when
 # PAPARAZZI_HOME (environment, at test time) is a full tree; exit 77 = skip.
 add_test(NAME pprz_real_headers
