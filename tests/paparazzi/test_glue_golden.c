@@ -106,10 +106,15 @@ static void tick(int n)
   mix_u32(smc_motor_mixing.nb_safe);
 }
 
+/* the laws the hashes cover: the seven of enum smc_law when they were made
+ * (a law added later leaves them as they are) */
+#define GOLDEN_LAWS 7
+
 START_TEST(glue_and_mixer_bit_for_bit)
 {
   uint32_t safe_ticks = 0;
-  for (int law = 0; law < SMC_LAW_COUNT; law++) {
+  ck_assert_int_ge(SMC_LAW_COUNT, GOLDEN_LAWS);
+  for (int law = 0; law < GOLDEN_LAWS; law++) {
     stabilization_attitude_init();
     smc_motor_mixing_init();
     stabilization_attitude_smc_set_law((float)law);
