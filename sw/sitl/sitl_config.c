@@ -29,7 +29,7 @@
 
 #include <math.h>
 
-#define SITL_D2R (3.14159265358979323846 / 180.0)
+#include "smc_units.h"
 
 static float pick(const struct sitl_gain3 *g, int axis)
 {
@@ -76,7 +76,7 @@ void sitl_scenario_smc_config(const struct sitl_scenario *sc_in, enum smc_law la
   cfg->law = law;
   cfg->sw = sc.run.sw;
   cfg->dt = SMC_DEFAULT_F(SMC_DEFAULT_DT);
-  cfg->arm_threshold = (float)(sc.ctrl.arm_threshold * SITL_D2R);
+  cfg->arm_threshold = (float)(sc.ctrl.arm_threshold * SMC_DEG2RAD_D);
   cfg->hold_ticks = sc.ctrl.hold_ticks;
 }
 

@@ -110,7 +110,7 @@ void smc_limits_default(struct smc_limits *l)
   l->theta_min = SMC_DEFAULT_THETA_MIN;
   l->theta_max = SMC_DEFAULT_THETA_MAX;
   l->angle_max = SMC_PI;
-  l->theta_state_max = 89.0f * SMC_DEG;
+  l->theta_state_max = 89.0f * SMC_DEG2RAD;
   l->heading_max = 1000.0f;
   l->sp_angle_max = 2.0f * SMC_PI;
   l->rate_max = 50.0f;

@@ -40,16 +40,10 @@
 #ifndef SMC_DEFAULTS_H
 #define SMC_DEFAULTS_H
 
-#include "smc_math.h" /* SMC_PI */
+#include "smc_units.h" /* SMC_PI, SMC_DEG2RAD, SMC_PERIOD_S_D, SMC_FLOAT_LITERAL */
 
 /** A default token as a float literal: SMC_DEFAULT_F(0.42) is 0.42f. */
-#define SMC_DEFAULT_F(x) SMC_DEFAULT_F_(x)
-#define SMC_DEFAULT_F_(x) x##f
-
-#ifndef SMC_DEG
-/** One degree in radians, float. */
-#define SMC_DEG 0.017453292519943295f
-#endif
+#define SMC_DEFAULT_F(x) SMC_FLOAT_LITERAL(x)
 
 /* ---- the paper's test-bed model (CONTROL_SPEC section 2), SI ---- */
 #define SMC_DEFAULT_MASS 0.42    ///< m, kg
@@ -80,10 +74,10 @@
 #define SMC_DEFAULT_DOB_MAX 200.0 ///< clamp of the estimate, rad/s^2
 
 /* ---- run-time parameters (CONTROL_SPEC sections 4.3 and 6) ---- */
-#define SMC_DEFAULT_DT 0.002     ///< control period, s (500 Hz)
+#define SMC_DEFAULT_DT SMC_PERIOD_S_D    ///< control period, s (500 Hz)
 #define SMC_DEFAULT_ARM_THRESHOLD_DEG 1.0 ///< setpoint step that re-arms an SVNTSMC axis, deg
 /** The same in rad, float (what the core stores). */
-#define SMC_DEFAULT_ARM_THRESHOLD (SMC_DEFAULT_F(SMC_DEFAULT_ARM_THRESHOLD_DEG) * SMC_DEG)
+#define SMC_DEFAULT_ARM_THRESHOLD (SMC_DEFAULT_F(SMC_DEFAULT_ARM_THRESHOLD_DEG) * SMC_DEG2RAD)
 #define SMC_DEFAULT_HOLD_TICKS 10 ///< ticks the last valid command is held on bad input
 #define SMC_DEFAULT_U_MAX 1.0    ///< final torque clamp per axis, N m
 

@@ -38,8 +38,7 @@ extern "C" {
 #include <math.h>
 #include <stdbool.h>
 
-/** pi as a float */
-#define SMC_PI 3.14159265358979323846f
+#include "smc_units.h" /* SMC_PI */
 
 /** Switching function s(sigma) of the laws (CONTROL_SPEC section 1). */
 enum smc_switch {
