@@ -1,12 +1,12 @@
 # Host SITL simulator: the airborne core (smc_core, unchanged) against the
 # C plant of physics/, driven by scenarios (docs/SITL.md). Libraries in the
-# order of the data flow, each using only those above it
-# (docs/SITL.md "Source layout"):
+# order of the data flow, each using only those listed before it (docs/SITL.md
+# section 10; CTest sitl_layers checks it):
 #   sitl_physics     plant, wind, aero, sensors, faults (physics/)
 #   sitl_scenario    the scenario: data, defaults, parsing; the law names (sitl_laws.def)
 #   sitl_config      scenario -> core and mixer configurations
 #   sitl_baselines   the PID and INDI algorithms (baselines/; also benchmarked)
-#   sitl_controllers every law's adapter and the registry of controllers
+#   sitl_baseline_ops, sitl_controllers  every law's adapter, the registry
 #   sitl_app         the simulator: run loop, preflight, outputs
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
@@ -27,8 +27,11 @@ target_compile_definitions(sitl_scenario PUBLIC SITL_HAVE_BASELINE_KEYS=1)
 add_library(sitl_config STATIC sitl_config.c)
 target_link_libraries(sitl_config PUBLIC sitl_scenario smc_core m)
 
-# sitl_baselines (algorithms) and sitl_baseline_ops (their adapters).
 add_subdirectory(baselines)
+# The baselines' adapters, with the baselines' float discipline.
+add_library(sitl_baseline_ops STATIC baselines/sitl_baseline_ops.c)
+target_link_libraries(sitl_baseline_ops PUBLIC sitl_baselines sitl_config)
+target_compile_options(sitl_baseline_ops PRIVATE -ffp-contract=off -fno-math-errno)
 
 add_library(sitl_controllers STATIC
   sitl_smc_ops.c
