@@ -4,7 +4,7 @@
 
 function(smc_core_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE smc_core PkgConfig::CHECK m)
+  target_link_libraries(${name} PRIVATE smc_core smc_test_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endfunction()
 

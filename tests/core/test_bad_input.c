@@ -34,7 +34,7 @@
 
 #include "smc_controller.h"
 #include "smc_ref.h"
-#include "test_util.h"
+#include "test_main.h"
 
 #define ARMED_ALL (SMC_STATUS_ARMED(0) | SMC_STATUS_ARMED(1) | SMC_STATUS_ARMED(2))
 #define BAD_BITS (SMC_STATUS_BAD_STATE | SMC_STATUS_BAD_SETPOINT)

@@ -41,7 +41,7 @@
 
 #include "smc_controller.h"
 #include "smc_ref.h"
-#include "test_util.h"
+#include "test_main.h"
 
 #define DEG (REF_PI / 180.0)
 #define T_CONV 8.0

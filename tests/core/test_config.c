@@ -34,7 +34,7 @@
 #include "smc_config.h"
 #include "smc_controller.h"
 #include "smc_ref.h"
-#include "test_util.h"
+#include "test_main.h"
 
 #define DEG (REF_PI / 180.0)
 

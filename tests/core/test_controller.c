@@ -35,7 +35,7 @@
 
 #include "smc_controller.h"
 #include "smc_ref.h"
-#include "test_util.h"
+#include "test_main.h"
 
 #define DEG (REF_PI / 180.0)
 #define ARMED_ALL (SMC_STATUS_ARMED(0) | SMC_STATUS_ARMED(1) | SMC_STATUS_ARMED(2))

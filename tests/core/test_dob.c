@@ -55,7 +55,7 @@
 #include "smc_controller.h"
 #include "smc_dob.h"
 #include "smc_ref.h"
-#include "test_util.h"
+#include "test_main.h"
 
 #define DT 0.002
 #define DTF 0.002f

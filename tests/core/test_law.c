@@ -29,7 +29,7 @@
 
 #include "smc_law.h"
 #include "smc_ref.h"
-#include "test_util.h"
+#include "test_main.h"
 
 /* float rounding allowance relative to the magnitude of the terms (a few
  * tens of float ulps: powf/tanhf are within ~1-2 ulp, a law is ~15 ops) */

@@ -56,7 +56,7 @@
 #include "smc_law.h"
 #include "smc_slope.h"
 #include "smc_ref.h"
-#include "test_util.h"
+#include "test_main.h"
 
 #define DT 0.002
 #define N_TICKS 5000     /* 10 s */

@@ -30,7 +30,7 @@
 
 #include "smc_math.h"
 #include "smc_ref.h"
-#include "test_util.h"
+#include "test_main.h"
 
 /* Bases covering every regime of powf: zero, denormal, FLT_MIN-ish, normal, huge. */
 static const float k_bases[] = {

@@ -38,7 +38,7 @@
 #include <cstring>
 
 #include "smc_mixer.h"
-#include "test_util.h"
+#include "test_main.h"
 
 namespace {
 

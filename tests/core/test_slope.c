@@ -32,7 +32,7 @@
 
 #include "smc_slope.h"
 #include "smc_ref.h"
-#include "test_util.h"
+#include "test_main.h"
 
 static const float R_PAPER = 13.0f / 11.0f;
 

@@ -47,7 +47,7 @@
 #include "smc_controller.h"
 #include "smc_mixer.h"
 #include "smc_ref.h"
-#include "test_util.h"
+#include "test_main.h"
 
 static long g_n_ticks = 100000;
 static uint64_t g_seed = 1;
