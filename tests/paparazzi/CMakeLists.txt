@@ -49,7 +49,7 @@ pprz_modules(pprz_mod_bad STABILIZATION_SMC_XI_PHI=-1.0 STABILIZATION_SMC_T_MAX=
 function(pprz_test name src lib)
   add_executable(${name} ${src})
   target_compile_options(${name} PRIVATE -ffp-contract=off)
-  target_link_libraries(${name} PRIVATE ${lib} PkgConfig::CHECK ${ARGN})
+  target_link_libraries(${name} PRIVATE ${lib} smc_test_main ${ARGN})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS paparazzi)
 endfunction()

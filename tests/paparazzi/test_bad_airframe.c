@@ -30,7 +30,7 @@
  *        paper's; nothing non-finite comes out.
  */
 
-#include "pprz_test_util.h"
+#include "test_main.h"
 
 #include "generated/airframe.h"
 #include "state.h"
@@ -70,7 +70,7 @@ START_TEST(refused_and_safe_defaults)
       ck_assert(smc_motor_mixing.commands[i] >= 0 && smc_motor_mixing.commands[i] <= MAX_PPRZ);
     }
   }
-  PK_CLOSE(stabilization_smc.out.u[0], (float)cmd[COMMAND_ROLL] / 9600.0f, 0.5 / 9600.0);
+  CK_CLOSE(stabilization_smc.out.u[0], (float)cmd[COMMAND_ROLL] / 9600.0f, 0.5 / 9600.0);
   /* a refused configuration does not fly: the core's safe command every tick */
   ck_assert(stabilization_smc.out.status & SMC_STATUS_UNCONFIGURED);
   for (int i = 0; i < 3; i++) {
@@ -85,5 +85,5 @@ int main(void)
   TCase *tc = tcase_create("bad_airframe");
   tcase_add_test(tc, refused_and_safe_defaults);
   suite_add_tcase(s, tc);
-  return pk_run(s);
+  return test_run_suite(s);
 }

@@ -27,7 +27,7 @@
  *        telemetry contents.
  */
 
-#include "pprz_test_util.h"
+#include "test_main.h"
 
 #include "generated/airframe.h"
 #include "state.h"
@@ -78,9 +78,9 @@ static int32_t expected_cmd(float u, float u_max)
 START_TEST(torque_scaling_and_indices)
 {
   setup();
-  PK_CLOSE(stabilization_smc.u_max[0], sqrt(2.0) / 2.0 * 0.18 * 2.0 * (2.5 - 0.096), 1e-6);
-  PK_CLOSE(stabilization_smc.u_max[1], sqrt(2.0) / 2.0 * 0.18 * 2.0 * (2.5 - 0.096), 1e-6);
-  PK_CLOSE(stabilization_smc.u_max[2], 1.7e-7 / 5.7e-6 * 2.0 * (2.5 - 0.096), 1e-7);
+  CK_CLOSE(stabilization_smc.u_max[0], sqrt(2.0) / 2.0 * 0.18 * 2.0 * (2.5 - 0.096), 1e-6);
+  CK_CLOSE(stabilization_smc.u_max[1], sqrt(2.0) / 2.0 * 0.18 * 2.0 * (2.5 - 0.096), 1e-6);
+  CK_CLOSE(stabilization_smc.u_max[2], 1.7e-7 / 5.7e-6 * 2.0 * (2.5 - 0.096), 1e-7);
   /* a tilted, rotating vehicle so that every torque is nonzero */
   shim_state_set(3.0f * DEG, -2.0f * DEG, 10.0f * DEG, 0.2f, -0.1f, 0.3f);
   for (int n = 0; n < 20; n++) {
@@ -140,7 +140,7 @@ START_TEST(ground_holds_reset)
     ck_assert(st & SMC_STATUS_ARMED(1));
     ck_assert(st & SMC_STATUS_ARMED(2));
     ck_assert_uint_eq(stabilization_smc.in_flight, 0u);
-    PK_CLOSE(stabilization_smc.in.sp[0], 2.0f * DEG, 1e-7);
+    CK_CLOSE(stabilization_smc.in.sp[0], 2.0f * DEG, 1e-7);
     ck_assert(stabilization_smc.in.sp_dot[0] == 0.0f && stabilization_smc.in.sp_ddot[0] == 0.0f);
     if (n == 0) {
       f_first = stabilization_smc.out.f[0];
@@ -153,7 +153,7 @@ START_TEST(ground_holds_reset)
   shim_set_motors_on(true);
   tick(false, 10.0f * DEG, 0.0f, 0.0f, 0);
   ck_assert_uint_eq(stabilization_smc.in_flight, 1u);
-  PK_CLOSE(stabilization_smc.in.sp[0], 2.0f * DEG, 1e-7);
+  CK_CLOSE(stabilization_smc.in.sp[0], 2.0f * DEG, 1e-7);
   ck_assert(stabilization_smc.in.sp_ddot[0] > 0.0f);
   tick(false, 10.0f * DEG, 0.0f, 0.0f, 0);
   ck_assert((stabilization_smc.out.status & (SMC_STATUS_ARMED(0) | SMC_STATUS_ARMED(1) | SMC_STATUS_ARMED(2))) == 0u);
@@ -201,10 +201,10 @@ START_TEST(enter_is_bumpless)
   shim_state_set(5.0f * DEG, -3.0f * DEG, 1.0f, 0.0f, 0.0f, 0.0f);
   stabilization_attitude_enter();
   tick(true, 0.0f, 0.0f, 0.0f, 0);
-  PK_CLOSE(stabilization_smc.in.sp[0], 5.0f * DEG, 1e-7);
-  PK_CLOSE(stabilization_smc.in.sp[1], -3.0f * DEG, 1e-7);
-  PK_CLOSE(stabilization_smc.in.sp[2], 1.0f, 1e-6);
-  PK_CLOSE(stabilization_smc.out.e[0], 0.0f, 1e-7);
+  CK_CLOSE(stabilization_smc.in.sp[0], 5.0f * DEG, 1e-7);
+  CK_CLOSE(stabilization_smc.in.sp[1], -3.0f * DEG, 1e-7);
+  CK_CLOSE(stabilization_smc.in.sp[2], 1.0f, 1e-6);
+  CK_CLOSE(stabilization_smc.out.e[0], 0.0f, 1e-7);
 }
 END_TEST
 
@@ -235,7 +235,7 @@ START_TEST(bad_setpoint_hold_then_safe)
       ck_assert_int_eq(cmd[COMMAND_ROLL], 0);
       ck_assert(smc_motor_mixing.out.flags & SMC_MIX_SAFE);
       for (int i = 0; i < 4; i++) {
-        PK_CLOSE(smc_motor_mixing.out.T[i], 0.096, 1e-7);
+        CK_CLOSE(smc_motor_mixing.out.T[i], 0.096, 1e-7);
         ck_assert_int_eq(smc_motor_mixing.commands[i], smc_motor_mixing.commands[0]);
       }
     }
@@ -269,8 +269,8 @@ START_TEST(quaternion_setpoint)
   struct StabilizationSetpoint sp = stab_sp_from_quat_f(&q);
   struct ThrustSetpoint th = th_sp_from_thrust_i(0, THRUST_AXIS_Z);
   stabilization_attitude_run(true, &sp, &th, cmd);
-  PK_CLOSE(stabilization_smc.sp_cmd[0], 10.0f * DEG, 1e-6);
-  PK_CLOSE(stabilization_smc.sp_cmd[1], 0.0f, 1e-6);
+  CK_CLOSE(stabilization_smc.sp_cmd[0], 10.0f * DEG, 1e-6);
+  CK_CLOSE(stabilization_smc.sp_cmd[1], 0.0f, 1e-6);
 }
 END_TEST
 
@@ -286,7 +286,7 @@ START_TEST(telemetry_fields)
   ck_assert_int_eq(shim_telemetry_send(PPRZ_MSG_ID_SMC_ATTITUDE), 1);
   const struct StabilizationSmc *s = &stabilization_smc;
   ck_assert_uint_eq(s->ticks, 5u);
-  PK_CLOSE(shim_smc_att_time, 5.0f / 500.0f, 1e-7);
+  CK_CLOSE(shim_smc_att_time, 5.0f / 500.0f, 1e-7);
   const float want[24] = { 10.0f * DEG, 1.0f * DEG, 0.4f,
                            s->out.sp[0], s->out.sp[1], s->out.sp[2],
                            3.0f * DEG, -2.0f * DEG, 0.5f, 0.2f, -0.1f, 0.3f,
@@ -404,8 +404,8 @@ START_TEST(closed_loop_with_reference)
   ck_assert_int_eq(arms_after_step, 0); /* armed on the step tick only */
   ck_assert(max_ref_rate <= 5.0 + 1e-6);
   ck_assert_msg(max_track < 0.5 * (double)DEG, "tracking error %g rad", max_track);
-  PK_CLOSE(pl.x.eul[0], 10.0 * (double)DEG, 0.05 * (double)DEG);
-  PK_CLOSE(pl.x.eul[1], 0.0, 0.05 * (double)DEG);
+  CK_CLOSE(pl.x.eul[0], 10.0 * (double)DEG, 0.05 * (double)DEG);
+  CK_CLOSE(pl.x.eul[1], 0.0, 0.05 * (double)DEG);
 }
 END_TEST
 
@@ -425,5 +425,5 @@ int main(void)
   tcase_add_test(tc, telemetry_fields);
   tcase_add_test(tc, closed_loop_with_reference);
   suite_add_tcase(s, tc);
-  return pk_run(s);
+  return test_run_suite(s);
 }

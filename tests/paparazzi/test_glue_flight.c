@@ -25,7 +25,7 @@
  *        motors on; in_flight true runs them.
  */
 
-#include "pprz_test_util.h"
+#include "test_main.h"
 
 #include "generated/airframe.h"
 #include "state.h"
@@ -61,7 +61,7 @@ START_TEST(in_flight_false_holds)
   for (int n = 0; n < 20; n++) {
     tick(false, 10.0f * DEG);
     ck_assert_uint_eq(stabilization_smc.out.status & (7u << SMC_STATUS_ARM_SHIFT), 7u << SMC_STATUS_ARM_SHIFT);
-    PK_CLOSE(stabilization_smc.in.sp[0], 1.0f * DEG, 1e-7);
+    CK_CLOSE(stabilization_smc.in.sp[0], 1.0f * DEG, 1e-7);
     ck_assert(stabilization_smc.in.sp_ddot[0] == 0.0f);
     /* held laws make no torque (the mixer would raise the collective for it) */
     ck_assert(cmd[COMMAND_ROLL] == 0 && cmd[COMMAND_PITCH] == 0 && cmd[COMMAND_YAW] == 0);
@@ -104,5 +104,5 @@ int main(void)
   tcase_add_test(tc, in_flight_false_holds);
   tcase_add_test(tc, idle_collective_holds);
   suite_add_tcase(s, tc);
-  return pk_run(s);
+  return test_run_suite(s);
 }

@@ -34,7 +34,7 @@
  *  - the core alone without it stays within a small bound of it.
  */
 
-#include "pprz_test_util.h"
+#include "test_main.h"
 
 #include "generated/airframe.h"
 #include "state.h"
@@ -209,9 +209,9 @@ static void check_law(enum smc_law law)
 {
   run_glue(law);
   /* the loop did something: roll settled near its 10 deg command */
-  PK_CLOSE(glue_traj.eul[N_TICKS - 1][0], SP[0], 0.5 * DEG);
-  PK_CLOSE(glue_traj.eul[N_TICKS - 1][1], SP[1], 0.5 * DEG);
-  PK_CLOSE(glue_traj.eul[N_TICKS - 1][2], SP[2], 0.5 * DEG);
+  CK_CLOSE(glue_traj.eul[N_TICKS - 1][0], SP[0], 0.5 * DEG);
+  CK_CLOSE(glue_traj.eul[N_TICKS - 1][1], SP[1], 0.5 * DEG);
+  CK_CLOSE(glue_traj.eul[N_TICKS - 1][2], SP[2], 0.5 * DEG);
 
   double dr = 0.0;
   run_core(law, true);
@@ -253,5 +253,5 @@ int main(void)
   tcase_add_test(tc, loop_ntsmc);
   tcase_add_test(tc, loop_svntsmc);
   suite_add_tcase(s, tc);
-  return pk_run(s);
+  return test_run_suite(s);
 }

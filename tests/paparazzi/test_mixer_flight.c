@@ -27,7 +27,7 @@
  *        off stops.
  */
 
-#include "pprz_test_util.h"
+#include "test_main.h"
 
 #include "generated/airframe.h"
 #include "state.h"
@@ -53,10 +53,10 @@ START_TEST(collective_from_thrust)
   run(true, 1500, -800, 400, 4800); /* half scale: u1 = 0.5 * 4 * 2.5 = 5 N */
   const float *T = smc_motor_mixing.out.T;
   const double t0 = T[0], t1 = T[1], t2 = T[2], t3 = T[3];
-  PK_CLOSE(t0 + t1 + t2 + t3, 5.0, 1e-5);
+  CK_CLOSE(t0 + t1 + t2 + t3, 5.0, 1e-5);
   const double k = sqrt(2.0) / 2.0 * 0.18, umax = k * 2.0 * (2.5 - 0.096);
-  PK_CLOSE(k * (t0 - t1 - t2 + t3), 1500.0 / 9600.0 * umax, 1e-6);
-  PK_CLOSE(k * (-t0 - t1 + t2 + t3), -800.0 / 9600.0 * umax, 1e-6);
+  CK_CLOSE(k * (t0 - t1 - t2 + t3), 1500.0 / 9600.0 * umax, 1e-6);
+  CK_CLOSE(k * (-t0 - t1 + t2 + t3), -800.0 / 9600.0 * umax, 1e-6);
   ck_assert_uint_eq(smc_motor_mixing.out.flags, 0u);
   /* a collective too low for the torques is moved up, and flagged */
   run(true, 1500, -800, 400, 0);
@@ -81,7 +81,7 @@ START_TEST(safe_and_stop)
   run(true, cmd[COMMAND_ROLL], cmd[COMMAND_PITCH], cmd[COMMAND_YAW], cmd[COMMAND_THRUST]);
   ck_assert(smc_motor_mixing.out.flags & SMC_MIX_SAFE);
   for (int i = 0; i < 4; i++) {
-    PK_CLOSE(smc_motor_mixing.out.T[i], 1.0, 1e-6); /* failsafe 4 N / 4 */
+    CK_CLOSE(smc_motor_mixing.out.T[i], 1.0, 1e-6); /* failsafe 4 N / 4 */
   }
   ck_assert_uint_eq(smc_motor_mixing.nb_safe, 1u);
   run(false, 0, 0, 0, 6000);
@@ -98,5 +98,5 @@ int main(void)
   tcase_add_test(tc, collective_from_thrust);
   tcase_add_test(tc, safe_and_stop);
   suite_add_tcase(s, tc);
-  return pk_run(s);
+  return test_run_suite(s);
 }

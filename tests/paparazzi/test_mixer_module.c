@@ -27,7 +27,7 @@
  *        the Omega map; saturation flags and counter; Omr getter.
  */
 
-#include "pprz_test_util.h"
+#include "test_main.h"
 
 #include "generated/airframe.h"
 #include "modules/actuators/smc_motor_mixing.h"
@@ -96,7 +96,7 @@ START_TEST(commands_back_to_torques)
   double u[3];
   torques_of(smc_motor_mixing.out.T, u);
   for (int i = 0; i < 3; i++) {
-    PK_CLOSE(u[i], want[i], 1e-6 + 1e-5 * fabs(want[i]));
+    CK_CLOSE(u[i], want[i], 1e-6 + 1e-5 * fabs(want[i]));
   }
   ck_assert_uint_eq(smc_motor_mixing.out.flags, 0u);
   /* Eq. 38: the least collective, one rotor exactly at T_min */
@@ -104,7 +104,7 @@ START_TEST(commands_back_to_torques)
   for (int i = 0; i < 4; i++) {
     tmin = fmin(tmin, (double)smc_motor_mixing.out.T[i]);
   }
-  PK_CLOSE(tmin, TMIN, 1e-6);
+  CK_CLOSE(tmin, TMIN, 1e-6);
   /* the Omega map: cmd = 9600 sqrt(T / kT) / sqrt(T_full / kT), T_full = T_max */
   for (int i = 0; i < 4; i++) {
     double want_cmd = 9600.0 * sqrt((double)smc_motor_mixing.out.T[i] / TMAX);
@@ -112,8 +112,8 @@ START_TEST(commands_back_to_torques)
   }
   /* Omr of the rotor speeds */
   const float *w = smc_motor_mixing.out.omega;
-  PK_CLOSE(smc_motor_mixing_get_omr(), (double)w[0] - (double)w[1] + (double)w[2] - (double)w[3], 1e-3);
-  PK_CLOSE(w[0], sqrt((double)smc_motor_mixing.out.T[0] / KT), 1e-2);
+  CK_CLOSE(smc_motor_mixing_get_omr(), (double)w[0] - (double)w[1] + (double)w[2] - (double)w[3], 1e-3);
+  CK_CLOSE(w[0], sqrt((double)smc_motor_mixing.out.T[0] / KT), 1e-2);
   /* test bed: the thrust command is ignored */
   float T1[4];
   memcpy(T1, smc_motor_mixing.out.T, sizeof(T1));
@@ -173,7 +173,7 @@ START_TEST(saturation_gives_up_yaw_first)
   ck_assert_uint_eq(smc_motor_mixing.nb_saturation, 1u);
   double u[3];
   torques_of(smc_motor_mixing.out.T, u);
-  PK_CLOSE(u[0], sqrt(2.0) / 2.0 * L * 2.0 * (TMAX - TMIN), 1e-5); /* full roll delivered */
+  CK_CLOSE(u[0], sqrt(2.0) / 2.0 * L * 2.0 * (TMAX - TMIN), 1e-5); /* full roll delivered */
   for (int i = 0; i < 4; i++) {
     ck_assert(smc_motor_mixing.out.T[i] >= (float)TMIN - 1e-6f && smc_motor_mixing.out.T[i] <= (float)TMAX + 1e-6f);
     ck_assert(smc_motor_mixing.commands[i] >= 0 && smc_motor_mixing.commands[i] <= MAX_PPRZ);
@@ -210,5 +210,5 @@ int main(void)
   tcase_add_test(tc, saturation_gives_up_yaw_first);
   tcase_add_test(tc, extreme_commands_stay_in_range);
   suite_add_tcase(s, tc);
-  return pk_run(s);
+  return test_run_suite(s);
 }

@@ -26,7 +26,7 @@
  *        bad input.
  */
 
-#include "pprz_test_util.h"
+#include "test_main.h"
 #include "modules/stabilization/smc_ref_model.h"
 
 #include <string.h>
@@ -67,8 +67,8 @@ START_TEST(linear_step_matches_closed_form)
   printf("reference model vs closed form: max relative error %.3g\n", max_err);
   ck_assert_msg(max_err < 0.02, "max relative error %g", max_err);
   /* and it settles on the command */
-  PK_CLOSE(r.x[0], c[0], 1e-5);
-  PK_CLOSE(r.v[0], 0.0, 1e-4);
+  CK_CLOSE(r.x[0], c[0], 1e-5);
+  CK_CLOSE(r.v[0], 0.0, 1e-4);
 }
 END_TEST
 
@@ -88,8 +88,8 @@ START_TEST(triple_is_consistent_and_limited)
     float x[3], v[3], a[3];
     ck_assert(smc_ref_model_step(&r, c, dt, x, v, a));
     for (int i = 0; i < 2; i++) {
-      PK_CLOSE(x[i], xp[i] + vp[i] * dt + 0.5f * ap[i] * dt * dt, 1e-6);
-      PK_CLOSE(v[i], vp[i] + ap[i] * dt, 1e-6);
+      CK_CLOSE(x[i], xp[i] + vp[i] * dt + 0.5f * ap[i] * dt * dt, 1e-6);
+      CK_CLOSE(v[i], vp[i] + ap[i] * dt, 1e-6);
     }
     for (int i = 0; i < 3; i++) {
       ck_assert(fabsf(v[i]) <= 2.0f + 1e-6f);
@@ -102,8 +102,8 @@ START_TEST(triple_is_consistent_and_limited)
     }
   }
   ck_assert(rate_hit && accel_hit);
-  PK_CLOSE(r.x[0], 1.2, 1e-4);
-  PK_CLOSE(r.x[1], -1.0, 1e-4);
+  CK_CLOSE(r.x[0], 1.2, 1e-4);
+  CK_CLOSE(r.x[1], -1.0, 1e-4);
 }
 END_TEST
 
@@ -116,9 +116,9 @@ START_TEST(step_shows_in_acceleration_first)
   const float c[3] = { 0.1745f, 0.0f, 0.0f };
   float x[3], v[3], a[3];
   ck_assert(smc_ref_model_step(&r, c, 0.002f, x, v, a));
-  PK_CLOSE(x[0], 0.0, 0.0);
-  PK_CLOSE(v[0], 0.0, 0.0);
-  PK_CLOSE(a[0], 100.0f * 0.1745f > 50.0f ? 50.0f : 100.0f * 0.1745f, 1e-5); /* -w^2 (x - c), limited */
+  CK_CLOSE(x[0], 0.0, 0.0);
+  CK_CLOSE(v[0], 0.0, 0.0);
+  CK_CLOSE(a[0], 100.0f * 0.1745f > 50.0f ? 50.0f : 100.0f * 0.1745f, 1e-5); /* -w^2 (x - c), limited */
 }
 END_TEST
 
@@ -138,7 +138,7 @@ START_TEST(yaw_wraps_short_way)
     ck_assert(smc_ref_model_step(&r, c, 0.002f, x, v, a));
     ck_assert(x[2] > -3.14159266f && x[2] <= 3.14159266f);
   }
-  PK_CLOSE(r.x[2], -3.0, 1e-4);
+  CK_CLOSE(r.x[2], -3.0, 1e-4);
 }
 END_TEST
 
@@ -184,5 +184,5 @@ int main(void)
   tcase_add_test(tc, yaw_wraps_short_way);
   tcase_add_test(tc, bad_input_refused);
   suite_add_tcase(s, tc);
-  return pk_run(s);
+  return test_run_suite(s);
 }

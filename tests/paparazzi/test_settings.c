@@ -26,7 +26,7 @@
  *        one; valid values take effect in the core (derived coefficients).
  */
 
-#include "pprz_test_util.h"
+#include "test_main.h"
 
 #include "modules/stabilization/stabilization_attitude_smc.h"
 
@@ -134,13 +134,13 @@ START_TEST(valid_values_take_effect)
   stabilization_attitude_init();
   stabilization_attitude_smc_set_xi_phi(0.8f);
   ck_assert(G.axis[0].xi == 0.8f && G.axis[1].xi == 0.5f && G.axis[2].xi == 0.5f);
-  PK_CLOSE(stabilization_smc.ctrl.coeffs[0].k, 11.0 / (0.8 * 13.0), 1e-6);
-  PK_CLOSE(stabilization_smc.ctrl.coeffs[1].k, 11.0 / (0.5 * 13.0), 1e-6);
+  CK_CLOSE(stabilization_smc.ctrl.coeffs[0].k, 11.0 / (0.8 * 13.0), 1e-6);
+  CK_CLOSE(stabilization_smc.ctrl.coeffs[1].k, 11.0 / (0.5 * 13.0), 1e-6);
   /* alpha 13 needs beta > 13 first: beta 19, then alpha 13 (13 < 19 < 26) */
   stabilization_attitude_smc_set_beta_psi(19.0f);
   stabilization_attitude_smc_set_alpha_psi(13.0f);
   ck_assert(G.axis[2].alpha == 13 && G.axis[2].beta == 19);
-  PK_CLOSE(stabilization_smc.ctrl.coeffs[2].r, 19.0 / 13.0, 1e-6);
+  CK_CLOSE(stabilization_smc.ctrl.coeffs[2].r, 19.0 / 13.0, 1e-6);
   stabilization_attitude_smc_set_mu_theta(8.0f);
   stabilization_attitude_smc_set_lambda_psi(3.0f);
   stabilization_attitude_smc_set_phi_bl(0.2f);
@@ -153,8 +153,8 @@ START_TEST(valid_values_take_effect)
   ck_assert(G.axis[1].dob_L == 60.0f && G.axis[0].dob_L == 30.0f && G.axis[2].dob_L == 30.0f);
   ck_assert(G.axis[2].dob_tau == 0.0f && G.axis[0].dob_tau == 0.02f);
   ck_assert(G.axis[0].dob_max == 50.0f && G.axis[1].dob_max == 200.0f);
-  PK_CLOSE(stabilization_smc.ctrl.dob_c[1].Ldt, 60.0 / 500.0, 1e-6);
-  PK_CLOSE(stabilization_smc.ctrl.dob_c[2].beta, 1.0, 0.0);
+  CK_CLOSE(stabilization_smc.ctrl.dob_c[1].Ldt, 60.0 / 500.0, 1e-6);
+  CK_CLOSE(stabilization_smc.ctrl.dob_c[2].beta, 1.0, 0.0);
   stabilization_attitude_smc_set_law(5.0f);
   ck_assert_int_eq(stabilization_smc.ctrl.cfg.law, SMC_LAW_SVNTSMC_DOB);
   stabilization_attitude_smc_set_switch(0.0f);
@@ -181,5 +181,5 @@ int main(void)
   tcase_add_test(tc, gcs_reads_back_kept_value);
   tcase_add_test(tc, valid_values_take_effect);
   suite_add_tcase(s, tc);
-  return pk_run(s);
+  return test_run_suite(s);
 }
