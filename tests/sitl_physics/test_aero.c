@@ -25,11 +25,12 @@
  *        disturbance/authority ratio of docs/SITL_MODEL.md.
  */
 
-#include <check.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "test_main.h"
 
 #include "sitl_aero.h"
 #include "sitl_physics.h"
@@ -176,9 +177,5 @@ int main(void)
   tcase_add_test(tc, test_wind_equilibrium);
   tcase_add_test(tc, test_authority_ratio);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  const int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return test_run_suite(s);
 }

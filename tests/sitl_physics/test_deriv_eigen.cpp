@@ -28,26 +28,23 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <cstdio>
 #include <random>
 
 #include "sitl_plant.h"
+#include "test_main.h"
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using Eigen::Vector4d;
 
-static int failures = 0;
-
-static void check_close(const char *what, double got, double want, double tol)
+/** |got - want| <= tol (1 + |want|): a relative tolerance that stays absolute near 0. */
+static void check_close(const char *what, int trial, double got, double want, double tol)
 {
-  if (!(std::fabs(got - want) <= tol * (1.0 + std::fabs(want)))) {
-    std::printf("FAIL %s: got %.17g want %.17g\n", what, got, want);
-    failures++;
-  }
+  CK_REQUIRE(std::fabs(got - want) <= tol * (1.0 + std::fabs(want)),
+             "state %d, %s: got %.17g want %.17g", trial, what, got, want);
 }
 
-int main()
+START_TEST(test_deriv_matches_eigen)
 {
   std::mt19937_64 gen(12345);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -65,10 +62,7 @@ int main()
     p.T_max = 2.5;
     sitl_plant pl;
     char err[128];
-    if (sitl_plant_init(&pl, &p, err, sizeof err) != 0) {
-      std::printf("init failed: %s\n", err);
-      return 1;
-    }
+    CK_REQUIRE(sitl_plant_init(&pl, &p, err, sizeof err) == 0, "state %d: init failed: %s", trial, err);
     for (int i = 0; i < 4; i++) {
       sitl_plant_set_efficiency(&pl, i, 0.6 + 0.4 * std::fabs(U(gen)));
     }
@@ -129,19 +123,24 @@ int main()
       want_eul = xd;
     }
     for (int i = 0; i < 3; i++) {
-      check_close("eul", dx.eul[i], want_eul(i), 1e-12);
-      check_close("rate", dx.rate[i], want_rate(i), 1e-11);
+      check_close("eul", trial, dx.eul[i], want_eul(i), 1e-12);
+      check_close("rate", trial, dx.rate[i], want_rate(i), 1e-11);
     }
     for (int i = 0; i < 4; i++) {
       const double Tc = std::min(std::max(in.T_cmd[i], 0.0), p.T_max);
       const double want = (p.motor_tau > 0.0) ? (std::sqrt(Tc / p.kT) - x.Omega[i]) / p.motor_tau : 0.0;
-      check_close("Omega", dx.Omega[i], want, 1e-12);
+      check_close("Omega", trial, dx.Omega[i], want, 1e-12);
     }
   }
-  if (failures != 0) {
-    std::printf("%d mismatches\n", failures);
-    return 1;
-  }
-  std::printf("2000 random states: plant derivative matches the Eigen reference\n");
-  return 0;
+}
+END_TEST
+
+int main()
+{
+  Suite *s = suite_create("sitl_physics_deriv");
+  TCase *tc = tcase_create("deriv");
+  tcase_set_timeout(tc, 60);
+  tcase_add_test(tc, test_deriv_matches_eigen);
+  suite_add_tcase(s, tc);
+  return test_run_suite(s);
 }

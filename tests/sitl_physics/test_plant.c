@@ -24,11 +24,12 @@
  *        PAPER vs FULL at small angles, rotor model, torque override.
  */
 
-#include <check.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "test_main.h"
 
 #include "sitl_plant.h"
 #include "sitl_physics.h"
@@ -494,9 +495,5 @@ int main(void)
   tcase_add_test(tc, test_kinematics);
   tcase_add_test(tc, test_validation);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  const int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return test_run_suite(s);
 }

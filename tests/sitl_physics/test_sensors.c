@@ -25,11 +25,12 @@
  *        spikes, estimator NaN, rotor efficiency drop).
  */
 
-#include <check.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "test_main.h"
 
 #include "sitl_physics.h"
 #include "sitl_sensors.h"
@@ -354,9 +355,5 @@ int main(void)
   tcase_add_test(tc, test_fault_rotor);
   tcase_add_test(tc, test_sensor_determinism);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  const int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return test_run_suite(s);
 }

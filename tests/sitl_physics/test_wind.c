@@ -24,11 +24,12 @@
  *        times, MIL-HDBK defaults, determinism, 1-cosine gust, directions.
  */
 
-#include <check.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "test_main.h"
 
 #include "sitl_physics.h"
 #include "sitl_wind.h"
@@ -354,9 +355,5 @@ int main(void)
   tcase_add_test(tc, test_streams_independent);
   tcase_add_test(tc, test_gust_shape);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  const int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return test_run_suite(s);
 }
