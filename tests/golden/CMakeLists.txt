@@ -13,7 +13,7 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 
 add_executable(test_golden test_golden.c)
-target_link_libraries(test_golden PRIVATE golden_cases PkgConfig::CHECK m)
+target_link_libraries(test_golden PRIVATE golden_cases smc_test_main)
 target_compile_definitions(test_golden PRIVATE
   GOLDEN_FILE="${CMAKE_CURRENT_SOURCE_DIR}/golden_host.bin"
   GOLDEN_ON_TARGET=$<BOOL:${CMAKE_CROSSCOMPILING}>)

@@ -40,11 +40,12 @@
  *    rounding boundary (see docs/PERFORMANCE.md for what was measured).
  */
 
-#include <check.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "test_main.h"
 
 #include "golden_cases.h"
 
@@ -207,9 +208,5 @@ int main(void)
   tcase_set_timeout(tc, 600);
   tcase_add_test(tc, test_golden_vectors);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  const int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return test_run_suite(s);
 }
