@@ -5,7 +5,7 @@ set(SMC_BASELINE_DIR ${PROJECT_SOURCE_DIR}/sw/sitl/baselines)
 # test does not depend on the SITL being configured.
 add_executable(test_indi test_indi.c ${SMC_BASELINE_DIR}/baseline_indi.c)
 target_include_directories(test_indi PRIVATE ${SMC_BASELINE_DIR})
-target_link_libraries(test_indi PRIVATE PkgConfig::CHECK m)
+target_link_libraries(test_indi PRIVATE smc_test_main)
 add_test(NAME robustness_indi COMMAND test_indi)
 set_tests_properties(robustness_indi PROPERTIES LABELS "robustness")
 
@@ -13,7 +13,7 @@ set_tests_properties(robustness_indi PROPERTIES LABELS "robustness")
 # outcomes documented in docs/ROBUSTNESS.md.
 if(TARGET sitl_app)
   add_executable(test_faults test_faults.c)
-  target_link_libraries(test_faults PRIVATE sitl_app PkgConfig::CHECK m)
+  target_link_libraries(test_faults PRIVATE sitl_app smc_test_main)
   target_compile_definitions(test_faults PRIVATE SITL_CONF_DIR="${PROJECT_SOURCE_DIR}/conf/sitl")
   add_test(NAME robustness_faults COMMAND test_faults)
   set_tests_properties(robustness_faults PROPERTIES LABELS "robustness")

@@ -37,11 +37,12 @@
  */
 
 #define _POSIX_C_SOURCE 200809L
-#include <check.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "test_main.h"
 
 #include "sitl_scenario.h"
 #include "sitl_sim.h"
@@ -253,9 +254,5 @@ int main(void)
   tcase_add_loop_test(tc, test_fault_outcome, 0, (int)(NCASES * NLAWS));
   tcase_add_loop_test(tc, test_com_error, 0, 2 * NLAWS);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return test_run_suite(s);
 }

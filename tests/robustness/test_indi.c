@@ -26,9 +26,10 @@
  *        unknown torque (which a PD alone cannot), and bad input.
  */
 
-#include <check.h>
 #include <math.h>
 #include <stdlib.h>
+
+#include "test_main.h"
 
 #include "baseline_indi.h"
 
@@ -266,9 +267,5 @@ static Suite *indi_suite(void)
 
 int main(void)
 {
-  SRunner *sr = srunner_create(indi_suite());
-  srunner_run_all(sr, CK_NORMAL);
-  int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return test_run_suite(indi_suite());
 }
