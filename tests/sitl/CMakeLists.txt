@@ -6,7 +6,7 @@ endif()
 find_package(Threads REQUIRED)
 
 add_executable(test_sitl_app test_sitl_app.c)
-target_link_libraries(test_sitl_app PRIVATE sitl_app PkgConfig::CHECK Threads::Threads m)
+target_link_libraries(test_sitl_app PRIVATE sitl_app smc_test_main Threads::Threads)
 target_compile_definitions(test_sitl_app PRIVATE SITL_CONF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../conf/sitl")
 
 foreach(suite parser run closed_loop determinism)
@@ -38,7 +38,7 @@ endif()
 
 # Keys of the tuner (docs/TUNING.md): per-axis baseline gains, [law.NAME] sections.
 add_executable(test_tuning_keys test_tuning_keys.c)
-target_link_libraries(test_tuning_keys PRIVATE sitl_app PkgConfig::CHECK m)
+target_link_libraries(test_tuning_keys PRIVATE sitl_app smc_test_main)
 add_test(NAME sitl_tuning_keys COMMAND test_tuning_keys)
 set_tests_properties(sitl_tuning_keys PROPERTIES LABELS "sitl")
 

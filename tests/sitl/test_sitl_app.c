@@ -30,12 +30,13 @@
  */
 
 #define _POSIX_C_SOURCE 200809L
-#include <check.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "test_main.h"
 
 #include "sitl_controller.h"
 #include "sitl_scenario.h"
@@ -859,23 +860,5 @@ static Suite *make_suite(const char *name)
 int main(int argc, char **argv)
 {
   static const char *const all[] = {"parser", "run", "closed_loop", "determinism"};
-  SRunner *sr = NULL;
-  int failed;
-  for (int i = 0; i < 4; i++) {
-    if (argc < 2 || strcmp(argv[1], all[i]) == 0) {
-      if (sr == NULL) {
-        sr = srunner_create(make_suite(all[i]));
-      } else {
-        srunner_add_suite(sr, make_suite(all[i]));
-      }
-    }
-  }
-  if (sr == NULL) {
-    fprintf(stderr, "unknown suite %s\n", argv[1]);
-    return 2;
-  }
-  srunner_run_all(sr, CK_NORMAL);
-  failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed == 0 ? 0 : 1;
+  return test_run_named(argc, argv, all, sizeof all / sizeof all[0], make_suite);
 }

@@ -32,11 +32,12 @@
  */
 
 #define _POSIX_C_SOURCE 200809L
-#include <check.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "test_main.h"
 
 #include "sitl_controller.h"
 #include "sitl_law_sets.h"
@@ -245,9 +246,5 @@ int main(void)
   tcase_add_test(tc, t_law_sections_refused);
   tcase_add_test(tc, t_law_sections_roundtrip);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  int nf = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return nf == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return test_run_suite(s);
 }
