@@ -9,10 +9,8 @@ add_executable(smc_bench smc_bench.c)
 target_link_libraries(smc_bench PRIVATE smc_core sitl_baselines)
 
 # Unit tests of the PID baseline (host and, in the cross build, under qemu).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(BENCH_CHECK REQUIRED IMPORTED_TARGET check)
 add_executable(test_baseline_pid test_baseline_pid.c)
-target_link_libraries(test_baseline_pid PRIVATE sitl_baselines PkgConfig::BENCH_CHECK m)
+target_link_libraries(test_baseline_pid PRIVATE sitl_baselines smc_test_main)
 add_test(NAME baseline_pid COMMAND test_baseline_pid)
 set_tests_properties(baseline_pid PROPERTIES LABELS "baseline")
 

@@ -27,16 +27,13 @@
  *        integrator bound, clamp, bad input, reset and refused gains.
  */
 
-#include <check.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "baseline_pid.h"
+#include "test_main.h"
 
-/* check's float macros promote implicitly (-Wdouble-promotion); compare exactly here. */
-#define PID_FEQ(a, b) \
-  ck_assert_msg((a) == (b), "%s = %.9g, want %.9g", #a, (double)(a), (double)(b))
+#include "baseline_pid.h"
 
 static const double jx_nom = 1.8e-3 + 0.42 * 0.03 * 0.03; /* Jxx + m c^2 of the paper */
 
@@ -61,8 +58,8 @@ START_TEST(test_place_closed_form)
     ck_assert_double_le(rel_err((double)g.kp[i], 85.0 * J[i]), 1e-6);
     ck_assert_double_le(rel_err((double)g.ki[i], 150.0 * J[i]), 1e-6);
     ck_assert_double_le(rel_err((double)g.kff[i], J[i]), 1e-6);
-    PID_FEQ(g.i_max[i], 0.4f);
-    PID_FEQ(g.u_max[i], 1.0f);
+    CK_EXACT(g.i_max[i], 0.4f);
+    CK_EXACT(g.u_max[i], 1.0f);
   }
   /* other poles: a double integrator with one pole 0 has no integral gain */
   struct smc_model m;
@@ -70,7 +67,7 @@ START_TEST(test_place_closed_form)
   baseline_pid_gains_place(&m, 2.0f, 3.0f, 0.0f, 0.1f, 0.5f, &g);
   ck_assert_double_le(rel_err((double)g.kd[2], 5.0 * 4.7e-3), 1e-6);
   ck_assert_double_le(rel_err((double)g.kp[2], 6.0 * 4.7e-3), 1e-6);
-  PID_FEQ(g.ki[2], 0.0f);
+  CK_EXACT(g.ki[2], 0.0f);
 }
 END_TEST
 
@@ -131,14 +128,14 @@ START_TEST(test_integrator_bound_and_reset)
   for (int k = 0; k < 1000; k++) {
     ck_assert(baseline_pid_step(&pid, &in, u));
   }
-  PID_FEQ(pid.integ[0], 0.4f);
-  PID_FEQ(pid.integ[1], -0.4f);
-  PID_FEQ(u[0], 0.8f);  /* ki * i_max */
-  PID_FEQ(u[1], -0.8f);
-  PID_FEQ(u[2], 0.0f);
+  CK_EXACT(pid.integ[0], 0.4f);
+  CK_EXACT(pid.integ[1], -0.4f);
+  CK_EXACT(u[0], 0.8f);  /* ki * i_max */
+  CK_EXACT(u[1], -0.8f);
+  CK_EXACT(u[2], 0.0f);
   baseline_pid_reset(&pid);
   for (int i = 0; i < 3; i++) {
-    PID_FEQ(pid.integ[i], 0.0f);
+    CK_EXACT(pid.integ[i], 0.0f);
   }
 }
 END_TEST
@@ -155,8 +152,8 @@ START_TEST(test_clamp_and_overflow)
   in.sp[1] = -100.0f;
   float u[3];
   ck_assert(baseline_pid_step(&pid, &in, u));
-  PID_FEQ(u[0], 1.0f);
-  PID_FEQ(u[1], -1.0f);
+  CK_EXACT(u[0], 1.0f);
+  CK_EXACT(u[1], -1.0f);
   /* finite inputs whose differences overflow: +inf - inf inside, never NaN out */
   in.sp[0] = 3e38f;
   in.att[0] = -3e38f;
@@ -188,9 +185,9 @@ START_TEST(test_bad_input_holds)
     x.rates[1] = bad[b];
     ck_assert(!baseline_pid_step(&pid, &x, u));
     for (int i = 0; i < 3; i++) {
-      PID_FEQ(u[i], held[i]);
+      CK_EXACT(u[i], held[i]);
     }
-    PID_FEQ(pid.integ[0], integ0);
+    CK_EXACT(pid.integ[0], integ0);
   }
   ck_assert_uint_eq(pid.bad_input_count, 3u);
   /* omr is not an input of the PID: a NaN there is ignored */
@@ -211,7 +208,7 @@ START_TEST(test_refused_gains)
   struct baseline_pid_gains b = g;
   b.kd[1] = -1.0f;
   ck_assert_int_eq(baseline_pid_init(&pid, &b, 0.002f), BASELINE_PID_ERR_GAIN);
-  PID_FEQ(pid.dt, 0.0f); /* zeroed on refusal */
+  CK_EXACT(pid.dt, 0.0f); /* zeroed on refusal */
   b = g;
   b.i_max[2] = INFINITY;
   ck_assert_int_eq(baseline_pid_init(&pid, &b, 0.002f), BASELINE_PID_ERR_GAIN);
@@ -234,9 +231,5 @@ int main(void)
   tcase_add_test(tc, test_bad_input_holds);
   tcase_add_test(tc, test_refused_gains);
   suite_add_tcase(s, tc);
-  SRunner *sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  const int failed = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return test_run_suite(s);
 }

@@ -76,7 +76,8 @@
                ck_g_, ck_r_, fabs(ck_g_ - ck_r_), ck_t_);                                \
   } while (0)
 
-/** got == want exactly (a float compared as a double), printing both values. */
+/** got == want exactly, printing both values (check's own float macros promote
+ *  implicitly, which -Wdouble-promotion refuses). */
 #define CK_EXACT(got, want)                                                              \
   CK_REQUIRE((got) == (want), "%s = %.9g, want %.9g", #got, (double)(got), (double)(want))
 
