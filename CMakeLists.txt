@@ -34,10 +34,8 @@ enable_testing()
 # What flies: the law core and the mixer (no Paparazzi headers).
 add_subdirectory(sw/airborne/modules/stabilization)
 
-if(SMC_BUILD_SITL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sw/sitl/CMakeLists.txt)
+if(SMC_BUILD_SITL)
   add_subdirectory(sw/sitl)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)
 add_subdirectory(tests)

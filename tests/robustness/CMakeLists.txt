@@ -22,7 +22,7 @@ endif()
 # Monte Carlo driver: determinism across --jobs, paired draws, CLI errors, report.
 # smc_mc itself is defined by sw/sitl/mc/CMakeLists.txt; if sw/sitl did not
 # add that directory, define it here (same target, same output path).
-if(TARGET sitl_app AND NOT TARGET smc_mc AND EXISTS ${PROJECT_SOURCE_DIR}/sw/sitl/mc/CMakeLists.txt)
+if(TARGET sitl_app AND NOT TARGET smc_mc)
   include(${PROJECT_SOURCE_DIR}/sw/sitl/mc/CMakeLists.txt)
 endif()
 if(TARGET smc_mc)

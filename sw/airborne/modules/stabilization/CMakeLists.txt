@@ -7,11 +7,9 @@ add_library(smc_core STATIC
   smc_law.c
   smc_controller.c
   smc_mixer.c
+  # the attitude reference model of the Paparazzi glue is plain float code too
+  smc_ref_model.c
 )
-# The attitude reference model of the Paparazzi glue is plain float code too.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/smc_ref_model.c)
-  target_sources(smc_core PRIVATE smc_ref_model.c)
-endif()
 target_include_directories(smc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(smc_core PUBLIC m)
 # Single precision throughout; no contraction so host and target round alike.
