@@ -2,14 +2,15 @@
 # Build and run the libFuzzer harnesses (docs/ROBUSTNESS.md "Fuzzing"):
 #   tests/fuzz/fuzz_step.c      smc_step + smc_mixer_run on arbitrary bytes
 #   tests/fuzz/fuzz_scenario.c  the SITL scenario parser on arbitrary bytes
-# with clang-14 -fsanitize=fuzzer,address,undefined (the main build uses gcc,
-# so the harnesses are compiled here, from the same sources).
+# built by CMake with -DSMC_FUZZ=ON and clang-14 (-fsanitize=fuzzer,address,
+# undefined; the main build uses gcc), from the same targets as every build.
 #
 # usage: scripts/fuzz.sh [SECONDS] [HARNESS...]
 #   SECONDS  run time of each harness (default 60; CI uses 30)
 #   HARNESS  step and/or scenario (default both)
-# Environment: CLANG (default clang-14, else clang), FUZZ_BUILD (default
-# build-fuzz).
+# Environment: CLANG (default clang-14, else clang; CLANGXX, default the
+# matching clang++, compiles the project's C++ tests if that build is asked
+# for), FUZZ_BUILD (default build-fuzz), JOBS (default 2).
 # New inputs go to $FUZZ_BUILD/corpus_<name> (the committed seed corpus in
 # tests/fuzz/corpus_<name> is only read); a crash leaves its reproducer in
 # $FUZZ_BUILD/crash-* and makes this script exit 1. Add a minimised
@@ -21,43 +22,35 @@ SECONDS_EACH=${1:-60}
 shift 2>/dev/null || true
 HARNESSES=${*:-step scenario}
 CLANG=${CLANG:-$(command -v clang-14 || command -v clang || echo clang-14)}
+# clang-14 -> clang++-14, clang -> clang++ (same directory)
+CLANGXX=${CLANGXX:-$(echo "$CLANG" | sed 's/clang\(-[0-9][0-9]*\)\{0,1\}$/clang++\1/')}
 B=${FUZZ_BUILD:-build-fuzz}
-mkdir -p "$B"
+JOBS=${JOBS:-2}
 
-CORE=sw/airborne/modules/stabilization
-SITL=sw/sitl
-# The core's sources are the ones its CMake library lists (the same bytes
-# that fly), not a glob: the directory also holds Paparazzi-only modules.
-CORE_SRCS=$(sed -n '/^add_library(smc_core STATIC/,/^)/{/^  smc_.*\.c$/p}' $CORE/CMakeLists.txt |
-  sed "s|^ *|$CORE/|")
-[ -n "$CORE_SRCS" ] || { echo "fuzz.sh: no core sources found in $CORE/CMakeLists.txt" >&2; exit 1; }
-CORE_SRCS="$CORE_SRCS $CORE/smc_ref_model.c"
-CFLAGS="-g -O1 -std=c99 -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -I$CORE -Itests/fuzz"
-
-build_step() {
-  "$CLANG" $CFLAGS tests/fuzz/fuzz_step.c $CORE_SRCS -lm -o "$B/fuzz_step"
-}
-
-build_scenario() {
-  defs=""
-  [ -f $SITL/baselines/sitl_baselines.h ] && defs="$defs -DSITL_HAVE_BASELINES=1"
-  [ -f $SITL/baselines/sitl_baseline_keys.def ] && defs="$defs -DSITL_HAVE_BASELINE_KEYS=1"
-  # shellcheck disable=SC2046
-  "$CLANG" $CFLAGS -D_POSIX_C_SOURCE=200809L $defs -I$SITL -I$SITL/physics -I$SITL/baselines \
-    $(pkg-config --cflags inih) \
-    tests/fuzz/fuzz_scenario.c $SITL/sitl_scenario.c $SITL/sitl_controller.c $SITL/sitl_law_sets.c $SITL/sitl_sim.c \
-    $SITL/physics/*.c $SITL/baselines/*.c $CORE_SRCS \
-    $(pkg-config --libs inih) -lm -o "$B/fuzz_scenario"
-}
-
-status=0
 for h in $HARNESSES; do
   case $h in
     step|scenario) ;;
     *) echo "fuzz.sh: unknown harness '$h' (step, scenario)" >&2; exit 2 ;;
   esac
+done
+
+mkdir -p "$B"
+# Debug: no NDEBUG, and no -O3 on the plant; SMC_FUZZ sets -O1 everywhere.
+if ! cmake -S . -B "$B" -DSMC_FUZZ=ON -DCMAKE_BUILD_TYPE=Debug \
+       -DCMAKE_C_COMPILER="$CLANG" -DCMAKE_CXX_COMPILER="$CLANGXX" >"$B/configure.log" 2>&1; then
+  echo "fuzz.sh: configuring $B failed, see $B/configure.log:" >&2
+  tail -n 20 "$B/configure.log" >&2
+  exit 1
+fi
+
+status=0
+for h in $HARNESSES; do
   echo "fuzz.sh: building $h with $CLANG"
-  "build_$h"
+  if ! cmake --build "$B" --target "fuzz_$h" -j "$JOBS" >"$B/build_$h.log" 2>&1; then
+    echo "fuzz.sh: building $h failed, see $B/build_$h.log:" >&2
+    grep -E "error|warning" "$B/build_$h.log" | head -n 20 >&2 || true
+    exit 1
+  fi
   mkdir -p "$B/corpus_$h"
   echo "fuzz.sh: running $h for $SECONDS_EACH s"
   # -max_len 4096: a few hundred ticks / a long scenario; -timeout: a slow input is a bug.

@@ -10,6 +10,6 @@ add_library(smc_test_main INTERFACE)
 target_include_directories(smc_test_main INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(smc_test_main INTERFACE PkgConfig::CHECK m)
 
-foreach(area core sitl_physics sitl paparazzi golden robustness xml tools slurm)
+foreach(area core sitl_physics sitl paparazzi golden robustness fuzz xml tools slurm)
   add_subdirectory(${area})
 endforeach()

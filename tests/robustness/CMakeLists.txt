@@ -36,18 +36,3 @@ if(TARGET smc_mc)
                    ${PROJECT_SOURCE_DIR}/conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/mc_stream)
   set_tests_properties(robustness_mc_stream PROPERTIES LABELS "robustness")
 endif()
-
-# Fuzz corpus replay: the libFuzzer harnesses' inputs through the normal
-# (gcc, and ASan+UBSan) build, so every committed seed and reproducer is a test.
-set(SMC_FUZZ_DIR ${PROJECT_SOURCE_DIR}/tests/fuzz)
-add_executable(fuzz_replay_step ${SMC_FUZZ_DIR}/fuzz_step.c ${SMC_FUZZ_DIR}/fuzz_replay_main.c)
-target_include_directories(fuzz_replay_step PRIVATE ${SMC_FUZZ_DIR})
-target_link_libraries(fuzz_replay_step PRIVATE smc_core m)
-add_test(NAME robustness_fuzz_replay_step COMMAND fuzz_replay_step ${SMC_FUZZ_DIR}/corpus_step)
-set_tests_properties(robustness_fuzz_replay_step PROPERTIES LABELS "robustness")
-if(TARGET sitl_app)
-  add_executable(fuzz_replay_scenario ${SMC_FUZZ_DIR}/fuzz_scenario.c ${SMC_FUZZ_DIR}/fuzz_replay_main.c)
-  target_link_libraries(fuzz_replay_scenario PRIVATE sitl_app m)
-  add_test(NAME robustness_fuzz_replay_scenario COMMAND fuzz_replay_scenario ${SMC_FUZZ_DIR}/corpus_scenario)
-  set_tests_properties(robustness_fuzz_replay_scenario PROPERTIES LABELS "robustness")
-endif()
