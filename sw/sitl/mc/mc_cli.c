@@ -93,6 +93,8 @@ static int parse_shard(const char *s, int *k, int *n)
 }
 
 /* "smc_mc: MESSAGE", the usage too when asked; @return code. */
+static int vfail(int code, int usage, const char *fmt, va_list ap) __attribute__((format(printf, 3, 0)));
+
 static int vfail(int code, int usage, const char *fmt, va_list ap)
 {
   fprintf(stderr, "smc_mc: ");
