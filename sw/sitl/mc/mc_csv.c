@@ -47,8 +47,6 @@ struct sbuf {
   int full;
 };
 
-static void put(struct sbuf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-
 static void put(struct sbuf *b, const char *fmt, ...)
 {
   if (b->full) {

@@ -79,8 +79,7 @@ int mc_meta_write(const char *path, const struct mc_meta *m)
           "first=%ld\ncount=%ld\nscenario=%s\nreport=%s\n",
           m->hash, m->seed, m->runs, m->laws, m->shard_k, m->shard_n, m->first, m->count, m->scenario,
           m->report);
-  const int flush_bad = fflush(fp) != 0; /* synced and closed whatever the flush gave */
-  const int bad = flush_bad | (fsync(fileno(fp)) != 0);
+  const int bad = (fflush(fp) != 0) | (fsync(fileno(fp)) != 0);
   if ((fclose(fp) != 0) | bad || rename(tmp, path) != 0) {
     fprintf(stderr, "smc_mc: cannot write %s: %s\n", path, strerror(errno));
     unlink(tmp);
