@@ -31,7 +31,7 @@
 
 #include "smc_math.h"
 #include "smc_units.h"
-#include "test_util.h"
+#include "test_main.h"
 
 START_TEST(constants)
 {

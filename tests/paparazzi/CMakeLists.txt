@@ -22,18 +22,11 @@ else()
 endif()
 
 # One build of both modules + shim per airframe configuration (the airframe
-# defines are compile-time, as in Paparazzi).
-# smc_ref_model.c has no Paparazzi header; build it here unless the core
-# library already carries it.
-get_target_property(PPRZ_CORE_SRCS smc_core SOURCES)
-set(PPRZ_REF_SRC ${PPRZ_AIRBORNE}/modules/stabilization/smc_ref_model.c)
-if(PPRZ_CORE_SRCS MATCHES "smc_ref_model\\.c")
-  set(PPRZ_REF_SRC "")
-endif()
+# defines are compile-time, as in Paparazzi). smc_ref_model.c, which has no
+# Paparazzi header, comes with smc_core.
 function(pprz_modules name)
   add_library(${name} STATIC
     ${PPRZ_AIRBORNE}/modules/stabilization/stabilization_attitude_smc.c
-    ${PPRZ_REF_SRC}
     ${PPRZ_AIRBORNE}/modules/actuators/smc_motor_mixing.c
     ${PPRZ_SHIM}/pprz_shim.c)
   target_include_directories(${name} PUBLIC ${PPRZ_SHIM} ${PPRZ_AIRBORNE} ${CMAKE_CURRENT_SOURCE_DIR})
@@ -60,7 +53,7 @@ pprz_modules(pprz_mod_bad STABILIZATION_SMC_XI_PHI=-1.0 STABILIZATION_SMC_T_MAX=
 function(pprz_test name src lib)
   add_executable(${name} ${src})
   target_compile_options(${name} PRIVATE -ffp-contract=off)
-  target_link_libraries(${name} PRIVATE ${lib} PkgConfig::CHECK ${ARGN})
+  target_link_libraries(${name} PRIVATE ${lib} smc_test_main ${ARGN})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS paparazzi)
 endfunction()

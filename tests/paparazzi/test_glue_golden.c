@@ -32,7 +32,7 @@
  *        A deliberate behaviour change prints the new hash to commit.
  */
 
-#include "pprz_test_util.h"
+#include "test_main.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -143,5 +143,5 @@ int main(void)
   tcase_set_timeout(tc, 60);
   tcase_add_test(tc, glue_and_mixer_bit_for_bit);
   suite_add_tcase(s, tc);
-  return pk_run(s);
+  return test_run_suite(s);
 }

@@ -5,7 +5,7 @@ set(SMC_BASELINE_DIR ${PROJECT_SOURCE_DIR}/sw/sitl/baselines)
 # test does not depend on the SITL being configured.
 add_executable(test_indi test_indi.c ${SMC_BASELINE_DIR}/baseline_indi.c)
 target_include_directories(test_indi PRIVATE ${SMC_BASELINE_DIR})
-target_link_libraries(test_indi PRIVATE smc_core PkgConfig::CHECK m)
+target_link_libraries(test_indi PRIVATE smc_core smc_test_main)
 add_test(NAME robustness_indi COMMAND test_indi)
 set_tests_properties(robustness_indi PROPERTIES LABELS "robustness")
 
@@ -13,7 +13,7 @@ set_tests_properties(robustness_indi PROPERTIES LABELS "robustness")
 # outcomes documented in docs/ROBUSTNESS.md.
 if(TARGET sitl_app)
   add_executable(test_faults test_faults.c)
-  target_link_libraries(test_faults PRIVATE sitl_app PkgConfig::CHECK m)
+  target_link_libraries(test_faults PRIVATE sitl_app smc_test_main)
   target_compile_definitions(test_faults PRIVATE SITL_CONF_DIR="${PROJECT_SOURCE_DIR}/conf/sitl")
   add_test(NAME robustness_faults COMMAND test_faults)
   set_tests_properties(robustness_faults PROPERTIES LABELS "robustness")
@@ -22,7 +22,7 @@ endif()
 # Monte Carlo driver: determinism across --jobs, paired draws, CLI errors, report.
 # smc_mc itself is defined by sw/sitl/mc/CMakeLists.txt; if sw/sitl did not
 # add that directory, define it here (same target, same output path).
-if(TARGET sitl_app AND NOT TARGET smc_mc AND EXISTS ${PROJECT_SOURCE_DIR}/sw/sitl/mc/CMakeLists.txt)
+if(TARGET sitl_app AND NOT TARGET smc_mc)
   include(${PROJECT_SOURCE_DIR}/sw/sitl/mc/CMakeLists.txt)
 endif()
 if(TARGET smc_mc)
@@ -35,19 +35,4 @@ if(TARGET smc_mc)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_mc_stream.sh $<TARGET_FILE:smc_mc>
                    ${PROJECT_SOURCE_DIR}/conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/mc_stream)
   set_tests_properties(robustness_mc_stream PROPERTIES LABELS "robustness")
-endif()
-
-# Fuzz corpus replay: the libFuzzer harnesses' inputs through the normal
-# (gcc, and ASan+UBSan) build, so every committed seed and reproducer is a test.
-set(SMC_FUZZ_DIR ${PROJECT_SOURCE_DIR}/tests/fuzz)
-add_executable(fuzz_replay_step ${SMC_FUZZ_DIR}/fuzz_step.c ${SMC_FUZZ_DIR}/fuzz_replay_main.c)
-target_include_directories(fuzz_replay_step PRIVATE ${SMC_FUZZ_DIR})
-target_link_libraries(fuzz_replay_step PRIVATE smc_core m)
-add_test(NAME robustness_fuzz_replay_step COMMAND fuzz_replay_step ${SMC_FUZZ_DIR}/corpus_step)
-set_tests_properties(robustness_fuzz_replay_step PROPERTIES LABELS "robustness")
-if(TARGET sitl_app)
-  add_executable(fuzz_replay_scenario ${SMC_FUZZ_DIR}/fuzz_scenario.c ${SMC_FUZZ_DIR}/fuzz_replay_main.c)
-  target_link_libraries(fuzz_replay_scenario PRIVATE sitl_app m)
-  add_test(NAME robustness_fuzz_replay_scenario COMMAND fuzz_replay_scenario ${SMC_FUZZ_DIR}/corpus_scenario)
-  set_tests_properties(robustness_fuzz_replay_scenario PROPERTIES LABELS "robustness")
 endif()

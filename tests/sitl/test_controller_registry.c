@@ -34,7 +34,7 @@
 
 #include "sitl_controller.h"
 #include "sitl_scenario.h"
-#include "test_util.h"
+#include "test_main.h"
 
 /* The run.law values of docs/SITL.md, spelled out independently of sitl_laws.def. */
 static const struct {

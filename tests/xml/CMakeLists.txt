@@ -11,8 +11,7 @@ set_tests_properties(pprz_xml_dtd pprz_xml_consistency PROPERTIES LABELS "papara
 # the scenario's defaults).
 if(TARGET sitl_app)
   add_executable(test_defaults test_defaults.c)
-  target_include_directories(test_defaults PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
-  target_link_libraries(test_defaults PRIVATE sitl_app PkgConfig::CHECK m)
+  target_link_libraries(test_defaults PRIVATE sitl_app smc_test_main)
   add_test(NAME defaults_one_definition COMMAND test_defaults ${PPRZ_XML_REPO})
   set_tests_properties(defaults_one_definition PROPERTIES LABELS "xml")
 endif()

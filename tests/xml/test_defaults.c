@@ -46,7 +46,7 @@
 #include "smc_config.h"
 #include "smc_mixer.h"
 #include "sitl_scenario.h"
-#include "test_util.h"
+#include "test_main.h"
 
 static const char *repo_root = ".";
 

@@ -19,22 +19,34 @@
  */
 
 /**
- * @file tests/core/test_util.h
- * @brief Assertion helpers and a common main() body for the core tests
- *        (check framework).
+ * @file tests/test_main.h
+ * @brief The one runner of the C and C++ unit tests (check framework):
+ *        assertion helpers and the main() bodies.
+ *
+ * Every unit-test executable links the CMake target `smc_test_main` (which
+ * brings check and this directory's include path), includes this header,
+ * builds its Suite with check's own API (suite_create, tcase_create,
+ * tcase_add_test, tcase_set_timeout) and ends with
+ *
+ *     int main(void) { return test_run_suite(my_suite()); }
+ *
+ * or, for an executable whose suites CTest runs one at a time by name,
+ * test_run_named(argc, argv, names, n, make_suite).
  */
 
-#ifndef TEST_UTIL_H
-#define TEST_UTIL_H
+#ifndef TEST_MAIN_H
+#define TEST_MAIN_H
 
 #include <check.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 /*
  * check's ck_assert* record the location of every passing assertion (a
- * write to its IPC file); the loops here make millions of them, so these
+ * write to its IPC file); some loops make millions of them, so these
  * helpers call into check only on failure.
  */
 
@@ -64,17 +76,52 @@
                ck_g_, ck_r_, fabs(ck_g_ - ck_r_), ck_t_);                                \
   } while (0)
 
+/** got == want exactly, printing both values (check's own float macros promote
+ *  implicitly, which -Wdouble-promotion refuses). */
+#define CK_EXACT(got, want)                                                              \
+  CK_REQUIRE((got) == (want), "%s = %.9g, want %.9g", #got, (double)(got), (double)(want))
+
 /** Value is finite. */
 #define CK_FINITE(x) CK_REQUIRE(isfinite((double)(x)), "%s = %g is not finite", #x, (double)(x))
 
-/** Run a suite, return a process exit code. Default timeout per tcase is raised by callers. */
-static inline int test_run_suite(Suite *s)
+/** Run every suite of sr with check's normal output, free it; 0 when none failed, else 1. */
+static inline int test_run_runner(SRunner *sr)
 {
-  SRunner *sr = srunner_create(s);
   srunner_run_all(sr, CK_NORMAL);
-  int failed = srunner_ntests_failed(sr);
+  const int failed = srunner_ntests_failed(sr);
   srunner_free(sr);
   return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 
-#endif /* TEST_UTIL_H */
+/** Run one suite; the process exit code (0 when every test passed, else 1). */
+static inline int test_run_suite(Suite *s)
+{
+  return test_run_runner(srunner_create(s));
+}
+
+/**
+ * Run the suite named by argv[1], or all n of names[] without an argument;
+ * make(name) builds each. An unknown name prints "unknown suite NAME" and
+ * gives 2 (a usage error, not a test failure).
+ */
+static inline int test_run_named(int argc, char **argv, const char *const *names, size_t n,
+                                 Suite *(*make)(const char *name))
+{
+  SRunner *sr = NULL;
+  for (size_t i = 0; i < n; i++) {
+    if (argc < 2 || strcmp(argv[1], names[i]) == 0) {
+      if (sr == NULL) {
+        sr = srunner_create(make(names[i]));
+      } else {
+        srunner_add_suite(sr, make(names[i]));
+      }
+    }
+  }
+  if (sr == NULL) {
+    fprintf(stderr, "unknown suite %s\n", argv[1]);
+    return 2;
+  }
+  return test_run_runner(sr);
+}
+
+#endif /* TEST_MAIN_H */
