@@ -11,7 +11,12 @@ add_library(sitl_app STATIC
   sitl_scenario.c
   sitl_controller.c
   sitl_law_sets.c
+  sitl_setup.c
+  sitl_refusal.c
   sitl_sim.c
+  sitl_log.c
+  sitl_metrics.c
+  sitl_columns.c
   sitl_preflight.c
   sitl_output.c
 )

@@ -113,8 +113,9 @@ static int parse_args(int argc, char **argv, struct args *a)
   return 0;
 }
 
-/* Load, override and check everything a run would check. 0 ok, 2 refused. */
-static int load(const struct args *a, struct sitl_scenario *sc, struct sitl_sources *src)
+/* Load, override, and build the run's setup, checking everything a run
+ * would check (once). 0 ok, 2 refused. */
+static int load(const struct args *a, struct sitl_scenario *sc, struct sitl_sources *src, struct sitl_setup *setup)
 {
   char err[1024];
   sitl_scenario_defaults(sc);
@@ -127,7 +128,7 @@ static int load(const struct args *a, struct sitl_scenario *sc, struct sitl_sour
       return fail(err);
     }
   }
-  if (sitl_preflight(sc, src, err, sizeof err) != 0) {
+  if (sitl_preflight_setup(setup, sc, src, err, sizeof err) != 0) {
     return fail(err);
   }
   return 0;
@@ -192,7 +193,7 @@ static void print_result(const struct sitl_metrics *m)
          m->saturation_time_s, (unsigned)m->bad_input_events);
 }
 
-static int run(const struct args *a, const struct sitl_scenario *sc)
+static int run(const struct args *a, const struct sitl_setup *setup)
 {
   struct sitl_output log, sum;
   struct sitl_metrics m;
@@ -201,7 +202,7 @@ static int run(const struct args *a, const struct sitl_scenario *sc)
   if (rc != SITL_OUT_OK) {
     return rc;
   }
-  rc = sitl_run_ex(sc, log.fp, &m, err, sizeof err);
+  rc = sitl_run_setup(setup, log.fp, &m, err, sizeof err);
   if (rc == SITL_RUN_CONFIG) { /* preflight makes this unreachable; never leave a half file */
     sitl_output_abort(&log);
     sitl_output_abort(&sum);
@@ -232,6 +233,7 @@ int main(int argc, char **argv)
   struct args a;
   struct sitl_scenario sc;
   struct sitl_sources src;
+  static struct sitl_setup setup; /* large: not on the stack */
   int rc;
 
   memset(&a, 0, sizeof a);
@@ -241,7 +243,7 @@ int main(int argc, char **argv)
   }
   rc = parse_args(argc, argv, &a);
   if (rc == 0) {
-    rc = load(&a, &sc, &src);
+    rc = load(&a, &sc, &src, &setup);
   }
   free(a.sets);
   if (rc == 0 && a.print) {
@@ -251,7 +253,7 @@ int main(int argc, char **argv)
     rc = 1;
   }
   if (rc != 1) {
-    return (rc == 0) ? run(&a, &sc) : rc;
+    return (rc == 0) ? run(&a, &setup) : rc;
   }
   /* --help, --list-keys, --print-scenario: what they printed must have been written. */
   if (fflush(stdout) != 0 || ferror(stdout)) {

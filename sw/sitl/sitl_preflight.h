@@ -24,11 +24,9 @@
  *        anything is opened or simulated, each refusal naming the key as
  *        written (with its axis), its value, its source and the rule.
  *
- * The core refuses a configuration with a typed code (smc_config.h) that
- * names a rule, not a key. This maps the code back to the scenario on the
- * host side, without changing the core: per-axis rules are found by
- * validating a copy of the gains per axis, and a rule over several fields
- * is narrowed to the fields that break it on their own.
+ * The checks are the run's own (sitl_setup.h builds the setup and checks
+ * each rule once; sitl_refusal.h names the key of a core refusal), made
+ * with each key's source so that a refusal names it as written.
  */
 
 #ifndef SITL_PREFLIGHT_H
@@ -40,6 +38,7 @@ extern "C" {
 
 #include <stddef.h>
 #include "sitl_scenario.h"
+#include "sitl_setup.h"
 
 /**
  * Check sc (as loaded: not yet resolved) against the scenario's cross-key
@@ -50,6 +49,10 @@ extern "C" {
  * refused by the core: need alpha < beta < 2 alpha".
  */
 int sitl_preflight(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err, size_t errlen);
+
+/** sitl_preflight() keeping the checked setup in *s, for sitl_run_setup() (built once). */
+int sitl_preflight_setup(struct sitl_setup *s, const struct sitl_scenario *sc, const struct sitl_sources *src,
+                         char *err, size_t errlen);
 
 #ifdef __cplusplus
 }

@@ -34,7 +34,11 @@
  *  4. the plant integrates [t, t + dt) with the thrusts held (zero-order
  *     hold, run.substeps RK4 steps); in the ideal case the torques reaching
  *     it are exactly the controller's u2..u4 (physics' torque override);
- *  5. row n of the log = the true state at t and the command of step 3.
+ *  5. the sinks get tick n: row n of the log (the true state at t and the
+ *     command of step 3; sitl_log.h) and the metrics (sitl_metrics.h).
+ *
+ * The run reads its configuration from a resolved setup built and checked
+ * once (sitl_setup.h); nothing here checks a rule.
  */
 
 #include "sitl_sim.h"
@@ -44,50 +48,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "sitl_controller.h"
-#include "sitl_law_sets.h"
-#include "sitl_physics.h"
-#include "smc_mixer.h"
+#include "sitl_log.h"
 
 #define SITL_PI 3.14159265358979323846
-#define D2R (SITL_PI / 180.0)
-#define R2D (180.0 / SITL_PI)
 
 /** Divergence limits (docs/spec/SITL_INTERFACE.md): |phi|, |theta| <= 90 deg, rates <= 50 rad/s. */
 #define SITL_DIV_ANGLE (SITL_PI / 2.0)
 #define SITL_DIV_RATE 50.0
-
-const char sitl_log_header_base[] =
-  "t,phi,theta,psi,phidot,thetadot,psidot,phi_d,theta_d,psi_d,u1,u2,u3,u4,T1,T2,T3,T4,"
-  "sigma1,sigma2,sigma3,f1,f2,f3";
-
-/** Columns after the fixed 24 (documented in docs/SITL.md). */
-static const char log_header_extra[] =
-  "p,q,r,status,bad_input_count,mix_flags,missed,omr_est,omr,"
-  "meas_phi,meas_theta,meas_psi,meas_p,meas_q,meas_r,meas_flags,"
-  "wind_n,wind_e,wind_d,taud_x,taud_y,taud_z,Tact1,Tact2,Tact3,Tact4";
-
-/* %.9g with one spelling of NaN (glibc prints "-nan" for negative NaNs). */
-static void put_num(FILE *fp, double v)
-{
-  if (isnan(v)) {
-    fputs(",nan", fp);
-  } else {
-    fprintf(fp, ",%.9g", v);
-  }
-}
-
-static double wrap_pi(double a)
-{
-  if (!isfinite(a)) {
-    return a;
-  }
-  a = fmod(a + SITL_PI, 2.0 * SITL_PI);
-  if (a <= 0.0) {
-    a += 2.0 * SITL_PI;
-  }
-  return a - SITL_PI;
-}
 
 /* Why the true state counts as diverged (which quantity, its value), or NULL. */
 static const char *diverged_why(const struct sitl_truth *tr, char *buf, size_t len)
@@ -115,43 +82,19 @@ static const char *diverged_why(const struct sitl_truth *tr, char *buf, size_t l
   return NULL;
 }
 
-/** Running sums of the metrics. */
-struct acc {
-  double sum_e2[3];
-  double dist_sum[3];
-  double dist_max[3];
-  double max_e_1s[3];
-  bool has_1s;
-  double last_out[3]; ///< last tick time out of the 2 % band (NAN = none)
-  double over[3];     ///< max signed excursion beyond the step, rad
-  bool out_at_end[3];
-  double effort;
-  double tv;
-  float u_prev[3];
-  double sat_ticks;
-  uint32_t bad_events;
-  bool bad_prev;
-  uint64_t n;
-};
-
-/** One run being flown: its configuration, controller, world and state. */
+/** One run being flown: its setup, controller, world, state and metrics sink. */
 struct run {
-  struct sitl_scenario sc;           ///< resolved copy of the scenario
-  const struct sitl_controller_ops *ops;
+  const struct sitl_setup *s;        ///< resolved and checked (sitl_setup.h)
   void *ctrl;
   struct sitl_physics *w;
-  struct smc_mixer_config mcfg;
-  float thrust;
-  long long n_missed0;               ///< first missed tick, -1 = none
   struct smc_mixer_output mix;       ///< held across ticks (missed ticks)
   struct sitl_ctrl_out co;           ///< held across ticks (missed ticks)
   float omr_est;                     ///< mixer Omr of the previous tick
-  struct acc a;
-  uint32_t missed_ticks;
+  struct sitl_metrics_acc acc;       ///< the metrics sink
   char why_buf[96];                  ///< divergence reason with its value
 };
 
-/** What one tick computed (the log row and the metrics read it). */
+/** What one tick computed (the sinks read it). */
 struct tick {
   double t;
   bool missed;
@@ -160,19 +103,6 @@ struct tick {
   struct sitl_measurement meas;
   double xd[3], xdd[3], xddd[3];
 };
-
-static bool is_step(const struct sitl_ref *r)
-{
-  return r->kind == SITL_REF_STEP && r->amp_deg != 0.0;
-}
-
-static void write_header(FILE *log)
-{
-  fputs(sitl_log_header_base, log);
-  fputc(',', log);
-  fputs(log_header_extra, log);
-  fputc('\n', log);
-}
 
 static int cfg_error(char *err, size_t errlen, const char *msg)
 {
@@ -185,59 +115,24 @@ static int cfg_error(char *err, size_t errlen, const char *msg)
 static void run_free(struct run *r)
 {
   if (r->ctrl != NULL) {
-    r->ops->destroy(r->ctrl);
+    r->s->ops->destroy(r->ctrl);
   }
   free(r->w);
   r->ctrl = NULL;
   r->w = NULL;
 }
 
-/* The physics configuration of the scenario (validated by the caller). */
-static void physics_config(const struct sitl_scenario *sc, struct sitl_physics_config *pc)
-{
-  sitl_physics_config_default(pc);
-  pc->plant = sc->plant;
-  pc->wind = sc->wind;
-  pc->aero = sc->aero;
-  pc->sensors = sc->sensors;
-  pc->faults = sc->fault;
-  pc->seed = sc->run.seed;
-  pc->dt = SITL_DT;
-  pc->substeps = sc->run.substeps;
-}
-
 /**
- * Everything before the first tick: resolve and check the scenario,
- * validate the mixer and the physics, create the controller, initialise
- * the world. @return SITL_RUN_OK or SITL_RUN_CONFIG (err filled, r freed).
+ * Everything before the first tick on a checked setup: create the
+ * controller, initialise the world and the metrics.
+ * @return SITL_RUN_OK or SITL_RUN_CONFIG (err filled, r freed).
  */
-static int run_setup(struct run *r, const struct sitl_scenario *sc_in, char *err, size_t errlen)
+static int run_open(struct run *r, const struct sitl_setup *s, char *err, size_t errlen)
 {
-  struct sitl_physics_config pc;
-  char msg[400];
+  char msg[600];
   memset(r, 0, sizeof *r);
-  r->sc = *sc_in;
-  /* This law's [law.NAME] keys (sitl_law_sets.h) win over the shared ones. */
-  if (sitl_law_sets_apply(&r->sc, NULL, msg, sizeof msg) != 0) {
-    return cfg_error(err, errlen, msg);
-  }
-  sitl_scenario_resolve(&r->sc);
-  if (sitl_scenario_check(&r->sc, msg, sizeof msg) != 0) {
-    return cfg_error(err, errlen, msg);
-  }
-  r->ops = sitl_controller_find(r->sc.run.law);
-  sitl_scenario_mixer_config(&r->sc, &r->mcfg);
-  const enum smc_err me = smc_mixer_config_validate(&r->mcfg);
-  if (me != SMC_OK) {
-    snprintf(msg, sizeof msg, "ctrl.T_min/ctrl.T_max/ctrl.thrust: mixer refused: %s", smc_err_str(me));
-    return cfg_error(err, errlen, msg);
-  }
-  r->thrust = (float)r->sc.ctrl.thrust;
-  physics_config(&r->sc, &pc);
-  if (sitl_physics_config_validate(&pc, msg, sizeof msg) != 0) {
-    return cfg_error(err, errlen, msg);
-  }
-  r->ctrl = r->ops->create(&r->sc, msg, sizeof msg);
+  r->s = s;
+  r->ctrl = sitl_setup_controller(s, msg, sizeof msg);
   if (r->ctrl == NULL) {
     return cfg_error(err, errlen, msg);
   }
@@ -246,30 +141,30 @@ static int run_setup(struct run *r, const struct sitl_scenario *sc_in, char *err
     run_free(r);
     return cfg_error(err, errlen, "out of memory");
   }
-  const struct sitl_init_cfg *in = &r->sc.init;
-  const double eul0[3] = { in->phi * D2R, in->theta * D2R, in->psi * D2R };
-  const double rates0[3] = { in->phidot * D2R, in->thetadot * D2R, in->psidot * D2R };
-  if (sitl_physics_init(r->w, &pc, eul0, rates0, msg, sizeof msg) != 0) {
+  if (sitl_physics_init(r->w, &s->physics, s->eul0, s->rates0, msg, sizeof msg) != 0) {
     run_free(r);
     return cfg_error(err, errlen, msg);
   }
-  r->n_missed0 = (r->sc.loop_fault.missed_ticks > 0) ? sitl_time_to_tick(r->sc.loop_fault.missed_t, SITL_DT) : -1;
-  for (int i = 0; i < 3; i++) {
-    r->a.last_out[i] = NAN;
-    r->a.over[i] = 0.0;
-  }
+  sitl_metrics_acc_init(&r->acc, s->sc.ref);
   return SITL_RUN_OK;
 }
 
 int sitl_run_check(const struct sitl_scenario *sc, char *err, size_t errlen)
 {
+  struct sitl_setup *s = malloc(sizeof *s);
   struct run *r = malloc(sizeof *r);
-  if (r == NULL) {
-    return cfg_error(err, errlen, "out of memory");
+  int rc = SITL_RUN_CONFIG;
+  char msg[600];
+  if (s == NULL || r == NULL) {
+    cfg_error(err, errlen, "out of memory");
+  } else if (sitl_setup_build(s, sc, NULL, msg, sizeof msg) != 0) {
+    cfg_error(err, errlen, msg);
+  } else {
+    rc = run_open(r, s, err, errlen);
+    run_free(r);
   }
-  const int rc = run_setup(r, sc, err, errlen);
-  run_free(r);
   free(r);
+  free(s);
   return rc;
 }
 
@@ -278,13 +173,13 @@ int sitl_run_check(const struct sitl_scenario *sc, char *err, size_t errlen)
  * command. */
 static void tick_control(struct run *r, long long n, struct tick *k)
 {
+  const struct sitl_setup *s = r->s;
   k->t = (double)n * SITL_DT;
-  k->missed = (r->n_missed0 >= 0 && n >= r->n_missed0 &&
-               n < r->n_missed0 + (long long)r->sc.loop_fault.missed_ticks);
+  k->missed = (s->missed_first >= 0 && n >= s->missed_first && n < s->missed_end);
   k->omr_in = r->omr_est;
   sitl_physics_measure(r->w, &k->meas);
   for (int i = 0; i < 3; i++) {
-    sitl_ref_eval(&r->sc.ref[i], k->t, &k->xd[i], &k->xdd[i], &k->xddd[i]);
+    sitl_ref_eval(&s->sc.ref[i], k->t, &k->xd[i], &k->xdd[i], &k->xddd[i]);
   }
   if (!k->missed) {
     struct smc_input in;
@@ -296,13 +191,11 @@ static void tick_control(struct run *r, long long n, struct tick *k)
       in.sp_ddot[i] = (float)k->xddd[i];
     }
     in.omr = k->omr_in;
-    r->ops->step(r->ctrl, &in, &r->co);
-    smc_mixer_run(&r->mcfg, r->thrust, r->co.u, r->co.safe != 0, &r->mix);
-    if (r->ops->feedback != NULL) {
-      r->ops->feedback(r->ctrl, &r->mix.u[1]); /* realised u2..u4 (anti-windup of the observer laws) */
+    s->ops->step(r->ctrl, &in, &r->co);
+    smc_mixer_run(&s->mixer, s->thrust, r->co.u, r->co.safe != 0, &r->mix);
+    if (s->ops->feedback != NULL) {
+      s->ops->feedback(r->ctrl, &r->mix.u[1]); /* realised u2..u4 (anti-windup of the observer laws) */
     }
-  } else {
-    r->missed_ticks++;
   }
   if (n == 0) {
     /* The rig's rotors are spinning at the first command when the run
@@ -322,120 +215,38 @@ static void tick_control(struct run *r, long long n, struct tick *k)
 static bool tick_saturated(const struct run *r)
 {
   const struct smc_mixer_output *mix = &r->mix;
+  const struct smc_mixer_config *mc = &r->s->mixer;
   bool sat = (mix->flags & (SMC_MIX_COLLECTIVE_MOVED | SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED)) != 0;
   for (int i = 0; i < SITL_ROTORS; i++) {
     const double Tr = mix->T[i];
-    if (isfinite(r->mcfg.T_max) && Tr >= (double)r->mcfg.T_max * (1.0 - 1e-6)) {
+    if (isfinite(mc->T_max) && Tr >= (double)mc->T_max * (1.0 - 1e-6)) {
       sat = true;
     }
-    if (r->mcfg.mode == SMC_MIXER_FLIGHT && Tr <= (double)r->mcfg.T_min * (1.0 + 1e-6)) {
+    if (mc->mode == SMC_MIXER_FLIGHT && Tr <= (double)mc->T_min * (1.0 + 1e-6)) {
       sat = true;
     }
-    if (Tr > r->sc.plant.T_max) {
+    if (Tr > r->s->sc.plant.T_max) {
       sat = true; /* the plant clips what the mixer asked */
     }
   }
   return sat;
 }
 
-/* Error metrics of one axis at this tick. */
-static void tick_axis_metrics(struct run *r, const struct tick *k, int i, long long n)
-{
-  struct acc *a = &r->a;
-  const struct sitl_ref *ref = &r->sc.ref[i];
-  double e = k->tr.eul[i] - k->xd[i];
-  const double u = r->co.u[i];
-  if (i == 2) {
-    e = wrap_pi(e);
-  }
-  a->sum_e2[i] += e * e;
-  a->dist_sum[i] += k->tr.tau_d[i];
-  if (fabs(k->tr.tau_d[i]) > a->dist_max[i]) {
-    a->dist_max[i] = fabs(k->tr.tau_d[i]);
-  }
-  if (k->t >= 1.0 - 1e-9) {
-    if (fabs(e) > a->max_e_1s[i]) {
-      a->max_e_1s[i] = fabs(e);
-    }
-    a->has_1s = true;
-  }
-  if (is_step(ref) && k->t >= ref->param - 1e-12) {
-    const double A = fabs(ref->amp_deg) * D2R;
-    const double s = (ref->amp_deg > 0.0) ? 1.0 : -1.0;
-    a->out_at_end[i] = fabs(e) > 0.02 * A;
-    if (a->out_at_end[i]) {
-      a->last_out[i] = k->t;
-    }
-    if (s * e > a->over[i]) {
-      a->over[i] = s * e;
-    }
-  }
-  a->effort += u * u * SITL_DT;
-  if (n > 0) {
-    a->tv += fabs((double)r->co.u[i] - (double)a->u_prev[i]);
-  }
-  a->u_prev[i] = r->co.u[i];
-}
-
-/* The running metrics of this row. */
+/* The metrics sink's sample of this tick. */
 static void tick_metrics(struct run *r, const struct tick *k, long long n)
 {
-  struct acc *a = &r->a;
-  const bool bad = (r->co.status & (SMC_STATUS_BAD_STATE | SMC_STATUS_BAD_SETPOINT | SMC_STATUS_NUMERIC)) != 0;
-  if (tick_saturated(r)) {
-    a->sat_ticks += 1.0;
-  }
-  if (bad && !a->bad_prev && !k->missed) {
-    a->bad_events++;
-  }
-  if (!k->missed) {
-    a->bad_prev = bad;
-  }
-  for (int i = 0; i < 3; i++) {
-    tick_axis_metrics(r, k, i, n);
-  }
-  a->n++;
+  const struct sitl_metrics_sample smp = {
+    k->t, n, k->tr.eul, k->xd, k->tr.tau_d, r->co.u, r->co.status, r->co.bad_input_count,
+    k->missed, tick_saturated(r),
+  };
+  sitl_metrics_acc_tick(&r->acc, &smp);
 }
 
-static void put_vec(FILE *log, const double *v, int n)
-{
-  for (int i = 0; i < n; i++) {
-    put_num(log, v[i]);
-  }
-}
-
-static void put_vecf(FILE *log, const float *v, int n)
-{
-  for (int i = 0; i < n; i++) {
-    put_num(log, v[i]);
-  }
-}
-
-/* Row n of the log (docs/spec/SITL_INTERFACE.md columns, then docs/SITL.md's). */
+/* The log sink's row of this tick. */
 static void tick_log(FILE *log, const struct run *r, const struct tick *k)
 {
-  const struct sitl_truth *tr = &k->tr;
-  fprintf(log, "%.9g", k->t);
-  put_vec(log, tr->eul, 3);
-  put_vec(log, tr->eul_rates, 3);
-  put_vec(log, k->xd, 3);
-  put_num(log, r->mix.u[0]);
-  put_vecf(log, r->co.u, 3);
-  put_vecf(log, r->mix.T, SITL_ROTORS);
-  put_vecf(log, r->co.sigma, 3);
-  put_vecf(log, r->co.f, 3);
-  put_vec(log, tr->pqr, 3);
-  fprintf(log, ",%u,%u,%u,%d", (unsigned)r->co.status, (unsigned)r->co.bad_input_count, (unsigned)r->mix.flags,
-          k->missed ? 1 : 0);
-  put_num(log, k->omr_in);
-  put_num(log, tr->Omr);
-  put_vec(log, k->meas.eul, 3);
-  put_vec(log, k->meas.pqr, 3);
-  fprintf(log, ",%u", k->meas.flags);
-  put_vec(log, tr->v_air_ned, 3);
-  put_vec(log, tr->tau_d, 3);
-  put_vec(log, tr->T, SITL_ROTORS);
-  fputc('\n', log);
+  const struct sitl_log_row row = { k->t, &k->tr, &k->meas, k->xd, &r->mix, &r->co, k->omr_in, k->missed };
+  (void)sitl_log_write_row(log, &row); /* a write error is caught when the output is finished */
 }
 
 /* Step 4 of a tick: the plant over [t, t + dt). Torques for the ideal case
@@ -458,7 +269,7 @@ static int tick_plant(struct run *r)
 /* The tick loop. *n_out = ticks done; @return the divergence reason or NULL. */
 static const char *run_loop(struct run *r, FILE *log, long long *n_out)
 {
-  const long long n_ticks = llround(r->sc.run.duration / SITL_DT);
+  const long long n_ticks = r->s->n_ticks;
   const char *why = NULL;
   long long n;
   for (n = 0; n < n_ticks; n++) {
@@ -490,80 +301,25 @@ static const char *run_loop(struct run *r, FILE *log, long long *n_out)
   return why;
 }
 
-/* Step metrics of one axis at the end of the run. */
-static void axis_step_metrics(const struct run *r, int i, int rc, struct sitl_axis_metrics *x)
-{
-  const struct acc *a = &r->a;
-  const struct sitl_ref *ref = &r->sc.ref[i];
-  if (is_step(ref) && a->n > 0 && (double)(a->n - 1) * SITL_DT >= ref->param - 1e-12) {
-    const double A = fabs(ref->amp_deg);
-    x->step_deg = A;
-    if (a->out_at_end[i] || rc != SITL_RUN_OK) {
-      x->settling_time_s = NAN; /* never settled within the run */
-    } else if (isnan(a->last_out[i])) {
-      x->settling_time_s = 0.0;
-    } else {
-      x->settling_time_s = a->last_out[i] + SITL_DT - ref->param;
-    }
-    x->overshoot_pct = a->over[i] * R2D / A * 100.0;
-  } else {
-    x->step_deg = NAN;
-    x->settling_time_s = NAN;
-    x->overshoot_pct = NAN;
-  }
-}
-
-/* The summary metrics from the running sums. */
-static void run_metrics(const struct run *r, int rc, const char *why, long long n, struct sitl_metrics *m)
-{
-  const struct acc *a = &r->a;
-  memset(m, 0, sizeof *m);
-  for (int i = 0; i < 3; i++) {
-    struct sitl_axis_metrics *x = &m->axis[i];
-    x->rms_err_deg = (a->n > 0) ? sqrt(a->sum_e2[i] / (double)a->n) * R2D : (double)NAN;
-    x->max_err_after_1s_deg = a->has_1s ? a->max_e_1s[i] * R2D : (double)NAN;
-    x->dist_mean_Nm = (a->n > 0) ? a->dist_sum[i] / (double)a->n : 0.0;
-    x->dist_max_abs_Nm = a->dist_max[i];
-    axis_step_metrics(r, i, rc, x);
-  }
-  m->control_effort = a->effort;
-  m->t_end = (double)a->n * SITL_DT;
-  m->chattering = (m->t_end > 0.0) ? a->tv / m->t_end : 0.0;
-  m->saturation_time_s = a->sat_ticks * SITL_DT;
-  m->bad_input_events = a->bad_events;
-  m->bad_input_ticks = r->co.bad_input_count;
-  m->missed_ticks = r->missed_ticks;
-  m->diverged = (rc == SITL_RUN_DIVERGED);
-  m->duration = r->sc.run.duration;
-  m->ticks = a->n;
-  m->seed = r->sc.run.seed;
-  snprintf(m->law, sizeof m->law, "%s", r->sc.run.law);
-  snprintf(m->plant, sizeof m->plant, "%s", r->sc.plant.model == SITL_PLANT_FULL ? "full" : "paper");
-  if (why != NULL) {
-    snprintf(m->reason, sizeof m->reason, "%s at t = %.3f s", why, (double)n * SITL_DT);
-  }
-}
-
 int sitl_run(const struct sitl_scenario *sc, FILE *log, struct sitl_metrics *out)
 {
   return sitl_run_ex(sc, log, out, NULL, 0);
 }
 
-int sitl_run_ex(const struct sitl_scenario *sc_in, FILE *log, struct sitl_metrics *out,
-                char *err, size_t errlen)
+int sitl_run_setup(const struct sitl_setup *s, FILE *log, struct sitl_metrics *out, char *err, size_t errlen)
 {
   struct run *r = malloc(sizeof *r);
   if (r == NULL) {
     return cfg_error(err, errlen, "out of memory");
   }
-  if (run_setup(r, sc_in, err, errlen) != SITL_RUN_OK) {
+  if (run_open(r, s, err, errlen) != SITL_RUN_OK) {
     free(r);
     return SITL_RUN_CONFIG;
   }
   if (log != NULL) {
-    write_header(log);
+    (void)sitl_log_write_header(log);
   }
-  r->ops->enter(r->ctrl);
+  s->ops->enter(r->ctrl);
   long long n = 0;
   const char *why = run_loop(r, log, &n);
   const int rc = (why != NULL) ? SITL_RUN_DIVERGED : SITL_RUN_OK;
@@ -571,53 +327,30 @@ int sitl_run_ex(const struct sitl_scenario *sc_in, FILE *log, struct sitl_metric
     fflush(log);
   }
   if (out != NULL) {
-    run_metrics(r, rc, why, n, out);
+    const struct sitl_metrics_end end = {
+      rc, why, n, s->sc.run.duration, s->sc.run.seed, s->sc.run.law,
+      s->sc.plant.model == SITL_PLANT_FULL ? "full" : "paper",
+    };
+    sitl_metrics_acc_finish(&r->acc, &end, out);
   }
   run_free(r);
   free(r);
   return rc;
 }
 
-static void json_num(FILE *fp, const char *key, double v, bool comma)
+int sitl_run_ex(const struct sitl_scenario *sc, FILE *log, struct sitl_metrics *out, char *err, size_t errlen)
 {
-  if (isfinite(v)) {
-    fprintf(fp, "\"%s\": %.9g%s", key, v, comma ? ", " : "");
+  struct sitl_setup *s = malloc(sizeof *s);
+  char msg[600];
+  int rc;
+  if (s == NULL) {
+    return cfg_error(err, errlen, "out of memory");
+  }
+  if (sitl_setup_build(s, sc, NULL, msg, sizeof msg) != 0) {
+    rc = cfg_error(err, errlen, msg);
   } else {
-    fprintf(fp, "\"%s\": null%s", key, comma ? ", " : "");
+    rc = sitl_run_setup(s, log, out, err, errlen);
   }
-}
-
-void sitl_metrics_write_json(const struct sitl_metrics *m, FILE *fp)
-{
-  static const char *const axis[3] = {"phi", "theta", "psi"};
-  fprintf(fp, "{\n  \"law\": \"%s\",\n  \"plant\": \"%s\",\n  \"seed\": %llu,\n", m->law, m->plant,
-          (unsigned long long)m->seed);
-  fprintf(fp, "  \"duration_s\": %.9g,\n  \"t_end_s\": %.9g,\n  \"ticks\": %llu,\n", m->duration, m->t_end,
-          (unsigned long long)m->ticks);
-  fprintf(fp, "  \"diverged\": %s,\n", m->diverged ? "true" : "false");
-  if (m->reason[0] != '\0') {
-    fprintf(fp, "  \"diverged_reason\": \"%s\",\n", m->reason);
-  } else {
-    fprintf(fp, "  \"diverged_reason\": null,\n");
-  }
-  for (int i = 0; i < 3; i++) {
-    const struct sitl_axis_metrics *x = &m->axis[i];
-    fprintf(fp, "  \"%s\": {", axis[i]);
-    json_num(fp, "rms_err_deg", x->rms_err_deg, true);
-    json_num(fp, "max_err_after_1s_deg", x->max_err_after_1s_deg, true);
-    json_num(fp, "step_deg", x->step_deg, true);
-    json_num(fp, "settling_time_s", x->settling_time_s, true);
-    json_num(fp, "overshoot_pct", x->overshoot_pct, true);
-    json_num(fp, "dist_mean_Nm", x->dist_mean_Nm, true);
-    json_num(fp, "dist_max_abs_Nm", x->dist_max_abs_Nm, false);
-    fprintf(fp, "},\n");
-  }
-  fprintf(fp, "  ");
-  json_num(fp, "control_effort", m->control_effort, false);
-  fprintf(fp, ",\n  ");
-  json_num(fp, "chattering_index", m->chattering, false);
-  fprintf(fp, ",\n  ");
-  json_num(fp, "saturation_time_s", m->saturation_time_s, false);
-  fprintf(fp, ",\n  \"bad_input_events\": %u,\n  \"bad_input_ticks\": %u,\n  \"missed_ticks\": %u\n}\n",
-          (unsigned)m->bad_input_events, (unsigned)m->bad_input_ticks, (unsigned)m->missed_ticks);
+  free(s);
+  return rc;
 }

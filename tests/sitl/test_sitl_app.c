@@ -38,6 +38,8 @@
 #include <string.h>
 
 #include "sitl_controller.h"
+#include "sitl_log.h"
+#include "sitl_physics.h"
 #include "sitl_scenario.h"
 #include "sitl_sim.h"
 
@@ -398,6 +400,87 @@ static const char header24[] =
   "t,phi,theta,psi,phidot,thetadot,psidot,phi_d,theta_d,psi_d,u1,u2,u3,u4,T1,T2,T3,T4,"
   "sigma1,sigma2,sigma3,f1,f2,f3";
 
+/* Fields of one CSV line (commas + 1; the line ends at '\n' or '\0'). */
+static size_t fields_of(const char *line)
+{
+  size_t n = 1;
+  for (const char *p = line; *p != '\0' && *p != '\n'; p++) {
+    n += (*p == ',');
+  }
+  return n;
+}
+
+/* The log's header and its rows come from one column table: same number of
+ * fields as the table has columns, the spec's 24 first, every row of a real
+ * run as wide as the header, and a row of odd values (NaN, inf, huge counts)
+ * too. A column whose accessor wrote two fields, or none, fails here. */
+START_TEST(t_log_columns)
+{
+  size_t n = 0;
+  const struct sitl_col *cols = sitl_log_columns(&n);
+  char hdr[4096], row[4096];
+  ck_assert_uint_eq(n, 50); /* docs/spec/SITL_INTERFACE.md 4.1: "the log has 50" */
+  ck_assert_int_eq(sitl_cols_header(cols, n, hdr, sizeof hdr), 0);
+  ck_assert_uint_eq(fields_of(hdr), n);
+  ck_assert(strncmp(hdr, header24, strlen(header24)) == 0 && hdr[strlen(header24)] == ',');
+  ck_assert_uint_eq(fields_of(header24), SITL_LOG_BASE_COLUMNS);
+  struct sitl_truth tr;
+  struct sitl_measurement meas;
+  struct smc_mixer_output mix;
+  struct sitl_ctrl_out co;
+  double xd[3] = { NAN, -INFINITY, -1e308 };
+  memset(&tr, 0, sizeof tr);
+  memset(&meas, 0, sizeof meas);
+  memset(&mix, 0, sizeof mix);
+  memset(&co, 0, sizeof co);
+  tr.eul[0] = -NAN;
+  co.status = 0xffffffffu;
+  co.bad_input_count = 0xffffffffu;
+  meas.flags = 15u;
+  const struct sitl_log_row r = { 1e-300, &tr, &meas, xd, &mix, &co, NAN, 1 };
+  ck_assert_int_eq(sitl_cols_row(cols, n, &r, SITL_NAN_TEXT, row, sizeof row), 0);
+  ck_assert_uint_eq(fields_of(row), n);
+  ck_assert(strstr(row, "-nan") == NULL);
+  ck_assert(strstr(row, ",4294967295,4294967295,") != NULL); /* status, bad_input_count */
+  /* A row that does not fit is refused, not cut. */
+  ck_assert_int_eq(sitl_cols_row(cols, n, &r, SITL_NAN_TEXT, row, 40), -1);
+  /* Every line of a real log. */
+  struct sitl_scenario sc;
+  struct logbuf lb;
+  scen(&sc, "[run]\nduration = 0.02\n");
+  run_log(&sc, &lb);
+  ck_assert_int_eq(lb.rc, SITL_RUN_OK);
+  ck_assert(strncmp(lb.buf, hdr, strlen(hdr)) == 0);
+  size_t lines = 0;
+  for (const char *p = lb.buf; *p != '\0'; p = strchr(p, '\n') + 1, lines++) {
+    ck_assert_uint_eq(fields_of(p), n);
+  }
+  ck_assert_uint_eq(lines, 1 + 10);
+  free(lb.buf);
+}
+END_TEST
+
+/* run.substeps: the key table's range and physics' are the one constant. */
+START_TEST(t_substeps_limit)
+{
+  struct sitl_scenario sc;
+  struct sitl_physics_config pc;
+  char kv[64], err[256];
+  sitl_scenario_defaults(&sc);
+  snprintf(kv, sizeof kv, "run.substeps=%d", SITL_SUBSTEPS_MAX);
+  ck_assert_int_eq(sitl_scenario_set(&sc, kv, err, sizeof err), 0);
+  snprintf(kv, sizeof kv, "run.substeps=%d", SITL_SUBSTEPS_MAX + 1);
+  ck_assert_int_ne(sitl_scenario_set(&sc, kv, err, sizeof err), 0);
+  sitl_physics_config_default(&pc);
+  pc.substeps = SITL_SUBSTEPS_MAX;
+  ck_assert_int_eq(sitl_physics_config_validate(&pc, err, sizeof err), 0);
+  pc.substeps = SITL_SUBSTEPS_MAX + 1;
+  ck_assert_int_ne(sitl_physics_config_validate(&pc, err, sizeof err), 0);
+  pc.substeps = 0;
+  ck_assert_int_ne(sitl_physics_config_validate(&pc, err, sizeof err), 0);
+}
+END_TEST
+
 START_TEST(t_header_rows)
 {
   struct sitl_scenario sc;
@@ -406,7 +489,6 @@ START_TEST(t_header_rows)
   scen(&sc, "[run]\nduration = 0.1\n[ref]\nphi = step:10@0\n");
   run_log(&sc, &lb);
   ck_assert_int_eq(lb.rc, SITL_RUN_OK);
-  ck_assert_str_eq(sitl_log_header_base, header24);
   ck_assert(strncmp(lb.buf, header24, strlen(header24)) == 0);
   ck_assert(lb.buf[strlen(header24)] == ',');
   parse_log(&lb, &tb);
@@ -837,6 +919,8 @@ static Suite *make_suite(const char *name)
     tcase_add_test(tc, t_fuzz_smoke);
   } else if (strcmp(name, "run") == 0) {
     tcase_add_test(tc, t_header_rows);
+    tcase_add_test(tc, t_log_columns);
+    tcase_add_test(tc, t_substeps_limit);
     tcase_add_test(tc, t_ideal_torque_identity);
     tcase_add_test(tc, t_omr_estimate);
     tcase_add_test(tc, t_refused_gains);

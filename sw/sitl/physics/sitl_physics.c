@@ -27,6 +27,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <assert.h>
 #include <string.h>
 
 void sitl_physics_config_default(struct sitl_physics_config *c)
@@ -57,9 +58,9 @@ int sitl_physics_config_validate(const struct sitl_physics_config *c, char *err,
     }
     return -1;
   }
-  if (c->substeps < 1 || c->substeps > 10000) {
+  if (c->substeps < 1 || c->substeps > SITL_SUBSTEPS_MAX) {
     if (err != NULL && n > 0) {
-      snprintf(err, n, "run.substeps must be in 1..10000");
+      snprintf(err, n, "run.substeps must be in 1..%d", SITL_SUBSTEPS_MAX);
     }
     return -1;
   }
@@ -81,9 +82,9 @@ bool sitl_physics_is_ideal(const struct sitl_physics_config *c)
 int sitl_physics_init(struct sitl_physics *w, const struct sitl_physics_config *c,
                       const double eul0[3], const double eul_rates0[3], char *err, size_t n)
 {
-  if (sitl_physics_config_validate(c, err, n) != 0) {
-    return -1;
-  }
+  /* The caller validated c once (sitl_physics_config_validate; the
+   * simulator's setup, sitl_setup.h): an invariant here, not a second check. */
+  assert(sitl_physics_config_validate(c, NULL, 0) == 0);
   memset(w, 0, sizeof(*w));
   w->c = *c;
   if (sitl_plant_init(&w->plant, &c->plant, err, n) != 0 ||

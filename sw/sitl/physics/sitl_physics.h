@@ -66,7 +66,7 @@ struct sitl_physics_config {
   struct sitl_faults faults;          ///< fault.*
   uint64_t seed;                      ///< run.seed (default 1)
   double dt;                          ///< control period, s (0.002)
-  int substeps;                       ///< run.substeps, >= 1 (4)
+  int substeps;                       ///< run.substeps, 1..SITL_SUBSTEPS_MAX (4)
 };
 
 /** True state for the log, SI. */
@@ -98,6 +98,9 @@ struct sitl_physics {
   double v_wind[3];             ///< NED, m/s
 };
 
+/** Largest run.substeps: the scenario's key table and physics share this one limit. */
+#define SITL_SUBSTEPS_MAX 1000
+
 /** Defaults of every part; seed 1, dt 0.002, 4 substeps. */
 void sitl_physics_config_default(struct sitl_physics_config *c);
 
@@ -113,7 +116,8 @@ bool sitl_physics_is_ideal(const struct sitl_physics_config *c);
 /**
  * Initialise at t = 0 with the initial attitude and Euler rates (rad, rad/s).
  * Rotor speeds start at 0 (call sitl_physics_set_rotors() to start them at
- * the first command when motor_tau > 0). @return 0, or -1 with err filled.
+ * the first command when motor_tau > 0). c must have passed
+ * sitl_physics_config_validate() (asserted). @return 0, or -1 with err filled.
  */
 int sitl_physics_init(struct sitl_physics *w, const struct sitl_physics_config *c,
                       const double eul0[3], const double eul_rates0[3], char *err, size_t n);

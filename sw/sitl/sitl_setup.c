@@ -1,0 +1,137 @@
+/*
+ * Copyright (C) 2026 The SMC attitude module authors
+ *
+ * This file is part of paparazzi.
+ *
+ * paparazzi is free software; you can redistribute it and/or modify
+ * it under the terms of the GNU General Public License as published by
+ * the Free Software Foundation; either version 2, or (at your option)
+ * any later version.
+ *
+ * paparazzi is distributed in the hope that it will be useful,
+ * but WITHOUT ANY WARRANTY; without even the implied warranty of
+ * MERCHANTABILITY or FITNESS FOR A PARTICULAR PURPOSE.  See the
+ * GNU General Public License for more details.
+ *
+ * You should have received a copy of the GNU General Public License
+ * along with paparazzi; see the file COPYING.  If not, see
+ * <http://www.gnu.org/licenses/>.
+ */
+
+/**
+ * @file sitl/sitl_setup.c
+ * @brief The resolved setup of a run, built and checked once (sitl_setup.h).
+ */
+
+#include "sitl_setup.h"
+
+#include <assert.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sitl_law_sets.h"
+#include "sitl_refusal.h"
+#include "sitl_sim.h"
+
+#define D2R (3.14159265358979323846 / 180.0)
+
+/* The sources to name in a refusal (none when the caller gave none). */
+#define SRC(s) ((s)->has_src ? &(s)->src : NULL)
+
+/* The physics configuration of the resolved scenario. */
+static void physics_config(const struct sitl_scenario *sc, struct sitl_physics_config *pc)
+{
+  sitl_physics_config_default(pc);
+  pc->plant = sc->plant;
+  pc->wind = sc->wind;
+  pc->aero = sc->aero;
+  pc->sensors = sc->sensors;
+  pc->faults = sc->fault;
+  pc->seed = sc->run.seed;
+  pc->dt = SITL_DT;
+  pc->substeps = sc->run.substeps;
+}
+
+/* The core's model and mixer rules on the resolved scenario (every law
+ * reads the model, the mixer too: ctrl.kT = 0 is kT's fault, so it first). */
+static int check_core(struct sitl_setup *s, const struct sitl_scenario *as_loaded, const struct sitl_sources *src,
+                      char *err, size_t errlen)
+{
+  struct smc_config cfg;
+  sitl_scenario_smc_config(&s->sc, SMC_LAW_NTSMC, &cfg);
+  enum smc_err e = smc_model_validate(&cfg.model);
+  if (e == SMC_OK) {
+    sitl_scenario_mixer_config(&s->sc, &s->mixer);
+    e = smc_mixer_config_validate(&s->mixer);
+  }
+  return (e == SMC_OK) ? 0 : sitl_refuse_core(as_loaded, src, &cfg, e, err, errlen);
+}
+
+/* The loop's own quantities: initial state, tick count, missed ticks. */
+static void loop_config(struct sitl_setup *s)
+{
+  const struct sitl_init_cfg *in = &s->sc.init;
+  const double eul0[3] = { in->phi * D2R, in->theta * D2R, in->psi * D2R };
+  const double rates0[3] = { in->phidot * D2R, in->thetadot * D2R, in->psidot * D2R };
+  for (int i = 0; i < 3; i++) {
+    s->eul0[i] = eul0[i];
+    s->rates0[i] = rates0[i];
+  }
+  s->n_ticks = llround(s->sc.run.duration / SITL_DT);
+  s->missed_first = (s->sc.loop_fault.missed_ticks > 0) ? sitl_time_to_tick(s->sc.loop_fault.missed_t, SITL_DT) : -1;
+  s->missed_end = s->missed_first + (long long)s->sc.loop_fault.missed_ticks;
+}
+
+int sitl_setup_build(struct sitl_setup *s, const struct sitl_scenario *sc, const struct sitl_sources *src,
+                     char *err, size_t errlen)
+{
+  /* This law's [law.NAME] keys win over the shared ones (sitl_law_sets.h);
+   * their source is recorded so that a refusal names them as written. */
+  struct sitl_scenario loaded;
+  memset(s, 0, sizeof *s);
+  if (src != NULL) {
+    s->src = *src;
+    s->has_src = 1;
+  } else {
+    sitl_sources_init(&s->src);
+  }
+  s->sc = *sc;
+  if (sitl_law_sets_apply(&s->sc, &s->src, err, errlen) != 0 ||
+      sitl_scenario_check_src(&s->sc, SRC(s), err, errlen) != 0) {
+    return 1;
+  }
+  loaded = s->sc;
+  sitl_scenario_resolve(&s->sc);
+  s->ops = sitl_controller_find(s->sc.run.law);
+  if (check_core(s, &loaded, SRC(s), err, errlen) != 0) {
+    return 1;
+  }
+  s->thrust = (float)s->sc.ctrl.thrust;
+  physics_config(&s->sc, &s->physics);
+  /* Physics' rules were checked on the scenario (sitl_scenario_check_src),
+   * run.substeps' range by the key table: valid by construction. */
+  assert(sitl_physics_config_validate(&s->physics, NULL, 0) == 0);
+  loop_config(s);
+  return 0;
+}
+
+void *sitl_setup_controller(const struct sitl_setup *s, char *err, size_t errlen)
+{
+  char msg[400];
+  struct smc_config cfg;
+  void *ctrl = s->ops->create(&s->sc, msg, sizeof msg);
+  if (ctrl != NULL) {
+    return ctrl;
+  }
+  /* A sliding-mode law's gains: name the key; anything else: the law. */
+  sitl_scenario_smc_config(&s->sc, SMC_LAW_NTSMC, &cfg);
+  const enum smc_err e = smc_config_validate(&cfg);
+  if (e != SMC_OK) {
+    sitl_refuse_core(&s->sc, SRC(s), &cfg, e, err, errlen);
+    return NULL;
+  }
+  sitl_scenario_describe(&s->sc, SRC(s), "run.law", err, errlen);
+  snprintf(err + strlen(err), errlen - strlen(err), ": %s", msg);
+  return NULL;
+}
