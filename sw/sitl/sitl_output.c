@@ -20,7 +20,12 @@
 
 /**
  * @file sitl/sitl_output.c
- * @brief Temporary-file-and-rename outputs (sitl_output.h). POSIX.
+ * @brief Temporary-file-and-rename outputs (sitl_output.h), and the one
+ *        close-check-rename step every writer of the project uses. POSIX.
+ *
+ * smc_mc's runs CSV keeps its own temporary name (PATH.partial, created
+ * with O_EXCL and kept on failure, so that --resume finds it: mc_out.c);
+ * it finishes through sitl_file_close_checked()/sitl_file_commit() too.
  */
 
 #define _XOPEN_SOURCE 700 /* mkstemp, fdopen, realpath, fchmod */
@@ -211,20 +216,36 @@ int sitl_output_open(struct sitl_output *o, const char *opt, const char *path, c
   return open_beside(o, err, errlen);
 }
 
-int sitl_output_finish(struct sitl_output *o, char *err, size_t errlen)
+int sitl_file_close_checked(FILE *fp, int sync)
 {
   int bad = 0, e = 0;
+  if (fflush(fp) != 0 || ferror(fp) || (sync && fsync(fileno(fp)) != 0)) {
+    bad = 1;
+    e = errno;
+  }
+  if (fp != stdout && fclose(fp) != 0 && !bad) {
+    bad = 1;
+    e = errno;
+  }
+  errno = e;
+  return bad ? -1 : 0;
+}
+
+int sitl_file_commit(FILE *fp, const char *tmp, const char *target, int sync)
+{
+  if (sitl_file_close_checked(fp, sync) != 0) {
+    return -1;
+  }
+  return (rename(tmp, target) != 0) ? -1 : 0;
+}
+
+int sitl_output_finish(struct sitl_output *o, char *err, size_t errlen)
+{
   if (o->fp == NULL) {
     return SITL_OUT_OK;
   }
-  if (fflush(o->fp) != 0 || ferror(o->fp)) {
-    bad = 1;
-    e = errno;
-  }
-  if (o->fp != stdout && fclose(o->fp) != 0 && !bad) {
-    bad = 1;
-    e = errno;
-  }
+  const int bad = sitl_file_close_checked(o->fp, 0);
+  const int e = errno;
   o->fp = NULL;
   if (bad) {
     snprintf(err, errlen, "%s %s: write error: %s%s", o->opt, o->path, e ? strerror(e) : "I/O error",

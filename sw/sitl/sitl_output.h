@@ -83,6 +83,22 @@ int sitl_output_commit(struct sitl_output *o, char *err, size_t errlen);
 /** Close and remove the temporary file: the earlier file stays untouched. */
 void sitl_output_abort(struct sitl_output *o);
 
+/**
+ * The last steps of writing a file atomically, for every writer of the
+ * project (smc_sitl's outputs here, smc_mc's runs CSV and .meta files):
+ * flush, fsync when sync, and close fp (stdout is flushed, not closed),
+ * every earlier write checked. @return 0, or -1 with errno of the first
+ * failing step; the stream is closed either way.
+ */
+int sitl_file_close_checked(FILE *fp, int sync);
+
+/**
+ * sitl_file_close_checked(), then rename tmp over target (the earlier target
+ * is replaced only now). @return 0, or -1 with errno; tmp is left for the
+ * caller to keep (a resumable partial file) or remove.
+ */
+int sitl_file_commit(FILE *fp, const char *tmp, const char *target, int sync);
+
 #ifdef __cplusplus
 }
 #endif

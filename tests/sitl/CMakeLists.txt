@@ -42,6 +42,13 @@ target_link_libraries(test_tuning_keys PRIVATE sitl_app PkgConfig::CHECK m)
 add_test(NAME sitl_tuning_keys COMMAND test_tuning_keys)
 set_tests_properties(sitl_tuning_keys PROPERTIES LABELS "sitl")
 
+# smc_mc's runs CSV: header and rows from one column table.
+add_executable(test_mc_csv test_mc_csv.c ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc/mc_csv.c)
+target_include_directories(test_mc_csv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc)
+target_link_libraries(test_mc_csv PRIVATE sitl_app PkgConfig::CHECK Threads::Threads m)
+add_test(NAME sitl_mc_csv COMMAND test_mc_csv)
+set_tests_properties(sitl_mc_csv PROPERTIES LABELS "sitl")
+
 # Bad inputs and failed outputs, one test per case (docs/SITL.md "Bad input
 # and failed outputs"): exit code, one-line message naming key, value and
 # source, and earlier results left untouched.

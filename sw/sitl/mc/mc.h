@@ -36,6 +36,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "sitl_columns.h"
 #include "sitl_controller.h"
 #include "sitl_scenario.h"
 #include "sitl_sim.h"
@@ -108,7 +109,10 @@ void mc_make_draw(const struct sitl_scenario *base, uint64_t S, long i, struct m
 void mc_apply_draw(const struct sitl_scenario *base, const struct mc_draw *d, struct sitl_scenario *sc);
 
 /* mc_csv.c */
-extern const char mc_csv_header[];
+/** The header line of the runs CSV, from the same column table as the rows. */
+const char *mc_csv_header(void);
+/** That column table and its length (tests). */
+const struct sitl_col *mc_csv_columns(size_t *n);
 int mc_csv_row(char *buf, size_t len, const char *law, long i, const struct mc_draw *d, int rc,
                const struct sitl_metrics *m);
 int mc_csv_row_key(const char *line, char *law, size_t lawlen, long *run, int *diverged);

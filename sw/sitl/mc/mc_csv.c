@@ -25,88 +25,115 @@
  *        and the key of a row read back (resume, merge).
  */
 
-#include <math.h>
-#include <stdarg.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "mc.h"
 
-const char mc_csv_header[] =
-  "law,run,seed,Jxx,Jyy,Jzz,c,kT,kM,motor_tau,wind_speed,gust_amp,noise_scale,"
-  "status,diverged,t_end,"
-  "rms_phi_deg,rms_theta_deg,rms_psi_deg,"
-  "max_phi_deg,max_theta_deg,max_psi_deg,"
-  "settling_phi_s,overshoot_phi_pct,"
-  "control_effort,chattering,saturation_time_s,bad_input_ticks,bad_input_events\n";
-
-/** A buffer being filled; full = something did not fit. */
-struct sbuf {
-  char *p;
-  size_t len, used;
-  int full;
+/** What one row shows: run i of a law, its draw and its result. */
+struct mc_row {
+  const char *law;
+  long i;
+  const struct mc_draw *d;
+  int rc;
+  const struct sitl_metrics *m;
 };
 
-static void put(struct sbuf *b, const char *fmt, ...)
+#define ROW(p) ((const struct mc_row *)(p))
+
+static void g_law(const void *r, int k, struct sitl_cell *c) { (void)k; sitl_cell_text(c, ROW(r)->law); }
+static void g_run(const void *r, int k, struct sitl_cell *c) { (void)k; sitl_cell_uint(c, (unsigned long long)ROW(r)->i); }
+static void g_seed(const void *r, int k, struct sitl_cell *c) { (void)k; sitl_cell_uint(c, ROW(r)->d->seed); }
+
+/* The drawn parameters, in column order. */
+static void g_draw(const void *r, int k, struct sitl_cell *c)
 {
-  if (b->full) {
-    return;
-  }
-  va_list ap;
-  va_start(ap, fmt);
-  const int n = vsnprintf(b->p + b->used, b->len - b->used, fmt, ap);
-  va_end(ap);
-  if (n < 0 || (size_t)n >= b->len - b->used) {
-    b->full = 1;
-    return;
-  }
-  b->used += (size_t)n;
+  const struct mc_draw *d = ROW(r)->d;
+  const double p[] = { d->Jxx, d->Jyy, d->Jzz, d->c, d->kT, d->kM, d->motor_tau, d->wind_speed,
+                       d->gust_amp, d->noise_scale };
+  sitl_cell_num(c, p[k]);
 }
 
-static void put_double(struct sbuf *b, double v)
+static void g_status(const void *r, int k, struct sitl_cell *c)
 {
-  if (isfinite(v)) {
-    put(b, ",%.9g", v);
+  const int rc = ROW(r)->rc;
+  (void)k;
+  sitl_cell_text(c, (rc == SITL_RUN_OK) ? "ok" : (rc == SITL_RUN_DIVERGED ? "diverged" : "config"));
+}
+
+static void g_diverged(const void *r, int k, struct sitl_cell *c)
+{
+  (void)k;
+  sitl_cell_uint(c, ROW(r)->rc == SITL_RUN_DIVERGED ? 1u : 0u);
+}
+
+/* The metrics, in column order; every one empty for a refused configuration. */
+static void g_metric(const void *r, int k, struct sitl_cell *c)
+{
+  const struct sitl_metrics *m = ROW(r)->m;
+  if (ROW(r)->rc == SITL_RUN_CONFIG) {
+    sitl_cell_text(c, "");
+  } else if (k == 12) {
+    sitl_cell_uint(c, m->bad_input_ticks);
+  } else if (k == 13) {
+    sitl_cell_uint(c, m->bad_input_events);
   } else {
-    put(b, ","); /* empty field: not defined (NaN) */
+    const double v[] = { m->t_end, m->axis[0].rms_err_deg, m->axis[1].rms_err_deg, m->axis[2].rms_err_deg,
+                         m->axis[0].max_err_after_1s_deg, m->axis[1].max_err_after_1s_deg,
+                         m->axis[2].max_err_after_1s_deg, m->axis[0].settling_time_s,
+                         m->axis[0].overshoot_pct, m->control_effort, m->chattering, m->saturation_time_s };
+    sitl_cell_num(c, v[k]);
   }
 }
 
-static void put_metrics(struct sbuf *b, const struct sitl_metrics *m)
+/* The runs CSV (docs/ROBUSTNESS.md): header and rows from this one table. */
+static const struct sitl_col columns[] = {
+  {"law", "", g_law, 0}, {"run", "", g_run, 0}, {"seed", "", g_seed, 0},
+  {"Jxx", "kg m^2", g_draw, 0}, {"Jyy", "kg m^2", g_draw, 1}, {"Jzz", "kg m^2", g_draw, 2},
+  {"c", "m", g_draw, 3}, {"kT", "N s^2", g_draw, 4}, {"kM", "N m s^2", g_draw, 5},
+  {"motor_tau", "s", g_draw, 6}, {"wind_speed", "m/s", g_draw, 7}, {"gust_amp", "m/s", g_draw, 8},
+  {"noise_scale", "", g_draw, 9},
+  {"status", "", g_status, 0}, {"diverged", "", g_diverged, 0},
+  {"t_end", "s", g_metric, 0},
+  {"rms_phi_deg", "deg", g_metric, 1}, {"rms_theta_deg", "deg", g_metric, 2}, {"rms_psi_deg", "deg", g_metric, 3},
+  {"max_phi_deg", "deg", g_metric, 4}, {"max_theta_deg", "deg", g_metric, 5}, {"max_psi_deg", "deg", g_metric, 6},
+  {"settling_phi_s", "s", g_metric, 7}, {"overshoot_phi_pct", "%", g_metric, 8},
+  {"control_effort", "N^2 m^2 s", g_metric, 9}, {"chattering", "N m/s", g_metric, 10},
+  {"saturation_time_s", "s", g_metric, 11}, {"bad_input_ticks", "", g_metric, 12},
+  {"bad_input_events", "", g_metric, 13},
+};
+
+#define NCOLS (sizeof columns / sizeof columns[0])
+
+/** Field 15 (1-based): diverged, read back by mc_csv_row_key. */
+#define DIVERGED_FIELD 15
+
+static char header[NCOLS * 24u];
+static pthread_once_t header_once = PTHREAD_ONCE_INIT;
+
+static void header_init(void)
 {
-  put_double(b, m->t_end);
-  for (int a = 0; a < 3; a++) {
-    put_double(b, m->axis[a].rms_err_deg);
-  }
-  for (int a = 0; a < 3; a++) {
-    put_double(b, m->axis[a].max_err_after_1s_deg);
-  }
-  put_double(b, m->axis[0].settling_time_s);
-  put_double(b, m->axis[0].overshoot_pct);
-  put_double(b, m->control_effort);
-  put_double(b, m->chattering);
-  put_double(b, m->saturation_time_s);
-  put(b, ",%u,%u\n", (unsigned)m->bad_input_ticks, (unsigned)m->bad_input_events);
+  (void)sitl_cols_header(columns, NCOLS, header, sizeof header); /* fits: names are short */
+}
+
+const char *mc_csv_header(void)
+{
+  pthread_once(&header_once, header_init);
+  return header;
+}
+
+const struct sitl_col *mc_csv_columns(size_t *n)
+{
+  *n = NCOLS;
+  return columns;
 }
 
 int mc_csv_row(char *buf, size_t len, const char *law, long i, const struct mc_draw *d, int rc,
                const struct sitl_metrics *m)
 {
-  struct sbuf b = { buf, len, 0u, 0 };
-  put(&b, "%s,%ld,%llu", law, i, (unsigned long long)d->seed);
-  const double p[] = { d->Jxx, d->Jyy, d->Jzz, d->c, d->kT, d->kM, d->motor_tau, d->wind_speed,
-                       d->gust_amp, d->noise_scale };
-  for (size_t j = 0; j < sizeof p / sizeof p[0]; j++) {
-    put_double(&b, p[j]);
-  }
-  const char *status = (rc == SITL_RUN_OK) ? "ok" : (rc == SITL_RUN_DIVERGED ? "diverged" : "config");
-  put(&b, ",%s,%d", status, rc == SITL_RUN_DIVERGED ? 1 : 0);
-  if (rc == SITL_RUN_CONFIG) {
-    put(&b, ",,,,,,,,,,,,,,\n"); /* the 14 metric fields, empty */
-  } else {
-    put_metrics(&b, m);
-  }
-  return b.full ? -1 : 0;
+  const struct mc_row r = { law, i, d, rc, m };
+  return sitl_cols_row(columns, NCOLS, &r, SITL_NONFINITE_EMPTY, buf, len);
 }
 
 /**
@@ -127,7 +154,7 @@ int mc_csv_row_key(const char *line, char *law, size_t lawlen, long *run, int *d
     return -1;
   }
   const char *f = end;
-  for (int k = 2; k < 14 && f != NULL; k++) { /* to the comma before field 15 */
+  for (int k = 2; k < DIVERGED_FIELD - 1 && f != NULL; k++) { /* to the comma before the field */
     f = strchr(f + 1, ',');
   }
   if (f == NULL || (f[1] != '0' && f[1] != '1') || f[2] != ',') {

@@ -121,7 +121,7 @@ static int merge_rows(struct part *pt, int n, struct mc_out *out, char **line, s
   const int nl = split_laws(laws, names);
   for (int i = 0; i < n; i++) {
     pt[i].fp = fopen(pt[i].path, "r");
-    if (pt[i].fp == NULL || getline(line, cap, pt[i].fp) <= 0 || strcmp(*line, mc_csv_header) != 0) {
+    if (pt[i].fp == NULL || getline(line, cap, pt[i].fp) <= 0 || strcmp(*line, mc_csv_header()) != 0) {
       return mc_fail(MC_EXIT_INPUT, "--merge: %s: cannot open, or not a runs file", pt[i].path);
     }
   }

@@ -35,6 +35,7 @@
 #include <unistd.h>
 
 #include "mc.h"
+#include "sitl_output.h"
 
 #define MC_META_MAGIC "smc_mc campaign 1"
 
@@ -79,8 +80,7 @@ int mc_meta_write(const char *path, const struct mc_meta *m)
           "first=%ld\ncount=%ld\nscenario=%s\nreport=%s\n",
           m->hash, m->seed, m->runs, m->laws, m->shard_k, m->shard_n, m->first, m->count, m->scenario,
           m->report);
-  const int bad = (fflush(fp) != 0) | (fsync(fileno(fp)) != 0);
-  if ((fclose(fp) != 0) | bad || rename(tmp, path) != 0) {
+  if (sitl_file_commit(fp, tmp, path, 1) != 0) {
     fprintf(stderr, "smc_mc: cannot write %s: %s\n", path, strerror(errno));
     unlink(tmp);
     return MC_EXIT_IO;

@@ -43,6 +43,7 @@
 #include <unistd.h>
 
 #include "mc.h"
+#include "sitl_output.h"
 
 /* "smc_mc: OPT PATH: WHAT: strerror(errno)", exit 1. */
 static int io_fail(const char *opt, const char *path, const char *what)
@@ -116,7 +117,7 @@ int mc_out_create(struct mc_out *o, const struct mc_campaign *c)
   }
   o->created = 1;
   o->rows = -1; /* the header is not a row */
-  return mc_out_line(o, mc_csv_header);
+  return mc_out_line(o, mc_csv_header());
 }
 
 /** Append one line and flush it; @return 0 or MC_EXIT_IO. */
@@ -134,13 +135,7 @@ int mc_out_commit(struct mc_out *o, const struct mc_campaign *c)
 {
   FILE *fp = o->fp;
   o->fp = NULL;
-  if (fflush(fp) != 0 || (!o->direct && fsync(fileno(fp)) != 0)) {
-    const int e = errno;
-    fclose(fp);
-    errno = e;
-    return io_fail("--out", o->tmp, "write failed");
-  }
-  if (fclose(fp) != 0) {
+  if (sitl_file_close_checked(fp, !o->direct) != 0) {
     return io_fail("--out", o->tmp, "write failed");
   }
   if (o->direct) {
