@@ -5,7 +5,9 @@ if(NOT TARGET sitl_app)
 endif()
 find_package(Threads REQUIRED)
 
-add_executable(test_sitl_app test_sitl_app.c)
+# mc_csv.c: smc_mc's runs CSV shares the log's column-table mechanism (t_mc_csv_columns).
+add_executable(test_sitl_app test_sitl_app.c ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc/mc_csv.c)
+target_include_directories(test_sitl_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc)
 target_link_libraries(test_sitl_app PRIVATE sitl_app PkgConfig::CHECK Threads::Threads m)
 target_compile_definitions(test_sitl_app PRIVATE SITL_CONF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../conf/sitl")
 
@@ -41,13 +43,6 @@ add_executable(test_tuning_keys test_tuning_keys.c)
 target_link_libraries(test_tuning_keys PRIVATE sitl_app PkgConfig::CHECK m)
 add_test(NAME sitl_tuning_keys COMMAND test_tuning_keys)
 set_tests_properties(sitl_tuning_keys PROPERTIES LABELS "sitl")
-
-# smc_mc's runs CSV: header and rows from one column table.
-add_executable(test_mc_csv test_mc_csv.c ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc/mc_csv.c)
-target_include_directories(test_mc_csv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc)
-target_link_libraries(test_mc_csv PRIVATE sitl_app PkgConfig::CHECK Threads::Threads m)
-add_test(NAME sitl_mc_csv COMMAND test_mc_csv)
-set_tests_properties(sitl_mc_csv PROPERTIES LABELS "sitl")
 
 # Bad inputs and failed outputs, one test per case (docs/SITL.md "Bad input
 # and failed outputs"): exit code, one-line message naming key, value and

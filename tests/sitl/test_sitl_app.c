@@ -38,6 +38,7 @@
 #include <string.h>
 
 #include "sitl_controller.h"
+#include "mc.h"
 #include "sitl_log.h"
 #include "sitl_physics.h"
 #include "sitl_scenario.h"
@@ -457,6 +458,68 @@ START_TEST(t_log_columns)
   }
   ck_assert_uint_eq(lines, 1 + 10);
   free(lb.buf);
+}
+END_TEST
+
+/* The k-th (0-based) field of line into buf. */
+static void field(const char *line, size_t k, char *buf, size_t len)
+{
+  for (size_t i = 0; i < k && line != NULL; i++) {
+    line = strchr(line, ',');
+    line = (line != NULL) ? line + 1 : NULL;
+  }
+  ck_assert_ptr_nonnull(line);
+  size_t n = strcspn(line, ",\n");
+  ck_assert_uint_lt(n, len);
+  memcpy(buf, line, n);
+  buf[n] = '\0';
+}
+
+/* smc_mc's runs CSV: header and rows from one column table too (mc_csv.c). */
+START_TEST(t_mc_csv_columns)
+{
+  size_t n = 0;
+  const struct sitl_col *cols = mc_csv_columns(&n);
+  const char *hdr = mc_csv_header();
+  char row[MC_ROW_LEN], f[64];
+  struct mc_draw d = { 42u, 0.01, 0.02, 0.03, -0.001, 1e-5, 2e-7, 0.05, 3.0, 1.5, 1.0 };
+  struct sitl_metrics m;
+  memset(&m, 0, sizeof m);
+  m.axis[0].settling_time_s = NAN;
+  m.chattering = INFINITY;
+  m.bad_input_ticks = 7u;
+  m.bad_input_events = 2u;
+  ck_assert_ptr_nonnull(cols);
+  ck_assert_uint_eq(n, 29);
+  ck_assert_uint_eq(fields_of(hdr), n);
+  ck_assert(hdr[strlen(hdr) - 1] == '\n');
+  for (int rc = SITL_RUN_OK; rc <= SITL_RUN_CONFIG; rc++) {
+    ck_assert_int_eq(mc_csv_row(row, sizeof row, "ntsmc", 12, &d, rc, &m), 0);
+    ck_assert_uint_eq(fields_of(row), n);
+    ck_assert(row[strlen(row) - 1] == '\n');
+    /* the key reader finds the column the table calls "diverged" */
+    char law[32];
+    long run = -1;
+    int div = -1;
+    ck_assert_int_eq(mc_csv_row_key(row, law, sizeof law, &run, &div), 0);
+    ck_assert_str_eq(law, "ntsmc");
+    ck_assert_int_eq(run, 12);
+    ck_assert_int_eq(div, rc == SITL_RUN_DIVERGED);
+    for (size_t k = 0; k < n; k++) {
+      field(hdr, k, f, sizeof f);
+      ck_assert_str_eq(f, cols[k].name);
+      if (strcmp(cols[k].name, "diverged") == 0) {
+        field(row, k, f, sizeof f);
+        ck_assert_int_eq(atoi(f), div);
+      }
+    }
+  }
+  /* NaN and inf are empty fields; a refused configuration has no metrics. */
+  ck_assert_int_eq(mc_csv_row(row, sizeof row, "smc", 0, &d, SITL_RUN_OK, &m), 0);
+  ck_assert(strstr(row, ",ok,0,0,0,0,0,0,0,0,,0,0,,0,7,2\n") != NULL);
+  ck_assert_int_eq(mc_csv_row(row, sizeof row, "smc", 0, &d, SITL_RUN_CONFIG, &m), 0);
+  ck_assert(strstr(row, ",config,0,,,,,,,,,,,,,,\n") != NULL);
+  ck_assert_int_eq(mc_csv_row(row, 20, "smc", 0, &d, SITL_RUN_OK, &m), -1);
 }
 END_TEST
 
@@ -920,6 +983,7 @@ static Suite *make_suite(const char *name)
   } else if (strcmp(name, "run") == 0) {
     tcase_add_test(tc, t_header_rows);
     tcase_add_test(tc, t_log_columns);
+    tcase_add_test(tc, t_mc_csv_columns);
     tcase_add_test(tc, t_substeps_limit);
     tcase_add_test(tc, t_ideal_torque_identity);
     tcase_add_test(tc, t_omr_estimate);
