@@ -22,7 +22,7 @@
  * @file sitl/sitl_setup.h
  * @brief The resolved setup of one run, built once from the scenario and
  *        checked once: the stage between the scenario and the tick loop
- *        (docs/ARCHITECTURE.md). Everything the loop reads comes from it:
+ *        (docs/SITL.md section 10). Everything the loop reads comes from it:
  *        the controller's ops (its core configuration is built from sc by
  *        the law's constructor), the mixer's configuration, the physics'
  *        configuration, the initial state, the tick count and the missed

@@ -38,7 +38,7 @@
  *     command of step 3; sitl_log.h) and the metrics (sitl_metrics.h).
  *
  * The run reads its configuration from a resolved setup built and checked
- * once (sitl_setup.h); nothing here checks a rule.
+ * once (sitl_setup.h); nothing here checks its rules again.
  */
 
 #include "sitl_sim.h"
