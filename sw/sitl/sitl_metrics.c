@@ -112,8 +112,6 @@ void sitl_metrics_acc_tick(struct sitl_metrics_acc *a, const struct sitl_metrics
   }
   if (!k->missed) {
     a->bad_prev = bad;
-  } else {
-    a->missed_ticks++;
   }
   for (int i = 0; i < 3; i++) {
     axis_tick(a, k, i);
@@ -162,7 +160,7 @@ void sitl_metrics_acc_finish(const struct sitl_metrics_acc *a, const struct sitl
   m->saturation_time_s = a->sat_ticks * SITL_DT;
   m->bad_input_events = a->bad_events;
   m->bad_input_ticks = a->bad_ticks;
-  m->missed_ticks = a->missed_ticks;
+  m->missed_ticks = e->missed_ticks;
   m->diverged = (e->rc == SITL_RUN_DIVERGED);
   m->duration = e->duration;
   m->ticks = a->n;

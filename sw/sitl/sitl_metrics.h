@@ -86,7 +86,6 @@ struct sitl_metrics_acc {
   uint32_t bad_events;
   bool bad_prev;
   uint32_t bad_ticks;    ///< the controller's count at the last tick
-  uint32_t missed_ticks;
   uint64_t n;
 };
 
@@ -100,7 +99,7 @@ struct sitl_metrics_sample {
   const float *u;        ///< the controller's u2..u4 (held on a missed tick), N m
   uint32_t status;       ///< the controller's status bits
   uint32_t bad_input_count; ///< the controller's rejected-input count
-  bool missed;           ///< a missed tick (fault.missed_*)
+  bool missed;           ///< a missed tick (fault.missed_*): the command is held
   bool saturated;        ///< a rotor limited (docs/SITL.md "saturation")
 };
 
@@ -109,6 +108,7 @@ struct sitl_metrics_end {
   int rc;               ///< SITL_RUN_OK or SITL_RUN_DIVERGED
   const char *why;      ///< divergence reason or NULL
   long long n;          ///< ticks done (the time of the reason)
+  uint32_t missed_ticks; ///< ticks skipped by fault.missed_* (counted by the loop)
   double duration;      ///< run.duration, s
   uint64_t seed;        ///< run.seed
   const char *law;      ///< run.law

@@ -85,12 +85,18 @@ static const char *diverged_why(const struct sitl_truth *tr, char *buf, size_t l
 /** One run being flown: its setup, controller, world, state and metrics sink. */
 struct run {
   const struct sitl_setup *s;        ///< resolved and checked (sitl_setup.h)
+  /* What the controller call of a tick reads, from the setup (s->ops,
+   * s->mixer, s->thrust) */
+  const struct sitl_controller_ops *ops;
+  struct smc_mixer_config mcfg;
+  float thrust;
   void *ctrl;
   struct sitl_physics *w;
   struct smc_mixer_output mix;       ///< held across ticks (missed ticks)
   struct sitl_ctrl_out co;           ///< held across ticks (missed ticks)
   float omr_est;                     ///< mixer Omr of the previous tick
   struct sitl_metrics_acc acc;       ///< the metrics sink
+  uint32_t missed_ticks;             ///< ticks skipped by fault.missed_*
   char why_buf[96];                  ///< divergence reason with its value
 };
 
@@ -115,7 +121,7 @@ static int cfg_error(char *err, size_t errlen, const char *msg)
 static void run_free(struct run *r)
 {
   if (r->ctrl != NULL) {
-    r->s->ops->destroy(r->ctrl);
+    r->ops->destroy(r->ctrl);
   }
   free(r->w);
   r->ctrl = NULL;
@@ -132,6 +138,9 @@ static int run_open(struct run *r, const struct sitl_setup *s, char *err, size_t
   char msg[600];
   memset(r, 0, sizeof *r);
   r->s = s;
+  r->ops = s->ops;
+  r->mcfg = s->mixer;
+  r->thrust = s->thrust;
   r->ctrl = sitl_setup_controller(s, msg, sizeof msg);
   if (r->ctrl == NULL) {
     return cfg_error(err, errlen, msg);
@@ -191,11 +200,13 @@ static void tick_control(struct run *r, long long n, struct tick *k)
       in.sp_ddot[i] = (float)k->xddd[i];
     }
     in.omr = k->omr_in;
-    s->ops->step(r->ctrl, &in, &r->co);
-    smc_mixer_run(&s->mixer, s->thrust, r->co.u, r->co.safe != 0, &r->mix);
-    if (s->ops->feedback != NULL) {
-      s->ops->feedback(r->ctrl, &r->mix.u[1]); /* realised u2..u4 (anti-windup of the observer laws) */
+    r->ops->step(r->ctrl, &in, &r->co);
+    smc_mixer_run(&r->mcfg, r->thrust, r->co.u, r->co.safe != 0, &r->mix);
+    if (r->ops->feedback != NULL) {
+      r->ops->feedback(r->ctrl, &r->mix.u[1]); /* realised u2..u4 (anti-windup of the observer laws) */
     }
+  } else {
+    r->missed_ticks++;
   }
   if (n == 0) {
     /* The rig's rotors are spinning at the first command when the run
@@ -215,14 +226,13 @@ static void tick_control(struct run *r, long long n, struct tick *k)
 static bool tick_saturated(const struct run *r)
 {
   const struct smc_mixer_output *mix = &r->mix;
-  const struct smc_mixer_config *mc = &r->s->mixer;
   bool sat = (mix->flags & (SMC_MIX_COLLECTIVE_MOVED | SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED)) != 0;
   for (int i = 0; i < SITL_ROTORS; i++) {
     const double Tr = mix->T[i];
-    if (isfinite(mc->T_max) && Tr >= (double)mc->T_max * (1.0 - 1e-6)) {
+    if (isfinite(r->mcfg.T_max) && Tr >= (double)r->mcfg.T_max * (1.0 - 1e-6)) {
       sat = true;
     }
-    if (mc->mode == SMC_MIXER_FLIGHT && Tr <= (double)mc->T_min * (1.0 + 1e-6)) {
+    if (r->mcfg.mode == SMC_MIXER_FLIGHT && Tr <= (double)r->mcfg.T_min * (1.0 + 1e-6)) {
       sat = true;
     }
     if (Tr > r->s->sc.plant.T_max) {
@@ -328,7 +338,7 @@ int sitl_run_setup(const struct sitl_setup *s, FILE *log, struct sitl_metrics *o
   }
   if (out != NULL) {
     const struct sitl_metrics_end end = {
-      rc, why, n, s->sc.run.duration, s->sc.run.seed, s->sc.run.law,
+      rc, why, n, r->missed_ticks, s->sc.run.duration, s->sc.run.seed, s->sc.run.law,
       s->sc.plant.model == SITL_PLANT_FULL ? "full" : "paper",
     };
     sitl_metrics_acc_finish(&r->acc, &end, out);
