@@ -45,7 +45,12 @@ add_library(sitl_controllers STATIC
 target_link_libraries(sitl_controllers PUBLIC sitl_config sitl_baseline_ops)
 
 add_library(sitl_app STATIC
+  sitl_setup.c
+  sitl_refusal.c
   sitl_sim.c
+  sitl_log.c
+  sitl_metrics.c
+  sitl_columns.c
   sitl_preflight.c
   sitl_output.c
 )
