@@ -28,3 +28,10 @@ add_test(NAME bench_cli_missing_steps COMMAND smc_bench --law smc)
 set_tests_properties(bench_cli_bad_law PROPERTIES LABELS "baseline" PASS_REGULAR_EXPRESSION "unknown law 'foo'")
 set_tests_properties(bench_cli_bad_steps PROPERTIES LABELS "baseline" PASS_REGULAR_EXPRESSION "--steps must be an integer")
 set_tests_properties(bench_cli_missing_steps PROPERTIES LABELS "baseline" PASS_REGULAR_EXPRESSION "--law and --steps go together")
+
+# Exhaustive accuracy of the float kernels (smc_fmath.h) against double
+# precision; prints the figures of docs/PERFORMANCE.md section 8. Not a test.
+add_executable(smc_fmath_check smc_fmath_check.c)
+target_link_libraries(smc_fmath_check PRIVATE smc_core m)
+# the kernels are inline: round here exactly as in the core
+target_compile_options(smc_fmath_check PRIVATE -ffp-contract=off -fno-math-errno)

@@ -1,6 +1,7 @@
 # The airborne core: the exact bytes that fly, linked by tests, SITL and bench.
 add_library(smc_core STATIC
   smc_math.c
+  smc_fmath.c
   smc_config.c
   smc_slope.c
   smc_dob.c

@@ -53,6 +53,30 @@ static void smc_dob_sync(struct smc_ctrl *ctrl, uint8_t sync)
   }
 }
 
+/* The input is checked as SMC_INPUT_FLOATS consecutive floats. */
+typedef char smc_input_is_flat[(sizeof(struct smc_input) == SMC_INPUT_FLOATS * sizeof(float)) ? 1 : -1];
+#define SMC_IN_SP (offsetof(struct smc_input, sp) / sizeof(float))
+#define SMC_IN_OMR (offsetof(struct smc_input, omr) / sizeof(float))
+
+/** Sanity bounds of spec 6 in the layout of struct smc_input, as bits
+ *  (configuration time: smc_init, smc_set_limits). The setpoint angles are
+ *  rejected only beyond the sanity bound; the command limits clamp later. */
+static void smc_derive_bounds(struct smc_ctrl *ctrl)
+{
+  const struct smc_limits *l = &ctrl->cfg.limits;
+  const float b[SMC_INPUT_FLOATS] = {
+    l->angle_max, l->theta_state_max, l->heading_max, /* att */
+    l->rate_max, l->rate_max, l->rate_max,            /* rates */
+    l->sp_angle_max, l->sp_angle_max, l->heading_max, /* sp */
+    l->rate_max, l->rate_max, l->rate_max,            /* sp_dot */
+    l->accel_max, l->accel_max, l->accel_max,         /* sp_ddot */
+    l->omr_max,                                       /* omr */
+  };
+  for (int i = 0; i < SMC_INPUT_FLOATS; i++) {
+    ctrl->in_bound[i] = smc_abs_bits(b[i]);
+  }
+}
+
 enum smc_err smc_init(struct smc_ctrl *ctrl, const struct smc_config *cfg)
 {
   if (ctrl == NULL) {
@@ -67,6 +91,7 @@ enum smc_err smc_init(struct smc_ctrl *ctrl, const struct smc_config *cfg)
   }
   ctrl->configured = (err == SMC_OK);
   smc_derive_coeffs(ctrl);
+  smc_derive_bounds(ctrl);
   for (int i = 0; i < SMC_AXES; i++) {
     smc_slope_arm(&ctrl->slope[i], 1.0f);
   }
@@ -155,31 +180,34 @@ enum smc_err smc_set_limits(struct smc_ctrl *ctrl, const struct smc_limits *limi
   const enum smc_err err = smc_limits_validate(limits);
   if (err == SMC_OK) {
     ctrl->cfg.limits = *limits;
+    smc_derive_bounds(ctrl);
   }
   return err;
 }
 
-/** Estimator output acceptable (spec 6): finite and within the sanity
- *  bounds. smc_within() is false for NaN and Inf, so one comparison per
- *  value checks both. */
-static bool smc_state_valid(const struct smc_limits *l, const struct smc_input *in)
+/** Top bit set iff NOT |x| <= bound (smc_abs_bits): NaN, Inf and out of range alike. */
+static inline uint32_t smc_bound_diff(uint32_t bound, float x)
 {
-  return smc_within(in->att[0], l->angle_max) && smc_within(in->att[1], l->theta_state_max) &&
-         smc_within(in->att[2], l->heading_max) && smc_within(in->rates[0], l->rate_max) &&
-         smc_within(in->rates[1], l->rate_max) && smc_within(in->rates[2], l->rate_max) &&
-         smc_within(in->omr, l->omr_max);
+  return bound - smc_abs_bits(x);
 }
 
-/** Setpoint acceptable (spec 6). Angles beyond the command limits are
- *  clamped later; beyond the sanity bounds they are rejected. */
-static bool smc_setpoint_valid(const struct smc_limits *l, const struct smc_input *in)
+/** Spec 6 checks of every input, finiteness and range in one comparison per
+ *  value and one test per group: SMC_STATUS_BAD_STATE (attitude, rates, Omr),
+ *  SMC_STATUS_BAD_SETPOINT (setpoint and its derivatives), or 0. */
+static uint32_t smc_input_status(const struct smc_ctrl *ctrl, const struct smc_input *in)
 {
-  bool ok = smc_within(in->sp[0], l->sp_angle_max) && smc_within(in->sp[1], l->sp_angle_max) &&
-            smc_within(in->sp[2], l->heading_max);
-  for (int i = 0; i < SMC_AXES; i++) {
-    ok = ok && smc_within(in->sp_dot[i], l->rate_max) && smc_within(in->sp_ddot[i], l->accel_max);
+  float w[SMC_INPUT_FLOATS];
+  memcpy(w, in, sizeof w);
+  const uint32_t *b = ctrl->in_bound;
+  uint32_t st = smc_bound_diff(b[SMC_IN_OMR], w[SMC_IN_OMR]);
+  for (size_t i = 0; i < SMC_IN_SP; i++) {
+    st |= smc_bound_diff(b[i], w[i]);
   }
-  return ok;
+  uint32_t sp = 0u;
+  for (size_t i = SMC_IN_SP; i < SMC_IN_OMR; i++) {
+    sp |= smc_bound_diff(b[i], w[i]);
+  }
+  return (smc_bits_ok(st) ? 0u : SMC_STATUS_BAD_STATE) | (smc_bits_ok(sp) ? 0u : SMC_STATUS_BAD_SETPOINT);
 }
 
 /** Clamp roll and pitch setpoints to the command limits (spec 6); a clamped
@@ -339,13 +367,7 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
     smc_safe_output(ctrl, SMC_STATUS_UNCONFIGURED, out);
     return;
   }
-  uint32_t status = 0u;
-  if (!smc_state_valid(&cfg->limits, in)) {
-    status |= SMC_STATUS_BAD_STATE;
-  }
-  if (!smc_setpoint_valid(&cfg->limits, in)) {
-    status |= SMC_STATUS_BAD_SETPOINT;
-  }
+  uint32_t status = smc_input_status(ctrl, in);
   if (status != 0u) {
     smc_reject(ctrl, status, out);
     return;
@@ -386,7 +408,8 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
       /* Only the SVNTSMC laws read the slope, and every law change re-arms
        * (smc_set_law), so the other laws skip f0 and its powf. */
       const float f0 = smc_law_has_slope(cfg->law)
-                       ? smc_slope_f0(o.e[i], o.edot[i], c->xi, c->r, cfg->gains.f_min, cfg->gains.f_max)
+                       ? smc_slope_f0_sig(o.e[i], smc_sig_pow_k(&c->pow_r, o.edot[i]), c->xi, cfg->gains.f_min,
+                                          cfg->gains.f_max)
                        : 1.0f;
       smc_slope_arm(&slope[i], f0);
       status |= SMC_STATUS_ARMED(i);

@@ -43,7 +43,7 @@ extern "C" {
 #include "smc_law.h"
 #include "smc_slope.h"
 
-/** Inputs of one control tick. */
+/** Inputs of one control tick: 16 floats, checked as one array (smc_controller.c). */
 struct smc_input {
   float att[SMC_AXES];      ///< measured phi, theta, psi (rad)
   float rates[SMC_AXES];    ///< measured body rates p, q, r (rad/s)
@@ -52,6 +52,9 @@ struct smc_input {
   float sp_ddot[SMC_AXES];  ///< xddot_d (rad/s^2)
   float omr;                ///< Omr estimate from the last mixer output (rad/s)
 };
+
+/** Floats in struct smc_input (att, rates, sp, sp_dot, sp_ddot, omr). */
+#define SMC_INPUT_FLOATS 16
 
 /** Status bits of struct smc_output.status. */
 #define SMC_STATUS_BAD_STATE     (1u << 0) ///< attitude/rates/Omr rejected this tick
@@ -103,6 +106,8 @@ struct smc_ctrl {
   float fb_u[SMC_AXES];                      ///< realised torques reported by smc_feedback()
   bool fb_valid;                             ///< fb_u holds the realisation of the last command
   uint8_t dob_sync;                          ///< SMC_DOB_SYNC_*: what the next valid tick does
+  /* spec 6 sanity bounds in the layout of struct smc_input, as smc_abs_bits() */
+  uint32_t in_bound[SMC_INPUT_FLOATS];       ///< derived from cfg.limits
 };
 
 /** dob_sync: update the observer from the last tick's realised acceleration. */

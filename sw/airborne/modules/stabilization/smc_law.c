@@ -37,25 +37,9 @@ void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_
   c->two_minus_r = 2.0f - c->r;
   /* k = alpha / (xi beta) = 1 / (xi r) */
   c->k = (float)g->alpha / (g->xi * (float)g->beta);
-}
-
-/**
- * |z|^r and |z|^(2-r) with one powf: |z|^(2-r) = z^2 / |z|^r exactly in
- * real arithmetic, a few ulp apart in float. Outside [1e-18, 1e18] z^2 would
- * underflow or overflow, so the second power is taken directly there.
- */
-static void smc_powers(float z, const struct smc_axis_coeffs *c, float *sig_r, float *sig_2r)
-{
-  const float a = fabsf(z);
-  if (a == 0.0f) {
-    *sig_r = 0.0f;
-    *sig_2r = 0.0f;
-    return;
-  }
-  const float pr = powf(a, c->r);
-  const float p2r = (a >= 1e-18f && a <= 1e18f) ? (a * a) / pr : powf(a, c->two_minus_r);
-  *sig_r = (z > 0.0f) ? pr : -pr;
-  *sig_2r = (z > 0.0f) ? p2r : -p2r;
+  smc_pow_k_init(&c->pow_r, g->beta, g->alpha);
+  /* 2 alpha - beta > 0 (alpha < beta < 2 alpha), in 64 bits for a huge alpha */
+  smc_pow_k_init(&c->pow_2r, (int32_t)(2 * (int64_t)g->alpha - g->beta), g->alpha);
 }
 
 float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
@@ -71,7 +55,7 @@ float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
   }
   float sig_r;
   float sig_2r;
-  smc_powers(edot, c, &sig_r, &sig_2r);
+  smc_sig_pow_pair_k(&c->pow_r, &c->pow_2r, edot, &sig_r, &sig_2r);
   if (law == SMC_LAW_NTSMC) {
     /* spec 4.2, paper Eqs. 20-29; xddot_d enters unscaled (the paper's
      * k xddot_d is a typo, see CONTROL_SPEC 4.2). */

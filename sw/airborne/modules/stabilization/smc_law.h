@@ -32,6 +32,7 @@ extern "C" {
 #endif
 
 #include "smc_config.h"
+#include "smc_fmath.h"
 
 /** Per-axis coefficients derived once from validated gains. */
 struct smc_axis_coeffs {
@@ -41,6 +42,8 @@ struct smc_axis_coeffs {
   float r;           ///< beta / alpha
   float two_minus_r; ///< 2 - r
   float k;           ///< alpha / (xi beta) = 1 / (xi r)
+  struct smc_fixed_pow pow_r;  ///< |z|^r kernel, r = beta / alpha (smc_fmath.h)
+  struct smc_fixed_pow pow_2r; ///< |z|^(2-r) kernel, 2 - r = (2 alpha - beta) / alpha
 };
 
 /** Derive the coefficients of one axis (gains assumed validated). */

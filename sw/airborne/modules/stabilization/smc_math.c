@@ -43,14 +43,6 @@ float smc_sig_powf(float z, float a)
   return (z > 0.0f) ? mag : -mag;
 }
 
-float smc_switchf(enum smc_switch sw, float sigma, float phi_bl)
-{
-  if (sw == SMC_SWITCH_TANH) {
-    return tanhf(sigma / phi_bl);
-  }
-  return smc_signf(sigma);
-}
-
 float smc_wrap_pi(float a)
 {
   /* remainderf gives [-pi, pi] in one bounded step; move -pi to +pi so the
@@ -70,10 +62,8 @@ float smc_wrap_pi(float a)
 
 void smc_trig_from_att(const float att[3], struct smc_trig *t)
 {
-  t->sphi = sinf(att[0]);
-  t->cphi = cosf(att[0]);
-  t->stheta = sinf(att[1]);
-  t->ctheta = cosf(att[1]);
+  smc_sincos_k(att[0], &t->sphi, &t->cphi);
+  smc_sincos_k(att[1], &t->stheta, &t->ctheta);
 }
 
 void smc_euler_rates_from_body_trig(const struct smc_trig *t, const float pqr[3], float xdot[3])

@@ -37,6 +37,10 @@ extern "C" {
 
 #include <math.h>
 #include <stdbool.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "smc_fmath.h"
 
 /** pi as a float */
 #define SMC_PI 3.14159265358979323846f
@@ -57,27 +61,53 @@ float smc_signf(float z);
  */
 float smc_sig_powf(float z, float a);
 
-/** Switching function: sign(sigma) or tanh(sigma / phi_bl). */
-float smc_switchf(enum smc_switch sw, float sigma, float phi_bl);
+/** Switching function: sign(sigma) or tanh(sigma / phi_bl) (the float
+ *  kernel smc_tanh_k, smc_fmath.h; inline: three calls every tick). */
+static inline float smc_switchf(enum smc_switch sw, float sigma, float phi_bl)
+{
+  if (sw == SMC_SWITCH_TANH) {
+    return smc_tanh_k(sigma / phi_bl);
+  }
+  return smc_signf(sigma);
+}
 
 /** Wrap an angle to (-pi, pi]; any finite input, bounded work. */
 float smc_wrap_pi(float a);
 
-/** true when every one of the n values is finite (inline: it is on the hot path). */
-static inline bool smc_all_finite(const float *v, int n)
+/**
+ * The bits of |x| as an unsigned integer. Non-negative IEEE floats are
+ * ordered like their bit patterns and NaN's patterns lie above +Inf's, so for
+ * any float x and any bound b >= 0 (b not NaN):
+ *   fabsf(x) <= b  <=>  smc_abs_bits(x) <= smc_abs_bits(b),
+ * false for NaN, and for +-Inf when b is finite. The difference
+ * smc_abs_bits(b) - smc_abs_bits(x) (mod 2^32) then has its top bit set
+ * exactly when the check fails: OR-ing many differences checks them all with
+ * one test and no branch (smc_bits_ok).
+ */
+static inline uint32_t smc_abs_bits(float x)
 {
-  bool ok = true;
-  for (int i = 0; i < n; i++) {
-    ok = ok && isfinite(v[i]);
-  }
-  return ok;
+  uint32_t u;
+  memcpy(&u, &x, sizeof u);
+  return u & 0x7FFFFFFFu;
 }
 
-/** |x| <= bound; false for NaN, and for an infinite x when bound is finite:
- *  one comparison checks finiteness and range together. */
-static inline bool smc_within(float x, float bound)
+/** Bits of FLT_MAX: |x| <= FLT_MAX is "x finite". */
+#define SMC_FLT_MAX_BITS 0x7F7FFFFFu
+
+/** true when no OR-ed difference (see smc_abs_bits) has its top bit set. */
+static inline bool smc_bits_ok(uint32_t diff_or)
 {
-  return fabsf(x) <= bound;
+  return (diff_or & 0x80000000u) == 0u;
+}
+
+/** true when every one of the n values is finite (one test, no branch per value). */
+static inline bool smc_all_finite(const float *v, int n)
+{
+  uint32_t d = 0u;
+  for (int i = 0; i < n; i++) {
+    d |= SMC_FLT_MAX_BITS - smc_abs_bits(v[i]);
+  }
+  return smc_bits_ok(d);
 }
 
 /** Sines and cosines of roll and pitch, computed once per tick. */

@@ -24,6 +24,7 @@
  */
 
 #include "smc_slope.h"
+#include "smc_fmath.h"
 #include "smc_math.h"
 
 #include <math.h>
@@ -34,13 +35,18 @@
 
 float smc_slope_f0(float e0, float edot0, float xi, float r, float f_min, float f_max)
 {
+  return smc_slope_f0_sig(e0, smc_sig_powf(edot0, r), xi, f_min, f_max);
+}
+
+float smc_slope_f0_sig(float e0, float sig_r, float xi, float f_min, float f_max)
+{
   /* Rows of the spec 4.3 table, tried top-down. */
   if (e0 == 0.0f) {
     return 1.0f; /* already on the ordinary NTSMC surface */
   }
   /* Eq. 31: f0 puts the state on the surface e + f0 xi sig(edot)^r = 0.
    * Singular at edot = 0 (a step from rest): the quotient is +-inf. */
-  const float f0_raw = -e0 / (xi * smc_sig_powf(edot0, r));
+  const float f0_raw = -e0 / (xi * sig_r);
   if (!isfinite(f0_raw)) {
     return f_max;
   }
@@ -60,7 +66,7 @@ float smc_slope_tanh(const struct smc_slope *s, float dt, float tau_f)
 {
   /* Eq. 32 with t counted in control ticks, never a wall clock. */
   const float t = (float)s->ticks * dt;
-  return tanhf(t / tau_f);
+  return smc_tanh_k(t / tau_f);
 }
 
 void smc_slope_eval_tanh(const struct smc_slope *s, float th, float tau_f, float *f, float *fdot)

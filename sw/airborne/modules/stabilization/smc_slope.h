@@ -46,6 +46,11 @@ struct smc_slope {
  */
 float smc_slope_f0(float e0, float edot0, float xi, float r, float f_min, float f_max);
 
+/** smc_slope_f0() given sig_r = sig(edot0)^r as the surface computes it (the
+ *  controller passes the kernel's smc_sig_pow_k, so that the armed state lies
+ *  on the surface to the rounding of one product). */
+float smc_slope_f0_sig(float e0, float sig_r, float xi, float f_min, float f_max);
+
 /** Arm: f = f0 at this tick. */
 void smc_slope_arm(struct smc_slope *s, float f0);
 
