@@ -54,13 +54,24 @@ static void smc_dob_sync(struct smc_ctrl *ctrl, uint8_t sync)
 }
 
 /* The input is checked as SMC_INPUT_FLOATS consecutive floats. */
-typedef char smc_input_is_flat[(sizeof(struct smc_input) == SMC_INPUT_FLOATS * sizeof(float)) ? 1 : -1];
+typedef char smc_input_is_flat[(sizeof(struct smc_input) == SMC_INPUT_FLOATS * sizeof(float) &&
+                                offsetof(struct smc_input, sp) == 6 * sizeof(float) &&
+                                offsetof(struct smc_input, omr) == 15 * sizeof(float)) ? 1 : -1];
 #define SMC_IN_SP (offsetof(struct smc_input, sp) / sizeof(float))
 #define SMC_IN_OMR (offsetof(struct smc_input, omr) / sizeof(float))
 
-/** Sanity bounds of spec 6 in the layout of struct smc_input, as bits
- *  (configuration time: smc_init, smc_set_limits). The setpoint angles are
- *  rejected only beyond the sanity bound; the command limits clamp later. */
+/** A lane that passes every value: 2^31 + 0x7FFFFFFF - |x| keeps its top bit. */
+#define SMC_LANE_PASS 0xFFFFFFFFu
+
+/**
+ * Sanity bounds of spec 6 in the layout of struct smc_input (configuration
+ * time: smc_init, smc_set_limits), two floats per 64-bit word. A lane holds
+ * 2^31 + smc_abs_bits(bound): then (lane - smc_abs_bits(x)) lies in
+ * [1, 2^32), so it never borrows from the next lane, and its top bit is clear
+ * exactly when NOT |x| <= bound (NaN and Inf included, smc_abs_bits). The
+ * setpoint angles are rejected only beyond the sanity bound; the command
+ * limits clamp later.
+ */
 static void smc_derive_bounds(struct smc_ctrl *ctrl)
 {
   const struct smc_limits *l = &ctrl->cfg.limits;
@@ -72,9 +83,16 @@ static void smc_derive_bounds(struct smc_ctrl *ctrl)
     l->accel_max, l->accel_max, l->accel_max,         /* sp_ddot */
     l->omr_max,                                       /* omr */
   };
-  for (int i = 0; i < SMC_INPUT_FLOATS; i++) {
-    ctrl->in_bound[i] = smc_abs_bits(b[i]);
+  uint32_t st[SMC_INPUT_FLOATS];
+  uint32_t sp[SMC_INPUT_FLOATS];
+  for (size_t i = 0; i < SMC_INPUT_FLOATS; i++) {
+    const uint32_t lane = 0x80000000u + smc_abs_bits(b[i]);
+    const bool state = (i < SMC_IN_SP || i == SMC_IN_OMR);
+    st[i] = state ? lane : SMC_LANE_PASS;
+    sp[i] = state ? SMC_LANE_PASS : lane;
   }
+  memcpy(ctrl->in_bound_state, st, sizeof st);
+  memcpy(ctrl->in_bound_sp, sp, sizeof sp);
 }
 
 enum smc_err smc_init(struct smc_ctrl *ctrl, const struct smc_config *cfg)
@@ -185,29 +203,28 @@ enum smc_err smc_set_limits(struct smc_ctrl *ctrl, const struct smc_limits *limi
   return err;
 }
 
-/** Top bit set iff NOT |x| <= bound (smc_abs_bits): NaN, Inf and out of range alike. */
-static inline uint32_t smc_bound_diff(uint32_t bound, float x)
-{
-  return bound - smc_abs_bits(x);
-}
+/** |x| of two floats per word (smc_abs_bits lane by lane). */
+#define SMC_ABS2 0x7FFFFFFF7FFFFFFFull
+/** Both lanes' top bits. */
+#define SMC_TOP2 0x8000000080000000ull
 
-/** Spec 6 checks of every input, finiteness and range in one comparison per
- *  value and one test per group: SMC_STATUS_BAD_STATE (attitude, rates, Omr),
- *  SMC_STATUS_BAD_SETPOINT (setpoint and its derivatives), or 0. */
+/** Spec 6 checks of every input, finiteness and range together, two values
+ *  per subtraction and one test per group (smc_derive_bounds):
+ *  SMC_STATUS_BAD_STATE (attitude, rates, Omr), SMC_STATUS_BAD_SETPOINT
+ *  (setpoint and its derivatives), or 0. */
 static uint32_t smc_input_status(const struct smc_ctrl *ctrl, const struct smc_input *in)
 {
-  float w[SMC_INPUT_FLOATS];
+  uint64_t w[SMC_INPUT_FLOATS / 2];
   memcpy(w, in, sizeof w);
-  const uint32_t *b = ctrl->in_bound;
-  uint32_t st = smc_bound_diff(b[SMC_IN_OMR], w[SMC_IN_OMR]);
-  for (size_t i = 0; i < SMC_IN_SP; i++) {
-    st |= smc_bound_diff(b[i], w[i]);
-  }
-  uint32_t sp = 0u;
-  for (size_t i = SMC_IN_SP; i < SMC_IN_OMR; i++) {
-    sp |= smc_bound_diff(b[i], w[i]);
-  }
-  return (smc_bits_ok(st) ? 0u : SMC_STATUS_BAD_STATE) | (smc_bits_ok(sp) ? 0u : SMC_STATUS_BAD_SETPOINT);
+  const uint64_t *bs = ctrl->in_bound_state;
+  const uint64_t *bp = ctrl->in_bound_sp;
+  /* words 0-2: att, rates; 3-6: sp .. sp_ddot[1]; 7: sp_ddot[2] and omr */
+  const uint64_t st = (bs[0] - (w[0] & SMC_ABS2)) & (bs[1] - (w[1] & SMC_ABS2)) & (bs[2] - (w[2] & SMC_ABS2)) &
+                      (bs[7] - (w[7] & SMC_ABS2));
+  const uint64_t sp = (bp[3] - (w[3] & SMC_ABS2)) & (bp[4] - (w[4] & SMC_ABS2)) & (bp[5] - (w[5] & SMC_ABS2)) &
+                      (bp[6] - (w[6] & SMC_ABS2)) & (bp[7] - (w[7] & SMC_ABS2));
+  return (((st & SMC_TOP2) == SMC_TOP2) ? 0u : SMC_STATUS_BAD_STATE) |
+         (((sp & SMC_TOP2) == SMC_TOP2) ? 0u : SMC_STATUS_BAD_SETPOINT);
 }
 
 /** Clamp roll and pitch setpoints to the command limits (spec 6); a clamped
@@ -303,22 +320,26 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
                           const float sp_ddot[SMC_AXES], struct smc_output *o, float v[SMC_AXES])
 {
   const struct smc_config *cfg = &ctrl->cfg;
-  float th = 0.0f;
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (smc_law_has_slope(cfg->law)) {
+  if (smc_law_has_slope(cfg->law)) {
+    float th = 0.0f;
+    for (int i = 0; i < SMC_AXES; i++) {
       /* Axes armed on the same tick (entry, law change: the usual case)
-       * share tanh(t / tau_f): bit-identical, two tanhf fewer per tick. */
+       * share tanh(t / tau_f): bit-identical, two tanh fewer per tick. */
       if (i == 0 || slope[i].ticks != slope[i - 1].ticks) {
         th = smc_slope_tanh(&slope[i], cfg->dt, cfg->gains.tau_f);
       }
       smc_slope_eval_tanh(&slope[i], th, cfg->gains.tau_f, &o->f[i], &o->fdot[i]);
-    } else {
+    }
+  } else {
+    for (int i = 0; i < SMC_AXES; i++) {
       o->f[i] = 1.0f;
       o->fdot[i] = 0.0f;
     }
-    /* x - (+0) == x bit for bit: the laws without observer are unchanged */
-    v[i] = smc_law_axis(cfg->law, cfg->sw, cfg->gains.phi_bl, &ctrl->coeffs[i], o->e[i], o->edot[i],
-                        sp_ddot[i], o->f[i], o->fdot[i], &o->sigma[i]) - o->dhat[i];
+  }
+  const struct smc_law_in lin = { o->e, o->edot, sp_ddot, o->f, o->fdot };
+  smc_law_axes(cfg->law, cfg->sw, cfg->gains.phi_bl, ctrl->coeffs, &lin, o->sigma, v);
+  for (int i = 0; i < SMC_AXES; i++) {
+    v[i] -= o->dhat[i]; /* x - (+0) == x bit for bit: the laws without observer are unchanged */
   }
 }
 

@@ -106,8 +106,10 @@ struct smc_ctrl {
   float fb_u[SMC_AXES];                      ///< realised torques reported by smc_feedback()
   bool fb_valid;                             ///< fb_u holds the realisation of the last command
   uint8_t dob_sync;                          ///< SMC_DOB_SYNC_*: what the next valid tick does
-  /* spec 6 sanity bounds in the layout of struct smc_input, as smc_abs_bits() */
-  uint32_t in_bound[SMC_INPUT_FLOATS];       ///< derived from cfg.limits
+  /* spec 6 sanity bounds in the layout of struct smc_input, two 32-bit lanes
+   * per word (smc_controller.c, smc_derive_bounds) */
+  uint64_t in_bound_state[SMC_INPUT_FLOATS / 2]; ///< state lanes; setpoint lanes always pass
+  uint64_t in_bound_sp[SMC_INPUT_FLOATS / 2];    ///< setpoint lanes; state lanes always pass
 };
 
 /** dob_sync: update the observer from the last tick's realised acceleration. */

@@ -42,11 +42,11 @@ void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_
   smc_pow_k_init(&c->pow_2r, (int32_t)(2 * (int64_t)g->alpha - g->beta), g->alpha);
 }
 
-float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
-                   const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
-                   float f, float fdot, float *sigma)
+/** smc_law_axis() of a base law (inline into the three-axis loop). */
+static inline float smc_law_eval(enum smc_law law, enum smc_switch sw, float phi_bl,
+                                 const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
+                                 float f, float fdot, float *sigma)
 {
-  law = smc_law_base(law); /* an observer law: its base law's v (the estimate is the controller's) */
   if (law == SMC_LAW_SMC) {
     /* spec 4.1, paper Eqs. 9-19 */
     const float s = edot + c->lambda * e;
@@ -76,6 +76,24 @@ float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
    * v = xddot_d - (k/f) [sig(edot)^(2-r) + xi fdot edot + mu s(sigma)] */
   const float bracket = sig_2r + c->xi * fdot * edot + c->mu * smc_switchf(sw, s, phi_bl);
   return xddot_d - (c->k / f) * bracket;
+}
+
+float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
+                   const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
+                   float f, float fdot, float *sigma)
+{
+  /* an observer law: its base law's v (the estimate is the controller's) */
+  return smc_law_eval(smc_law_base(law), sw, phi_bl, c, e, edot, xddot_d, f, fdot, sigma);
+}
+
+void smc_law_axes(enum smc_law law, enum smc_switch sw, float phi_bl, const struct smc_axis_coeffs c[SMC_AXES],
+                  const struct smc_law_in *in, float sigma[SMC_AXES], float v[SMC_AXES])
+{
+  law = smc_law_base(law);
+  for (int i = 0; i < SMC_AXES; i++) {
+    v[i] = smc_law_eval(law, sw, phi_bl, &c[i], in->e[i], in->edot[i], in->xddot_d[i], in->f[i], in->fdot[i],
+                        &sigma[i]);
+  }
 }
 
 void smc_model_torques(const struct smc_model *m, const float att[3], const float xdot[3],

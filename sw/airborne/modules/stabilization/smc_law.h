@@ -72,6 +72,20 @@ float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
                    const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
                    float f, float fdot, float *sigma);
 
+/** Per-axis inputs of smc_law_axes() (arrays of SMC_AXES, not copied). */
+struct smc_law_in {
+  const float *e;       ///< x - x_d (yaw wrapped)
+  const float *edot;    ///< xdot - xdot_d
+  const float *xddot_d; ///< reference accelerations
+  const float *f;       ///< slope function (1 without)
+  const float *fdot;    ///< its derivative (0 without)
+};
+
+/** smc_law_axis() of the three axes in one call (the controller's tick:
+ *  one call, the kernels inline, instead of three). */
+void smc_law_axes(enum smc_law law, enum smc_switch sw, float phi_bl, const struct smc_axis_coeffs c[SMC_AXES],
+                  const struct smc_law_in *in, float sigma[SMC_AXES], float v[SMC_AXES]);
+
 /**
  * Model inversion (CONTROL_SPEC section 4, paper Eqs. 14-16 structure):
  *   u2 = Jx' v1 + (Jzz - Jyy - m c^2) thetadot psidot - Jr Omr thetadot + m g c sin(phi)

@@ -43,13 +43,10 @@ float smc_sig_powf(float z, float a)
   return (z > 0.0f) ? mag : -mag;
 }
 
-float smc_wrap_pi(float a)
+float smc_wrap_pi_slow(float a)
 {
   /* remainderf gives [-pi, pi] in one bounded step; move -pi to +pi so the
    * range is (-pi, pi] as the spec asks for the yaw error. */
-  if (a > -SMC_PI && a <= SMC_PI) {
-    return a; /* already in range: remainderf would return a exactly */
-  }
   float w = remainderf(a, 2.0f * SMC_PI);
   if (w <= -SMC_PI) {
     w += 2.0f * SMC_PI;

@@ -71,8 +71,18 @@ static inline float smc_switchf(enum smc_switch sw, float sigma, float phi_bl)
   return smc_signf(sigma);
 }
 
-/** Wrap an angle to (-pi, pi]; any finite input, bounded work. */
-float smc_wrap_pi(float a);
+/** smc_wrap_pi() outside (-pi, pi]. */
+float smc_wrap_pi_slow(float a);
+
+/** Wrap an angle to (-pi, pi]; any finite input, bounded work (inline:
+ *  four calls a tick, almost always already in range). */
+static inline float smc_wrap_pi(float a)
+{
+  if (a > -SMC_PI && a <= SMC_PI) {
+    return a; /* already in range: remainderf would return a exactly */
+  }
+  return smc_wrap_pi_slow(a);
+}
 
 /**
  * The bits of |x| as an unsigned integer. Non-negative IEEE floats are
