@@ -347,8 +347,9 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
  *  Otherwise its state is not touched (the other laws pay three compares). */
 static bool smc_dob_live(const struct smc_ctrl *ctrl)
 {
-  return smc_law_has_dob(ctrl->cfg.law) || ctrl->dob[0].est != 0.0f || ctrl->dob[1].est != 0.0f ||
-         ctrl->dob[2].est != 0.0f;
+  /* est != 0 (either sign of zero is none) for any axis, by the bits of |est| */
+  return smc_law_has_dob(ctrl->cfg.law) ||
+         (smc_abs_bits(ctrl->dob[0].est) | smc_abs_bits(ctrl->dob[1].est) | smc_abs_bits(ctrl->dob[2].est)) != 0u;
 }
 
 /** Commit a valid tick: slopes, observer (when live), what the next tick's
@@ -358,13 +359,19 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
                        const float u_inv[SMC_AXES], struct smc_output *o)
 {
   const struct smc_config *cfg = &ctrl->cfg;
+  /* loop-invariant tests hoisted by hand: the stores through ctrl may alias cfg */
+  const bool has_slope = smc_law_has_slope(cfg->law);
+  const float dt = cfg->dt;
+  const float tau_f = cfg->gains.tau_f;
   for (int i = 0; i < SMC_AXES; i++) {
     ctrl->slope[i] = slope[i];
-    if (smc_law_has_slope(cfg->law)) {
-      smc_slope_advance(&ctrl->slope[i], cfg->dt, cfg->gains.tau_f);
+    if (has_slope) {
+      smc_slope_advance(&ctrl->slope[i], dt, tau_f);
     }
     ctrl->sp_prev[i] = o->sp[i];
-    if (dob != NULL) {
+  }
+  if (dob != NULL) {
+    for (int i = 0; i < SMC_AXES; i++) {
       ctrl->dob[i] = dob[i];
       ctrl->dob_v_prev[i] = v[i];
       ctrl->dob_u_inv[i] = u_inv[i];
@@ -414,9 +421,10 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
    * a setpoint step larger than the threshold in one tick. Work on a copy so
    * a numeric fault leaves the committed state untouched. */
   struct smc_slope slope[SMC_AXES];
+  const uint32_t arm = ctrl->sp_prev_valid ? ctrl->arm_mask : SMC_ARM_ALL;
   for (int i = 0; i < SMC_AXES; i++) {
     slope[i] = ctrl->slope[i];
-    const bool arm_now = ((ctrl->arm_mask >> i) & 1u) != 0u || !ctrl->sp_prev_valid;
+    const bool arm_now = ((arm >> i) & 1u) != 0u;
     float step = 0.0f;
     if (!arm_now) {
       step = o.sp[i] - ctrl->sp_prev[i];
@@ -427,7 +435,7 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
     if (arm_now || fabsf(step) > cfg->arm_threshold) {
       const struct smc_axis_coeffs *c = &ctrl->coeffs[i];
       /* Only the SVNTSMC laws read the slope, and every law change re-arms
-       * (smc_set_law), so the other laws skip f0 and its powf. */
+       * (smc_set_law), so the other laws skip f0 and its power. */
       const float f0 = smc_law_has_slope(cfg->law)
                        ? smc_slope_f0_sig(o.e[i], smc_sig_pow_k(&c->pow_r, o.edot[i]), c->xi, cfg->gains.f_min,
                                           cfg->gains.f_max)

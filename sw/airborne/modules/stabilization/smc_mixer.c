@@ -126,6 +126,14 @@ static float smc_yaw_room(const float rp[4], const float y[4], float room)
   return (s > 0.0f) ? s : 0.0f;
 }
 
+/** floorf(y) as an int32 for y inside the int32 range (the command band):
+ *  truncation, one down for negative non-integers; no libm call. */
+static inline int32_t smc_floor_i32(float y)
+{
+  const int32_t i = (int32_t)y;
+  return ((float)i > y) ? i - 1 : i;
+}
+
 /** Rotor speeds, achieved u1..u4 (Eq. 7), Omr and commands from out->T. */
 static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_output *out)
 {
@@ -141,7 +149,7 @@ static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_
     out->omega[i] = sqrtf(T[i] / c->kT);
     const float x = (c->map == SMC_MAP_THRUST) ? (T[i] / c->T_full) : (out->omega[i] / omega_full);
     const float cmd = smc_clampf((float)c->cmd_min + span * x, (float)c->cmd_min, (float)c->cmd_max);
-    out->cmd[i] = (int32_t)floorf(cmd + 0.5f);
+    out->cmd[i] = smc_floor_i32(cmd + 0.5f);
   }
   out->omr = out->omega[0] - out->omega[1] + out->omega[2] - out->omega[3];
 }
@@ -162,14 +170,15 @@ static void smc_mixer_safe(const struct smc_mixer_config *c, uint32_t flags, str
 void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float tau[3], bool safe,
                    struct smc_mixer_output *out)
 {
-  memset(out, 0, sizeof(*out));
   const bool use_u1 = (c->mode == SMC_MIXER_FLIGHT);
-  bool bad = !smc_all_finite(tau, 3) || (use_u1 && !isfinite(u1_sp));
-  for (int i = 0; i < 3 && !bad; i++) {
-    bad = fabsf(tau[i]) > SMC_MIXER_INPUT_MAX;
-  }
-  bad = bad || (use_u1 && fabsf(u1_sp) > SMC_MIXER_INPUT_MAX);
+  /* |x| <= 1e6 is false for NaN and Inf too: one comparison a value
+   * (smc_abs_bits, smc_math.h), one test for all */
+  const uint32_t lim = smc_abs_bits(SMC_MIXER_INPUT_MAX);
+  const uint32_t d = (lim - smc_abs_bits(tau[0])) | (lim - smc_abs_bits(tau[1])) | (lim - smc_abs_bits(tau[2])) |
+                     (use_u1 ? (lim - smc_abs_bits(u1_sp)) : 0u);
+  const bool bad = !smc_bits_ok(d);
   if (bad || safe) {
+    memset(out, 0, sizeof(*out));
     smc_mixer_safe(c, bad ? SMC_MIX_BAD_INPUT : 0u, out);
     return;
   }
@@ -195,7 +204,12 @@ void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float ta
   float yaw_scale = 1.0f;
   float rp_scale = 1.0f;
   uint32_t flags = 0u;
-  if (smc_max4(out->ubar) - smc_min4(out->ubar) > room) {
+  /* no desaturation (the usual tick): ub = 1 rp + 1 y = ubar bit for bit,
+   * so its extremes are ubar's */
+  float ub_min = smc_min4(out->ubar);
+  float ub_max = smc_max4(out->ubar);
+  float ub[4] = { out->ubar[0], out->ubar[1], out->ubar[2], out->ubar[3] };
+  if (ub_max - ub_min > room) {
     const float rp_spread = smc_max4(rp) - smc_min4(rp);
     if (rp_spread > room) {
       yaw_scale = 0.0f;
@@ -205,13 +219,14 @@ void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float ta
       yaw_scale = smc_yaw_room(rp, y, room);
       flags |= SMC_MIX_YAW_REDUCED;
     }
+    for (int i = 0; i < SMC_ROTORS; i++) {
+      ub[i] = rp_scale * rp[i] + yaw_scale * y[i];
+    }
+    ub_min = smc_min4(ub);
+    ub_max = smc_max4(ub);
   }
-  float ub[4];
-  for (int i = 0; i < SMC_ROTORS; i++) {
-    ub[i] = rp_scale * rp[i] + yaw_scale * y[i];
-  }
-  const float lo = c->T_min - smc_min4(ub); /* least collective per rotor */
-  const float hi = c->T_max - smc_max4(ub); /* largest (may be +inf) */
+  const float lo = c->T_min - ub_min; /* least collective per rotor */
+  const float hi = c->T_max - ub_max; /* largest (may be +inf) */
   float coll;
   if (use_u1) {
     const float req = 0.25f * u1_sp;

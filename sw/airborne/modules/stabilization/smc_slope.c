@@ -24,14 +24,10 @@
  */
 
 #include "smc_slope.h"
-#include "smc_fmath.h"
 #include "smc_math.h"
 
 #include <math.h>
 #include <stdint.h>
-
-/** Beyond t / tau_f = 20, tanhf() is exactly 1 and f = 1: stop counting. */
-#define SMC_SLOPE_SETTLED 20.0f
 
 float smc_slope_f0(float e0, float edot0, float xi, float r, float f_min, float f_max)
 {
@@ -62,27 +58,10 @@ void smc_slope_arm(struct smc_slope *s, float f0)
   s->ticks = 0u;
 }
 
-float smc_slope_tanh(const struct smc_slope *s, float dt, float tau_f)
-{
-  /* Eq. 32 with t counted in control ticks, never a wall clock. */
-  const float t = (float)s->ticks * dt;
-  return smc_tanh_k(t / tau_f);
-}
 
-void smc_slope_eval_tanh(const struct smc_slope *s, float th, float tau_f, float *f, float *fdot)
-{
-  *f = s->f0 + (1.0f - s->f0) * th;
-  *fdot = (1.0f - s->f0) * (1.0f - th * th) / tau_f;
-}
 
 void smc_slope_eval(const struct smc_slope *s, float dt, float tau_f, float *f, float *fdot)
 {
   smc_slope_eval_tanh(s, smc_slope_tanh(s, dt, tau_f), tau_f, f, fdot);
 }
 
-void smc_slope_advance(struct smc_slope *s, float dt, float tau_f)
-{
-  if (s->ticks < UINT32_MAX && (float)s->ticks * dt < SMC_SLOPE_SETTLED * tau_f) {
-    s->ticks++;
-  }
-}

@@ -33,6 +33,8 @@ extern "C" {
 
 #include <stdint.h>
 
+#include "smc_fmath.h"
+
 /** Per-axis slope-function state: f0 chosen at the arming tick, ticks since. */
 struct smc_slope {
   float f0;       ///< f at the arming tick
@@ -61,14 +63,32 @@ void smc_slope_arm(struct smc_slope *s, float f0);
  */
 void smc_slope_eval(const struct smc_slope *s, float dt, float tau_f, float *f, float *fdot);
 
-/** tanh(t / tau_f) of Eq. 32 at the slope's current tick (its only libm call). */
-float smc_slope_tanh(const struct smc_slope *s, float dt, float tau_f);
+/** tanh(t / tau_f) of Eq. 32 at the slope's current tick (the float kernel;
+ *  inline, as the next two: every tick of the SVNTSMC laws). */
+static inline float smc_slope_tanh(const struct smc_slope *s, float dt, float tau_f)
+{
+  /* Eq. 32 with t counted in control ticks, never a wall clock. */
+  const float t = (float)s->ticks * dt;
+  return smc_tanh_k(t / tau_f);
+}
 
 /** f and fdot given th = smc_slope_tanh(s, dt, tau_f); axes on the same tick share th. */
-void smc_slope_eval_tanh(const struct smc_slope *s, float th, float tau_f, float *f, float *fdot);
+static inline void smc_slope_eval_tanh(const struct smc_slope *s, float th, float tau_f, float *f, float *fdot)
+{
+  *f = s->f0 + (1.0f - s->f0) * th;
+  *fdot = (1.0f - s->f0) * (1.0f - th * th) / tau_f;
+}
+
+/** Beyond t / tau_f = 20, tanh is exactly 1 and f = 1: stop counting. */
+#define SMC_SLOPE_SETTLED 20.0f
 
 /** Advance one control tick (saturating once tanh(t/tau_f) is 1 in float). */
-void smc_slope_advance(struct smc_slope *s, float dt, float tau_f);
+static inline void smc_slope_advance(struct smc_slope *s, float dt, float tau_f)
+{
+  if (s->ticks < UINT32_MAX && (float)s->ticks * dt < SMC_SLOPE_SETTLED * tau_f) {
+    s->ticks++;
+  }
+}
 
 #ifdef __cplusplus
 }
