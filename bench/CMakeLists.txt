@@ -18,10 +18,13 @@ set_tests_properties(baseline_pid PROPERTIES LABELS "baseline")
 
 # The benchmark's fixed command line (SITL_INTERFACE.md): N steps of every law
 # run and exit 0; bad arguments exit 2 with a message. No timing is asserted.
-foreach(law smc ntsmc svntsmc svntsmc_arm svntsmc_fa pid mixer)
+foreach(law smc ntsmc svntsmc svntsmc_arm svntsmc_fa ntsmc_dob svntsmc_dob smc_dob pid mixer)
   add_test(NAME bench_cli_${law} COMMAND smc_bench --law ${law} --steps 1000)
   set_tests_properties(bench_cli_${law} PROPERTIES LABELS "baseline")
 endforeach()
+add_test(NAME bench_cli_anchors COMMAND smc_bench --anchors)
+set_tests_properties(bench_cli_anchors PROPERTIES LABELS "baseline"
+  PASS_REGULAR_EXPRESSION "anchor name=indi_simple host_instr_per_step=1245\nanchor name=stock_mixer host_instr_per_step=243\n")
 add_test(NAME bench_cli_bad_law COMMAND smc_bench --law foo --steps 10)
 add_test(NAME bench_cli_bad_steps COMMAND smc_bench --law smc --steps 12abc)
 add_test(NAME bench_cli_missing_steps COMMAND smc_bench --law smc)

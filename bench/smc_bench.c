@@ -28,6 +28,11 @@
  *                                  bench law=NAME ns_per_step=X ratio_to_pid=Y
  *   smc_bench --law LAW --steps N  exactly N steps of LAW, exit 0
  *                                  (for valgrind --tool=callgrind)
+ *   smc_bench --anchors            the Paparazzi anchors of issue 11, one line each:
+ *                                  anchor name=NAME host_instr_per_step=N
+ *                                  (callgrind, x86-64 gcc -O2, Paparazzi master
+ *                                  f19834aa, ../shared/vendor/README.md);
+ *                                  scripts/perf_report.sh sets every law against them
  *
  * LAW is smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob
  * (smc_step with that law, tanh switch; the observer laws get smc_feedback()
@@ -77,6 +82,19 @@ enum bench_law {
 
 static const char *const bench_names[BENCH_LAW_COUNT] = {
   "pid", "smc", "ntsmc", "svntsmc", "svntsmc_arm", "svntsmc_fa", "ntsmc_dob", "svntsmc_dob", "smc_dob", "mixer"
+};
+
+/** Paparazzi's steps measured like ours (host callgrind instructions per
+ *  500 Hz step; ../shared/vendor/README.md): the targets of issue 11 are
+ *  law <= indi_simple and law + mixer <= indi_simple + stock_mixer. */
+static const struct {
+  const char *name;
+  unsigned instr;
+} bench_anchors[] = {
+  { "indi_simple", 1245u },          /* stabilization_indi_attitude_run, INDI-simple */
+  { "stock_mixer", 243u },           /* motor_mixing_run, quad X */
+  { "indi_simple+stock_mixer", 1488u },
+  { "indi_wls", 69812u },            /* full INDI, WLS allocation (10 iterations) */
 };
 
 static struct smc_input bench_in[BENCH_TABLE];
@@ -260,7 +278,7 @@ static double bench_time(struct bench_ctx *c)
 
 static void bench_usage(FILE *f)
 {
-  fprintf(f, "usage: smc_bench [--law LAW --steps N]\n"
+  fprintf(f, "usage: smc_bench [--law LAW --steps N | --anchors]\n"
              "  LAW: pid smc ntsmc svntsmc svntsmc_arm svntsmc_fa ntsmc_dob svntsmc_dob smc_dob mixer;\n"
              "       N: 1..4000000000\n");
 }
@@ -275,6 +293,11 @@ int main(int argc, char **argv)
       law_name = argv[++a];
     } else if (strcmp(argv[a], "--steps") == 0 && a + 1 < argc) {
       steps_arg = argv[++a];
+    } else if (strcmp(argv[a], "--anchors") == 0 && argc == 2) {
+      for (size_t i = 0; i < sizeof bench_anchors / sizeof bench_anchors[0]; i++) {
+        printf("anchor name=%s host_instr_per_step=%u\n", bench_anchors[i].name, bench_anchors[i].instr);
+      }
+      return 0;
     } else if (strcmp(argv[a], "--help") == 0 || strcmp(argv[a], "-h") == 0) {
       bench_usage(stdout);
       return 0;
@@ -332,6 +355,10 @@ int main(int argc, char **argv)
     const int i = (int)order[j];
     printf("bench law=%s ns_per_step=%.1f ratio_to_pid=%.2f\n", bench_names[i], ns[i],
            ns[i] / ns[BENCH_PID]);
+  }
+  /* the anchors are instruction counts: scripts/perf_report.sh compares */
+  for (size_t i = 0; i < sizeof bench_anchors / sizeof bench_anchors[0]; i++) {
+    printf("anchor name=%s host_instr_per_step=%u\n", bench_anchors[i].name, bench_anchors[i].instr);
   }
   return 0;
 }

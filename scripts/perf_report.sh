@@ -9,7 +9,11 @@
 #   3. Cortex-A8 object: .text/.rodata/.data/.bss of the core objects
 #      (arm-linux-gnueabihf-size), worst stack frame (-fstack-usage), heap
 #      references (nm), fused or NEON float arithmetic (objdump);
-#   4. Cortex-A8 instructions per step (qemu-arm instruction trace).
+#   4. Cortex-A8 instructions per step (qemu-arm instruction trace);
+#   5. issue 11: every law against Paparazzi's INDI-simple step and law +
+#      mixer against INDI-simple + the stock mixer (smc_bench --anchors), on
+#      the host and, scaled by the PID baseline's host/ARM ratio, on the
+#      Cortex-A8.
 #
 #   scripts/perf_report.sh            (env: BUILD, BUILD_ARM_PERF, STEPS, QSTEPS)
 #
@@ -102,4 +106,20 @@ awk -v n="$QSTEPS" '{ k = $1; if (!(k in a)) { a[k] = $3; v[k] = $4; f[k] = $5; 
                       else { A[k] = ($3 - a[k]) / n; V[k] = ($4 - v[k]) / n; F[k] = ($5 - f[k]) / n } }
   END { for (i = 1; i <= m; i++) { k = order[i];
         printf "arm law=%s insn_per_step=%.0f vfp_per_step=%.0f vfp_arith_per_step=%.0f ratio_to_pid=%.2f\n",
-               k, A[k], V[k], F[k], A[k] / A["pid"] } }' "$TMP/q.txt"
+               k, A[k], V[k], F[k], A[k] / A["pid"] } }' "$TMP/q.txt" | tee "$TMP/arm.txt"
+
+echo "== issue 11: each law against Paparazzi INDI-simple, law + mixer against INDI-simple + stock mixer"
+# Paparazzi was measured on the host only; on the Cortex-A8 its targets are
+# scaled by our Paparazzi-style PID's ARM/host instruction ratio.
+"$BENCH" --anchors | tee "$TMP/anchors.txt"
+awk 'FILENAME ~ /anchors\.txt$/ { split($2, a, "="); split($3, b, "="); anc[a[2]] = b[2]; next }
+     FILENAME ~ /irr\.txt$/ { split($2, a, "="); split($3, b, "="); h[a[2]] = b[2]; order[++n] = a[2]; next }
+     { split($2, a, "="); split($3, b, "="); q[a[2]] = b[2] }
+  END { s = q["pid"] / h["pid"]; t1 = anc["indi_simple"]; t2 = anc["indi_simple+stock_mixer"];
+        printf "target host law<=%d law+mixer<=%d; Cortex-A8 (x %.3f, the PID ARM/host ratio) law<=%.0f law+mixer<=%.0f\n",
+               t1, t2, s, t1 * s, t2 * s;
+        for (i = 1; i <= n; i++) { l = order[i]; if (l == "pid" || l == "mixer") continue;
+          printf "vs_paparazzi law=%s host=%.0f (%s) host+mixer=%.0f (%s) arm=%.0f (%s) arm+mixer=%.0f (%s)\n", l,
+                 h[l], (h[l] <= t1 ? "met" : "over"), h[l] + h["mixer"], (h[l] + h["mixer"] <= t2 ? "met" : "over"),
+                 q[l], (q[l] <= t1 * s ? "met" : "over"), q[l] + q["mixer"], (q[l] + q["mixer"] <= t2 * s ? "met" : "over") } }' \
+  "$TMP/anchors.txt" "$TMP/irr.txt" "$TMP/arm.txt"

@@ -45,7 +45,8 @@
 #define GOLDEN_MAGIC "SMCGOLD1"
 #define GOLDEN_VERSION 2u
 /** Cases 0 .. GOLDEN_CASES_PAPER - 1: the paper's laws and SVNTSMC_FA (the
- *  set of version 1, outputs unchanged); the rest: the observer laws. */
+ *  set of version 1; their outputs were regenerated once with the float
+ *  kernels of issue 11, smc_fmath.h); the rest: the observer laws. */
 #define GOLDEN_CASES_PAPER 10000u
 #define GOLDEN_CASES 12000u
 #define GOLDEN_SEED 0x51d3c0deu
