@@ -97,7 +97,7 @@ M=[
  ("dob: fade drops the estimate at once", "smc_dob.c", "d->est -= c->beta * d->est;", "d->est = 0.0f;"),
  ("ctrl: mixer feedback ignored", "smc_controller.c", "const float u_real = ctrl->fb_valid ? ctrl->fb_u[i] : ctrl->dob_u_out[i];", "const float u_real = ctrl->dob_u_out[i];"),
  ("ctrl: shortfall not in the realised acceleration", "smc_controller.c", "const float a_prev = ctrl->dob_v_prev[i] + (u_real - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];", "const float a_prev = ctrl->dob_v_prev[i] + 0.0f * u_real;"),
- ("ctrl: estimate added to v", "smc_controller.c", "sp_ddot[i], o->f[i], o->fdot[i], &o->sigma[i]) - o->dhat[i];", "sp_ddot[i], o->f[i], o->fdot[i], &o->sigma[i]) + o->dhat[i];"),
+ ("ctrl: estimate added to v", "smc_controller.c", "    v[i] -= o->dhat[i];", "    v[i] += o->dhat[i];"),
  ("ctrl: J' of the observer without m c^2", "smc_controller.c", "const float j[SMC_AXES] = { m->Jxx + mc2, m->Jyy + mc2, m->Jzz };", "const float j[SMC_AXES] = { m->Jxx, m->Jyy, m->Jzz + 0.0f * mc2 };"),
  ("ctrl: SAFE keeps the estimate", "smc_controller.c", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_RESET);\n  }", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);\n  }"),
  ("ctrl: hold does not freeze the estimate", "smc_controller.c", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);\n  } else {", "  } else {"),
