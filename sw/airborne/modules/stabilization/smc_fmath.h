@@ -165,15 +165,8 @@ static inline void smc_sincos_k(float x, float *s, float *c)
   *s = signbit(x) ? -sa : sa;
 }
 
-/** Force inlining of the kernels into the laws' loop (GCC, Clang). */
-#if defined(__GNUC__)
-#define SMC_FMATH_INLINE static inline __attribute__((always_inline))
-#else
-#define SMC_FMATH_INLINE static inline
-#endif
-
 /** a^r for a >= 0 (0 -> 0, +Inf -> +Inf, NaN -> NaN), r in (0, 2]. */
-SMC_FMATH_INLINE float smc_pow_k(const struct smc_fixed_pow *k, float a)
+static inline float smc_pow_k(const struct smc_fixed_pow *k, float a)
 {
   int32_t ex = 0;
   if (!(a >= FLT_MIN && a <= FLT_MAX)) {
