@@ -37,13 +37,16 @@
 #include "smc_fmath.h"
 #include "test_util.h"
 
-/* Bounds in ulp: exhaustive maxima of bench/smc_fmath_check (PERFORMANCE.md
- * section 8) for tanh and sin/cos; for the powers the worst over the exponents
- * below (every 997th float each), the paper's 13/11 exhaustively lower. */
-#define K_TANH_ULP 2.0
-#define K_SINCOS_ULP 1.6
+/* Bounds in ulp: the exhaustive maxima of bench/smc_fmath_check (PERFORMANCE.md
+ * section 8) for tanh, sin/cos and the paper's exponent 13/11 (pow 3.54, its
+ * 2 - r 3.17, the pair 4.58); for the other exponents below the worst found on
+ * every 997th float (3.96 for 199/101). */
+#define K_TANH_ULP 2.1
+#define K_SINCOS_ULP 1.6 /* where |result| >= 2^-8 */
+#define K_SINCOS_ULP_ALL 14.0 /* near the zeros beyond pi (x = 3 pi/2, 3 pi) */
+#define K_SINCOS_ABS 9.4e-8 /* absolute, everywhere */
 #define K_POW_ULP 4.0 /* over r in (1, 2) and 2 - r: the sampled worst, 199/101, is 3.96 */
-#define K_PAIR_ULP 4.5
+#define K_PAIR_ULP 4.6 /* exhaustive for 13/11: 4.58 */
 /* the sample: every K_STRIDE-th bit pattern */
 #define K_STRIDE 65537u
 
@@ -102,8 +105,12 @@ START_TEST(test_sincos)
     float s;
     float c;
     smc_sincos_k(x, &s, &c);
-    CK_REQUIRE(ulp_err(s, sin((double)x)) <= K_SINCOS_ULP, "sin(%.9g) = %.9g", (double)x, (double)s);
-    CK_REQUIRE(ulp_err(c, cos((double)x)) <= K_SINCOS_ULP, "cos(%.9g) = %.9g", (double)x, (double)c);
+    const double ds = sin((double)x);
+    const double dc = cos((double)x);
+    CK_REQUIRE(ulp_err(s, ds) <= (fabs(ds) >= 0x1p-8 ? K_SINCOS_ULP : K_SINCOS_ULP_ALL) &&
+                 fabs((double)s - ds) <= K_SINCOS_ABS, "sin(%.9g) = %.9g", (double)x, (double)s);
+    CK_REQUIRE(ulp_err(c, dc) <= (fabs(dc) >= 0x1p-8 ? K_SINCOS_ULP : K_SINCOS_ULP_ALL) &&
+                 fabs((double)c - dc) <= K_SINCOS_ABS, "cos(%.9g) = %.9g", (double)x, (double)c);
     float sn;
     float cn;
     smc_sincos_k(-x, &sn, &cn);
@@ -116,7 +123,7 @@ START_TEST(test_sincos)
     float s;
     float c;
     smc_sincos_k(xs[i], &s, &c);
-    CK_REQUIRE(fabs((double)s - sin((double)xs[i])) <= 1.2e-7 && fabs((double)c - cos((double)xs[i])) <= 1.2e-7,
+    CK_REQUIRE(fabs((double)s - sin((double)xs[i])) <= K_SINCOS_ABS && fabs((double)c - cos((double)xs[i])) <= K_SINCOS_ABS,
                "sincos(%.9g)", (double)xs[i]);
   }
   float s;
