@@ -53,6 +53,48 @@ static void smc_dob_sync(struct smc_ctrl *ctrl, uint8_t sync)
   }
 }
 
+/* The input is checked as SMC_INPUT_FLOATS consecutive floats. */
+typedef char smc_input_is_flat[(sizeof(struct smc_input) == SMC_INPUT_FLOATS * sizeof(float) &&
+                                offsetof(struct smc_input, sp) == 6 * sizeof(float) &&
+                                offsetof(struct smc_input, omr) == 15 * sizeof(float)) ? 1 : -1];
+#define SMC_IN_SP (offsetof(struct smc_input, sp) / sizeof(float))
+#define SMC_IN_OMR (offsetof(struct smc_input, omr) / sizeof(float))
+
+/** A lane that passes every value: 2^31 + 0x7FFFFFFF - |x| keeps its top bit. */
+#define SMC_LANE_PASS 0xFFFFFFFFu
+
+/**
+ * Sanity bounds of spec 6 in the layout of struct smc_input (configuration
+ * time: smc_init, smc_set_limits), two floats per 64-bit word. A lane holds
+ * 2^31 + smc_abs_bits(bound): then (lane - smc_abs_bits(x)) lies in
+ * [1, 2^32), so it never borrows from the next lane, and its top bit is clear
+ * exactly when NOT |x| <= bound (NaN and Inf included, smc_abs_bits). The
+ * setpoint angles are rejected only beyond the sanity bound; the command
+ * limits clamp later.
+ */
+static void smc_derive_bounds(struct smc_ctrl *ctrl)
+{
+  const struct smc_limits *l = &ctrl->cfg.limits;
+  const float b[SMC_INPUT_FLOATS] = {
+    l->angle_max, l->theta_state_max, l->heading_max, /* att */
+    l->rate_max, l->rate_max, l->rate_max,            /* rates */
+    l->sp_angle_max, l->sp_angle_max, l->heading_max, /* sp */
+    l->rate_max, l->rate_max, l->rate_max,            /* sp_dot */
+    l->accel_max, l->accel_max, l->accel_max,         /* sp_ddot */
+    l->omr_max,                                       /* omr */
+  };
+  uint32_t st[SMC_INPUT_FLOATS];
+  uint32_t sp[SMC_INPUT_FLOATS];
+  for (size_t i = 0; i < SMC_INPUT_FLOATS; i++) {
+    const uint32_t lane = 0x80000000u + smc_abs_bits(b[i]);
+    const bool state = (i < SMC_IN_SP || i == SMC_IN_OMR);
+    st[i] = state ? lane : SMC_LANE_PASS;
+    sp[i] = state ? SMC_LANE_PASS : lane;
+  }
+  memcpy(ctrl->in_bound_state, st, sizeof st);
+  memcpy(ctrl->in_bound_sp, sp, sizeof sp);
+}
+
 enum smc_err smc_init(struct smc_ctrl *ctrl, const struct smc_config *cfg)
 {
   if (ctrl == NULL) {
@@ -67,6 +109,7 @@ enum smc_err smc_init(struct smc_ctrl *ctrl, const struct smc_config *cfg)
   }
   ctrl->configured = (err == SMC_OK);
   smc_derive_coeffs(ctrl);
+  smc_derive_bounds(ctrl);
   for (int i = 0; i < SMC_AXES; i++) {
     smc_slope_arm(&ctrl->slope[i], 1.0f);
   }
@@ -155,31 +198,33 @@ enum smc_err smc_set_limits(struct smc_ctrl *ctrl, const struct smc_limits *limi
   const enum smc_err err = smc_limits_validate(limits);
   if (err == SMC_OK) {
     ctrl->cfg.limits = *limits;
+    smc_derive_bounds(ctrl);
   }
   return err;
 }
 
-/** Estimator output acceptable (spec 6): finite and within the sanity
- *  bounds. smc_within() is false for NaN and Inf, so one comparison per
- *  value checks both. */
-static bool smc_state_valid(const struct smc_limits *l, const struct smc_input *in)
-{
-  return smc_within(in->att[0], l->angle_max) && smc_within(in->att[1], l->theta_state_max) &&
-         smc_within(in->att[2], l->heading_max) && smc_within(in->rates[0], l->rate_max) &&
-         smc_within(in->rates[1], l->rate_max) && smc_within(in->rates[2], l->rate_max) &&
-         smc_within(in->omr, l->omr_max);
-}
+/** |x| of two floats per word (smc_abs_bits lane by lane). */
+#define SMC_ABS2 0x7FFFFFFF7FFFFFFFull
+/** Both lanes' top bits. */
+#define SMC_TOP2 0x8000000080000000ull
 
-/** Setpoint acceptable (spec 6). Angles beyond the command limits are
- *  clamped later; beyond the sanity bounds they are rejected. */
-static bool smc_setpoint_valid(const struct smc_limits *l, const struct smc_input *in)
+/** Spec 6 checks of every input, finiteness and range together, two values
+ *  per subtraction and one test per group (smc_derive_bounds):
+ *  SMC_STATUS_BAD_STATE (attitude, rates, Omr), SMC_STATUS_BAD_SETPOINT
+ *  (setpoint and its derivatives), or 0. */
+static uint32_t smc_input_status(const struct smc_ctrl *ctrl, const struct smc_input *in)
 {
-  bool ok = smc_within(in->sp[0], l->sp_angle_max) && smc_within(in->sp[1], l->sp_angle_max) &&
-            smc_within(in->sp[2], l->heading_max);
-  for (int i = 0; i < SMC_AXES; i++) {
-    ok = ok && smc_within(in->sp_dot[i], l->rate_max) && smc_within(in->sp_ddot[i], l->accel_max);
-  }
-  return ok;
+  uint64_t w[SMC_INPUT_FLOATS / 2];
+  memcpy(w, in, sizeof w);
+  const uint64_t *bs = ctrl->in_bound_state;
+  const uint64_t *bp = ctrl->in_bound_sp;
+  /* words 0-2: att, rates; 3-6: sp .. sp_ddot[1]; 7: sp_ddot[2] and omr */
+  const uint64_t st = (bs[0] - (w[0] & SMC_ABS2)) & (bs[1] - (w[1] & SMC_ABS2)) & (bs[2] - (w[2] & SMC_ABS2)) &
+                      (bs[7] - (w[7] & SMC_ABS2));
+  const uint64_t sp = (bp[3] - (w[3] & SMC_ABS2)) & (bp[4] - (w[4] & SMC_ABS2)) & (bp[5] - (w[5] & SMC_ABS2)) &
+                      (bp[6] - (w[6] & SMC_ABS2)) & (bp[7] - (w[7] & SMC_ABS2));
+  return (((st & SMC_TOP2) == SMC_TOP2) ? 0u : SMC_STATUS_BAD_STATE) |
+         (((sp & SMC_TOP2) == SMC_TOP2) ? 0u : SMC_STATUS_BAD_SETPOINT);
 }
 
 /** Clamp roll and pitch setpoints to the command limits (spec 6); a clamped
@@ -275,22 +320,26 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
                           const float sp_ddot[SMC_AXES], struct smc_output *o, float v[SMC_AXES])
 {
   const struct smc_config *cfg = &ctrl->cfg;
-  float th = 0.0f;
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (smc_law_has_slope(cfg->law)) {
+  if (smc_law_has_slope(cfg->law)) {
+    float th = 0.0f;
+    for (int i = 0; i < SMC_AXES; i++) {
       /* Axes armed on the same tick (entry, law change: the usual case)
-       * share tanh(t / tau_f): bit-identical, two tanhf fewer per tick. */
+       * share tanh(t / tau_f): bit-identical, two tanh fewer per tick. */
       if (i == 0 || slope[i].ticks != slope[i - 1].ticks) {
         th = smc_slope_tanh(&slope[i], cfg->dt, cfg->gains.tau_f);
       }
       smc_slope_eval_tanh(&slope[i], th, cfg->gains.tau_f, &o->f[i], &o->fdot[i]);
-    } else {
+    }
+  } else {
+    for (int i = 0; i < SMC_AXES; i++) {
       o->f[i] = 1.0f;
       o->fdot[i] = 0.0f;
     }
-    /* x - (+0) == x bit for bit: the laws without observer are unchanged */
-    v[i] = smc_law_axis(cfg->law, cfg->sw, cfg->gains.phi_bl, &ctrl->coeffs[i], o->e[i], o->edot[i],
-                        sp_ddot[i], o->f[i], o->fdot[i], &o->sigma[i]) - o->dhat[i];
+  }
+  const struct smc_law_in lin = { o->e, o->edot, sp_ddot, o->f, o->fdot };
+  smc_law_axes(cfg->law, cfg->sw, cfg->gains.phi_bl, ctrl->coeffs, &lin, o->sigma, v);
+  for (int i = 0; i < SMC_AXES; i++) {
+    v[i] -= o->dhat[i]; /* x - (+0) == x bit for bit: the laws without observer are unchanged */
   }
 }
 
@@ -298,8 +347,9 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
  *  Otherwise its state is not touched (the other laws pay three compares). */
 static bool smc_dob_live(const struct smc_ctrl *ctrl)
 {
-  return smc_law_has_dob(ctrl->cfg.law) || ctrl->dob[0].est != 0.0f || ctrl->dob[1].est != 0.0f ||
-         ctrl->dob[2].est != 0.0f;
+  /* est != 0 (either sign of zero is none) for any axis, by the bits of |est| */
+  return smc_law_has_dob(ctrl->cfg.law) ||
+         (smc_abs_bits(ctrl->dob[0].est) | smc_abs_bits(ctrl->dob[1].est) | smc_abs_bits(ctrl->dob[2].est)) != 0u;
 }
 
 /** Commit a valid tick: slopes, observer (when live), what the next tick's
@@ -309,13 +359,19 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
                        const float u_inv[SMC_AXES], struct smc_output *o)
 {
   const struct smc_config *cfg = &ctrl->cfg;
+  /* loop-invariant tests hoisted by hand: the stores through ctrl may alias cfg */
+  const bool has_slope = smc_law_has_slope(cfg->law);
+  const float dt = cfg->dt;
+  const float tau_f = cfg->gains.tau_f;
   for (int i = 0; i < SMC_AXES; i++) {
     ctrl->slope[i] = slope[i];
-    if (smc_law_has_slope(cfg->law)) {
-      smc_slope_advance(&ctrl->slope[i], cfg->dt, cfg->gains.tau_f);
+    if (has_slope) {
+      smc_slope_advance(&ctrl->slope[i], dt, tau_f);
     }
     ctrl->sp_prev[i] = o->sp[i];
-    if (dob != NULL) {
+  }
+  if (dob != NULL) {
+    for (int i = 0; i < SMC_AXES; i++) {
       ctrl->dob[i] = dob[i];
       ctrl->dob_v_prev[i] = v[i];
       ctrl->dob_u_inv[i] = u_inv[i];
@@ -339,13 +395,7 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
     smc_safe_output(ctrl, SMC_STATUS_UNCONFIGURED, out);
     return;
   }
-  uint32_t status = 0u;
-  if (!smc_state_valid(&cfg->limits, in)) {
-    status |= SMC_STATUS_BAD_STATE;
-  }
-  if (!smc_setpoint_valid(&cfg->limits, in)) {
-    status |= SMC_STATUS_BAD_SETPOINT;
-  }
+  uint32_t status = smc_input_status(ctrl, in);
   if (status != 0u) {
     smc_reject(ctrl, status, out);
     return;
@@ -371,9 +421,10 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
    * a setpoint step larger than the threshold in one tick. Work on a copy so
    * a numeric fault leaves the committed state untouched. */
   struct smc_slope slope[SMC_AXES];
+  const uint32_t arm = ctrl->sp_prev_valid ? ctrl->arm_mask : SMC_ARM_ALL;
   for (int i = 0; i < SMC_AXES; i++) {
     slope[i] = ctrl->slope[i];
-    const bool arm_now = ((ctrl->arm_mask >> i) & 1u) != 0u || !ctrl->sp_prev_valid;
+    const bool arm_now = ((arm >> i) & 1u) != 0u;
     float step = 0.0f;
     if (!arm_now) {
       step = o.sp[i] - ctrl->sp_prev[i];
@@ -384,9 +435,10 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
     if (arm_now || fabsf(step) > cfg->arm_threshold) {
       const struct smc_axis_coeffs *c = &ctrl->coeffs[i];
       /* Only the SVNTSMC laws read the slope, and every law change re-arms
-       * (smc_set_law), so the other laws skip f0 and its powf. */
+       * (smc_set_law), so the other laws skip f0 and its power. */
       const float f0 = smc_law_has_slope(cfg->law)
-                       ? smc_slope_f0(o.e[i], o.edot[i], c->xi, c->r, cfg->gains.f_min, cfg->gains.f_max)
+                       ? smc_slope_f0_sig(o.e[i], smc_sig_pow_k(&c->pow_r, o.edot[i]), c->xi, cfg->gains.f_min,
+                                          cfg->gains.f_max)
                        : 1.0f;
       smc_slope_arm(&slope[i], f0);
       status |= SMC_STATUS_ARMED(i);

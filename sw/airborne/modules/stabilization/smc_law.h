@@ -32,6 +32,7 @@ extern "C" {
 #endif
 
 #include "smc_config.h"
+#include "smc_fmath.h"
 
 /** Per-axis coefficients derived once from validated gains. */
 struct smc_axis_coeffs {
@@ -41,6 +42,8 @@ struct smc_axis_coeffs {
   float r;           ///< beta / alpha
   float two_minus_r; ///< 2 - r
   float k;           ///< alpha / (xi beta) = 1 / (xi r)
+  struct smc_fixed_pow pow_r;  ///< |z|^r kernel, r = beta / alpha (smc_fmath.h)
+  struct smc_fixed_pow pow_2r; ///< |z|^(2-r) kernel, 2 - r = (2 alpha - beta) / alpha
 };
 
 /** Derive the coefficients of one axis (gains assumed validated). */
@@ -68,6 +71,20 @@ void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_
 float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
                    const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
                    float f, float fdot, float *sigma);
+
+/** Per-axis inputs of smc_law_axes() (arrays of SMC_AXES, not copied). */
+struct smc_law_in {
+  const float *e;       ///< x - x_d (yaw wrapped)
+  const float *edot;    ///< xdot - xdot_d
+  const float *xddot_d; ///< reference accelerations
+  const float *f;       ///< slope function (1 without)
+  const float *fdot;    ///< its derivative (0 without)
+};
+
+/** smc_law_axis() of the three axes in one call (the controller's tick:
+ *  one call, the kernels inline, instead of three). */
+void smc_law_axes(enum smc_law law, enum smc_switch sw, float phi_bl, const struct smc_axis_coeffs c[SMC_AXES],
+                  const struct smc_law_in *in, float sigma[SMC_AXES], float v[SMC_AXES]);
 
 /**
  * Model inversion (CONTROL_SPEC section 4, paper Eqs. 14-16 structure):
