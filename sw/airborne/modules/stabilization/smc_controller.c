@@ -33,8 +33,42 @@
 /** arm_mask with every axis set */
 #define SMC_ARM_ALL ((uint8_t)((1u << SMC_AXES) - 1u))
 
+/**
+ * First tick count at which smc_slope_advance() stops counting: its test
+ * (float)n dt < SMC_SLOPE_SETTLED tau_f is monotone in n, so a bisection
+ * over uint32_t (32 steps, configuration time) finds it exactly.
+ */
+static uint32_t smc_slope_stop_ticks(float dt, float tau_f)
+{
+  uint32_t lo = 0u;
+  uint32_t hi = UINT32_MAX; /* smc_slope_advance never advances from UINT32_MAX */
+  while (lo < hi) {
+    const uint32_t mid = lo + (hi - lo) / 2u;
+    if ((float)mid * dt < SMC_SLOPE_SETTLED * tau_f) {
+      lo = mid + 1u;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+/** What the tick reads of the law, derived once (smc_init, smc_set_law). */
+static void smc_derive_law(struct smc_ctrl *ctrl)
+{
+  ctrl->law_base = smc_law_base(ctrl->cfg.law);
+  ctrl->has_slope = smc_law_has_slope(ctrl->cfg.law);
+  ctrl->has_dob = smc_law_has_dob(ctrl->cfg.law);
+}
+
 static void smc_derive_coeffs(struct smc_ctrl *ctrl)
 {
+  const float dt = ctrl->cfg.dt;
+  const float tau_f = ctrl->cfg.gains.tau_f;
+  ctrl->slope_stop = smc_slope_stop_ticks(dt, tau_f);
+  /* t / tau_f > SMC_TANH_ONE there, and so at every later tick: the kernel's
+   * tanh is exactly 1 (smc_fmath.h), f = f0 + (1 - f0) and fdot = +-0 */
+  ctrl->slope_flat = ((float)ctrl->slope_stop * dt) / tau_f > SMC_TANH_ONE;
   const struct smc_model *m = &ctrl->cfg.model;
   const float mc2 = m->m * m->c * m->c;
   const float j[SMC_AXES] = { m->Jxx + mc2, m->Jyy + mc2, m->Jzz }; /* as smc_model_torques_trig */
@@ -108,6 +142,7 @@ enum smc_err smc_init(struct smc_ctrl *ctrl, const struct smc_config *cfg)
     smc_config_default(&ctrl->cfg); /* sane fields, but refuses to fly */
   }
   ctrl->configured = (err == SMC_OK);
+  smc_derive_law(ctrl);
   smc_derive_coeffs(ctrl);
   smc_derive_bounds(ctrl);
   for (int i = 0; i < SMC_AXES; i++) {
@@ -178,6 +213,7 @@ enum smc_err smc_set_law(struct smc_ctrl *ctrl, enum smc_law law, enum smc_switc
   }
   ctrl->cfg.law = law;
   ctrl->cfg.sw = sw;
+  smc_derive_law(ctrl);
   ctrl->arm_mask = SMC_ARM_ALL; /* bumpless: the new law starts from the current state */
   return SMC_OK;
 }
@@ -294,25 +330,40 @@ static void smc_reject(struct smc_ctrl *ctrl, uint32_t status, struct smc_output
  * realised over the last tick,
  *   a_prev = v_prev + (u_real - u_inv) / J   (u_real: smc_feedback(), else the clamped output),
  * or re-anchors (dob_sync); any other law fades what an observer law left.
+ * The law and the sync are tested once per tick, not per axis (issue 11).
  */
 static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES], struct smc_dob dob[SMC_AXES],
                          float dhat[SMC_AXES])
 {
-  const bool on = smc_law_has_dob(ctrl->cfg.law);
-  for (int i = 0; i < SMC_AXES; i++) {
-    const struct smc_dob_coeffs *c = &ctrl->dob_c[i];
-    dob[i] = ctrl->dob[i];
-    if (!on) {
-      dhat[i] = (dob[i].est != 0.0f) ? smc_dob_fade(c, &dob[i]) : 0.0f;
-    } else if (ctrl->dob_sync == SMC_DOB_SYNC_RUN) {
-      const float u_real = ctrl->fb_valid ? ctrl->fb_u[i] : ctrl->dob_u_out[i];
-      const float a_prev = ctrl->dob_v_prev[i] + (u_real - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
-      dhat[i] = smc_dob_update(c, &dob[i], xdot[i], a_prev);
-    } else {
-      smc_dob_anchor(c, &dob[i], (ctrl->dob_sync == SMC_DOB_SYNC_RESET) ? 0.0f : dob[i].est, xdot[i]);
+  const struct smc_dob_coeffs *c = ctrl->dob_c;
+  memcpy(dob, ctrl->dob, sizeof ctrl->dob);
+  if (!ctrl->has_dob) {
+    for (int i = 0; i < SMC_AXES; i++) {
+      dhat[i] = (dob[i].est != 0.0f) ? smc_dob_fade(&c[i], &dob[i]) : 0.0f;
+    }
+  } else if (ctrl->dob_sync == SMC_DOB_SYNC_RUN) {
+    const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->dob_u_out;
+    for (int i = 0; i < SMC_AXES; i++) {
+      const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
+      dhat[i] = smc_dob_update(&c[i], &dob[i], xdot[i], a_prev);
+    }
+  } else {
+    const bool reset = (ctrl->dob_sync == SMC_DOB_SYNC_RESET);
+    for (int i = 0; i < SMC_AXES; i++) {
+      smc_dob_anchor(&c[i], &dob[i], reset ? 0.0f : dob[i].est, xdot[i]);
       dhat[i] = dob[i].est;
     }
   }
+}
+
+/** tanh(t / tau_f) of the slope s: exactly 1 once settled (smc_derive_coeffs:
+ *  there the kernel returns 1 too), the kernel before. */
+static float smc_slope_th(const struct smc_ctrl *ctrl, const struct smc_slope *s)
+{
+  if (s->ticks >= ctrl->slope_stop && ctrl->slope_flat) {
+    return 1.0f;
+  }
+  return smc_slope_tanh(s, ctrl->cfg.dt, ctrl->cfg.gains.tau_f);
 }
 
 /** Slope function and law of every axis: v = law - dhat (spec 4.1-4.3, smc_dob.h). */
@@ -320,13 +371,13 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
                           const float sp_ddot[SMC_AXES], struct smc_output *o, float v[SMC_AXES])
 {
   const struct smc_config *cfg = &ctrl->cfg;
-  if (smc_law_has_slope(cfg->law)) {
+  if (ctrl->has_slope) {
     float th = 0.0f;
     for (int i = 0; i < SMC_AXES; i++) {
       /* Axes armed on the same tick (entry, law change: the usual case)
        * share tanh(t / tau_f): bit-identical, two tanh fewer per tick. */
       if (i == 0 || slope[i].ticks != slope[i - 1].ticks) {
-        th = smc_slope_tanh(&slope[i], cfg->dt, cfg->gains.tau_f);
+        th = smc_slope_th(ctrl, &slope[i]);
       }
       smc_slope_eval_tanh(&slope[i], th, cfg->gains.tau_f, &o->f[i], &o->fdot[i]);
     }
@@ -337,7 +388,7 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
     }
   }
   const struct smc_law_in lin = { o->e, o->edot, sp_ddot, o->f, o->fdot };
-  smc_law_axes(cfg->law, cfg->sw, cfg->gains.phi_bl, ctrl->coeffs, &lin, o->sigma, v);
+  smc_law_axes(ctrl->law_base, cfg->sw, cfg->gains.phi_bl, ctrl->coeffs, &lin, o->sigma, v);
   for (int i = 0; i < SMC_AXES; i++) {
     v[i] -= o->dhat[i]; /* x - (+0) == x bit for bit: the laws without observer are unchanged */
   }
@@ -348,7 +399,7 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
 static bool smc_dob_live(const struct smc_ctrl *ctrl)
 {
   /* est != 0 (either sign of zero is none) for any axis, by the bits of |est| */
-  return smc_law_has_dob(ctrl->cfg.law) ||
+  return ctrl->has_dob ||
          (smc_abs_bits(ctrl->dob[0].est) | smc_abs_bits(ctrl->dob[1].est) | smc_abs_bits(ctrl->dob[2].est)) != 0u;
 }
 
@@ -358,25 +409,18 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
                        const struct smc_dob *dob, const float v[SMC_AXES],
                        const float u_inv[SMC_AXES], struct smc_output *o)
 {
-  const struct smc_config *cfg = &ctrl->cfg;
-  /* loop-invariant tests hoisted by hand: the stores through ctrl may alias cfg */
-  const bool has_slope = smc_law_has_slope(cfg->law);
-  const float dt = cfg->dt;
-  const float tau_f = cfg->gains.tau_f;
+  /* smc_slope_advance() with its stop tick derived at configuration time */
+  const uint32_t stop = ctrl->has_slope ? ctrl->slope_stop : 0u;
   for (int i = 0; i < SMC_AXES; i++) {
     ctrl->slope[i] = slope[i];
-    if (has_slope) {
-      smc_slope_advance(&ctrl->slope[i], dt, tau_f);
-    }
-    ctrl->sp_prev[i] = o->sp[i];
+    ctrl->slope[i].ticks += (slope[i].ticks < stop) ? 1u : 0u;
   }
+  memcpy(ctrl->sp_prev, o->sp, sizeof ctrl->sp_prev);
   if (dob != NULL) {
-    for (int i = 0; i < SMC_AXES; i++) {
-      ctrl->dob[i] = dob[i];
-      ctrl->dob_v_prev[i] = v[i];
-      ctrl->dob_u_inv[i] = u_inv[i];
-      ctrl->dob_u_out[i] = o->u[i];
-    }
+    memcpy(ctrl->dob, dob, sizeof ctrl->dob);
+    memcpy(ctrl->dob_v_prev, v, sizeof ctrl->dob_v_prev);
+    memcpy(ctrl->dob_u_inv, u_inv, sizeof ctrl->dob_u_inv);
+    memcpy(ctrl->dob_u_out, o->u, sizeof ctrl->dob_u_out);
   }
   ctrl->dob_sync = SMC_DOB_SYNC_RUN;
   ctrl->fb_valid = false; /* consumed: the next report is of this tick's command */
@@ -386,6 +430,68 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
   o->bad_input_count = ctrl->bad_input_count;
   ctrl->last = *o;
   ctrl->last_valid = true;
+}
+
+/** Errors of a valid tick (spec section 1): Euler rates from the gyro's body
+ *  rates, e and edot, the yaw error wrapped to (-pi, pi]. */
+static void smc_errors(const struct smc_input *in, const float sp_dot[SMC_AXES], struct smc_trig *trig,
+                       float xdot[SMC_AXES], struct smc_output *o)
+{
+  smc_trig_from_att(in->att, trig);
+  smc_euler_rates_from_body_trig(trig, in->rates, xdot);
+  for (int i = 0; i < SMC_AXES; i++) {
+    o->e[i] = in->att[i] - o->sp[i];
+    o->edot[i] = xdot[i] - sp_dot[i];
+  }
+  o->e[2] = smc_wrap_pi(smc_wrap_pi(in->att[2]) - o->sp[2]); /* yaw error in (-pi, pi] */
+}
+
+/**
+ * Arming (spec 4.3): on entry, after gain/law changes or bad input, and on
+ * a setpoint step larger than the threshold in one tick. Works on the copy
+ * slope[] so a numeric fault leaves the committed state untouched. Returns
+ * the SMC_STATUS_ARMED bits.
+ */
+static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o, struct smc_slope slope[SMC_AXES])
+{
+  const struct smc_config *cfg = &ctrl->cfg;
+  const uint32_t arm = ctrl->sp_prev_valid ? ctrl->arm_mask : SMC_ARM_ALL;
+  uint32_t status = 0u;
+  memcpy(slope, ctrl->slope, sizeof ctrl->slope);
+  for (int i = 0; i < SMC_AXES; i++) {
+    const bool arm_now = ((arm >> i) & 1u) != 0u;
+    float step = 0.0f;
+    if (!arm_now) {
+      step = o->sp[i] - ctrl->sp_prev[i];
+      if (i == 2) {
+        step = smc_wrap_pi(step);
+      }
+    }
+    if (arm_now || fabsf(step) > cfg->arm_threshold) {
+      const struct smc_axis_coeffs *c = &ctrl->coeffs[i];
+      /* Only the SVNTSMC laws read the slope, and every law change re-arms
+       * (smc_set_law), so the other laws skip f0 and its power. */
+      const float f0 = ctrl->has_slope ? smc_slope_f0_sig(o->e[i], smc_sig_pow_k(&c->pow_r, o->edot[i]), c->xi,
+                                                          cfg->gains.f_min, cfg->gains.f_max)
+                                       : 1.0f;
+      smc_slope_arm(&slope[i], f0);
+      status |= SMC_STATUS_ARMED(i);
+    }
+  }
+  return status;
+}
+
+/** Clamp every torque to u_max (spec 6): SMC_STATUS_TORQUE_LIMIT or 0. */
+static uint32_t smc_clamp_torques(const struct smc_config *cfg, float u[SMC_AXES])
+{
+  uint32_t status = 0u;
+  for (int i = 0; i < SMC_AXES; i++) {
+    if (fabsf(u[i]) > cfg->u_max[i]) {
+      u[i] = smc_clampf(u[i], -cfg->u_max[i], cfg->u_max[i]);
+      status |= SMC_STATUS_TORQUE_LIMIT;
+    }
+  }
+  return status;
 }
 
 void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_output *out)
@@ -405,45 +511,12 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
   float sp_dot[SMC_AXES];
   float sp_ddot[SMC_AXES];
   status = smc_clamp_setpoint(&cfg->limits, in, o.sp, sp_dot, sp_ddot);
-
   /* Laws act on Euler rates; the gyro gives body rates (spec section 1). */
   struct smc_trig trig;
-  smc_trig_from_att(in->att, &trig);
   float xdot[SMC_AXES];
-  smc_euler_rates_from_body_trig(&trig, in->rates, xdot);
-  for (int i = 0; i < SMC_AXES; i++) {
-    o.e[i] = in->att[i] - o.sp[i];
-    o.edot[i] = xdot[i] - sp_dot[i];
-  }
-  o.e[2] = smc_wrap_pi(smc_wrap_pi(in->att[2]) - o.sp[2]); /* yaw error in (-pi, pi] */
-
-  /* Arming (spec 4.3): on entry, after gain/law changes or bad input, and on
-   * a setpoint step larger than the threshold in one tick. Work on a copy so
-   * a numeric fault leaves the committed state untouched. */
+  smc_errors(in, sp_dot, &trig, xdot, &o);
   struct smc_slope slope[SMC_AXES];
-  const uint32_t arm = ctrl->sp_prev_valid ? ctrl->arm_mask : SMC_ARM_ALL;
-  for (int i = 0; i < SMC_AXES; i++) {
-    slope[i] = ctrl->slope[i];
-    const bool arm_now = ((arm >> i) & 1u) != 0u;
-    float step = 0.0f;
-    if (!arm_now) {
-      step = o.sp[i] - ctrl->sp_prev[i];
-      if (i == 2) {
-        step = smc_wrap_pi(step);
-      }
-    }
-    if (arm_now || fabsf(step) > cfg->arm_threshold) {
-      const struct smc_axis_coeffs *c = &ctrl->coeffs[i];
-      /* Only the SVNTSMC laws read the slope, and every law change re-arms
-       * (smc_set_law), so the other laws skip f0 and its power. */
-      const float f0 = smc_law_has_slope(cfg->law)
-                       ? smc_slope_f0_sig(o.e[i], smc_sig_pow_k(&c->pow_r, o.edot[i]), c->xi, cfg->gains.f_min,
-                                          cfg->gains.f_max)
-                       : 1.0f;
-      smc_slope_arm(&slope[i], f0);
-      status |= SMC_STATUS_ARMED(i);
-    }
-  }
+  status |= smc_arm(ctrl, &o, slope);
 
   struct smc_dob dob[SMC_AXES];
   const bool dob_live = smc_dob_live(ctrl);
@@ -463,14 +536,7 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
     return;
   }
   const float u_inv[SMC_AXES] = { o.u[0], o.u[1], o.u[2] }; /* before the clamp: the observer's */
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (fabsf(o.u[i]) > cfg->u_max[i]) {
-      o.u[i] = smc_clampf(o.u[i], -cfg->u_max[i], cfg->u_max[i]);
-      status |= SMC_STATUS_TORQUE_LIMIT;
-    }
-  }
-
-  o.status = status;
+  o.status = status | smc_clamp_torques(cfg, o.u);
   smc_commit(ctrl, slope, dob_live ? dob : NULL, v, u_inv, &o);
   *out = o;
 }

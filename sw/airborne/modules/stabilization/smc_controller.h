@@ -110,6 +110,13 @@ struct smc_ctrl {
    * per word (smc_controller.c, smc_derive_bounds) */
   uint64_t in_bound_state[SMC_INPUT_FLOATS / 2]; ///< state lanes; setpoint lanes always pass
   uint64_t in_bound_sp[SMC_INPUT_FLOATS / 2];    ///< setpoint lanes; state lanes always pass
+  /* derived at configuration time so the tick does not recompute them
+   * (smc_controller.c: smc_derive_law, smc_derive_coeffs; issue 11) */
+  enum smc_law law_base;                     ///< smc_law_base(cfg.law)
+  bool has_slope;                            ///< smc_law_has_slope(cfg.law)
+  bool has_dob;                              ///< smc_law_has_dob(cfg.law)
+  bool slope_flat;                           ///< tanh(t / tau_f) is exactly 1 from slope_stop on
+  uint32_t slope_stop;                       ///< first tick count smc_slope_advance() does not advance
 };
 
 /** dob_sync: update the observer from the last tick's realised acceleration. */

@@ -44,24 +44,6 @@ void smc_dob_anchor(const struct smc_dob_coeffs *c, struct smc_dob *d, float est
   d->z = e - c->L * xdot;
 }
 
-float smc_dob_update(const struct smc_dob_coeffs *c, struct smc_dob *d, float xdot, float a_prev)
-{
-  /* zdot = -L (dhat + a): forward Euler over the last tick. */
-  d->z -= c->Ldt * (d->raw + a_prev);
-  const float lxd = c->L * xdot;
-  float raw = d->z + lxd;
-  if (fabsf(raw) > c->dmax) {
-    /* Anti-windup: the estimate stays at its bound and z follows it, so
-     * leaving the bound needs no unwinding. (NaN fails the test and is
-     * caught by the step's finiteness check.) */
-    raw = smc_clampf(raw, -c->dmax, c->dmax);
-    d->z = raw - lxd;
-  }
-  d->raw = raw;
-  d->est += c->beta * (raw - d->est);
-  return d->est;
-}
-
 float smc_dob_fade(const struct smc_dob_coeffs *c, struct smc_dob *d)
 {
   d->est -= c->beta * d->est;

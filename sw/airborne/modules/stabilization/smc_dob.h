@@ -78,8 +78,25 @@ void smc_dob_anchor(const struct smc_dob_coeffs *c, struct smc_dob *d, float est
 /**
  * One observer tick: xdot = measured rate at this tick, a_prev = virtual
  * acceleration realised since the last tick. Returns the filtered estimate.
+ * Inline: every tick of the observer laws, three times (issue 11).
  */
-float smc_dob_update(const struct smc_dob_coeffs *c, struct smc_dob *d, float xdot, float a_prev);
+static inline float smc_dob_update(const struct smc_dob_coeffs *c, struct smc_dob *d, float xdot, float a_prev)
+{
+  /* zdot = -L (dhat + a): forward Euler over the last tick. */
+  d->z -= c->Ldt * (d->raw + a_prev);
+  const float lxd = c->L * xdot;
+  float raw = d->z + lxd;
+  if (fabsf(raw) > c->dmax) {
+    /* Anti-windup: the estimate stays at its bound and z follows it, so
+     * leaving the bound needs no unwinding. (NaN fails the test and is
+     * caught by the step's finiteness check.) */
+    raw = smc_clampf(raw, -c->dmax, c->dmax);
+    d->z = raw - lxd;
+  }
+  d->raw = raw;
+  d->est += c->beta * (raw - d->est);
+  return d->est;
+}
 
 /**
  * One tick of a law without observer: the filter's input is zero, so a
