@@ -155,7 +155,8 @@ START_TEST(test_pow)
       float sr;
       float s2r;
       smc_sig_pow_pair_k(&k, &k2, -x, &sr, &s2r);
-      const double e2 = (x >= 1e-18f && x <= 1e18f) ? 2.0 - (double)k.r : (double)k2.r;
+      /* z^2 / |z|^r is |z|^(2 - r) in the inline range of smc_pow_k, the k2 power beyond */
+      const double e2 = (x >= 0x1p-60f && x < 0x1p60f) ? 2.0 - (double)k.r : (double)k2.r;
       CK_REQUIRE(sr == -p, "pair sig_r at -%.9g", (double)x);
       CK_REQUIRE(ulp_err(-s2r, pow((double)x, e2)) <= K_PAIR_ULP, "pair sig_2r at -%.9g", (double)x);
       CK_REQUIRE(smc_sig_pow_k(&k, -x) == -p && smc_sig_pow_k(&k, x) == p, "sig pow at %.9g", (double)x);

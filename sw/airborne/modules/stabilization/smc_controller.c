@@ -69,13 +69,11 @@ static void smc_derive_coeffs(struct smc_ctrl *ctrl)
   /* t / tau_f > SMC_TANH_ONE there, and so at every later tick: the kernel's
    * tanh is exactly 1 (smc_fmath.h), f = f0 + (1 - f0) and fdot = +-0 */
   ctrl->slope_flat = ((float)ctrl->slope_stop * dt) / tau_f > SMC_TANH_ONE;
-  const struct smc_model *m = &ctrl->cfg.model;
-  const float mc2 = m->m * m->c * m->c;
-  const float j[SMC_AXES] = { m->Jxx + mc2, m->Jyy + mc2, m->Jzz }; /* as smc_model_torques_trig */
+  smc_model_coeffs_from_model(&ctrl->cfg.model, &ctrl->model_c);
   for (int i = 0; i < SMC_AXES; i++) {
     smc_axis_coeffs_from_gains(&ctrl->cfg.gains.axis[i], &ctrl->coeffs[i]);
     smc_dob_coeffs_from_gains(&ctrl->cfg.gains.axis[i], ctrl->cfg.dt, &ctrl->dob_c[i]);
-    ctrl->dob_inv_j[i] = 1.0f / j[i];
+    ctrl->dob_inv_j[i] = 1.0f / ctrl->model_c.j[i]; /* Jx', Jy', Jzz of the inversion */
   }
 }
 
@@ -528,7 +526,7 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
 
   float v[SMC_AXES];
   smc_eval_laws(ctrl, slope, sp_ddot, &o, v);
-  smc_model_torques_trig(&cfg->model, &trig, xdot, in->omr, v, o.u);
+  smc_model_torques_c(&ctrl->model_c, &trig, xdot, in->omr, v, o.u);
 
   /* a non-finite estimate makes v and so u non-finite: caught here too */
   if (!smc_all_finite(o.u, SMC_AXES) || !smc_all_finite(o.sigma, SMC_AXES)) {

@@ -112,6 +112,7 @@ struct smc_ctrl {
   uint64_t in_bound_sp[SMC_INPUT_FLOATS / 2];    ///< setpoint lanes; state lanes always pass
   /* derived at configuration time so the tick does not recompute them
    * (smc_controller.c: smc_derive_law, smc_derive_coeffs; issue 11) */
+  struct smc_model_coeffs model_c;           ///< smc_model_coeffs_from_model(&cfg.model)
   enum smc_law law_base;                     ///< smc_law_base(cfg.law)
   bool has_slope;                            ///< smc_law_has_slope(cfg.law)
   bool has_dob;                              ///< smc_law_has_dob(cfg.law)

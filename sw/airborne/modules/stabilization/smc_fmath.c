@@ -37,3 +37,40 @@ void smc_pow_k_init(struct smc_fixed_pow *k, int32_t num, int32_t den)
   k->r_lo = k->r - k->r_hi;
 }
 
+
+float smc_pow_k_wide(const struct smc_fixed_pow *k, float a)
+{
+  int32_t ex = 0;
+  if (!(a >= FLT_MIN && a <= FLT_MAX)) {
+    if (!(a > 0.0f && a < FLT_MIN)) {
+      return (a == 0.0f) ? 0.0f : a; /* 0, +Inf, NaN */
+    }
+    a *= 16777216.0f; /* subnormal: normalise by 2^24 */
+    ex = -24;
+  }
+  const float l2m = smc_log2_mant(smc_split_mant(a, &ex));
+  /* as smc_pow_k, with a floor for n and two-step scaling: the exponent
+   * reaches -300..257 here */
+  const float fe = (float)ex;
+  const float t = fe * k->r_hi;
+  int32_t n = (int32_t)t;
+  n -= ((float)n > t) ? 1 : 0; /* floor */
+  const float g = (t - (float)n) + (fe * k->r_lo + k->r * l2m);
+  const int32_t jg = (int32_t)(g + 1.5f) - 1; /* round(g), g + 1.5 > 0 */
+  return smc_scale2(smc_exp2_frac(g - (float)jg), n + jg);
+}
+
+void smc_sig_pow_pair_wide(const struct smc_fixed_pow *k, const struct smc_fixed_pow *k2, float z, float *sig_r,
+                           float *sig_2r)
+{
+  const float a = fabsf(z);
+  if (a == 0.0f) {
+    *sig_r = 0.0f;
+    *sig_2r = 0.0f;
+    return;
+  }
+  const float pr = smc_pow_k(k, a);
+  const float p2r = (a >= 1e-18f && a <= 1e18f) ? (a * a) / pr : smc_pow_k(k2, a);
+  *sig_r = (z > 0.0f) ? pr : -pr;
+  *sig_2r = (z > 0.0f) ? p2r : -p2r;
+}

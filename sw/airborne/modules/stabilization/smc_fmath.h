@@ -168,40 +168,55 @@ static inline void smc_sincos_k(float x, float *s, float *c)
   *s = signbit(x) ? -sa : sa;
 }
 
-/** a^r for a >= 0 (0 -> 0, +Inf -> +Inf, NaN -> NaN), r in (0, 2]. */
-static inline float smc_pow_k(const struct smc_fixed_pow *k, float a)
+/** log2 m for m in [sqrt(1/2), sqrt(2)): (2 / ln 2) atanh(s), s = (m - 1)/(m + 1),
+ *  |s| <= 0.1716: s P(s^2), P minimax of degree 3 (relative approximation error 6.9e-10). */
+static inline float smc_log2_mant(float m)
 {
-  int32_t ex = 0;
-  if (!(a >= FLT_MIN && a <= FLT_MAX)) {
-    if (!(a > 0.0f && a < FLT_MIN)) {
-      return (a == 0.0f) ? 0.0f : a; /* 0, +Inf, NaN */
-    }
-    a *= 16777216.0f; /* subnormal: normalise by 2^24 */
-    ex = -24;
-  }
-  /* a = 2^ex m, m in [sqrt(1/2), sqrt(2)) */
+  const float sm = (m - 1.0f) / (m + 1.0f);
+  const float s2 = sm * sm;
+  return sm * (2.885390043f + s2 * (9.617988467e-01f + s2 * (5.767143965e-01f + s2 * 4.317358732e-01f)));
+}
+
+/** The mantissa m of a normal a = 2^e m in [sqrt(1/2), sqrt(2)), e added to *ex. */
+static inline float smc_split_mant(float a, int32_t *ex)
+{
   uint32_t u = smc_f2u(a);
-  ex += (int32_t)(u >> 23) - 127;
+  *ex += (int32_t)(u >> 23) - 127;
   u = (u & 0x007FFFFFu) | 0x3F800000u;
   if (u > 0x3FB504F3u) { /* m > sqrt(2) */
     u -= 0x00800000u;
-    ex += 1;
+    *ex += 1;
   }
-  const float m = smc_u2f(u);
-  /* log2 m = (2 / ln 2) atanh(s), s = (m - 1)/(m + 1), |s| <= 0.1716: s P(s^2),
-   * P minimax of degree 3 (relative approximation error 6.9e-10) */
-  const float sm = (m - 1.0f) / (m + 1.0f);
-  const float s2 = sm * sm;
-  const float l2m = sm * (2.885390043f + s2 * (9.617988467e-01f + s2 * (5.767143965e-01f + s2 * 4.317358732e-01f)));
-  /* r ex = n + frac exactly (ex r_hi has at most 20 significant bits), then
-   * a^r = 2^n 2^g with g = frac + ex r_lo + r log2 m in (-1.1, 2.1) */
+  return smc_u2f(u);
+}
+
+/** smc_pow_k() for any a >= 0 (out of line: subnormal, huge, 0, Inf, NaN). */
+float smc_pow_k_wide(const struct smc_fixed_pow *k, float a);
+
+/** The fast path of smc_pow_k(): a in [2^-60, 2^60), bits of a minus those of 2^-60. */
+#define SMC_POW_FAST_LO 0x21800000u
+#define SMC_POW_FAST_SPAN 0x3C000000u
+
+/**
+ * a^r for a >= 0 (0 -> 0, +Inf -> +Inf, NaN -> NaN), r in (0, 2]. Inline for
+ * a in [2^-60, 2^60) (every rate the input checks let through): a = 2^ex m,
+ * r ex = n + (t - n) exactly (ex r_hi has at most 20 significant bits,
+ * n = trunc(t)), a^r = 2^(n + j) 2^(g - j), g = (t - n) + ex r_lo + r log2 m
+ * in (-2.1, 2.1), j = round(g); 2^(n + j) is normal, so one multiply.
+ */
+static inline float smc_pow_k(const struct smc_fixed_pow *k, float a)
+{
+  if (!(smc_f2u(a) - SMC_POW_FAST_LO < SMC_POW_FAST_SPAN)) {
+    return smc_pow_k_wide(k, a);
+  }
+  int32_t ex = 0;
+  const float l2m = smc_log2_mant(smc_split_mant(a, &ex));
   const float fe = (float)ex;
   const float t = fe * k->r_hi;
-  int32_t n = (int32_t)t;
-  n -= ((float)n > t) ? 1 : 0; /* floor */
+  const int32_t n = (int32_t)t;
   const float g = (t - (float)n) + (fe * k->r_lo + k->r * l2m);
-  const int32_t jg = (int32_t)(g + 1.5f) - 1; /* round(g), g + 1.5 > 0 */
-  return smc_scale2(smc_exp2_frac(g - (float)jg), n + jg);
+  const int32_t jg = (int32_t)(g + 2.5f) - 2; /* round(g), g + 2.5 > 0 */
+  return smc_exp2_frac(g - (float)jg) * smc_u2f((uint32_t)(n + jg + 127) << 23);
 }
 
 /** sig(z)^r = sign(z) |z|^r, sig(0)^r = 0 (the same bits as the pair's sig_r). */
@@ -212,25 +227,29 @@ static inline float smc_sig_pow_k(const struct smc_fixed_pow *k, float z)
   return (z > 0.0f) ? p : -p;
 }
 
+/** smc_sig_pow_pair_k() for any z (out of line: outside the fast range of smc_pow_k). */
+void smc_sig_pow_pair_wide(const struct smc_fixed_pow *k, const struct smc_fixed_pow *k2, float z, float *sig_r,
+                           float *sig_2r);
+
 /**
  * sig(z)^r and sig(z)^(2-r) of the NTSMC surfaces (CONTROL_SPEC section 1)
- * with one kernel power: |z|^(2-r) = z^2 / |z|^r, exact in real arithmetic;
- * outside [1e-18, 1e18], where z^2 would underflow or overflow, the second
- * power is taken directly with k2 (exponent 2 - r).
+ * with one kernel power: |z|^(2-r) = z^2 / |z|^r, exact in real arithmetic.
+ * Inline for |z| in smc_pow_k's fast range [2^-60, 2^60), where z^2 is
+ * normal; elsewhere (0, tiny, huge, Inf, NaN) smc_sig_pow_pair_wide, which
+ * takes the second power directly with k2 (exponent 2 - r) where z^2 would
+ * underflow or overflow.
  */
 static inline void smc_sig_pow_pair_k(const struct smc_fixed_pow *k, const struct smc_fixed_pow *k2, float z,
                                       float *sig_r, float *sig_2r)
 {
   const float a = fabsf(z);
-  if (a == 0.0f) {
-    *sig_r = 0.0f;
-    *sig_2r = 0.0f;
+  if (!(smc_f2u(a) - SMC_POW_FAST_LO < SMC_POW_FAST_SPAN)) {
+    smc_sig_pow_pair_wide(k, k2, z, sig_r, sig_2r);
     return;
   }
   const float pr = smc_pow_k(k, a);
-  const float p2r = (a >= 1e-18f && a <= 1e18f) ? (a * a) / pr : smc_pow_k(k2, a);
-  *sig_r = (z > 0.0f) ? pr : -pr;
-  *sig_2r = (z > 0.0f) ? p2r : -p2r;
+  *sig_r = copysignf(pr, z);
+  *sig_2r = copysignf((a * a) / pr, z);
 }
 
 #ifdef __cplusplus

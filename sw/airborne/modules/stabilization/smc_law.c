@@ -104,16 +104,35 @@ void smc_model_torques(const struct smc_model *m, const float att[3], const floa
   smc_model_torques_trig(m, &t, xdot, omr, v, u);
 }
 
+void smc_model_coeffs_from_model(const struct smc_model *m, struct smc_model_coeffs *mc)
+{
+  const float mc2 = m->m * m->c * m->c;
+  const float jx = m->Jxx + mc2; /* Jx' */
+  const float jy = m->Jyy + mc2; /* Jy' */
+  mc->j[0] = jx;
+  mc->j[1] = jy;
+  mc->j[2] = m->Jzz;
+  mc->cor[0] = (m->Jzz - m->Jyy - mc2);
+  mc->cor[1] = (m->Jxx + mc2 - m->Jzz);
+  mc->cor[2] = (m->Jyy - m->Jxx);
+  mc->jr = m->Jr;
+  mc->mgc = m->m * m->g * m->c;
+}
+
+void smc_model_torques_c(const struct smc_model_coeffs *mc, const struct smc_trig *t, const float xdot[3],
+                         float omr, const float v[3], float u[3])
+{
+  const float jr_omr = mc->jr * omr;
+  /* Inverse of Eq. 8 with the physically consistent gyroscopic sign (spec 3). */
+  u[0] = mc->j[0] * v[0] + mc->cor[0] * xdot[1] * xdot[2] - jr_omr * xdot[1] + mc->mgc * t->sphi;
+  u[1] = mc->j[1] * v[1] + mc->cor[1] * xdot[0] * xdot[2] + jr_omr * xdot[0] + mc->mgc * t->stheta;
+  u[2] = mc->j[2] * v[2] + mc->cor[2] * xdot[0] * xdot[1];
+}
+
 void smc_model_torques_trig(const struct smc_model *m, const struct smc_trig *t, const float xdot[3],
                             float omr, const float v[3], float u[3])
 {
-  const float mc2 = m->m * m->c * m->c;
-  const float mgc = m->m * m->g * m->c;
-  const float jx = m->Jxx + mc2; /* Jx' */
-  const float jy = m->Jyy + mc2; /* Jy' */
-  const float jr_omr = m->Jr * omr;
-  /* Inverse of Eq. 8 with the physically consistent gyroscopic sign (spec 3). */
-  u[0] = jx * v[0] + (m->Jzz - m->Jyy - mc2) * xdot[1] * xdot[2] - jr_omr * xdot[1] + mgc * t->sphi;
-  u[1] = jy * v[1] + (m->Jxx + mc2 - m->Jzz) * xdot[0] * xdot[2] + jr_omr * xdot[0] + mgc * t->stheta;
-  u[2] = m->Jzz * v[2] + (m->Jyy - m->Jxx) * xdot[0] * xdot[1];
+  struct smc_model_coeffs mc;
+  smc_model_coeffs_from_model(m, &mc);
+  smc_model_torques_c(&mc, t, xdot, omr, v, u);
 }

@@ -101,6 +101,21 @@ void smc_model_torques(const struct smc_model *m, const float att[3], const floa
                        float omr, const float v[3], float u[3]);
 
 /** smc_model_torques() with precomputed sines (the step already has them). */
+/** Model constants of the inversion (Eq. 8), derived once per model
+ *  (smc_model_coeffs_from_model) so that the tick does not recompute them. */
+struct smc_model_coeffs {
+  float j[3];   ///< Jx' = Jxx + m c^2, Jy' = Jyy + m c^2, Jzz
+  float cor[3]; ///< Coriolis factors Jzz - Jyy - m c^2, Jxx + m c^2 - Jzz, Jyy - Jxx
+  float jr;     ///< rotor inertia Jr
+  float mgc;    ///< m g c (pendulum offset)
+};
+
+void smc_model_coeffs_from_model(const struct smc_model *m, struct smc_model_coeffs *mc);
+
+/** smc_model_torques_trig() with the prepared constants (bit for bit the same). */
+void smc_model_torques_c(const struct smc_model_coeffs *mc, const struct smc_trig *t, const float xdot[3],
+                         float omr, const float v[3], float u[3]);
+
 void smc_model_torques_trig(const struct smc_model *m, const struct smc_trig *t, const float xdot[3],
                             float omr, const float v[3], float u[3]);
 

@@ -134,24 +134,36 @@ static inline int32_t smc_floor_i32(float y)
   return ((float)i > y) ? i - 1 : i;
 }
 
-/** Rotor speeds, achieved u1..u4 (Eq. 7), Omr and commands from out->T. */
+/** Rotor speeds, achieved u1..u4 (Eq. 7), Omr and commands from out->T.
+ *  The configuration is read into locals first: the stores through out
+ *  could alias *c, which would make every rotor reload it. */
 static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_output *out)
 {
   const float *T = out->T;
   const float lk = SMC_SQRT1_2 * c->L;
+  const float kt = c->kT;
+  const float km_kt = c->kM / kt;
+  const float t_full = c->T_full;
+  const bool thrust_map = (c->map == SMC_MAP_THRUST);
+  const float cmin = (float)c->cmd_min;
+  const float cmax = (float)c->cmd_max;
+  /* cmd + 0.5 >= cmd_min + 0.5 > 0: truncation is floorf */
+  const bool nonneg = (c->cmd_min >= 0);
+  const float span = cmax - cmin;
+  const float omega_full = sqrtf(t_full / kt);
   out->u[0] = T[0] + T[1] + T[2] + T[3];
   out->u[1] = lk * (T[0] - T[1] - T[2] + T[3]);
   out->u[2] = lk * (-T[0] - T[1] + T[2] + T[3]);
-  out->u[3] = (c->kM / c->kT) * (T[0] - T[1] + T[2] - T[3]);
-  const float span = (float)c->cmd_max - (float)c->cmd_min;
-  const float omega_full = sqrtf(c->T_full / c->kT);
+  out->u[3] = km_kt * (T[0] - T[1] + T[2] - T[3]);
+  float omega[SMC_ROTORS];
   for (int i = 0; i < SMC_ROTORS; i++) {
-    out->omega[i] = sqrtf(T[i] / c->kT);
-    const float x = (c->map == SMC_MAP_THRUST) ? (T[i] / c->T_full) : (out->omega[i] / omega_full);
-    const float cmd = smc_clampf((float)c->cmd_min + span * x, (float)c->cmd_min, (float)c->cmd_max);
-    out->cmd[i] = smc_floor_i32(cmd + 0.5f);
+    omega[i] = sqrtf(T[i] / kt);
+    const float x = thrust_map ? (T[i] / t_full) : (omega[i] / omega_full);
+    const float cmd = smc_clampf(cmin + span * x, cmin, cmax) + 0.5f;
+    out->cmd[i] = nonneg ? (int32_t)cmd : smc_floor_i32(cmd);
   }
-  out->omr = out->omega[0] - out->omega[1] + out->omega[2] - out->omega[3];
+  memcpy(out->omega, omega, sizeof omega);
+  out->omr = omega[0] - omega[1] + omega[2] - omega[3];
 }
 
 static void smc_mixer_safe(const struct smc_mixer_config *c, uint32_t flags, struct smc_mixer_output *out)
