@@ -119,6 +119,7 @@ static void smc_derive_bounds(struct smc_ctrl *ctrl)
   uint32_t sp[SMC_INPUT_FLOATS];
   for (size_t i = 0; i < SMC_INPUT_FLOATS; i++) {
     const uint32_t lane = 0x80000000u + smc_abs_bits(b[i]);
+    ctrl->in_bound32[i] = lane;
     const bool state = (i < SMC_IN_SP || i == SMC_IN_OMR);
     st[i] = state ? lane : SMC_LANE_PASS;
     sp[i] = state ? SMC_LANE_PASS : lane;
@@ -237,6 +238,9 @@ enum smc_err smc_set_limits(struct smc_ctrl *ctrl, const struct smc_limits *limi
   return err;
 }
 
+#if UINTPTR_MAX > 0xFFFFFFFFu
+/* 64-bit machines: two inputs per subtraction */
+
 /** |x| of two floats per word (smc_abs_bits lane by lane). */
 #define SMC_ABS2 0x7FFFFFFF7FFFFFFFull
 /** Both lanes' top bits. */
@@ -260,6 +264,34 @@ static uint32_t smc_input_status(const struct smc_ctrl *ctrl, const struct smc_i
   return (((st & SMC_TOP2) == SMC_TOP2) ? 0u : SMC_STATUS_BAD_STATE) |
          (((sp & SMC_TOP2) == SMC_TOP2) ? 0u : SMC_STATUS_BAD_SETPOINT);
 }
+#else
+/* 32-bit machines (the Cortex-A8): the same lanes one at a time, where a
+ * 64-bit subtraction would cost two and the word copy more */
+
+/** (lane - |*x| bits): top bit set when |*x| <= the lane's bound (x read as
+ *  an integer word, never moved through a float register). */
+static inline uint32_t smc_lane(uint32_t lane, const float *x)
+{
+  uint32_t u;
+  memcpy(&u, x, sizeof u);
+  return lane - (u & 0x7FFFFFFFu);
+}
+
+/** Spec 6 checks of every input, as the 64-bit version: the same bounds,
+ *  the same status bits. */
+static uint32_t smc_input_status(const struct smc_ctrl *ctrl, const struct smc_input *in)
+{
+  const uint32_t *b = ctrl->in_bound32;
+  uint32_t st = smc_lane(b[SMC_IN_OMR], &in->omr);
+  uint32_t sp = 0x80000000u;
+  for (int i = 0; i < SMC_AXES; i++) {
+    st &= smc_lane(b[i], &in->att[i]) & smc_lane(b[3 + i], &in->rates[i]);
+    sp &= smc_lane(b[6 + i], &in->sp[i]) & smc_lane(b[9 + i], &in->sp_dot[i]) & smc_lane(b[12 + i], &in->sp_ddot[i]);
+  }
+  return (((st & 0x80000000u) != 0u) ? 0u : SMC_STATUS_BAD_STATE) |
+         (((sp & 0x80000000u) != 0u) ? 0u : SMC_STATUS_BAD_SETPOINT);
+}
+#endif
 
 /** Clamp roll and pitch setpoints to the command limits (spec 6); a clamped
  *  axis has zero reference rate and acceleration. Yaw is wrapped, not clamped. */
@@ -505,36 +537,36 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
     return;
   }
 
-  struct smc_output o;
+  /* built in place: a rejected tick overwrites all of *out (smc_reject) */
+  struct smc_output *o = out;
   float sp_dot[SMC_AXES];
   float sp_ddot[SMC_AXES];
-  status = smc_clamp_setpoint(&cfg->limits, in, o.sp, sp_dot, sp_ddot);
+  status = smc_clamp_setpoint(&cfg->limits, in, o->sp, sp_dot, sp_ddot);
   /* Laws act on Euler rates; the gyro gives body rates (spec section 1). */
   struct smc_trig trig;
   float xdot[SMC_AXES];
-  smc_errors(in, sp_dot, &trig, xdot, &o);
+  smc_errors(in, sp_dot, &trig, xdot, o);
   struct smc_slope slope[SMC_AXES];
-  status |= smc_arm(ctrl, &o, slope);
+  status |= smc_arm(ctrl, o, slope);
 
   struct smc_dob dob[SMC_AXES];
   const bool dob_live = smc_dob_live(ctrl);
   if (dob_live) {
-    smc_dob_tick(ctrl, xdot, dob, o.dhat);
+    smc_dob_tick(ctrl, xdot, dob, o->dhat);
   } else {
-    o.dhat[0] = o.dhat[1] = o.dhat[2] = 0.0f;
+    o->dhat[0] = o->dhat[1] = o->dhat[2] = 0.0f;
   }
 
   float v[SMC_AXES];
-  smc_eval_laws(ctrl, slope, sp_ddot, &o, v);
-  smc_model_torques_c(&ctrl->model_c, &trig, xdot, in->omr, v, o.u);
+  smc_eval_laws(ctrl, slope, sp_ddot, o, v);
+  smc_model_torques_c(&ctrl->model_c, &trig, xdot, in->omr, v, o->u);
 
   /* a non-finite estimate makes v and so u non-finite: caught here too */
-  if (!smc_all_finite(o.u, SMC_AXES) || !smc_all_finite(o.sigma, SMC_AXES)) {
+  if (!smc_all_finite(o->u, SMC_AXES) || !smc_all_finite(o->sigma, SMC_AXES)) {
     smc_reject(ctrl, SMC_STATUS_NUMERIC, out);
     return;
   }
-  const float u_inv[SMC_AXES] = { o.u[0], o.u[1], o.u[2] }; /* before the clamp: the observer's */
-  o.status = status | smc_clamp_torques(cfg, o.u);
-  smc_commit(ctrl, slope, dob_live ? dob : NULL, v, u_inv, &o);
-  *out = o;
+  const float u_inv[SMC_AXES] = { o->u[0], o->u[1], o->u[2] }; /* before the clamp: the observer's */
+  o->status = status | smc_clamp_torques(cfg, o->u);
+  smc_commit(ctrl, slope, dob_live ? dob : NULL, v, u_inv, o);
 }

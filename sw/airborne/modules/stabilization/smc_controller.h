@@ -110,6 +110,7 @@ struct smc_ctrl {
    * per word (smc_controller.c, smc_derive_bounds) */
   uint64_t in_bound_state[SMC_INPUT_FLOATS / 2]; ///< state lanes; setpoint lanes always pass
   uint64_t in_bound_sp[SMC_INPUT_FLOATS / 2];    ///< setpoint lanes; state lanes always pass
+  uint32_t in_bound32[SMC_INPUT_FLOATS];         ///< every input's lane, one a word (32-bit machines)
   /* derived at configuration time so the tick does not recompute them
    * (smc_controller.c: smc_derive_law, smc_derive_coeffs; issue 11) */
   struct smc_model_coeffs model_c;           ///< smc_model_coeffs_from_model(&cfg.model)
