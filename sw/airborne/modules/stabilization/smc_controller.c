@@ -366,8 +366,8 @@ static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES]
                          float dhat[SMC_AXES])
 {
   const struct smc_dob_coeffs *c = ctrl->dob_c;
-  memcpy(dob, ctrl->dob, sizeof ctrl->dob);
   if (!ctrl->has_dob) {
+    memcpy(dob, ctrl->dob, sizeof ctrl->dob);
     for (int i = 0; i < SMC_AXES; i++) {
       dhat[i] = (dob[i].est != 0.0f) ? smc_dob_fade(&c[i], &dob[i]) : 0.0f;
     }
@@ -375,12 +375,12 @@ static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES]
     const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->dob_u_out;
     for (int i = 0; i < SMC_AXES; i++) {
       const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
-      dhat[i] = smc_dob_update(&c[i], &dob[i], xdot[i], a_prev);
+      dhat[i] = smc_dob_update_to(&c[i], &ctrl->dob[i], &dob[i], xdot[i], a_prev);
     }
   } else {
     const bool reset = (ctrl->dob_sync == SMC_DOB_SYNC_RESET);
     for (int i = 0; i < SMC_AXES; i++) {
-      smc_dob_anchor(&c[i], &dob[i], reset ? 0.0f : dob[i].est, xdot[i]);
+      smc_dob_anchor(&c[i], &dob[i], reset ? 0.0f : ctrl->dob[i].est, xdot[i]); /* sets every field */
       dhat[i] = dob[i].est;
     }
   }

@@ -76,26 +76,38 @@ void smc_dob_coeffs_from_gains(const struct smc_axis_gains *g, float dt, struct 
 void smc_dob_anchor(const struct smc_dob_coeffs *c, struct smc_dob *d, float est, float xdot);
 
 /**
- * One observer tick: xdot = measured rate at this tick, a_prev = virtual
- * acceleration realised since the last tick. Returns the filtered estimate.
- * Inline: every tick of the observer laws, three times (issue 11).
+ * One observer tick from the state prev into next (prev == next allowed:
+ * every field of prev is read before it is written): xdot = measured rate
+ * at this tick, a_prev = virtual acceleration realised since the last tick.
+ * Returns the filtered estimate. Inline: every tick of the observer laws,
+ * three times; the controller writes a working copy without copying the
+ * state in first (issue 11).
  */
-static inline float smc_dob_update(const struct smc_dob_coeffs *c, struct smc_dob *d, float xdot, float a_prev)
+static inline float smc_dob_update_to(const struct smc_dob_coeffs *c, const struct smc_dob *prev,
+                                      struct smc_dob *next, float xdot, float a_prev)
 {
+  const float est = prev->est;
   /* zdot = -L (dhat + a): forward Euler over the last tick. */
-  d->z -= c->Ldt * (d->raw + a_prev);
+  float z = prev->z - c->Ldt * (prev->raw + a_prev);
   const float lxd = c->L * xdot;
-  float raw = d->z + lxd;
+  float raw = z + lxd;
   if (fabsf(raw) > c->dmax) {
     /* Anti-windup: the estimate stays at its bound and z follows it, so
      * leaving the bound needs no unwinding. (NaN fails the test and is
      * caught by the step's finiteness check.) */
     raw = smc_clampf(raw, -c->dmax, c->dmax);
-    d->z = raw - lxd;
+    z = raw - lxd;
   }
-  d->raw = raw;
-  d->est += c->beta * (raw - d->est);
-  return d->est;
+  next->z = z;
+  next->raw = raw;
+  next->est = est + c->beta * (raw - est);
+  return next->est;
+}
+
+/** smc_dob_update_to() in place. */
+static inline float smc_dob_update(const struct smc_dob_coeffs *c, struct smc_dob *d, float xdot, float a_prev)
+{
+  return smc_dob_update_to(c, d, d, xdot, a_prev);
 }
 
 /**
