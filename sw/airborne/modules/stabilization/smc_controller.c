@@ -403,13 +403,15 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
   const struct smc_config *cfg = &ctrl->cfg;
   if (ctrl->has_slope) {
     float th = 0.0f;
+    float q = 0.0f;
     for (int i = 0; i < SMC_AXES; i++) {
       /* Axes armed on the same tick (entry, law change: the usual case)
-       * share tanh(t / tau_f): bit-identical, two tanh fewer per tick. */
+       * share tanh(t / tau_f) and q = (1 - tanh^2) / tau_f. */
       if (i == 0 || slope[i].ticks != slope[i - 1].ticks) {
         th = smc_slope_th(ctrl, &slope[i]);
+        q = (1.0f - th * th) / cfg->gains.tau_f;
       }
-      smc_slope_eval_tanh(&slope[i], th, cfg->gains.tau_f, &o->f[i], &o->fdot[i]);
+      smc_slope_eval_q(&slope[i], th, q, &o->f[i], &o->fdot[i]);
     }
   } else {
     for (int i = 0; i < SMC_AXES; i++) {

@@ -79,6 +79,15 @@ static inline void smc_slope_eval_tanh(const struct smc_slope *s, float th, floa
   *fdot = (1.0f - s->f0) * (1.0f - th * th) / tau_f;
 }
 
+/** smc_slope_eval_tanh() given also q = (1 - th^2) / tau_f, shared by the
+ *  axes on the same tick: fdot = (1 - f0) q (one rounding from the other). */
+static inline void smc_slope_eval_q(const struct smc_slope *s, float th, float q, float *f, float *fdot)
+{
+  const float g = 1.0f - s->f0;
+  *f = s->f0 + g * th;
+  *fdot = g * q;
+}
+
 /** Beyond t / tau_f = 20, tanh is exactly 1 and f = 1: stop counting. */
 #define SMC_SLOPE_SETTLED 20.0f
 
