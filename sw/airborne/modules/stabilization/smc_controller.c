@@ -420,7 +420,7 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
     }
   }
   const struct smc_law_in lin = { o->e, o->edot, sp_ddot, o->f, o->fdot };
-  smc_law_axes(ctrl->law_base, cfg->sw, cfg->gains.phi_bl, ctrl->coeffs, &lin, o->sigma, v);
+  smc_law_axes_inline(ctrl->law_base, cfg->sw, cfg->gains.phi_bl, ctrl->coeffs, &lin, o->sigma, v);
   for (int i = 0; i < SMC_AXES; i++) {
     v[i] -= o->dhat[i]; /* x - (+0) == x bit for bit: the laws without observer are unchanged */
   }

@@ -42,42 +42,6 @@ void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_
   smc_pow_k_init(&c->pow_2r, (int32_t)(2 * (int64_t)g->alpha - g->beta), g->alpha);
 }
 
-/** smc_law_axis() of a base law (inline into the three-axis loop). */
-static inline float smc_law_eval(enum smc_law law, enum smc_switch sw, float phi_bl,
-                                 const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
-                                 float f, float fdot, float *sigma)
-{
-  if (law == SMC_LAW_SMC) {
-    /* spec 4.1, paper Eqs. 9-19 */
-    const float s = edot + c->lambda * e;
-    *sigma = s;
-    return xddot_d - c->lambda * edot - c->mu * smc_switchf(sw, s, phi_bl);
-  }
-  float sig_r;
-  float sig_2r;
-  smc_sig_pow_pair_k(&c->pow_r, &c->pow_2r, edot, &sig_r, &sig_2r);
-  if (law == SMC_LAW_NTSMC) {
-    /* spec 4.2, paper Eqs. 20-29; xddot_d enters unscaled (the paper's
-     * k xddot_d is a typo, see CONTROL_SPEC 4.2). */
-    const float s = e + c->xi * sig_r;
-    *sigma = s;
-    return xddot_d - c->k * (sig_2r + c->mu * smc_switchf(sw, s, phi_bl));
-  }
-  const float s = e + f * c->xi * sig_r;
-  *sigma = s;
-  if (law == SMC_LAW_SVNTSMC_FA) {
-    /* The variant spec 4.3 invites: the same surface, the switching term
-     * k mu s(sigma) outside the 1/f factor, so the disturbance authority
-     * stays k mu while f0 > 1. sigmadot = -f mu |edot|^(r-1) s(sigma), still
-     * sigma sigmadot <= 0 since f > 0 (docs/CONTROL.md). */
-    return xddot_d - (c->k / f) * (sig_2r + c->xi * fdot * edot) - c->k * c->mu * smc_switchf(sw, s, phi_bl);
-  }
-  /* SVNTSMC, spec 4.3, paper Eqs. 30-35: sigma = e + f xi sig(edot)^r,
-   * v = xddot_d - (k/f) [sig(edot)^(2-r) + xi fdot edot + mu s(sigma)] */
-  const float bracket = sig_2r + c->xi * fdot * edot + c->mu * smc_switchf(sw, s, phi_bl);
-  return xddot_d - (c->k / f) * bracket;
-}
-
 float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
                    const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
                    float f, float fdot, float *sigma)
@@ -89,11 +53,7 @@ float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
 void smc_law_axes(enum smc_law law, enum smc_switch sw, float phi_bl, const struct smc_axis_coeffs c[SMC_AXES],
                   const struct smc_law_in *in, float sigma[SMC_AXES], float v[SMC_AXES])
 {
-  law = smc_law_base(law);
-  for (int i = 0; i < SMC_AXES; i++) {
-    v[i] = smc_law_eval(law, sw, phi_bl, &c[i], in->e[i], in->edot[i], in->xddot_d[i], in->f[i], in->fdot[i],
-                        &sigma[i]);
-  }
+  smc_law_axes_inline(smc_law_base(law), sw, phi_bl, c, in, sigma, v);
 }
 
 void smc_model_torques(const struct smc_model *m, const float att[3], const float xdot[3],
