@@ -469,8 +469,8 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
 static void smc_errors(const struct smc_input *in, const float sp_dot[SMC_AXES], struct smc_trig *trig,
                        float xdot[SMC_AXES], struct smc_output *o)
 {
-  smc_trig_from_att(in->att, trig);
-  smc_euler_rates_from_body_trig(trig, in->rates, xdot);
+  smc_trig_from_att_inline(in->att, trig);
+  smc_euler_rates_inline(trig, in->rates, xdot);
   for (int i = 0; i < SMC_AXES; i++) {
     o->e[i] = in->att[i] - o->sp[i];
     o->edot[i] = xdot[i] - sp_dot[i];
@@ -561,7 +561,7 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
 
   float v[SMC_AXES];
   smc_eval_laws(ctrl, slope, sp_ddot, o, v);
-  smc_model_torques_c(&ctrl->model_c, &trig, xdot, in->omr, v, o->u);
+  smc_model_torques_inline(&ctrl->model_c, &trig, xdot, in->omr, v, o->u);
 
   /* a non-finite estimate makes v and so u non-finite: caught here too */
   if (!smc_all_finite(o->u, SMC_AXES) || !smc_all_finite(o->sigma, SMC_AXES)) {

@@ -82,11 +82,7 @@ void smc_model_coeffs_from_model(const struct smc_model *m, struct smc_model_coe
 void smc_model_torques_c(const struct smc_model_coeffs *mc, const struct smc_trig *t, const float xdot[3],
                          float omr, const float v[3], float u[3])
 {
-  const float jr_omr = mc->jr * omr;
-  /* Inverse of Eq. 8 with the physically consistent gyroscopic sign (spec 3). */
-  u[0] = mc->j[0] * v[0] + mc->cor[0] * xdot[1] * xdot[2] - jr_omr * xdot[1] + mc->mgc * t->sphi;
-  u[1] = mc->j[1] * v[1] + mc->cor[1] * xdot[0] * xdot[2] + jr_omr * xdot[0] + mc->mgc * t->stheta;
-  u[2] = mc->j[2] * v[2] + mc->cor[2] * xdot[0] * xdot[1];
+  smc_model_torques_inline(mc, t, xdot, omr, v, u);
 }
 
 void smc_model_torques_trig(const struct smc_model *m, const struct smc_trig *t, const float xdot[3],

@@ -59,17 +59,12 @@ float smc_wrap_pi_slow(float a)
 
 void smc_trig_from_att(const float att[3], struct smc_trig *t)
 {
-  smc_sincos_k(att[0], &t->sphi, &t->cphi);
-  smc_sincos_k(att[1], &t->stheta, &t->ctheta);
+  smc_trig_from_att_inline(att, t);
 }
 
 void smc_euler_rates_from_body_trig(const struct smc_trig *t, const float pqr[3], float xdot[3])
 {
-  const float q_r = pqr[1] * t->sphi + pqr[2] * t->cphi;
-  const float psidot = q_r / t->ctheta;
-  xdot[0] = pqr[0] + psidot * t->stheta; /* (q sin phi + r cos phi) tan theta */
-  xdot[1] = pqr[1] * t->cphi - pqr[2] * t->sphi;
-  xdot[2] = psidot;
+  smc_euler_rates_inline(t, pqr, xdot);
 }
 
 void smc_euler_rates_from_body(const float att[3], const float pqr[3], float xdot[3])
