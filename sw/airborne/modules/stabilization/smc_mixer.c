@@ -158,9 +158,18 @@ static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_
   float omega[SMC_ROTORS];
   for (int i = 0; i < SMC_ROTORS; i++) {
     omega[i] = sqrtf(T[i] / kt);
-    const float x = thrust_map ? (T[i] / t_full) : (omega[i] / omega_full);
-    const float cmd = smc_clampf(cmin + span * x, cmin, cmax) + 0.5f;
-    out->cmd[i] = nonneg ? (int32_t)cmd : smc_floor_i32(cmd);
+  }
+  /* the map and the rounding chosen once, not per rotor: x = T / T_full or omega / omega_full */
+  const float *mapped = thrust_map ? T : omega;
+  const float full = thrust_map ? t_full : omega_full;
+  if (nonneg) {
+    for (int i = 0; i < SMC_ROTORS; i++) {
+      out->cmd[i] = (int32_t)(smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax) + 0.5f);
+    }
+  } else {
+    for (int i = 0; i < SMC_ROTORS; i++) {
+      out->cmd[i] = smc_floor_i32(smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax) + 0.5f);
+    }
   }
   memcpy(out->omega, omega, sizeof omega);
   out->omr = omega[0] - omega[1] + omega[2] - omega[3];
