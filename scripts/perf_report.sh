@@ -94,27 +94,33 @@ echo "NEON float arithmetic (.f32 on d/q vectors): $(grep -E '\sv(add|sub|mul|ml
 echo "VFP chained (non-fused) vmla/vmls: $(grep -cE '\svn?ml[as]\.f32\s+s' "$TMP/core.dis" || true)"
 
 echo "== Cortex-A8 instructions per step (qemu-arm trace, runs of $QSTEPS and $((2 * QSTEPS)) steps)"
+# insn_per_step: the whole benchmark loop (with the observer laws' smc_feedback);
+# inside_per_step: inside the step function and its callees only, as callgrind
+# counts on the host (qemu_icount.py --inside).
 ABENCH=$BUILD_ARM_PERF/bench/smc_bench
 for law in $LAWS; do
+  entry=$(arm-linux-gnueabihf-nm "$ABENCH" | awk -v f="$(step_fn "$law")" '$3 == f { print $1 }')
   for n in "$QSTEPS" "$((2 * QSTEPS))"; do
     qemu-arm-static -d in_asm,exec,nochain -D "$TMP/q.log" "$ABENCH" --law "$law" --steps "$n"
-    echo "$law $n $("$PY" scripts/qemu_icount.py "$TMP/q.log")" >>"$TMP/q.txt"
+    echo "$law $n $("$PY" scripts/qemu_icount.py "$TMP/q.log") $("$PY" scripts/qemu_icount.py "$TMP/q.log" --inside "$entry")" >>"$TMP/q.txt"
     rm -f "$TMP/q.log"
   done
 done
-awk -v n="$QSTEPS" '{ k = $1; if (!(k in a)) { a[k] = $3; v[k] = $4; f[k] = $5; order[++m] = k }
-                      else { A[k] = ($3 - a[k]) / n; V[k] = ($4 - v[k]) / n; F[k] = ($5 - f[k]) / n } }
+awk -v n="$QSTEPS" '{ k = $1; if (!(k in a)) { a[k] = $3; v[k] = $4; f[k] = $5; s[k] = $6; order[++m] = k }
+                      else { A[k] = ($3 - a[k]) / n; V[k] = ($4 - v[k]) / n; F[k] = ($5 - f[k]) / n; S[k] = ($6 - s[k]) / n } }
   END { for (i = 1; i <= m; i++) { k = order[i];
-        printf "arm law=%s insn_per_step=%.0f vfp_per_step=%.0f vfp_arith_per_step=%.0f ratio_to_pid=%.2f\n",
-               k, A[k], V[k], F[k], A[k] / A["pid"] } }' "$TMP/q.txt" | tee "$TMP/arm.txt"
+        printf "arm law=%s insn_per_step=%.0f vfp_per_step=%.0f vfp_arith_per_step=%.0f ratio_to_pid=%.2f inside_per_step=%.0f\n",
+               k, A[k], V[k], F[k], A[k] / A["pid"], S[k] } }' "$TMP/q.txt" | tee "$TMP/arm.txt"
 
 echo "== issue 11: each law against Paparazzi INDI-simple, law + mixer against INDI-simple + stock mixer"
 # Paparazzi was measured on the host only; on the Cortex-A8 its targets are
-# scaled by our Paparazzi-style PID's ARM/host instruction ratio.
+# scaled by our Paparazzi-style PID's ARM/host instruction ratio. Both sides
+# of the Cortex-A8 comparison count inside the step function (inside_per_step),
+# as callgrind does on the host.
 "$BENCH" --anchors | tee "$TMP/anchors.txt"
 awk 'FILENAME ~ /anchors\.txt$/ { split($2, a, "="); split($3, b, "="); anc[a[2]] = b[2]; next }
      FILENAME ~ /irr\.txt$/ { split($2, a, "="); split($3, b, "="); h[a[2]] = b[2]; order[++n] = a[2]; next }
-     { split($2, a, "="); split($3, b, "="); q[a[2]] = b[2] }
+     { split($2, a, "="); split($7, b, "="); q[a[2]] = b[2] }
   END { s = q["pid"] / h["pid"]; t1 = anc["indi_simple"]; t2 = anc["indi_simple+stock_mixer"];
         printf "target host law<=%d law+mixer<=%d; Cortex-A8 (x %.3f, the PID ARM/host ratio) law<=%.0f law+mixer<=%.0f\n",
                t1, t2, s, t1 * s, t2 * s;
