@@ -128,7 +128,8 @@ static inline float smc_tanh_k(float x)
   const float y = a * 2.885390082f;
   const int32_t k = (int32_t)(y + 0.5f);
   const float e = smc_exp2_frac(y - (float)k) * smc_u2f((uint32_t)(k + 127) << 23);
-  return copysignf(1.0f - 2.0f / (e + 1.0f), x);
+  const float t = 1.0f - 2.0f / (e + 1.0f);
+  return (x < 0.0f) ? -t : t; /* x != 0 here */
 }
 
 /* pi/2 = P1 + P2 + P3 (Cody-Waite): j * P1 and j * P2 exact for |j| < 2^11 */
@@ -248,8 +249,9 @@ static inline void smc_sig_pow_pair_k(const struct smc_fixed_pow *k, const struc
     return;
   }
   const float pr = smc_pow_k(k, a);
-  *sig_r = copysignf(pr, z);
-  *sig_2r = copysignf((a * a) / pr, z);
+  const float p2r = (a * a) / pr;
+  *sig_r = (z > 0.0f) ? pr : -pr;
+  *sig_2r = (z > 0.0f) ? p2r : -p2r;
 }
 
 #ifdef __cplusplus
