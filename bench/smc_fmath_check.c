@@ -188,9 +188,10 @@ static void check_pow(uint32_t stride, int32_t alpha, int32_t beta)
     float sr;
     float s2r;
     smc_sig_pow_pair_k(&k, &k2, x, &sr, &s2r);
-    /* in [1e-18, 1e18] the pair computes x^2 / x^r, i.e. the exponent 2 - r
-     * of the float r; outside it x^(2-r) with the float of (2 alpha - beta)/alpha */
-    const double e2 = (x >= 1e-18f && x <= 1e18f) ? 2.0 - r : r2;
+    /* in [2^-60, 2^60) (smc_pow_k's inline range) the pair computes
+     * x^2 / x^r, i.e. the exponent 2 - r of the float r; outside it x^(2-r)
+     * with the float of (2 alpha - beta)/alpha */
+    const double e2 = (x >= 0x1p-60f && x < 0x1p60f) ? 2.0 - r : r2;
     acc_add(&a3, x, s2r, pow((double)x, e2));
   }
   acc_print(&a1);

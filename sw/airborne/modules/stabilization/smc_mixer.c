@@ -126,6 +126,27 @@ static float smc_yaw_room(const float rp[4], const float y[4], float room)
   return (s > 0.0f) ? s : 0.0f;
 }
 
+/** Yaw first, then roll and pitch together, reduced until the spread of
+ *  ub = rp_scale rp + yaw_scale y fits in room (spec 5); the flags raised. */
+static uint32_t smc_mixer_desaturate(const float rp[4], const float y[4], float room, float ub[4],
+                                     float *yaw_scale, float *rp_scale)
+{
+  uint32_t flags;
+  const float rp_spread = smc_max4(rp) - smc_min4(rp);
+  if (rp_spread > room) {
+    *yaw_scale = 0.0f;
+    *rp_scale = room / rp_spread;
+    flags = SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED;
+  } else {
+    *yaw_scale = smc_yaw_room(rp, y, room);
+    flags = SMC_MIX_YAW_REDUCED;
+  }
+  for (int i = 0; i < SMC_ROTORS; i++) {
+    ub[i] = *rp_scale * rp[i] + *yaw_scale * y[i];
+  }
+  return flags;
+}
+
 /** floorf(y) as an int32 for y inside the int32 range (the command band):
  *  truncation, one down for negative non-integers; no libm call. */
 static inline int32_t smc_floor_i32(float y)
@@ -231,18 +252,7 @@ void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float ta
   float ub_max = smc_max4(out->ubar);
   float ub[4] = { out->ubar[0], out->ubar[1], out->ubar[2], out->ubar[3] };
   if (ub_max - ub_min > room) {
-    const float rp_spread = smc_max4(rp) - smc_min4(rp);
-    if (rp_spread > room) {
-      yaw_scale = 0.0f;
-      rp_scale = room / rp_spread;
-      flags |= SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED;
-    } else {
-      yaw_scale = smc_yaw_room(rp, y, room);
-      flags |= SMC_MIX_YAW_REDUCED;
-    }
-    for (int i = 0; i < SMC_ROTORS; i++) {
-      ub[i] = rp_scale * rp[i] + yaw_scale * y[i];
-    }
+    flags |= smc_mixer_desaturate(rp, y, room, ub, &yaw_scale, &rp_scale);
     ub_min = smc_min4(ub);
     ub_max = smc_max4(ub);
   }
