@@ -441,11 +441,13 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
                        const struct smc_dob *dob, const float v[SMC_AXES],
                        const float u_inv[SMC_AXES], struct smc_output *o)
 {
-  /* smc_slope_advance() with its stop tick derived at configuration time */
-  const uint32_t stop = ctrl->has_slope ? ctrl->slope_stop : 0u;
-  for (int i = 0; i < SMC_AXES; i++) {
-    ctrl->slope[i] = slope[i];
-    ctrl->slope[i].ticks += (slope[i].ticks < stop) ? 1u : 0u;
+  if (ctrl->has_slope) {
+    /* smc_slope_advance() with its stop tick derived at configuration time */
+    const uint32_t stop = ctrl->slope_stop;
+    for (int i = 0; i < SMC_AXES; i++) {
+      ctrl->slope[i] = slope[i];
+      ctrl->slope[i].ticks += (slope[i].ticks < stop) ? 1u : 0u;
+    }
   }
   memcpy(ctrl->sp_prev, o->sp, sizeof ctrl->sp_prev);
   if (dob != NULL) {
@@ -489,7 +491,13 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
   const struct smc_config *cfg = &ctrl->cfg;
   const uint32_t arm = ctrl->sp_prev_valid ? ctrl->arm_mask : SMC_ARM_ALL;
   uint32_t status = 0u;
-  memcpy(slope, ctrl->slope, sizeof ctrl->slope);
+  /* Only the SVNTSMC laws read the slope, and every law or gain change
+   * re-arms every axis (smc_set_law, smc_set_gains), so the other laws
+   * neither copy nor arm it: their slope state is never read. */
+  const bool has_slope = ctrl->has_slope;
+  if (has_slope) {
+    memcpy(slope, ctrl->slope, sizeof ctrl->slope);
+  }
   for (int i = 0; i < SMC_AXES; i++) {
     const bool arm_now = ((arm >> i) & 1u) != 0u;
     float step = 0.0f;
@@ -500,13 +508,11 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
       }
     }
     if (arm_now || fabsf(step) > cfg->arm_threshold) {
-      const struct smc_axis_coeffs *c = &ctrl->coeffs[i];
-      /* Only the SVNTSMC laws read the slope, and every law change re-arms
-       * (smc_set_law), so the other laws skip f0 and its power. */
-      const float f0 = ctrl->has_slope ? smc_slope_f0_sig(o->e[i], smc_sig_pow_k(&c->pow_r, o->edot[i]), c->xi,
-                                                          cfg->gains.f_min, cfg->gains.f_max)
-                                       : 1.0f;
-      smc_slope_arm(&slope[i], f0);
+      if (has_slope) {
+        const struct smc_axis_coeffs *c = &ctrl->coeffs[i];
+        smc_slope_arm(&slope[i], smc_slope_f0_sig(o->e[i], smc_sig_pow_k(&c->pow_r, o->edot[i]), c->xi,
+                                                  cfg->gains.f_min, cfg->gains.f_max));
+      }
       status |= SMC_STATUS_ARMED(i);
     }
   }
