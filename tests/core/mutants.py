@@ -77,7 +77,7 @@ M=[
  ("mixer: cmd truncated", "smc_mixer.c", "out->cmd[i] = (int32_t)(smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax) + 0.5f);", "out->cmd[i] = (int32_t)smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax);"),
  ("mixer: failsafe not clamped", "smc_mixer.c", ": smc_clampf(0.25f * c->failsafe_u1, c->T_min, c->T_max);", ": 0.25f * c->failsafe_u1;"),
  ("mixer: no COLLECTIVE_MOVED flag", "smc_mixer.c", "      flags |= SMC_MIX_COLLECTIVE_MOVED;", ""),
- ("ctrl: arming on unclamped setpoint", "smc_controller.c", "      step = o->sp[i] - ctrl->sp_prev[i];", "      step = in->sp[i] - ctrl->sp_prev[i];"),
+ ("ctrl: arming on unclamped setpoint", "smc_controller.c", "  status |= smc_arm(ctrl, o, slope);", "  { struct smc_output t = *o; memcpy(t.sp, in->sp, sizeof t.sp); status |= smc_arm(ctrl, &t, slope); }"),
  ("ctrl: clamp also at the limit", "smc_controller.c", "    if (sp[i] < lo[i] || sp[i] > hi[i]) {", "    if (sp[i] <= lo[i] || sp[i] >= hi[i]) {"),
  ("ctrl: bound inclusive -> exclusive", "smc_controller.c", "    const uint32_t lane = 0x80000000u + smc_abs_bits(b[i]);", "    const uint32_t lane = 0x7FFFFFFFu + smc_abs_bits(b[i]);"),
  ("ctrl: safe output not zero torque", "smc_controller.c", "  memset(out, 0, sizeof(*out));\n  for (int i = 0; i < SMC_AXES; i++) {\n    out->f[i] = 1.0f;", "  *out = ctrl->last;\n  for (int i = 0; i < SMC_AXES; i++) {\n    out->f[i] = 1.0f;"),
