@@ -30,7 +30,7 @@
  *   smc_tanh_k          2.09 ulp, all floats;
  *   smc_sincos_k        1.56 ulp where |result| >= 2^-8 (13.8 ulp next to the
  *                       zeros beyond pi), absolute 9.3e-8, all |x| <= 64;
- *   smc_pow_k           3.54 ulp (r = 13/11), 3.17 (9/11), all positive floats;
+ *   smc_pow_k           3.54 ulp (r = 13/11), 3.21 (9/11), all positive floats;
  *   smc_sig_pow_pair_k  4.58 ulp for its |z|^(2-r) (13/11), all positive floats;
  *   other exponents in (1, 2): below 4 ulp (4.5 for the pair) on every 997th float.
  * The command and the table are in docs/PERFORMANCE.md section 8.
