@@ -33,15 +33,47 @@
 /** arm_mask with every axis set */
 #define SMC_ARM_ALL ((uint8_t)((1u << SMC_AXES) - 1u))
 
+/**
+ * First tick count at which smc_slope_advance() stops counting: its test
+ * (float)n dt < SMC_SLOPE_SETTLED tau_f is monotone in n, so a bisection
+ * over uint32_t (32 steps, configuration time) finds it exactly.
+ */
+static uint32_t smc_slope_stop_ticks(float dt, float tau_f)
+{
+  uint32_t lo = 0u;
+  uint32_t hi = UINT32_MAX; /* smc_slope_advance never advances from UINT32_MAX */
+  while (lo < hi) {
+    const uint32_t mid = lo + (hi - lo) / 2u;
+    if ((float)mid * dt < SMC_SLOPE_SETTLED * tau_f) {
+      lo = mid + 1u;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+/** What the tick reads of the law, derived once (smc_init, smc_set_law). */
+static void smc_derive_law(struct smc_ctrl *ctrl)
+{
+  ctrl->law_base = smc_law_base(ctrl->cfg.law);
+  ctrl->has_slope = smc_law_has_slope(ctrl->cfg.law);
+  ctrl->has_dob = smc_law_has_dob(ctrl->cfg.law);
+}
+
 static void smc_derive_coeffs(struct smc_ctrl *ctrl)
 {
-  const struct smc_model *m = &ctrl->cfg.model;
-  const float mc2 = m->m * m->c * m->c;
-  const float j[SMC_AXES] = { m->Jxx + mc2, m->Jyy + mc2, m->Jzz }; /* as smc_model_torques_trig */
+  const float dt = ctrl->cfg.dt;
+  const float tau_f = ctrl->cfg.gains.tau_f;
+  ctrl->slope_stop = smc_slope_stop_ticks(dt, tau_f);
+  /* t / tau_f > SMC_TANH_ONE there, and so at every later tick: the kernel's
+   * tanh is exactly 1 (smc_fmath.h), f = f0 + (1 - f0) and fdot = +-0 */
+  ctrl->slope_flat = ((float)ctrl->slope_stop * dt) / tau_f > SMC_TANH_ONE;
+  smc_model_coeffs_from_model(&ctrl->cfg.model, &ctrl->model_c);
   for (int i = 0; i < SMC_AXES; i++) {
     smc_axis_coeffs_from_gains(&ctrl->cfg.gains.axis[i], &ctrl->coeffs[i]);
     smc_dob_coeffs_from_gains(&ctrl->cfg.gains.axis[i], ctrl->cfg.dt, &ctrl->dob_c[i]);
-    ctrl->dob_inv_j[i] = 1.0f / j[i];
+    ctrl->dob_inv_j[i] = 1.0f / ctrl->model_c.j[i]; /* Jx', Jy', Jzz of the inversion */
   }
 }
 
@@ -51,6 +83,49 @@ static void smc_dob_sync(struct smc_ctrl *ctrl, uint8_t sync)
   if (sync > ctrl->dob_sync) {
     ctrl->dob_sync = sync;
   }
+}
+
+/* The input is checked as SMC_INPUT_FLOATS consecutive floats. */
+typedef char smc_input_is_flat[(sizeof(struct smc_input) == SMC_INPUT_FLOATS * sizeof(float) &&
+                                offsetof(struct smc_input, sp) == 6 * sizeof(float) &&
+                                offsetof(struct smc_input, omr) == 15 * sizeof(float)) ? 1 : -1];
+#define SMC_IN_SP (offsetof(struct smc_input, sp) / sizeof(float))
+#define SMC_IN_OMR (offsetof(struct smc_input, omr) / sizeof(float))
+
+/** A lane that passes every value: 2^31 + 0x7FFFFFFF - |x| keeps its top bit. */
+#define SMC_LANE_PASS 0xFFFFFFFFu
+
+/**
+ * Sanity bounds of spec 6 in the layout of struct smc_input (configuration
+ * time: smc_init, smc_set_limits), two floats per 64-bit word. A lane holds
+ * 2^31 + smc_abs_bits(bound): then (lane - smc_abs_bits(x)) lies in
+ * [1, 2^32), so it never borrows from the next lane, and its top bit is clear
+ * exactly when NOT |x| <= bound (NaN and Inf included, smc_abs_bits). The
+ * setpoint angles are rejected only beyond the sanity bound; the command
+ * limits clamp later.
+ */
+static void smc_derive_bounds(struct smc_ctrl *ctrl)
+{
+  const struct smc_limits *l = &ctrl->cfg.limits;
+  const float b[SMC_INPUT_FLOATS] = {
+    l->angle_max, l->theta_state_max, l->heading_max, /* att */
+    l->rate_max, l->rate_max, l->rate_max,            /* rates */
+    l->sp_angle_max, l->sp_angle_max, l->heading_max, /* sp */
+    l->rate_max, l->rate_max, l->rate_max,            /* sp_dot */
+    l->accel_max, l->accel_max, l->accel_max,         /* sp_ddot */
+    l->omr_max,                                       /* omr */
+  };
+  uint32_t st[SMC_INPUT_FLOATS];
+  uint32_t sp[SMC_INPUT_FLOATS];
+  for (size_t i = 0; i < SMC_INPUT_FLOATS; i++) {
+    const uint32_t lane = 0x80000000u + smc_abs_bits(b[i]);
+    ctrl->in_bound32[i] = lane;
+    const bool state = (i < SMC_IN_SP || i == SMC_IN_OMR);
+    st[i] = state ? lane : SMC_LANE_PASS;
+    sp[i] = state ? SMC_LANE_PASS : lane;
+  }
+  memcpy(ctrl->in_bound_state, st, sizeof st);
+  memcpy(ctrl->in_bound_sp, sp, sizeof sp);
 }
 
 enum smc_err smc_init(struct smc_ctrl *ctrl, const struct smc_config *cfg)
@@ -66,7 +141,9 @@ enum smc_err smc_init(struct smc_ctrl *ctrl, const struct smc_config *cfg)
     smc_config_default(&ctrl->cfg); /* sane fields, but refuses to fly */
   }
   ctrl->configured = (err == SMC_OK);
+  smc_derive_law(ctrl);
   smc_derive_coeffs(ctrl);
+  smc_derive_bounds(ctrl);
   for (int i = 0; i < SMC_AXES; i++) {
     smc_slope_arm(&ctrl->slope[i], 1.0f);
   }
@@ -135,6 +212,7 @@ enum smc_err smc_set_law(struct smc_ctrl *ctrl, enum smc_law law, enum smc_switc
   }
   ctrl->cfg.law = law;
   ctrl->cfg.sw = sw;
+  smc_derive_law(ctrl);
   ctrl->arm_mask = SMC_ARM_ALL; /* bumpless: the new law starts from the current state */
   return SMC_OK;
 }
@@ -155,32 +233,65 @@ enum smc_err smc_set_limits(struct smc_ctrl *ctrl, const struct smc_limits *limi
   const enum smc_err err = smc_limits_validate(limits);
   if (err == SMC_OK) {
     ctrl->cfg.limits = *limits;
+    smc_derive_bounds(ctrl);
   }
   return err;
 }
 
-/** Estimator output acceptable (spec 6): finite and within the sanity
- *  bounds. smc_within() is false for NaN and Inf, so one comparison per
- *  value checks both. */
-static bool smc_state_valid(const struct smc_limits *l, const struct smc_input *in)
+#if UINTPTR_MAX > 0xFFFFFFFFu
+/* 64-bit machines: two inputs per subtraction */
+
+/** |x| of two floats per word (smc_abs_bits lane by lane). */
+#define SMC_ABS2 0x7FFFFFFF7FFFFFFFull
+/** Both lanes' top bits. */
+#define SMC_TOP2 0x8000000080000000ull
+
+/** Spec 6 checks of every input, finiteness and range together, two values
+ *  per subtraction and one test per group (smc_derive_bounds):
+ *  SMC_STATUS_BAD_STATE (attitude, rates, Omr), SMC_STATUS_BAD_SETPOINT
+ *  (setpoint and its derivatives), or 0. */
+static uint32_t smc_input_status(const struct smc_ctrl *ctrl, const struct smc_input *in)
 {
-  return smc_within(in->att[0], l->angle_max) && smc_within(in->att[1], l->theta_state_max) &&
-         smc_within(in->att[2], l->heading_max) && smc_within(in->rates[0], l->rate_max) &&
-         smc_within(in->rates[1], l->rate_max) && smc_within(in->rates[2], l->rate_max) &&
-         smc_within(in->omr, l->omr_max);
+  uint64_t w[SMC_INPUT_FLOATS / 2];
+  memcpy(w, in, sizeof w);
+  const uint64_t *bs = ctrl->in_bound_state;
+  const uint64_t *bp = ctrl->in_bound_sp;
+  /* words 0-2: att, rates; 3-6: sp .. sp_ddot[1]; 7: sp_ddot[2] and omr */
+  const uint64_t st = (bs[0] - (w[0] & SMC_ABS2)) & (bs[1] - (w[1] & SMC_ABS2)) & (bs[2] - (w[2] & SMC_ABS2)) &
+                      (bs[7] - (w[7] & SMC_ABS2));
+  const uint64_t sp = (bp[3] - (w[3] & SMC_ABS2)) & (bp[4] - (w[4] & SMC_ABS2)) & (bp[5] - (w[5] & SMC_ABS2)) &
+                      (bp[6] - (w[6] & SMC_ABS2)) & (bp[7] - (w[7] & SMC_ABS2));
+  return (((st & SMC_TOP2) == SMC_TOP2) ? 0u : SMC_STATUS_BAD_STATE) |
+         (((sp & SMC_TOP2) == SMC_TOP2) ? 0u : SMC_STATUS_BAD_SETPOINT);
+}
+#else
+/* 32-bit machines (the Cortex-A8): the same lanes one at a time, where a
+ * 64-bit subtraction would cost two and the word copy more */
+
+/** (lane - |*x| bits): top bit set when |*x| <= the lane's bound (x read as
+ *  an integer word, never moved through a float register). */
+static inline uint32_t smc_lane(uint32_t lane, const float *x)
+{
+  uint32_t u;
+  memcpy(&u, x, sizeof u);
+  return lane - (u & 0x7FFFFFFFu);
 }
 
-/** Setpoint acceptable (spec 6). Angles beyond the command limits are
- *  clamped later; beyond the sanity bounds they are rejected. */
-static bool smc_setpoint_valid(const struct smc_limits *l, const struct smc_input *in)
+/** Spec 6 checks of every input, as the 64-bit version: the same bounds,
+ *  the same status bits. */
+static uint32_t smc_input_status(const struct smc_ctrl *ctrl, const struct smc_input *in)
 {
-  bool ok = smc_within(in->sp[0], l->sp_angle_max) && smc_within(in->sp[1], l->sp_angle_max) &&
-            smc_within(in->sp[2], l->heading_max);
+  const uint32_t *b = ctrl->in_bound32;
+  uint32_t st = smc_lane(b[SMC_IN_OMR], &in->omr);
+  uint32_t sp = 0x80000000u;
   for (int i = 0; i < SMC_AXES; i++) {
-    ok = ok && smc_within(in->sp_dot[i], l->rate_max) && smc_within(in->sp_ddot[i], l->accel_max);
+    st &= smc_lane(b[i], &in->att[i]) & smc_lane(b[3 + i], &in->rates[i]);
+    sp &= smc_lane(b[6 + i], &in->sp[i]) & smc_lane(b[9 + i], &in->sp_dot[i]) & smc_lane(b[12 + i], &in->sp_ddot[i]);
   }
-  return ok;
+  return (((st & 0x80000000u) != 0u) ? 0u : SMC_STATUS_BAD_STATE) |
+         (((sp & 0x80000000u) != 0u) ? 0u : SMC_STATUS_BAD_SETPOINT);
 }
+#endif
 
 /** Clamp roll and pitch setpoints to the command limits (spec 6); a clamped
  *  axis has zero reference rate and acceleration. Yaw is wrapped, not clamped. */
@@ -249,25 +360,40 @@ static void smc_reject(struct smc_ctrl *ctrl, uint32_t status, struct smc_output
  * realised over the last tick,
  *   a_prev = v_prev + (u_real - u_inv) / J   (u_real: smc_feedback(), else the clamped output),
  * or re-anchors (dob_sync); any other law fades what an observer law left.
+ * The law and the sync are tested once per tick, not per axis (issue 11).
  */
 static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES], struct smc_dob dob[SMC_AXES],
                          float dhat[SMC_AXES])
 {
-  const bool on = smc_law_has_dob(ctrl->cfg.law);
-  for (int i = 0; i < SMC_AXES; i++) {
-    const struct smc_dob_coeffs *c = &ctrl->dob_c[i];
-    dob[i] = ctrl->dob[i];
-    if (!on) {
-      dhat[i] = (dob[i].est != 0.0f) ? smc_dob_fade(c, &dob[i]) : 0.0f;
-    } else if (ctrl->dob_sync == SMC_DOB_SYNC_RUN) {
-      const float u_real = ctrl->fb_valid ? ctrl->fb_u[i] : ctrl->dob_u_out[i];
-      const float a_prev = ctrl->dob_v_prev[i] + (u_real - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
-      dhat[i] = smc_dob_update(c, &dob[i], xdot[i], a_prev);
-    } else {
-      smc_dob_anchor(c, &dob[i], (ctrl->dob_sync == SMC_DOB_SYNC_RESET) ? 0.0f : dob[i].est, xdot[i]);
+  const struct smc_dob_coeffs *c = ctrl->dob_c;
+  if (!ctrl->has_dob) {
+    memcpy(dob, ctrl->dob, sizeof ctrl->dob);
+    for (int i = 0; i < SMC_AXES; i++) {
+      dhat[i] = (dob[i].est != 0.0f) ? smc_dob_fade(&c[i], &dob[i]) : 0.0f;
+    }
+  } else if (ctrl->dob_sync == SMC_DOB_SYNC_RUN) {
+    const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->dob_u_out;
+    for (int i = 0; i < SMC_AXES; i++) {
+      const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
+      dhat[i] = smc_dob_update_to(&c[i], &ctrl->dob[i], &dob[i], xdot[i], a_prev);
+    }
+  } else {
+    const bool reset = (ctrl->dob_sync == SMC_DOB_SYNC_RESET);
+    for (int i = 0; i < SMC_AXES; i++) {
+      smc_dob_anchor(&c[i], &dob[i], reset ? 0.0f : ctrl->dob[i].est, xdot[i]); /* sets every field */
       dhat[i] = dob[i].est;
     }
   }
+}
+
+/** tanh(t / tau_f) of the slope s: exactly 1 once settled (smc_derive_coeffs:
+ *  there the kernel returns 1 too), the kernel before. */
+static float smc_slope_th(const struct smc_ctrl *ctrl, const struct smc_slope *s)
+{
+  if (s->ticks >= ctrl->slope_stop && ctrl->slope_flat) {
+    return 1.0f;
+  }
+  return smc_slope_tanh(s, ctrl->cfg.dt, ctrl->cfg.gains.tau_f);
 }
 
 /** Slope function and law of every axis: v = law - dhat (spec 4.1-4.3, smc_dob.h). */
@@ -275,22 +401,28 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
                           const float sp_ddot[SMC_AXES], struct smc_output *o, float v[SMC_AXES])
 {
   const struct smc_config *cfg = &ctrl->cfg;
-  float th = 0.0f;
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (smc_law_has_slope(cfg->law)) {
+  if (ctrl->has_slope) {
+    float th = 0.0f;
+    float q = 0.0f;
+    for (int i = 0; i < SMC_AXES; i++) {
       /* Axes armed on the same tick (entry, law change: the usual case)
-       * share tanh(t / tau_f): bit-identical, two tanhf fewer per tick. */
+       * share tanh(t / tau_f) and q = (1 - tanh^2) / tau_f. */
       if (i == 0 || slope[i].ticks != slope[i - 1].ticks) {
-        th = smc_slope_tanh(&slope[i], cfg->dt, cfg->gains.tau_f);
+        th = smc_slope_th(ctrl, &slope[i]);
+        q = (1.0f - th * th) / cfg->gains.tau_f;
       }
-      smc_slope_eval_tanh(&slope[i], th, cfg->gains.tau_f, &o->f[i], &o->fdot[i]);
-    } else {
+      smc_slope_eval_q(&slope[i], th, q, &o->f[i], &o->fdot[i]);
+    }
+  } else {
+    for (int i = 0; i < SMC_AXES; i++) {
       o->f[i] = 1.0f;
       o->fdot[i] = 0.0f;
     }
-    /* x - (+0) == x bit for bit: the laws without observer are unchanged */
-    v[i] = smc_law_axis(cfg->law, cfg->sw, cfg->gains.phi_bl, &ctrl->coeffs[i], o->e[i], o->edot[i],
-                        sp_ddot[i], o->f[i], o->fdot[i], &o->sigma[i]) - o->dhat[i];
+  }
+  const struct smc_law_in lin = { o->e, o->edot, sp_ddot, o->f, o->fdot };
+  smc_law_axes_inline(ctrl->law_base, cfg->sw, cfg->gains.phi_bl, ctrl->coeffs, &lin, o->sigma, v);
+  for (int i = 0; i < SMC_AXES; i++) {
+    v[i] -= o->dhat[i]; /* x - (+0) == x bit for bit: the laws without observer are unchanged */
   }
 }
 
@@ -298,8 +430,9 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
  *  Otherwise its state is not touched (the other laws pay three compares). */
 static bool smc_dob_live(const struct smc_ctrl *ctrl)
 {
-  return smc_law_has_dob(ctrl->cfg.law) || ctrl->dob[0].est != 0.0f || ctrl->dob[1].est != 0.0f ||
-         ctrl->dob[2].est != 0.0f;
+  /* est != 0 (either sign of zero is none) for any axis, by the bits of |est| */
+  return ctrl->has_dob ||
+         (smc_abs_bits(ctrl->dob[0].est) | smc_abs_bits(ctrl->dob[1].est) | smc_abs_bits(ctrl->dob[2].est)) != 0u;
 }
 
 /** Commit a valid tick: slopes, observer (when live), what the next tick's
@@ -308,19 +441,20 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
                        const struct smc_dob *dob, const float v[SMC_AXES],
                        const float u_inv[SMC_AXES], struct smc_output *o)
 {
-  const struct smc_config *cfg = &ctrl->cfg;
-  for (int i = 0; i < SMC_AXES; i++) {
-    ctrl->slope[i] = slope[i];
-    if (smc_law_has_slope(cfg->law)) {
-      smc_slope_advance(&ctrl->slope[i], cfg->dt, cfg->gains.tau_f);
+  if (ctrl->has_slope) {
+    /* smc_slope_advance() with its stop tick derived at configuration time */
+    const uint32_t stop = ctrl->slope_stop;
+    for (int i = 0; i < SMC_AXES; i++) {
+      ctrl->slope[i] = slope[i];
+      ctrl->slope[i].ticks += (slope[i].ticks < stop) ? 1u : 0u;
     }
-    ctrl->sp_prev[i] = o->sp[i];
-    if (dob != NULL) {
-      ctrl->dob[i] = dob[i];
-      ctrl->dob_v_prev[i] = v[i];
-      ctrl->dob_u_inv[i] = u_inv[i];
-      ctrl->dob_u_out[i] = o->u[i];
-    }
+  }
+  memcpy(ctrl->sp_prev, o->sp, sizeof ctrl->sp_prev);
+  if (dob != NULL) {
+    memcpy(ctrl->dob, dob, sizeof ctrl->dob);
+    memcpy(ctrl->dob_v_prev, v, sizeof ctrl->dob_v_prev);
+    memcpy(ctrl->dob_u_inv, u_inv, sizeof ctrl->dob_u_inv);
+    memcpy(ctrl->dob_u_out, o->u, sizeof ctrl->dob_u_out);
   }
   ctrl->dob_sync = SMC_DOB_SYNC_RUN;
   ctrl->fb_valid = false; /* consumed: the next report is of this tick's command */
@@ -332,6 +466,72 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
   ctrl->last_valid = true;
 }
 
+/** Errors of a valid tick (spec section 1): Euler rates from the gyro's body
+ *  rates, e and edot, the yaw error wrapped to (-pi, pi]. */
+static void smc_errors(const struct smc_input *in, const float sp_dot[SMC_AXES], struct smc_trig *trig,
+                       float xdot[SMC_AXES], struct smc_output *o)
+{
+  smc_trig_from_att_inline(in->att, trig);
+  smc_euler_rates_inline(trig, in->rates, xdot);
+  for (int i = 0; i < SMC_AXES; i++) {
+    o->e[i] = in->att[i] - o->sp[i];
+    o->edot[i] = xdot[i] - sp_dot[i];
+  }
+  o->e[2] = smc_wrap_pi(smc_wrap_pi(in->att[2]) - o->sp[2]); /* yaw error in (-pi, pi] */
+}
+
+/**
+ * Arming (spec 4.3): on entry, after gain/law changes or bad input, and on
+ * a setpoint step larger than the threshold in one tick. Works on the copy
+ * slope[] so a numeric fault leaves the committed state untouched. Returns
+ * the SMC_STATUS_ARMED bits.
+ */
+static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o, struct smc_slope slope[SMC_AXES])
+{
+  const struct smc_config *cfg = &ctrl->cfg;
+  const uint32_t arm = ctrl->sp_prev_valid ? ctrl->arm_mask : SMC_ARM_ALL;
+  uint32_t status = 0u;
+  /* Only the SVNTSMC laws read the slope, and every law or gain change
+   * re-arms every axis (smc_set_law, smc_set_gains), so the other laws
+   * neither copy nor arm it: their slope state is never read. */
+  const bool has_slope = ctrl->has_slope;
+  if (has_slope) {
+    memcpy(slope, ctrl->slope, sizeof ctrl->slope);
+  }
+  for (int i = 0; i < SMC_AXES; i++) {
+    const bool arm_now = ((arm >> i) & 1u) != 0u;
+    float step = 0.0f;
+    if (!arm_now) {
+      step = o->sp[i] - ctrl->sp_prev[i];
+      if (i == 2) {
+        step = smc_wrap_pi(step);
+      }
+    }
+    if (arm_now || fabsf(step) > cfg->arm_threshold) {
+      if (has_slope) {
+        const struct smc_axis_coeffs *c = &ctrl->coeffs[i];
+        smc_slope_arm(&slope[i], smc_slope_f0_sig(o->e[i], smc_sig_pow_k(&c->pow_r, o->edot[i]), c->xi,
+                                                  cfg->gains.f_min, cfg->gains.f_max));
+      }
+      status |= SMC_STATUS_ARMED(i);
+    }
+  }
+  return status;
+}
+
+/** Clamp every torque to u_max (spec 6): SMC_STATUS_TORQUE_LIMIT or 0. */
+static uint32_t smc_clamp_torques(const struct smc_config *cfg, float u[SMC_AXES])
+{
+  uint32_t status = 0u;
+  for (int i = 0; i < SMC_AXES; i++) {
+    if (fabsf(u[i]) > cfg->u_max[i]) {
+      u[i] = smc_clampf(u[i], -cfg->u_max[i], cfg->u_max[i]);
+      status |= SMC_STATUS_TORQUE_LIMIT;
+    }
+  }
+  return status;
+}
+
 void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_output *out)
 {
   const struct smc_config *cfg = &ctrl->cfg;
@@ -339,86 +539,42 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
     smc_safe_output(ctrl, SMC_STATUS_UNCONFIGURED, out);
     return;
   }
-  uint32_t status = 0u;
-  if (!smc_state_valid(&cfg->limits, in)) {
-    status |= SMC_STATUS_BAD_STATE;
-  }
-  if (!smc_setpoint_valid(&cfg->limits, in)) {
-    status |= SMC_STATUS_BAD_SETPOINT;
-  }
+  uint32_t status = smc_input_status(ctrl, in);
   if (status != 0u) {
     smc_reject(ctrl, status, out);
     return;
   }
 
-  struct smc_output o;
+  /* built in place: a rejected tick overwrites all of *out (smc_reject) */
+  struct smc_output *o = out;
   float sp_dot[SMC_AXES];
   float sp_ddot[SMC_AXES];
-  status = smc_clamp_setpoint(&cfg->limits, in, o.sp, sp_dot, sp_ddot);
-
+  status = smc_clamp_setpoint(&cfg->limits, in, o->sp, sp_dot, sp_ddot);
   /* Laws act on Euler rates; the gyro gives body rates (spec section 1). */
   struct smc_trig trig;
-  smc_trig_from_att(in->att, &trig);
   float xdot[SMC_AXES];
-  smc_euler_rates_from_body_trig(&trig, in->rates, xdot);
-  for (int i = 0; i < SMC_AXES; i++) {
-    o.e[i] = in->att[i] - o.sp[i];
-    o.edot[i] = xdot[i] - sp_dot[i];
-  }
-  o.e[2] = smc_wrap_pi(smc_wrap_pi(in->att[2]) - o.sp[2]); /* yaw error in (-pi, pi] */
-
-  /* Arming (spec 4.3): on entry, after gain/law changes or bad input, and on
-   * a setpoint step larger than the threshold in one tick. Work on a copy so
-   * a numeric fault leaves the committed state untouched. */
+  smc_errors(in, sp_dot, &trig, xdot, o);
   struct smc_slope slope[SMC_AXES];
-  for (int i = 0; i < SMC_AXES; i++) {
-    slope[i] = ctrl->slope[i];
-    const bool arm_now = ((ctrl->arm_mask >> i) & 1u) != 0u || !ctrl->sp_prev_valid;
-    float step = 0.0f;
-    if (!arm_now) {
-      step = o.sp[i] - ctrl->sp_prev[i];
-      if (i == 2) {
-        step = smc_wrap_pi(step);
-      }
-    }
-    if (arm_now || fabsf(step) > cfg->arm_threshold) {
-      const struct smc_axis_coeffs *c = &ctrl->coeffs[i];
-      /* Only the SVNTSMC laws read the slope, and every law change re-arms
-       * (smc_set_law), so the other laws skip f0 and its powf. */
-      const float f0 = smc_law_has_slope(cfg->law)
-                       ? smc_slope_f0(o.e[i], o.edot[i], c->xi, c->r, cfg->gains.f_min, cfg->gains.f_max)
-                       : 1.0f;
-      smc_slope_arm(&slope[i], f0);
-      status |= SMC_STATUS_ARMED(i);
-    }
-  }
+  status |= smc_arm(ctrl, o, slope);
 
   struct smc_dob dob[SMC_AXES];
   const bool dob_live = smc_dob_live(ctrl);
   if (dob_live) {
-    smc_dob_tick(ctrl, xdot, dob, o.dhat);
+    smc_dob_tick(ctrl, xdot, dob, o->dhat);
   } else {
-    o.dhat[0] = o.dhat[1] = o.dhat[2] = 0.0f;
+    o->dhat[0] = o->dhat[1] = o->dhat[2] = 0.0f;
   }
 
   float v[SMC_AXES];
-  smc_eval_laws(ctrl, slope, sp_ddot, &o, v);
-  smc_model_torques_trig(&cfg->model, &trig, xdot, in->omr, v, o.u);
+  smc_eval_laws(ctrl, slope, sp_ddot, o, v);
+  smc_model_torques_inline(&ctrl->model_c, &trig, xdot, in->omr, v, o->u);
 
   /* a non-finite estimate makes v and so u non-finite: caught here too */
-  if (!smc_all_finite(o.u, SMC_AXES) || !smc_all_finite(o.sigma, SMC_AXES)) {
+  if (!smc_all_finite(o->u, SMC_AXES) || !smc_all_finite(o->sigma, SMC_AXES)) {
     smc_reject(ctrl, SMC_STATUS_NUMERIC, out);
     return;
   }
-  const float u_inv[SMC_AXES] = { o.u[0], o.u[1], o.u[2] }; /* before the clamp: the observer's */
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (fabsf(o.u[i]) > cfg->u_max[i]) {
-      o.u[i] = smc_clampf(o.u[i], -cfg->u_max[i], cfg->u_max[i]);
-      status |= SMC_STATUS_TORQUE_LIMIT;
-    }
-  }
-
-  o.status = status;
-  smc_commit(ctrl, slope, dob_live ? dob : NULL, v, u_inv, &o);
-  *out = o;
+  const float u_inv[SMC_AXES] = { o->u[0], o->u[1], o->u[2] }; /* before the clamp: the observer's */
+  o->status = status | smc_clamp_torques(cfg, o->u);
+  smc_commit(ctrl, slope, dob_live ? dob : NULL, v, u_inv, o);
 }

@@ -43,7 +43,7 @@ extern "C" {
 #include "smc_law.h"
 #include "smc_slope.h"
 
-/** Inputs of one control tick. */
+/** Inputs of one control tick: 16 floats, checked as one array (smc_controller.c). */
 struct smc_input {
   float att[SMC_AXES];      ///< measured phi, theta, psi (rad)
   float rates[SMC_AXES];    ///< measured body rates p, q, r (rad/s)
@@ -52,6 +52,9 @@ struct smc_input {
   float sp_ddot[SMC_AXES];  ///< xddot_d (rad/s^2)
   float omr;                ///< Omr estimate from the last mixer output (rad/s)
 };
+
+/** Floats in struct smc_input (att, rates, sp, sp_dot, sp_ddot, omr). */
+#define SMC_INPUT_FLOATS 16
 
 /** Status bits of struct smc_output.status. */
 #define SMC_STATUS_BAD_STATE     (1u << 0) ///< attitude/rates/Omr rejected this tick
@@ -103,6 +106,19 @@ struct smc_ctrl {
   float fb_u[SMC_AXES];                      ///< realised torques reported by smc_feedback()
   bool fb_valid;                             ///< fb_u holds the realisation of the last command
   uint8_t dob_sync;                          ///< SMC_DOB_SYNC_*: what the next valid tick does
+  /* spec 6 sanity bounds in the layout of struct smc_input, two 32-bit lanes
+   * per word (smc_controller.c, smc_derive_bounds) */
+  uint64_t in_bound_state[SMC_INPUT_FLOATS / 2]; ///< state lanes; setpoint lanes always pass
+  uint64_t in_bound_sp[SMC_INPUT_FLOATS / 2];    ///< setpoint lanes; state lanes always pass
+  uint32_t in_bound32[SMC_INPUT_FLOATS];         ///< every input's lane, one a word (32-bit machines)
+  /* derived at configuration time so the tick does not recompute them
+   * (smc_controller.c: smc_derive_law, smc_derive_coeffs; issue 11) */
+  struct smc_model_coeffs model_c;           ///< smc_model_coeffs_from_model(&cfg.model)
+  enum smc_law law_base;                     ///< smc_law_base(cfg.law)
+  bool has_slope;                            ///< smc_law_has_slope(cfg.law)
+  bool has_dob;                              ///< smc_law_has_dob(cfg.law)
+  bool slope_flat;                           ///< tanh(t / tau_f) is exactly 1 from slope_stop on
+  uint32_t slope_stop;                       ///< first tick count smc_slope_advance() does not advance
 };
 
 /** dob_sync: update the observer from the last tick's realised acceleration. */

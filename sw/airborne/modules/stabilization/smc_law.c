@@ -37,61 +37,23 @@ void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_
   c->two_minus_r = 2.0f - c->r;
   /* k = alpha / (xi beta) = 1 / (xi r) */
   c->k = (float)g->alpha / (g->xi * (float)g->beta);
-}
-
-/**
- * |z|^r and |z|^(2-r) with one powf: |z|^(2-r) = z^2 / |z|^r exactly in
- * real arithmetic, a few ulp apart in float. Outside [1e-18, 1e18] z^2 would
- * underflow or overflow, so the second power is taken directly there.
- */
-static void smc_powers(float z, const struct smc_axis_coeffs *c, float *sig_r, float *sig_2r)
-{
-  const float a = fabsf(z);
-  if (a == 0.0f) {
-    *sig_r = 0.0f;
-    *sig_2r = 0.0f;
-    return;
-  }
-  const float pr = powf(a, c->r);
-  const float p2r = (a >= 1e-18f && a <= 1e18f) ? (a * a) / pr : powf(a, c->two_minus_r);
-  *sig_r = (z > 0.0f) ? pr : -pr;
-  *sig_2r = (z > 0.0f) ? p2r : -p2r;
+  smc_pow_k_init(&c->pow_r, g->beta, g->alpha);
+  /* 2 alpha - beta > 0 (alpha < beta < 2 alpha), in 64 bits for a huge alpha */
+  smc_pow_k_init(&c->pow_2r, (int32_t)(2 * (int64_t)g->alpha - g->beta), g->alpha);
 }
 
 float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
                    const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
                    float f, float fdot, float *sigma)
 {
-  law = smc_law_base(law); /* an observer law: its base law's v (the estimate is the controller's) */
-  if (law == SMC_LAW_SMC) {
-    /* spec 4.1, paper Eqs. 9-19 */
-    const float s = edot + c->lambda * e;
-    *sigma = s;
-    return xddot_d - c->lambda * edot - c->mu * smc_switchf(sw, s, phi_bl);
-  }
-  float sig_r;
-  float sig_2r;
-  smc_powers(edot, c, &sig_r, &sig_2r);
-  if (law == SMC_LAW_NTSMC) {
-    /* spec 4.2, paper Eqs. 20-29; xddot_d enters unscaled (the paper's
-     * k xddot_d is a typo, see CONTROL_SPEC 4.2). */
-    const float s = e + c->xi * sig_r;
-    *sigma = s;
-    return xddot_d - c->k * (sig_2r + c->mu * smc_switchf(sw, s, phi_bl));
-  }
-  const float s = e + f * c->xi * sig_r;
-  *sigma = s;
-  if (law == SMC_LAW_SVNTSMC_FA) {
-    /* The variant spec 4.3 invites: the same surface, the switching term
-     * k mu s(sigma) outside the 1/f factor, so the disturbance authority
-     * stays k mu while f0 > 1. sigmadot = -f mu |edot|^(r-1) s(sigma), still
-     * sigma sigmadot <= 0 since f > 0 (docs/CONTROL.md). */
-    return xddot_d - (c->k / f) * (sig_2r + c->xi * fdot * edot) - c->k * c->mu * smc_switchf(sw, s, phi_bl);
-  }
-  /* SVNTSMC, spec 4.3, paper Eqs. 30-35: sigma = e + f xi sig(edot)^r,
-   * v = xddot_d - (k/f) [sig(edot)^(2-r) + xi fdot edot + mu s(sigma)] */
-  const float bracket = sig_2r + c->xi * fdot * edot + c->mu * smc_switchf(sw, s, phi_bl);
-  return xddot_d - (c->k / f) * bracket;
+  /* an observer law: its base law's v (the estimate is the controller's) */
+  return smc_law_eval(smc_law_base(law), sw, phi_bl, c, e, edot, xddot_d, f, fdot, sigma);
+}
+
+void smc_law_axes(enum smc_law law, enum smc_switch sw, float phi_bl, const struct smc_axis_coeffs c[SMC_AXES],
+                  const struct smc_law_in *in, float sigma[SMC_AXES], float v[SMC_AXES])
+{
+  smc_law_axes_inline(smc_law_base(law), sw, phi_bl, c, in, sigma, v);
 }
 
 void smc_model_torques(const struct smc_model *m, const float att[3], const float xdot[3],
@@ -102,16 +64,31 @@ void smc_model_torques(const struct smc_model *m, const float att[3], const floa
   smc_model_torques_trig(m, &t, xdot, omr, v, u);
 }
 
+void smc_model_coeffs_from_model(const struct smc_model *m, struct smc_model_coeffs *mc)
+{
+  const float mc2 = m->m * m->c * m->c;
+  const float jx = m->Jxx + mc2; /* Jx' */
+  const float jy = m->Jyy + mc2; /* Jy' */
+  mc->j[0] = jx;
+  mc->j[1] = jy;
+  mc->j[2] = m->Jzz;
+  mc->cor[0] = (m->Jzz - m->Jyy - mc2);
+  mc->cor[1] = (m->Jxx + mc2 - m->Jzz);
+  mc->cor[2] = (m->Jyy - m->Jxx);
+  mc->jr = m->Jr;
+  mc->mgc = m->m * m->g * m->c;
+}
+
+void smc_model_torques_c(const struct smc_model_coeffs *mc, const struct smc_trig *t, const float xdot[3],
+                         float omr, const float v[3], float u[3])
+{
+  smc_model_torques_inline(mc, t, xdot, omr, v, u);
+}
+
 void smc_model_torques_trig(const struct smc_model *m, const struct smc_trig *t, const float xdot[3],
                             float omr, const float v[3], float u[3])
 {
-  const float mc2 = m->m * m->c * m->c;
-  const float mgc = m->m * m->g * m->c;
-  const float jx = m->Jxx + mc2; /* Jx' */
-  const float jy = m->Jyy + mc2; /* Jy' */
-  const float jr_omr = m->Jr * omr;
-  /* Inverse of Eq. 8 with the physically consistent gyroscopic sign (spec 3). */
-  u[0] = jx * v[0] + (m->Jzz - m->Jyy - mc2) * xdot[1] * xdot[2] - jr_omr * xdot[1] + mgc * t->sphi;
-  u[1] = jy * v[1] + (m->Jxx + mc2 - m->Jzz) * xdot[0] * xdot[2] + jr_omr * xdot[0] + mgc * t->stheta;
-  u[2] = m->Jzz * v[2] + (m->Jyy - m->Jxx) * xdot[0] * xdot[1];
+  struct smc_model_coeffs mc;
+  smc_model_coeffs_from_model(m, &mc);
+  smc_model_torques_c(&mc, t, xdot, omr, v, u);
 }

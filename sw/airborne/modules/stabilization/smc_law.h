@@ -32,6 +32,7 @@ extern "C" {
 #endif
 
 #include "smc_config.h"
+#include "smc_fmath.h"
 
 /** Per-axis coefficients derived once from validated gains. */
 struct smc_axis_coeffs {
@@ -41,6 +42,8 @@ struct smc_axis_coeffs {
   float r;           ///< beta / alpha
   float two_minus_r; ///< 2 - r
   float k;           ///< alpha / (xi beta) = 1 / (xi r)
+  struct smc_fixed_pow pow_r;  ///< |z|^r kernel, r = beta / alpha (smc_fmath.h)
+  struct smc_fixed_pow pow_2r; ///< |z|^(2-r) kernel, 2 - r = (2 alpha - beta) / alpha
 };
 
 /** Derive the coefficients of one axis (gains assumed validated). */
@@ -69,6 +72,69 @@ float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
                    const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
                    float f, float fdot, float *sigma);
 
+/** Per-axis inputs of smc_law_axes() (arrays of SMC_AXES, not copied). */
+struct smc_law_in {
+  const float *e;       ///< x - x_d (yaw wrapped)
+  const float *edot;    ///< xdot - xdot_d
+  const float *xddot_d; ///< reference accelerations
+  const float *f;       ///< slope function (1 without)
+  const float *fdot;    ///< its derivative (0 without)
+};
+
+/** smc_law_axis() of the three axes in one call (the controller's tick:
+ *  one call, the kernels inline, instead of three). */
+/** smc_law_axis() of a base law (inline into the three-axis loop). */
+static inline float smc_law_eval(enum smc_law law, enum smc_switch sw, float phi_bl,
+                                 const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
+                                 float f, float fdot, float *sigma)
+{
+  if (law == SMC_LAW_SMC) {
+    /* spec 4.1, paper Eqs. 9-19 */
+    const float s = edot + c->lambda * e;
+    *sigma = s;
+    return xddot_d - c->lambda * edot - c->mu * smc_switchf(sw, s, phi_bl);
+  }
+  float sig_r;
+  float sig_2r;
+  smc_sig_pow_pair_k(&c->pow_r, &c->pow_2r, edot, &sig_r, &sig_2r);
+  if (law == SMC_LAW_NTSMC) {
+    /* spec 4.2, paper Eqs. 20-29; xddot_d enters unscaled (the paper's
+     * k xddot_d is a typo, see CONTROL_SPEC 4.2). */
+    const float s = e + c->xi * sig_r;
+    *sigma = s;
+    return xddot_d - c->k * (sig_2r + c->mu * smc_switchf(sw, s, phi_bl));
+  }
+  const float s = e + f * c->xi * sig_r;
+  *sigma = s;
+  if (law == SMC_LAW_SVNTSMC_FA) {
+    /* The variant spec 4.3 invites: the same surface, the switching term
+     * k mu s(sigma) outside the 1/f factor, so the disturbance authority
+     * stays k mu while f0 > 1. sigmadot = -f mu |edot|^(r-1) s(sigma), still
+     * sigma sigmadot <= 0 since f > 0 (docs/CONTROL.md). */
+    return xddot_d - (c->k / f) * (sig_2r + c->xi * fdot * edot) - c->k * c->mu * smc_switchf(sw, s, phi_bl);
+  }
+  /* SVNTSMC, spec 4.3, paper Eqs. 30-35: sigma = e + f xi sig(edot)^r,
+   * v = xddot_d - (k/f) [sig(edot)^(2-r) + xi fdot edot + mu s(sigma)] */
+  const float bracket = sig_2r + c->xi * fdot * edot + c->mu * smc_switchf(sw, s, phi_bl);
+  return xddot_d - (c->k / f) * bracket;
+}
+
+/** smc_law_axes() of a base law (smc_law_base), inline: the controller's
+ *  tick calls it once, so the law code sits in the step (no call, no
+ *  argument block; issue 11). */
+static inline void smc_law_axes_inline(enum smc_law base, enum smc_switch sw, float phi_bl,
+                                       const struct smc_axis_coeffs c[SMC_AXES], const struct smc_law_in *in,
+                                       float sigma[SMC_AXES], float v[SMC_AXES])
+{
+  for (int i = 0; i < SMC_AXES; i++) {
+    v[i] = smc_law_eval(base, sw, phi_bl, &c[i], in->e[i], in->edot[i], in->xddot_d[i], in->f[i], in->fdot[i],
+                        &sigma[i]);
+  }
+}
+
+void smc_law_axes(enum smc_law law, enum smc_switch sw, float phi_bl, const struct smc_axis_coeffs c[SMC_AXES],
+                  const struct smc_law_in *in, float sigma[SMC_AXES], float v[SMC_AXES]);
+
 /**
  * Model inversion (CONTROL_SPEC section 4, paper Eqs. 14-16 structure):
  *   u2 = Jx' v1 + (Jzz - Jyy - m c^2) thetadot psidot - Jr Omr thetadot + m g c sin(phi)
@@ -84,6 +150,32 @@ void smc_model_torques(const struct smc_model *m, const float att[3], const floa
                        float omr, const float v[3], float u[3]);
 
 /** smc_model_torques() with precomputed sines (the step already has them). */
+/** Model constants of the inversion (Eq. 8), derived once per model
+ *  (smc_model_coeffs_from_model) so that the tick does not recompute them. */
+struct smc_model_coeffs {
+  float j[3];   ///< Jx' = Jxx + m c^2, Jy' = Jyy + m c^2, Jzz
+  float cor[3]; ///< Coriolis factors Jzz - Jyy - m c^2, Jxx + m c^2 - Jzz, Jyy - Jxx
+  float jr;     ///< rotor inertia Jr
+  float mgc;    ///< m g c (pendulum offset)
+};
+
+void smc_model_coeffs_from_model(const struct smc_model *m, struct smc_model_coeffs *mc);
+
+/** The inversion of Eq. 8 with the prepared constants, inline (the controller's tick). */
+static inline void smc_model_torques_inline(const struct smc_model_coeffs *mc, const struct smc_trig *t,
+                                            const float xdot[3], float omr, const float v[3], float u[3])
+{
+  const float jr_omr = mc->jr * omr;
+  /* Inverse of Eq. 8 with the physically consistent gyroscopic sign (spec 3). */
+  u[0] = mc->j[0] * v[0] + mc->cor[0] * xdot[1] * xdot[2] - jr_omr * xdot[1] + mc->mgc * t->sphi;
+  u[1] = mc->j[1] * v[1] + mc->cor[1] * xdot[0] * xdot[2] + jr_omr * xdot[0] + mc->mgc * t->stheta;
+  u[2] = mc->j[2] * v[2] + mc->cor[2] * xdot[0] * xdot[1];
+}
+
+/** smc_model_torques_trig() with the prepared constants (bit for bit the same). */
+void smc_model_torques_c(const struct smc_model_coeffs *mc, const struct smc_trig *t, const float xdot[3],
+                         float omr, const float v[3], float u[3]);
+
 void smc_model_torques_trig(const struct smc_model *m, const struct smc_trig *t, const float xdot[3],
                             float omr, const float v[3], float u[3]);
 

@@ -43,21 +43,10 @@ float smc_sig_powf(float z, float a)
   return (z > 0.0f) ? mag : -mag;
 }
 
-float smc_switchf(enum smc_switch sw, float sigma, float phi_bl)
-{
-  if (sw == SMC_SWITCH_TANH) {
-    return tanhf(sigma / phi_bl);
-  }
-  return smc_signf(sigma);
-}
-
-float smc_wrap_pi(float a)
+float smc_wrap_pi_slow(float a)
 {
   /* remainderf gives [-pi, pi] in one bounded step; move -pi to +pi so the
    * range is (-pi, pi] as the spec asks for the yaw error. */
-  if (a > -SMC_PI && a <= SMC_PI) {
-    return a; /* already in range: remainderf would return a exactly */
-  }
   float w = remainderf(a, 2.0f * SMC_PI);
   if (w <= -SMC_PI) {
     w += 2.0f * SMC_PI;
@@ -70,19 +59,12 @@ float smc_wrap_pi(float a)
 
 void smc_trig_from_att(const float att[3], struct smc_trig *t)
 {
-  t->sphi = sinf(att[0]);
-  t->cphi = cosf(att[0]);
-  t->stheta = sinf(att[1]);
-  t->ctheta = cosf(att[1]);
+  smc_trig_from_att_inline(att, t);
 }
 
 void smc_euler_rates_from_body_trig(const struct smc_trig *t, const float pqr[3], float xdot[3])
 {
-  const float q_r = pqr[1] * t->sphi + pqr[2] * t->cphi;
-  const float psidot = q_r / t->ctheta;
-  xdot[0] = pqr[0] + psidot * t->stheta; /* (q sin phi + r cos phi) tan theta */
-  xdot[1] = pqr[1] * t->cphi - pqr[2] * t->sphi;
-  xdot[2] = psidot;
+  smc_euler_rates_inline(t, pqr, xdot);
 }
 
 void smc_euler_rates_from_body(const float att[3], const float pqr[3], float xdot[3])

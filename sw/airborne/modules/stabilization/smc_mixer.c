@@ -126,24 +126,74 @@ static float smc_yaw_room(const float rp[4], const float y[4], float room)
   return (s > 0.0f) ? s : 0.0f;
 }
 
-/** Rotor speeds, achieved u1..u4 (Eq. 7), Omr and commands from out->T. */
+/** Yaw first, then roll and pitch together, reduced until the spread of
+ *  ub = rp_scale rp + yaw_scale y fits in room (spec 5); the flags raised. */
+static uint32_t smc_mixer_desaturate(const float rp[4], const float y[4], float room, float ub[4],
+                                     float *yaw_scale, float *rp_scale)
+{
+  uint32_t flags;
+  const float rp_spread = smc_max4(rp) - smc_min4(rp);
+  if (rp_spread > room) {
+    *yaw_scale = 0.0f;
+    *rp_scale = room / rp_spread;
+    flags = SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED;
+  } else {
+    *yaw_scale = smc_yaw_room(rp, y, room);
+    flags = SMC_MIX_YAW_REDUCED;
+  }
+  for (int i = 0; i < SMC_ROTORS; i++) {
+    ub[i] = *rp_scale * rp[i] + *yaw_scale * y[i];
+  }
+  return flags;
+}
+
+/** floorf(y) as an int32 for y inside the int32 range (the command band):
+ *  truncation, one down for negative non-integers; no libm call. */
+static inline int32_t smc_floor_i32(float y)
+{
+  const int32_t i = (int32_t)y;
+  return ((float)i > y) ? i - 1 : i;
+}
+
+/** Rotor speeds, achieved u1..u4 (Eq. 7), Omr and commands from out->T.
+ *  The configuration is read into locals first: the stores through out
+ *  could alias *c, which would make every rotor reload it. */
 static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_output *out)
 {
   const float *T = out->T;
   const float lk = SMC_SQRT1_2 * c->L;
+  const float kt = c->kT;
+  const float km_kt = c->kM / kt;
+  const float t_full = c->T_full;
+  const bool thrust_map = (c->map == SMC_MAP_THRUST);
+  const float cmin = (float)c->cmd_min;
+  const float cmax = (float)c->cmd_max;
+  /* cmd + 0.5 >= cmd_min + 0.5 > 0: truncation is floorf */
+  const bool nonneg = (c->cmd_min >= 0);
+  const float span = cmax - cmin;
+  const float omega_full = sqrtf(t_full / kt);
   out->u[0] = T[0] + T[1] + T[2] + T[3];
   out->u[1] = lk * (T[0] - T[1] - T[2] + T[3]);
   out->u[2] = lk * (-T[0] - T[1] + T[2] + T[3]);
-  out->u[3] = (c->kM / c->kT) * (T[0] - T[1] + T[2] - T[3]);
-  const float span = (float)c->cmd_max - (float)c->cmd_min;
-  const float omega_full = sqrtf(c->T_full / c->kT);
+  out->u[3] = km_kt * (T[0] - T[1] + T[2] - T[3]);
+  float omega[SMC_ROTORS];
   for (int i = 0; i < SMC_ROTORS; i++) {
-    out->omega[i] = sqrtf(T[i] / c->kT);
-    const float x = (c->map == SMC_MAP_THRUST) ? (T[i] / c->T_full) : (out->omega[i] / omega_full);
-    const float cmd = smc_clampf((float)c->cmd_min + span * x, (float)c->cmd_min, (float)c->cmd_max);
-    out->cmd[i] = (int32_t)floorf(cmd + 0.5f);
+    omega[i] = sqrtf(T[i] / kt);
   }
-  out->omr = out->omega[0] - out->omega[1] + out->omega[2] - out->omega[3];
+  /* the map and the rounding chosen once, not per rotor: x = T / T_full or omega / omega_full */
+  const float *mapped = thrust_map ? T : omega;
+  const float full = thrust_map ? t_full : omega_full;
+  if (nonneg) {
+    for (int i = 0; i < SMC_ROTORS; i++) {
+      out->cmd[i] = (int32_t)(smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax) + 0.5f);
+    }
+  } else {
+    for (int i = 0; i < SMC_ROTORS; i++) {
+      out->cmd[i] = smc_floor_i32(smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax) + 0.5f);
+    }
+  }
+  memcpy(out->omega, omega, sizeof omega);
+  out->omr = omega[0] - omega[1] + omega[2] - omega[3];
 }
 
 static void smc_mixer_safe(const struct smc_mixer_config *c, uint32_t flags, struct smc_mixer_output *out)
@@ -162,14 +212,15 @@ static void smc_mixer_safe(const struct smc_mixer_config *c, uint32_t flags, str
 void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float tau[3], bool safe,
                    struct smc_mixer_output *out)
 {
-  memset(out, 0, sizeof(*out));
   const bool use_u1 = (c->mode == SMC_MIXER_FLIGHT);
-  bool bad = !smc_all_finite(tau, 3) || (use_u1 && !isfinite(u1_sp));
-  for (int i = 0; i < 3 && !bad; i++) {
-    bad = fabsf(tau[i]) > SMC_MIXER_INPUT_MAX;
-  }
-  bad = bad || (use_u1 && fabsf(u1_sp) > SMC_MIXER_INPUT_MAX);
+  /* |x| <= 1e6 is false for NaN and Inf too: one comparison a value
+   * (smc_abs_bits, smc_math.h), one test for all */
+  const uint32_t lim = smc_abs_bits(SMC_MIXER_INPUT_MAX);
+  const uint32_t d = (lim - smc_abs_bits(tau[0])) | (lim - smc_abs_bits(tau[1])) | (lim - smc_abs_bits(tau[2])) |
+                     (use_u1 ? (lim - smc_abs_bits(u1_sp)) : 0u);
+  const bool bad = !smc_bits_ok(d);
   if (bad || safe) {
+    memset(out, 0, sizeof(*out));
     smc_mixer_safe(c, bad ? SMC_MIX_BAD_INPUT : 0u, out);
     return;
   }
@@ -195,23 +246,18 @@ void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float ta
   float yaw_scale = 1.0f;
   float rp_scale = 1.0f;
   uint32_t flags = 0u;
-  if (smc_max4(out->ubar) - smc_min4(out->ubar) > room) {
-    const float rp_spread = smc_max4(rp) - smc_min4(rp);
-    if (rp_spread > room) {
-      yaw_scale = 0.0f;
-      rp_scale = room / rp_spread;
-      flags |= SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED;
-    } else {
-      yaw_scale = smc_yaw_room(rp, y, room);
-      flags |= SMC_MIX_YAW_REDUCED;
-    }
+  /* no desaturation (the usual tick): ub = 1 rp + 1 y = ubar bit for bit,
+   * so its extremes are ubar's */
+  float ub_min = smc_min4(out->ubar);
+  float ub_max = smc_max4(out->ubar);
+  float ub[4] = { out->ubar[0], out->ubar[1], out->ubar[2], out->ubar[3] };
+  if (ub_max - ub_min > room) {
+    flags |= smc_mixer_desaturate(rp, y, room, ub, &yaw_scale, &rp_scale);
+    ub_min = smc_min4(ub);
+    ub_max = smc_max4(ub);
   }
-  float ub[4];
-  for (int i = 0; i < SMC_ROTORS; i++) {
-    ub[i] = rp_scale * rp[i] + yaw_scale * y[i];
-  }
-  const float lo = c->T_min - smc_min4(ub); /* least collective per rotor */
-  const float hi = c->T_max - smc_max4(ub); /* largest (may be +inf) */
+  const float lo = c->T_min - ub_min; /* least collective per rotor */
+  const float hi = c->T_max - ub_max; /* largest (may be +inf) */
   float coll;
   if (use_u1) {
     const float req = 0.25f * u1_sp;

@@ -29,10 +29,12 @@
 #include <math.h>
 #include <stdint.h>
 
-/** Beyond t / tau_f = 20, tanhf() is exactly 1 and f = 1: stop counting. */
-#define SMC_SLOPE_SETTLED 20.0f
-
 float smc_slope_f0(float e0, float edot0, float xi, float r, float f_min, float f_max)
+{
+  return smc_slope_f0_sig(e0, smc_sig_powf(edot0, r), xi, f_min, f_max);
+}
+
+float smc_slope_f0_sig(float e0, float sig_r, float xi, float f_min, float f_max)
 {
   /* Rows of the spec 4.3 table, tried top-down. */
   if (e0 == 0.0f) {
@@ -40,7 +42,7 @@ float smc_slope_f0(float e0, float edot0, float xi, float r, float f_min, float 
   }
   /* Eq. 31: f0 puts the state on the surface e + f0 xi sig(edot)^r = 0.
    * Singular at edot = 0 (a step from rest): the quotient is +-inf. */
-  const float f0_raw = -e0 / (xi * smc_sig_powf(edot0, r));
+  const float f0_raw = -e0 / (xi * sig_r);
   if (!isfinite(f0_raw)) {
     return f_max;
   }
@@ -56,27 +58,10 @@ void smc_slope_arm(struct smc_slope *s, float f0)
   s->ticks = 0u;
 }
 
-float smc_slope_tanh(const struct smc_slope *s, float dt, float tau_f)
-{
-  /* Eq. 32 with t counted in control ticks, never a wall clock. */
-  const float t = (float)s->ticks * dt;
-  return tanhf(t / tau_f);
-}
 
-void smc_slope_eval_tanh(const struct smc_slope *s, float th, float tau_f, float *f, float *fdot)
-{
-  *f = s->f0 + (1.0f - s->f0) * th;
-  *fdot = (1.0f - s->f0) * (1.0f - th * th) / tau_f;
-}
 
 void smc_slope_eval(const struct smc_slope *s, float dt, float tau_f, float *f, float *fdot)
 {
   smc_slope_eval_tanh(s, smc_slope_tanh(s, dt, tau_f), tau_f, f, fdot);
 }
 
-void smc_slope_advance(struct smc_slope *s, float dt, float tau_f)
-{
-  if (s->ticks < UINT32_MAX && (float)s->ticks * dt < SMC_SLOPE_SETTLED * tau_f) {
-    s->ticks++;
-  }
-}
