@@ -35,7 +35,7 @@
 #include <string.h>
 
 #include "smc_fmath.h"
-#include "test_util.h"
+#include "test_main.h"
 
 /* Bounds in ulp: the exhaustive maxima of bench/smc_fmath_check (PERFORMANCE.md
  * section 8) for tanh, sin/cos and the paper's exponent 13/11 (pow 3.54, its

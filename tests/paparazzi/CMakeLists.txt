@@ -69,10 +69,11 @@ pprz_test(pprz_bad_airframe test_bad_airframe.c pprz_mod_bad)
 
 # Golden run of the glue and the mixer module, bit for bit, per airframe
 # configuration (host only: under qemu the Cortex-A8's libm may round
-# differently, which the golden vectors bound there too). The hashes were
-# produced by the code before the one-way mixer interface and are unchanged.
+# differently, which the golden vectors bound there too). The hashes
+# pin the float kernels of docs/PERFORMANCE.md section 8 and the reference
+# model's yaw wrap through smc_wrap_pi; a deliberate change commits new ones.
 if(NOT CMAKE_CROSSCOMPILING)
-  foreach(cfg "ref;0x2bd63f503e024c59" "bypass;0x0fd4ac1dcd143f60" "flight;0xf21e5d8ca16aab39")
+  foreach(cfg "ref;0xb935e3995f0cd4ba" "bypass;0x8a8d41a6528d9eaa" "flight;0xfd0acb079a463e95")
     list(GET cfg 0 mod)
     list(GET cfg 1 h)
     pprz_test(pprz_glue_golden_${mod} test_glue_golden.c pprz_mod_${mod})

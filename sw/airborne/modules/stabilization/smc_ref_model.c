@@ -25,29 +25,10 @@
  */
 
 #include "smc_ref_model.h"
-#include "smc_units.h"
+#include "smc_math.h" /* smc_wrap_pi: the one float wrap to (-pi, pi] */
 
 #include <math.h>
 #include <stddef.h>
-
-/**
- * Wrap to (-pi, pi]; finite input, bounded work (fmodf, no loop). The float
- * twin of smc_wrap_pi_d (smc_units.h), same formula and convention. Not the
- * core's smc_wrap_pi: the addition of pi rounds an in-range yaw to the
- * float grid of a + pi (steps up to 4.8e-7 rad), smc_wrap_pi does not, so the flown
- * reference (and the firmware's NPS results) would change: in a glue trace
- * of 7 laws x 4000 ticks the setpoint moves by up to 8e-6 rad and the
- * switching laws' commands follow.
- */
-static float ref_wrap_pi(float a)
-{
-  const float two_pi = 2.0f * SMC_PI;
-  float w = fmodf(a + SMC_PI, two_pi); /* in (-2pi, 2pi) */
-  if (w <= 0.0f) {
-    w += two_pi;                       /* in (0, 2pi] */
-  }
-  return w - SMC_PI;                   /* in (-pi, pi] */
-}
 
 static float ref_clampf(float x, float lo, float hi)
 {
@@ -103,7 +84,7 @@ void smc_ref_model_reset(struct smc_ref_model *r, const float x0[SMC_REF_AXES])
   }
   for (int i = 0; i < SMC_REF_AXES; i++) {
     float x = (x0 != NULL && isfinite(x0[i])) ? x0[i] : 0.0f;
-    r->x[i] = (i == SMC_REF_AXES - 1) ? ref_wrap_pi(x) : x;
+    r->x[i] = (i == SMC_REF_AXES - 1) ? smc_wrap_pi(x) : x;
     r->v[i] = 0.0f;
   }
 }
@@ -125,7 +106,7 @@ bool smc_ref_model_step(struct smc_ref_model *r, const float c[SMC_REF_AXES], fl
     if (ok) {
       float err = r->x[i] - c[i];
       if (i == SMC_REF_AXES - 1) {
-        err = ref_wrap_pi(err); /* yaw: shortest way round */
+        err = smc_wrap_pi(err); /* yaw: shortest way round */
       }
       acc = -2.0f * a->zeta * a->omega * r->v[i] - a->omega * a->omega * err;
       /* rate limit first (keeps |v| <= max_rate after the step), then the
@@ -144,7 +125,7 @@ bool smc_ref_model_step(struct smc_ref_model *r, const float c[SMC_REF_AXES], fl
     }
     if (ok) {
       float x = r->x[i] + r->v[i] * dt + 0.5f * acc * dt * dt;
-      r->x[i] = (i == SMC_REF_AXES - 1) ? ref_wrap_pi(x) : x;
+      r->x[i] = (i == SMC_REF_AXES - 1) ? smc_wrap_pi(x) : x;
       r->v[i] = ref_clampf(r->v[i] + acc * dt, -a->max_rate, a->max_rate);
     }
   }

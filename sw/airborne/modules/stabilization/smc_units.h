@@ -31,10 +31,9 @@
  * Angles are in radians everywhere in code; degrees appear only at the
  * edges (scenario keys, reports).
  *
- * The float wrap to (-pi, pi] is smc_wrap_pi() (smc_math.h); the double one
- * below follows the same convention. The reference model keeps a float twin
- * of the double one's formula (smc_ref_model.c says why). No Paparazzi
- * header is included.
+ * The float wrap to (-pi, pi] is smc_wrap_pi() (smc_math.h), used by the
+ * core, the reference model and the baselines; the double one below
+ * follows the same convention. No Paparazzi header is included.
  */
 
 #ifndef SMC_UNITS_H
