@@ -64,6 +64,9 @@ FILES="
 sw/airborne/modules/stabilization/smc_math.c
 sw/airborne/modules/stabilization/smc_math.h
 sw/airborne/modules/stabilization/smc_units.h
+sw/airborne/modules/stabilization/smc_fmath.c
+sw/airborne/modules/stabilization/smc_fmath.h
+sw/airborne/modules/stabilization/smc_defaults.h
 sw/airborne/modules/stabilization/smc_config.c
 sw/airborne/modules/stabilization/smc_config.h
 sw/airborne/modules/stabilization/smc_slope.c

@@ -154,6 +154,7 @@
   <makefile target="ap|nps" firmware="rotorcraft">
     <!-- the law core (no Paparazzi header), the reference model, the glue -->
     <file name="smc_math.c"/>
+    <file name="smc_fmath.c"/>
     <file name="smc_config.c"/>
     <file name="smc_slope.c"/>
     <file name="smc_dob.c"/>

@@ -169,7 +169,7 @@ struct sitl_law_sets {
 /** A whole scenario. Plain data: copy it by assignment. */
 struct sitl_scenario {
   struct sitl_run_config run;
-  struct sitl_plant_params plant;     ///< [plant] (physics' struct; SI)
+  struct sitl_plant_config plant;     ///< [plant] (physics' struct; SI)
   struct sitl_init_config init;
   struct sitl_ref ref[3];             ///< [ref] phi, theta, psi
   struct sitl_ctrl_config ctrl;       ///< [ctrl]

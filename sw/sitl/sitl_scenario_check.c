@@ -35,7 +35,7 @@
 void sitl_scenario_resolve(struct sitl_scenario *sc)
 {
   struct sitl_ctrl_config *k = &sc->ctrl;
-  const struct sitl_plant_params *p = &sc->plant;
+  const struct sitl_plant_config *p = &sc->plant;
 #define INHERIT(f) if (isnan(k->f)) { k->f = p->f; }
   INHERIT(m)
   INHERIT(L)
@@ -104,7 +104,7 @@ int sitl_scenario_check_src(const struct sitl_scenario *sc, const struct sitl_so
     return 1;
   }
   /* Physics' own rules (messages name the keys). */
-  if (sitl_plant_params_validate(&r.plant, err, errlen) != 0 ||
+  if (sitl_plant_config_validate(&r.plant, err, errlen) != 0 ||
       sitl_wind_config_validate(&r.wind, err, errlen) != 0 ||
       sitl_aero_config_validate(&r.aero, err, errlen) != 0 ||
       sitl_sensors_config_validate(&r.sensors, err, errlen) != 0 ||

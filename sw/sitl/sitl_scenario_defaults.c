@@ -89,7 +89,7 @@ void sitl_scenario_defaults(struct sitl_scenario *sc)
 
   /* CONTROL_SPEC section 2, and physics' defaults for the environment
    * (no wind, no sensor effect, no fault: the paper plant, ideal). */
-  sitl_plant_params_default(&sc->plant);
+  sitl_plant_config_default(&sc->plant);
   sitl_wind_config_default(&sc->wind);
   sitl_aero_config_default(&sc->aero);
   sitl_sensors_config_default(&sc->sensors);

@@ -372,9 +372,9 @@ END_TEST
 START_TEST(closed_loop_with_reference)
 {
   struct sitl_plant pl;
-  struct sitl_plant_params pp;
+  struct sitl_plant_config pp;
   char err[128];
-  sitl_plant_params_default(&pp);
+  sitl_plant_config_default(&pp);
   ck_assert_int_eq(sitl_plant_init(&pl, &pp, err, sizeof(err)), 0);
   setup();
   stabilization_attitude_smc_set_law((float)SMC_LAW_SVNTSMC);

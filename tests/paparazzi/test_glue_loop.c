@@ -63,9 +63,9 @@ static struct traj glue_traj, core_traj;
 
 static void plant_start(struct sitl_plant *pl)
 {
-  struct sitl_plant_params pp;
+  struct sitl_plant_config pp;
   char err[128];
-  sitl_plant_params_default(&pp); /* paper plant, Eq. 8, T_max inf, no lag */
+  sitl_plant_config_default(&pp); /* paper plant, Eq. 8, T_max inf, no lag */
   ck_assert_int_eq(sitl_plant_init(pl, &pp, err, sizeof(err)), 0);
   const double e0[3] = { 0.0, 0.0, 0.0 }, r0[3] = { 0.0, 0.0, 0.0 };
   sitl_plant_set_attitude(pl, e0, r0);

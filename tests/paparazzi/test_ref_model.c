@@ -31,9 +31,9 @@
 
 #include <string.h>
 
-static struct smc_ref_params params(float omega, float zeta, float max_rate, float max_accel)
+static struct smc_ref_config params(float omega, float zeta, float max_rate, float max_accel)
 {
-  struct smc_ref_params p;
+  struct smc_ref_config p;
   for (int i = 0; i < SMC_REF_AXES; i++) {
     p.axis[i].omega = omega;
     p.axis[i].zeta = zeta;
@@ -50,7 +50,7 @@ static struct smc_ref_params params(float omega, float zeta, float max_rate, flo
 START_TEST(linear_step_matches_closed_form)
 {
   struct smc_ref_model r;
-  struct smc_ref_params p = params(10.0f, 0.7f, 100.0f, 1000.0f);
+  struct smc_ref_config p = params(10.0f, 0.7f, 100.0f, 1000.0f);
   ck_assert(smc_ref_model_init(&r, &p));
   const float c[3] = { 0.1f, -0.05f, 0.2f };
   const double dt = 0.002, w = 10.0, z = 0.7, wd = w * sqrt(1.0 - z * z);
@@ -77,7 +77,7 @@ END_TEST
 START_TEST(triple_is_consistent_and_limited)
 {
   struct smc_ref_model r;
-  struct smc_ref_params p = params(20.0f, 0.9f, 2.0f, 30.0f);
+  struct smc_ref_config p = params(20.0f, 0.9f, 2.0f, 30.0f);
   ck_assert(smc_ref_model_init(&r, &p));
   const float c[3] = { 1.2f, -1.0f, 3.0f };
   const float dt = 0.002f;
@@ -111,7 +111,7 @@ END_TEST
 START_TEST(step_shows_in_acceleration_first)
 {
   struct smc_ref_model r;
-  struct smc_ref_params p = params(10.0f, 0.9f, 5.0f, 50.0f);
+  struct smc_ref_config p = params(10.0f, 0.9f, 5.0f, 50.0f);
   ck_assert(smc_ref_model_init(&r, &p));
   const float c[3] = { 0.1745f, 0.0f, 0.0f };
   float x[3], v[3], a[3];
@@ -126,7 +126,7 @@ END_TEST
 START_TEST(yaw_wraps_short_way)
 {
   struct smc_ref_model r;
-  struct smc_ref_params p = params(10.0f, 0.9f, 5.0f, 50.0f);
+  struct smc_ref_config p = params(10.0f, 0.9f, 5.0f, 50.0f);
   ck_assert(smc_ref_model_init(&r, &p));
   const float x0[3] = { 0.0f, 0.0f, 3.0f };
   smc_ref_model_reset(&r, x0);
@@ -145,15 +145,15 @@ END_TEST
 START_TEST(bad_input_refused)
 {
   struct smc_ref_model r;
-  struct smc_ref_params p = params(10.0f, 0.9f, 5.0f, 50.0f);
+  struct smc_ref_config p = params(10.0f, 0.9f, 5.0f, 50.0f);
   ck_assert(smc_ref_model_init(&r, &p));
-  struct smc_ref_params bad = p;
+  struct smc_ref_config bad = p;
   bad.axis[1].zeta = 0.0f;
   ck_assert(!smc_ref_model_set_params(&r, &bad));
   bad = p;
   bad.axis[2].max_accel = NAN;
   ck_assert(!smc_ref_model_init(&r, &bad));
-  ck_assert(!smc_ref_params_valid(NULL));
+  ck_assert(!smc_ref_config_valid(NULL));
   ck_assert(r.p.axis[1].zeta == 0.9f); /* kept */
 
   const float c_ok[3] = { 0.1f, 0.0f, 0.0f };

@@ -49,8 +49,8 @@ START_TEST(test_deriv_matches_eigen)
   std::mt19937_64 gen(12345);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   for (int trial = 0; trial < 2000; trial++) {
-    sitl_plant_params p;
-    sitl_plant_params_default(&p);
+    sitl_plant_config p;
+    sitl_plant_config_default(&p);
     p.model = (trial % 2) ? SITL_PLANT_FULL : SITL_PLANT_PAPER;
     /* random but physical parameters, so no term hides behind a zero */
     p.Jxx = 1.8e-3 * (1.0 + 0.5 * U(gen));

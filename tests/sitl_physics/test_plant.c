@@ -42,8 +42,8 @@ static const double DT = 0.002;
 
 static void init_plant(struct sitl_plant *pl, enum sitl_plant_model model)
 {
-  struct sitl_plant_params p;
-  sitl_plant_params_default(&p);
+  struct sitl_plant_config p;
+  sitl_plant_config_default(&p);
   p.model = model;
   char err[128];
   ck_assert_int_eq(sitl_plant_init(pl, &p, err, sizeof(err)), 0);
@@ -85,8 +85,8 @@ static double measure_roll_period(enum sitl_plant_model model, double phi0, int 
 /* Free response: small-angle period 2 pi sqrt(Jx'/(m g c)) within 0.5 %. */
 START_TEST(test_pendulum_period)
 {
-  struct sitl_plant_params p;
-  sitl_plant_params_default(&p);
+  struct sitl_plant_config p;
+  sitl_plant_config_default(&p);
   const double Jxp = p.Jxx + p.m * p.c * p.c;
   const double T0 = 2.0 * M_PI * sqrt(Jxp / (p.m * p.g * p.c));
   const enum sitl_plant_model models[2] = { SITL_PLANT_PAPER, SITL_PLANT_FULL };
@@ -151,8 +151,8 @@ static void momentum(const struct sitl_plant *pl, double H[3])
  */
 START_TEST(test_free_body_invariants)
 {
-  struct sitl_plant_params p;
-  sitl_plant_params_default(&p);
+  struct sitl_plant_config p;
+  sitl_plant_config_default(&p);
   p.model = SITL_PLANT_FULL;
   p.c = 0.0;
   p.Jr = 0.0;
@@ -257,7 +257,7 @@ START_TEST(test_paper_eq8_terms)
   in.tau_d[0] = 0.003; in.tau_d[1] = 0.004; in.tau_d[2] = -0.002;
   struct sitl_plant_state dx;
   sitl_plant_deriv(&pl, 0.0, &x, &in, &dx);
-  const struct sitl_plant_params *p = &pl.p;
+  const struct sitl_plant_config *p = &pl.p;
   const double Jxp = 1.8e-3 + 0.42 * 9e-4, Jyp = Jxp, Jzz = 4.7e-3;
   const double Omr = 600.0 - 500.0 + 650.0 - 450.0;
   const double mgc = 0.42 * 9.81 * 0.03;
@@ -282,8 +282,8 @@ END_TEST
 /* Rotor model: lag closed form, T_max clip, instantaneous rotors, efficiency. */
 START_TEST(test_rotor_model)
 {
-  struct sitl_plant_params p;
-  sitl_plant_params_default(&p);
+  struct sitl_plant_config p;
+  sitl_plant_config_default(&p);
   p.motor_tau = 0.05;
   p.T_max = 2.5;
   struct sitl_plant pl;
@@ -373,8 +373,8 @@ END_TEST
  * 1 s by about 16 (measured against a 16x finer run). */
 static double free_body_roll(int substeps)
 {
-  struct sitl_plant_params p;
-  sitl_plant_params_default(&p);
+  struct sitl_plant_config p;
+  sitl_plant_config_default(&p);
   p.model = SITL_PLANT_FULL;
   p.Jyy = 2.6e-3;
   struct sitl_plant pl;
@@ -449,24 +449,24 @@ END_TEST
 /* Bad parameters are refused with the key named; a blown-up state is reported. */
 START_TEST(test_validation)
 {
-  struct sitl_plant_params p;
+  struct sitl_plant_config p;
   char err[128];
-  sitl_plant_params_default(&p);
-  ck_assert_int_eq(sitl_plant_params_validate(&p, err, sizeof(err)), 0);
+  sitl_plant_config_default(&p);
+  ck_assert_int_eq(sitl_plant_config_validate(&p, err, sizeof(err)), 0);
   p.Jxx = 0.0;
-  ck_assert_int_eq(sitl_plant_params_validate(&p, err, sizeof(err)), -1);
+  ck_assert_int_eq(sitl_plant_config_validate(&p, err, sizeof(err)), -1);
   ck_assert_str_eq(err, "plant.Jxx must be finite and > 0");
-  sitl_plant_params_default(&p);
+  sitl_plant_config_default(&p);
   p.motor_tau = -1.0;
-  ck_assert_int_eq(sitl_plant_params_validate(&p, err, sizeof(err)), -1);
+  ck_assert_int_eq(sitl_plant_config_validate(&p, err, sizeof(err)), -1);
   ck_assert_ptr_nonnull(strstr(err, "plant.motor_tau"));
-  sitl_plant_params_default(&p);
+  sitl_plant_config_default(&p);
   p.T_max = (double)NAN;
-  ck_assert_int_eq(sitl_plant_params_validate(&p, err, sizeof(err)), -1);
+  ck_assert_int_eq(sitl_plant_config_validate(&p, err, sizeof(err)), -1);
   ck_assert_ptr_nonnull(strstr(err, "plant.T_max"));
-  sitl_plant_params_default(&p);
+  sitl_plant_config_default(&p);
   p.c = (double)INFINITY;
-  ck_assert_int_eq(sitl_plant_params_validate(&p, err, sizeof(err)), -1);
+  ck_assert_int_eq(sitl_plant_config_validate(&p, err, sizeof(err)), -1);
   ck_assert_ptr_nonnull(strstr(err, "plant.c"));
 
   struct sitl_plant pl;

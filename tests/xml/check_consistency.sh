@@ -7,7 +7,11 @@
 #     documented in the <doc> of one of the two module XML files;
 #  3. every define of the example airframes' STABILIZATION_SMC_ and
 #     SMC_MOTOR_MIXING_ sections is one the code reads (a typo there would
-#     otherwise be silently replaced by its default).
+#     otherwise be silently replaced by its default);
+#  4. the module compiles every source of smc_core (the CMake list), and
+#     scripts/install_paparazzi.sh ships every header those sources, the glue
+#     and the mixer module include (a header missing there breaks only a
+#     real Paparazzi build, long after the host build passed).
 #   check_consistency.sh REPO_ROOT
 set -u
 R=$1
@@ -57,4 +61,26 @@ for prefix in STABILIZATION_SMC_ SMC_MOTOR_MIXING_; do
 done
 done
 echo "$na example-airframe defines checked against the code"
+
+STAB=$R/sw/airborne/modules/stabilization
+INST=$R/scripts/install_paparazzi.sh
+nc=0
+for c in $(sed -n '/^add_library(smc_core STATIC/,/^)/{s/^ *\(smc_[a-z_]*\.c\)$/\1/p}' "$STAB/CMakeLists.txt"); do
+  nc=$((nc + 1))
+  if ! grep -q "<file name=\"$c\"/>" "$MOD"; then
+    echo "FAIL: smc_core source $c (sw/airborne/modules/stabilization/CMakeLists.txt) is not compiled by $MOD"
+    status=1
+  fi
+done
+[ "$nc" -gt 0 ] || { echo "FAIL: no smc_core sources found in $STAB/CMakeLists.txt"; status=1; }
+ni=0
+for h in $(cat "$STAB"/*.c "$STAB"/*.h "$R"/sw/airborne/modules/actuators/smc_*.[ch] |
+           sed -n 's/^#include "\(modules\/[a-z]*\/\)\{0,1\}\(smc_[a-z_]*\.h\)".*/\2/p' | sort -u); do
+  ni=$((ni + 1))
+  if ! grep -q "/$h\$" "$INST"; then
+    echo "FAIL: $h is included by the flight code but not installed by $INST"
+    status=1
+  fi
+done
+echo "$nc smc_core sources and $ni included headers checked against the module and the installer"
 exit $status

@@ -27,6 +27,7 @@
 #include "baseline_indi.h"
 #include "smc_math.h"
 #include "smc_units.h"
+#include "smc_defaults.h"
 
 #include <math.h>
 #include <string.h>
@@ -57,17 +58,20 @@ const char *baseline_indi_err_str(enum baseline_indi_err err)
 
 void baseline_indi_config_default(struct baseline_indi_config *p)
 {
-  /* Paper test bed (CONTROL_SPEC section 2): Jx' = Jxx + m c^2. */
-  const float m = 0.42f, c = 3e-2f;
-  p->J[0] = 1.8e-3f + m * c * c;
-  p->J[1] = 1.8e-3f + m * c * c;
-  p->J[2] = 4.7e-3f;
+  /* Paper test bed (CONTROL_SPEC section 2, smc_defaults.h): Jx' = Jxx + m c^2. */
+  const float m = SMC_DEFAULT_F(SMC_DEFAULT_MASS), c = SMC_DEFAULT_F(SMC_DEFAULT_COM);
+  const float lambda = SMC_DEFAULT_F(SMC_DEFAULT_LAMBDA), mu = SMC_DEFAULT_F(SMC_DEFAULT_MU);
+  const float phi_bl = SMC_DEFAULT_F(SMC_DEFAULT_PHI_BL);
+  p->J[0] = SMC_DEFAULT_F(SMC_DEFAULT_JXX) + m * c * c;
+  p->J[1] = SMC_DEFAULT_F(SMC_DEFAULT_JYY) + m * c * c;
+  p->J[2] = SMC_DEFAULT_F(SMC_DEFAULT_JZZ);
   for (int i = 0; i < 3; i++) {
     /* SMC (spec 4.1) inside the boundary layer: v = -(lambda + mu/Phi) edot
-     * - (lambda mu / Phi) e = -11 edot - 30 e with the paper's gains. */
-    p->kp[i] = 30.0f;
-    p->kd[i] = 11.0f;
-    p->u_max[i] = 1.0f;
+     * - (lambda mu / Phi) e = -11 edot - 30 e with the paper's gains (exact
+     * in float). */
+    p->kp[i] = lambda * mu / phi_bl;
+    p->kd[i] = lambda + mu / phi_bl;
+    p->u_max[i] = SMC_DEFAULT_F(SMC_DEFAULT_U_MAX);
   }
   p->filt_wn = 2.0f * SMC_PI * 8.0f; /* 8 Hz, Paparazzi's INDI default cutoff */
   p->filt_zeta = 0.70710678f;                   /* second-order Butterworth */

@@ -57,7 +57,7 @@ void mc_make_draw(const struct sitl_scenario *base, uint64_t S, long i, struct m
   uint64_t s = S ^ (0xD1B54A32D192ED03ull * (uint64_t)(i + 1));
   (void)splitmix64(&s); /* decorrelate neighbouring seeds */
   const struct sitl_mc_config *mc = &base->mc;
-  const struct sitl_plant_params *p = &base->plant;
+  const struct sitl_plant_config *p = &base->plant;
   d->seed = splitmix64(&s) >> 1; /* keep it positive as a signed 64-bit key value */
   d->Jxx = mc_rel(&s, p->Jxx, mc->J_spread);
   d->Jyy = mc_rel(&s, p->Jyy, mc->J_spread);

@@ -34,7 +34,7 @@
 void sitl_physics_config_default(struct sitl_physics_config *c)
 {
   memset(c, 0, sizeof(*c));
-  sitl_plant_params_default(&c->plant);
+  sitl_plant_config_default(&c->plant);
   sitl_wind_config_default(&c->wind);
   sitl_aero_config_default(&c->aero);
   sitl_sensors_config_default(&c->sensors);
@@ -46,7 +46,7 @@ void sitl_physics_config_default(struct sitl_physics_config *c)
 
 int sitl_physics_config_validate(const struct sitl_physics_config *c, char *err, size_t n)
 {
-  if (sitl_plant_params_validate(&c->plant, err, n) != 0 ||
+  if (sitl_plant_config_validate(&c->plant, err, n) != 0 ||
       sitl_wind_config_validate(&c->wind, err, n) != 0 ||
       sitl_aero_config_validate(&c->aero, err, n) != 0 ||
       sitl_sensors_config_validate(&c->sensors, err, n) != 0 ||

@@ -59,7 +59,7 @@ extern "C" {
 
 /** Everything the physics needs from a scenario. */
 struct sitl_physics_config {
-  struct sitl_plant_params plant;     ///< plant.*
+  struct sitl_plant_config plant;     ///< plant.*
   struct sitl_wind_config wind;       ///< wind.*
   struct sitl_aero_config aero;       ///< aero.*
   struct sitl_sensors_config sensors; ///< sensors.*

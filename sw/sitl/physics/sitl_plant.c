@@ -32,7 +32,7 @@
 
 #include "smc_defaults.h" /* the paper's test bed (CONTROL_SPEC section 2) */
 
-void sitl_plant_params_default(struct sitl_plant_params *p)
+void sitl_plant_config_default(struct sitl_plant_config *p)
 {
   p->model = SITL_PLANT_PAPER;
   /* the paper's test bed, the one definition the controller's model uses too */
@@ -58,7 +58,7 @@ static int bad(char *err, size_t n, const char *key, const char *rule)
   return -1;
 }
 
-int sitl_plant_params_validate(const struct sitl_plant_params *p, char *err, size_t n)
+int sitl_plant_config_validate(const struct sitl_plant_config *p, char *err, size_t n)
 {
   if (p->model != SITL_PLANT_PAPER && p->model != SITL_PLANT_FULL) {
     return bad(err, n, "plant.model", "must be paper or full");
@@ -83,9 +83,9 @@ int sitl_plant_params_validate(const struct sitl_plant_params *p, char *err, siz
   return 0;
 }
 
-int sitl_plant_init(struct sitl_plant *pl, const struct sitl_plant_params *p, char *err, size_t n)
+int sitl_plant_init(struct sitl_plant *pl, const struct sitl_plant_config *p, char *err, size_t n)
 {
-  if (sitl_plant_params_validate(p, err, n) != 0) {
+  if (sitl_plant_config_validate(p, err, n) != 0) {
     return -1;
   }
   memset(pl, 0, sizeof(*pl));
@@ -188,7 +188,7 @@ void sitl_plant_set_attitude(struct sitl_plant *pl, const double eul[3], const d
   }
 }
 
-double sitl_plant_omega_cmd(const struct sitl_plant_params *p, double T_cmd)
+double sitl_plant_omega_cmd(const struct sitl_plant_config *p, double T_cmd)
 {
   /* fmax(NaN, 0) = 0 in C99, so a NaN command stops the rotor instead of
    * poisoning the state. */
@@ -246,7 +246,7 @@ double sitl_plant_omr(const struct sitl_plant_state *x)
   return x->Omega[0] - x->Omega[1] + x->Omega[2] - x->Omega[3];
 }
 
-void sitl_plant_torques(const struct sitl_plant_params *p, const double T[SITL_ROTORS], double tau[3])
+void sitl_plant_torques(const struct sitl_plant_config *p, const double T[SITL_ROTORS], double tau[3])
 {
   /* CONTROL_SPEC Eq. 7 */
   const double a = sqrt(2.0) / 2.0 * p->L;
@@ -262,7 +262,7 @@ void sitl_plant_torques(const struct sitl_plant_params *p, const double T[SITL_R
 static void deriv_paper(const struct sitl_plant *pl, const struct sitl_plant_state *x, double Omr,
                         const double tau[3], const double td[3], struct sitl_plant_state *dx)
 {
-  const struct sitl_plant_params *p = &pl->p;
+  const struct sitl_plant_config *p = &pl->p;
   const double Jxp = pl->Jxp, Jyp = pl->Jyp, Jzz = p->Jzz;
   const double mgc = p->m * p->g * p->c;
   const double fd = x->rate[0], td_ = x->rate[1], sd = x->rate[2];
@@ -281,7 +281,7 @@ static void deriv_paper(const struct sitl_plant *pl, const struct sitl_plant_sta
 static void deriv_full(const struct sitl_plant *pl, const struct sitl_plant_state *x, const struct sitl_kin_trig *k,
                        double Omr, const double tau[3], const double td[3], struct sitl_plant_state *dx)
 {
-  const struct sitl_plant_params *p = &pl->p;
+  const struct sitl_plant_config *p = &pl->p;
   const double Jxp = pl->Jxp, Jyp = pl->Jyp, Jzz = p->Jzz;
   const double mgc = p->m * p->g * p->c;
   const double w[3] = { x->rate[0], x->rate[1], x->rate[2] };
@@ -303,7 +303,7 @@ static void plant_deriv(const struct sitl_plant *pl, double t, const struct sitl
                         const struct sitl_plant_input *in, const double Om_cmd[SITL_ROTORS],
                         struct sitl_plant_state *dx)
 {
-  const struct sitl_plant_params *p = &pl->p;
+  const struct sitl_plant_config *p = &pl->p;
   double T[SITL_ROTORS] = { 0.0, 0.0, 0.0, 0.0 };
   if (!in->torque_override || in->dist != NULL) { /* the thrusts feed Eq. 7 or the disturbance */
     sitl_plant_rotor_thrusts(pl, x, T);
@@ -348,7 +348,7 @@ static void plant_deriv(const struct sitl_plant *pl, double t, const struct sitl
   }
 }
 
-static void omega_cmds(const struct sitl_plant_params *p, const struct sitl_plant_input *in,
+static void omega_cmds(const struct sitl_plant_config *p, const struct sitl_plant_input *in,
                        double Om_cmd[SITL_ROTORS])
 {
   for (int i = 0; i < SITL_ROTORS; i++) {

@@ -71,7 +71,7 @@ enum sitl_plant_model {
 };
 
 /** Plant parameters, SI (scenario keys plant.*; defaults CONTROL_SPEC section 2). */
-struct sitl_plant_params {
+struct sitl_plant_config {
   enum sitl_plant_model model; ///< plant.model: paper | full (default paper)
   double m;          ///< plant.m, kg (0.42)
   double L;          ///< plant.L, rotor arm, m (0.18)
@@ -160,7 +160,7 @@ struct sitl_plant_input {
 
 /** The plant: parameters, state, time and rotor efficiencies. */
 struct sitl_plant {
-  struct sitl_plant_params p; ///< parameters (validated)
+  struct sitl_plant_config p; ///< parameters (validated)
   struct sitl_plant_state x;  ///< state at time t
   double t;                   ///< plant time, s
   double eff[SITL_ROTORS];    ///< rotor efficiency factors, >= 0 (1 nominal)
@@ -172,7 +172,7 @@ struct sitl_plant {
 };
 
 /** CONTROL_SPEC section 2 defaults, model PAPER, motor_tau 0, T_max INFINITY. */
-void sitl_plant_params_default(struct sitl_plant_params *p);
+void sitl_plant_config_default(struct sitl_plant_config *p);
 
 /**
  * Validate parameters. @return 0 when valid; -1 otherwise with a message
@@ -180,13 +180,13 @@ void sitl_plant_params_default(struct sitl_plant_params *p);
  * Rules: m, L, Jxx, Jyy, Jzz, kT > 0; Jr, kM, g, motor_tau >= 0; c finite;
  * T_max > 0 (may be +inf); all finite except T_max; model PAPER or FULL.
  */
-int sitl_plant_params_validate(const struct sitl_plant_params *p, char *err, size_t n);
+int sitl_plant_config_validate(const struct sitl_plant_config *p, char *err, size_t n);
 
 /**
  * Initialise: validate, copy parameters, zero state and time, eff = 1.
- * @return 0, or -1 with err filled (see sitl_plant_params_validate()).
+ * @return 0, or -1 with err filled (see sitl_plant_config_validate()).
  */
-int sitl_plant_init(struct sitl_plant *pl, const struct sitl_plant_params *p, char *err, size_t n);
+int sitl_plant_init(struct sitl_plant *pl, const struct sitl_plant_config *p, char *err, size_t n);
 
 /** Zero every field, T_cmd = 0, Omr = NAN, no override, no callbacks. */
 void sitl_plant_input_init(struct sitl_plant_input *in);
@@ -224,10 +224,10 @@ double sitl_plant_omr(const struct sitl_plant_state *x);
  * (the drag torques are (kM/kT) T_i, so an efficiency factor already in T
  * scales both thrust and drag torque).
  */
-void sitl_plant_torques(const struct sitl_plant_params *p, const double T[SITL_ROTORS], double tau[3]);
+void sitl_plant_torques(const struct sitl_plant_config *p, const double T[SITL_ROTORS], double tau[3]);
 
 /** Rotor speed a thrust command settles to: sqrt(min(max(T,0), T_max)/kT); NaN -> 0. */
-double sitl_plant_omega_cmd(const struct sitl_plant_params *p, double T_cmd);
+double sitl_plant_omega_cmd(const struct sitl_plant_config *p, double T_cmd);
 
 /**
  * State derivative at (t, x) with input in (for tests and for the RK4).

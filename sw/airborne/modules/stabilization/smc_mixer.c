@@ -25,6 +25,7 @@
  */
 
 #include "smc_mixer.h"
+#include "smc_defaults.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -40,13 +41,13 @@ void smc_mixer_config_default(struct smc_mixer_config *c)
 {
   c->mode = SMC_MIXER_TESTBED;
   c->map = SMC_MAP_OMEGA;
-  c->L = 0.18f;
-  c->kT = 5.7e-6f;
-  c->kM = 1.7e-7f;
-  c->T_min = 0.096f;
-  c->T_max = 2.5f;
-  c->T_full = 2.5f;
-  c->failsafe_u1 = 4.0f * 0.096f;
+  c->L = SMC_DEFAULT_F(SMC_DEFAULT_ARM);
+  c->kT = SMC_DEFAULT_F(SMC_DEFAULT_KT);
+  c->kM = SMC_DEFAULT_F(SMC_DEFAULT_KM);
+  c->T_min = SMC_DEFAULT_F(SMC_DEFAULT_T_MIN);
+  c->T_max = SMC_DEFAULT_F(SMC_DEFAULT_T_MAX);
+  c->T_full = SMC_DEFAULT_F(SMC_DEFAULT_T_MAX);
+  c->failsafe_u1 = 4.0f * SMC_DEFAULT_F(SMC_DEFAULT_T_MIN);
   c->cmd_min = 0;
   c->cmd_max = 9600; /* MAX_PPRZ */
 }

@@ -40,13 +40,13 @@ static bool pos_finite(float x)
   return isfinite(x) && x > 0.0f;
 }
 
-bool smc_ref_params_valid(const struct smc_ref_params *p)
+bool smc_ref_config_valid(const struct smc_ref_config *p)
 {
   if (p == NULL) {
     return false;
   }
   for (int i = 0; i < SMC_REF_AXES; i++) {
-    const struct smc_ref_axis_params *a = &p->axis[i];
+    const struct smc_ref_axis_config *a = &p->axis[i];
     if (!pos_finite(a->omega) || !pos_finite(a->zeta) ||
         !pos_finite(a->max_rate) || !pos_finite(a->max_accel)) {
       return false;
@@ -55,9 +55,9 @@ bool smc_ref_params_valid(const struct smc_ref_params *p)
   return true;
 }
 
-bool smc_ref_model_init(struct smc_ref_model *r, const struct smc_ref_params *p)
+bool smc_ref_model_init(struct smc_ref_model *r, const struct smc_ref_config *p)
 {
-  if (r == NULL || !smc_ref_params_valid(p)) {
+  if (r == NULL || !smc_ref_config_valid(p)) {
     return false;
   }
   r->p = *p;
@@ -68,9 +68,9 @@ bool smc_ref_model_init(struct smc_ref_model *r, const struct smc_ref_params *p)
   return true;
 }
 
-bool smc_ref_model_set_params(struct smc_ref_model *r, const struct smc_ref_params *p)
+bool smc_ref_model_set_params(struct smc_ref_model *r, const struct smc_ref_config *p)
 {
-  if (r == NULL || !smc_ref_params_valid(p)) {
+  if (r == NULL || !smc_ref_config_valid(p)) {
     return false;
   }
   r->p = *p;
@@ -101,7 +101,7 @@ bool smc_ref_model_step(struct smc_ref_model *r, const float c[SMC_REF_AXES], fl
     return false;
   }
   for (int i = 0; i < SMC_REF_AXES; i++) {
-    const struct smc_ref_axis_params *a = &r->p.axis[i];
+    const struct smc_ref_axis_config *a = &r->p.axis[i];
     float acc = 0.0f;
     if (ok) {
       float err = r->x[i] - c[i];

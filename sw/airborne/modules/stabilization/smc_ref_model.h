@@ -58,7 +58,7 @@ extern "C" {
 #define SMC_REF_AXES 3
 
 /** Parameters of one axis. */
-struct smc_ref_axis_params {
+struct smc_ref_axis_config {
   float omega;     ///< natural frequency, rad/s (> 0)
   float zeta;      ///< damping ratio (> 0)
   float max_rate;  ///< limit of |xdot_d|, rad/s (> 0)
@@ -66,30 +66,30 @@ struct smc_ref_axis_params {
 };
 
 /** Parameters of the three axes. */
-struct smc_ref_params {
-  struct smc_ref_axis_params axis[SMC_REF_AXES];
+struct smc_ref_config {
+  struct smc_ref_axis_config axis[SMC_REF_AXES];
 };
 
 /** Reference model state: x_d and xdot_d of the next tick. */
 struct smc_ref_model {
-  struct smc_ref_params p; ///< validated parameters
+  struct smc_ref_config p; ///< validated parameters
   float x[SMC_REF_AXES];    ///< reference angle, rad (yaw in (-pi, pi])
   float v[SMC_REF_AXES];    ///< reference rate, rad/s
 };
 
 /** Validate parameters: every field finite and > 0. */
-bool smc_ref_params_valid(const struct smc_ref_params *p);
+bool smc_ref_config_valid(const struct smc_ref_config *p);
 
 /**
  * Initialise with parameters and a zero state. Refuses (returns false and
  * leaves *r untouched) if p is NULL or invalid.
  */
-bool smc_ref_model_init(struct smc_ref_model *r, const struct smc_ref_params *p);
+bool smc_ref_model_init(struct smc_ref_model *r, const struct smc_ref_config *p);
 
 /**
  * Replace the parameters, keeping the state; refused (false) if invalid.
  */
-bool smc_ref_model_set_params(struct smc_ref_model *r, const struct smc_ref_params *p);
+bool smc_ref_model_set_params(struct smc_ref_model *r, const struct smc_ref_config *p);
 
 /**
  * Restart from an attitude at rest: x = x0 (yaw wrapped), v = 0.

@@ -150,7 +150,7 @@ static void airframe_axis_gains(struct smc_gains *g)
 }
 
 /** The airframe's reference-model parameters (STABILIZATION_SMC_REF_*) into ref. */
-static void airframe_ref_params(struct smc_ref_params *ref)
+static void airframe_ref_params(struct smc_ref_config *ref)
 {
   const float omega[SMC_REF_AXES] = SMC_AF_PQR(OMEGA_, );
   const float zeta[SMC_REF_AXES] = SMC_AF_PQR(ZETA_, );
@@ -165,7 +165,7 @@ static void airframe_ref_params(struct smc_ref_params *ref)
 }
 
 void stabilization_attitude_smc_airframe_config(struct smc_config *cfg,
-    struct smc_ref_params *ref, float u_max[SMC_AXES])
+    struct smc_ref_config *ref, float u_max[SMC_AXES])
 {
   smc_config_default(cfg);
 
@@ -219,7 +219,7 @@ void stabilization_attitude_init(void)
 {
   struct StabilizationSmc *s = &stabilization_smc;
   struct smc_config cfg;
-  struct smc_ref_params refp;
+  struct smc_ref_config refp;
 
   memset(s, 0, sizeof(*s));
   stabilization_attitude_smc_airframe_config(&cfg, &refp, s->u_max);
@@ -232,7 +232,7 @@ void stabilization_attitude_init(void)
   if (!smc_ref_model_init(&s->ref, &refp)) {
     /* invalid reference parameters: use the module defaults, and report it
      * as a configuration error (SMC_ERR_LIMITS) unless the core's came first */
-    struct smc_ref_params d;
+    struct smc_ref_config d;
     for (int i = 0; i < SMC_REF_AXES; i++) {
       d.axis[i].omega = 10.0f;
       d.axis[i].zeta = 0.9f;

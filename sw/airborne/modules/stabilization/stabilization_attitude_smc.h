@@ -75,7 +75,7 @@ extern struct StabilizationSmc stabilization_smc;
 
 /** Build the configuration from the airframe defines (used by init, exposed for tests). */
 extern void stabilization_attitude_smc_airframe_config(struct smc_config *cfg,
-    struct smc_ref_params *ref, float u_max[SMC_AXES]);
+    struct smc_ref_config *ref, float u_max[SMC_AXES]);
 
 /**
  * Whether the laws run this tick (else they are held reset with zero torque).
