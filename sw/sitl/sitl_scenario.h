@@ -146,7 +146,6 @@ struct sitl_mc_config {
 #define SITL_MC_KEY(name, def, lo, hi, unit, doc) double name;
 #include "sitl_mc_keys.def"
 #undef SITL_MC_KEY
-  int unused_; ///< keeps the struct non-empty
 };
 
 /** Baseline controllers' keys, generated from baselines/sitl_baseline_keys.def. */
@@ -154,7 +153,6 @@ struct sitl_baseline_config {
 #define SITL_BASELINE_KEY(section, name, def, lo, hi, unit, doc) double section##_##name;
 #include "baselines/sitl_baseline_keys.def"
 #undef SITL_BASELINE_KEY
-  int unused_;
 };
 
 /** [law.NAME] sections (sitl_law_sets.h): "SECTION.KEY=VALUE" per law, in file order. */

@@ -55,7 +55,7 @@ void sitl_rng_seed(struct sitl_rng *r, uint64_t seed, uint64_t stream)
     r->s[0] = 1u; /* the all-zero state is the one fixed point */
   }
   r->spare = 0.0;
-  r->has_spare = 0;
+  r->has_spare = false;
 }
 
 uint64_t sitl_rng_next(struct sitl_rng *r)
@@ -80,7 +80,7 @@ double sitl_rng_uniform(struct sitl_rng *r)
 double sitl_rng_gauss(struct sitl_rng *r)
 {
   if (r->has_spare) {
-    r->has_spare = 0;
+    r->has_spare = false;
     return r->spare;
   }
   double u, v, s;
@@ -91,6 +91,6 @@ double sitl_rng_gauss(struct sitl_rng *r)
   } while (s >= 1.0 || s == 0.0);
   const double k = sqrt(-2.0 * log(s) / s);
   r->spare = v * k;
-  r->has_spare = 1;
+  r->has_spare = true;
   return u * k;
 }

@@ -39,6 +39,7 @@
 extern "C" {
 #endif
 
+#include <stdbool.h>
 #include <stdint.h>
 
 /** Stream numbers of the random sources (never renumber: logs depend on them). */
@@ -55,7 +56,7 @@ enum sitl_rng_stream {
 struct sitl_rng {
   uint64_t s[4];     ///< xoshiro256** state, never all zero
   double spare;      ///< second gaussian of the last polar pair
-  int has_spare;     ///< 1 when spare is valid
+  bool has_spare;    ///< spare holds the second normal of the last pair
 };
 
 /**
