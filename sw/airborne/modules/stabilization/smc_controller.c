@@ -284,6 +284,7 @@ static uint32_t smc_input_status(const struct smc_ctrl *ctrl, const struct smc_i
   const uint32_t *b = ctrl->in_bound32;
   uint32_t st = smc_lane(b[SMC_IN_OMR], &in->omr);
   uint32_t sp = 0x80000000u;
+  SMC_UNROLL
   for (int i = 0; i < SMC_AXES; i++) {
     st &= smc_lane(b[i], &in->att[i]) & smc_lane(b[3 + i], &in->rates[i]);
     sp &= smc_lane(b[6 + i], &in->sp[i]) & smc_lane(b[9 + i], &in->sp_dot[i]) & smc_lane(b[12 + i], &in->sp_ddot[i]);
@@ -301,11 +302,13 @@ static uint32_t smc_clamp_setpoint(const struct smc_limits *l, const struct smc_
   const float lo[2] = { l->phi_min, l->theta_min };
   const float hi[2] = { l->phi_max, l->theta_max };
   uint32_t status = 0u;
+  SMC_UNROLL
   for (int i = 0; i < SMC_AXES; i++) {
     sp[i] = in->sp[i];
     sp_dot[i] = in->sp_dot[i];
     sp_ddot[i] = in->sp_ddot[i];
   }
+  SMC_UNROLL
   for (int i = 0; i < 2; i++) {
     if (sp[i] < lo[i] || sp[i] > hi[i]) {
       sp[i] = smc_clampf(sp[i], lo[i], hi[i]);
@@ -373,6 +376,7 @@ static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES]
     }
   } else if (ctrl->dob_sync == SMC_DOB_SYNC_RUN) {
     const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->dob_u_out;
+    SMC_UNROLL
     for (int i = 0; i < SMC_AXES; i++) {
       const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
       dhat[i] = smc_dob_update_to(&c[i], &ctrl->dob[i], &dob[i], xdot[i], a_prev);
@@ -414,6 +418,7 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
       smc_slope_eval_q(&slope[i], th, q, &o->f[i], &o->fdot[i]);
     }
   } else {
+    SMC_UNROLL
     for (int i = 0; i < SMC_AXES; i++) {
       o->f[i] = 1.0f;
       o->fdot[i] = 0.0f;
@@ -421,6 +426,7 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
   }
   const struct smc_law_in lin = { o->e, o->edot, sp_ddot, o->f, o->fdot };
   smc_law_axes_inline(ctrl->law_base, cfg->sw, cfg->gains.phi_bl, ctrl->coeffs, &lin, o->sigma, v);
+  SMC_UNROLL
   for (int i = 0; i < SMC_AXES; i++) {
     v[i] -= o->dhat[i]; /* x - (+0) == x bit for bit: the laws without observer are unchanged */
   }
@@ -444,6 +450,7 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
   if (ctrl->has_slope) {
     /* smc_slope_advance() with its stop tick derived at configuration time */
     const uint32_t stop = ctrl->slope_stop;
+    SMC_UNROLL
     for (int i = 0; i < SMC_AXES; i++) {
       ctrl->slope[i] = slope[i];
       ctrl->slope[i].ticks += (slope[i].ticks < stop) ? 1u : 0u;
@@ -473,6 +480,7 @@ static void smc_errors(const struct smc_input *in, const float sp_dot[SMC_AXES],
 {
   smc_trig_from_att_inline(in->att, trig);
   smc_euler_rates_inline(trig, in->rates, xdot);
+  SMC_UNROLL
   for (int i = 0; i < SMC_AXES; i++) {
     o->e[i] = in->att[i] - o->sp[i];
     o->edot[i] = xdot[i] - sp_dot[i];
@@ -498,6 +506,7 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
   if (has_slope) {
     memcpy(slope, ctrl->slope, sizeof ctrl->slope);
   }
+  SMC_UNROLL
   for (int i = 0; i < SMC_AXES; i++) {
     const bool arm_now = ((arm >> i) & 1u) != 0u;
     float step = 0.0f;
@@ -523,6 +532,7 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
 static uint32_t smc_clamp_torques(const struct smc_config *cfg, float u[SMC_AXES])
 {
   uint32_t status = 0u;
+  SMC_UNROLL
   for (int i = 0; i < SMC_AXES; i++) {
     if (fabsf(u[i]) > cfg->u_max[i]) {
       u[i] = smc_clampf(u[i], -cfg->u_max[i], cfg->u_max[i]);

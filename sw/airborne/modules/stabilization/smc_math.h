@@ -44,6 +44,16 @@ extern "C" {
 
 #include "smc_units.h" /* SMC_PI */
 
+/** Before a per-axis or per-rotor loop of the tick: unrolled whole by GCC,
+ *  which -O2 does not do by itself (no loop counter and branch per element,
+ *  values kept in registers across loops; same operations in the same order,
+ *  so the same bits). Other compilers: a plain loop. */
+#if defined(__GNUC__)
+#define SMC_UNROLL _Pragma("GCC unroll 4")
+#else
+#define SMC_UNROLL
+#endif
+
 /** Switching function s(sigma) of the laws (CONTROL_SPEC section 1). */
 enum smc_switch {
   SMC_SWITCH_SIGN = 0, ///< sign(sigma), sign(0) = 0 (paper Eq. 13)
@@ -113,6 +123,7 @@ static inline bool smc_bits_ok(uint32_t diff_or)
 static inline bool smc_all_finite(const float *v, int n)
 {
   uint32_t d = 0u;
+  SMC_UNROLL
   for (int i = 0; i < n; i++) {
     d |= SMC_FLT_MAX_BITS - smc_abs_bits(v[i]);
   }
