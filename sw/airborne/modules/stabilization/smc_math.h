@@ -44,14 +44,24 @@ extern "C" {
 
 #include "smc_units.h" /* SMC_PI */
 
-/** Before a per-axis or per-rotor loop of the tick: unrolled whole by GCC,
- *  which -O2 does not do by itself (no loop counter and branch per element,
- *  values kept in registers across loops; same operations in the same order,
- *  so the same bits). Other compilers: a plain loop. */
+/** Before a per-axis loop of the tick: unrolled whole by GCC, which -O2 does
+ *  not do by itself (no loop counter and branch per element, values kept in
+ *  registers across loops; the same operations in the same order, so the
+ *  same bits). Other compilers: a plain loop. */
 #if defined(__GNUC__)
 #define SMC_UNROLL _Pragma("GCC unroll 4")
 #else
 #define SMC_UNROLL
+#endif
+
+/** Before a per-rotor loop (4 floats): unrolled on 32-bit ARM, where GCC
+ *  keeps float code scalar (NEON arithmetic is not IEEE), and left a loop
+ *  elsewhere: x86-64 GCC -O2 runs it as one 4-float SSE operation, which
+ *  unrolling would undo (measured: host mixer 232 -> 286 instructions). */
+#if defined(__GNUC__) && defined(__arm__)
+#define SMC_UNROLL_ROTORS _Pragma("GCC unroll 4")
+#else
+#define SMC_UNROLL_ROTORS
 #endif
 
 /** Switching function s(sigma) of the laws (CONTROL_SPEC section 1). */
@@ -123,7 +133,7 @@ static inline bool smc_bits_ok(uint32_t diff_or)
 static inline bool smc_all_finite(const float *v, int n)
 {
   uint32_t d = 0u;
-  SMC_UNROLL
+  SMC_UNROLL_ROTORS
   for (int i = 0; i < n; i++) {
     d |= SMC_FLT_MAX_BITS - smc_abs_bits(v[i]);
   }

@@ -177,7 +177,7 @@ static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_
   out->u[2] = lk * (-T[0] - T[1] + T[2] + T[3]);
   out->u[3] = km_kt * (T[0] - T[1] + T[2] - T[3]);
   float omega[SMC_ROTORS];
-  SMC_UNROLL
+  SMC_UNROLL_ROTORS
   for (int i = 0; i < SMC_ROTORS; i++) {
     omega[i] = sqrtf(T[i] / kt);
   }
@@ -185,12 +185,12 @@ static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_
   const float *mapped = thrust_map ? T : omega;
   const float full = thrust_map ? t_full : omega_full;
   if (nonneg) {
-    SMC_UNROLL
+    SMC_UNROLL_ROTORS
     for (int i = 0; i < SMC_ROTORS; i++) {
       out->cmd[i] = (int32_t)(smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax) + 0.5f);
     }
   } else {
-    SMC_UNROLL
+    SMC_UNROLL_ROTORS
     for (int i = 0; i < SMC_ROTORS; i++) {
       out->cmd[i] = smc_floor_i32(smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax) + 0.5f);
     }
@@ -239,7 +239,7 @@ void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float ta
     a * tau[0] + a * tau[1],
   };
   const float y[4] = { b * tau[2], -b * tau[2], b * tau[2], -b * tau[2] };
-  SMC_UNROLL
+  SMC_UNROLL_ROTORS
   for (int i = 0; i < SMC_ROTORS; i++) {
     out->ubar[i] = rp[i] + y[i];
   }
@@ -272,7 +272,7 @@ void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float ta
   } else {
     coll = lo; /* Eq. 38: u1 = 4 (T_min - min ubar) */
   }
-  SMC_UNROLL
+  SMC_UNROLL_ROTORS
   for (int i = 0; i < SMC_ROTORS; i++) {
     /* the final clamp only removes rounding of the band arithmetic */
     out->T[i] = smc_clampf(coll + ub[i], c->T_min, c->T_max);
