@@ -308,7 +308,6 @@ static uint32_t smc_clamp_setpoint(const struct smc_limits *l, const struct smc_
     sp_dot[i] = in->sp_dot[i];
     sp_ddot[i] = in->sp_ddot[i];
   }
-  SMC_UNROLL
   for (int i = 0; i < 2; i++) {
     if (sp[i] < lo[i] || sp[i] > hi[i]) {
       sp[i] = smc_clampf(sp[i], lo[i], hi[i]);
@@ -418,7 +417,6 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
       smc_slope_eval_q(&slope[i], th, q, &o->f[i], &o->fdot[i]);
     }
   } else {
-    SMC_UNROLL
     for (int i = 0; i < SMC_AXES; i++) {
       o->f[i] = 1.0f;
       o->fdot[i] = 0.0f;
