@@ -407,6 +407,7 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
   if (ctrl->has_slope) {
     float th = 0.0f;
     float q = 0.0f;
+    SMC_UNROLL
     for (int i = 0; i < SMC_AXES; i++) {
       /* Axes armed on the same tick (entry, law change: the usual case)
        * share tanh(t / tau_f) and q = (1 - tanh^2) / tau_f. */
