@@ -34,6 +34,10 @@ enable_testing()
 add_subdirectory(${CORE} smc)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
+# the unit-test runner of tests/CMakeLists.txt (test_main.h, on check)
+add_library(smc_test_main INTERFACE)
+target_include_directories(smc_test_main INTERFACE ${TESTS}/..)
+target_link_libraries(smc_test_main INTERFACE PkgConfig::CHECK m)
 add_subdirectory(${TESTS} core)
 """
 
