@@ -54,10 +54,11 @@ extern "C" {
 #define SMC_UNROLL
 #endif
 
-/** Before a per-rotor loop (4 floats): unrolled on 32-bit ARM, where GCC
- *  keeps float code scalar (NEON arithmetic is not IEEE), and left a loop
- *  elsewhere: x86-64 GCC -O2 runs it as one 4-float SSE operation, which
- *  unrolling would undo (measured: host mixer 232 -> 286 instructions). */
+/** Before a per-rotor loop (4 floats) and in smc_all_finite: unrolled on
+ *  32-bit ARM, where GCC keeps float code scalar (NEON arithmetic is not
+ *  IEEE), and left a loop elsewhere: x86-64 GCC -O2 runs such a loop as one
+ *  4-wide SSE operation, which unrolling would undo (measured: host mixer
+ *  232 -> 286 instructions). */
 #if defined(__GNUC__) && defined(__arm__)
 #define SMC_UNROLL_ROTORS _Pragma("GCC unroll 4")
 #else
