@@ -64,3 +64,6 @@ set_target_properties(smc_sitl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 add_executable(smc_sitl_bench sitl_bench.c)
 target_link_libraries(smc_sitl_bench PRIVATE sitl_app)
 set_target_properties(smc_sitl_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/sw/sitl)
+
+# smc_mc, the Monte Carlo campaign driver (mc/).
+add_subdirectory(mc)

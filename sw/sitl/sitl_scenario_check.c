@@ -20,8 +20,8 @@
 
 /**
  * @file sitl/sitl_scenario_check.c
- * @brief Resolution of the "plant's value" defaults and the cross-key rules a
- *        single key cannot check.
+ * @brief The cross-key rules a single key cannot check (on the resolved
+ *        scenario, sitl_scenario_resolve in sitl_scenario_defaults.c).
  */
 
 #include "sitl_scenario.h"
@@ -31,28 +31,6 @@
 #include <string.h>
 
 #include "sitl_law.h"
-
-void sitl_scenario_resolve(struct sitl_scenario *sc)
-{
-  struct sitl_ctrl_config *k = &sc->ctrl;
-  const struct sitl_plant_config *p = &sc->plant;
-#define INHERIT(f) if (isnan(k->f)) { k->f = p->f; }
-  INHERIT(m)
-  INHERIT(L)
-  INHERIT(Jxx)
-  INHERIT(Jyy)
-  INHERIT(Jzz)
-  INHERIT(Jr)
-  INHERIT(kT)
-  INHERIT(kM)
-  INHERIT(c)
-  INHERIT(g)
-  INHERIT(T_max)
-#undef INHERIT
-  if (isnan(k->thrust)) {
-    k->thrust = k->m * k->g;
-  }
-}
 
 int sitl_scenario_check(const struct sitl_scenario *sc, char *err, size_t errlen)
 {

@@ -20,7 +20,8 @@
 
 /**
  * @file sitl/sitl_scenario_defaults.c
- * @brief Every scenario key at its default.
+ * @brief Every scenario key at its default, and the defaults that depend on
+ *        other keys (sitl_scenario_resolve).
  */
 
 #include "sitl_scenario.h"
@@ -110,4 +111,29 @@ void sitl_scenario_defaults(struct sitl_scenario *sc)
 #define SITL_BASELINE_KEY(sec, nm, def, lo, hi, unit, doc) sc->bl.sec##_##nm = (def);
 #include "baselines/sitl_baseline_keys.def"
 #undef SITL_BASELINE_KEY
+}
+
+/* The controller's model copy from the plant where it was left NaN ("the
+ * plant's value"), and the collective from m g: defaults that depend on
+ * other keys, filled once the scenario is complete. */
+void sitl_scenario_resolve(struct sitl_scenario *sc)
+{
+  struct sitl_ctrl_config *k = &sc->ctrl;
+  const struct sitl_plant_config *p = &sc->plant;
+#define INHERIT(f) if (isnan(k->f)) { k->f = p->f; }
+  INHERIT(m)
+  INHERIT(L)
+  INHERIT(Jxx)
+  INHERIT(Jyy)
+  INHERIT(Jzz)
+  INHERIT(Jr)
+  INHERIT(kT)
+  INHERIT(kM)
+  INHERIT(c)
+  INHERIT(g)
+  INHERIT(T_max)
+#undef INHERIT
+  if (isnan(k->thrust)) {
+    k->thrust = k->m * k->g;
+  }
 }

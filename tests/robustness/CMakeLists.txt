@@ -19,12 +19,8 @@ if(TARGET sitl_app)
   set_tests_properties(robustness_faults PROPERTIES LABELS "robustness")
 endif()
 
-# Monte Carlo driver: determinism across --jobs, paired draws, CLI errors, report.
-# smc_mc itself is defined by sw/sitl/mc/CMakeLists.txt; if sw/sitl did not
-# add that directory, define it here (same target, same output path).
-if(TARGET sitl_app AND NOT TARGET smc_mc)
-  include(${PROJECT_SOURCE_DIR}/sw/sitl/mc/CMakeLists.txt)
-endif()
+# Monte Carlo driver: determinism across --jobs, paired draws, CLI errors,
+# report (smc_mc is defined by sw/sitl/mc, part of the SITL build).
 if(TARGET smc_mc)
   add_test(NAME robustness_mc
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_mc.sh $<TARGET_FILE:smc_mc>

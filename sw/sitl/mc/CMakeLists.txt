@@ -1,8 +1,6 @@
 # Monte Carlo robustness campaign (docs/ROBUSTNESS.md, docs/SCALING.md):
 # build/sw/sitl/smc_mc, fixed interface in docs/spec/SITL_INTERFACE.md.
-# Works both through add_subdirectory(mc) from sw/sitl and through include()
-# (tests/robustness does that when sw/sitl has not added it), hence the
-# CMAKE_CURRENT_LIST_DIR paths.
+# Added by sw/sitl (add_subdirectory(mc)).
 find_package(Threads REQUIRED)
 add_executable(smc_mc
   ${CMAKE_CURRENT_LIST_DIR}/smc_mc.c
@@ -14,7 +12,8 @@ add_executable(smc_mc
   ${CMAKE_CURRENT_LIST_DIR}/mc_meta.c
   ${CMAKE_CURRENT_LIST_DIR}/mc_resume.c
   ${CMAKE_CURRENT_LIST_DIR}/mc_pool.c
-  ${CMAKE_CURRENT_LIST_DIR}/mc_merge.c)
+  ${CMAKE_CURRENT_LIST_DIR}/mc_merge.c
+  ${CMAKE_CURRENT_LIST_DIR}/mc_report.c)
 target_include_directories(smc_mc PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(smc_mc PRIVATE sitl_app Threads::Threads)
 # Where --report finds tools/mc_report.py (overridable with SMC_MC_REPORT).
