@@ -29,7 +29,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "sitl_sim.h"
 #include "smc_controller.h"
 
 #include "smc_units.h"

@@ -38,6 +38,11 @@ extern "C" {
 
 #include "sitl_scenario.h"
 
+/** Return codes of sitl_run (also the process exit codes of smc_sitl). */
+#define SITL_RUN_OK 0       ///< completed
+#define SITL_RUN_DIVERGED 1 ///< stopped on divergence (log so far written)
+#define SITL_RUN_CONFIG 2   ///< refused configuration (nothing simulated)
+
 /** Metrics of one axis. Angles in degrees; NaN where not defined (JSON null). */
 struct sitl_axis_metrics {
   double rms_err_deg;           ///< RMS of e = x - x_d over all ticks

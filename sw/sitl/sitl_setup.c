@@ -33,7 +33,6 @@
 #include "sitl_config.h"
 #include "sitl_law_sets.h"
 #include "sitl_refusal.h"
-#include "sitl_sim.h"
 
 #include "smc_units.h"
 

@@ -42,10 +42,7 @@ extern "C" {
 
 /* The control period SITL_DT (500 Hz) is the scenario's (sitl_scenario.h). */
 
-/** Return codes of sitl_run (also the process exit codes of smc_sitl). */
-#define SITL_RUN_OK 0       ///< completed
-#define SITL_RUN_DIVERGED 1 ///< stopped on divergence (log so far written)
-#define SITL_RUN_CONFIG 2   ///< refused configuration (nothing simulated)
+/* Return codes SITL_RUN_OK, _DIVERGED, _CONFIG: sitl_metrics.h (the outcome the metrics record). */
 
 /**
  * Run a scenario. log (may be NULL) receives the CSV log, flushed before
