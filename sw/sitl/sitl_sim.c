@@ -83,12 +83,7 @@ static const char *diverged_why(const struct sitl_truth *tr, char *buf, size_t l
 
 /** One run being flown: its setup, controller, world, state and metrics sink. */
 struct run {
-  const struct sitl_setup *s;        ///< resolved and checked (sitl_setup.h)
-  /* What the controller call of a tick reads, from the setup (s->ops,
-   * s->mixer, s->thrust) */
-  const struct sitl_controller_ops *ops;
-  struct smc_mixer_config mcfg;
-  float thrust;
+  const struct sitl_setup *s;        ///< resolved and checked (sitl_setup.h): ops, mixer, thrust
   void *ctrl;
   struct sitl_physics *w;
   struct smc_mixer_output mix;       ///< held across ticks (missed ticks)
@@ -120,7 +115,7 @@ static int cfg_error(char *err, size_t errlen, const char *msg)
 static void run_free(struct run *r)
 {
   if (r->ctrl != NULL) {
-    r->ops->destroy(r->ctrl);
+    r->s->ops->destroy(r->ctrl);
   }
   free(r->w);
   r->ctrl = NULL;
@@ -137,9 +132,6 @@ static int run_open(struct run *r, const struct sitl_setup *s, char *err, size_t
   char msg[600];
   memset(r, 0, sizeof *r);
   r->s = s;
-  r->ops = s->ops;
-  r->mcfg = s->mixer;
-  r->thrust = s->thrust;
   r->ctrl = sitl_setup_controller(s, msg, sizeof msg);
   if (r->ctrl == NULL) {
     return cfg_error(err, errlen, msg);
@@ -199,10 +191,10 @@ static void tick_control(struct run *r, long long n, struct tick *k)
       in.sp_ddot[i] = (float)k->xddd[i];
     }
     in.omr = k->omr_in;
-    r->ops->step(r->ctrl, &in, &r->co);
-    smc_mixer_run(&r->mcfg, r->thrust, r->co.u, r->co.safe != 0, &r->mix);
-    if (r->ops->feedback != NULL) {
-      r->ops->feedback(r->ctrl, &r->mix.u[1]); /* realised u2..u4 (observer laws, INDI actuator model) */
+    r->s->ops->step(r->ctrl, &in, &r->co);
+    smc_mixer_run(&r->s->mixer, r->s->thrust, r->co.u, r->co.safe != 0, &r->mix);
+    if (r->s->ops->feedback != NULL) {
+      r->s->ops->feedback(r->ctrl, &r->mix.u[1]); /* realised u2..u4 (observer laws, INDI actuator model) */
     }
   } else {
     r->missed_ticks++;
@@ -228,10 +220,10 @@ static bool tick_saturated(const struct run *r)
   bool sat = (mix->flags & (SMC_MIX_COLLECTIVE_MOVED | SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED)) != 0;
   for (int i = 0; i < SITL_ROTORS; i++) {
     const double Tr = mix->T[i];
-    if (isfinite(r->mcfg.T_max) && Tr >= (double)r->mcfg.T_max * (1.0 - 1e-6)) {
+    if (isfinite(r->s->mixer.T_max) && Tr >= (double)r->s->mixer.T_max * (1.0 - 1e-6)) {
       sat = true;
     }
-    if (r->mcfg.mode == SMC_MIXER_FLIGHT && Tr <= (double)r->mcfg.T_min * (1.0 + 1e-6)) {
+    if (r->s->mixer.mode == SMC_MIXER_FLIGHT && Tr <= (double)r->s->mixer.T_min * (1.0 + 1e-6)) {
       sat = true;
     }
     if (Tr > r->s->sc.plant.T_max) {
