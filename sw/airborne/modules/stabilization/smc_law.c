@@ -50,18 +50,14 @@ float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
   return smc_law_eval(smc_law_base(law), sw, phi_bl, c, e, edot, xddot_d, f, fdot, sigma);
 }
 
-void smc_law_axes(enum smc_law law, enum smc_switch sw, float phi_bl, const struct smc_axis_coeffs c[SMC_AXES],
-                  const struct smc_law_in *in, float sigma[SMC_AXES], float v[SMC_AXES])
-{
-  smc_law_axes_inline(smc_law_base(law), sw, phi_bl, c, in, sigma, v);
-}
-
 void smc_model_torques(const struct smc_model *m, const float att[3], const float xdot[3],
                        float omr, const float v[3], float u[3])
 {
   struct smc_trig t;
+  struct smc_model_coeffs mc;
   smc_trig_from_att(att, &t);
-  smc_model_torques_trig(m, &t, xdot, omr, v, u);
+  smc_model_coeffs_from_model(m, &mc);
+  smc_model_torques_inline(&mc, &t, xdot, omr, v, u);
 }
 
 void smc_model_coeffs_from_model(const struct smc_model *m, struct smc_model_coeffs *mc)
@@ -77,18 +73,4 @@ void smc_model_coeffs_from_model(const struct smc_model *m, struct smc_model_coe
   mc->cor[2] = (m->Jyy - m->Jxx);
   mc->jr = m->Jr;
   mc->mgc = m->m * m->g * m->c;
-}
-
-void smc_model_torques_c(const struct smc_model_coeffs *mc, const struct smc_trig *t, const float xdot[3],
-                         float omr, const float v[3], float u[3])
-{
-  smc_model_torques_inline(mc, t, xdot, omr, v, u);
-}
-
-void smc_model_torques_trig(const struct smc_model *m, const struct smc_trig *t, const float xdot[3],
-                            float omr, const float v[3], float u[3])
-{
-  struct smc_model_coeffs mc;
-  smc_model_coeffs_from_model(m, &mc);
-  smc_model_torques_c(&mc, t, xdot, omr, v, u);
 }

@@ -72,7 +72,7 @@ float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
                    const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
                    float f, float fdot, float *sigma);
 
-/** Per-axis inputs of smc_law_axes() (arrays of SMC_AXES, not copied). */
+/** Per-axis inputs of smc_law_axes_inline() (arrays of SMC_AXES, not copied). */
 struct smc_law_in {
   const float *e;       ///< x - x_d (yaw wrapped)
   const float *edot;    ///< xdot - xdot_d
@@ -119,7 +119,7 @@ static inline float smc_law_eval(enum smc_law law, enum smc_switch sw, float phi
   return xddot_d - (c->k / f) * bracket;
 }
 
-/** smc_law_axes() of a base law (smc_law_base), inline: the controller's
+/** The three axes' laws of a base law (smc_law_base), inline: the controller's
  *  tick calls it once, so the law code sits in the step (no call, no
  *  argument block; issue 11). */
 static inline void smc_law_axes_inline(enum smc_law base, enum smc_switch sw, float phi_bl,
@@ -131,9 +131,6 @@ static inline void smc_law_axes_inline(enum smc_law base, enum smc_switch sw, fl
                         &sigma[i]);
   }
 }
-
-void smc_law_axes(enum smc_law law, enum smc_switch sw, float phi_bl, const struct smc_axis_coeffs c[SMC_AXES],
-                  const struct smc_law_in *in, float sigma[SMC_AXES], float v[SMC_AXES]);
 
 /**
  * Model inversion (CONTROL_SPEC section 4, paper Eqs. 14-16 structure):
@@ -149,7 +146,6 @@ void smc_law_axes(enum smc_law law, enum smc_switch sw, float phi_bl, const stru
 void smc_model_torques(const struct smc_model *m, const float att[3], const float xdot[3],
                        float omr, const float v[3], float u[3]);
 
-/** smc_model_torques() with precomputed sines (the step already has them). */
 /** Model constants of the inversion (Eq. 8), derived once per model
  *  (smc_model_coeffs_from_model) so that the tick does not recompute them. */
 struct smc_model_coeffs {
@@ -171,13 +167,6 @@ static inline void smc_model_torques_inline(const struct smc_model_coeffs *mc, c
   u[1] = mc->j[1] * v[1] + mc->cor[1] * xdot[0] * xdot[2] + jr_omr * xdot[0] + mc->mgc * t->stheta;
   u[2] = mc->j[2] * v[2] + mc->cor[2] * xdot[0] * xdot[1];
 }
-
-/** smc_model_torques_trig() with the prepared constants (bit for bit the same). */
-void smc_model_torques_c(const struct smc_model_coeffs *mc, const struct smc_trig *t, const float xdot[3],
-                         float omr, const float v[3], float u[3]);
-
-void smc_model_torques_trig(const struct smc_model *m, const struct smc_trig *t, const float xdot[3],
-                            float omr, const float v[3], float u[3]);
 
 #ifdef __cplusplus
 }

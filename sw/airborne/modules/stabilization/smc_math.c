@@ -62,16 +62,11 @@ void smc_trig_from_att(const float att[3], struct smc_trig *t)
   smc_trig_from_att_inline(att, t);
 }
 
-void smc_euler_rates_from_body_trig(const struct smc_trig *t, const float pqr[3], float xdot[3])
-{
-  smc_euler_rates_inline(t, pqr, xdot);
-}
-
 void smc_euler_rates_from_body(const float att[3], const float pqr[3], float xdot[3])
 {
   struct smc_trig t;
   smc_trig_from_att(att, &t);
-  smc_euler_rates_from_body_trig(&t, pqr, xdot);
+  smc_euler_rates_inline(&t, pqr, xdot);
 }
 
 void smc_body_rates_from_euler(const float att[3], const float xdot[3], float pqr[3])

@@ -153,7 +153,7 @@ static inline void smc_trig_from_att_inline(const float att[3], struct smc_trig 
   smc_sincos_k(att[1], &t->stheta, &t->ctheta);
 }
 
-/** smc_euler_rates_from_body_trig() inline (the controller's tick). */
+/** smc_euler_rates_from_body() with precomputed trigonometry (tan = sin / cos), inline (the controller's tick). */
 static inline void smc_euler_rates_inline(const struct smc_trig *t, const float pqr[3], float xdot[3])
 {
   const float q_r = pqr[1] * t->sphi + pqr[2] * t->cphi;
@@ -165,9 +165,6 @@ static inline void smc_euler_rates_inline(const struct smc_trig *t, const float 
 
 /** Fill struct smc_trig from phi, theta. */
 void smc_trig_from_att(const float att[3], struct smc_trig *t);
-
-/** smc_euler_rates_from_body() with precomputed trigonometry (tan = sin / cos). */
-void smc_euler_rates_from_body_trig(const struct smc_trig *t, const float pqr[3], float xdot[3]);
 
 /**
  * Euler rates from body rates, the exact inverse of paper Eq. 1:
