@@ -1,21 +1,25 @@
 #!/bin/sh
-# Tune every law's gains with the same search and budget (docs/TUNING.md
-# section 3): tools/smc_tune.py per law on the training + stress draws of
-# SCENARIO, starting from tools/smc_design.py's rule, then held-out report.
+# Tune every controller with the same procedure and budget (docs/TUNING.md
+# section 3): tools/smc_tune.py per law (CMA-ES in log space, IPOP
+# restarts, feasibility first) on the training and stress draws of SCENARIO
+# at several aero scales and on each fault campaign, from the design rule's
+# gains (budget cut until feasible). Only feasible gains are merged.
 #
 # usage: scripts/tune.sh [BUILD [OUT [EVALS]]]
 #   BUILD  CMake build directory holding sw/sitl/smc_mc (default build)
-#   OUT    output directory (default out/tune): OUT/LAW.ini, OUT/LAW.json, OUT/sections.ini,
-#          OUT/mc_tuned.ini and OUT/tuned.ini (committed as conf/sitl/mc_tuned.ini, tuned.ini)
-#   EVALS  evaluations per law (default 120; the committed gains use 120)
-# Environment: TUNE_LAWS (default: every law), TUNE_SCENARIO (default
-# conf/sitl/mc_paper.ini), TUNE_SETS (extra --set assignments, space-separated),
-# PYTHON (default python3), MC_JOBS (default: all cores).
+#   OUT    output directory (default out/tune): OUT/LAW.ini, OUT/LAW.json, OUT/LAW.state.json,
+#          OUT/sections.ini, OUT/mc_tuned.ini and OUT/tuned.ini (committed as conf/sitl/mc_tuned.ini, tuned.ini)
+#   EVALS  smc_mc evaluations per law (default 200, the same for every law)
+# Environment: TUNE_LAWS (default: every law), TUNE_SCENARIO (default conf/sitl/mc_paper.ini),
+#   TUNE_FAULTS (fault campaign files, default conf/sitl/mc_fault_*.ini), TUNE_SETS (extra --set
+#   assignments, space-separated), TUNE_ARGS (extra tools/smc_tune.py options), TUNE_RESUME=1
+#   (continue each law's OUT/LAW.state.json), PYTHON (default python3), MC_JOBS (default: all cores).
+# Exit 1 when some law ended infeasible (its gains are left out), 2 on bad input.
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
 OUT=${2:-out/tune}
-EVALS=${3:-120}
+EVALS=${3:-200}
 PY=${PYTHON:-python3}
 LAWS=${TUNE_LAWS:-"smc ntsmc svntsmc svntsmc_fa smc_dob ntsmc_dob svntsmc_dob pid indi"}
 SCEN=${TUNE_SCENARIO:-conf/sitl/mc_paper.ini}
@@ -24,32 +28,43 @@ if [ ! -x "$MC" ]; then
   echo "tune.sh: $MC not found: build first (make)" >&2
   exit 2
 fi
-JOBS=""
-[ -n "${MC_JOBS:-}" ] && JOBS="--jobs $MC_JOBS"
-SETS=""
-for s in ${TUNE_SETS:-}; do SETS="$SETS --set $s"; done
+FAULTS=${TUNE_FAULTS-$(ls conf/sitl/mc_fault_*.ini 2>/dev/null || true)}
+ARGS=""
+[ -n "${MC_JOBS:-}" ] && ARGS="--jobs $MC_JOBS"
+for s in ${TUNE_SETS:-}; do ARGS="$ARGS --set $s"; done
+for f in $FAULTS; do ARGS="$ARGS --fault-campaign $f"; done
+ARGS="$ARGS ${TUNE_ARGS:-}"
 mkdir -p "$OUT"
 : > "$OUT/sections.ini"
+BAD=""
+T0=$(date +%s)
 for law in $LAWS; do
   rc=0
+  RES=""
+  [ "${TUNE_RESUME:-0}" = 1 ] && [ -f "$OUT/$law.state.json" ] && RES="--resume"
+  t=$(date +%s)
   # shellcheck disable=SC2086
-  "$PY" tools/smc_tune.py --smc-mc "$MC" --scenario "$SCEN" --law "$law" --evals "$EVALS" $JOBS $SETS \
+  "$PY" tools/smc_tune.py --smc-mc "$MC" --scenario "$SCEN" --law "$law" --evals "$EVALS" $ARGS $RES \
         --out "$OUT/$law.ini" || rc=$?
-  if [ "$rc" -eq 2 ]; then exit 2; fi
-  [ "$rc" -eq 1 ] && echo "tune.sh: $law: no feasible gains found within $EVALS evaluations" >&2
-  cat "$OUT/$law.ini" >> "$OUT/sections.ini"
-  echo >> "$OUT/sections.ini"
+  echo "tune.sh: $law: exit $rc, $(($(date +%s) - t)) s" >&2
+  case $rc in
+    0) cat "$OUT/$law.ini" >> "$OUT/sections.ini"; echo >> "$OUT/sections.ini" ;;
+    1) echo "tune.sh: $law: no feasible gains within $EVALS evaluations: left out of $OUT/sections.ini" >&2
+       BAD="$BAD $law" ;;
+    *) exit "$rc" ;;
+  esac
 done
-# The tuned campaign: the scenario's keys, every tuned law in mc.laws, and
-# the law sections (conf/sitl/mc_tuned.ini is this file, committed).
+echo "tune.sh: $(($(date +%s) - T0)) s for: $LAWS" >&2
+# The tuned campaign: the scenario's keys, every law in mc.laws (its default)
+# and the feasible law sections (conf/sitl/mc_tuned.ini is this file, committed).
 {
   echo "# Tuned campaign (docs/TUNING.md): $SCEN (its keys below, its leading"
-  echo "# comment dropped) with every law in mc.laws and each law's tuned gains in"
-  echo "# its [law.NAME] section (scripts/tune.sh, $EVALS evaluations per law):"
+  echo "# comment dropped) with each law's tuned gains in its [law.NAME] section"
+  echo "# (scripts/tune.sh, $EVALS evaluations per law; only feasible gains:${BAD:- every law})."
+  [ -n "$BAD" ] && echo "# Without a section (no feasible gains found, their defaults fly):$BAD"
   echo "#   build/sw/sitl/smc_mc --scenario conf/sitl/mc_tuned.ini --runs 200 --seed 1 --out runs.csv"
-  echo "# Held-out tables at five aero scales: scripts/tuning_report.sh."
+  echo "# Held-out tables at five aero scales and the fault campaigns: scripts/tuning_report.sh."
   sed '1,/^\[/{/^#/d}' "$SCEN" | grep -v '^ *laws *='
-
   echo
   echo "# mc.laws is left at its default, every registered law (smc_mc), so that"
   echo "# smc_sitl, which has no mc.laws key, runs this file too."
@@ -66,3 +81,7 @@ done
   cat "$OUT/sections.ini"
 } > "$OUT/tuned.ini"
 echo "tune.sh: tuned sections in $OUT/sections.ini, campaign $OUT/mc_tuned.ini, single runs $OUT/tuned.ini"
+if [ -n "$BAD" ]; then
+  echo "tune.sh: infeasible (left out):$BAD" >&2
+  exit 1
+fi

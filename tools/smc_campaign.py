@@ -11,6 +11,7 @@ import subprocess
 import tempfile
 
 # Per-law statistics over one campaign (name, column, quantile or None for a count).
+AXES = ("phi", "theta", "psi")
 STATS = ("lost", "rms_med", "rms_p95", "max_p95", "chat_med", "effort_med", "sat_max")
 
 
@@ -78,7 +79,10 @@ def law_stats(rows, law):
             "max_psi_p95": quantile(_col(ok, "max_psi_deg"), 0.95),
             "chat_med": quantile(_col(ok, "chattering"), 0.5),
             "effort_med": quantile(_col(ok, "control_effort"), 0.5),
-            "sat_max": max(_col(ok, "saturation_time_s") or [0.0])}
+            "sat_max": max(_col(ok, "saturation_time_s") or [0.0]),
+            "sat_mean": (sum(_col(ok, "saturation_time_s")) / len(ok)) if ok else float("nan"),
+            "chat_axis_med": [quantile(_col(ok, "chattering_" + a), 0.5) if ok and ("chattering_" + a) in ok[0]
+                              else float("nan") for a in AXES]}
 
 
 def aero_sets(scale):

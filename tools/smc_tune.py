@@ -3,28 +3,38 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 """Gain tuner over build/sw/sitl/smc_mc (docs/TUNING.md section 3).
 
-Searches one law's gains (any law, the baselines included: same search, same
-budget, same per-axis keys) with a deterministic compass search in log
-space from a start point (default: tools/smc_design.py's rule), on
-  - a TRAINING set: --train-runs Monte Carlo draws of the scenario, seed
-    --train-seed, --duration s each;
-  - a STRESS set: --stress-runs draws with the CoM fixed closest to the
-    pivot, plant.c = c (1 - mc.c_spread), the controller keeping the nominal c
-    (the draws that lose the paper's laws, docs/ROBUSTNESS.md);
-under constraints: no lost draw, no rotor saturation, median chattering of
-the training set <= --chatter-max (default: the paper-gains PID's on the
-same training draws). Objective (deg): training median + p95 RMS roll error
-+ p95 max roll error after 1 s, plus stress p95 RMS + p95 max error, plus
-the training p95 max pitch and yaw errors after 1 s.
-Then reports the tuned gains on HELD-OUT draws (--holdout-seed, full
-scenario duration). Writes a [law.NAME] section (sitl_law_sets.h) and a
-JSON record of the search.
+One procedure for every controller (sliding-mode laws, PID, INDI): CMA-ES
+(the `cmaes` library) in log space of the free gains, with IPOP restarts,
+the same number of smc_mc evaluations for every controller, and
+feasibility-first ranking. One evaluation flies the candidate on every
+training CONDITION: the campaign at each --scales aero scale (--train-runs
+draws of seed --train-seed), the stress draws (CoM at the pivot side, seed
+--stress-seed) at each --stress-scales scale, and each --fault-campaign
+file (its own keys, --train-runs draws). Per condition:
+  performance P_c = median + p95 RMS roll error + p95 max roll error after
+  1 s + p95 max pitch and yaw errors after 1 s (deg) + 10 deg per second of
+  mean rotor saturation time;
+  constraints: no lost draw, and per axis the median chattering <= the
+  bound b_i(c) (chattering_bounds: 0.48/3 N m/s per axis plus what the
+  condition adds to the paper-gains PID's chattering on that axis).
+Objective: the mean of ln P_c when every constraint holds; otherwise
+1000 + 100 V, V the sum of each violation (lost draws, and per axis and
+condition the relative chattering excess), so an infeasible candidate is
+ranked by how far it is from feasibility and never above a feasible one.
+A non-finite statistic is a failure (never feasible).
+
+The state (every evaluation) is saved atomically after each evaluation;
+--resume replays it (the search is deterministic: same options, same
+candidates) and continues; SIGINT/SIGTERM stop after writing the best
+feasible gains found so far and the history. Exit 0: feasible gains written
+to --out; 1: none feasible (--out untouched); 2: bad input; 130/143:
+interrupted (best so far written if feasible).
 """
 
-import argparse
 import json
 import math
 import os
+import signal
 import sys
 import tempfile
 import time
@@ -32,85 +42,44 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import smc_campaign as mc  # noqa: E402
 import smc_design  # noqa: E402
+import tool_io  # noqa: E402
+from tool_io import InputError, OutputError  # noqa: E402
 
+PROG = "smc_tune"
 FIXED_KEYS = ("ctrl.alpha", "ctrl.beta")  # odd integers: not searched
 INFEASIBLE = 1000.0
+CHATTER_TOTAL = 0.48  # N m/s: the paper PID's median on mc_paper.ini (docs/TUNING.md section 1)
+AXES = mc.AXES
+STATE_VERSION = 1
+# Keys the design rule does not set but each controller's users may tune
+# (docs/TUNING.md section 3, "free keys"): start value, and whether per axis.
+EXTRA_KEYS = {
+    "pid": [("pid.i_max", 0.4, True)],
+    "indi": [("indi.filt_zeta", 0.70710678, False), ("indi.act_tau", 0.02, False)],
+}
+# Hard limits of keys (core or SITL rules): (low, high) in the key's units.
+LIMITS = {"dob_L": (None, 900.0), "f_max": (1.0, None), "filt_zeta": (0.2, 2.0), "filt_hz": (0.5, 100.0),
+          "act_tau": (0.002, 0.2)}
+LOG_RANGE = 3.0  # search box: start x e^{+-3} (a factor of 20 either way)
 
 
-class TuneError(RuntimeError):
-    pass
+class Interrupted(Exception):
+    def __init__(self, signum):
+        Exception.__init__(self, signal.Signals(signum).name)
+        self.signum = signum
 
 
-def start_point(args, law):
-    if args.start == "design":
-        v = smc_design.vehicle_defaults()
-        smc_design.read_scenario(args.scenario, v)
-        return mc.parse_section(smc_design.ini_block(smc_design.design(v), [law]), law)
-    with open(args.start) as f:
-        return mc.parse_section(f.read(), law)
+def _on_signal(signum, frame):
+    raise Interrupted(signum)
 
 
-def section_text(law, params):
-    lines = ["[law.%s]" % law]
-    for k, v in params:
-        lines.append("%s = %d" % (k, v) if k in FIXED_KEYS else "%s = %.6g" % (k, v))
-    return "\n".join(lines) + "\n"
-
-
-class Evaluator:
-    """Runs the training and stress sets for a candidate; caches by gains."""
-
-    def __init__(self, args, law):
-        self.args, self.law = args, law
-        with open(args.scenario) as f:
-            self.base = f.read()
-        self.cache = {}
-        self.count = 0
-        c_nom, c_spread = scenario_c(self.base)
-        common = list(args.set) + ["run.duration=%g" % args.duration]
-        self.train_sets = common
-        self.stress_sets = common + ["ctrl.c=%.9g" % c_nom, "plant.c=%.9g" % (c_nom * (1.0 - c_spread)),
-                                     "mc.c_spread=0"]
-
-    def _campaign(self, law, text, runs, seed, sets):
-        fd, path = tempfile.mkstemp(prefix="smc_tune_", suffix=".ini")
-        with os.fdopen(fd, "w") as f:
-            f.write(self.base + "\n" + text)
-        try:
-            rows = mc.run_smc_mc(self.args.smc_mc, path, [law], runs, seed, sets, self.args.jobs)
-        finally:
-            os.remove(path)
-        return mc.law_stats(rows, law)
-
-    def stats(self, params, law=None, text=None):
-        law = law or self.law
-        text = section_text(law, params) if text is None else text
-        a = self.args
-        tr = self._campaign(law, text, a.train_runs, a.train_seed, self.train_sets)
-        st = self._campaign(law, text, a.stress_runs, a.stress_seed, self.stress_sets)
-        return tr, st
-
-    def __call__(self, params, chatter_max):
-        key = tuple(round(v, 9) for _, v in params)
-        if key in self.cache:
-            return self.cache[key]
-        self.count += 1
-        try:
-            tr, st = self.stats(params)
-        except mc.CampaignError as e:
-            res = {"J": INFEASIBLE * 10, "feasible": False, "why": str(e)[-200:]}
-            self.cache[key] = res
-            return res
-        res = score(tr, st, chatter_max)
-        self.cache[key] = res
-        return res
-
+# ---------------------------------------------------------------- conditions
 
 def scenario_c(text):
     """Nominal plant.c and mc.c_spread of the scenario text (defaults of the SITL)."""
     c, spread, sec = 0.03, 0.5, None
     for raw in text.splitlines():
-        line = raw.split("#")[0].strip()
+        line = raw.split("#")[0].split(";")[0].strip()
         if line.startswith("["):
             sec = line.strip("[]").strip()
         elif "=" in line:
@@ -122,154 +91,429 @@ def scenario_c(text):
     return c, spread
 
 
-def score(tr, st, chatter_max):
-    perf = tr["rms_med"] + tr["rms_p95"] + tr["max_p95"] + st["rms_p95"] + st["max_p95"]
-    # Pitch and yaw are held at 0 in this experiment; without these terms the
-    # search buys roll gain with chattering budget taken from near-zero pitch
-    # and yaw gains (it did: INDI kp_theta 3.8 1/s^2), a vehicle nobody flies.
-    perf += tr["max_theta_p95"] + tr["max_psi_p95"]
-    viol = (tr["lost"] + st["lost"]) + 10.0 * (tr["sat_max"] + st["sat_max"])
-    viol += max(0.0, tr["chat_med"] - chatter_max) / max(chatter_max, 1e-9) * 10.0
+def conditions(a):
+    """The training conditions: (name, scenario path, --set list, runs, seed)."""
+    common = list(a.set) + ["run.duration=%g" % a.duration]
+    base = tool_io.read_text(a.scenario, "--scenario")
+    c_nom, c_spread = scenario_c(base)
+    stress = ["ctrl.c=%.9g" % c_nom, "plant.c=%.9g" % (c_nom * (1.0 - c_spread)), "mc.c_spread=0"]
+    out = [("aero_%g" % s, a.scenario, common + mc.aero_sets(s), a.train_runs, a.train_seed) for s in a.scales]
+    out += [("stress_%g" % s, a.scenario, common + mc.aero_sets(s) + stress, a.stress_runs, a.stress_seed)
+            for s in a.stress_scales]
+    for f in a.fault_campaign:
+        out.append(("fault_" + os.path.splitext(os.path.basename(f))[0], f, common, a.train_runs, a.train_seed))
+    return out
+
+
+class Evaluator:
+    """Flies a candidate [law.NAME] section on every condition (smc_mc subprocesses)."""
+
+    def __init__(self, a, conds):
+        self.a, self.conds = a, conds
+        self.texts = {f: tool_io.read_text(f, "scenario") for _, f, _, _, _ in conds}
+
+    def campaign(self, cond, law, section):
+        name, path, sets, runs, seed = cond
+        fd, tmp = tempfile.mkstemp(prefix="smc_tune_", suffix=".ini")
+        with os.fdopen(fd, "w") as f:
+            f.write(self.texts[path] + "\n" + section)
+        try:
+            rows = mc.run_smc_mc(self.a.smc_mc, tmp, [law], runs, seed, sets, self.a.jobs)
+        finally:
+            os.remove(tmp)
+        return mc.law_stats(rows, law)
+
+    def stats(self, law, section):
+        return {c[0]: self.campaign(c, law, section) for c in self.conds}
+
+
+def chattering_bounds(ref, first):
+    """Per condition and axis: CHATTER_TOTAL / 3 (the design rule's split of the
+    noise budget, docs/TUNING.md section 2) plus what condition c adds to the
+    reference controller's (paper-gains PID) median chattering on that axis
+    over condition `first` (the smallest aero scale). The disturbance itself
+    asks every controller for torque variation; the bound does not call that
+    chattering."""
+    out = {}
+    for name, st in ref.items():
+        extra = [st["chat_axis_med"][i] - ref[first]["chat_axis_med"][i] for i in range(3)]
+        out[name] = [CHATTER_TOTAL / 3.0 + (x if math.isfinite(x) and x > 0 else 0.0) for x in extra]
+    return out
+
+
+# ------------------------------------------------------------------ scoring
+
+def perf_of(st):
+    return (st["rms_med"] + st["rms_p95"] + st["max_p95"] + st["max_theta_p95"] + st["max_psi_p95"]
+            + 10.0 * st["sat_mean"])
+
+
+def score(stats, bounds):
+    """Objective and feasibility of one evaluation (module docstring)."""
+    viol, why, logs = 0.0, [], []
+    for name, st in stats.items():
+        if st["lost"]:
+            viol += st["lost"]
+            why.append("%s: %d lost" % (name, st["lost"]))
+        for i, ax in enumerate(AXES):
+            ch, b = st["chat_axis_med"][i], bounds[name][i]
+            if not math.isfinite(ch):
+                continue  # every draw lost: counted above
+            if ch > b:
+                viol += ch / b - 1.0
+                why.append("%s: chattering %s %.3f > %.3f" % (name, ax, ch, b))
+        p = perf_of(st)
+        if not (math.isfinite(p) and p > 0):
+            why.append("%s: non-finite objective" % name)
+            viol += INFEASIBLE if st["lost"] < st["n"] else 0.0
+            p = float("nan")
+        logs.append(p)
+    perf = sum(math.log(p) for p in logs) / len(logs) if all(math.isfinite(p) for p in logs) else float("nan")
     if not math.isfinite(perf):
-        perf = INFEASIBLE
+        viol = max(viol, INFEASIBLE)
     feasible = viol == 0.0
-    J = perf if feasible else INFEASIBLE + viol * 10.0 + min(perf, INFEASIBLE)
-    return {"J": J, "feasible": feasible, "perf": perf, "train": tr, "stress": st}
+    J = perf if feasible else INFEASIBLE + 100.0 * min(viol, 1e6)
+    return {"J": J, "feasible": feasible, "perf": perf, "viol": viol, "why": why[:6],
+            "conditions": {n: {k: st[k] for k in ("lost", "rms_med", "rms_p95", "max_p95", "chat_axis_med",
+                                                  "sat_mean")} for n, st in stats.items()}}
 
 
-def clamp(key, v):
-    if key.endswith("f_max") or key.startswith("ctrl.f_max"):
-        return max(v, 1.0)
-    if "dob_L" in key:
-        return min(v, 900.0)  # dob_L dt < 2 (core rule)
-    return v
+# ------------------------------------------------------------- search space
+
+def section_text(law, params):
+    lines = ["[law.%s]" % law]
+    for k, v in params:
+        lines.append("%s = %d" % (k, v) if k in FIXED_KEYS else "%s = %.6g" % (k, v))
+    return "\n".join(lines) + "\n"
 
 
-def compass_search(ev, params, chatter_max, evals, step0, log):
-    """Deterministic compass search in log space: try each free gain x e^{+-s}
-    in order, keep any improvement, halve s after a sweep without one."""
-    best = ev(params, chatter_max)
-    log.append({"eval": ev.count, "J": best["J"], "params": dict(params)})
-    free = [i for i, (k, _) in enumerate(params) if k not in FIXED_KEYS]
-    s = step0
-    while ev.count < evals and s > 0.01:
-        improved = False
-        for i in free:
-            for sign in (1.0, -1.0):
-                if ev.count >= evals:
-                    break
-                k, v = params[i]
-                cand = list(params)
-                cand[i] = (k, clamp(k, v * math.exp(sign * s)))
-                res = ev(cand, chatter_max)
-                if res["J"] < best["J"] - 1e-9:
-                    params, best, improved = cand, res, True
-                    log.append({"eval": ev.count, "J": best["J"], "params": dict(params)})
-                    break
-        if not improved:
-            s *= 0.5
-    return params, best
+def design_start(a, law, chatter):
+    v = smc_design.vehicle_defaults()
+    smc_design.read_scenario(a.scenario, v)
+    v["chatter"] = chatter
+    pairs = mc.parse_section(smc_design.ini_block(smc_design.design(v), [law]), law)
+    have = dict(pairs)
+    for key, x0, per_axis in EXTRA_KEYS.get(law, []):
+        for k in (["%s_%s" % (key, ax) for ax in AXES] if per_axis else [key]):
+            if k not in have:
+                pairs.append((k, x0))
+    return pairs
 
 
-def paper_pid_chatter(ev):
-    """Median chattering of the PID with its paper-pole defaults on the training draws."""
-    tr = ev._campaign("pid", "", ev.args.train_runs, ev.args.train_seed, ev.train_sets)
-    return tr["chat_med"]
+def limits(key):
+    for frag, lim in LIMITS.items():
+        if frag in key:
+            return lim
+    return (None, None)
 
 
-def holdout(ev, law, params):
-    a = ev.args
-    with open(a.scenario) as f:
-        base = f.read()
-    fd, path = tempfile.mkstemp(prefix="smc_tune_", suffix=".ini")
-    with os.fdopen(fd, "w") as f:
-        f.write(base + "\n" + section_text(law, params))
+def space(params):
+    """Free keys, their start values and the log-space box of each."""
+    free = [(k, v) for k, v in params if k not in FIXED_KEYS]
+    bad = [(k, v) for k, v in free if not (math.isfinite(v) and v > 0)]
+    if bad:
+        raise InputError("start point: %s = %r: a searched gain must be a finite number > 0" % bad[0])
+    lo, hi = [], []
+    for k, v in free:
+        lmin, lmax = limits(k)
+        lo.append(-LOG_RANGE if lmin is None else max(-LOG_RANGE, math.log(lmin / v)))
+        hi.append(LOG_RANGE if lmax is None else min(LOG_RANGE, math.log(lmax / v)))
+        if lo[-1] >= hi[-1]:
+            raise InputError("start point: %s = %g is outside its limits %r" % (k, v, (lmin, lmax)))
+    return free, lo, hi
+
+
+def params_at(params, free, z):
+    vals = {k: v * math.exp(zi) for (k, v), zi in zip(free, z)}
+    return [(k, vals.get(k, v)) for k, v in params]
+
+
+# -------------------------------------------------------------------- state
+
+class State:
+    """Every evaluation in order, saved atomically after each (--state)."""
+
+    def __init__(self, path, fingerprint, resume):
+        self.path, self.fp, self.hist, self.pos = path, fingerprint, [], 0
+        if resume:
+            try:
+                with open(path) as f:
+                    d = json.load(f)
+            except FileNotFoundError:
+                raise InputError("--resume: state file %s does not exist" % path) from None
+            except (ValueError, OSError) as e:
+                raise InputError("--resume: state file %s unreadable: %s" % (path, e)) from None
+            if d.get("version") != STATE_VERSION or d.get("fingerprint") != fingerprint:
+                raise InputError("--resume: %s was written by a search with other options (law, budget, "
+                                 "conditions or seeds differ); resume with the same options" % path)
+            self.hist = d["history"]
+            self.bounds = d.get("bounds")
+
+    def replay(self, tag, z):
+        """The recorded result of the next evaluation, or None (then evaluate it)."""
+        if self.pos >= len(self.hist):
+            return None
+        h = self.hist[self.pos]
+        if h["tag"] != tag or any(abs(x - y) > 1e-9 for x, y in zip(h["z"], z)):
+            raise InputError("--resume: %s: evaluation %d differs from the replayed search (edited state?)"
+                             % (self.path, self.pos + 1))
+        self.pos += 1
+        return h
+
+    def record(self, h, bounds, status="running"):
+        self.hist.append(h)
+        self.pos += 1
+        self.save(bounds, status)
+
+    def save(self, bounds, status):
+        d = {"version": STATE_VERSION, "fingerprint": self.fp, "bounds": bounds, "status": status,
+             "history": self.hist}
+        tool_io.write_atomic(self.path, lambda p: _dump(p, d))
+
+
+def _dump(path, obj):
+    with open(path, "w") as f:
+        json.dump(obj, f, indent=None, sort_keys=True, allow_nan=True)
+        f.write("\n")
+
+
+# ------------------------------------------------------------------- search
+
+class Search:
+    def __init__(self, a, ev, state, bounds, params):
+        self.a, self.ev, self.state, self.bounds = a, ev, state, bounds
+        self.params = params
+        self.free, self.lo, self.hi = space(params)
+        self.best = None
+        self.t0 = time.monotonic()
+
+    def evaluate(self, tag, z, params=None):
+        params = params or params_at(self.params, self.free, z)
+        h = self.state.replay(tag, z)
+        if h is None:
+            try:
+                res = score(self.ev.stats(self.a.law, section_text(self.a.law, params)), self.bounds)
+            except (mc.CampaignError, ValueError) as e:
+                res = {"J": INFEASIBLE * 1e3, "feasible": False, "perf": float("nan"), "viol": float("inf"),
+                       "why": ["smc_mc refused the candidate: %s" % str(e)[-200:]]}
+            h = dict(res, tag=tag, z=list(z), params=dict(params), eval=len(self.state.hist) + 1)
+            self.state.record(h, self.bounds)
+        if self.best is None or h["J"] < self.best["J"]:
+            self.best = h
+        self.progress(h)
+        return h
+
+    def progress(self, h):
+        b = self.best
+        print("%s: %s eval %d/%d %-6s J %.4f %s | best J %.4f %s (%.0f s)%s"
+              % (PROG, self.a.law, h["eval"], self.a.evals, h["tag"], h["J"],
+                 "feasible" if h["feasible"] else "infeasible", b["J"],
+                 "feasible" if b["feasible"] else "infeasible", time.monotonic() - self.t0,
+                 "" if h["feasible"] else " [" + "; ".join(h["why"][:2]) + "]"), file=sys.stderr, flush=True)
+
+    def used(self):
+        return self.state.pos
+
+    def start(self):
+        """The design rule's gains with its chattering budget cut by 0.7 until the
+        start is feasible (at most --start-tries evaluations, counted in the budget)."""
+        if self.a.start != "design":
+            return self.evaluate("start", [0.0] * len(self.free))
+        h = None
+        for k in range(self.a.start_tries):
+            p = design_start(self.a, self.a.law, CHATTER_TOTAL * 0.7 ** k)
+            z = [math.log(dict(p)[key] / v) for key, v in self.free]
+            z = [min(max(x, lo), hi) for x, lo, hi in zip(z, self.lo, self.hi)]
+            h = self.evaluate("start%d" % k, z)
+            if h["feasible"] or self.used() >= self.a.evals:
+                break
+        return h
+
+    def cma(self, z0):
+        import numpy as np
+        from cmaes import CMA
+        bounds = np.array([self.lo, self.hi]).T
+        pop, restart = None, 0
+        mean = np.array(z0, dtype=float)
+        while self.used() < self.a.evals:
+            opt = CMA(mean=mean, sigma=self.a.sigma0, bounds=bounds, seed=self.a.seed + restart,
+                      population_size=pop)
+            pop = opt.population_size
+            while self.used() < self.a.evals and not opt.should_stop():
+                sols = []
+                for _ in range(opt.population_size):
+                    if self.used() >= self.a.evals:
+                        return
+                    z = opt.ask()
+                    h = self.evaluate("cma%d" % restart, [float(x) for x in z])
+                    sols.append((z, h["J"]))
+                opt.tell(sols)
+            # IPOP: restart from the best point so far with twice the population.
+            restart += 1
+            pop *= 2
+            mean = np.array(self.best["z"], dtype=float)
+
+
+def fingerprint(a, params):
+    keys = ("law", "scenario", "start", "set", "train_runs", "train_seed", "stress_runs", "stress_seed",
+            "duration", "sigma0", "seed", "scales", "stress_scales", "fault_campaign", "start_tries")
+    d = {k: getattr(a, k) for k in keys}
+    d["start_params"] = params
+    return json.loads(json.dumps(d))  # the form it has when read back from the state file
+
+
+def reference_bounds(a, ev, conds):
+    """Chattering bounds from the paper-gains PID on the same training draws."""
+    ref = {c[0]: ev.campaign(c, "pid", "") for c in conds}
+    return chattering_bounds(ref, conds[0][0])
+
+
+# ------------------------------------------------------------------- options
+
+def _pos_float(s):
     try:
-        rows = mc.run_smc_mc(a.smc_mc, path, [law], a.holdout_runs, a.holdout_seed, list(a.set), a.jobs)
-    finally:
-        os.remove(path)
-    return mc.law_stats(rows, law)
+        x = float(s)
+    except ValueError:
+        raise tool_io.argparse.ArgumentTypeError("%r is not a number" % s) from None
+    if not (math.isfinite(x) and x > 0):
+        raise tool_io.argparse.ArgumentTypeError("%r: must be a finite number > 0" % s)
+    return x
+
+
+def _scales(s):
+    if s == "":
+        return []
+    return [_pos_float(x) for x in s.split(",")]
+
+
+def _count(lo):
+    def f(s):
+        try:
+            x = int(s)
+        except ValueError:
+            raise tool_io.argparse.ArgumentTypeError("%r is not an integer" % s) from None
+        if x < lo:
+            raise tool_io.argparse.ArgumentTypeError("%d: must be >= %d" % (x, lo))
+        return x
+    return f
 
 
 def parse_args(argv):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = tool_io.ArgParser(prog="smc_tune.py", description=__doc__.split("\n")[0])
     ap.add_argument("--smc-mc", default="build/sw/sitl/smc_mc")
     ap.add_argument("--scenario", default="conf/sitl/mc_paper.ini")
     ap.add_argument("--law", required=True)
     ap.add_argument("--start", default="design", help="design (tools/smc_design.py) or an INI with [law.NAME]")
+    ap.add_argument("--start-tries", type=_count(1), default=5,
+                    help="design start: budget cuts (x0.7 each) tried until feasible")
     ap.add_argument("--set", action="append", default=[], help="SECTION.KEY=VALUE for every campaign")
-    ap.add_argument("--train-runs", type=int, default=40)
-    ap.add_argument("--train-seed", type=int, default=1001)
-    ap.add_argument("--stress-runs", type=int, default=12)
-    ap.add_argument("--stress-seed", type=int, default=2002)
-    ap.add_argument("--duration", type=float, default=7.0, help="s per training/stress run (gust at 4-6 s)")
-    ap.add_argument("--evals", type=int, default=100)
-    ap.add_argument("--step", type=float, default=math.log(2.0), help="initial log step")
-    ap.add_argument("--chatter-max", type=float, default=None)
-    ap.add_argument("--holdout-runs", type=int, default=200)
-    ap.add_argument("--holdout-seed", type=int, default=1)
-    ap.add_argument("--jobs", type=int, default=None)
+    ap.add_argument("--scales", type=_scales, default=[0.02, 0.2, 1.0], help="training aero scales")
+    ap.add_argument("--stress-scales", type=_scales, default=[0.02, 1.0], help="aero scales of the stress set")
+    ap.add_argument("--fault-campaign", action="append", default=[], help="a fault campaign file (repeatable)")
+    ap.add_argument("--train-runs", type=_count(1), default=16)
+    ap.add_argument("--train-seed", type=_count(0), default=1001)
+    ap.add_argument("--stress-runs", type=_count(1), default=8)
+    ap.add_argument("--stress-seed", type=_count(0), default=2002)
+    ap.add_argument("--duration", type=_pos_float, default=7.0, help="s per training run (gust at 4-6 s)")
+    ap.add_argument("--evals", type=_count(1), default=200, help="smc_mc evaluations (every law the same)")
+    ap.add_argument("--sigma0", type=_pos_float, default=0.5, help="CMA-ES initial step in ln(gain)")
+    ap.add_argument("--seed", type=_count(0), default=1, help="CMA-ES seed")
+    ap.add_argument("--jobs", type=_count(1), default=None)
     ap.add_argument("--out", required=True, help="INI file for the tuned [law.NAME] section")
     ap.add_argument("--json", help="record of the search (default OUT with .json)")
+    ap.add_argument("--state", help="resumable state (default OUT with .state.json)")
+    ap.add_argument("--resume", action="store_true", help="continue the search in --state")
     a = ap.parse_args(argv)
-    for k in ("train_runs", "stress_runs", "evals", "holdout_runs"):
-        if getattr(a, k) < (0 if k == "holdout_runs" else 1):
-            ap.error("--%s %d: must be >= 1" % (k.replace("_", "-"), getattr(a, k)))
+    if not a.scales:
+        raise InputError("--scales: at least one aero scale")
+    a.json = a.json or os.path.splitext(a.out)[0] + ".json"
+    a.state = a.state or os.path.splitext(a.out)[0] + ".state.json"
     if a.start == "design" and a.law not in smc_design.LAWS:
-        ap.error("--law %s: tools/smc_design.py has no rule for it (laws: %s); give --start FILE"
-                 % (a.law, ", ".join(smc_design.LAWS)))
+        raise InputError("--law %s: tools/smc_design.py has no rule for it (laws: %s); give --start FILE"
+                         % (a.law, ", ".join(smc_design.LAWS)))
     if a.start != "design" and not os.path.isfile(a.start):
-        ap.error("--start %s: no such file" % a.start)
-    if not os.path.isfile(a.scenario):
-        ap.error("--scenario %s: no such file" % a.scenario)
-    if not os.access(a.smc_mc, os.X_OK):
-        ap.error("--smc-mc %s: not an executable (build first: make)" % a.smc_mc)
+        raise InputError("--start %s: no such file" % a.start)
+    for f in [a.scenario] + a.fault_campaign:
+        tool_io.read_text(f, "scenario")
+    if not (os.path.isfile(a.smc_mc) and os.access(a.smc_mc, os.X_OK)):
+        raise InputError("--smc-mc %s: not an executable (build first: make)" % a.smc_mc)
+    for opt, p in (("--out", a.out), ("--json", a.json), ("--state", a.state)):
+        writable(opt, p)
     return a
 
 
-def tune(a):
-    t0 = time.monotonic()
-    ev = Evaluator(a, a.law)
-    chatter_max = a.chatter_max if a.chatter_max is not None else paper_pid_chatter(ev)
-    params = start_point(a, a.law)
-    log = []
-    start = ev(params, chatter_max)
-    if "train" not in start:
-        raise TuneError("start point refused: %s" % start.get("why", "?"))
-    params, best = compass_search(ev, params, chatter_max, a.evals, a.step, log)
-    rec = {"law": a.law, "scenario": a.scenario, "sets": a.set, "chatter_max": chatter_max,
-           "evals": ev.count, "start": start, "best": best, "params": dict(params),
-           "search_s": time.monotonic() - t0, "history": log}
-    if a.holdout_runs > 0:
-        rec["holdout"] = holdout(ev, a.law, params)
-    rec["wall_s"] = time.monotonic() - t0
-    return params, rec
+def writable(opt, path):
+    """Refuse an output that cannot be written, before any evaluation."""
+    d = os.path.dirname(os.path.abspath(path))
+    if os.path.isdir(path):
+        raise InputError("%s %s: is a directory" % (opt, path))
+    if not os.path.isdir(d):
+        raise InputError("%s %s: directory %s does not exist (not created)" % (opt, path, d))
+    if not os.access(d, os.W_OK | os.X_OK) or (os.path.exists(path) and not os.access(path, os.W_OK)):
+        raise InputError("%s %s: not writable" % (opt, path))
 
 
-def main(argv=None):
-    a = parse_args(sys.argv[1:] if argv is None else argv)
+# ---------------------------------------------------------------------- main
+
+def start_params(a):
+    if a.start == "design":
+        return design_start(a, a.law, CHATTER_TOTAL)
+    return mc.parse_section(tool_io.read_text(a.start, "--start"), a.law)
+
+
+def write_outputs(a, s, status, conds):
+    b = s.best
+    rec = {"law": a.law, "status": status, "evals": s.used(), "budget": a.evals, "conditions":
+           [c[:2] + (c[3], c[4]) for c in conds], "bounds": s.bounds, "free_keys": [k for k, _ in s.free],
+           "best": b, "start": s.state.hist[0] if s.state.hist else None, "wall_s": time.monotonic() - s.t0,
+           "history": [{k: h[k] for k in ("eval", "tag", "J", "feasible", "perf", "viol")} for h in s.state.hist]}
+    if b is not None and b["feasible"]:
+        head = "# tools/smc_tune.py --law %s: %d evaluations (CMA-ES), objective %.4g, feasible%s\n" % (
+            a.law, s.used(), b["J"], "" if status == "done" else " (%s)" % status)
+        tool_io.write_atomic(a.out, lambda p: open(p, "w").write(head + section_text(a.law, list(
+            b["params"].items()))))
+    tool_io.write_atomic(a.json, lambda p: _dump(p, rec))
+    s.state.save(s.bounds, status)
+    return b is not None and b["feasible"]
+
+
+def main(argv):
+    a = parse_args(argv)
+    params = start_params(a)
+    conds = conditions(a)
+    ev = Evaluator(a, conds)
+    state = State(a.state, fingerprint(a, params), a.resume)
+    old = {sg: signal.signal(sg, _on_signal) for sg in (signal.SIGINT, signal.SIGTERM)}
+    s = None
     try:
-        params, rec = tune(a)
-    except (TuneError, mc.CampaignError, smc_design.DesignError, ValueError) as e:
-        print("smc_tune: %s" % e, file=sys.stderr)
-        return 2
-    with open(a.out, "w") as f:
-        f.write("# tools/smc_tune.py --law %s: %d evaluations, objective %.4g -> %.4g (%s), %.0f s\n"
-                % (a.law, rec["evals"], rec["start"]["J"], rec["best"]["J"],
-                   "feasible" if rec["best"]["feasible"] else "INFEASIBLE", rec["wall_s"]))
-        f.write(section_text(a.law, params))
-    with open(a.json or os.path.splitext(a.out)[0] + ".json", "w") as f:
-        json.dump(rec, f, indent=1, sort_keys=True)
-    h = rec.get("holdout")
-    print("smc_tune: %s: %d evals, J %.4g -> %.4g (%s), chattering bound %.3g, %.0f s"
-          % (a.law, rec["evals"], rec["start"]["J"], rec["best"]["J"],
-             "feasible" if rec["best"]["feasible"] else "infeasible", rec["chatter_max"], rec["wall_s"]))
-    if h:
-        print("smc_tune: held-out (%d draws, seed %d): lost %d, RMS median %.3f p95 %.3f, max p95 %.3f deg, "
-              "chattering %.3f, saturation max %.3g s" % (h["n"], a.holdout_seed, h["lost"], h["rms_med"],
-                                                          h["rms_p95"], h["max_p95"], h["chat_med"], h["sat_max"]))
-    return 0 if rec["best"]["feasible"] else 1
+        try:
+            bounds = state.bounds if a.resume and state.bounds else reference_bounds(a, ev, conds)
+        except mc.CampaignError as e:
+            raise InputError("reference PID campaign refused: %s" % str(e)[-300:]) from None
+        s = Search(a, ev, state, bounds, params)
+        state.save(bounds, "running")
+        h = s.start()
+        if s.used() < a.evals:
+            s.cma(h["z"])
+        status = "done"
+    except Interrupted as e:
+        status = "interrupted by %s" % e
+        if s is None or s.best is None:
+            print("%s: %s before the first evaluation (no output replaced)" % (PROG, status), file=sys.stderr)
+            return 128 + e.signum
+    finally:
+        for sg, h in old.items():
+            signal.signal(sg, h)
+    ok = write_outputs(a, s, status, conds)
+    b = s.best
+    print("%s: %s: %s after %d/%d evaluations, best J %.4f (%s)%s" % (
+        PROG, a.law, status, s.used(), a.evals, b["J"], "feasible" if b["feasible"] else "INFEASIBLE",
+        (", gains in " + a.out) if ok else ": " + "; ".join(b["why"][:3]) + " (--out not written)"),
+        file=sys.stderr)
+    if status != "done":
+        return 130 if "SIGINT" in status else 143
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(tool_io.run_main(PROG, main, sys.argv[1:]))

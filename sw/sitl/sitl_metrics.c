@@ -81,7 +81,9 @@ static void axis_tick(struct sitl_metrics_acc *a, const struct sitl_metrics_samp
   }
   a->effort += u * u * SITL_DT;
   if (k->n > 0) {
-    a->tv += fabs((double)k->u[i] - (double)a->u_prev[i]);
+    const double du = fabs((double)k->u[i] - (double)a->u_prev[i]);
+    a->tv += du;
+    a->tv_axis[i] += du;
   }
   a->u_prev[i] = k->u[i];
 }
@@ -141,6 +143,9 @@ void sitl_metrics_acc_finish(const struct sitl_metrics_acc *a, const struct sitl
   }
   m->control_effort = a->effort;
   m->t_end = (double)a->n * SITL_DT;
+  for (int i = 0; i < 3; i++) {
+    m->chattering_axis[i] = (m->t_end > 0.0) ? a->tv_axis[i] / m->t_end : 0.0;
+  }
   m->chattering = (m->t_end > 0.0) ? a->tv / m->t_end : 0.0;
   m->saturation_time_s = a->sat_ticks * SITL_DT;
   m->bad_input_events = a->bad_events;

@@ -59,6 +59,7 @@ struct sitl_metrics {
   struct sitl_axis_metrics axis[3]; ///< phi, theta, psi
   double control_effort;    ///< sum (u2^2 + u3^2 + u4^2) dt, N^2 m^2 s
   double chattering;        ///< sum |u_i[n] - u_i[n-1]| over i and n, / simulated time, N m / s
+  double chattering_axis[3]; ///< the same per axis i (roll, pitch, yaw torque), N m / s; sums to chattering
   double saturation_time_s; ///< time with a rotor limited (see docs/SITL.md)
   uint32_t bad_input_events; ///< number of runs of consecutive rejected-input ticks
   uint32_t bad_input_ticks;  ///< ticks with rejected input
@@ -86,6 +87,7 @@ struct sitl_metrics_acc {
   bool out_at_end[3];
   double effort;
   double tv;
+  double tv_axis[3];  ///< tv per axis (tv keeps its own sum: the total stays bit-identical)
   float u_prev[3];
   double sat_ticks;
   uint32_t bad_events;

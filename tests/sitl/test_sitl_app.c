@@ -490,8 +490,11 @@ START_TEST(t_mc_csv_columns)
   m.chattering = INFINITY;
   m.bad_input_ticks = 7u;
   m.bad_input_events = 2u;
+  m.chattering_axis[0] = 0.25;
+  m.chattering_axis[1] = 0.5;
+  m.chattering_axis[2] = 1.0;
   ck_assert_ptr_nonnull(cols);
-  ck_assert_uint_eq(n, 29);
+  ck_assert_uint_eq(n, 32);
   ck_assert_uint_eq(fields_of(hdr), n);
   ck_assert(hdr[strlen(hdr) - 1] == '\n');
   for (int rc = SITL_RUN_OK; rc <= SITL_RUN_CONFIG; rc++) {
@@ -517,9 +520,9 @@ START_TEST(t_mc_csv_columns)
   }
   /* NaN and inf are empty fields; a refused configuration has no metrics. */
   ck_assert_int_eq(mc_csv_row(row, sizeof row, "smc", 0, &d, SITL_RUN_OK, &m), 0);
-  ck_assert(strstr(row, ",ok,0,0,0,0,0,0,0,0,,0,0,,0,7,2\n") != NULL);
+  ck_assert(strstr(row, ",ok,0,0,0,0,0,0,0,0,,0,0,,0,7,2,0.25,0.5,1\n") != NULL);
   ck_assert_int_eq(mc_csv_row(row, sizeof row, "smc", 0, &d, SITL_RUN_CONFIG, &m), 0);
-  ck_assert(strstr(row, ",config,0,,,,,,,,,,,,,,\n") != NULL);
+  ck_assert(strstr(row, ",config,0,,,,,,,,,,,,,,,,,\n") != NULL);
   ck_assert_int_eq(mc_csv_row(row, 20, "smc", 0, &d, SITL_RUN_OK, &m), -1);
 }
 END_TEST
@@ -714,7 +717,7 @@ START_TEST(t_metrics_from_log)
   struct sitl_scenario sc;
   struct logbuf lb;
   struct table tb;
-  double se[3] = {0}, mx[3] = {0}, eff = 0, tv = 0, last_out = -1, over = 0;
+  double se[3] = {0}, mx[3] = {0}, eff = 0, tv = 0, tv_axis[3] = {0}, last_out = -1, over = 0;
   scen_file(&sc, "ideal.ini");
   set(&sc, "run.duration=4");
   set(&sc, "ref.theta=sine:3@0.7");
@@ -734,7 +737,9 @@ START_TEST(t_metrics_from_log)
       }
       eff += CELL(&tb, n, C_U2 + i) * CELL(&tb, n, C_U2 + i) * 0.002;
       if (n > 0) {
-        tv += fabs(CELL(&tb, n, C_U2 + i) - CELL(&tb, n - 1, C_U2 + i));
+        const double du = fabs(CELL(&tb, n, C_U2 + i) - CELL(&tb, n - 1, C_U2 + i));
+        tv += du;
+        tv_axis[i] += du;
       }
     }
     /* yaw step of -20 deg at 0.5 s */
@@ -756,6 +761,9 @@ START_TEST(t_metrics_from_log)
   }
   ck_assert(fabs(lb.m.control_effort - eff) <= 1e-6 * eff);
   ck_assert(fabs(lb.m.chattering - tv / 4.0) <= 1e-6 * tv / 4.0);
+  for (int i = 0; i < 3; i++) { /* per-axis terms from the log's torques, independently */
+    ck_assert_msg(fabs(lb.m.chattering_axis[i] - tv_axis[i] / 4.0) <= 1e-6 * tv / 4.0, "chattering axis %d", i);
+  }
   ck_assert(isnan(lb.m.axis[1].step_deg) && isnan(lb.m.axis[1].settling_time_s));
   ck_assert(lb.m.axis[2].step_deg == 20.0);
   ck_assert(last_out > 0.5);

@@ -5,6 +5,21 @@ if(NOT Python3_Interpreter_FOUND)
   return()
 endif()
 set(SMC_TOOLS_DIR ${PROJECT_SOURCE_DIR}/tools)
+# The tuner needs numpy and cmaes (python3-numpy, python3-cmaes), the
+# statistics numpy: the first interpreter that has them (Debian's /usr/bin/python3
+# when python3 on PATH is another one).
+set(SMC_TUNE_PY "")
+foreach(py ${Python3_EXECUTABLE} /usr/bin/python3 python3)
+  if(NOT SMC_TUNE_PY AND py)
+    execute_process(COMMAND ${py} -c "import numpy, cmaes" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(SMC_TUNE_PY ${py})
+    endif()
+  endif()
+endforeach()
+if(NOT SMC_TUNE_PY)
+  message(WARNING "no python3 with numpy and cmaes: tuner tests not registered (scripts/install_deps.sh)")
+endif()
 set(SMC_CONF_SITL ${PROJECT_SOURCE_DIR}/conf/sitl)
 if(TARGET smc_sitl)
   add_test(NAME tools_smc_design
@@ -15,9 +30,16 @@ else()
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_smc_design.py ${SMC_TOOLS_DIR})
 endif()
 set_tests_properties(tools_smc_design PROPERTIES LABELS "tools")
-if(TARGET smc_mc AND TARGET smc_sitl)
+if(TARGET smc_mc AND TARGET smc_sitl AND SMC_TUNE_PY)
   add_test(NAME tools_smc_tune
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_smc_tune.py ${SMC_TOOLS_DIR}
+           COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_smc_tune.py ${SMC_TOOLS_DIR}
                    $<TARGET_FILE:smc_mc> $<TARGET_FILE:smc_sitl> ${SMC_CONF_SITL} ${CMAKE_CURRENT_BINARY_DIR}/tune)
   set_tests_properties(tools_smc_tune PROPERTIES LABELS "tools")
+endif()
+# The tuner's failure classes against a stand-in smc_mc (no build needed).
+if(SMC_TUNE_PY)
+  add_test(NAME tools_tune_failures
+           COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_tune_failures.py ${SMC_TOOLS_DIR}
+                   ${SMC_CONF_SITL} ${PROJECT_SOURCE_DIR}/scripts ${CMAKE_CURRENT_BINARY_DIR}/tune_failures)
+  set_tests_properties(tools_tune_failures PROPERTIES LABELS "tools" TIMEOUT 300)
 endif()

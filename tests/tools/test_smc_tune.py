@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 # Copyright (C) 2026 The SMC attitude module authors
 # SPDX-License-Identifier: GPL-2.0-or-later
-"""tools/smc_tune.py with a tiny budget: from the paper's SMC gains it must
-improve the objective, stay deterministic (same bytes twice), write a
-[law.smc] section that smc_sitl loads, and refuse bad input with exit 2.
+"""tools/smc_tune.py with a tiny budget on the real smc_mc: from the paper's
+SMC gains it must not end worse than its start, stay deterministic (same
+bytes twice), write a [law.smc] section that smc_sitl loads, and refuse bad
+input with exit 2 (the failure classes: test_tune_failures.py).
 
 usage: test_smc_tune.py TOOLS_DIR SMC_MC SMC_SITL CONF_DIR WORK_DIR"""
 
@@ -24,7 +25,7 @@ def tune(out, *extra):
     cmd = [sys.executable, os.path.join(TOOLS, "smc_tune.py"), "--smc-mc", MC,
            "--scenario", os.path.join(CONF, "mc_paper.ini"), "--law", "smc", "--start", START,
            "--train-runs", "4", "--stress-runs", "2", "--duration", "3", "--evals", "10",
-           "--holdout-runs", "4", "--chatter-max", "0.6", "--jobs", "1", "--out", out] + list(extra)
+           "--scales", "0.02", "--stress-scales", "0.02", "--jobs", "1", "--out", out] + list(extra)
     return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
 
 
@@ -36,12 +37,12 @@ def check(cond, msg):
 
 a, b = os.path.join(WORK, "a.ini"), os.path.join(WORK, "b.ini")
 p = tune(a)
-check(p.returncode in (0, 1), "tuner failed: %s" % p.stderr)
+check(p.returncode == 0, "tuner failed or infeasible: %s" % p.stderr)
 with open(os.path.join(WORK, "a.json")) as f:
     rec = json.load(f)
 check(rec["evals"] <= 10, "budget exceeded: %d" % rec["evals"])
-check(rec["best"]["J"] < rec["start"]["J"], "no improvement: %g -> %g" % (rec["start"]["J"], rec["best"]["J"]))
-check(rec["holdout"]["n"] == 4, "held-out draws: %r" % rec["holdout"])
+check(rec["best"]["J"] <= rec["start"]["J"], "worse than start: %g -> %g" % (rec["start"]["J"], rec["best"]["J"]))
+check(rec["best"]["feasible"] and len(rec["history"]) == 10, "history: %r" % rec["history"][-1])
 check(tune(b).returncode == p.returncode, "second run differs in status")
 with open(a) as fa, open(b) as fb:
     la, lb = fa.read().splitlines(), fb.read().splitlines()

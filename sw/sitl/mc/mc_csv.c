@@ -78,6 +78,8 @@ static void g_metric(const void *r, int k, struct sitl_cell *c)
     sitl_cell_uint(c, m->bad_input_ticks);
   } else if (k == 13) {
     sitl_cell_uint(c, m->bad_input_events);
+  } else if (k >= 14) {
+    sitl_cell_num(c, m->chattering_axis[k - 14]);
   } else {
     const double v[] = { m->t_end, m->axis[0].rms_err_deg, m->axis[1].rms_err_deg, m->axis[2].rms_err_deg,
                          m->axis[0].max_err_after_1s_deg, m->axis[1].max_err_after_1s_deg,
@@ -102,6 +104,8 @@ static const struct sitl_col columns[] = {
   {"control_effort", "N^2 m^2 s", g_metric, 9}, {"chattering", "N m/s", g_metric, 10},
   {"saturation_time_s", "s", g_metric, 11}, {"bad_input_ticks", "", g_metric, 12},
   {"bad_input_events", "", g_metric, 13},
+  {"chattering_phi", "N m/s", g_metric, 14}, {"chattering_theta", "N m/s", g_metric, 15},
+  {"chattering_psi", "N m/s", g_metric, 16},
 };
 
 #define NCOLS (sizeof columns / sizeof columns[0])
