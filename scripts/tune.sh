@@ -13,7 +13,8 @@
 # Environment: TUNE_LAWS (default: every law), TUNE_SCENARIO (default conf/sitl/mc_paper.ini),
 #   TUNE_FAULTS (fault campaign files, default conf/sitl/mc_fault_*.ini), TUNE_SETS (extra --set
 #   assignments, space-separated), TUNE_ARGS (extra tools/smc_tune.py options), TUNE_RESUME=1
-#   (continue each law's OUT/LAW.state.json), PYTHON (default python3), MC_JOBS (default: all cores).
+#   (continue each law's OUT/LAW.state.json), TUNE_MERGE_ONLY=1 (no search: merge the feasible
+#   OUT/LAW.ini of earlier searches, scripts/tune_slurm.sh), PYTHON (default python3), MC_JOBS (default: all cores).
 # Exit 1 when some law ended infeasible (its gains are left out), 2 on bad input.
 set -eu
 cd "$(dirname "$0")/.."
@@ -43,9 +44,15 @@ for law in $LAWS; do
   RES=""
   [ "${TUNE_RESUME:-0}" = 1 ] && [ -f "$OUT/$law.state.json" ] && RES="--resume"
   t=$(date +%s)
-  # shellcheck disable=SC2086
-  "$PY" tools/smc_tune.py --smc-mc "$MC" --scenario "$SCEN" --law "$law" --evals "$EVALS" $ARGS $RES \
-        --out "$OUT/$law.ini" || rc=$?
+  if [ "${TUNE_MERGE_ONLY:-0}" = 1 ]; then
+    # the record of that search: feasible and finished, or left out
+    "$PY" -c 'import json,sys; r=json.load(open(sys.argv[1])); sys.exit(0 if r["status"] == "done" and r["best"]["feasible"] else 1)' \
+          "$OUT/$law.json" 2>/dev/null && [ -f "$OUT/$law.ini" ] || rc=1
+  else
+    # shellcheck disable=SC2086
+    "$PY" tools/smc_tune.py --smc-mc "$MC" --scenario "$SCEN" --law "$law" --evals "$EVALS" $ARGS $RES \
+          --out "$OUT/$law.ini" || rc=$?
+  fi
   echo "tune.sh: $law: exit $rc, $(($(date +%s) - t)) s" >&2
   case $rc in
     0) cat "$OUT/$law.ini" >> "$OUT/sections.ini"; echo >> "$OUT/sections.ini" ;;

@@ -470,8 +470,7 @@ def write_outputs(a, s, status, conds):
     if b is not None and b["feasible"]:
         head = "# tools/smc_tune.py --law %s: %d evaluations (CMA-ES), objective %.4g, feasible%s\n" % (
             a.law, s.used(), b["J"], "" if status == "done" else " (%s)" % status)
-        tool_io.write_atomic(a.out, lambda p: open(p, "w").write(head + section_text(a.law, list(
-            b["params"].items()))))
+        tool_io.write_text_atomic(a.out, head + section_text(a.law, list(b["params"].items())))
     tool_io.write_atomic(a.json, lambda p: _dump(p, rec))
     s.state.save(s.bounds, status)
     return b is not None and b["feasible"]

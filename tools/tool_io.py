@@ -137,5 +137,13 @@ def write_atomic(path, write):
             os.unlink(tmp)
 
 
+def write_text_atomic(path, text):
+    """write_atomic of a whole text."""
+    def w(p):
+        with open(p, "w") as f:
+            f.write(text)
+    write_atomic(path, w)
+
+
 def finite(values):
     return [x for x in values if math.isfinite(x)]

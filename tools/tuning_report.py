@@ -1,45 +1,92 @@
 #!/usr/bin/env python3
 # Copyright (C) 2026 The SMC attitude module authors
 # SPDX-License-Identifier: GPL-2.0-or-later
-"""Held-out campaign tables of docs/TUNING.md: every law of a campaign file
-(default conf/sitl/mc_tuned.ini, each law with its [law.NAME] gains) at
-several aero scales (aero.cd_area = 0.025 s, aero.k_flap = 0.001 s), on
-draws of --seed (held out: the tuner trains on other seeds), plus the
-reading against the Goal of docs/TUNING.md section 5.
+"""Held-out campaign tables of docs/TUNING.md section 5: every law of a
+campaign file (default conf/sitl/mc_tuned.ini, each law with its
+[law.NAME] gains) at several aero scales (aero.cd_area = 0.025 s,
+aero.k_flap = 0.001 s) and on each --fault-campaign (the campaign's keys
+with the tuned law sections appended), on draws of --seed (held out: the
+tuner trains on seeds 1001 and 2002).
+
+The best sliding-mode-family law is chosen on TRAINING draws (--train-seed,
+the tuner's objective per condition, tools/smc_tune.py), never on the
+held-out ones; it is then compared with INDI and PID (and with INDI flown
+with the law's equivalent linear gains, --equivalent-ini) by paired
+bootstrap intervals over the same held-out draws (tools/paired_stats.py).
 
 usage: tuning_report.py --smc-mc build/sw/sitl/smc_mc --out DIR
          [--scenario conf/sitl/mc_tuned.ini] [--runs 200] [--seed 1]
-         [--scales 0.02,0.1,0.2,0.5,1] [--label tuned] [--jobs J]
-Writes DIR/scale_S/runs.csv per scale and DIR/tables.md; prints the tables."""
+         [--scales 0.02,0.1,0.2,0.5,1] [--fault-campaign FILE ...]
+         [--equivalent-ini FILE] [--label tuned] [--jobs J] [--no-paired]
+Writes DIR/COND/runs.csv per condition and DIR/tables.md; prints the tables.
+DIR's parent must exist (DIR itself is created, no deeper tree)."""
 
-import argparse
 import csv
+import math
 import os
 import sys
+import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import smc_campaign as mc  # noqa: E402
+import tool_io  # noqa: E402
+from tool_io import InputError  # noqa: E402
 
-SM_FAMILY = ("smc", "ntsmc", "svntsmc", "svntsmc_fa", "smc_dob", "ntsmc_dob", "svntsmc_dob")
-BASELINES = ("pid", "indi")
+PROG = "tuning_report"
+BASELINES = ("pid", "indi", "indi_eq")
+EQ = "indi_eq"  # INDI with the best law's equivalent linear gains (tools/equivalent_gains.py)
+# (label, CSV column, statistic): the paired comparisons (lower is better for each)
+METRICS = (("median RMS roll (deg)", "rms_phi_deg", "median"), ("p95 RMS roll (deg)", "rms_phi_deg", "p95"),
+           ("p95 max roll after 1 s (deg)", "max_phi_deg", "p95"),
+           ("median chattering (N m/s)", "chattering", "median"), ("lost draws", "chattering", "lost"))
 
 
-def laws_of(path):
-    """mc.laws of the campaign file ([mc] laws = ...), or None: every registered law."""
+def read_ini_text(path, opt):
+    """An INI file's text; a clear InputError for a binary or missing file."""
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+    except FileNotFoundError:
+        raise InputError("%s %s: no such file" % (opt, path)) from None
+    except IsADirectoryError:
+        raise InputError("%s %s: is a directory" % (opt, path)) from None
+    except OSError as e:
+        raise InputError("%s %s: cannot read: %s" % (opt, path, e.strerror or e)) from None
+    bad = next((i for i, c in enumerate(data) if c == 0 or c > 126 or (c < 32 and c not in (9, 10, 13))), None)
+    if bad is not None:
+        raise InputError("%s %s: not a text INI file (byte %d is 0x%02x): a scenario is ASCII text"
+                         % (opt, path, bad, data[bad]))
+    if not data.strip():
+        raise InputError("%s %s: empty file" % (opt, path))
+    return data.decode("ascii")
+
+
+def laws_of(text):
+    """mc.laws of the campaign text ([mc] laws = ...), or None: every registered law."""
     sec = None
-    with open(path) as f:
-        for raw in f:
-            line = raw.split("#")[0].strip()
-            if line.startswith("["):
-                sec = line.strip("[]").strip()
-            elif sec == "mc" and line.replace(" ", "").startswith("laws="):
-                return [x.strip() for x in line.split("=", 1)[1].split(",") if x.strip()]
+    for raw in text.splitlines():
+        line = raw.split("#")[0].strip()
+        if line.startswith("["):
+            sec = line.strip("[]").strip()
+        elif sec == "mc" and line.replace(" ", "").startswith("laws="):
+            return [x.strip() for x in line.split("=", 1)[1].split(",") if x.strip()]
     return None
 
 
+def law_sections(text):
+    """The [law.NAME] sections of an INI text, verbatim."""
+    out, keep = [], False
+    for raw in text.splitlines():
+        s = raw.strip()
+        if s.startswith("[") and s.endswith("]"):
+            keep = s[1:-1].strip().startswith("law.")
+        if keep:
+            out.append(raw)
+    return "\n".join(out) + "\n"
+
+
 def laws_in(rows):
-    """Laws of a runs.csv in their order."""
     out = []
     for r in rows:
         if r["law"] not in out:
@@ -53,107 +100,209 @@ def fmt(x, nd=2):
 
 def table(stats):
     out = ["| law | lost | RMS roll median (deg) | RMS roll p95 (deg) | max roll err after 1 s p95 (deg) "
-           "| chattering median (N m/s) | effort median (N^2 m^2 s) | saturation max (s) |",
+           "| chattering median (N m/s) | per axis roll/pitch/yaw | saturation max (s) |",
            "|---|---|---|---|---|---|---|---|"]
     for s in stats:
-        out.append("| %s | %d/%d | %s | %s | %s | %s | %.3g | %s |"
+        ax = "/".join(fmt(x, 3) for x in s["chat_axis_med"])
+        out.append("| %s | %d/%d | %s | %s | %s | %s | %s | %s |"
                    % (s["law"], s["lost"], s["n"], fmt(s["rms_med"]), fmt(s["rms_p95"]), fmt(s["max_p95"]),
-                      fmt(s["chat_med"], 3), s["effort_med"], fmt(s["sat_max"], 3)))
+                      fmt(s["chat_med"], 3), ax, fmt(s["sat_max"], 3)))
     return "\n".join(out)
 
 
-def pick_candidate(stats):
-    """Best sliding-mode-family law: no lost draw and no saturation first, then the
-    smallest median + p95 RMS + p95 max roll error after 1 s (chattering is
-    reported against the PID's, not used to choose)."""
-    fam = [s for s in stats if s["law"] in SM_FAMILY]
+# --------------------------------------------------------------- conditions
+
+class Conditions:
+    """Held-out and training campaigns of every condition (aero scales, faults)."""
+
+    def __init__(self, a, text):
+        self.a, self.text = a, text
+        self.sections = law_sections(text)
+        self.list = [("aero_%g" % s, text, mc.aero_sets(s)) for s in a.scales]
+        for f in a.fault_campaign:
+            ft = read_ini_text(f, "--fault-campaign")
+            self.list.append(("fault_" + os.path.splitext(os.path.basename(f))[0], ft + "\n" + self.sections, []))
+
+    def run(self, text, laws, runs, seed, sets, csv_path=None):
+        fd, tmp = tempfile.mkstemp(prefix="tuning_report_", suffix=".ini")
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        try:
+            return mc.run_smc_mc(self.a.smc_mc, tmp, laws, runs, seed, sets, self.a.jobs, csv_path=csv_path)
+        finally:
+            os.remove(tmp)
+
+
+def choose_best(a, conds, laws):
+    """The sliding-mode-family law with the fewest lost draws, then the smallest
+    mean ln P_c (tools/smc_tune.py's objective) over every condition, on the
+    TRAINING draws (--train-seed): the held-out draws choose nothing."""
+    import smc_tune
+    fam = [x for x in laws if x not in BASELINES]
     if not fam:
-        return None
-    return min(fam, key=lambda s: (s["lost"] > 0, s["sat_max"] > 0, s["rms_med"] + s["rms_p95"] + s["max_p95"]))
+        return None, {}
+    score = {law: [0, 0.0] for law in fam}
+    for name, text, sets in conds.list:
+        rows = conds.run(text, fam, a.train_runs, a.train_seed, sets + ["run.duration=%g" % a.train_duration])
+        for law in fam:
+            st = mc.law_stats(rows, law)
+            score[law][0] += st["lost"]
+            p = smc_tune.perf_of(st)
+            score[law][1] += math.log(p) / len(conds.list) if math.isfinite(p) and p > 0 else float("inf")
+    best = min(fam, key=lambda x: (score[x][0], score[x][1]))
+    return best, score
 
 
-def goal_reading(scale, stats, candidate):
-    """One paragraph: the candidate law (best at the first scale) against PID and INDI."""
-    by = {s["law"]: s for s in stats}
-    if "pid" not in by or "indi" not in by or candidate not in by:
-        return "(no pid/indi or no %s in the campaign: no Goal reading)" % candidate
-    pid, indi, best = by["pid"], by["indi"], by[candidate]
-    parts = ["**%s** (best sliding-mode-family law at the first scale): %d lost, saturation %s s, chattering "
-             "%.3f N m/s vs PID %.3f (%s), INDI %.3f." % (candidate, best["lost"], fmt(best["sat_max"], 3),
-                                                        best["chat_med"], pid["chat_med"],
-                                                        ratio(best["chat_med"], pid["chat_med"]), indi["chat_med"])]
-    for k, name in (("rms_med", "median RMS"), ("rms_p95", "p95 RMS"), ("max_p95", "p95 max after 1 s")):
-        parts.append("%s %s vs PID %s (%s), INDI %s (%s)." % (
-            name, fmt(best[k]), fmt(pid[k]), ratio(best[k], pid[k]), fmt(indi[k]), ratio(best[k], indi[k])))
-    if scale >= 1.0:
-        ok = best["lost"] == 0 and best["max_p95"] <= 0.5 * indi["max_p95"]
-        parts.append("Scale-1.0 goal (no lost draw, p95 max error after 1 s <= half of INDI's, %s): %s."
-                     % (fmt(0.5 * indi["max_p95"]), "met" if ok else "NOT met"))
-    other = pick_candidate(stats)
-    if other is not None and other["law"] != candidate:
-        parts.append("(At this scale the best is %s: RMS %s / %s, max %s.)"
-                     % (other["law"], fmt(other["rms_med"]), fmt(other["rms_p95"]), fmt(other["max_p95"])))
-    return " ".join(parts)
+def per_draw(rows, law, col):
+    """Per-draw values of one law by run index (NaN = lost draw)."""
+    mine = sorted((r for r in rows if r["law"] == law), key=lambda r: int(r["run"]))
+    return [float(r[col]) if r["status"] == "ok" and r[col] != "" else float("nan") for r in mine]
 
 
-def ratio(a, b):
-    if not (b > 0) or a != a:
-        return "-"
-    return "%.2fx" % (a / b)
+def paired_table(rows, best, others, b):
+    import paired_stats as ps
+    out = ["| %s vs | metric | %s | other | difference [95 %% CI] | paired verdict |" % (best, best),
+           "|---|---|---|---|---|---|"]
+    res = {}
+    for o in others:
+        for label, col, stat in METRICS:
+            x, y = per_draw(rows, best, col), per_draw(rows, o, col)
+            if len(x) != len(y) or not x:
+                continue
+            est, lo, hi = ps.paired(x, y, stat, b=b)
+            v = ps.verdict(est, lo, hi)
+            res[(o, label)] = (est, lo, hi)
+            nd = 3 if "chattering" in label else (0 if stat == "lost" else 2)
+            out.append("| %s | %s | %s | %s | %s [%s, %s] | %s |" % (
+                o, label, fmt(ps.statistic(x, stat), nd), fmt(ps.statistic(y, stat), nd), fmt(est, nd),
+                fmt(lo, nd), fmt(hi, nd), {"a": best + " better", "b": o + " better"}.get(v, v)))
+    return "\n".join(out), res
 
 
-def campaign(a, laws, scale, path):
+def ratio_line(rows, best, other, limit, b):
+    import paired_stats as ps
+    x, y = per_draw(rows, best, "max_phi_deg"), per_draw(rows, other, "max_phi_deg")
+    est, lo, hi = ps.paired(x, y, "p95", b=b, ratio=True)
+    v = "met" if hi <= limit else ("NOT met" if lo > limit else "undecided (interval contains %g)" % limit)
+    return ("p95 max roll error after 1 s, %s / %s = %s [%s, %s] (goal <= %g): %s"
+            % (best, other, fmt(est), fmt(lo), fmt(hi), limit, v))
+
+
+def condition_text(a, name, rows, laws, best):
+    stats = [mc.law_stats(rows, law) for law in laws]
+    text = [table(stats), ""]
+    if best and not a.no_paired:
+        others = [o for o in ("indi", EQ, "pid") if o in laws]
+        t, _ = paired_table(rows, best, others, a.boot)
+        text += ["Paired differences (%s minus the other; lower is better; %d bootstrap resamples of the "
+                 "draws):" % (best, a.boot), "", t, ""]
+        lim = 0.5 if "lag" in name else 0.7
+        if name == "aero_1" or name.startswith("fault_"):
+            for o in ("indi", EQ):
+                if o in laws:
+                    text += ["- " + ratio_line(rows, best, o, lim, a.boot)]
+            text.append("")
+    return text
+
+
+def held_out(a, conds, name, text, sets, laws):
+    d = os.path.join(a.out, name)
+    if not os.path.isdir(d):
+        os.mkdir(d)
+    path = os.path.join(d, "runs.csv")
     if a.reuse and os.path.exists(path):
         with open(path, newline="") as f:
-            return list(csv.DictReader(f))
-    return mc.run_smc_mc(a.smc_mc, a.scenario, laws, a.runs, a.seed, mc.aero_sets(scale), a.jobs, csv_path=path)
+            rows = list(csv.DictReader(f))
+    else:
+        rows = conds.run(text, laws, a.runs, a.seed, sets, csv_path=path)
+    if a.equivalent_ini:
+        eq = os.path.join(d, "runs_indi_eq.csv")
+        if not (a.reuse and os.path.exists(eq)):
+            eq_text = text + "\n" + a.eq_section
+            conds.run(eq_text, ["indi"], a.runs, a.seed, sets, csv_path=eq)
+        with open(eq, newline="") as f:
+            rows += [dict(r, law=EQ) for r in csv.DictReader(f)]
+    return rows
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+def parse_args(argv):
+    ap = tool_io.ArgParser(prog="tuning_report.py", description=__doc__.split("\n")[0])
     ap.add_argument("--smc-mc", default="build/sw/sitl/smc_mc")
     ap.add_argument("--scenario", default="conf/sitl/mc_tuned.ini")
     ap.add_argument("--out", required=True)
     ap.add_argument("--runs", type=int, default=200)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--scales", default="0.02,0.1,0.2,0.5,1")
+    ap.add_argument("--fault-campaign", action="append", default=[])
+    ap.add_argument("--equivalent-ini", help="[law.indi] section: INDI with the best law's equivalent gains")
+    ap.add_argument("--train-runs", type=int, default=16)
+    ap.add_argument("--train-seed", type=int, default=1001)
+    ap.add_argument("--train-duration", type=float, default=7.0)
+    ap.add_argument("--boot", type=int, default=2000, help="bootstrap resamples")
     ap.add_argument("--label", default="tuned gains")
     ap.add_argument("--jobs", type=int, default=None)
-    ap.add_argument("--reuse", action="store_true", help="read DIR/scale_S/runs.csv if present instead of running")
+    ap.add_argument("--no-paired", action="store_true", help="absolute tables only (no best-law choice)")
+    ap.add_argument("--reuse", action="store_true", help="read DIR/COND/runs.csv if present instead of running")
     a = ap.parse_args(argv)
     try:
-        scales = [float(x) for x in a.scales.split(",")]
+        a.scales = [float(x) for x in a.scales.split(",")]
     except ValueError:
-        ap.error("--scales %s: expected comma-separated numbers" % a.scales)
-    if not os.access(a.smc_mc, os.X_OK):
-        ap.error("--smc-mc %s: not an executable (build first: make)" % a.smc_mc)
-    laws = laws_of(a.scenario)
-    candidate = None
-    text = ["# Held-out campaign tables (%s)\n" % a.label,
-            "`%s`, %d draws per law, seed %d; generated by tools/tuning_report.py.\n"
-            % (a.scenario, a.runs, a.seed)]
-    for s in scales:
-        d = os.path.join(a.out, "scale_%g" % s)
-        os.makedirs(d, exist_ok=True)
+        raise InputError("--scales %s: expected comma-separated numbers" % a.scales) from None
+    if not all(math.isfinite(s) and s > 0 for s in a.scales):
+        raise InputError("--scales %s: every scale a finite number > 0" % ",".join(map(str, a.scales)))
+    for k in ("runs", "train_runs", "boot"):
+        if getattr(a, k) < 1:
+            raise InputError("--%s %d: must be >= 1" % (k.replace("_", "-"), getattr(a, k)))
+    if not (os.path.isfile(a.smc_mc) and os.access(a.smc_mc, os.X_OK)):
+        raise InputError("--smc-mc %s: not an executable (build first: make)" % a.smc_mc)
+    a.eq_section = ""
+    if a.equivalent_ini:
+        t = read_ini_text(a.equivalent_ini, "--equivalent-ini")
+        a.eq_section = law_sections(t)
+        if "[law.indi]" not in a.eq_section.replace(" ", ""):
+            raise InputError("--equivalent-ini %s: no [law.indi] section" % a.equivalent_ini)
+    return a
+
+
+def main(argv):
+    a = parse_args(argv)
+    text = read_ini_text(a.scenario, "--scenario")
+    conds = Conditions(a, text)
+    tool_io.prepare_outdir(a.out, "--out")
+    laws = laws_of(text)
+    out = ["# Held-out campaign tables (%s)\n" % a.label,
+           "`%s`, %d draws per law, seed %d; generated by tools/tuning_report.py.\n" % (a.scenario, a.runs, a.seed)]
+    best = None
+    for i, (name, ctext, sets) in enumerate(conds.list):
         t0 = time.monotonic()
         try:
-            rows = campaign(a, laws, s, os.path.join(d, "runs.csv"))
+            rows = held_out(a, conds, name, ctext, sets, laws)
         except mc.CampaignError as e:
-            print("tuning_report: %s" % e, file=sys.stderr)
-            return 2
-        stats = [mc.law_stats(rows, law) for law in (laws or laws_in(rows))]
-        if candidate is None:
-            best = pick_candidate(stats)
-            candidate = best["law"] if best else ""
-        text += ["## Aero scale %g (aero.cd_area = %.6g, aero.k_flap = %.6g)\n" % (s, 0.025 * s, 0.001 * s),
-                 table(stats), "", goal_reading(s, stats, candidate), "",
-                 "(%d runs%s)\n" % (len(rows), "" if a.reuse else ", %.0f s" % (time.monotonic() - t0))]
-    out = "\n".join(text)
-    with open(os.path.join(a.out, "tables.md"), "w") as f:
-        f.write(out)
-    print(out)
+            raise InputError("%s: %s" % (name, e)) from None
+        if laws is None:
+            laws = [x for x in laws_in(rows) if x != EQ]
+        shown = laws + ([EQ] if a.equivalent_ini else [])
+        if i == 0 and not a.no_paired:
+            try:
+                best, score = choose_best(a, conds, laws)
+            except mc.CampaignError as e:
+                raise InputError("training campaign: %s" % e) from None
+            out += ["Best sliding-mode-family law on the TRAINING draws (seed %d, %d per condition, %g s; lost "
+                    "draws, then mean ln P over the conditions): **%s** (%s).\n"
+                    % (a.train_seed, a.train_runs, a.train_duration, best,
+                       ", ".join("%s %d lost %.3f" % (k, v[0], v[1]) for k, v in
+                                 sorted(score.items(), key=lambda kv: (kv[1][0], kv[1][1]))))]
+        title = name.replace("aero_", "Aero scale ").replace("fault_", "Fault campaign ")
+        out += ["## %s%s\n" % (title, " (aero.cd_area = %.6g, aero.k_flap = %.6g)" % (
+            0.025 * float(name[5:]), 0.001 * float(name[5:])) if name.startswith("aero_") else "")]
+        out += condition_text(a, name, rows, shown, best)
+        out += ["(%d runs%s)\n" % (len(rows), "" if a.reuse else ", %.0f s" % (time.monotonic() - t0))]
+        print("%s: %s done (%.0f s)" % (PROG, name, time.monotonic() - t0), file=sys.stderr)
+    body = "\n".join(out)
+    tool_io.write_text_atomic(os.path.join(a.out, "tables.md"), body)
+    print(body)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(tool_io.run_main(PROG, main, sys.argv[1:]))

@@ -7,4 +7,13 @@ if(TARGET smc_mc AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME slurm_mc
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(slurm_mc PROPERTIES LABELS "slurm;slow" TIMEOUT 300)
+  # scripts/tune_slurm.sh with a stand-in smc_mc (needs numpy and cmaes: /usr/bin/python3 on Debian).
+  execute_process(COMMAND /usr/bin/python3 -c "import numpy, cmaes" RESULT_VARIABLE smc_tune_rc
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(smc_tune_rc EQUAL 0)
+    add_test(NAME slurm_tune
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                     tune /usr/bin/python3)
+    set_tests_properties(slurm_tune PROPERTIES LABELS "slurm;slow" TIMEOUT 300 RUN_SERIAL TRUE)
+  endif()
 endif()

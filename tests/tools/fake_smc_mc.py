@@ -43,17 +43,26 @@ def main(argv):
         else:
             args[argv[i]] = argv[i + 1]
         i += 2
-    law = [s.split("=", 1)[1] for s in sets if s.startswith("mc.laws=")][0]
+    laws = ([s.split("=", 1)[1] for s in sets if s.startswith("mc.laws=")] or ["smc,pid,indi"])[0]
     if os.environ.get("FAKE_CALLS"):
         with open(os.environ["FAKE_CALLS"], "a") as f:
-            f.write(law + "\n")
+            f.write(laws + "\n")
     time.sleep(float(os.environ.get("FAKE_SLEEP", "0")))
+    rows = [COLS]
+    for law in laws.split(","):
+        rows += law_rows(law, args)
+    with open(args["--out"], "w") as f:
+        f.write("\n".join(rows) + "\n")
+    return 0
+
+
+def law_rows(law, args):
     bad = os.environ.get("FAKE_BAD_LAWS")
     mode = os.environ.get("FAKE_MODE", "ok") if (not bad or law in bad.split(",")) else "ok"
     g = section(args["--scenario"], law)
     # distance of the gains from the known optimum, in log space
     d = sum(math.log(v) ** 2 for k, v in g.items() if v > 0 and not k.endswith(("alpha", "beta")))
-    rows = [COLS]
+    rows = []
     for r in range(int(args["--runs"])):
         rms = 1.0 + d + 0.01 * r
         chat = 0.05 if mode != "chatter" else 1.0
@@ -61,9 +70,7 @@ def main(argv):
         rms_s = "nan" if mode == "nan" else repr(rms)
         rows.append("%s,%d,%d,%s,%d,7,%s,0.1,0.1,%r,0.1,0.1,0.01,%r,0,%r,%r,%r"
                     % (law, r, r, st, dv, rms_s, rms / 2, 3 * chat, chat, chat, chat))
-    with open(args["--out"], "w") as f:
-        f.write("\n".join(rows) + "\n")
-    return 0
+    return rows
 
 
 if __name__ == "__main__":
