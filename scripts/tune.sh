@@ -9,7 +9,7 @@
 #   BUILD  CMake build directory holding sw/sitl/smc_mc (default build)
 #   OUT    output directory (default out/tune): OUT/LAW.ini, OUT/LAW.json, OUT/LAW.state.json,
 #          OUT/sections.ini, OUT/mc_tuned.ini and OUT/tuned.ini (committed as conf/sitl/mc_tuned.ini, tuned.ini)
-#   EVALS  smc_mc evaluations per law (default 200, the same for every law)
+#   EVALS  smc_mc evaluations per law (default 150, the same for every law)
 # Environment: TUNE_LAWS (default: every law), TUNE_SCENARIO (default conf/sitl/mc_paper.ini),
 #   TUNE_FAULTS (fault campaign files, default conf/sitl/mc_fault_*.ini), TUNE_SETS (extra --set
 #   assignments, space-separated), TUNE_ARGS (extra tools/smc_tune.py options), TUNE_RESUME=1
@@ -20,7 +20,7 @@ set -eu
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
 OUT=${2:-out/tune}
-EVALS=${3:-200}
+EVALS=${3:-150}
 PY=${PYTHON:-python3}
 LAWS=${TUNE_LAWS:-"smc ntsmc svntsmc svntsmc_fa smc_dob ntsmc_dob svntsmc_dob pid indi"}
 SCEN=${TUNE_SCENARIO:-conf/sitl/mc_paper.ini}

@@ -15,7 +15,7 @@
 #                              [-- LAW...]
 #   -b BUILD  build directory holding sw/sitl/smc_mc (default build), on a shared file system
 #   -o OUT    output directory (default out/tune), shared; job scripts and logs in OUT/slurm
-#   -e EVALS  evaluations per law (default 200)
+#   -e EVALS  evaluations per law (default 150)
 #   -c CPUS   CPUs per law (smc_mc --jobs; default 2)
 #   -p, -t    sbatch --partition / --time
 #   -W        wait for the merge job (sbatch --wait) and return its status
@@ -24,7 +24,7 @@
 # passed to the jobs (sbatch exports it). Prints the two job ids.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-BUILD=build OUT=out/tune EVALS=200 CPUS=2 PART="" TIME="" WAIT=0
+BUILD=build OUT=out/tune EVALS=150 CPUS=2 PART="" TIME="" WAIT=0
 while getopts "b:o:e:c:p:t:W" opt; do
   case $opt in
     b) BUILD=$OPTARG ;;
