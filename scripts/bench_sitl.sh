@@ -16,6 +16,11 @@
 # of two builds (BUILD=a then BUILD=b, back to back).
 #
 # usage: scripts/bench_sitl.sh [BUILD [JOBS [RUNS [REPEAT]]]]
+#        scripts/bench_sitl.sh --ab BASE_BUILD BUILD [PAIRS [RUNS]]
+#   --ab   paired A/B of smc_mc throughput: PAIRS pairs (default 5) of the
+#          campaign of 1. above on one thread, BASE_BUILD then BUILD back to
+#          back, runs per CPU-second of each and their ratio BUILD/BASE per
+#          pair, then the median ratio (load moves both runs of a pair alike)
 #   BUILD  build directory holding sw/sitl/smc_mc and smc_sitl (default build)
 #   JOBS   smc_mc threads (default: all cores)
 #   RUNS   smc_mc runs (default 2000)
@@ -25,11 +30,39 @@
 # figure that does not depend on the machine's load.
 set -eu
 cd "$(dirname "$0")/.."
+PY=${PYTHON:-python3}
+if [ "${1:-}" = --ab ]; then
+  [ $# -ge 3 ] || { echo "usage: bench_sitl.sh --ab BASE_BUILD BUILD [PAIRS [RUNS]]" >&2; exit 2; }
+  A=$2 B=$3 PAIRS=${4:-5} RUNS=${5:-500}
+  for b in "$A/sw/sitl/smc_mc" "$B/sw/sitl/smc_mc"; do
+    [ -x "$b" ] || { echo "bench_sitl: $b not found: build first (make)" >&2; exit 2; }
+  done
+  TMP=$(mktemp -d)
+  trap 'rm -rf "$TMP"' EXIT INT TERM
+  exec "$PY" - "$A" "$B" "$PAIRS" "$RUNS" "$TMP" <<'EOF3'
+import resource, statistics, subprocess, sys
+a, b, pairs, runs, tmp = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
+def cpu(build):
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    subprocess.run([build + "/sw/sitl/smc_mc", "--scenario", "conf/sitl/mc_paper.ini", "--set", "run.duration=5",
+                    "--set", "mc.laws=ntsmc", "--runs", str(runs), "--jobs", "1", "--seed", "1",
+                    "--out", tmp + "/runs.csv"], check=True, stdout=subprocess.DEVNULL)
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+ratios = []
+for i in range(pairs):
+    ca, cb = cpu(a), cpu(b)
+    ratios.append(ca / cb)
+    print("bench_sitl ab pair=%d runs=%d base_runs_per_cpu_s=%.1f runs_per_cpu_s=%.1f ratio=%.3f"
+          % (i + 1, runs, runs / ca, runs / cb, ca / cb))
+print("bench_sitl ab pairs=%d median_ratio=%.3f min=%.3f max=%.3f"
+      % (pairs, statistics.median(ratios), min(ratios), max(ratios)))
+EOF3
+fi
 BUILD=${1:-build}
 JOBS=${2:-$(nproc 2>/dev/null || echo 2)}
 RUNS=${3:-2000}
 REPEAT=${4:-3}
-PY=${PYTHON:-python3}
 MC="$BUILD/sw/sitl/smc_mc"
 SITL="$BUILD/sw/sitl/smc_sitl"
 for b in "$MC" "$SITL"; do

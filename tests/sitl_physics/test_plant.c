@@ -446,6 +446,52 @@ START_TEST(test_kinematics)
 }
 END_TEST
 
+/* The stage trigonometry (sitl_kin_trig_advance): angle-addition steps agree
+ * with libm on the new angles to a few ulp, for small increments (the series)
+ * and for increments past SITL_TRIG_STEP_MAX (libm itself), also chained over
+ * many steps the way a tick chains its stages. */
+START_TEST(test_trig_advance)
+{
+  const double e0[3] = { 0.4, -1.3, 3.1 };
+  const double steps[] = { 0.0, 1e-9, -3e-4, 2e-3, -0.02, SITL_TRIG_STEP_MAX, -0.2, 1.7 };
+  for (size_t n = 0; n < sizeof(steps) / sizeof(steps[0]); n++) {
+    double e1[3];
+    for (int i = 0; i < 3; i++) {
+      e1[i] = e0[i] + steps[n] * (double)(i + 1) / 3.0;
+    }
+    struct sitl_kin_trig k0, k1, ref;
+    sitl_kin_trig_of(e0, &k0);
+    sitl_kin_trig_advance(&k0, e0, e1, &k1);
+    sitl_kin_trig_of(e1, &ref);
+    const double got[6] = { k1.sf, k1.cf, k1.st, k1.ct, k1.ss, k1.cs };
+    const double want[6] = { ref.sf, ref.cf, ref.st, ref.ct, ref.ss, ref.cs };
+    for (int i = 0; i < 6; i++) {
+      ck_assert_double_eq_tol(got[i], want[i], 4e-16);
+    }
+  }
+  /* 4000 chained steps of 1e-3 rad (8 ticks of 4 substeps x 4 stages is 128):
+   * the drift stays at rounding level */
+  double e[3] = { 0.1, 0.2, -0.3 }, prev[3];
+  struct sitl_kin_trig k;
+  sitl_kin_trig_of(e, &k);
+  for (int n = 0; n < 4000; n++) {
+    memcpy(prev, e, sizeof(e));
+    e[0] += 1e-3;
+    e[1] -= 7e-4;
+    e[2] += 2e-4;
+    sitl_kin_trig_advance(&k, prev, e, &k);
+  }
+  struct sitl_kin_trig ref;
+  sitl_kin_trig_of(e, &ref);
+  ck_assert_double_eq_tol(k.sf, ref.sf, 1e-13);
+  ck_assert_double_eq_tol(k.cf, ref.cf, 1e-13);
+  ck_assert_double_eq_tol(k.st, ref.st, 1e-13);
+  ck_assert_double_eq_tol(k.ct, ref.ct, 1e-13);
+  ck_assert_double_eq_tol(k.ss, ref.ss, 1e-13);
+  ck_assert_double_eq_tol(k.cs, ref.cs, 1e-13);
+}
+END_TEST
+
 /* Bad parameters are refused with the key named; a blown-up state is reported. */
 START_TEST(test_validation)
 {
@@ -493,6 +539,7 @@ int main(void)
   tcase_add_test(tc, test_ideal_override);
   tcase_add_test(tc, test_rk4_order);
   tcase_add_test(tc, test_kinematics);
+  tcase_add_test(tc, test_trig_advance);
   tcase_add_test(tc, test_validation);
   suite_add_tcase(s, tc);
   return test_run_suite(s);

@@ -47,6 +47,7 @@
 extern "C" {
 #endif
 
+#include <math.h>
 #include <stddef.h>
 
 /** Aerodynamic parameters (scenario keys aero.*), SI. */
@@ -68,17 +69,47 @@ int sitl_aero_config_validate(const struct sitl_aero_config *c, char *err, size_
 /**
  * Disturbance torque about the pivot, body axes, N m.
  * @param c       parameters
- * @param v_body  relative air velocity in body axes, m/s
+ * @param v       relative air velocity in body axes, m/s
  * @param T       actual rotor thrusts, N (only their sum enters)
  * @param tau     out: torque, N m
+ * Inline: every RK4 stage of a windy run calls it.
  */
-void sitl_aero_torque(const struct sitl_aero_config *c, const double v_body[3], const double T[4], double tau[3]);
+static inline void sitl_aero_torque(const struct sitl_aero_config *c, const double v[3], const double T[4], double tau[3])
+{
+  /* frame drag F = 0.5 rho CdA |v| v at r_cp = [0, 0, cp_z]:
+   * r_cp x F = cp_z [-F_y, F_x, 0] */
+  const double speed = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  const double kd = 0.5 * c->rho * c->cd_area * speed;
+  const double F[3] = { kd * v[0], kd * v[1], kd * v[2] };
+  tau[0] = -c->cp_z * F[1];
+  tau[1] = c->cp_z * F[0];
+  tau[2] = 0.0;
+
+  double Tsum = 0.0;
+  for (int i = 0; i < 4; i++) {
+    Tsum += T[i];
+  }
+  /* blade flapping: k_flap Tsum (v x e_z) = k_flap Tsum [v_y, -v_x, 0],
+   * tilting the top of the vehicle downwind */
+  tau[0] += c->k_flap * Tsum * v[1];
+  tau[1] -= c->k_flap * Tsum * v[0];
+  /* in-plane rotor drag force k_rd Tsum v_h at [0, 0, z_hub] */
+  const double Fr[2] = { c->k_rd * Tsum * v[0], c->k_rd * Tsum * v[1] };
+  tau[0] += -c->z_hub * Fr[1];
+  tau[1] += c->z_hub * Fr[0];
+}
+
+/** v_body = R^T v_ned for a body -> NED rotation R (sitl_kin_dcm()); inline, as above. */
+static inline void sitl_aero_rotate_to_body(const double R[3][3], const double v_ned[3], double v_body[3])
+{
+  for (int i = 0; i < 3; i++) {
+    v_body[i] = R[0][i] * v_ned[0] + R[1][i] * v_ned[1] + R[2][i] * v_ned[2];
+  }
+}
 
 /** v_body = R(eul)^T v_ned (ZYX Euler angles, rad). */
 void sitl_aero_ned_to_body(const double eul[3], const double v_ned[3], double v_body[3]);
 
-/** v_body = R^T v_ned for a body -> NED rotation R (sitl_kin_dcm()). */
-void sitl_aero_rotate_to_body(const double R[3][3], const double v_ned[3], double v_body[3]);
 
 #ifdef __cplusplus
 }

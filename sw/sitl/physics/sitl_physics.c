@@ -126,33 +126,29 @@ void sitl_physics_measure(struct sitl_physics *w, struct sitl_measurement *m)
   sitl_sensors_sample(&w->sensors, w->plant.x.eul, pqr, m);
 }
 
-/* Aerodynamic torque in the wind v_ned at attitude x (k: its roll/pitch sin/cos). */
-static void aero_torque_at(const struct sitl_physics *w, const double v_ned[3], const struct sitl_plant_state *x,
-                           const struct sitl_kin_trig *k, const double T[SITL_ROTORS], double tau_d[3])
+/* Aerodynamic torque in the wind v_ned at the attitude whose sin/cos are k. */
+static void aero_torque_at(const struct sitl_physics *w, const double v_ned[3], const struct sitl_kin_trig *k,
+                           const double T[SITL_ROTORS], double tau_d[3])
 {
   double v_b[3], R[3][3];
-  sitl_kin_dcm_trig(k, x->eul[2], R);
+  sitl_kin_dcm_trig(k, R);
   sitl_aero_rotate_to_body(R, v_ned, v_b);
   sitl_aero_torque(&w->c.aero, v_b, T, tau_d);
 }
 
-/** Aerodynamic torque of the wind at a stage (sitl_dist_fn); k may be NULL. */
+/** Aerodynamic torque of the wind at a stage (sitl_dist_fn). */
 static void aero_dist(void *ctx, double t, const struct sitl_plant *pl, const struct sitl_plant_state *x,
                       const struct sitl_kin_trig *k, const double T[SITL_ROTORS], double tau_d[3])
 {
   struct sitl_physics *w = (struct sitl_physics *)ctx;
   (void)pl;
-  struct sitl_kin_trig kx;
-  if (k == NULL) {
-    sitl_kin_trig_of(x->eul, &kx);
-    k = &kx;
-  }
+  (void)x; /* its attitude is in k */
   if (!w->v_wind_valid || w->v_wind_t != t) {
     sitl_wind_velocity(&w->wind, t, w->v_wind);
     w->v_wind_t = t;
     w->v_wind_valid = true;
   }
-  aero_torque_at(w, w->v_wind, x, k, T, tau_d);
+  aero_torque_at(w, w->v_wind, k, T, tau_d);
 }
 
 /** Turbulence advanced at the plant step (sitl_substep_fn). */
@@ -183,7 +179,7 @@ void sitl_physics_truth(const struct sitl_physics *w, struct sitl_truth *tr)
     struct sitl_kin_trig k;
     sitl_kin_trig_of(pl->x.eul, &k);
     sitl_wind_velocity(&w->wind, tr->t, tr->v_air_ned);
-    aero_torque_at(w, tr->v_air_ned, &pl->x, &k, tr->T, tr->tau_d);
+    aero_torque_at(w, tr->v_air_ned, &k, tr->T, tr->tau_d);
   }
 }
 

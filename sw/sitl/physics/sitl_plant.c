@@ -120,13 +120,48 @@ void sitl_kin_trig_of(const double eul[3], struct sitl_kin_trig *k)
   k->cf = cos(eul[0]);
   k->st = sin(eul[1]);
   k->ct = cos(eul[1]);
+  k->ss = sin(eul[2]);
+  k->cs = cos(eul[2]);
 }
 
-/* Euler rates from body rates, given sin/cos of phi and theta and tan(theta). */
-static void kin_euler_rates_trig(const struct sitl_kin_trig *k, double tt, const double pqr[3], double xd[3])
+/*
+ * sin and cos of a + d from those of a by the angle-addition formulas,
+ * sin(a + d) = s + (s (cos d - 1) + c sin d), cos(a + d) = c + (c (cos d - 1) - s sin d),
+ * with sin d and cos d - 1 by their Taylor series: for |d| <= SITL_TRIG_STEP_MAX
+ * the first omitted terms (d^9 / 9!, d^10 / 10!) are below 5e-17, under half
+ * an ulp of 1, and the correction is added last, so the result is within an
+ * ulp or two of libm's. A larger step (a run that spins up) calls libm on a + d.
+ */
+static void trig_step(double *s, double *c, double a_new, double d)
+{
+  if (!(fabs(d) <= SITL_TRIG_STEP_MAX)) {
+    *s = sin(a_new);
+    *c = cos(a_new);
+    return;
+  }
+  const double d2 = d * d;
+  const double sd = d + d * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0)));
+  const double cm1 = d2 * (-0.5 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0 + d2 * (1.0 / 40320.0))));
+  const double s0 = *s, c0 = *c;
+  *s = s0 + (s0 * cm1 + c0 * sd);
+  *c = c0 + (c0 * cm1 - s0 * sd);
+}
+
+void sitl_kin_trig_advance(const struct sitl_kin_trig *k0, const double eul0[3], const double eul1[3],
+                           struct sitl_kin_trig *k1)
+{
+  *k1 = *k0;
+  trig_step(&k1->sf, &k1->cf, eul1[0], eul1[0] - eul0[0]);
+  trig_step(&k1->st, &k1->ct, eul1[1], eul1[1] - eul0[1]);
+  trig_step(&k1->ss, &k1->cs, eul1[2], eul1[2] - eul0[2]);
+}
+
+/* Euler rates from body rates, given sin/cos of phi and theta
+ * (tan(theta) = sin(theta) / cos(theta): no third transcendental). */
+static void kin_euler_rates_trig(const struct sitl_kin_trig *k, const double pqr[3], double xd[3])
 {
   const double a = pqr[1] * k->sf + pqr[2] * k->cf;
-  xd[0] = pqr[0] + a * tt;
+  xd[0] = pqr[0] + a * (k->st / k->ct);
   xd[1] = pqr[1] * k->cf - pqr[2] * k->sf;
   xd[2] = a / k->ct;
 }
@@ -135,7 +170,7 @@ void sitl_kin_euler_rates(const double eul[3], const double pqr[3], double xd[3]
 {
   struct sitl_kin_trig k;
   sitl_kin_trig_of(eul, &k);
-  kin_euler_rates_trig(&k, tan(eul[1]), pqr, xd);
+  kin_euler_rates_trig(&k, pqr, xd);
 }
 
 void sitl_kin_body_rates(const double eul[3], const double xd[3], double pqr[3])
@@ -151,27 +186,11 @@ void sitl_kin_body_rates(const double eul[3], const double xd[3], double pqr[3])
   pqr[2] = -xd[1] * sp + xd[2] * cp * ct;
 }
 
-void sitl_kin_dcm_trig(const struct sitl_kin_trig *k, double psi, double R[3][3])
-{
-  const double sf = k->sf, cf = k->cf, st = k->st, ct = k->ct;
-  const double ss = sin(psi), cs = cos(psi);
-  /* R = Rz(psi) Ry(theta) Rx(phi), body -> NED */
-  R[0][0] = ct * cs;
-  R[0][1] = sf * st * cs - cf * ss;
-  R[0][2] = cf * st * cs + sf * ss;
-  R[1][0] = ct * ss;
-  R[1][1] = sf * st * ss + cf * cs;
-  R[1][2] = cf * st * ss - sf * cs;
-  R[2][0] = -st;
-  R[2][1] = sf * ct;
-  R[2][2] = cf * ct;
-}
-
 void sitl_kin_dcm(const double eul[3], double R[3][3])
 {
   struct sitl_kin_trig k;
   sitl_kin_trig_of(eul, &k);
-  sitl_kin_dcm_trig(&k, eul[2], R);
+  sitl_kin_dcm_trig(&k, R);
 }
 
 void sitl_plant_set_attitude(struct sitl_plant *pl, const double eul[3], const double eul_rates[3])
@@ -246,44 +265,48 @@ double sitl_plant_omr(const struct sitl_plant_state *x)
   return x->Omega[0] - x->Omega[1] + x->Omega[2] - x->Omega[3];
 }
 
-void sitl_plant_torques(const struct sitl_plant_config *p, const double T[SITL_ROTORS], double tau[3])
+/* CONTROL_SPEC Eq. 7 with a = sqrt(2) / 2 L and kMkT = kM / kT given. */
+static inline void torques_eq7(double a, double kMkT, const double T[SITL_ROTORS], double tau[3])
 {
-  /* CONTROL_SPEC Eq. 7 */
-  const double a = sqrt(2.0) / 2.0 * p->L;
   tau[0] = a * (T[0] - T[1] - T[2] + T[3]);
   tau[1] = a * (-T[0] - T[1] + T[2] + T[3]);
-  tau[2] = (p->kM / p->kT) * (T[0] - T[1] + T[2] - T[3]);
+  tau[2] = kMkT * (T[0] - T[1] + T[2] - T[3]);
+}
+
+void sitl_plant_torques(const struct sitl_plant_config *p, const double T[SITL_ROTORS], double tau[3])
+{
+  torques_eq7(sqrt(2.0) / 2.0 * p->L, p->kM / p->kT, T, tau);
 }
 
 /* Eq. 8 of CONTROL_SPEC, exactly, plus tau_d / J' per axis. The constant
  * factors (J' differences over J') are the plant's precomputed ones: the
  * expression is evaluated left to right, so (a / b) * c * d is the same
  * double whether a / b is computed here or at init. */
-static void deriv_paper(const struct sitl_plant *pl, const struct sitl_plant_state *x, double Omr,
-                        const double tau[3], const double td[3], struct sitl_plant_state *dx)
+static void deriv_paper(const struct sitl_plant *pl, double mgc, const struct sitl_plant_state *x,
+                        const struct sitl_kin_trig *k, double Omr, const double tau[3], const double td[3],
+                        struct sitl_plant_state *dx)
 {
   const struct sitl_plant_config *p = &pl->p;
   const double Jxp = pl->Jxp, Jyp = pl->Jyp, Jzz = p->Jzz;
-  const double mgc = p->m * p->g * p->c;
   const double fd = x->rate[0], td_ = x->rate[1], sd = x->rate[2];
   for (int i = 0; i < 3; i++) {
     dx->eul[i] = x->rate[i];
   }
   dx->rate[0] = pl->k_yz_x * td_ * sd + p->Jr * Omr / Jxp * td_ + tau[0] / Jxp
-                - mgc * sin(x->eul[0]) / Jxp + td[0] / Jxp;
+                - mgc * k->sf / Jxp + td[0] / Jxp;
   dx->rate[1] = pl->k_zx_y * fd * sd - p->Jr * Omr / Jyp * fd + tau[1] / Jyp
-                - mgc * sin(x->eul[1]) / Jyp + td[1] / Jyp;
+                - mgc * k->st / Jyp + td[1] / Jyp;
   dx->rate[2] = pl->k_xy_z * fd * td_ + tau[2] / Jzz + td[2] / Jzz;
 }
 
 /* Jp omegadot = tau + tau_g + tau_d - omega x (Jp omega) - omega x h,
  * h = [0, 0, -Jr Omr]; Euler rates by the exact kinematics. */
-static void deriv_full(const struct sitl_plant *pl, const struct sitl_plant_state *x, const struct sitl_kin_trig *k,
-                       double Omr, const double tau[3], const double td[3], struct sitl_plant_state *dx)
+static void deriv_full(const struct sitl_plant *pl, double mgc, const struct sitl_plant_state *x,
+                       const struct sitl_kin_trig *k, double Omr, const double tau[3], const double td[3],
+                       struct sitl_plant_state *dx)
 {
   const struct sitl_plant_config *p = &pl->p;
   const double Jxp = pl->Jxp, Jyp = pl->Jyp, Jzz = p->Jzz;
-  const double mgc = p->m * p->g * p->c;
   const double w[3] = { x->rate[0], x->rate[1], x->rate[2] };
   const double Jw[3] = { Jxp * w[0], Jyp * w[1], Jzz * w[2] };
   const double hz = -p->Jr * Omr;
@@ -294,19 +317,63 @@ static void deriv_full(const struct sitl_plant *pl, const struct sitl_plant_stat
   for (int i = 0; i < 3; i++) {
     dx->rate[i] = (tau[i] + tg[i] + td[i] - wxJw[i] - wxh[i]) / Jd[i];
   }
-  kin_euler_rates_trig(k, tan(x->eul[1]), w, dx->eul);
+  kin_euler_rates_trig(k, w, dx->eul);
 }
 
-/* The derivative with the commanded rotor speeds of the tick given
- * (they are constant over the tick: computed once by sitl_plant_tick()). */
-static void plant_deriv(const struct sitl_plant *pl, double t, const struct sitl_plant_state *x,
-                        const struct sitl_plant_input *in, const double Om_cmd[SITL_ROTORS],
-                        struct sitl_plant_state *dx)
+/*
+ * What stays constant over a tick, computed once by tick_ctx_init(): the
+ * commanded rotor speeds, the products and ratios of parameters the
+ * derivative uses (each the same double as when the expression computed it
+ * left to right at every stage), and which terms are on.
+ */
+struct tick_ctx {
+  const struct sitl_plant *pl;
+  const struct sitl_plant_input *in;
+  double Om_cmd[SITL_ROTORS]; ///< Omega_cmd,i of the tick's T_cmd
+  double kTe[SITL_ROTORS];    ///< eff_i kT: T_i = (eff_i kT) Omega_i Omega_i
+  double arm;                 ///< sqrt(2) / 2 L of Eq. 7
+  double kMkT;                ///< kM / kT of Eq. 7
+  double mgc;                 ///< m g c
+  double Omr;                 ///< the input's Omr, NAN = from the rotor speeds
+  bool thrusts;               ///< the actual thrusts are needed (Eq. 7 or the disturbance)
+  bool full;                  ///< model FULL
+  bool lag;                   ///< motor_tau > 0
+};
+
+static void omega_cmds(const struct sitl_plant_config *p, const struct sitl_plant_input *in,
+                       double Om_cmd[SITL_ROTORS]);
+
+static void tick_ctx_init(struct tick_ctx *c, const struct sitl_plant *pl, const struct sitl_plant_input *in)
 {
   const struct sitl_plant_config *p = &pl->p;
+  c->pl = pl;
+  c->in = in;
+  omega_cmds(p, in, c->Om_cmd);
+  for (int i = 0; i < SITL_ROTORS; i++) {
+    c->kTe[i] = pl->eff[i] * p->kT;
+  }
+  c->arm = sqrt(2.0) / 2.0 * p->L;
+  c->kMkT = p->kM / p->kT;
+  c->mgc = p->m * p->g * p->c;
+  c->Omr = in->Omr;
+  c->thrusts = !in->torque_override || in->dist != NULL;
+  c->full = (p->model != SITL_PLANT_PAPER);
+  c->lag = p->motor_tau > 0.0;
+}
+
+/* The derivative at a stage x whose attitude sines and cosines are k
+ * (advanced from stage to stage by sitl_kin_trig_advance(), no libm call in
+ * the common case). */
+static void plant_deriv(const struct tick_ctx *c, double t, const struct sitl_plant_state *x,
+                        const struct sitl_kin_trig *k, struct sitl_plant_state *dx)
+{
+  const struct sitl_plant *pl = c->pl;
+  const struct sitl_plant_input *in = c->in;
   double T[SITL_ROTORS] = { 0.0, 0.0, 0.0, 0.0 };
-  if (!in->torque_override || in->dist != NULL) { /* the thrusts feed Eq. 7 or the disturbance */
-    sitl_plant_rotor_thrusts(pl, x, T);
+  if (c->thrusts) {
+    for (int i = 0; i < SITL_ROTORS; i++) {
+      T[i] = c->kTe[i] * x->Omega[i] * x->Omega[i];
+    }
   }
 
   double tau[3];
@@ -315,36 +382,28 @@ static void plant_deriv(const struct sitl_plant *pl, double t, const struct sitl
       tau[i] = in->tau[i];
     }
   } else {
-    sitl_plant_torques(p, T, tau);
+    torques_eq7(c->arm, c->kMkT, T, tau);
   }
 
-  struct sitl_kin_trig k;
-  const bool full = (p->model != SITL_PLANT_PAPER);
-  if (full) {
-    sitl_kin_trig_of(x->eul, &k);
-  }
   double td[3] = { in->tau_d[0], in->tau_d[1], in->tau_d[2] };
   if (in->dist != NULL) {
     double extra[3] = { 0.0, 0.0, 0.0 };
-    in->dist(in->dist_ctx, t, pl, x, full ? &k : NULL, T, extra);
+    in->dist(in->dist_ctx, t, pl, x, k, T, extra);
     for (int i = 0; i < 3; i++) {
       td[i] += extra[i];
     }
   }
 
-  const double Omr = isfinite(in->Omr) ? in->Omr : sitl_plant_omr(x);
-  if (full) {
-    deriv_full(pl, x, &k, Omr, tau, td, dx);
+  const double Omr = isfinite(c->Omr) ? c->Omr : sitl_plant_omr(x);
+  if (c->full) {
+    deriv_full(pl, c->mgc, x, k, Omr, tau, td, dx);
   } else {
-    deriv_paper(pl, x, Omr, tau, td, dx);
+    deriv_paper(pl, c->mgc, x, k, Omr, tau, td, dx);
   }
 
   for (int i = 0; i < SITL_ROTORS; i++) {
-    if (p->motor_tau > 0.0) {
-      dx->Omega[i] = (Om_cmd[i] - x->Omega[i]) / p->motor_tau;
-    } else {
-      dx->Omega[i] = 0.0; /* algebraic: held at Omega_cmd by sitl_plant_tick() */
-    }
+    /* algebraic without lag: held at Omega_cmd by sitl_plant_tick() */
+    dx->Omega[i] = c->lag ? (c->Om_cmd[i] - x->Omega[i]) / pl->p.motor_tau : 0.0;
   }
 }
 
@@ -359,9 +418,11 @@ static void omega_cmds(const struct sitl_plant_config *p, const struct sitl_plan
 void sitl_plant_deriv(const struct sitl_plant *pl, double t, const struct sitl_plant_state *x,
                       const struct sitl_plant_input *in, struct sitl_plant_state *dx)
 {
-  double Om_cmd[SITL_ROTORS];
-  omega_cmds(&pl->p, in, Om_cmd);
-  plant_deriv(pl, t, x, in, Om_cmd, dx);
+  struct tick_ctx c;
+  tick_ctx_init(&c, pl, in);
+  struct sitl_kin_trig k;
+  sitl_kin_trig_of(x->eul, &k);
+  plant_deriv(&c, t, x, &k, dx);
 }
 
 /* y = x + a k over the packed state (the RK4 stages). */
@@ -415,29 +476,40 @@ int sitl_plant_tick(struct sitl_plant *pl, const struct sitl_plant_input *in, do
   if (substeps < 1) {
     substeps = 1;
   }
-  double Om_cmd[SITL_ROTORS];
-  omega_cmds(&pl->p, in, Om_cmd);
-  if (!(pl->p.motor_tau > 0.0)) {
+  struct tick_ctx c;
+  tick_ctx_init(&c, pl, in);
+  if (!c.lag) {
     for (int i = 0; i < SITL_ROTORS; i++) {
-      pl->x.Omega[i] = Om_cmd[i];
+      pl->x.Omega[i] = c.Om_cmd[i];
     }
   }
   const double h = dt / (double)substeps;
   const double t0 = pl->t;
   struct sitl_plant_state x = pl->x, y, k[4];
+  /* libm's sines and cosines once a tick; each stage and substep advances
+   * them by its own angle increment (sitl_kin_trig_advance) */
+  struct sitl_kin_trig kx, ky;
+  sitl_kin_trig_of(x.eul, &kx);
   for (int s = 0; s < substeps; s++) {
     const double t = t0 + (double)s * h;
     if (in->substep != NULL) {
       in->substep(in->substep_ctx, t, h);
     }
-    plant_deriv(pl, t, &x, in, Om_cmd, &k[0]);
+    plant_deriv(&c, t, &x, &kx, &k[0]);
     state_axpy(&x, 0.5 * h, &k[0], &y);
-    plant_deriv(pl, t + 0.5 * h, &y, in, Om_cmd, &k[1]);
+    sitl_kin_trig_advance(&kx, x.eul, y.eul, &ky);
+    plant_deriv(&c, t + 0.5 * h, &y, &ky, &k[1]);
     state_axpy(&x, 0.5 * h, &k[1], &y);
-    plant_deriv(pl, t + 0.5 * h, &y, in, Om_cmd, &k[2]);
+    sitl_kin_trig_advance(&kx, x.eul, y.eul, &ky);
+    plant_deriv(&c, t + 0.5 * h, &y, &ky, &k[2]);
     state_axpy(&x, h, &k[2], &y);
-    plant_deriv(pl, t + h, &y, in, Om_cmd, &k[3]);
+    sitl_kin_trig_advance(&kx, x.eul, y.eul, &ky);
+    plant_deriv(&c, t + h, &y, &ky, &k[3]);
+    y = x;
     state_rk4(&x, h, k);
+    if (s + 1 < substeps) {
+      sitl_kin_trig_advance(&kx, y.eul, x.eul, &kx);
+    }
   }
   pl->x = x;
   pl->t = t0 + dt;

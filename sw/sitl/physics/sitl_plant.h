@@ -101,18 +101,36 @@ struct sitl_plant_state {
 struct sitl_plant;
 
 /**
- * sin and cos of the roll and pitch angles of a state, computed once per
- * derivative evaluation and shared by the kinematics, gravity and the
- * aerodynamic disturbance (the same libm calls on the same arguments, so
- * sharing them changes no bit of the result).
+ * sin and cos of the three Euler angles of a state, shared by the
+ * kinematics, gravity and the aerodynamic disturbance of a derivative
+ * evaluation. sitl_plant_tick() calls libm for them once a tick and then
+ * advances them stage by stage (sitl_kin_trig_advance()).
  */
 struct sitl_kin_trig {
   double sf, cf; ///< sin(phi), cos(phi)
   double st, ct; ///< sin(theta), cos(theta)
+  double ss, cs; ///< sin(psi), cos(psi)
 };
 
-/** sin/cos of eul[0], eul[1]. */
+/**
+ * Largest angle increment, rad, that sitl_kin_trig_advance() takes by the
+ * addition formulas (a stage of h = 0.5 ms moves the angles by about 1e-3
+ * rad at 2 rad/s); larger increments call libm.
+ */
+#define SITL_TRIG_STEP_MAX 0.0625
+
+/** sin/cos of eul[0], eul[1], eul[2] (libm). */
 void sitl_kin_trig_of(const double eul[3], struct sitl_kin_trig *k);
+
+/**
+ * k1 = sin/cos of eul1 from k0 = sin/cos of eul0 by the angle-addition
+ * formulas with series for the increments eul1 - eul0 (|increment| <=
+ * SITL_TRIG_STEP_MAX; libm on eul1 otherwise): within an ulp or two of
+ * sitl_kin_trig_of(eul1) when k0 is (docs/SITL_MODEL.md section 1).
+ * k1 may be k0.
+ */
+void sitl_kin_trig_advance(const struct sitl_kin_trig *k0, const double eul0[3], const double eul1[3],
+                           struct sitl_kin_trig *k1);
 
 /**
  * Disturbance-torque callback, evaluated at every RK4 stage.
@@ -120,7 +138,7 @@ void sitl_kin_trig_of(const double eul[3], struct sitl_kin_trig *k);
  * @param t      stage time, s
  * @param pl     the plant (parameters, efficiencies; its state is the tick's start)
  * @param x      the stage state
- * @param k      sin/cos of x's roll and pitch, or NULL (then compute them from x)
+ * @param k      sin/cos of x's three Euler angles (never NULL)
  * @param T      actual rotor thrusts at the stage, N (eff_i kT Omega_i^2)
  * @param tau_d  out: body-axis torque, N m, added to the input's tau_d
  */
@@ -257,8 +275,23 @@ void sitl_kin_body_rates(const double eul[3], const double eul_rates[3], double 
 /** Rotation matrix body -> NED of ZYX Euler angles, row-major R[3][3] (v_ned = R v_body). */
 void sitl_kin_dcm(const double eul[3], double R[3][3]);
 
-/** sitl_kin_dcm() from the roll/pitch sin/cos k and the yaw angle psi. */
-void sitl_kin_dcm_trig(const struct sitl_kin_trig *k, double psi, double R[3][3]);
+/** sitl_kin_dcm() from the sin/cos k of the three angles (inline: the aerodynamic
+ *  torque of every RK4 stage calls it). */
+static inline void sitl_kin_dcm_trig(const struct sitl_kin_trig *k, double R[3][3])
+{
+  const double sf = k->sf, cf = k->cf, st = k->st, ct = k->ct;
+  const double ss = k->ss, cs = k->cs;
+  /* R = Rz(psi) Ry(theta) Rx(phi), body -> NED */
+  R[0][0] = ct * cs;
+  R[0][1] = sf * st * cs - cf * ss;
+  R[0][2] = cf * st * cs + sf * ss;
+  R[1][0] = ct * ss;
+  R[1][1] = sf * st * ss + cf * cs;
+  R[1][2] = cf * st * ss - sf * cs;
+  R[2][0] = -st;
+  R[2][1] = sf * ct;
+  R[2][2] = cf * ct;
+}
 
 #ifdef __cplusplus
 }
