@@ -177,7 +177,7 @@ void sitl_physics_truth(const struct sitl_physics *w, struct sitl_truth *tr)
   tr->Omr = sitl_plant_omr(&pl->x);
   if (w->wind_on) {
     struct sitl_kin_trig k;
-    sitl_kin_trig_of(pl->x.eul, &k);
+    sitl_plant_trig(pl, &pl->x, &k);
     sitl_wind_velocity(&w->wind, tr->t, tr->v_air_ned);
     aero_torque_at(w, tr->v_air_ned, &k, tr->T, tr->tau_d);
   }

@@ -83,6 +83,23 @@ int sitl_plant_config_validate(const struct sitl_plant_config *p, char *err, siz
   return 0;
 }
 
+/* The cached sin/cos of the current state (struct sitl_plant.trig). */
+static void plant_trig_keep(struct sitl_plant *pl)
+{
+  sitl_kin_trig_of(pl->x.eul, &pl->trig);
+  memcpy(pl->trig_eul, pl->x.eul, sizeof(pl->trig_eul));
+}
+
+void sitl_plant_trig(const struct sitl_plant *pl, const struct sitl_plant_state *x, struct sitl_kin_trig *k)
+{
+  /* bitwise, so that -0.0 does not take +0.0's sines */
+  if (memcmp(x->eul, pl->trig_eul, sizeof(pl->trig_eul)) == 0) {
+    *k = pl->trig;
+  } else {
+    sitl_kin_trig_of(x->eul, k);
+  }
+}
+
 int sitl_plant_init(struct sitl_plant *pl, const struct sitl_plant_config *p, char *err, size_t n)
 {
   if (sitl_plant_config_validate(p, err, n) != 0) {
@@ -98,6 +115,7 @@ int sitl_plant_init(struct sitl_plant *pl, const struct sitl_plant_config *p, ch
   for (int i = 0; i < SITL_ROTORS; i++) {
     pl->eff[i] = 1.0;
   }
+  plant_trig_keep(pl);
   return 0;
 }
 
@@ -173,17 +191,22 @@ void sitl_kin_euler_rates(const double eul[3], const double pqr[3], double xd[3]
   kin_euler_rates_trig(&k, pqr, xd);
 }
 
+/* omega = M(x) xdot, the inverse of the map above:
+ * p = phidot - psidot sin(theta)
+ * q = thetadot cos(phi) + psidot sin(phi) cos(theta)
+ * r = -thetadot sin(phi) + psidot cos(phi) cos(theta) */
+static void kin_body_rates_trig(const struct sitl_kin_trig *k, const double xd[3], double pqr[3])
+{
+  pqr[0] = xd[0] - xd[2] * k->st;
+  pqr[1] = xd[1] * k->cf + xd[2] * k->sf * k->ct;
+  pqr[2] = -xd[1] * k->sf + xd[2] * k->cf * k->ct;
+}
+
 void sitl_kin_body_rates(const double eul[3], const double xd[3], double pqr[3])
 {
-  /* omega = M(x) xdot, the inverse of the map above:
-   * p = phidot - psidot sin(theta)
-   * q = thetadot cos(phi) + psidot sin(phi) cos(theta)
-   * r = -thetadot sin(phi) + psidot cos(phi) cos(theta) */
-  const double sp = sin(eul[0]), cp = cos(eul[0]);
-  const double st = sin(eul[1]), ct = cos(eul[1]);
-  pqr[0] = xd[0] - xd[2] * st;
-  pqr[1] = xd[1] * cp + xd[2] * sp * ct;
-  pqr[2] = -xd[1] * sp + xd[2] * cp * ct;
+  struct sitl_kin_trig k;
+  sitl_kin_trig_of(eul, &k);
+  kin_body_rates_trig(&k, xd, pqr);
 }
 
 void sitl_kin_dcm(const double eul[3], double R[3][3])
@@ -205,6 +228,7 @@ void sitl_plant_set_attitude(struct sitl_plant *pl, const double eul[3], const d
       pl->x.rate[i] = eul_rates[i];
     }
   }
+  plant_trig_keep(pl);
 }
 
 double sitl_plant_omega_cmd(const struct sitl_plant_config *p, double T_cmd)
@@ -234,7 +258,9 @@ void sitl_plant_set_efficiency(struct sitl_plant *pl, int i, double eff)
 void sitl_plant_euler_rates(const struct sitl_plant *pl, const struct sitl_plant_state *x, double xd[3])
 {
   if (pl->p.model == SITL_PLANT_FULL) {
-    sitl_kin_euler_rates(x->eul, x->rate, xd);
+    struct sitl_kin_trig k;
+    sitl_plant_trig(pl, x, &k);
+    kin_euler_rates_trig(&k, x->rate, xd);
   } else {
     for (int i = 0; i < 3; i++) {
       xd[i] = x->rate[i];
@@ -249,7 +275,9 @@ void sitl_plant_body_rates(const struct sitl_plant *pl, const struct sitl_plant_
       pqr[i] = x->rate[i];
     }
   } else {
-    sitl_kin_body_rates(x->eul, x->rate, pqr);
+    struct sitl_kin_trig k;
+    sitl_plant_trig(pl, x, &k);
+    kin_body_rates_trig(&k, x->rate, pqr);
   }
 }
 
@@ -489,7 +517,7 @@ int sitl_plant_tick(struct sitl_plant *pl, const struct sitl_plant_input *in, do
   /* libm's sines and cosines once a tick; each stage and substep advances
    * them by its own angle increment (sitl_kin_trig_advance) */
   struct sitl_kin_trig kx, ky;
-  sitl_kin_trig_of(x.eul, &kx);
+  sitl_plant_trig(pl, &x, &kx);
   for (int s = 0; s < substeps; s++) {
     const double t = t0 + (double)s * h;
     if (in->substep != NULL) {
@@ -513,5 +541,6 @@ int sitl_plant_tick(struct sitl_plant *pl, const struct sitl_plant_input *in, do
   }
   pl->x = x;
   pl->t = t0 + dt;
+  plant_trig_keep(pl);
   return state_finite(&x) ? 0 : -1;
 }

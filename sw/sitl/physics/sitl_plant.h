@@ -187,6 +187,13 @@ struct sitl_plant {
   double k_yz_x;              ///< (Jy' - Jzz) / Jx' of Eq. 8 (derived)
   double k_zx_y;              ///< (Jzz - Jx') / Jy' of Eq. 8 (derived)
   double k_xy_z;              ///< (Jxx - Jyy) / Jzz of Eq. 8 (derived)
+  /**
+   * sin/cos (libm) of trig_eul, kept by sitl_plant_tick() for the state it
+   * ends on, so the next tick, the sensors and the truth share one set a
+   * tick; sitl_plant_trig() uses it only for bitwise the same angles.
+   */
+  struct sitl_kin_trig trig;
+  double trig_eul[3];         ///< the angles of trig
 };
 
 /** CONTROL_SPEC section 2 defaults, model PAPER, motor_tau 0, T_max INFINITY. */
@@ -224,6 +231,13 @@ void sitl_plant_set_rotor_thrusts(struct sitl_plant *pl, const double T[SITL_ROT
 
 /** Set the efficiency of rotor i (0-based, 0..3); values < 0 are taken as 0. */
 void sitl_plant_set_efficiency(struct sitl_plant *pl, int i, double eff);
+
+/**
+ * sin/cos of x's Euler angles: the plant's cached set when x holds bitwise
+ * the angles of the state the last tick ended on, libm otherwise (the same
+ * doubles either way).
+ */
+void sitl_plant_trig(const struct sitl_plant *pl, const struct sitl_plant_state *x, struct sitl_kin_trig *k);
 
 /** Euler rates of state x for the plant's preset, rad/s. */
 void sitl_plant_euler_rates(const struct sitl_plant *pl, const struct sitl_plant_state *x, double eul_rates[3]);
