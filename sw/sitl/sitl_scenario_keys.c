@@ -122,6 +122,10 @@ const struct sitl_key_def sitl_keys[] = {
   {"sensors", "gyro_bias_r", KT_DOUBLE, OFF(sensors.gyro_bias[2]), -1e4, 1e4, 0, "deg/s", "gyro bias, r"},
   {"sensors", "att_noise", KT_DOUBLE, OFF(sensors.att_noise), 0, 90, 0, "deg", "attitude-estimate white-noise standard deviation per angle"},
   {"sensors", "delay", KT_INT, OFF(sensors.delay), 0, SITL_SENSORS_MAX_DELAY, 0, "ticks", "measurement delay"},
+  /* sensors, issue 23: gyro vibration at a rotor harmonic */
+  {"sensors", "vib_amp", KT_DOUBLE, OFF(sensors.vib_amp), 0, 1e4, 0, "deg/s", "gyro vibration amplitude per axis: vib_amp sin(2 pi vib_hz t + vib_phase + k 120 deg) on p, q, r (0 = none)"},
+  {"sensors", "vib_hz", KT_DOUBLE, OFF(sensors.vib_hz), 0, 1e5, 0, "Hz", "gyro vibration frequency (a rotor harmonic; sampled at 500 Hz, so above 250 Hz it aliases)"},
+  {"sensors", "vib_phase", KT_DOUBLE, OFF(sensors.vib_phase), -360, 360, 0, "deg", "gyro vibration phase of p at t = 0 (q, r lag by 120, 240 deg)"},
   /* faults (physics: sitl_sensors.h; missed_* is the run loop's) */
   {"fault", "rotor", KT_INT, OFF(fault.rotor), 0, 4, 0, "", "failing rotor 1..4 (0 = none)"},
   {"fault", "rotor_eff", KT_DOUBLE, OFF(fault.rotor_eff), 0, 1, 0, "1", "remaining efficiency (thrust and drag torque) of that rotor"},
@@ -140,6 +144,8 @@ const struct sitl_key_def sitl_keys[] = {
   {"fault", "nan_t", KT_DOUBLE, OFF(fault.nan_t), 0, SITL_KEY_BIG, 0, "s", "NaN-estimate onset"},
   {"fault", "missed_ticks", KT_UINT, OFF(loop_fault.missed_ticks), 0, 1e7, 0, "ticks", "control ticks skipped from fault.missed_t (previous command held)"},
   {"fault", "missed_t", KT_DOUBLE, OFF(loop_fault.missed_t), 0, SITL_KEY_BIG, 0, "s", "first skipped control tick"},
+  /* fault, issue 23: rotor lag mismatch */
+  {"fault", "lag_scale", KT_DOUBLE, OFF(fault.lag_scale), 0, 100, KF_LO_OPEN, "1", "the plant's rotors lag lag_scale x plant.motor_tau; every controller's model keeps plant.motor_tau (1 = no mismatch)"},
   /* mc */
 #define SITL_MC_KEY(nm, def, lo, hi, unit, doc) {"mc", #nm, KT_DOUBLE, OFF(mc.nm), lo, hi, 0, unit, doc},
 #include "sitl_mc_keys.def"

@@ -108,12 +108,39 @@ static bool section_seen_before(size_t i, const char *sec)
   return false;
 }
 
+/* A per-axis override (NAME_phi, _theta, _psi), whose unset value is the all-axes key's. */
+static bool per_axis_key(const struct sitl_key_def *k)
+{
+  const size_t n = strlen(k->name);
+  const char *sfx[] = { "_phi", "_theta", "_psi" };
+  for (size_t i = 0; i < 3; i++) {
+    const size_t m = strlen(sfx[i]);
+    if (n > m && strcmp(k->name + n - m, sfx[i]) == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+/* What an unset (NaN) key means: the plant's value, the all-axes key's, or
+ * (pid.kp, ki, kd, kff: issue 23) the value the controller derives itself. */
+static const char *unset_text(const struct sitl_key_def *k, bool ini)
+{
+  if (k->flags & KF_PLANT) {
+    return ini ? "plant's value" : "plant's";
+  }
+  if (per_axis_key(k)) {
+    return ini ? "per-axis: ctrl value" : "ctrl value";
+  }
+  return ini ? "unset: the controller's own" : "unset";
+}
+
 static void write_key_line(const struct sitl_scenario *sc, const struct sitl_key_def *k, FILE *fp)
 {
   char val[128];
   sitl_key_value_text(sc, k, val, sizeof val);
   if (val[0] == '\0') {
-    fprintf(fp, "; %s = (%s)\n", k->name, (k->flags & KF_PLANT) ? "plant's value" : "per-axis: ctrl value");
+    fprintf(fp, "; %s = (%s)\n", k->name, unset_text(k, true));
   } else {
     fprintf(fp, "%s = %s\n", k->name, val);
   }
@@ -146,7 +173,7 @@ void sitl_scenario_write_keys(FILE *fp)
   for (size_t i = 0; i < sitl_nkeys; i++) {
     sitl_key_value_text(&d, &sitl_keys[i], val, sizeof val);
     if (val[0] == '\0') {
-      snprintf(val, sizeof val, "%s", (sitl_keys[i].flags & KF_PLANT) ? "plant's" : "ctrl value");
+      snprintf(val, sizeof val, "%s", unset_text(&sitl_keys[i], false));
     }
     fprintf(fp, "%s.%s\t%s\t%s\t%s\n", sitl_keys[i].section, sitl_keys[i].name, val, sitl_keys[i].unit, sitl_keys[i].doc);
   }

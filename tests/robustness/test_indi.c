@@ -28,12 +28,14 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "test_main.h"
 
 #include "baseline_indi.h"
 
 static const float Z3[3] = { 0.0f, 0.0f, 0.0f };
+#define TEST_PI 3.14159265358979323846
 
 /* Second-order low-pass step response, underdamped closed form. */
 static double lpf2_step_response(double wn, double z, double t, double *deriv)
@@ -63,7 +65,7 @@ START_TEST(test_filter_matches_closed_form)
     ck_assert(baseline_indi_step(&indi, Z3, rates1, Z3, Z3, Z3, Z3, u));
     /* After n updates the held input has acted for n dt. */
     double yd_ref;
-    double y_ref = lpf2_step_response((double)p.filt_wn, (double)p.filt_zeta, n * (double)p.dt, &yd_ref);
+    double y_ref = lpf2_step_response((double)p.filt_wn[0], (double)p.filt_zeta[0], n * (double)p.dt, &yd_ref);
     max_err_y = fmax(max_err_y, fabs((double)indi.gyro.y[0] - y_ref));
     max_err_yd = fmax(max_err_yd, fabs((double)indi.gyro.yd[0] - yd_ref));
   }
@@ -234,11 +236,18 @@ START_TEST(test_params_refused)
   p.kd[2] = -1.0f;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_GAIN);
   baseline_indi_config_default(&p);
-  p.filt_zeta = NAN;
+  p.filt_zeta[2] = NAN;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_FILTER);
   baseline_indi_config_default(&p);
-  p.act_tau = -0.1f;
+  p.filt_wn[1] = 0.0f;
+  ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_FILTER);
+  baseline_indi_config_default(&p);
+  p.act_tau[1] = -0.1f;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_ACT);
+  baseline_indi_config_default(&p);
+  p.rate_lp_tau[2] = -1e-3f;
+  ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_RATE_LP);
+  ck_assert_str_ne(baseline_indi_err_str(BASELINE_INDI_ERR_RATE_LP), "unknown INDI error");
   baseline_indi_config_default(&p);
   p.dt = 0.0f;
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_DT);
@@ -247,6 +256,94 @@ START_TEST(test_params_refused)
   ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_ERR_U_MAX);
   ck_assert_int_eq(baseline_indi_init(NULL, &p), BASELINE_INDI_ERR_NULL);
   ck_assert_str_ne(baseline_indi_err_str(BASELINE_INDI_ERR_U_MAX), "");
+}
+END_TEST
+
+/*
+ * Issue 23: per-axis filter. The ZOH discretisation of the filter has the
+ * discrete poles z = exp(s dt) of the continuous ones s = wn (-zeta +- sqrt(
+ * zeta^2 - 1)): trace(fa) = z1 + z2, det(fa) = z1 z2 = exp(-2 zeta wn dt),
+ * and unit DC gain, fb = (I - fa) [1; 0]. Checked per axis for an
+ * underdamped, a Butterworth and an overdamped filter.
+ */
+START_TEST(test_filter_poles_per_axis)
+{
+  struct baseline_indi_config p;
+  baseline_indi_config_default(&p);
+  const double hz[3] = { 8.0, 20.0, 3.0 }, zeta[3] = { 0.3, 0.70710678, 1.5 };
+  for (int i = 0; i < 3; i++) {
+    p.filt_wn[i] = (float)(2.0 * TEST_PI * hz[i]);
+    p.filt_zeta[i] = (float)zeta[i];
+  }
+  struct baseline_indi indi;
+  ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_OK);
+  const double dt = (double)p.dt;
+  for (int i = 0; i < 3; i++) {
+    const double wn = (double)p.filt_wn[i], z = (double)p.filt_zeta[i];
+    const double decay = exp(-z * wn * dt);
+    const double trace = (z < 1.0) ? 2.0 * decay * cos(wn * sqrt(1.0 - z * z) * dt)
+                                   : 2.0 * decay * cosh(wn * sqrt(z * z - 1.0) * dt);
+    const float (*fa)[2] = indi.fa[i];
+    const double tr = (double)fa[0][0] + (double)fa[1][1];
+    const double det = (double)fa[0][0] * (double)fa[1][1] - (double)fa[0][1] * (double)fa[1][0];
+    ck_assert_msg(fabs(tr - trace) < 2e-6, "axis %d: trace %.9g vs %.9g", i, tr, trace);
+    ck_assert_msg(fabs(det - decay * decay) < 2e-6, "axis %d: det %.9g vs %.9g", i, det, decay * decay);
+    ck_assert_msg(fabs((double)indi.fb[i][0] - (1.0 - (double)fa[0][0])) < 1e-6, "axis %d: DC gain", i);
+    ck_assert_msg(fabs((double)indi.fb[i][1] + (double)fa[1][0]) < 1e-4 * fabs((double)fa[1][0]), "axis %d", i);
+  }
+  /* The axes are independent: the same cutoff on two axes gives the same coefficients. */
+  p.filt_wn[2] = p.filt_wn[0];
+  p.filt_zeta[2] = p.filt_zeta[0];
+  ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_OK);
+  ck_assert(memcmp(indi.fa[2], indi.fa[0], sizeof indi.fa[0]) == 0);
+  ck_assert(memcmp(indi.fb[2], indi.fb[0], sizeof indi.fb[0]) == 0);
+}
+END_TEST
+
+/* Per-axis actuator model: act_k = 1 - exp(-dt / act_tau), 1 without lag. */
+START_TEST(test_act_per_axis)
+{
+  struct baseline_indi_config p;
+  baseline_indi_config_default(&p);
+  p.act_tau[0] = 0.02f;
+  p.act_tau[1] = 0.04f;
+  p.act_tau[2] = 0.0f;
+  struct baseline_indi indi;
+  ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_OK);
+  ck_assert(fabs((double)indi.act_k[0] - (1.0 - exp(-0.002 / 0.02))) < 1e-7);
+  ck_assert(fabs((double)indi.act_k[1] - (1.0 - exp(-0.002 / 0.04))) < 1e-7);
+  ck_assert(indi.act_k[2] == 1.0f);
+}
+END_TEST
+
+/*
+ * Rate low-pass (Paparazzi's first-order Tustin filter): with K = 2 tau / dt
+ * and a step of the rate from 0 to 1 at tick 1 (the filter starts at the
+ * first sample, 0), y_n = 1 - K/(K + 1) a^(n-1), a = (K - 1)/(K + 1).
+ * Off (tau = 0) the PD sees the measured rate itself.
+ */
+START_TEST(test_rate_lowpass_closed_form)
+{
+  struct baseline_indi_config p;
+  baseline_indi_config_default(&p);
+  const double tau = 1.0 / (2.0 * TEST_PI * 20.0);
+  p.rate_lp_tau[0] = (float)tau;
+  struct baseline_indi indi;
+  ck_assert_int_eq(baseline_indi_init(&indi, &p), BASELINE_INDI_OK);
+  const double K = (double)indi.rate_lp_K[0];
+  ck_assert(fabs(K - 2.0 * tau / 0.002) < 1e-5 * K);
+  float u[3];
+  const float r1[3] = { 1.0f, 1.0f, 1.0f };
+  ck_assert(baseline_indi_step(&indi, Z3, Z3, Z3, Z3, Z3, Z3, u));
+  const double a = (K - 1.0) / (K + 1.0);
+  for (int n = 1; n <= 100; n++) {
+    ck_assert(baseline_indi_step(&indi, Z3, r1, Z3, Z3, Z3, Z3, u));
+    const double ref = 1.0 - K / (K + 1.0) * pow(a, n - 1);
+    ck_assert_msg(fabs((double)indi.rate_lp_y[0] - ref) < 1e-6, "n %d: %.9g vs %.9g", n,
+                  (double)indi.rate_lp_y[0], ref);
+  }
+  /* Axes without the filter keep no state. */
+  ck_assert(indi.rate_lp_K[1] == 0.0f && indi.rate_lp_y[1] == 0.0f);
 }
 END_TEST
 
@@ -261,6 +358,9 @@ static Suite *indi_suite(void)
   tcase_add_test(tc, test_rejects_unknown_torque);
   tcase_add_test(tc, test_bad_input_holds_and_counts);
   tcase_add_test(tc, test_params_refused);
+  tcase_add_test(tc, test_filter_poles_per_axis);
+  tcase_add_test(tc, test_act_per_axis);
+  tcase_add_test(tc, test_rate_lowpass_closed_form);
   suite_add_tcase(s, tc);
   return s;
 }

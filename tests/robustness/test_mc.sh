@@ -56,10 +56,47 @@ check_err "unknown option" --scenario "$S" --runs 1 --out "$W/e.csv" --bogus 1
 SITL="$(dirname "$MC")/smc_sitl"
 strip() { awk '/^\[/{keep = ($0 != "[sensors]" && $0 != "[mc]")} keep' ; }
 "$SITL" --scenario "$CONF/paper.ini" --print-scenario | strip > "$W/paper.keys"
-for c in mc_paper mc_wind; do
+for c in mc_paper mc_wind mc_fault_rotor mc_fault_lag mc_fault_gyro mc_fault_delay; do
   "$SITL" --scenario "$CONF/$c.ini" --print-scenario | strip > "$W/$c.keys"
   cmp -s "$W/paper.keys" "$W/$c.keys" || { fail "$c.ini differs from paper.ini outside [sensors]/[mc]"; diff "$W/paper.keys" "$W/$c.keys"; }
 done
+
+# Fault draws (issue 23): a campaign without fault keys has no fault
+# columns (checked above: the header is the old one, and a.csv's rows are
+# the draws of before); with them, every row records its faults, and
+# smc_sitl given a row's draws (and the nominal controller model) flies the
+# same run. Bad draw ranges exit 2 naming both keys.
+head -1 "$W/a.csv" | grep -q 'fault_rotor' && fail "mc_paper has fault columns"
+for c in rotor lag gyro delay; do
+  "$MC" --scenario "$CONF/mc_fault_$c.ini" $short --set mc.laws=indi,pid --runs 3 --seed 7 --out "$W/f_$c.csv" \
+    >/dev/null || fail "mc_fault_$c run"
+  head -1 "$W/f_$c.csv" | grep -q ',bad_input_events,fault_rotor,fault_rotor_eff,fault_rotor_t,fault_lag_scale,gyro_bias_p,gyro_bias_q,gyro_bias_r,vib_amp,vib_hz,vib_phase,delay$' \
+    || fail "mc_fault_$c: fault columns"
+done
+col() { awk -F, -v want="$2" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == want) c = k } NR > 1 && $1 == "indi" && $2 == 1 { print $c }' "$1"; }
+[ "$(col "$W/f_delay.csv" delay)" = 1 ] || fail "mc_fault_delay: delay column"
+[ "$(col "$W/f_lag.csv" fault_lag_scale)" = 2 ] || fail "mc_fault_lag: lag column"
+r=$(col "$W/f_rotor.csv" fault_rotor); e=$(col "$W/f_rotor.csv" fault_rotor_eff); t=$(col "$W/f_rotor.csv" fault_rotor_t)
+awk -v r="$r" -v e="$e" -v t="$t" 'BEGIN { exit !(r >= 1 && r <= 4 && e >= 0.6 && e <= 0.8 && t >= 2.5 && t <= 3.5) }' \
+  || fail "mc_fault_rotor: draw r=$r eff=$e t=$t outside the campaign's ranges"
+# Reproduce indi run 1 of the gyro campaign with smc_sitl.
+nominal=$("$SITL" --scenario "$CONF/mc_fault_gyro.ini" --print-scenario | awk -F' = ' '/^\[/{s = substr($0, 2, length($0) - 2)}
+  s == "ctrl" && ($1 == "Jxx" || $1 == "Jyy" || $1 == "Jzz" || $1 == "c" || $1 == "kT" || $1 == "kM") { printf " --set ctrl.%s=%s", $1, $2 }')
+sets="--set run.law=indi --set run.seed=$(col "$W/f_gyro.csv" seed) --set indi.act_tau=0.02$nominal"
+for k in Jxx Jyy Jzz c kT kM motor_tau; do sets="$sets --set plant.$k=$(col "$W/f_gyro.csv" $k)"; done
+for k in gyro_bias_p gyro_bias_q gyro_bias_r vib_amp vib_hz vib_phase delay; do
+  sets="$sets --set sensors.$k=$(col "$W/f_gyro.csv" $k)"
+done
+# shellcheck disable=SC2086
+"$SITL" --scenario "$CONF/mc_fault_gyro.ini" $short $sets --summary "$W/f.json" --quiet || fail "reproduce: smc_sitl"
+got=$(sed -n 's/.*"phi": {"rms_err_deg": \([^,]*\),.*/\1/p' "$W/f.json")
+want=$(col "$W/f_gyro.csv" rms_phi_deg)
+awk -v a="$got" -v b="$want" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b > 0 && d <= 1e-4 * b) }' \
+  || fail "reproduce: smc_sitl rms_phi $got, the row says $want"
+check_err "mc.rotor_loss_min = 0.5 is above mc.rotor_loss_max = 0.4" --scenario "$CONF/mc_fault_rotor.ini" \
+  --set mc.rotor_loss_min=0.5 --runs 1 --out "$W/e.csv"
+check_err "whole ticks" --scenario "$S" --set mc.delay_max=1.5 --runs 1 --out "$W/e.csv"
+check_err "mc.vib_hz_max" --scenario "$S" --set mc.vib_hz_max=-1 --runs 1 --out "$W/e.csv"
 
 # Report (skipped without matplotlib).
 PY=${PYTHON:-/usr/bin/python3}

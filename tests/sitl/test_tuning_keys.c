@@ -43,6 +43,8 @@
 #include "sitl_law_sets.h"
 #include "sitl_scenario.h"
 #include "sitl_sim.h"
+#include "sitl_config.h"
+#include "baseline_pid.h"
 
 #define E0F 0.1f          /* rad: the same error on every axis */
 #define E0 ((double)E0F)
@@ -235,6 +237,144 @@ START_TEST(t_law_sections_roundtrip)
 }
 END_TEST
 
+/* NT ticks of law on the scenario with a moving input (attitude, rates and
+ * setpoint all change, so every gain and filter acts); torques in u[NT][3]. */
+#define NT 300
+static void run_ticks(const struct sitl_scenario *sc, const char *law, float u[NT][3])
+{
+  char err[512];
+  const struct sitl_controller_ops *ops = sitl_controller_find(law)->ops;
+  void *c = ops->create(sc, err, sizeof err);
+  ck_assert_msg(c != NULL, "%s: %s", law, err);
+  ops->enter(c);
+  for (int n = 0; n < NT; n++) {
+    struct smc_input in;
+    memset(&in, 0, sizeof in);
+    const float t = (float)n * 0.002f;
+    for (int i = 0; i < 3; i++) {
+      in.att[i] = 0.05f * sinf(3.0f * t + (float)i);
+      in.rates[i] = 0.15f * cosf(3.0f * t + (float)i) + 0.01f * sinf(90.0f * t);
+      in.sp[i] = E0F;
+    }
+    struct sitl_ctrl_out out;
+    memset(&out, 0, sizeof out);
+    ops->step(c, &in, &out);
+    if (ops->feedback != NULL) {
+      ops->feedback(c, out.u);
+    }
+    memcpy(u[n], out.u, sizeof u[n]);
+  }
+  ops->destroy(c);
+}
+
+/* Axis a of two runs: identical bit for bit (1) or not (0) on every tick. */
+static int same_axis(float a[NT][3], float b[NT][3], int axis)
+{
+  for (int n = 0; n < NT; n++) {
+    if (memcmp(&a[n][axis], &b[n][axis], sizeof(float)) != 0) {
+      return 0;
+    }
+  }
+  return 1;
+}
+
+/* Issue 23: a PID given explicit gains equal to the placed ones is the
+ * placed PID, bit for bit; an explicit gain acts alone on its axis. */
+START_TEST(t_pid_free_gains)
+{
+  static float u0[NT][3], u1[NT][3];
+  struct sitl_scenario sc;
+  scen(&sc, "");
+  run_ticks(&sc, "pid", u0);
+  struct smc_config cfg;
+  sitl_scenario_smc_config(&sc, SMC_LAW_SMC, &cfg);
+  struct baseline_pid_gains g;
+  baseline_pid_gains_place(&cfg.model, 5.0f, 6.0f, 5.0f, 0.4f, 1.0f, &g);
+  char text[2048];
+  int k = snprintf(text, sizeof text, "[pid]\n");
+  const char *ax[3] = { "phi", "theta", "psi" };
+  for (int i = 0; i < 3; i++) {
+    k += snprintf(text + k, sizeof text - (size_t)k, "kp_%s = %.9g\nki_%s = %.9g\nkd_%s = %.9g\nkff_%s = %.9g\n",
+                  ax[i], (double)g.kp[i], ax[i], (double)g.ki[i], ax[i], (double)g.kd[i], ax[i], (double)g.kff[i]);
+  }
+  scen(&sc, text);
+  run_ticks(&sc, "pid", u1);
+  for (int i = 0; i < 3; i++) {
+    ck_assert_msg(same_axis(u0, u1, i), "axis %d differs", i);
+  }
+  /* Free roll gains, an underdamped pair no real-pole placement reaches:
+   * first tick from rest u = kp e exactly (no rate, integral e dt ki = 0). */
+  double u[3];
+  scen(&sc, "[pid]\nkp_phi = 0.5\nkd_phi = 0.004\nki_phi = 0\n");
+  first_tick(&sc, "pid", u);
+  ck_assert(u[0] == (double)(0.5f * E0F));
+  run_ticks(&sc, "pid", u1);
+  ck_assert(!same_axis(u0, u1, 0) && same_axis(u0, u1, 1) && same_axis(u0, u1, 2));
+  /* pid.kd for every axis changes every axis. */
+  scen(&sc, "[pid]\nkd = 0.01\n");
+  run_ticks(&sc, "pid", u1);
+  ck_assert(!same_axis(u0, u1, 0) && !same_axis(u0, u1, 1) && !same_axis(u0, u1, 2));
+}
+END_TEST
+
+/* Issue 23: G1 scale 2 halves the INDI increment (first tick from rest:
+ * u = (J'/G1) kp e, exactly half in floating point); per-axis filter,
+ * actuator and rate low-pass keys act on their axis only; keys equal to
+ * the defaults are the defaults bit for bit. */
+START_TEST(t_indi_freedom)
+{
+  static float u0[NT][3], u1[NT][3];
+  struct sitl_scenario sc;
+  double a[3], b[3];
+  scen(&sc, "[plant]\nmotor_tau = 0.02\n");
+  first_tick(&sc, "indi", a);
+  run_ticks(&sc, "indi", u0);
+  scen(&sc, "[plant]\nmotor_tau = 0.02\n[indi]\ng1_scale = 2\n");
+  first_tick(&sc, "indi", b);
+  for (int i = 0; i < 3; i++) {
+    ck_assert_msg(b[i] == 0.5 * a[i], "axis %d: %.9g vs %.9g", i, b[i], a[i]);
+  }
+  scen(&sc, "[plant]\nmotor_tau = 0.02\n[indi]\ng1_scale_theta = 4\n");
+  first_tick(&sc, "indi", b);
+  ck_assert(b[0] == a[0] && b[1] == 0.25 * a[1] && b[2] == a[2]);
+  /* (The rate low-pass changes the Euler rates, which couple the axes
+   * through M(x): it is checked on its own axis only.) */
+  const char *one_axis[] = { "[indi]\nfilt_hz_psi = 4\n", "[indi]\nfilt_zeta_psi = 1.2\n",
+                             "[indi]\nact_tau_psi = 0.05\n", "[indi]\nrate_lp_hz_psi = 15\n" };
+  char text[256];
+  for (size_t k = 0; k < sizeof one_axis / sizeof one_axis[0]; k++) {
+    snprintf(text, sizeof text, "[plant]\nmotor_tau = 0.02\n%s", one_axis[k]);
+    scen(&sc, text);
+    run_ticks(&sc, "indi", u1);
+    const int others = (k == 3) || (same_axis(u0, u1, 0) && same_axis(u0, u1, 1));
+    ck_assert_msg(others && !same_axis(u0, u1, 2), "%s", one_axis[k]);
+  }
+  scen(&sc, "[plant]\nmotor_tau = 0.02\n[indi]\nfilt_hz_phi = 8\nfilt_zeta_theta = 0.70710678\nact_tau_psi = -1\n"
+            "act_tau_phi = 0.02\ng1_scale_phi = 1\nrate_lp_hz = 0\n");
+  run_ticks(&sc, "indi", u1);
+  for (int i = 0; i < 3; i++) {
+    ck_assert(same_axis(u0, u1, i));
+  }
+}
+END_TEST
+
+START_TEST(t_freedom_refused)
+{
+  struct sitl_scenario sc;
+  char err[512];
+  const char *bad[][2] = {
+    { "[indi]\nfilt_hz_psi = 0\n", "indi.filt_hz_psi" }, { "[indi]\ng1_scale = 0\n", "indi.g1_scale" },
+    { "[indi]\nrate_lp_hz_phi = 300\n", "indi.rate_lp_hz_phi" }, { "[indi]\nact_tau_theta = -2\n", "indi.act_tau_theta" },
+    { "[pid]\nkp = -1\n", "pid.kp" }, { "[pid]\nkd_psi = inf\n", "pid.kd_psi" }, { "[pid]\nki_theta = x\n", "pid.ki_theta" },
+  };
+  for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+    sitl_scenario_defaults(&sc);
+    ck_assert(sitl_scenario_load_string(&sc, bad[k][0], err, sizeof err) != 0);
+    ck_assert_msg(strstr(err, bad[k][1]) != NULL && strstr(err, "<string>:2") != NULL, "%s", err);
+  }
+}
+END_TEST
+
 int main(void)
 {
   Suite *s = suite_create("tuning_keys");
@@ -246,6 +386,9 @@ int main(void)
   tcase_add_test(tc, t_law_sections);
   tcase_add_test(tc, t_law_sections_refused);
   tcase_add_test(tc, t_law_sections_roundtrip);
+  tcase_add_test(tc, t_pid_free_gains);
+  tcase_add_test(tc, t_indi_freedom);
+  tcase_add_test(tc, t_freedom_refused);
   suite_add_tcase(s, tc);
   return test_run_suite(s);
 }

@@ -314,6 +314,101 @@ START_TEST(test_fault_rotor)
 }
 END_TEST
 
+/*
+ * Issue 23: gyro vibration. Output = truth (of the delayed tick) +
+ * vib_amp sin(2 pi vib_hz n dt + vib_phase + k 2 pi/3) on axis k, the
+ * vibration at the sample time (a delay does not shift it); the attitude is
+ * untouched; off at vib_amp = 0; negative values refused by name.
+ */
+START_TEST(test_gyro_vibration)
+{
+  struct sitl_sensors_config c;
+  struct sitl_faults f;
+  sitl_sensors_config_default(&c);
+  sitl_faults_default(&f);
+  c.vib_amp = 5.0;
+  c.vib_hz = 68.0;
+  c.vib_phase = 30.0;
+  c.delay = 2;
+  ck_assert(!sitl_sensors_is_ideal(&c, &f));
+  struct sitl_sensors s;
+  init_sensors(&s, &c, &f);
+  for (long n = 0; n < 200; n++) {
+    double eul[3], pqr[3], e0[3], p0[3];
+    truth(n, eul, pqr);
+    truth(n >= 2 ? n - 2 : 0, e0, p0);
+    struct sitl_measurement m;
+    sitl_sensors_sample(&s, eul, pqr, &m);
+    for (int k = 0; k < 3; k++) {
+      const double vib = 5.0 * DEG * sin(2.0 * M_PI * 68.0 * (double)n * DT + 30.0 * DEG + (double)k * 2.0 * M_PI / 3.0);
+      ck_assert_double_eq_tol(m.pqr[k], p0[k] + vib, 1e-12);
+      ck_assert(m.eul[k] == e0[k]);
+    }
+  }
+  char err[128];
+  c.vib_hz = -1.0;
+  ck_assert_int_eq(sitl_sensors_config_validate(&c, err, sizeof(err)), -1);
+  ck_assert_ptr_nonnull(strstr(err, "sensors.vib_hz"));
+  c.vib_hz = 68.0;
+  c.vib_amp = NAN;
+  ck_assert_int_eq(sitl_sensors_config_validate(&c, err, sizeof(err)), -1);
+  ck_assert_ptr_nonnull(strstr(err, "sensors.vib_amp"));
+}
+END_TEST
+
+/* Roll after 50 ticks of a rotor-thrust step with lag tau x scale. */
+static void lag_run(double tau, double scale, double out[4])
+{
+  struct sitl_physics_config c;
+  sitl_physics_config_default(&c);
+  c.plant.motor_tau = tau;
+  c.faults.lag_scale = scale;
+  struct sitl_physics w;
+  char err[128];
+  const double z[3] = { 0.0, 0.0, 0.0 };
+  ck_assert_msg(sitl_physics_init(&w, &c, z, z, err, sizeof(err)) == 0, "%s", err);
+  const double T[4] = { 1.2, 0.8, 1.0, 1.0 };
+  for (int n = 0; n < 50; n++) {
+    ck_assert_int_eq(sitl_physics_step(&w, T, NULL), 0);
+  }
+  struct sitl_truth tr;
+  sitl_physics_truth(&w, &tr);
+  for (int i = 0; i < 4; i++) {
+    out[i] = tr.T[i];
+  }
+}
+
+/*
+ * Issue 23: fault.lag_scale multiplies the plant's rotor lag only: 20 ms x 2
+ * flies exactly as a 40 ms rotor (2 x 0.02 is 0.04 in binary too), and the
+ * thrust follows the first-order closed form of the slower lag. Refused
+ * outside (0, 100].
+ */
+START_TEST(test_lag_scale)
+{
+  double a[4], b[4], c1[4];
+  lag_run(0.02, 2.0, a);
+  lag_run(0.04, 1.0, b);
+  lag_run(0.02, 1.0, c1);
+  for (int i = 0; i < 4; i++) {
+    ck_assert(a[i] == b[i]);
+  }
+  ck_assert(a[0] != c1[0]);
+  /* The thrust of rotor 1 after 50 ticks: Omega = Omega_c (1 - e^(-t/tau)) from rest. */
+  const double r = 1.0 - exp(-50.0 * DT / 0.04);
+  ck_assert_msg(fabs(a[0] - 1.2 * r * r) < 2e-3, "thrust %g vs %g", a[0], 1.2 * r * r);
+  struct sitl_faults f;
+  char err[128];
+  sitl_faults_default(&f);
+  ck_assert(f.lag_scale == 1.0);
+  f.lag_scale = 0.0;
+  ck_assert_int_eq(sitl_faults_validate(&f, err, sizeof(err)), -1);
+  ck_assert_ptr_nonnull(strstr(err, "fault.lag_scale"));
+  f.lag_scale = 101.0;
+  ck_assert_int_eq(sitl_faults_validate(&f, err, sizeof(err)), -1);
+}
+END_TEST
+
 /* The same seed gives the same noise; sensor streams do not depend on faults. */
 START_TEST(test_sensor_determinism)
 {
@@ -354,6 +449,8 @@ int main(void)
   tcase_add_test(tc, test_fault_nan);
   tcase_add_test(tc, test_fault_rotor);
   tcase_add_test(tc, test_sensor_determinism);
+  tcase_add_test(tc, test_gyro_vibration);
+  tcase_add_test(tc, test_lag_scale);
   suite_add_tcase(s, tc);
   return test_run_suite(s);
 }

@@ -50,6 +50,7 @@ const char *baseline_indi_err_str(enum baseline_indi_err err)
     case BASELINE_INDI_ERR_GAIN: return "INDI kp, kd must be finite and >= 0";
     case BASELINE_INDI_ERR_FILTER: return "INDI filter wn, zeta must be finite and > 0";
     case BASELINE_INDI_ERR_ACT: return "INDI actuator time constant must be finite and >= 0";
+    case BASELINE_INDI_ERR_RATE_LP: return "INDI rate low-pass time constant must be finite and >= 0";
     case BASELINE_INDI_ERR_DT: return "INDI dt must be finite and > 0";
     case BASELINE_INDI_ERR_U_MAX: return "INDI u_max must be finite and > 0";
     default: return "unknown INDI error";
@@ -72,10 +73,11 @@ void baseline_indi_config_default(struct baseline_indi_config *p)
     p->kp[i] = lambda * mu / phi_bl;
     p->kd[i] = lambda + mu / phi_bl;
     p->u_max[i] = SMC_DEFAULT_F(SMC_DEFAULT_U_MAX);
+    p->filt_wn[i] = 2.0f * SMC_PI * 8.0f; /* 8 Hz, Paparazzi's INDI default cutoff */
+    p->filt_zeta[i] = 0.70710678f;        /* second-order Butterworth */
+    p->act_tau[i] = 0.02f;
+    p->rate_lp_tau[i] = 0.0f;             /* Paparazzi: no rate filter unless FILT_CUTOFF_P/Q/R */
   }
-  p->filt_wn = 2.0f * SMC_PI * 8.0f; /* 8 Hz, Paparazzi's INDI default cutoff */
-  p->filt_zeta = 0.70710678f;                   /* second-order Butterworth */
-  p->act_tau = 0.02f;
   p->dt = SMC_PERIOD_S;
 }
 
@@ -155,6 +157,43 @@ static void indi_discretise(double wn, double zeta, double dt, float fa[2][2], f
   fb[1] = (float)E[1][2];
 }
 
+/* The first rule p breaks, BASELINE_INDI_OK if none. */
+static enum baseline_indi_err indi_check(const struct baseline_indi_config *p)
+{
+  for (int i = 0; i < 3; i++) {
+    if (!fin_pos(p->J[i])) {
+      return BASELINE_INDI_ERR_J;
+    }
+  }
+  for (int i = 0; i < 3; i++) {
+    if (!isfinite(p->kp[i]) || !isfinite(p->kd[i]) || p->kp[i] < 0.0f || p->kd[i] < 0.0f) {
+      return BASELINE_INDI_ERR_GAIN;
+    }
+  }
+  for (int i = 0; i < 3; i++) {
+    if (!fin_pos(p->filt_wn[i]) || !fin_pos(p->filt_zeta[i])) {
+      return BASELINE_INDI_ERR_FILTER;
+    }
+  }
+  for (int i = 0; i < 3; i++) {
+    if (!isfinite(p->act_tau[i]) || p->act_tau[i] < 0.0f) {
+      return BASELINE_INDI_ERR_ACT;
+    }
+    if (!isfinite(p->rate_lp_tau[i]) || p->rate_lp_tau[i] < 0.0f) {
+      return BASELINE_INDI_ERR_RATE_LP;
+    }
+  }
+  if (!fin_pos(p->dt)) {
+    return BASELINE_INDI_ERR_DT;
+  }
+  for (int i = 0; i < 3; i++) {
+    if (!fin_pos(p->u_max[i])) {
+      return BASELINE_INDI_ERR_U_MAX;
+    }
+  }
+  return BASELINE_INDI_OK;
+}
+
 enum baseline_indi_err baseline_indi_init(struct baseline_indi *indi,
                                           const struct baseline_indi_config *p)
 {
@@ -162,38 +201,17 @@ enum baseline_indi_err baseline_indi_init(struct baseline_indi *indi,
     return BASELINE_INDI_ERR_NULL;
   }
   memset(indi, 0, sizeof *indi);
-  enum baseline_indi_err err = BASELINE_INDI_OK;
-  for (int i = 0; i < 3 && err == BASELINE_INDI_OK; i++) {
-    if (!fin_pos(p->J[i])) {
-      err = BASELINE_INDI_ERR_J;
-    }
-  }
-  for (int i = 0; i < 3 && err == BASELINE_INDI_OK; i++) {
-    if (!isfinite(p->kp[i]) || !isfinite(p->kd[i]) || p->kp[i] < 0.0f || p->kd[i] < 0.0f) {
-      err = BASELINE_INDI_ERR_GAIN;
-    }
-  }
-  if (err == BASELINE_INDI_OK && (!fin_pos(p->filt_wn) || !fin_pos(p->filt_zeta))) {
-    err = BASELINE_INDI_ERR_FILTER;
-  }
-  if (err == BASELINE_INDI_OK && (!isfinite(p->act_tau) || p->act_tau < 0.0f)) {
-    err = BASELINE_INDI_ERR_ACT;
-  }
-  if (err == BASELINE_INDI_OK && !fin_pos(p->dt)) {
-    err = BASELINE_INDI_ERR_DT;
-  }
-  for (int i = 0; i < 3 && err == BASELINE_INDI_OK; i++) {
-    if (!fin_pos(p->u_max[i])) {
-      err = BASELINE_INDI_ERR_U_MAX;
-    }
-  }
+  const enum baseline_indi_err err = indi_check(p);
   if (err != BASELINE_INDI_OK) {
     return err;
   }
   indi->p = *p;
-  /* Exact discretisation of the first-order actuator lag, ZOH of the command. */
-  indi->act_k = (p->act_tau > 0.0f) ? (float)(1.0 - exp(-(double)p->dt / (double)p->act_tau)) : 1.0f;
-  indi_discretise((double)p->filt_wn, (double)p->filt_zeta, (double)p->dt, indi->fa, indi->fb);
+  for (int i = 0; i < 3; i++) {
+    /* Exact discretisation of the first-order actuator lag, ZOH of the command. */
+    indi->act_k[i] = (p->act_tau[i] > 0.0f) ? (float)(1.0 - exp(-(double)p->dt / (double)p->act_tau[i])) : 1.0f;
+    indi_discretise((double)p->filt_wn[i], (double)p->filt_zeta[i], (double)p->dt, indi->fa[i], indi->fb[i]);
+    indi->rate_lp_K[i] = 2.0f * p->rate_lp_tau[i] / p->dt;
+  }
   baseline_indi_reset(indi);
   return BASELINE_INDI_OK;
 }
@@ -205,17 +223,37 @@ void baseline_indi_reset(struct baseline_indi *indi)
   memset(indi->act_state, 0, sizeof indi->act_state);
   memset(indi->u_cmd, 0, sizeof indi->u_cmd);
   memset(indi->nu, 0, sizeof indi->nu);
+  memset(indi->rate_lp_x, 0, sizeof indi->rate_lp_x);
+  memset(indi->rate_lp_y, 0, sizeof indi->rate_lp_y);
   indi->started = false;
 }
 
-/* One step of the discretised second-order filter on all three axes. */
+/* One step of the discretised second-order filter on all three axes (each its own). */
 static void lpf2_step(const struct baseline_indi *indi, struct baseline_indi_lpf2 *f, const float x[3])
 {
   for (int i = 0; i < 3; i++) {
-    float y = indi->fa[0][0] * f->y[i] + indi->fa[0][1] * f->yd[i] + indi->fb[0] * x[i];
-    float yd = indi->fa[1][0] * f->y[i] + indi->fa[1][1] * f->yd[i] + indi->fb[1] * x[i];
+    const float (*fa)[2] = indi->fa[i];
+    const float *fb = indi->fb[i];
+    float y = fa[0][0] * f->y[i] + fa[0][1] * f->yd[i] + fb[0] * x[i];
+    float yd = fa[1][0] * f->y[i] + fa[1][1] * f->yd[i] + fb[1] * x[i];
     f->y[i] = y;
     f->yd[i] = yd;
+  }
+}
+
+/* The PD's body rates: the measured ones, or per axis Paparazzi's Tustin
+ * first-order low-pass of them (header, step 3) when rate_lp_tau > 0. */
+static void rate_lp_step(struct baseline_indi *indi, const float rates[3], float out[3])
+{
+  for (int i = 0; i < 3; i++) {
+    const float K = indi->rate_lp_K[i];
+    if (K > 0.0f) {
+      indi->rate_lp_y[i] = (rates[i] + indi->rate_lp_x[i] + (K - 1.0f) * indi->rate_lp_y[i]) / (K + 1.0f);
+      indi->rate_lp_x[i] = rates[i];
+      out[i] = indi->rate_lp_y[i];
+    } else {
+      out[i] = rates[i];
+    }
   }
 }
 
@@ -269,23 +307,27 @@ bool baseline_indi_step(struct baseline_indi *indi, const float att[3], const fl
       indi->act_state[i] = applied[i];
       indi->act.y[i] = applied[i];
       indi->act.yd[i] = 0.0f;
+      indi->rate_lp_x[i] = rates[i]; /* Paparazzi starts its rate filter at the current rate */
+      indi->rate_lp_y[i] = rates[i];
     }
     indi->started = true;
   } else {
     /* Actuator model: first-order lag of the applied torque (ZOH). */
     for (int i = 0; i < 3; i++) {
-      indi->act_state[i] += indi->act_k * (applied[i] - indi->act_state[i]);
+      indi->act_state[i] += indi->act_k[i] * (applied[i] - indi->act_state[i]);
     }
     lpf2_step(indi, &indi->gyro, rates);
     lpf2_step(indi, &indi->act, indi->act_state);
   }
+  float w[3];
+  rate_lp_step(indi, rates, w);
 
   /* Euler rates from body rates (CONTROL_SPEC section 1, inverse of Eq. 1). */
   const float sphi = sinf(att[0]), cphi = cosf(att[0]);
   const float sth = sinf(att[1]), cth = cosf(att[1]);
   const float tth = sth / cth;
-  const float qs_rc = rates[1] * sphi + rates[2] * cphi;
-  const float xdot[3] = { rates[0] + qs_rc * tth, rates[1] * cphi - rates[2] * sphi, qs_rc / cth };
+  const float qs_rc = w[1] * sphi + w[2] * cphi;
+  const float xdot[3] = { w[0] + qs_rc * tth, w[1] * cphi - w[2] * sphi, qs_rc / cth };
 
   /* Virtual control in Euler accelerations: PD + reference acceleration. */
   float e[3], v[3];

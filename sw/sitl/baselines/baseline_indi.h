@@ -37,13 +37,22 @@
  *     time constant) and passed through the SAME second-order filter, so
  *     that u_f and omegadot_f carry the same delay (Smeur section III.B);
  *  3. the virtual control nu (desired body angular acceleration) is a PD
- *     on the Euler-angle error plus the reference acceleration,
+ *     on the Euler-angle error plus the reference acceleration (the body
+ *     rates of the PD optionally through Paparazzi's first-order rate
+ *     low-pass STABILIZATION_INDI_FILT_CUTOFF_P/Q/R, a Tustin filter
+ *     y = (x + x_prev + (K - 1) y_prev) / (K + 1), K = 2 rate_lp_tau / dt;
+ *     rate_lp_tau = 0: the measured rates, Paparazzi's default),
  *     v = xddot_d - kp e - kd edot (Euler accelerations), mapped to body
  *     axes exactly: nu = M(x) v + Mdot(x, xdot) xdot (omega = M(x) xdot);
  *  4. the increment: u = u_f + G^-1 (nu - omegadot_f) with G^-1 = the
- *     nominal inertia diag(Jx', Jy', Jzz) (the effectiveness of a torque
- *     on the angular acceleration, Smeur Eq. 8 in torque space), clamped
- *     to +-u_max.
+ *     nominal inertia diag(Jx', Jy', Jzz) divided by the user's G1 scale
+ *     (the effectiveness of a torque on the angular acceleration, Smeur
+ *     Eq. 8 in torque space; Paparazzi's STABILIZATION_INDI_G1_P/Q/R),
+ *     clamped to +-u_max.
+ * Filter, actuator model and rate low-pass are per axis, like Paparazzi's
+ * (STABILIZATION_INDI_FILT_CUTOFF for roll and pitch, _FILT_CUTOFF_RDOT for
+ * yaw, STABILIZATION_INDI_ACT_FREQ_P/Q/R); the filter damping is free
+ * (Paparazzi's Butterworth is zeta = 0.7071).
  * The gravity, gyroscopic and disturbance torques are not modelled: INDI
  * measures their sum through omegadot_f, which is the point of the method.
  *
@@ -67,9 +76,10 @@ struct baseline_indi_config {
   float J[3];       ///< G^-1: nominal Jx' = Jxx + m c^2, Jy' = Jyy + m c^2, Jzz (kg m^2)
   float kp[3];      ///< attitude PD proportional gain per axis (1/s^2)
   float kd[3];      ///< attitude PD derivative gain per axis (1/s)
-  float filt_wn;    ///< second-order filter natural frequency (rad/s), > 0
-  float filt_zeta;  ///< its damping ratio, > 0
-  float act_tau;    ///< actuator (rotor) first-order time constant (s), >= 0; 0 = none
+  float filt_wn[3];   ///< second-order filter natural frequency per axis (rad/s), > 0
+  float filt_zeta[3]; ///< its damping ratio per axis, > 0
+  float act_tau[3];   ///< actuator (rotor) first-order time constant per axis (s), >= 0; 0 = none
+  float rate_lp_tau[3]; ///< time constant of the PD's rate low-pass per axis (s), >= 0; 0 = none
   float dt;         ///< control period (s), > 0
   float u_max[3];   ///< output torque clamp per axis (N m), > 0
 };
@@ -82,6 +92,7 @@ enum baseline_indi_err {
   BASELINE_INDI_ERR_GAIN,    ///< kp or kd not finite or < 0
   BASELINE_INDI_ERR_FILTER,  ///< filt_wn or filt_zeta not finite or <= 0
   BASELINE_INDI_ERR_ACT,     ///< act_tau not finite or < 0
+  BASELINE_INDI_ERR_RATE_LP, ///< rate_lp_tau not finite or < 0
   BASELINE_INDI_ERR_DT,      ///< dt not finite or <= 0
   BASELINE_INDI_ERR_U_MAX,   ///< u_max not finite or <= 0
 };
@@ -98,9 +109,12 @@ struct baseline_indi_lpf2 {
 /** One INDI instance; all state lives here. */
 struct baseline_indi {
   struct baseline_indi_config p;   ///< validated configuration
-  float fa[2][2];                  ///< exact ZOH discretisation of the filter: x+ = fa x + fb u
-  float fb[2];
-  float act_k;                     ///< 1 - exp(-dt / act_tau) (1 when act_tau = 0)
+  float fa[3][2][2];               ///< per axis, exact ZOH discretisation of the filter: x+ = fa x + fb u
+  float fb[3][2];
+  float act_k[3];                  ///< 1 - exp(-dt / act_tau) (1 when act_tau = 0)
+  float rate_lp_K[3];              ///< 2 rate_lp_tau / dt of the rate low-pass (0: off)
+  float rate_lp_x[3];              ///< its last input (rad/s)
+  float rate_lp_y[3];              ///< its last output (rad/s)
   struct baseline_indi_lpf2 gyro;  ///< filtered gyro, y = Omega_f, yd = omegadot_f
   struct baseline_indi_lpf2 act;   ///< filtered actuator model, y = u_f
   float act_state[3];              ///< first-order actuator model output (N m)
@@ -116,7 +130,8 @@ struct baseline_indi {
  * of the SMC law of CONTROL_SPEC 4.1 inside its boundary layer, lambda = 5,
  * mu = 6, Phi = 1: poles at -5 and -6 1/s), Butterworth filter at 8 Hz
  * (wn = 50.27 rad/s, zeta = 0.7071, Paparazzi's stabilization_indi default
- * cutoff), act_tau = 0.02 s, dt = 0.002 s, u_max = 1 N m.
+ * cutoff) on every axis, act_tau = 0.02 s, no rate low-pass, dt = 0.002 s,
+ * u_max = 1 N m.
  */
 void baseline_indi_config_default(struct baseline_indi_config *p);
 

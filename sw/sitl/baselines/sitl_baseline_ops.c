@@ -105,31 +105,49 @@ struct sitl_pid {
   struct bl_policy pol;
 };
 
+/* A free PID gain (issue 23): the NAME_axis or NAME key when set, else the placed value. */
+static float pid_free(float placed, double all, double override)
+{
+  const double v = isnan(override) ? all : override;
+  return isnan(v) ? placed : (float)v;
+}
+
+/* The PID's gains from [pid]: per axis the poles placed on the nominal
+ * model (baseline_pid_gains_place), then the free gains pid.kp, ki, kd,
+ * kff where set (so that underdamped pairs are reachable). */
+static void pid_gains(const struct sitl_baseline_config *b, const struct smc_model *m, struct baseline_pid_gains *g)
+{
+  /* Per-axis poles: place each axis with its own poles and keep that axis
+   * (the same arithmetic as one call, so unset overrides are bit-identical). */
+  const double p1[3] = { b->pid_p1_phi, b->pid_p1_theta, b->pid_p1_psi };
+  const double p2[3] = { b->pid_p2_phi, b->pid_p2_theta, b->pid_p2_psi };
+  const double p3[3] = { b->pid_p3_phi, b->pid_p3_theta, b->pid_p3_psi };
+  const double im[3] = { b->pid_i_max_phi, b->pid_i_max_theta, b->pid_i_max_psi };
+  const double kp[3] = { b->pid_kp_phi, b->pid_kp_theta, b->pid_kp_psi };
+  const double ki[3] = { b->pid_ki_phi, b->pid_ki_theta, b->pid_ki_psi };
+  const double kd[3] = { b->pid_kd_phi, b->pid_kd_theta, b->pid_kd_psi };
+  const double kff[3] = { b->pid_kff_phi, b->pid_kff_theta, b->pid_kff_psi };
+  for (int i = 0; i < 3; i++) {
+    struct baseline_pid_gains gi;
+    baseline_pid_gains_place(m, bl_axis(b->pid_p1, p1[i]), bl_axis(b->pid_p2, p2[i]),
+                             bl_axis(b->pid_p3, p3[i]), bl_axis(b->pid_i_max, im[i]), (float)b->pid_u_max, &gi);
+    g->kp[i] = pid_free(gi.kp[i], b->pid_kp, kp[i]);
+    g->kd[i] = pid_free(gi.kd[i], b->pid_kd, kd[i]);
+    g->ki[i] = pid_free(gi.ki[i], b->pid_ki, ki[i]);
+    g->kff[i] = pid_free(gi.kff[i], b->pid_kff, kff[i]);
+    g->i_max[i] = gi.i_max[i];
+    g->u_max[i] = gi.u_max[i];
+  }
+}
+
 static void *pid_create(const struct sitl_scenario *sc, char *err, size_t errlen)
 {
   struct smc_config cfg;
   if (!bl_model(sc, "pid", &cfg, err, errlen)) {
     return NULL;
   }
-  /* Per-axis poles: place each axis with its own poles and keep that axis
-   * (the same arithmetic as one call, so unset overrides are bit-identical). */
-  const struct sitl_baseline_config *b = &sc->bl;
-  const double p1[3] = { b->pid_p1_phi, b->pid_p1_theta, b->pid_p1_psi };
-  const double p2[3] = { b->pid_p2_phi, b->pid_p2_theta, b->pid_p2_psi };
-  const double p3[3] = { b->pid_p3_phi, b->pid_p3_theta, b->pid_p3_psi };
-  const double im[3] = { b->pid_i_max_phi, b->pid_i_max_theta, b->pid_i_max_psi };
   struct baseline_pid_gains g;
-  for (int i = 0; i < 3; i++) {
-    struct baseline_pid_gains gi;
-    baseline_pid_gains_place(&cfg.model, bl_axis(b->pid_p1, p1[i]), bl_axis(b->pid_p2, p2[i]),
-                             bl_axis(b->pid_p3, p3[i]), bl_axis(b->pid_i_max, im[i]), (float)b->pid_u_max, &gi);
-    g.kp[i] = gi.kp[i];
-    g.kd[i] = gi.kd[i];
-    g.ki[i] = gi.ki[i];
-    g.kff[i] = gi.kff[i];
-    g.i_max[i] = gi.i_max[i];
-    g.u_max[i] = gi.u_max[i];
-  }
+  pid_gains(&sc->bl, &cfg.model, &g);
   struct sitl_pid *s = calloc(1, sizeof *s);
   if (s == NULL) {
     snprintf(err, errlen, "out of memory");
@@ -177,33 +195,48 @@ struct sitl_indi {
   bool have_applied; ///< false until the first feedback
 };
 
+/* The INDI configuration from [indi] and the nominal model (per-axis keys:
+ * the NAME_phi/_theta/_psi override, else NAME; header of baseline_indi.h). */
+static void indi_config(const struct sitl_scenario *sc, const struct smc_config *cfg, struct baseline_indi_config *p)
+{
+  const struct smc_model *m = &cfg->model;
+  const struct sitl_baseline_config *b = &sc->bl;
+  baseline_indi_config_default(p);
+  /* G^-1: the nominal inertia about the pivot (CONTROL_SPEC section 2),
+   * over the user's effectiveness scale G1 (x 1 is exact). */
+  const float J[3] = { m->Jxx + m->m * m->c * m->c, m->Jyy + m->m * m->c * m->c, m->Jzz };
+  const double kp[3] = { b->indi_kp_phi, b->indi_kp_theta, b->indi_kp_psi };
+  const double kd[3] = { b->indi_kd_phi, b->indi_kd_theta, b->indi_kd_psi };
+  const double hz[3] = { b->indi_filt_hz_phi, b->indi_filt_hz_theta, b->indi_filt_hz_psi };
+  const double zeta[3] = { b->indi_filt_zeta_phi, b->indi_filt_zeta_theta, b->indi_filt_zeta_psi };
+  const double tau[3] = { b->indi_act_tau_phi, b->indi_act_tau_theta, b->indi_act_tau_psi };
+  const double g1[3] = { b->indi_g1_scale_phi, b->indi_g1_scale_theta, b->indi_g1_scale_psi };
+  const double lp[3] = { b->indi_rate_lp_hz_phi, b->indi_rate_lp_hz_theta, b->indi_rate_lp_hz_psi };
+  for (int i = 0; i < 3; i++) {
+    p->J[i] = J[i] / bl_axis(b->indi_g1_scale, g1[i]);
+    p->kp[i] = bl_axis(b->indi_kp, kp[i]);
+    p->kd[i] = bl_axis(b->indi_kd, kd[i]);
+    p->u_max[i] = (float)b->indi_u_max;
+    p->filt_wn[i] = (float)(2.0 * SMC_PI_D * (isnan(hz[i]) ? b->indi_filt_hz : hz[i]));
+    p->filt_zeta[i] = bl_axis(b->indi_filt_zeta, zeta[i]);
+    /* The actuator model is the nominal rotor lag: plant.motor_tau unless set.
+     * (smc_mc fixes indi.act_tau to the nominal value before drawing the plant.) */
+    const double t = isnan(tau[i]) ? b->indi_act_tau : tau[i];
+    p->act_tau[i] = (float)((t < 0.0) ? sc->plant.motor_tau : t);
+    const double f = isnan(lp[i]) ? b->indi_rate_lp_hz : lp[i];
+    p->rate_lp_tau[i] = (f > 0.0) ? (float)(1.0 / (2.0 * SMC_PI_D * f)) : 0.0f;
+  }
+  p->dt = cfg->dt;
+}
+
 static void *indi_create(const struct sitl_scenario *sc, char *err, size_t errlen)
 {
   struct smc_config cfg;
   if (!bl_model(sc, "indi", &cfg, err, errlen)) {
     return NULL;
   }
-  const struct smc_model *m = &cfg.model;
   struct baseline_indi_config p;
-  baseline_indi_config_default(&p);
-  /* G^-1: the nominal inertia about the pivot (CONTROL_SPEC section 2). */
-  p.J[0] = m->Jxx + m->m * m->c * m->c;
-  p.J[1] = m->Jyy + m->m * m->c * m->c;
-  p.J[2] = m->Jzz;
-  const struct sitl_baseline_config *b = &sc->bl;
-  const double kp[3] = { b->indi_kp_phi, b->indi_kp_theta, b->indi_kp_psi };
-  const double kd[3] = { b->indi_kd_phi, b->indi_kd_theta, b->indi_kd_psi };
-  for (int i = 0; i < 3; i++) {
-    p.kp[i] = bl_axis(b->indi_kp, kp[i]);
-    p.kd[i] = bl_axis(b->indi_kd, kd[i]);
-    p.u_max[i] = (float)b->indi_u_max;
-  }
-  p.filt_wn = (float)(2.0 * SMC_PI_D * sc->bl.indi_filt_hz);
-  p.filt_zeta = (float)sc->bl.indi_filt_zeta;
-  /* The actuator model is the nominal rotor lag: plant.motor_tau unless set.
-   * (smc_mc fixes indi.act_tau to the nominal value before drawing the plant.) */
-  p.act_tau = (float)((sc->bl.indi_act_tau < 0.0) ? sc->plant.motor_tau : sc->bl.indi_act_tau);
-  p.dt = cfg.dt;
+  indi_config(sc, &cfg, &p);
 
   struct sitl_indi *s = calloc(1, sizeof *s);
   if (s == NULL) {

@@ -83,6 +83,7 @@ struct mc_campaign {
   uint64_t hash;                   ///< scenario identity (mc_campaign_hash)
   char scenario[MC_PATH_LEN];      ///< --scenario as given (named in the report)
   char sets[300];                  ///< the --set list for the report ("a.b=1 c.d=2")
+  int fault_cols;                  ///< mc_draws_faults(&base.mc): the CSV has the fault columns
 };
 
 /** What was drawn for run i (identical for every law). */
@@ -92,6 +93,15 @@ struct mc_draw {
   double wind_speed;   ///< mean wind, m/s
   double gust_amp;     ///< 1-cosine gust peak, m/s (scaled with the wind)
   double noise_scale;  ///< factor on the configured sensor noise
+  /* issue 23: the faults of the run (drawn when the [mc] fault keys ask for
+   * them, the scenario's otherwise), recorded when fault_cols is set */
+  int fault_cols;      ///< the campaign draws faults: the CSV has the fault columns
+  int rotor;           ///< fault.rotor, 0 = none
+  double rotor_eff, rotor_t; ///< fault.rotor_eff, fault.rotor_t
+  double lag_scale;    ///< fault.lag_scale
+  double gyro_bias[3]; ///< sensors.gyro_bias_p/_q/_r, deg/s (the scenario's plus the drawn one)
+  double vib_amp, vib_hz, vib_phase; ///< sensors.vib_*
+  int delay;           ///< sensors.delay, ticks
 };
 
 /* mc_cli.c */
@@ -105,14 +115,22 @@ int mc_setup(const struct mc_opts *o, struct mc_campaign *c);
 uint64_t mc_campaign_hash(const struct mc_campaign *c);
 
 /* mc_draw.c */
+/** true when an [mc] fault key asks for fault draws (then the CSV records them). */
+int mc_draws_faults(const struct sitl_mc_config *mc);
+/** The [mc] fault ranges are ordered (min <= max); 0, or 1 with err naming both keys. */
+int mc_check_fault_ranges(const struct sitl_mc_config *mc, char *err, size_t errlen);
 void mc_make_draw(const struct sitl_scenario *base, uint64_t S, long i, struct mc_draw *d);
 void mc_apply_draw(const struct sitl_scenario *base, const struct mc_draw *d, struct sitl_scenario *sc);
 
 /* mc_csv.c */
 /** The header line of the runs CSV, from the same column table as the rows. */
 const char *mc_csv_header(void);
-/** That column table and its length (tests). */
+/** The header of a campaign with (fault_cols != 0) or without the fault columns. */
+const char *mc_csv_header_for(int fault_cols);
+/** That column table and its length (tests): without the fault columns. */
 const struct sitl_col *mc_csv_columns(size_t *n);
+/** The column table with (fault_cols != 0) or without the fault columns. */
+const struct sitl_col *mc_csv_columns_for(int fault_cols, size_t *n);
 int mc_csv_row(char *buf, size_t len, const char *law, long i, const struct mc_draw *d, int rc,
                const struct sitl_metrics *m);
 int mc_csv_row_key(const char *line, char *law, size_t lawlen, long *run, int *diverged);
@@ -127,6 +145,7 @@ struct mc_out {
   int direct;             ///< target is not a regular file (a device, a pipe): written in place
   long rows;              ///< rows in the file
   int created;            ///< this invocation created tmp (removed again if it holds no row)
+  int fault_cols;         ///< header with the fault columns (set by a merge before mc_out_create)
 };
 int mc_out_prepare(struct mc_out *o, const char *path, const char *scenario);
 int mc_out_create(struct mc_out *o, const struct mc_campaign *c);

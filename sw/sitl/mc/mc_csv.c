@@ -55,6 +55,21 @@ static void g_draw(const void *r, int k, struct sitl_cell *c)
   sitl_cell_num(c, p[k]);
 }
 
+/* The run's faults (issue 23), in column order: only in a campaign that draws them. */
+static void g_fault(const void *r, int k, struct sitl_cell *c)
+{
+  const struct mc_draw *d = ROW(r)->d;
+  if (k == 0) {
+    sitl_cell_uint(c, (unsigned long long)d->rotor);
+  } else if (k == 10) {
+    sitl_cell_uint(c, (unsigned long long)d->delay);
+  } else {
+    const double v[] = { 0.0, d->rotor_eff, d->rotor_t, d->lag_scale, d->gyro_bias[0], d->gyro_bias[1],
+                         d->gyro_bias[2], d->vib_amp, d->vib_hz, d->vib_phase };
+    sitl_cell_num(c, v[k]);
+  }
+}
+
 static void g_status(const void *r, int k, struct sitl_cell *c)
 {
   const int rc = ROW(r)->rc;
@@ -102,30 +117,51 @@ static const struct sitl_col columns[] = {
   {"control_effort", "N^2 m^2 s", g_metric, 9}, {"chattering", "N m/s", g_metric, 10},
   {"saturation_time_s", "s", g_metric, 11}, {"bad_input_ticks", "", g_metric, 12},
   {"bad_input_events", "", g_metric, 13},
+  /* fault columns (issue 23): the scenario keys that reproduce the run's faults */
+  {"fault_rotor", "", g_fault, 0}, {"fault_rotor_eff", "1", g_fault, 1}, {"fault_rotor_t", "s", g_fault, 2},
+  {"fault_lag_scale", "1", g_fault, 3}, {"gyro_bias_p", "deg/s", g_fault, 4},
+  {"gyro_bias_q", "deg/s", g_fault, 5}, {"gyro_bias_r", "deg/s", g_fault, 6},
+  {"vib_amp", "deg/s", g_fault, 7}, {"vib_hz", "Hz", g_fault, 8}, {"vib_phase", "deg", g_fault, 9},
+  {"delay", "ticks", g_fault, 10},
 };
 
-#define NCOLS (sizeof columns / sizeof columns[0])
+/** Columns of a campaign without fault draws (the fault columns follow them). */
+#define NCOLS_BASE 29u
+#define NCOLS_ALL (sizeof columns / sizeof columns[0])
 
 /** Field 15 (1-based): diverged, read back by mc_csv_row_key. */
 #define DIVERGED_FIELD 15
 
-static char header[NCOLS * 24u];
+static char header[NCOLS_BASE * 24u];
+static char header_faults[NCOLS_ALL * 24u];
 static pthread_once_t header_once = PTHREAD_ONCE_INIT;
 
 static void header_init(void)
 {
-  (void)sitl_cols_header(columns, NCOLS, header, sizeof header); /* fits: names are short */
+  /* fit: names are short */
+  (void)sitl_cols_header(columns, NCOLS_BASE, header, sizeof header);
+  (void)sitl_cols_header(columns, NCOLS_ALL, header_faults, sizeof header_faults);
 }
 
 const char *mc_csv_header(void)
 {
+  return mc_csv_header_for(0);
+}
+
+const char *mc_csv_header_for(int fault_cols)
+{
   pthread_once(&header_once, header_init);
-  return header;
+  return fault_cols ? header_faults : header;
 }
 
 const struct sitl_col *mc_csv_columns(size_t *n)
 {
-  *n = NCOLS;
+  return mc_csv_columns_for(0, n);
+}
+
+const struct sitl_col *mc_csv_columns_for(int fault_cols, size_t *n)
+{
+  *n = fault_cols ? NCOLS_ALL : NCOLS_BASE;
   return columns;
 }
 
@@ -133,7 +169,7 @@ int mc_csv_row(char *buf, size_t len, const char *law, long i, const struct mc_d
                const struct sitl_metrics *m)
 {
   const struct mc_row r = { law, i, d, rc, m };
-  return sitl_cols_row(columns, NCOLS, &r, SITL_NONFINITE_EMPTY, buf, len);
+  return sitl_cols_row(columns, d->fault_cols ? NCOLS_ALL : NCOLS_BASE, &r, SITL_NONFINITE_EMPTY, buf, len);
 }
 
 /**

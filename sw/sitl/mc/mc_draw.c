@@ -25,6 +25,9 @@
  *        every law, thread count and shard sees the same draw.
  */
 
+#include <math.h>
+#include <stdio.h>
+
 #include "mc.h"
 
 static uint64_t splitmix64(uint64_t *s)
@@ -45,6 +48,82 @@ static double mc_unit(uint64_t *s)
 static double mc_rel(uint64_t *s, double nominal, double spread)
 {
   return nominal * (1.0 + spread * (2.0 * mc_unit(s) - 1.0));
+}
+
+/** lo + (hi - lo) U[0, 1). */
+static double mc_range(uint64_t *s, double lo, double hi)
+{
+  return lo + (hi - lo) * mc_unit(s);
+}
+
+int mc_draws_faults(const struct sitl_mc_config *mc)
+{
+  return mc->rotor_loss_max > 0.0 || mc->lag_scale_min != 1.0 || mc->lag_scale_max != 1.0 ||
+         mc->gyro_bias > 0.0 || mc->vib_amp_max > 0.0 || mc->delay_max > 0.0;
+}
+
+int mc_check_fault_ranges(const struct sitl_mc_config *mc, char *err, size_t errlen)
+{
+  const struct { const char *lo_key, *hi_key; double lo, hi; } r[] = {
+    { "mc.rotor_loss_min", "mc.rotor_loss_max", mc->rotor_loss_min, mc->rotor_loss_max },
+    { "mc.rotor_t_min", "mc.rotor_t_max", mc->rotor_t_min, mc->rotor_t_max },
+    { "mc.lag_scale_min", "mc.lag_scale_max", mc->lag_scale_min, mc->lag_scale_max },
+    { "mc.vib_amp_min", "mc.vib_amp_max", mc->vib_amp_min, mc->vib_amp_max },
+    { "mc.vib_hz_min", "mc.vib_hz_max", mc->vib_hz_min, mc->vib_hz_max },
+    { "mc.delay_min", "mc.delay_max", mc->delay_min, mc->delay_max },
+  };
+  for (size_t k = 0; k < sizeof r / sizeof r[0]; k++) {
+    if (r[k].lo > r[k].hi) {
+      snprintf(err, errlen, "%s = %g is above %s = %g (a draw range needs min <= max)", r[k].lo_key, r[k].lo,
+               r[k].hi_key, r[k].hi);
+      return 1;
+    }
+  }
+  if (mc->delay_min != floor(mc->delay_min) || mc->delay_max != floor(mc->delay_max)) {
+    snprintf(err, errlen, "mc.delay_min = %g, mc.delay_max = %g: delays are whole ticks", mc->delay_min,
+             mc->delay_max);
+    return 1;
+  }
+  return 0;
+}
+
+/*
+ * The faults of run i (issue 23), from their own stream so that the plant
+ * and environment draws of a campaign without fault keys stay what they
+ * were. Always the same draws in the same order, whichever keys are on, so
+ * turning one fault on does not move another's draw. A fault whose keys are
+ * off keeps the scenario's value.
+ */
+static void mc_make_fault_draw(const struct sitl_scenario *base, uint64_t S, long i, struct mc_draw *d)
+{
+  uint64_t s = S ^ (0x8CB92BA72F3D8DD7ull * (uint64_t)(i + 1)) ^ 0x5FA1u;
+  (void)splitmix64(&s);
+  const struct sitl_mc_config *mc = &base->mc;
+  const int rotor = 1 + (int)(mc_unit(&s) * 4.0);
+  const double loss = mc_range(&s, mc->rotor_loss_min, mc->rotor_loss_max);
+  const double onset = mc_range(&s, mc->rotor_t_min, mc->rotor_t_max);
+  const double lag = mc_range(&s, mc->lag_scale_min, mc->lag_scale_max);
+  double bias[3];
+  for (int k = 0; k < 3; k++) {
+    bias[k] = mc->gyro_bias * (2.0 * mc_unit(&s) - 1.0);
+  }
+  const double amp = mc_range(&s, mc->vib_amp_min, mc->vib_amp_max);
+  const double hz = mc_range(&s, mc->vib_hz_min, mc->vib_hz_max);
+  const double phase = 360.0 * mc_unit(&s);
+  const double delay = floor(mc->delay_min + (mc->delay_max - mc->delay_min + 1.0) * mc_unit(&s));
+  const int rotor_on = mc->rotor_loss_max > 0.0;
+  d->rotor = rotor_on ? (rotor > 4 ? 4 : rotor) : base->fault.rotor;
+  d->rotor_eff = rotor_on ? 1.0 - loss : base->fault.rotor_eff;
+  d->rotor_t = rotor_on ? onset : base->fault.rotor_t;
+  d->lag_scale = (mc->lag_scale_min != 1.0 || mc->lag_scale_max != 1.0) ? lag : base->fault.lag_scale;
+  for (int k = 0; k < 3; k++) {
+    d->gyro_bias[k] = base->sensors.gyro_bias[k] + bias[k];
+  }
+  const int vib_on = mc->vib_amp_max > 0.0;
+  d->vib_amp = vib_on ? amp : base->sensors.vib_amp;
+  d->vib_hz = vib_on ? hz : base->sensors.vib_hz;
+  d->vib_phase = vib_on ? phase : base->sensors.vib_phase;
+  d->delay = (mc->delay_max > 0.0) ? (int)(delay > mc->delay_max ? mc->delay_max : delay) : base->sensors.delay;
 }
 
 /**
@@ -78,6 +157,10 @@ void mc_make_draw(const struct sitl_scenario *base, uint64_t S, long i, struct m
                                          : base->wind.gust_amp;
   const double un = mc_unit(&s);
   d->noise_scale = (mc->sensor_noise > 0.0) ? mc->sensor_noise * un : 1.0;
+  d->fault_cols = mc_draws_faults(mc);
+  if (d->fault_cols) {
+    mc_make_fault_draw(base, S, i, d);
+  }
 }
 
 /** The scenario of run i: the nominal one with the drawn plant and environment. */
@@ -96,4 +179,17 @@ void mc_apply_draw(const struct sitl_scenario *base, const struct mc_draw *d, st
   sc->wind.gust_amp = d->gust_amp;
   sc->sensors.gyro_noise *= d->noise_scale;
   sc->sensors.att_noise *= d->noise_scale;
+  if (d->fault_cols) {
+    sc->fault.rotor = d->rotor;
+    sc->fault.rotor_eff = d->rotor_eff;
+    sc->fault.rotor_t = d->rotor_t;
+    sc->fault.lag_scale = d->lag_scale;
+    for (int k = 0; k < 3; k++) {
+      sc->sensors.gyro_bias[k] = d->gyro_bias[k];
+    }
+    sc->sensors.vib_amp = d->vib_amp;
+    sc->sensors.vib_hz = d->vib_hz;
+    sc->sensors.vib_phase = d->vib_phase;
+    sc->sensors.delay = d->delay;
+  }
 }

@@ -112,7 +112,8 @@ static int copy_rows(struct part *p, const char *law, struct mc_out *out, long *
   return 0;
 }
 
-/* Open the parts, check headers, copy law by law, check each part ends. */
+/* Open the parts, check headers (all the header of out, mc_out_create's),
+ * copy law by law, check each part ends. */
 static int merge_rows(struct part *pt, int n, struct mc_out *out, char **line, size_t *cap)
 {
   char laws[512];
@@ -121,7 +122,7 @@ static int merge_rows(struct part *pt, int n, struct mc_out *out, char **line, s
   const int nl = split_laws(laws, names);
   for (int i = 0; i < n; i++) {
     pt[i].fp = fopen(pt[i].path, "r");
-    if (pt[i].fp == NULL || getline(line, cap, pt[i].fp) <= 0 || strcmp(*line, mc_csv_header()) != 0) {
+    if (pt[i].fp == NULL || getline(line, cap, pt[i].fp) <= 0 || strcmp(*line, mc_csv_header_for(out->fault_cols)) != 0) {
       return mc_fail(MC_EXIT_INPUT, "--merge: %s: cannot open, or not a runs file", pt[i].path);
     }
   }
@@ -143,6 +144,24 @@ static int merge_rows(struct part *pt, int n, struct mc_out *out, char **line, s
   return 0;
 }
 
+/* Whether the first part's header has the fault columns (issue 23): the
+ * merged file has its header; merge_rows refuses parts that differ. */
+static int parts_fault_cols(const struct part *pt)
+{
+  FILE *fp = fopen(pt[0].path, "r");
+  char *line = NULL;
+  size_t cap = 0u;
+  int faults = 0;
+  if (fp != NULL && getline(&line, &cap, fp) > 0) {
+    faults = (strcmp(line, mc_csv_header_for(1)) == 0);
+  }
+  free(line);
+  if (fp != NULL) {
+    fclose(fp);
+  }
+  return faults;
+}
+
 int mc_merge(const struct mc_opts *o)
 {
   static struct part pt[MC_MAX_PARTS];
@@ -159,6 +178,9 @@ int mc_merge(const struct mc_opts *o)
   }
   if (rc == 0 && o->report != NULL) {
     rc = mc_check_report_dir(o->report);
+  }
+  if (rc == 0) {
+    out.fault_cols = parts_fault_cols(pt);
   }
   if (rc == 0 && (rc = mc_out_create(&out, NULL)) == 0) {
     rc = merge_rows(pt, o->nparts, &out, &line, &cap);

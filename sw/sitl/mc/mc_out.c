@@ -117,7 +117,7 @@ int mc_out_create(struct mc_out *o, const struct mc_campaign *c)
   }
   o->created = 1;
   o->rows = -1; /* the header is not a row */
-  return mc_out_line(o, mc_csv_header());
+  return mc_out_line(o, mc_csv_header_for((c != NULL) ? c->fault_cols : o->fault_cols));
 }
 
 /** Append one line and flush it; @return 0 or MC_EXIT_IO. */

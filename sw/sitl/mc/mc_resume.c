@@ -68,7 +68,7 @@ static int scan_rows(struct mc_out *o, const struct mc_campaign *c, long div[MC_
   ssize_t n = getline(&line, &cap, o->fp);
   const long total = (long)c->nlaws * c->count;
   int rc = 0;
-  if (n < 0 || strcmp(line, mc_csv_header()) != 0) {
+  if (n < 0 || strcmp(line, mc_csv_header_for(c->fault_cols)) != 0) {
     fprintf(stderr, "smc_mc: --resume: %s: not a runs file (header differs)\n", o->tmp);
     free(line);
     return MC_EXIT_INPUT;

@@ -212,6 +212,18 @@ static int preflight_laws(const struct mc_campaign *c, const struct sitl_sources
   return 0;
 }
 
+/* indi.act_tau (and its per-axis overrides) = -1 means plant.motor_tau: the
+ * nominal one, fixed before the plant's lag is drawn (sitl_baseline_ops.c). */
+static void fix_indi_act_tau(struct sitl_baseline_config *b, double motor_tau)
+{
+  double *t[] = { &b->indi_act_tau, &b->indi_act_tau_phi, &b->indi_act_tau_theta, &b->indi_act_tau_psi };
+  for (size_t k = 0; k < sizeof t / sizeof t[0]; k++) {
+    if (*t[k] < 0.0) { /* NaN (unset override) stays NaN */
+      *t[k] = motor_tau;
+    }
+  }
+}
+
 /** @return 0, or MC_EXIT_INPUT with the reason on stderr. */
 int mc_setup(const struct mc_opts *o, struct mc_campaign *c)
 {
@@ -231,11 +243,14 @@ int mc_setup(const struct mc_opts *o, struct mc_campaign *c)
     fprintf(stderr, "smc_mc: %s\n", err);
     return MC_EXIT_INPUT;
   }
+  if (mc_check_fault_ranges(&c->base.mc, err, sizeof err) != 0) {
+    fprintf(stderr, "smc_mc: %s: %s\n", o->scenario, err);
+    return MC_EXIT_INPUT;
+  }
   /* Nominal controller: fix its model copy before the plant is perturbed. */
   sitl_scenario_resolve(&c->base);
-  if (c->base.bl.indi_act_tau < 0.0) {
-    c->base.bl.indi_act_tau = c->base.plant.motor_tau;
-  }
+  fix_indi_act_tau(&c->base.bl, c->base.plant.motor_tau);
+  c->fault_cols = mc_draws_faults(&c->base.mc);
   c->runs = o->runs;
   c->seed = o->seed;
   c->shard_k = o->shard_k;

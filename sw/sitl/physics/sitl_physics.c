@@ -88,7 +88,11 @@ int sitl_physics_init(struct sitl_physics *w, const struct sitl_physics_config *
   assert(sitl_physics_config_validate(c, NULL, 0) == 0);
   memset(w, 0, sizeof(*w));
   w->c = *c;
-  if (sitl_plant_init(&w->plant, &c->plant, err, n) != 0 ||
+  /* fault.lag_scale: the rotors lag lag_scale x plant.motor_tau while every
+   * controller's model keeps plant.motor_tau (issue 23; x 1 is exact). */
+  struct sitl_plant_config pc = c->plant;
+  pc.motor_tau *= c->faults.lag_scale;
+  if (sitl_plant_init(&w->plant, &pc, err, n) != 0 ||
       sitl_wind_init(&w->wind, &c->wind, c->seed, err, n) != 0 ||
       sitl_sensors_init(&w->sensors, &c->sensors, &c->faults, c->dt, c->seed, err, n) != 0) {
     return -1;

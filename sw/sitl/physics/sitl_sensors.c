@@ -41,6 +41,7 @@ void sitl_faults_default(struct sitl_faults *f)
   memset(f, 0, sizeof(*f));
   f->rotor = 0;
   f->rotor_eff = 0.7;
+  f->lag_scale = 1.0;
 }
 
 static int bad(char *err, size_t n, const char *key, const char *rule)
@@ -66,6 +67,15 @@ int sitl_sensors_config_validate(const struct sitl_sensors_config *c, char *err,
   }
   if (c->delay < 0 || c->delay > SITL_SENSORS_MAX_DELAY) {
     return bad(err, n, "sensors.delay", "must be in 0..64 ticks");
+  }
+  if (!isfinite(c->vib_amp) || c->vib_amp < 0.0) {
+    return bad(err, n, "sensors.vib_amp", "must be finite and >= 0 (deg/s)");
+  }
+  if (!isfinite(c->vib_hz) || c->vib_hz < 0.0) {
+    return bad(err, n, "sensors.vib_hz", "must be finite and >= 0 (Hz)");
+  }
+  if (!isfinite(c->vib_phase)) {
+    return bad(err, n, "sensors.vib_phase", "must be finite (deg)");
   }
   return 0;
 }
@@ -102,12 +112,15 @@ int sitl_faults_validate(const struct sitl_faults *f, char *err, size_t n)
   if (f->nan_ticks < 0) {
     return bad(err, n, "fault.nan_ticks", "must be >= 0");
   }
+  if (!isfinite(f->lag_scale) || !(f->lag_scale > 0.0) || f->lag_scale > 100.0) {
+    return bad(err, n, "fault.lag_scale", "must be in (0, 100]");
+  }
   return 0;
 }
 
 bool sitl_sensors_is_ideal(const struct sitl_sensors_config *c, const struct sitl_faults *f)
 {
-  bool ideal = c->gyro_noise == 0.0 && c->att_noise == 0.0 && c->delay == 0;
+  bool ideal = c->gyro_noise == 0.0 && c->att_noise == 0.0 && c->delay == 0 && c->vib_amp == 0.0;
   for (int i = 0; i < 3; i++) {
     ideal = ideal && c->gyro_bias[i] == 0.0 && f->gyro_step[i] == 0.0;
   }
@@ -160,6 +173,18 @@ static bool in_window(long n, long n0, int k)
   return n0 >= 0 && n >= n0 && n < n0 + (long)k;
 }
 
+/* Gyro vibration of tick n (SITL_MODEL.md section 4): vib_amp sin(2 pi
+ * vib_hz n dt + vib_phase + k 2 pi / 3) on axis k, in double, evaluated at
+ * the sample time (no state: a delay or a stale window does not shift it). */
+static void sensors_add_vibration(const struct sitl_sensors *s, long n, double pqr[3])
+{
+  const double w = 2.0 * SMC_PI_D * s->c.vib_hz;
+  const double ph0 = s->c.vib_phase * SMC_DEG2RAD_D + w * ((double)n * s->dt);
+  for (int k = 0; k < 3; k++) {
+    pqr[k] += s->c.vib_amp * SMC_DEG2RAD_D * sin(ph0 + (double)k * (2.0 * SMC_PI_D / 3.0));
+  }
+}
+
 void sitl_sensors_sample(struct sitl_sensors *s, const double eul[3], const double pqr[3],
                          struct sitl_measurement *out)
 {
@@ -183,6 +208,9 @@ void sitl_sensors_sample(struct sitl_sensors *s, const double eul[3], const doub
     const double na = (s->c.att_noise != 0.0) ? sitl_rng_gauss(&s->rng_att) : 0.0;
     m.pqr[i] = s->buf_pqr[ds][i] + (s->c.gyro_noise * ng + s->c.gyro_bias[i]) * SMC_DEG2RAD_D;
     m.eul[i] = s->buf_eul[ds][i] + s->c.att_noise * na * SMC_DEG2RAD_D;
+  }
+  if (s->c.vib_amp != 0.0) {
+    sensors_add_vibration(s, n, m.pqr);
   }
   if (s->n_step >= 0 && n >= s->n_step) {
     for (int i = 0; i < 3; i++) {

@@ -28,9 +28,13 @@
  * (docs/SITL_MODEL.md section 4):
  *  1. delay: the truth of tick max(0, n - delay) is used (ring buffer of
  *     SITL_SENSORS_MAX_DELAY + 1 samples);
- *  2. gyro: + N(0, gyro_noise^2) + gyro_bias (+ fault gyro step for
- *     t >= gyro_step_t) (+ fault spike of spike_amp on all three axes at the
- *     spike ticks); attitude: + N(0, att_noise^2) per angle;
+ *  2. gyro: + N(0, gyro_noise^2) + gyro_bias (+ vibration
+ *     vib_amp sin(2 pi vib_hz t + vib_phase + k 2 pi/3) on axis k = 0, 1, 2,
+ *     t = n dt: a rotor-harmonic vibration sampled at the control rate, so
+ *     a frequency above the Nyquist rate aliases as on a real gyro)
+ *     (+ fault gyro step for t >= gyro_step_t) (+ fault spike of spike_amp
+ *     on all three axes at the spike ticks); attitude: + N(0, att_noise^2)
+ *     per angle;
  *  3. stale fault: for stale_ticks ticks from the first tick with
  *     t >= stale_t the whole output (gyro and attitude) repeats the output
  *     of the tick before that window (the IMU stopped updating);
@@ -66,6 +70,10 @@ struct sitl_sensors_config {
   double gyro_bias[3];  ///< sensors.gyro_bias sets all three (sensors.gyro_bias_p/_q/_r one), deg/s (0)
   double att_noise;     ///< sensors.att_noise: attitude-estimate noise std per angle, deg (0)
   int delay;            ///< sensors.delay: measurement delay, ticks, 0..SITL_SENSORS_MAX_DELAY (0)
+  /* issue 23: gyro vibration at a rotor harmonic (off when vib_amp = 0) */
+  double vib_amp;       ///< sensors.vib_amp: vibration amplitude per axis, deg/s, >= 0 (0)
+  double vib_hz;        ///< sensors.vib_hz: vibration frequency, Hz, >= 0 (0)
+  double vib_phase;     ///< sensors.vib_phase: phase of the p axis at t = 0, deg (0)
 };
 
 /** Fault configuration (scenario keys fault.*), units as the keys; all off by default. */
@@ -82,6 +90,8 @@ struct sitl_faults {
   double spike_period;    ///< fault.spike_period: s, 0 = once (0)
   int nan_ticks;          ///< fault.nan_ticks: ticks, >= 0 (0 = none)
   double nan_t;           ///< fault.nan_t: s (0)
+  /* issue 23: rotor lag slower than every controller's model */
+  double lag_scale;       ///< fault.lag_scale: the plant's rotor lag is lag_scale x plant.motor_tau, > 0 (1)
 };
 
 /** Flags of struct sitl_measurement.flags: which fault touched this sample. */
@@ -116,13 +126,13 @@ struct sitl_sensors {
 /** All off (zero noise, bias, delay). */
 void sitl_sensors_config_default(struct sitl_sensors_config *c);
 
-/** No fault; rotor_eff 0.7 so that setting fault.rotor alone gives the issue's 70 %. */
+/** No fault; rotor_eff 0.7 so that setting fault.rotor alone gives the issue's 70 %; lag_scale 1. */
 void sitl_faults_default(struct sitl_faults *f);
 
-/** @return 0, or -1 with a message naming the key (noise >= 0, 0 <= delay <= 64, finite). */
+/** @return 0, or -1 with a message naming the key (noise >= 0, 0 <= delay <= 64, vib_amp >= 0, vib_hz >= 0, finite). */
 int sitl_sensors_config_validate(const struct sitl_sensors_config *c, char *err, size_t n);
 
-/** @return 0, or -1 with a message naming the key (rotor 0..4, 0 <= rotor_eff <= 1, times >= 0, ticks >= 0, period >= 0). */
+/** @return 0, or -1 with a message naming the key (rotor 0..4, 0 <= rotor_eff <= 1, times >= 0, ticks >= 0, period >= 0, 0 < lag_scale <= 100). */
 int sitl_faults_validate(const struct sitl_faults *f, char *err, size_t n);
 
 /** true when no sensor effect and no fault is configured (part of the ideal-case test). */
