@@ -16,7 +16,7 @@ set_tests_properties(baseline_pid PROPERTIES LABELS "baseline")
 
 # The benchmark's fixed command line (docs/spec/SITL_INTERFACE.md): N steps of every law
 # run and exit 0; bad arguments exit 2 with a message. No timing is asserted.
-foreach(law smc ntsmc svntsmc svntsmc_arm svntsmc_fa ntsmc_dob svntsmc_dob smc_dob pid mixer)
+foreach(law smc ntsmc svntsmc svntsmc_arm svntsmc_fa ntsmc_dob svntsmc_dob smc_dob ismc intsmc pid mixer)
   add_test(NAME bench_cli_${law} COMMAND smc_bench --law ${law} --steps 1000)
   set_tests_properties(bench_cli_${law} PROPERTIES LABELS "baseline")
 endforeach()

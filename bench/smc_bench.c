@@ -34,9 +34,9 @@
  *                                  f19834aa, ../shared/vendor/README.md);
  *                                  scripts/perf_report.sh sets every law against them
  *
- * LAW is smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob
- * (smc_step with that law, tanh switch; the observer laws get smc_feedback()
- * every tick), pid
+ * LAW is smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob,
+ * ismc, intsmc (smc_step with that law, tanh switch; the observer and
+ * incremental laws get smc_feedback() every tick), pid
  * (baseline_pid_step, the Paparazzi-style Euler PID) or mixer
  * (smc_mixer_run, test-bed mode). Every law sees the same table of varied
  * inputs, drawn once from an integer PRNG: attitudes, body rates and Omr
@@ -76,12 +76,15 @@ enum bench_law {
   BENCH_NTSMC_DOB,
   BENCH_SVNTSMC_DOB,
   BENCH_SMC_DOB,
+  BENCH_ISMC,
+  BENCH_INTSMC,
   BENCH_MIXER,
   BENCH_LAW_COUNT
 };
 
 static const char *const bench_names[BENCH_LAW_COUNT] = {
-  "pid", "smc", "ntsmc", "svntsmc", "svntsmc_arm", "svntsmc_fa", "ntsmc_dob", "svntsmc_dob", "smc_dob", "mixer"
+  "pid", "smc", "ntsmc", "svntsmc", "svntsmc_arm", "svntsmc_fa", "ntsmc_dob", "svntsmc_dob", "smc_dob", "ismc", "intsmc",
+  "mixer"
 };
 
 /** Paparazzi's steps measured like ours (host callgrind instructions per
@@ -176,6 +179,8 @@ static int bench_setup(struct bench_ctx *c, enum bench_law law)
     case BENCH_NTSMC_DOB: cfg.law = SMC_LAW_NTSMC_DOB; break;
     case BENCH_SVNTSMC_DOB: cfg.law = SMC_LAW_SVNTSMC_DOB; break;
     case BENCH_SMC_DOB: cfg.law = SMC_LAW_SMC_DOB; break;
+    case BENCH_ISMC: cfg.law = SMC_LAW_ISMC; break;
+    case BENCH_INTSMC: cfg.law = SMC_LAW_INTSMC; break;
     default: break;
   }
   const enum smc_err err = smc_init(&c->ctrl, &cfg);
@@ -220,6 +225,8 @@ static void bench_run(struct bench_ctx *c, uint32_t n)
     case BENCH_NTSMC_DOB:
     case BENCH_SVNTSMC_DOB:
     case BENCH_SMC_DOB:
+    case BENCH_ISMC:
+    case BENCH_INTSMC:
       /* with the mixer's report every tick, as in flight (the table's
        * torques stand in for the realised ones) */
       for (uint32_t s = 0; s < n; s++, k = (k + 1u) & (BENCH_TABLE - 1u)) {

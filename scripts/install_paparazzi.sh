@@ -73,6 +73,8 @@ sw/airborne/modules/stabilization/smc_slope.c
 sw/airborne/modules/stabilization/smc_slope.h
 sw/airborne/modules/stabilization/smc_dob.c
 sw/airborne/modules/stabilization/smc_dob.h
+sw/airborne/modules/stabilization/smc_incr.c
+sw/airborne/modules/stabilization/smc_incr.h
 sw/airborne/modules/stabilization/smc_law.c
 sw/airborne/modules/stabilization/smc_law.h
 sw/airborne/modules/stabilization/smc_controller.c

@@ -158,6 +158,7 @@
     <file name="smc_config.c"/>
     <file name="smc_slope.c"/>
     <file name="smc_dob.c"/>
+    <file name="smc_incr.c"/>
     <file name="smc_law.c"/>
     <file name="smc_controller.c"/>
     <file name="smc_mixer.c"/>

@@ -73,6 +73,9 @@ void sitl_scenario_smc_config(const struct sitl_scenario *sc_in, enum smc_law la
   cfg->gains.tau_f = (float)sc.ctrl.tau_f;
   cfg->gains.f_min = (float)sc.ctrl.f_min;
   cfg->gains.f_max = (float)sc.ctrl.f_max;
+  cfg->gains.incr_wn = (float)sc.ctrl.incr_wn;
+  cfg->gains.incr_zeta = (float)sc.ctrl.incr_zeta;
+  cfg->gains.incr_act_tau = (float)sc.ctrl.incr_act_tau;
   cfg->law = law;
   cfg->sw = sc.run.sw;
   cfg->dt = SMC_DEFAULT_F(SMC_DEFAULT_DT);

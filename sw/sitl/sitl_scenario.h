@@ -125,6 +125,8 @@ struct sitl_ctrl_config {
   struct sitl_gain3 dob_L, dob_tau, dob_max;     ///< disturbance observer of the *_dob laws
   double phi_bl;        ///< boundary layer Phi of tanh(sigma/Phi)
   double tau_f, f_min, f_max; ///< SVNTSMC slope function
+  double incr_wn, incr_zeta; ///< incremental laws' gyro/actuator filter: rad/s, 1 (CONTROL_SPEC 4.7)
+  double incr_act_tau;  ///< their actuator model time constant, s, NaN = plant.motor_tau
   double arm_threshold; ///< deg
   unsigned hold_ticks;  ///< ticks the last valid command is held on bad input
   double T_min;         ///< N

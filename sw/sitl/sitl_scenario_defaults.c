@@ -61,6 +61,9 @@ static void ctrl_defaults(struct sitl_ctrl_config *k)
   k->tau_f = SMC_DEFAULT_TAU_F;
   k->f_min = SMC_DEFAULT_F_MIN;
   k->f_max = SMC_DEFAULT_F_MAX;
+  k->incr_wn = SMC_DEFAULT_INCR_WN;
+  k->incr_zeta = SMC_DEFAULT_INCR_ZETA;
+  k->incr_act_tau = NAN; /* the nominal rotor lag, as indi.act_tau */
   k->arm_threshold = SMC_DEFAULT_ARM_THRESHOLD_DEG;
   k->hold_ticks = SMC_DEFAULT_HOLD_TICKS;
   k->T_min = SMC_DEFAULT_T_MIN;
@@ -133,6 +136,9 @@ void sitl_scenario_resolve(struct sitl_scenario *sc)
   INHERIT(g)
   INHERIT(T_max)
 #undef INHERIT
+  if (isnan(k->incr_act_tau)) {
+    k->incr_act_tau = p->motor_tau;
+  }
   if (isnan(k->thrust)) {
     k->thrust = k->m * k->g;
   }

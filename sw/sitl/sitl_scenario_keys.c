@@ -33,7 +33,7 @@
 
 const struct sitl_key_def sitl_keys[] = {
   /* run */
-  {"run", "law", KT_LAW, OFF(run.law), 0, 0, 0, "", "control law: smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob or a registered baseline"},
+  {"run", "law", KT_LAW, OFF(run.law), 0, 0, 0, "", "control law: smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob, ismc, intsmc or a registered baseline"},
   {"run", "switch", KT_SWITCH, OFF(run.sw), 0, 0, 0, "", "switching function s(sigma): sign or tanh (tanh(sigma/ctrl.phi_bl))"},
   {"run", "duration", KT_DOUBLE, OFF(run.duration), 0, 3600, KF_LO_OPEN, "s", "simulated time; N = round(duration / 0.002) ticks"},
   {"run", "seed", KT_U64, OFF(run.seed), 0, 0, 0, "", "seeds every random source (turbulence, sensors)"},
@@ -82,6 +82,9 @@ const struct sitl_key_def sitl_keys[] = {
   {"ctrl", "tau_f", KT_DOUBLE, OFF(ctrl.tau_f), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "s", "SVNTSMC slope-function time constant"},
   {"ctrl", "f_min", KT_DOUBLE, OFF(ctrl.f_min), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "SVNTSMC lower clamp of f0"},
   {"ctrl", "f_max", KT_DOUBLE, OFF(ctrl.f_max), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "SVNTSMC upper clamp of f0 (f0 of a step from rest)"},
+  {"ctrl", "incr_wn", KT_DOUBLE, OFF(ctrl.incr_wn), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "rad/s", "ismc/intsmc second-order gyro/actuator filter natural frequency, wn dt < pi"},
+  {"ctrl", "incr_zeta", KT_DOUBLE, OFF(ctrl.incr_zeta), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "ismc/intsmc filter damping ratio, 0 < zeta <= 10"},
+  {"ctrl", "incr_act_tau", KT_DOUBLE, OFF(ctrl.incr_act_tau), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "s", "ismc/intsmc first-order actuator model time constant (default plant.motor_tau; 0: none)"},
   {"ctrl", "arm_threshold", KT_DOUBLE, OFF(ctrl.arm_threshold), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "deg", "setpoint step that re-arms an SVNTSMC axis"},
   {"ctrl", "hold_ticks", KT_UINT, OFF(ctrl.hold_ticks), 0, 1e6, 0, "ticks", "ticks the last valid command is held on bad input"},
   {"ctrl", "T_min", KT_DOUBLE, OFF(ctrl.T_min), 0, SITL_KEY_BIG, 0, "N", "minimum rotor thrust of the mixer"},

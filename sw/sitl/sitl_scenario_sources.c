@@ -59,7 +59,8 @@ void sitl_sources_where(const struct sitl_sources *src, const char *key, char *b
   } else if ((k->flags & KF_PLANT) && strcmp(k->name, "thrust") != 0) {
     /* Left at the plant's value: that value came from plant.NAME. */
     char pk[48], pw[160];
-    snprintf(pk, sizeof pk, "plant.%s", k->name);
+    /* ctrl.incr_act_tau is the nominal rotor lag, plant.motor_tau */
+    snprintf(pk, sizeof pk, "plant.%s", (strcmp(k->name, "incr_act_tau") == 0) ? "motor_tau" : k->name);
     sitl_sources_where(src, pk, pw, sizeof pw);
     snprintf(buf, len, "default: %s, %s", pk, pw);
   } else if (k->flags & KF_PLANT) {

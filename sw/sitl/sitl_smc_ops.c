@@ -88,7 +88,7 @@ static void smc_destroy_op(void *self)
 }
 
 /* One ops per core law, differing only in the law they create. Every core
- * law takes the mixer's realised torques (only the observer laws use them). */
+ * law takes the mixer's realised torques (the observer and incremental laws use them). */
 #define SITL_SMC_OPS(ops, law)                                                       \
   static void *ops##_create(const struct sitl_scenario *sc, char *err, size_t errlen) \
   {                                                                                  \
@@ -103,4 +103,6 @@ SITL_SMC_OPS(sitl_svntsmc_fa_ops, SMC_LAW_SVNTSMC_FA);
 SITL_SMC_OPS(sitl_ntsmc_dob_ops, SMC_LAW_NTSMC_DOB);
 SITL_SMC_OPS(sitl_svntsmc_dob_ops, SMC_LAW_SVNTSMC_DOB);
 SITL_SMC_OPS(sitl_smc_dob_ops, SMC_LAW_SMC_DOB);
+SITL_SMC_OPS(sitl_ismc_ops, SMC_LAW_ISMC);
+SITL_SMC_OPS(sitl_intsmc_ops, SMC_LAW_INTSMC);
 #undef SITL_SMC_OPS

@@ -246,6 +246,24 @@ static void golden_bad(struct golden_rng *r, struct smc_input *in)
   }
 }
 
+/**
+ * Hash a configuration as the version-2 files did: every byte but the
+ * incremental laws' three gains (appended to struct smc_gains later, all at
+ * their defaults in the cases before GOLDEN_CASES_DOB_END), so the hash of
+ * the old cases is that of the version-2 file; the incremental cases (incr)
+ * hash those gains too.
+ */
+static void golden_hash_config(uint32_t *h, const struct smc_config *cfg, bool incr)
+{
+  const size_t a = offsetof(struct smc_config, gains.incr_wn);
+  const size_t b = offsetof(struct smc_config, gains.incr_act_tau) + sizeof(float);
+  golden_hash_bytes(h, cfg, a);
+  golden_hash_bytes(h, (const unsigned char *)cfg + b, sizeof(*cfg) - b);
+  if (incr) {
+    golden_hash_bytes(h, (const unsigned char *)cfg + a, b - a);
+  }
+}
+
 /* ---- one case ---- */
 
 void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash)
@@ -262,7 +280,7 @@ void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash)
     smc_init(&ctrl, &cfg);
   }
   smc_enter(&ctrl);
-  golden_hash_bytes(input_hash, &cfg, sizeof(cfg));
+  golden_hash_config(input_hash, &cfg, k >= GOLDEN_CASES_DOB_END);
 
   /* 30 % arming ticks, 30 % aged, 30 % re-arming, 10 % bad input */
   const uint32_t pick = golden_below(&r, 10u);

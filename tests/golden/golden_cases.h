@@ -48,6 +48,8 @@
  *  set of version 1; their outputs were regenerated once with the float
  *  kernels of issue 11, smc_fmath.h); the rest: the observer laws. */
 #define GOLDEN_CASES_PAPER 10000u
+/** Cases GOLDEN_CASES_PAPER .. GOLDEN_CASES_DOB_END - 1: the observer laws (version 2). */
+#define GOLDEN_CASES_DOB_END 12000u
 #define GOLDEN_CASES 12000u
 #define GOLDEN_SEED 0x51d3c0deu
 

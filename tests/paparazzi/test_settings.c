@@ -74,7 +74,7 @@ START_TEST(invalid_values_refused_and_kept)
     { "f_min 1.5", stabilization_attitude_smc_set_f_min, 1.5f, SMC_ERR_F_MIN },
     { "f_max 0.5", stabilization_attitude_smc_set_f_max, 0.5f, SMC_ERR_F_MAX },
     { "f_max inf", stabilization_attitude_smc_set_f_max, INFINITY, SMC_ERR_F_MAX },
-    { "law 7 (SMC_LAW_COUNT)", stabilization_attitude_smc_set_law, 7.0f, SMC_ERR_LAW },
+    { "law 9 (SMC_LAW_COUNT)", stabilization_attitude_smc_set_law, 9.0f, SMC_ERR_LAW },
     { "dob_L_phi 0", stabilization_attitude_smc_set_dob_L_phi, 0.0f, SMC_ERR_DOB_L },
     { "dob_L_theta NaN", stabilization_attitude_smc_set_dob_L_theta, NAN, SMC_ERR_DOB_L },
     { "dob_L_psi 1000 (L dt = 2)", stabilization_attitude_smc_set_dob_L_psi, 1000.0f, SMC_ERR_DOB_L_DT },
@@ -119,7 +119,7 @@ START_TEST(gcs_reads_back_kept_value)
   ck_assert(reported == 0.5f);
   DL_SETTING(stabilization_attitude_smc_set_alpha_theta, G.axis[1].alpha, 12.0f, reported);
   ck_assert(reported == 11.0f);
-  DL_SETTING(stabilization_attitude_smc_set_law, stabilization_smc.ctrl.cfg.law, 7.0f, reported);
+  DL_SETTING(stabilization_attitude_smc_set_law, stabilization_smc.ctrl.cfg.law, 9.0f, reported);
   ck_assert(reported == (float)SMC_LAW_NTSMC);
   DL_SETTING(stabilization_attitude_smc_set_xi_phi, G.axis[0].xi, 0.8f, reported);
   ck_assert(reported == 0.8f);

@@ -20,9 +20,9 @@ cmp -s "$W/a.csv" "$W/b.csv" || fail "same seed, different jobs: rows differ"
 "$MC" --scenario "$S" $short --runs 6 --jobs 2 --seed 43 --out "$W/c.csv" >/dev/null || fail "seed 43 run"
 cmp -s "$W/a.csv" "$W/c.csv" && fail "different seeds gave identical rows"
 
-# 9 laws x 6 runs + header; paired draws: run i has the same seed for every law.
+# 11 laws x 6 runs + header; paired draws: run i has the same seed for every law.
 n=$(wc -l < "$W/a.csv")
-[ "$n" -eq 55 ] || fail "expected 55 lines, got $n"
+[ "$n" -eq 67 ] || fail "expected 67 lines, got $n"
 head -1 "$W/a.csv" | grep -q '^law,run,seed,Jxx,' || fail "header"
 for law in smc ntsmc svntsmc svntsmc_fa ntsmc_dob svntsmc_dob smc_dob pid indi; do
   grep -q "^$law,5," "$W/a.csv" || fail "no row for $law run 5"

@@ -51,9 +51,10 @@ static const struct {
   { SITL_LAW_SMC_DOB, "smc_dob", SMC_LAW_SMC_DOB },
   { SITL_LAW_PID, "pid", -1 },
   { SITL_LAW_INDI, "indi", -1 },
+  { SITL_LAW_ISMC, "ismc", SMC_LAW_ISMC },
+  { SITL_LAW_INTSMC, "intsmc", SMC_LAW_INTSMC },
 };
 #define N_EXPECTED (sizeof expected / sizeof expected[0])
-#define N_CORE 7
 #define TICKS 200
 
 START_TEST(t_one_row_per_law)
@@ -107,7 +108,7 @@ START_TEST(t_names_list)
 {
   char buf[256], small[12];
   sitl_controller_names(buf, sizeof buf);
-  ck_assert_str_eq(buf, "smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob, pid, indi");
+  ck_assert_str_eq(buf, "smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob, pid, indi, ismc, intsmc");
   /* Too small: the list's beginning, terminated. */
   memset(small, 'x', sizeof small);
   sitl_controller_names(small, sizeof small);
@@ -173,19 +174,25 @@ static void fly_core(enum smc_law law, const struct sitl_scenario *sc, float u[T
 
 START_TEST(t_core_rows_fly_their_law)
 {
-  static float got[N_CORE][TICKS][3], ref[TICKS][3];
+  static float got[N_EXPECTED][TICKS][3], ref[TICKS][3];
   struct sitl_scenario sc;
   sitl_scenario_defaults(&sc);
   sitl_scenario_resolve(&sc);
-  for (int k = 0; k < N_CORE; k++) {
+  for (size_t k = 0; k < N_EXPECTED; k++) {
+    if (expected[k].core < 0) {
+      continue; /* a baseline */
+    }
     const struct sitl_controller *row = sitl_controller_at((size_t)expected[k].law);
     fly_row(row, &sc, got[k]);
     fly_core((enum smc_law)expected[k].core, &sc, ref);
     CK_REQUIRE(memcmp(got[k], ref, sizeof ref) == 0, "%s: not the core's law %d", row->name, expected[k].core);
   }
   /* The input tells the laws apart, so a row wired to another law would fail above. */
-  for (int k = 0; k < N_CORE; k++) {
-    for (int j = 0; j < k; j++) {
+  for (size_t k = 0; k < N_EXPECTED; k++) {
+    for (size_t j = 0; j < k; j++) {
+      if (expected[k].core < 0 || expected[j].core < 0) {
+        continue;
+      }
       CK_REQUIRE(memcmp(got[k], got[j], sizeof got[k]) != 0, "%s and %s fly the same torques",
                  expected[k].name, expected[j].name);
     }

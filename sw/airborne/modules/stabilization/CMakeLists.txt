@@ -5,6 +5,7 @@ add_library(smc_core STATIC
   smc_config.c
   smc_slope.c
   smc_dob.c
+  smc_incr.c
   smc_law.c
   smc_controller.c
   smc_mixer.c

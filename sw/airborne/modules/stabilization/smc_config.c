@@ -32,7 +32,7 @@
 static const char *const smc_err_text[SMC_ERR_COUNT] = {
   [SMC_OK] = "ok",
   [SMC_ERR_NULL] = "null pointer",
-  [SMC_ERR_LAW] = "unknown law (smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob)",
+  [SMC_ERR_LAW] = "unknown law (smc, ntsmc, svntsmc, svntsmc_fa, ntsmc_dob, svntsmc_dob, smc_dob, ismc, intsmc)",
   [SMC_ERR_SWITCH] = "unknown switching function (sign, tanh)",
   [SMC_ERR_ALPHA] = "alpha must be an odd positive integer",
   [SMC_ERR_BETA] = "beta must be an odd positive integer",
@@ -47,6 +47,10 @@ static const char *const smc_err_text[SMC_ERR_COUNT] = {
   [SMC_ERR_DOB_L] = "observer gain dob_L must be finite and > 0",
   [SMC_ERR_DOB_TAU] = "observer filter constant dob_tau must be finite and >= 0",
   [SMC_ERR_DOB_MAX] = "observer clamp dob_max must be finite and > 0",
+  [SMC_ERR_INCR_WN] = "incremental filter frequency incr_wn must be finite and > 0",
+  [SMC_ERR_INCR_ZETA] = "incremental filter damping: need 0 < incr_zeta <= 10",
+  [SMC_ERR_INCR_ACT_TAU] = "incremental actuator model constant incr_act_tau must be finite and >= 0",
+  [SMC_ERR_INCR_WN_DT] = "incremental filter beyond Nyquist: need incr_wn * dt < pi",
   [SMC_ERR_MODEL_MASS] = "mass m must be finite and > 0",
   [SMC_ERR_MODEL_ARM] = "arm L must be finite and > 0",
   [SMC_ERR_MODEL_INERTIA] = "need Jxx, Jyy, Jzz finite > 0 and Jr finite >= 0",
@@ -101,6 +105,9 @@ void smc_gains_default(struct smc_gains *g)
   g->tau_f = SMC_DEFAULT_F(SMC_DEFAULT_TAU_F);
   g->f_min = SMC_DEFAULT_F(SMC_DEFAULT_F_MIN);
   g->f_max = SMC_DEFAULT_F(SMC_DEFAULT_F_MAX);
+  g->incr_wn = SMC_DEFAULT_F(SMC_DEFAULT_INCR_WN);
+  g->incr_zeta = SMC_DEFAULT_F(SMC_DEFAULT_INCR_ZETA);
+  g->incr_act_tau = SMC_DEFAULT_F(SMC_DEFAULT_INCR_ACT_TAU);
 }
 
 void smc_limits_default(struct smc_limits *l)
@@ -165,6 +172,21 @@ static enum smc_err smc_dob_gains_validate(const struct smc_gains *g)
   return SMC_OK;
 }
 
+/** The incremental laws' rules of smc_gains_validate() (spec 4.7). */
+static enum smc_err smc_incr_gains_validate(const struct smc_gains *g)
+{
+  if (!pos_finite(g->incr_wn)) {
+    return SMC_ERR_INCR_WN;
+  }
+  if (!(pos_finite(g->incr_zeta) && g->incr_zeta <= SMC_INCR_ZETA_MAX)) {
+    return SMC_ERR_INCR_ZETA;
+  }
+  if (!(isfinite(g->incr_act_tau) && g->incr_act_tau >= 0.0f)) {
+    return SMC_ERR_INCR_ACT_TAU;
+  }
+  return SMC_OK;
+}
+
 enum smc_err smc_gains_validate(const struct smc_gains *g)
 {
   if (g == NULL) {
@@ -217,7 +239,8 @@ enum smc_err smc_gains_validate(const struct smc_gains *g)
   if (!(isfinite(g->f_max) && g->f_max >= 1.0f)) {
     return SMC_ERR_F_MAX;
   }
-  return smc_dob_gains_validate(g);
+  const enum smc_err err = smc_dob_gains_validate(g);
+  return (err != SMC_OK) ? err : smc_incr_gains_validate(g);
 }
 
 enum smc_err smc_gains_validate_dt(const struct smc_gains *g, float dt)
@@ -230,6 +253,10 @@ enum smc_err smc_gains_validate_dt(const struct smc_gains *g, float dt)
     if (!(g->axis[i].dob_L * dt < 2.0f)) {
       return SMC_ERR_DOB_L_DT;
     }
+  }
+  /* A filter beyond the Nyquist frequency pi / dt filters nothing (spec 4.7). */
+  if (!(g->incr_wn * dt < SMC_PI)) {
+    return SMC_ERR_INCR_WN_DT;
   }
   return SMC_OK;
 }

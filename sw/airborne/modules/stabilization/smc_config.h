@@ -51,6 +51,10 @@ extern "C" {
 /** Default clamp of the estimate, rad/s^2, float. */
 #define SMC_DOB_MAX_DEFAULT SMC_DEFAULT_F(SMC_DEFAULT_DOB_MAX)
 
+/** Largest filter damping ratio of the incremental laws (spec 4.7): beyond
+ *  it the filter is two first-order lags far apart, not a filter design. */
+#define SMC_INCR_ZETA_MAX 10.0f
+
 /** The three attitude laws of CONTROL_SPEC section 4, and one variant. */
 enum smc_law {
   SMC_LAW_SMC = 0,        ///< conventional SMC, spec 4.1
@@ -62,6 +66,8 @@ enum smc_law {
   SMC_LAW_NTSMC_DOB = 4,   ///< NTSMC + per-axis disturbance observer (smc_dob.h)
   SMC_LAW_SVNTSMC_DOB = 5, ///< SVNTSMC + per-axis disturbance observer
   SMC_LAW_SMC_DOB = 6,     ///< SMC + per-axis disturbance observer
+  SMC_LAW_ISMC = 7,        ///< incremental SMC: SMC surface, sensor-based increment (spec 4.7, smc_incr.h)
+  SMC_LAW_INTSMC = 8,      ///< incremental NTSMC: NTSMC surface, sensor-based increment (spec 4.7)
   SMC_LAW_COUNT
 };
 
@@ -69,10 +75,18 @@ enum smc_law {
 #define SMC_DEFAULT_LAW SMC_LAW_NTSMC
 #define SMC_DEFAULT_SWITCH SMC_SWITCH_TANH
 
-/** True for the laws with a disturbance observer (the enum keeps them last). */
+/** True for the laws with a disturbance observer (4..6 of the enum). */
 static inline bool smc_law_has_dob(enum smc_law law)
 {
-  return law >= SMC_LAW_NTSMC_DOB && law < SMC_LAW_COUNT;
+  return law >= SMC_LAW_NTSMC_DOB && law <= SMC_LAW_SMC_DOB;
+}
+
+/** True for the incremental laws (spec 4.7): the torque is the realised one
+ *  plus an increment from the measured angular acceleration (smc_incr.h),
+ *  not the model inversion of Eq. 8. */
+static inline bool smc_law_is_incr(enum smc_law law)
+{
+  return law == SMC_LAW_ISMC || law == SMC_LAW_INTSMC;
 }
 
 /** The law whose surface and reaching law an observer law uses (itself otherwise). */
@@ -82,6 +96,8 @@ static inline enum smc_law smc_law_base(enum smc_law law)
     case SMC_LAW_NTSMC_DOB: return SMC_LAW_NTSMC;
     case SMC_LAW_SVNTSMC_DOB: return SMC_LAW_SVNTSMC;
     case SMC_LAW_SMC_DOB: return SMC_LAW_SMC;
+    case SMC_LAW_ISMC: return SMC_LAW_SMC;
+    case SMC_LAW_INTSMC: return SMC_LAW_NTSMC;
     default: return law;
   }
 }
@@ -129,6 +145,13 @@ enum smc_err {
   SMC_ERR_DOB_TAU,          ///< observer filter constant dob_tau must be finite and >= 0
   SMC_ERR_DOB_MAX,          ///< observer clamp dob_max must be finite and > 0
   SMC_ERR_DOB_L_DT,         ///< discrete observer unstable: need dob_L dt < 2
+  /* the incremental laws' rules (spec 4.7), appended likewise; checked by
+   * smc_gains_validate() after the observer's, WN_DT by
+   * smc_gains_validate_dt() after DOB_L_DT */
+  SMC_ERR_INCR_WN,          ///< filter natural frequency incr_wn must be finite and > 0
+  SMC_ERR_INCR_ZETA,        ///< filter damping: need 0 < incr_zeta <= SMC_INCR_ZETA_MAX
+  SMC_ERR_INCR_ACT_TAU,     ///< actuator model constant incr_act_tau must be finite and >= 0
+  SMC_ERR_INCR_WN_DT,       ///< filter beyond the Nyquist frequency: need incr_wn dt < pi
   SMC_ERR_COUNT
 };
 
@@ -168,6 +191,9 @@ struct smc_gains {
   float tau_f;  ///< slope-function time constant, s
   float f_min;  ///< lower clamp of f0, 0 < f_min <= 1
   float f_max;  ///< upper clamp of f0 (and f0 of a step from rest), >= 1
+  float incr_wn;      ///< incremental laws: second-order filter natural frequency, rad/s (spec 4.7)
+  float incr_zeta;    ///< its damping ratio
+  float incr_act_tau; ///< first-order actuator model time constant, s (0: none)
 };
 
 /** Command limits and input sanity bounds (CONTROL_SPEC section 6). */
@@ -208,7 +234,8 @@ void smc_config_default(struct smc_config *c);
 
 /** Validate a gain set (spec section 6); SMC_OK or the first failed rule. */
 enum smc_err smc_gains_validate(const struct smc_gains *g);
-/** The rules that tie gains to the control period: dob_L dt < 2 on every axis. */
+/** The rules that tie gains to the control period: dob_L dt < 2 on every
+ *  axis, then incr_wn dt < pi. */
 enum smc_err smc_gains_validate_dt(const struct smc_gains *g, float dt);
 /** Validate a model. */
 enum smc_err smc_model_validate(const struct smc_model *m);

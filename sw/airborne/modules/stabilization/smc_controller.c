@@ -59,6 +59,7 @@ static void smc_derive_law(struct smc_ctrl *ctrl)
   ctrl->law_base = smc_law_base(ctrl->cfg.law);
   ctrl->has_slope = smc_law_has_slope(ctrl->cfg.law);
   ctrl->has_dob = smc_law_has_dob(ctrl->cfg.law);
+  ctrl->is_incr = smc_law_is_incr(ctrl->cfg.law);
 }
 
 static void smc_derive_coeffs(struct smc_ctrl *ctrl)
@@ -70,10 +71,19 @@ static void smc_derive_coeffs(struct smc_ctrl *ctrl)
    * tanh is exactly 1 (smc_fmath.h), f = f0 + (1 - f0) and fdot = +-0 */
   ctrl->slope_flat = ((float)ctrl->slope_stop * dt) / tau_f > SMC_TANH_ONE;
   smc_model_coeffs_from_model(&ctrl->cfg.model, &ctrl->model_c);
+  smc_incr_coeffs_init(&ctrl->cfg.gains, dt, &ctrl->incr_c);
   for (int i = 0; i < SMC_AXES; i++) {
     smc_axis_coeffs_from_gains(&ctrl->cfg.gains.axis[i], &ctrl->coeffs[i]);
     smc_dob_coeffs_from_gains(&ctrl->cfg.gains.axis[i], ctrl->cfg.dt, &ctrl->dob_c[i]);
     ctrl->dob_inv_j[i] = 1.0f / ctrl->model_c.j[i]; /* Jx', Jy', Jzz of the inversion */
+  }
+}
+
+/** Raise the incremental filters' next action to at least sync (ZERO > LAST > RUN). */
+static void smc_incr_sync(struct smc_ctrl *ctrl, uint8_t sync)
+{
+  if (sync > ctrl->incr_sync) {
+    ctrl->incr_sync = sync;
   }
 }
 
@@ -149,6 +159,7 @@ enum smc_err smc_init(struct smc_ctrl *ctrl, const struct smc_config *cfg)
   }
   ctrl->arm_mask = SMC_ARM_ALL;
   ctrl->dob_sync = SMC_DOB_SYNC_RESET;
+  ctrl->incr_sync = SMC_INCR_SYNC_ZERO;
   return err;
 }
 
@@ -157,6 +168,7 @@ void smc_enter(struct smc_ctrl *ctrl)
   ctrl->arm_mask = SMC_ARM_ALL;
   /* the last command was not ours: no realised acceleration to learn from */
   ctrl->dob_sync = SMC_DOB_SYNC_RESET;
+  ctrl->incr_sync = SMC_INCR_SYNC_ZERO;
   ctrl->fb_valid = false;
 }
 
@@ -209,6 +221,11 @@ enum smc_err smc_set_law(struct smc_ctrl *ctrl, enum smc_law law, enum smc_switc
      * what is left of a fading one), so v does not jump (bumpless); out of
      * one, the estimate fades with dob_tau (smc_dob_fade) */
     smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);
+  }
+  if (smc_law_is_incr(law) && !smc_law_is_incr(ctrl->cfg.law)) {
+    /* into an incremental law: its filters start at rest from the torque
+     * last realised (spec 4.7.4); ismc <-> intsmc keeps them running */
+    smc_incr_sync(ctrl, SMC_INCR_SYNC_LAST);
   }
   ctrl->cfg.law = law;
   ctrl->cfg.sw = sw;
@@ -349,10 +366,12 @@ static void smc_reject(struct smc_ctrl *ctrl, uint32_t status, struct smc_output
     out->bad_input_count = ctrl->bad_input_count;
     /* the estimate is frozen while the command is held, resumed on recovery */
     smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);
+    smc_incr_sync(ctrl, SMC_INCR_SYNC_LAST);
   } else {
     smc_safe_output(ctrl, status, out);
     /* SAFE: nothing the observer knows still holds; restart from zero */
     smc_dob_sync(ctrl, SMC_DOB_SYNC_RESET);
+    smc_incr_sync(ctrl, SMC_INCR_SYNC_ZERO);
   }
 }
 
@@ -463,6 +482,7 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
     memcpy(ctrl->dob_u_out, o->u, sizeof ctrl->dob_u_out);
   }
   ctrl->dob_sync = SMC_DOB_SYNC_RUN;
+  ctrl->incr_sync = SMC_INCR_SYNC_RUN;
   ctrl->fb_valid = false; /* consumed: the next report is of this tick's command */
   ctrl->sp_prev_valid = true;
   ctrl->arm_mask = 0u;
@@ -527,6 +547,29 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
   return status;
 }
 
+/**
+ * The torques of an incremental law (spec 4.7) on a working copy incr
+ * (committed with the rest of the step): the realised torque of the last
+ * tick (smc_feedback(), else the core's own clamped output, or zero after a
+ * SAFE command or entry) drives the actuator model; the filters run or
+ * re-anchor (incr_sync); u = u_f + J (nu - omegadot_f).
+ */
+static void smc_incr_tick(const struct smc_ctrl *ctrl, const struct smc_input *in, const struct smc_trig *trig,
+                          const float xdot[SMC_AXES], const float v[SMC_AXES], struct smc_incr *incr,
+                          float u[SMC_AXES])
+{
+  static const float zero[SMC_AXES] = { 0.0f, 0.0f, 0.0f };
+  const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ((ctrl->incr_sync == SMC_INCR_SYNC_ZERO) ? zero : ctrl->last.u);
+  if (ctrl->incr_sync == SMC_INCR_SYNC_RUN) {
+    smc_incr_filter(&ctrl->incr_c, &ctrl->incr, incr, in->rates, u_real);
+  } else {
+    smc_incr_anchor(incr, in->rates, u_real);
+  }
+  float nu[SMC_AXES];
+  smc_incr_body_accel(trig, xdot, v, nu);
+  smc_incr_torques(ctrl->model_c.j, incr, nu, u);
+}
+
 /** Clamp every torque to u_max (spec 6): SMC_STATUS_TORQUE_LIMIT or 0. */
 static uint32_t smc_clamp_torques(const struct smc_config *cfg, float u[SMC_AXES])
 {
@@ -576,7 +619,12 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
 
   float v[SMC_AXES];
   smc_eval_laws(ctrl, slope, sp_ddot, o, v);
-  smc_model_torques_inline(&ctrl->model_c, &trig, xdot, in->omr, v, o->u);
+  struct smc_incr incr;
+  if (ctrl->is_incr) {
+    smc_incr_tick(ctrl, in, &trig, xdot, v, &incr, o->u);
+  } else {
+    smc_model_torques_inline(&ctrl->model_c, &trig, xdot, in->omr, v, o->u);
+  }
 
   /* a non-finite estimate makes v and so u non-finite: caught here too */
   if (!smc_all_finite(o->u, SMC_AXES) || !smc_all_finite(o->sigma, SMC_AXES)) {
@@ -586,4 +634,7 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
   const float u_inv[SMC_AXES] = { o->u[0], o->u[1], o->u[2] }; /* before the clamp: the observer's */
   o->status = status | smc_clamp_torques(cfg, o->u);
   smc_commit(ctrl, slope, dob_live ? dob : NULL, v, u_inv, o);
+  if (ctrl->is_incr) {
+    ctrl->incr = incr;
+  }
 }

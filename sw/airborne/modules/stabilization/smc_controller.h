@@ -40,6 +40,7 @@ extern "C" {
 #include <stdint.h>
 #include "smc_config.h"
 #include "smc_dob.h"
+#include "smc_incr.h"
 #include "smc_law.h"
 #include "smc_slope.h"
 
@@ -119,6 +120,11 @@ struct smc_ctrl {
   bool has_dob;                              ///< smc_law_has_dob(cfg.law)
   bool slope_flat;                           ///< tanh(t / tau_f) is exactly 1 from slope_stop on
   uint32_t slope_stop;                       ///< first tick count smc_slope_advance() does not advance
+  /* the incremental laws ismc, intsmc (smc_incr.h, CONTROL_SPEC 4.7) */
+  bool is_incr;                              ///< smc_law_is_incr(cfg.law)
+  uint8_t incr_sync;                         ///< SMC_INCR_SYNC_*: what the next valid tick does
+  struct smc_incr_coeffs incr_c;             ///< derived from cfg.gains and cfg.dt
+  struct smc_incr incr;                      ///< filter state (body axes)
 };
 
 /** dob_sync: update the observer from the last tick's realised acceleration. */

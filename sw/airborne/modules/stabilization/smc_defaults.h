@@ -73,6 +73,11 @@
 #define SMC_DEFAULT_DOB_TAU 0.02 ///< low-pass time constant of the estimate, s
 #define SMC_DEFAULT_DOB_MAX 200.0 ///< clamp of the estimate, rad/s^2
 
+/* ---- incremental laws ismc, intsmc (CONTROL_SPEC 4.7, smc_incr.h) ---- */
+#define SMC_DEFAULT_INCR_WN 50.265482 ///< gyro/actuator filter natural frequency, rad/s (2 pi 8 Hz)
+#define SMC_DEFAULT_INCR_ZETA 0.70710678 ///< its damping ratio (Butterworth)
+#define SMC_DEFAULT_INCR_ACT_TAU 0.02 ///< first-order actuator (rotor) model time constant, s
+
 /* ---- run-time parameters (CONTROL_SPEC sections 4.3 and 6) ---- */
 #define SMC_DEFAULT_DT SMC_PERIOD_S_D    ///< control period, s (500 Hz)
 #define SMC_DEFAULT_ARM_THRESHOLD_DEG 1.0 ///< setpoint step that re-arms an SVNTSMC axis, deg
