@@ -26,7 +26,7 @@ BUILD_ARM_PERF=${BUILD_ARM_PERF:-build-arm-perf}
 STEPS=${STEPS:-20000}   # callgrind steps per law
 QSTEPS=${QSTEPS:-200}   # qemu trace: runs of QSTEPS and 2*QSTEPS steps
 PY=${PYTHON:-python3}
-LAWS="smc ntsmc svntsmc svntsmc_arm svntsmc_fa ntsmc_dob svntsmc_dob smc_dob pid mixer"
+LAWS="smc ntsmc svntsmc svntsmc_arm svntsmc_fa ntsmc_dob svntsmc_dob smc_dob ismc intsmc pid mixer"
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 

@@ -547,27 +547,16 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
   return status;
 }
 
-/**
- * The torques of an incremental law (spec 4.7) on a working copy incr
- * (committed with the rest of the step): the realised torque of the last
- * tick (smc_feedback(), else the core's own clamped output, or zero after a
- * SAFE command or entry) drives the actuator model; the filters run or
- * re-anchor (incr_sync); u = u_f + J (nu - omegadot_f).
- */
-static void smc_incr_tick(const struct smc_ctrl *ctrl, const struct smc_input *in, const struct smc_trig *trig,
-                          const float xdot[SMC_AXES], const float v[SMC_AXES], struct smc_incr *incr,
-                          float u[SMC_AXES])
+/** The torque realised on the last tick, for the incremental laws (spec
+ *  4.7.2): smc_feedback()'s report, else the core's own clamped command
+ *  (the held one after a hold), or zero after a SAFE command or entry. */
+static const float *smc_incr_u_real(const struct smc_ctrl *ctrl)
 {
   static const float zero[SMC_AXES] = { 0.0f, 0.0f, 0.0f };
-  const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ((ctrl->incr_sync == SMC_INCR_SYNC_ZERO) ? zero : ctrl->last.u);
-  if (ctrl->incr_sync == SMC_INCR_SYNC_RUN) {
-    smc_incr_filter(&ctrl->incr_c, &ctrl->incr, incr, in->rates, u_real);
-  } else {
-    smc_incr_anchor(incr, in->rates, u_real);
+  if (ctrl->fb_valid) {
+    return ctrl->fb_u;
   }
-  float nu[SMC_AXES];
-  smc_incr_body_accel(trig, xdot, v, nu);
-  smc_incr_torques(ctrl->model_c.j, incr, nu, u);
+  return (ctrl->incr_sync == SMC_INCR_SYNC_ZERO) ? zero : ctrl->last.u;
 }
 
 /** Clamp every torque to u_max (spec 6): SMC_STATUS_TORQUE_LIMIT or 0. */
@@ -619,9 +608,11 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
 
   float v[SMC_AXES];
   smc_eval_laws(ctrl, slope, sp_ddot, o, v);
-  struct smc_incr incr;
   if (ctrl->is_incr) {
-    smc_incr_tick(ctrl, in, &trig, xdot, v, &incr, o->u);
+    /* spec 4.7: the filters advance in place; a tick rejected below raises
+     * incr_sync (smc_reject), so the next valid tick re-anchors them */
+    smc_incr_step(&ctrl->incr_c, &ctrl->incr, ctrl->incr_sync != SMC_INCR_SYNC_RUN, in->rates,
+                  smc_incr_u_real(ctrl), &trig, xdot, v, ctrl->model_c.j, o->u);
   } else {
     smc_model_torques_inline(&ctrl->model_c, &trig, xdot, in->omr, v, o->u);
   }
@@ -634,7 +625,4 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
   const float u_inv[SMC_AXES] = { o->u[0], o->u[1], o->u[2] }; /* before the clamp: the observer's */
   o->status = status | smc_clamp_torques(cfg, o->u);
   smc_commit(ctrl, slope, dob_live ? dob : NULL, v, u_inv, o);
-  if (ctrl->is_incr) {
-    ctrl->incr = incr;
-  }
 }

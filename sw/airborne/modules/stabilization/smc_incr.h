@@ -143,6 +143,17 @@ static inline void smc_incr_torques(const float j[SMC_AXES], const struct smc_in
   }
 }
 
+/**
+ * One tick of an incremental law (spec 4.7, Eqs. I1-I3), in place on s:
+ * re-anchor (anchor: smc_incr_anchor) or advance the filters with the
+ * rates and the torque u_real realised on the last tick, then map the law's
+ * Euler acceleration v to nu and return the torques u (before the u_max
+ * clamp). j: Jx', Jy', Jzz. Not inline: the other laws' step stays as it was.
+ */
+void smc_incr_step(const struct smc_incr_coeffs *c, struct smc_incr *s, bool anchor, const float rates[SMC_AXES],
+                   const float u_real[SMC_AXES], const struct smc_trig *t, const float xdot[SMC_AXES],
+                   const float v[SMC_AXES], const float j[SMC_AXES], float u[SMC_AXES]);
+
 #ifdef __cplusplus
 }
 #endif
