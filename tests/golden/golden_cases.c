@@ -157,6 +157,16 @@ static void golden_dob_config(struct golden_rng *r, uint32_t k, struct smc_confi
   }
 }
 
+/** An incremental-law case (version 3): ismc or intsmc, random filter and
+ *  actuator model, over the random gains and model of golden_config. */
+static void golden_incr_config(struct golden_rng *r, uint32_t k, struct smc_config *cfg)
+{
+  cfg->law = (k % 2u == 0u) ? SMC_LAW_ISMC : SMC_LAW_INTSMC;
+  cfg->gains.incr_wn = golden_logu(r, 5.0f, 1500.0f); /* wn dt < 3 < pi */
+  cfg->gains.incr_zeta = golden_logu(r, 0.1f, 10.0f);
+  cfg->gains.incr_act_tau = (golden_below(r, 4u) == 0u) ? 0.0f : golden_unif(r, 0.0f, 0.2f);
+}
+
 /* ---- inputs ---- */
 
 static void golden_input(struct golden_rng *r, struct smc_input *in)
@@ -207,7 +217,7 @@ static void golden_next(struct golden_rng *r, const struct smc_config *cfg, cons
   }
 }
 
-/** Observer history: 1..32 more ticks, each with the mixer's realised
+/** Observer (and incremental-law) history: 1..32 more ticks, each with the mixer's realised
  *  torques (a random fraction of the command, as under saturation), a
  *  refused non-finite report, or none. *in ends as the last input. */
 static void golden_dob_history(struct golden_rng *r, struct smc_ctrl *ctrl, struct smc_input *in,
@@ -271,7 +281,9 @@ void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash)
   struct golden_rng r = { golden_mix(GOLDEN_SEED ^ (k * 0x2545f491u)) };
   struct smc_config cfg;
   golden_config(&r, k, &cfg);
-  if (k >= GOLDEN_CASES_PAPER) {
+  if (k >= GOLDEN_CASES_DOB_END) {
+    golden_incr_config(&r, k, &cfg);
+  } else if (k >= GOLDEN_CASES_PAPER) {
     golden_dob_config(&r, k, &cfg);
   }
   static struct smc_ctrl ctrl; /* static: keeps the test's stack small */

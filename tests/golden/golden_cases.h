@@ -43,14 +43,17 @@
 #include "smc_mixer.h"
 
 #define GOLDEN_MAGIC "SMCGOLD1"
-#define GOLDEN_VERSION 2u
+#define GOLDEN_VERSION 3u
 /** Cases 0 .. GOLDEN_CASES_PAPER - 1: the paper's laws and SVNTSMC_FA (the
  *  set of version 1; their outputs were regenerated once with the float
  *  kernels of issue 11, smc_fmath.h); the rest: the observer laws. */
 #define GOLDEN_CASES_PAPER 10000u
-/** Cases GOLDEN_CASES_PAPER .. GOLDEN_CASES_DOB_END - 1: the observer laws (version 2). */
+/** Cases GOLDEN_CASES_PAPER .. GOLDEN_CASES_DOB_END - 1: the observer laws
+ *  (version 2); GOLDEN_CASES_DOB_END .. GOLDEN_CASES - 1: the incremental
+ *  laws ismc and intsmc (version 3; the cases before them, their inputs and
+ *  their outputs are those of version 2, word for word). */
 #define GOLDEN_CASES_DOB_END 12000u
-#define GOLDEN_CASES 12000u
+#define GOLDEN_CASES 13000u
 #define GOLDEN_SEED 0x51d3c0deu
 
 /** Outputs of one case, all 32-bit words (floats stored by bit pattern). */

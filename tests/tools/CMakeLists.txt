@@ -15,6 +15,15 @@ else()
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_smc_design.py ${SMC_TOOLS_DIR})
 endif()
 set_tests_properties(tools_smc_design PROPERTIES LABELS "tools")
+if(TARGET smc_sitl)
+  add_test(NAME tools_equivalent_gains
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_equivalent_gains.py ${SMC_TOOLS_DIR}
+                   $<TARGET_FILE:smc_sitl> ${SMC_CONF_SITL})
+else()
+  add_test(NAME tools_equivalent_gains
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_equivalent_gains.py ${SMC_TOOLS_DIR})
+endif()
+set_tests_properties(tools_equivalent_gains PROPERTIES LABELS "tools")
 if(TARGET smc_mc AND TARGET smc_sitl)
   add_test(NAME tools_smc_tune
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_smc_tune.py ${SMC_TOOLS_DIR}
