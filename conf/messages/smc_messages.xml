@@ -12,7 +12,7 @@
   <message name="SMC_ATTITUDE" id="192">
     <description>Sliding-mode attitude law (stabilization_smc), one control tick</description>
     <field name="time" type="float" unit="s">sys_time of the tick</field>
-    <field name="law" type="uint8">law in force (enum smc_law: 0 SMC, 1 NTSMC, 2 SVNTSMC, 3 SVNTSMC_FA, 4 NTSMC_DOB, 5 SVNTSMC_DOB, 6 SMC_DOB)</field>
+    <field name="law" type="uint8">law in force (enum smc_law: 0 SMC, 1 NTSMC, 2 SVNTSMC, 3 SVNTSMC_FA, 4 NTSMC_DOB, 5 SVNTSMC_DOB, 6 SMC_DOB, 7 ISMC, 8 INTSMC)</field>
     <field name="active" type="uint8" values="HELD|ACTIVE">laws running (1) or held reset on ground (0)</field>
     <field name="status" type="uint16">status bits SMC_STATUS_* of the core</field>
     <field name="bad_input" type="uint32">ticks with rejected input since init</field>
@@ -22,7 +22,7 @@
     <field name="rates" type="float[3]" unit="rad/s" alt_unit="deg/s" alt_unit_coef="57.29578">measured body rates p, q, r</field>
     <field name="err" type="float[3]" unit="rad" alt_unit="deg" alt_unit_coef="57.29578">tracking errors e (yaw wrapped)</field>
     <field name="sigma" type="float[3]">sliding variables sigma_1..3</field>
-    <field name="slope" type="float[3]">slope function f_1..3 (1 for SMC, NTSMC)</field>
+    <field name="slope" type="float[3]">slope function f_1..3 (1 for the laws without one)</field>
     <field name="u" type="float[3]" unit="N.m">torques u2, u3, u4</field>
     <field name="cmd" type="int32[4]">COMMAND_ROLL, COMMAND_PITCH, COMMAND_YAW, COMMAND_THRUST written</field>
     <field name="dhat" type="float[3]" unit="rad/s^2">disturbance estimate of the observer laws (0 for the others)</field>

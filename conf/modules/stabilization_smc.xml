@@ -37,7 +37,7 @@
       <define name="KM" value="1.7e-7" unit="N m s^2" description="drag-torque coefficient kM, M_i = kM Omega_i^2"/>
       <define name="COM_OFFSET" value="3e-2" unit="m" description="c: pivot (centre of rotation) to centre of mass along +z body; 0 in free flight"/>
       <define name="GRAVITY" value="9.81" unit="m/s^2" description="g"/>
-      <define name="LAW" value="1" description="attitude law: 0 SMC, 1 NTSMC, 2 SVNTSMC (slope-varying NTSMC, the paper's), 3 SVNTSMC_FA (slope-varying NTSMC keeping the switching authority k mu; not the paper's), 4 NTSMC_DOB, 5 SVNTSMC_DOB, 6 SMC_DOB (the law with a per-axis disturbance observer, DOB_*)"/>
+      <define name="LAW" value="1" description="attitude law: 0 SMC, 1 NTSMC, 2 SVNTSMC (slope-varying NTSMC, the paper's), 3 SVNTSMC_FA (slope-varying NTSMC keeping the switching authority k mu; not the paper's), 4 NTSMC_DOB, 5 SVNTSMC_DOB, 6 SMC_DOB (the law with a per-axis disturbance observer, DOB_*), 7 ISMC, 8 INTSMC (the SMC / NTSMC surface realised incrementally from the measured angular acceleration, INDI-like; INCR_*)"/>
       <define name="SWITCH" value="1" description="switching function: 0 sign(sigma), 1 tanh(sigma/PHI_BL)"/>
       <define name="PHI_BL" value="1.0" description="boundary layer Phi of tanh(sigma/Phi), &gt; 0"/>
       <define name="XI_PHI" value="0.5" description="NTSMC/SVNTSMC surface gain xi, &gt; 0, roll"/>
@@ -64,6 +64,9 @@
       <define name="DOB_MAX_PHI" value="200.0" unit="rad/s^2" description="clamp of the disturbance estimate, &gt; 0, roll"/>
       <define name="DOB_MAX_THETA" value="200.0" unit="rad/s^2" description="clamp of the disturbance estimate, &gt; 0, pitch"/>
       <define name="DOB_MAX_PSI" value="200.0" unit="rad/s^2" description="clamp of the disturbance estimate, &gt; 0, yaw"/>
+      <define name="INCR_WN" value="50.265482" unit="rad/s" description="ISMC/INTSMC second-order gyro and actuator filter natural frequency (2 pi 8 Hz), &gt; 0 and INCR_WN / PERIODIC_FREQUENCY &lt; pi"/>
+      <define name="INCR_ZETA" value="0.70710678" description="ISMC/INTSMC filter damping ratio, 0 &lt; INCR_ZETA &lt;= 10"/>
+      <define name="INCR_ACT_TAU" value="0.02" unit="s" description="ISMC/INTSMC first-order actuator (rotor) model time constant, &gt;= 0 (0: none); the rotors' speed lag"/>
       <define name="TAU_F" value="1.0" unit="s" description="SVNTSMC slope-function time constant tau_f"/>
       <define name="F_MIN" value="0.1" description="lower clamp of the slope-function start f0, 0 &lt; F_MIN &lt;= 1"/>
       <define name="F_MAX" value="10.0" description="upper clamp of f0 (and f0 of a step from rest), &gt;= 1"/>
@@ -98,7 +101,7 @@
   <settings target="ap|nps">
     <dl_settings>
       <dl_settings name="SMC law">
-        <dl_setting var="stabilization_smc.ctrl.cfg.law" min="0" max="6" step="1" shortname="law" module="stabilization/stabilization_attitude_smc" handler="set_law" param="STABILIZATION_SMC_LAW" persistent="true" values="SMC|NTSMC|SVNTSMC|SVNTSMC_FA|NTSMC_DOB|SVNTSMC_DOB|SMC_DOB"/>
+        <dl_setting var="stabilization_smc.ctrl.cfg.law" min="0" max="8" step="1" shortname="law" module="stabilization/stabilization_attitude_smc" handler="set_law" param="STABILIZATION_SMC_LAW" persistent="true" values="SMC|NTSMC|SVNTSMC|SVNTSMC_FA|NTSMC_DOB|SVNTSMC_DOB|SMC_DOB|ISMC|INTSMC"/>
         <dl_setting var="stabilization_smc.ctrl.cfg.sw" min="0" max="1" step="1" shortname="switch" module="stabilization/stabilization_attitude_smc" handler="set_switch" param="STABILIZATION_SMC_SWITCH" persistent="true" values="SIGN|TANH"/>
         <dl_setting var="stabilization_smc.ctrl.cfg.gains.phi_bl" min="0.01" max="10" step="0.01" shortname="phi_bl" module="stabilization/stabilization_attitude_smc" handler="set_phi_bl" param="STABILIZATION_SMC_PHI_BL" persistent="true"/>
         <dl_setting var="stabilization_smc.use_ref" min="0" max="1" step="1" shortname="use_ref" module="stabilization/stabilization_attitude_smc" handler="set_use_ref" param="STABILIZATION_SMC_USE_REF" persistent="true" values="OFF|ON" type="uint8"/>
@@ -134,6 +137,11 @@
         <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[0].dob_max" min="0.5" max="1000" step="0.5" shortname="dob_max_phi" module="stabilization/stabilization_attitude_smc" handler="set_dob_max_phi" param="STABILIZATION_SMC_DOB_MAX_PHI" persistent="true"/>
         <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[1].dob_max" min="0.5" max="1000" step="0.5" shortname="dob_max_theta" module="stabilization/stabilization_attitude_smc" handler="set_dob_max_theta" param="STABILIZATION_SMC_DOB_MAX_THETA" persistent="true"/>
         <dl_setting var="stabilization_smc.ctrl.cfg.gains.axis[2].dob_max" min="0.5" max="1000" step="0.5" shortname="dob_max_psi" module="stabilization/stabilization_attitude_smc" handler="set_dob_max_psi" param="STABILIZATION_SMC_DOB_MAX_PSI" persistent="true"/>
+      </dl_settings>
+      <dl_settings name="SMC incremental">
+        <dl_setting var="stabilization_smc.ctrl.cfg.gains.incr_wn" min="0.265482" max="500.265482" step="0.1" shortname="incr_wn" module="stabilization/stabilization_attitude_smc" handler="set_incr_wn" param="STABILIZATION_SMC_INCR_WN" persistent="true"/>
+        <dl_setting var="stabilization_smc.ctrl.cfg.gains.incr_zeta" min="0.00710678" max="9.90710678" step="0.01" shortname="incr_zeta" module="stabilization/stabilization_attitude_smc" handler="set_incr_zeta" param="STABILIZATION_SMC_INCR_ZETA" persistent="true"/>
+        <dl_setting var="stabilization_smc.ctrl.cfg.gains.incr_act_tau" min="0" max="0.5" step="0.001" shortname="incr_act_tau" module="stabilization/stabilization_attitude_smc" handler="set_incr_act_tau" param="STABILIZATION_SMC_INCR_ACT_TAU" persistent="true"/>
       </dl_settings>
       <dl_settings name="SMC slope">
         <dl_setting var="stabilization_smc.ctrl.cfg.gains.tau_f" min="0.05" max="10" step="0.05" shortname="tau_f" module="stabilization/stabilization_attitude_smc" handler="set_tau_f" param="STABILIZATION_SMC_TAU_F" persistent="true"/>

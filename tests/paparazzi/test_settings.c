@@ -75,6 +75,13 @@ START_TEST(invalid_values_refused_and_kept)
     { "f_max 0.5", stabilization_attitude_smc_set_f_max, 0.5f, SMC_ERR_F_MAX },
     { "f_max inf", stabilization_attitude_smc_set_f_max, INFINITY, SMC_ERR_F_MAX },
     { "law 9 (SMC_LAW_COUNT)", stabilization_attitude_smc_set_law, 9.0f, SMC_ERR_LAW },
+    { "incr_wn 0", stabilization_attitude_smc_set_incr_wn, 0.0f, SMC_ERR_INCR_WN },
+    { "incr_wn NaN", stabilization_attitude_smc_set_incr_wn, NAN, SMC_ERR_INCR_WN },
+    { "incr_wn 1600 (wn dt > pi)", stabilization_attitude_smc_set_incr_wn, 1600.0f, SMC_ERR_INCR_WN_DT },
+    { "incr_zeta 0", stabilization_attitude_smc_set_incr_zeta, 0.0f, SMC_ERR_INCR_ZETA },
+    { "incr_zeta 11", stabilization_attitude_smc_set_incr_zeta, 11.0f, SMC_ERR_INCR_ZETA },
+    { "incr_act_tau -0.01", stabilization_attitude_smc_set_incr_act_tau, -0.01f, SMC_ERR_INCR_ACT_TAU },
+    { "incr_act_tau inf", stabilization_attitude_smc_set_incr_act_tau, INFINITY, SMC_ERR_INCR_ACT_TAU },
     { "dob_L_phi 0", stabilization_attitude_smc_set_dob_L_phi, 0.0f, SMC_ERR_DOB_L },
     { "dob_L_theta NaN", stabilization_attitude_smc_set_dob_L_theta, NAN, SMC_ERR_DOB_L },
     { "dob_L_psi 1000 (L dt = 2)", stabilization_attitude_smc_set_dob_L_psi, 1000.0f, SMC_ERR_DOB_L_DT },
@@ -155,6 +162,15 @@ START_TEST(valid_values_take_effect)
   ck_assert(G.axis[0].dob_max == 50.0f && G.axis[1].dob_max == 200.0f);
   CK_CLOSE(stabilization_smc.ctrl.dob_c[1].Ldt, 60.0 / 500.0, 1e-6);
   CK_CLOSE(stabilization_smc.ctrl.dob_c[2].beta, 1.0, 0.0);
+  stabilization_attitude_smc_set_incr_wn(80.0f);
+  stabilization_attitude_smc_set_incr_zeta(1.0f);
+  stabilization_attitude_smc_set_incr_act_tau(0.0f); /* no actuator lag: valid */
+  ck_assert(G.incr_wn == 80.0f && G.incr_zeta == 1.0f && G.incr_act_tau == 0.0f);
+  CK_CLOSE(stabilization_smc.ctrl.incr_c.act_k, 1.0, 0.0);
+  /* critically damped: exp(A dt)_01 = dt e^(-wn dt) */
+  CK_CLOSE(stabilization_smc.ctrl.incr_c.fa[0][1], 0.002 * exp(-80.0 * 0.002), 1e-8);
+  stabilization_attitude_smc_set_law(8.0f);
+  ck_assert_int_eq(stabilization_smc.ctrl.cfg.law, SMC_LAW_INTSMC);
   stabilization_attitude_smc_set_law(5.0f);
   ck_assert_int_eq(stabilization_smc.ctrl.cfg.law, SMC_LAW_SVNTSMC_DOB);
   stabilization_attitude_smc_set_switch(0.0f);

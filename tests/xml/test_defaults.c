@@ -112,6 +112,10 @@ static void model_and_gain_rows(const struct sitl_scenario *r)
   row(S_, "TAU_F", AF(STABILIZATION_SMC_TAU_F), D(core.gains.tau_f), NONE, SC(r->ctrl.tau_f), 0);
   row(S_, "F_MIN", AF(STABILIZATION_SMC_F_MIN), D(core.gains.f_min), NONE, SC(r->ctrl.f_min), 0);
   row(S_, "F_MAX", AF(STABILIZATION_SMC_F_MAX), D(core.gains.f_max), NONE, SC(r->ctrl.f_max), 0);
+  row(S_, "INCR_WN", AF(STABILIZATION_SMC_INCR_WN), D(core.gains.incr_wn), NONE, SC(r->ctrl.incr_wn), 0);
+  row(S_, "INCR_ZETA", AF(STABILIZATION_SMC_INCR_ZETA), D(core.gains.incr_zeta), NONE, SC(r->ctrl.incr_zeta), 0);
+  /* the SITL's ctrl.incr_act_tau is the plant's nominal rotor lag (as indi.act_tau): no scenario default */
+  row(S_, "INCR_ACT_TAU", AF(STABILIZATION_SMC_INCR_ACT_TAU), D(core.gains.incr_act_tau), NONE, NONE, 0);
 }
 
 static void limit_and_mode_rows(const struct sitl_scenario *r)

@@ -90,7 +90,7 @@
 #endif
 
 /* ---- laws (CONTROL_SPEC section 4); law: 0 SMC, 1 NTSMC, 2 SVNTSMC, 3 SVNTSMC_FA,
- * 4 NTSMC_DOB, 5 SVNTSMC_DOB, 6 SMC_DOB (enum smc_law) ---- */
+ * 4 NTSMC_DOB, 5 SVNTSMC_DOB, 6 SMC_DOB, 7 ISMC, 8 INTSMC (enum smc_law) ---- */
 #ifndef STABILIZATION_SMC_LAW
 #define STABILIZATION_SMC_LAW SMC_DEFAULT_LAW ///< enum smc_law
 #endif
@@ -185,6 +185,17 @@
 #endif
 #ifndef STABILIZATION_SMC_F_MAX
 #define STABILIZATION_SMC_F_MAX SMC_DEFAULT_F_MAX
+#endif
+
+/* ---- incremental laws ismc, intsmc: filter and actuator model (CONTROL_SPEC 4.7) ---- */
+#ifndef STABILIZATION_SMC_INCR_WN
+#define STABILIZATION_SMC_INCR_WN SMC_DEFAULT_INCR_WN ///< gyro/actuator filter natural frequency, rad/s
+#endif
+#ifndef STABILIZATION_SMC_INCR_ZETA
+#define STABILIZATION_SMC_INCR_ZETA SMC_DEFAULT_INCR_ZETA ///< its damping ratio
+#endif
+#ifndef STABILIZATION_SMC_INCR_ACT_TAU
+#define STABILIZATION_SMC_INCR_ACT_TAU SMC_DEFAULT_INCR_ACT_TAU ///< actuator (rotor) model time constant, s
 #endif
 #ifndef STABILIZATION_SMC_ARM_THRESHOLD
 #define STABILIZATION_SMC_ARM_THRESHOLD SMC_DEFAULT_ARM_THRESHOLD ///< setpoint step that re-arms an axis, rad (1 deg)

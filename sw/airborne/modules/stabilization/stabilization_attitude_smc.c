@@ -185,6 +185,9 @@ void stabilization_attitude_smc_airframe_config(struct smc_config *cfg,
   cfg->gains.tau_f = SMC_AF_F(STABILIZATION_SMC_TAU_F);
   cfg->gains.f_min = SMC_AF_F(STABILIZATION_SMC_F_MIN);
   cfg->gains.f_max = SMC_AF_F(STABILIZATION_SMC_F_MAX);
+  cfg->gains.incr_wn = SMC_AF_F(STABILIZATION_SMC_INCR_WN);
+  cfg->gains.incr_zeta = SMC_AF_F(STABILIZATION_SMC_INCR_ZETA);
+  cfg->gains.incr_act_tau = SMC_AF_F(STABILIZATION_SMC_INCR_ACT_TAU);
 
   cfg->limits.phi_min = SMC_AF_F(STABILIZATION_SMC_PHI_MIN);
   cfg->limits.phi_max = SMC_AF_F(STABILIZATION_SMC_PHI_MAX);
@@ -521,8 +524,10 @@ void stabilization_attitude_smc_set_use_ref(float v)
   stabilization_smc.use_ref = (uint8_t)n;
 }
 
-/** The gain-set fields shared by all axes: boundary layer and slope (spec 4.3). */
-enum smc_shared_gain { GAIN_PHI_BL, GAIN_TAU_F, GAIN_F_MIN, GAIN_F_MAX };
+/** The gain-set fields shared by all axes: boundary layer, slope (spec 4.3)
+ *  and the incremental laws' filter and actuator model (spec 4.7). */
+enum smc_shared_gain { GAIN_PHI_BL, GAIN_TAU_F, GAIN_F_MIN, GAIN_F_MAX, GAIN_INCR_WN, GAIN_INCR_ZETA,
+                       GAIN_INCR_ACT_TAU };
 
 /** Changes one shared field in a copy of the gain set, which the core
  *  validates whole (spec 6): a refused set leaves the old one in force. */
@@ -534,6 +539,9 @@ static void set_shared_gain(enum smc_shared_gain f, float v)
     case GAIN_TAU_F: g.tau_f = v; break;
     case GAIN_F_MIN: g.f_min = v; break;
     case GAIN_F_MAX: g.f_max = v; break;
+    case GAIN_INCR_WN: g.incr_wn = v; break; /* the core checks wn dt < pi too */
+    case GAIN_INCR_ZETA: g.incr_zeta = v; break;
+    case GAIN_INCR_ACT_TAU: g.incr_act_tau = v; break;
     default: break;
   }
   setting_result(smc_set_gains(&stabilization_smc.ctrl, &g));
@@ -543,6 +551,9 @@ void stabilization_attitude_smc_set_phi_bl(float v) { set_shared_gain(GAIN_PHI_B
 void stabilization_attitude_smc_set_tau_f(float v) { set_shared_gain(GAIN_TAU_F, v); }
 void stabilization_attitude_smc_set_f_min(float v) { set_shared_gain(GAIN_F_MIN, v); }
 void stabilization_attitude_smc_set_f_max(float v) { set_shared_gain(GAIN_F_MAX, v); }
+void stabilization_attitude_smc_set_incr_wn(float v) { set_shared_gain(GAIN_INCR_WN, v); }
+void stabilization_attitude_smc_set_incr_zeta(float v) { set_shared_gain(GAIN_INCR_ZETA, v); }
+void stabilization_attitude_smc_set_incr_act_tau(float v) { set_shared_gain(GAIN_INCR_ACT_TAU, v); }
 
 void stabilization_attitude_smc_set_xi_phi(float v) { set_axis_gain(0, GAIN_XI, v); }
 void stabilization_attitude_smc_set_xi_theta(float v) { set_axis_gain(1, GAIN_XI, v); }

@@ -96,6 +96,10 @@ extern void stabilization_attitude_smc_set_phi_bl(float v);
 extern void stabilization_attitude_smc_set_tau_f(float v);
 extern void stabilization_attitude_smc_set_f_min(float v);
 extern void stabilization_attitude_smc_set_f_max(float v);
+/* the incremental laws' filter and actuator model, shared by the axes (validated by the core) */
+extern void stabilization_attitude_smc_set_incr_wn(float v);
+extern void stabilization_attitude_smc_set_incr_zeta(float v);
+extern void stabilization_attitude_smc_set_incr_act_tau(float v);
 extern void stabilization_attitude_smc_set_xi_phi(float v);
 extern void stabilization_attitude_smc_set_xi_theta(float v);
 extern void stabilization_attitude_smc_set_xi_psi(float v);
