@@ -23,7 +23,7 @@ SRC=$(cd "$(dirname "$0")/.." && pwd)
 OUT=${1:-$SRC/out/nps}
 mkdir -p "$OUT" && OUT=$(cd "$OUT" && pwd)
 # the SMC-family laws flown: one list, a new law is one more name
-NPS_LAWS=${NPS_LAWS:-smc ntsmc svntsmc svntsmc_fa smc_dob ntsmc_dob svntsmc_dob}
+NPS_LAWS=${NPS_LAWS:-smc ntsmc svntsmc svntsmc_fa smc_dob ntsmc_dob svntsmc_dob ismc intsmc}
 NPS_STOCK=${NPS_STOCK:-int_quat indi_simple}
 NPS_WIND=${NPS_WIND:-4}                 # m/s, from the west, with Milspec turbulence
 NPS_TIME_FACTOR=${NPS_TIME_FACTOR:-4}
