@@ -157,6 +157,16 @@ static void golden_dob_config(struct golden_rng *r, uint32_t k, struct smc_confi
   }
 }
 
+/** An incremental-law case (version 3): ismc or intsmc, random filter and
+ *  actuator model, over the random gains and model of golden_config. */
+static void golden_incr_config(struct golden_rng *r, uint32_t k, struct smc_config *cfg)
+{
+  cfg->law = (k % 2u == 0u) ? SMC_LAW_ISMC : SMC_LAW_INTSMC;
+  cfg->gains.incr_wn = golden_logu(r, 5.0f, 1500.0f); /* wn dt < 3 < pi */
+  cfg->gains.incr_zeta = golden_logu(r, 0.1f, 10.0f);
+  cfg->gains.incr_act_tau = (golden_below(r, 4u) == 0u) ? 0.0f : golden_unif(r, 0.0f, 0.2f);
+}
+
 /* ---- inputs ---- */
 
 static void golden_input(struct golden_rng *r, struct smc_input *in)
@@ -207,7 +217,7 @@ static void golden_next(struct golden_rng *r, const struct smc_config *cfg, cons
   }
 }
 
-/** Observer history: 1..32 more ticks, each with the mixer's realised
+/** Observer (and incremental-law) history: 1..32 more ticks, each with the mixer's realised
  *  torques (a random fraction of the command, as under saturation), a
  *  refused non-finite report, or none. *in ends as the last input. */
 static void golden_dob_history(struct golden_rng *r, struct smc_ctrl *ctrl, struct smc_input *in,
@@ -246,6 +256,24 @@ static void golden_bad(struct golden_rng *r, struct smc_input *in)
   }
 }
 
+/**
+ * Hash a configuration as the version-2 files did: every byte but the
+ * incremental laws' three gains (appended to struct smc_gains later, all at
+ * their defaults in the cases before GOLDEN_CASES_DOB_END), so the hash of
+ * the old cases is that of the version-2 file; the incremental cases (incr)
+ * hash those gains too.
+ */
+static void golden_hash_config(uint32_t *h, const struct smc_config *cfg, bool incr)
+{
+  const size_t a = offsetof(struct smc_config, gains.incr_wn);
+  const size_t b = offsetof(struct smc_config, gains.incr_act_tau) + sizeof(float);
+  golden_hash_bytes(h, cfg, a);
+  golden_hash_bytes(h, (const unsigned char *)cfg + b, sizeof(*cfg) - b);
+  if (incr) {
+    golden_hash_bytes(h, (const unsigned char *)cfg + a, b - a);
+  }
+}
+
 /* ---- one case ---- */
 
 void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash)
@@ -253,7 +281,9 @@ void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash)
   struct golden_rng r = { golden_mix(GOLDEN_SEED ^ (k * 0x2545f491u)) };
   struct smc_config cfg;
   golden_config(&r, k, &cfg);
-  if (k >= GOLDEN_CASES_PAPER) {
+  if (k >= GOLDEN_CASES_DOB_END) {
+    golden_incr_config(&r, k, &cfg);
+  } else if (k >= GOLDEN_CASES_PAPER) {
     golden_dob_config(&r, k, &cfg);
   }
   static struct smc_ctrl ctrl; /* static: keeps the test's stack small */
@@ -262,7 +292,7 @@ void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash)
     smc_init(&ctrl, &cfg);
   }
   smc_enter(&ctrl);
-  golden_hash_bytes(input_hash, &cfg, sizeof(cfg));
+  golden_hash_config(input_hash, &cfg, k >= GOLDEN_CASES_DOB_END);
 
   /* 30 % arming ticks, 30 % aged, 30 % re-arming, 10 % bad input */
   const uint32_t pick = golden_below(&r, 10u);
