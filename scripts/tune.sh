@@ -1,4 +1,4 @@
-#!/bin/sh
+#!/usr/bin/env bash
 # Tune every controller with the same procedure and budget (docs/TUNING.md
 # section 3): tools/smc_tune.py per law (CMA-ES in log space, IPOP
 # restarts, feasibility first) on the training and stress draws of SCENARIO
@@ -9,20 +9,22 @@
 #   BUILD  CMake build directory holding sw/sitl/smc_mc (default build)
 #   OUT    output directory (default out/tune): OUT/LAW.ini, OUT/LAW.json, OUT/LAW.state.json,
 #          OUT/sections.ini, OUT/mc_tuned.ini and OUT/tuned.ini (committed as conf/sitl/mc_tuned.ini, tuned.ini)
-#   EVALS  smc_mc evaluations per law (default 150, the same for every law)
+#   EVALS  smc_mc evaluations per law (default 100, the same for every law)
 # Environment: TUNE_LAWS (default: every law), TUNE_SCENARIO (default conf/sitl/mc_paper.ini),
 #   TUNE_FAULTS (fault campaign files, default conf/sitl/mc_fault_*.ini), TUNE_SETS (extra --set
 #   assignments, space-separated), TUNE_ARGS (extra tools/smc_tune.py options), TUNE_RESUME=1
-#   (continue each law's OUT/LAW.state.json), TUNE_MERGE_ONLY=1 (no search: merge the feasible
+#   (continue each law's OUT/LAW.state.json), TUNE_PARALLEL=N (N searches at once, logs in
+#   OUT/LAW.log; with MC_JOBS=1 each, N = cores), TUNE_MERGE_ONLY=1 (no search: merge the feasible
 #   OUT/LAW.ini of earlier searches, scripts/tune_slurm.sh), PYTHON (default python3), MC_JOBS (default: all cores).
-# Exit 1 when some law ended infeasible (its gains are left out), 2 on bad input.
+# Exit 1 when some law ended infeasible (its gains are left out), 2 on bad input, 3 when smc_mc could
+# not run (rerun with TUNE_RESUME=1).
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
 OUT=${2:-out/tune}
-EVALS=${3:-150}
+EVALS=${3:-100}
 PY=${PYTHON:-python3}
-LAWS=${TUNE_LAWS:-"smc ntsmc svntsmc svntsmc_fa smc_dob ntsmc_dob svntsmc_dob pid indi"}
+LAWS=${TUNE_LAWS:-"ismc intsmc smc_dob ntsmc_dob svntsmc_dob pid indi smc ntsmc svntsmc svntsmc_fa"}
 SCEN=${TUNE_SCENARIO:-conf/sitl/mc_paper.ini}
 MC="$BUILD/sw/sitl/smc_mc"
 if [ ! -x "$MC" ]; then
@@ -39,7 +41,9 @@ mkdir -p "$OUT"
 : > "$OUT/sections.ini"
 BAD=""
 T0=$(date +%s)
-for law in $LAWS; do
+# One law: its search (or, TUNE_MERGE_ONLY=1, the record of an earlier one); exit code in OUT/LAW.rc.
+tune_law() {
+  law=$1
   rc=0
   RES=""
   [ "${TUNE_RESUME:-0}" = 1 ] && [ -f "$OUT/$law.state.json" ] && RES="--resume"
@@ -53,12 +57,30 @@ for law in $LAWS; do
     "$PY" tools/smc_tune.py --smc-mc "$MC" --scenario "$SCEN" --law "$law" --evals "$EVALS" $ARGS $RES \
           --out "$OUT/$law.ini" || rc=$?
   fi
+  echo "$rc" > "$OUT/$law.rc"
   echo "tune.sh: $law: exit $rc, $(($(date +%s) - t)) s" >&2
+}
+PAR=${TUNE_PARALLEL:-1}
+case $PAR in ''|*[!0-9]*|0) echo "tune.sh: TUNE_PARALLEL=$PAR: expected a positive integer" >&2; exit 2 ;; esac
+if [ "$PAR" -eq 1 ]; then
+  for law in $LAWS; do tune_law "$law"; done
+else
+  # PAR searches at a time, each law's progress in OUT/LAW.log
+  running=0
+  for law in $LAWS; do
+    tune_law "$law" > "$OUT/$law.log" 2>&1 &
+    running=$((running + 1))
+    if [ "$running" -ge "$PAR" ]; then wait -n; running=$((running - 1)); fi
+  done
+  wait
+fi
+for law in $LAWS; do
+  rc=$(cat "$OUT/$law.rc" 2>/dev/null || echo 3)
   case $rc in
     0) cat "$OUT/$law.ini" >> "$OUT/sections.ini"; echo >> "$OUT/sections.ini" ;;
     1) echo "tune.sh: $law: no feasible gains within $EVALS evaluations: left out of $OUT/sections.ini" >&2
        BAD="$BAD $law" ;;
-    *) exit "$rc" ;;
+    *) echo "tune.sh: $law: exit $rc (bad input or smc_mc failed; TUNE_RESUME=1 continues)" >&2; exit "$rc" ;;
   esac
 done
 echo "tune.sh: $(($(date +%s) - T0)) s for: $LAWS" >&2

@@ -15,7 +15,7 @@
 #                              [-- LAW...]
 #   -b BUILD  build directory holding sw/sitl/smc_mc (default build), on a shared file system
 #   -o OUT    output directory (default out/tune), shared; job scripts and logs in OUT/slurm
-#   -e EVALS  evaluations per law (default 150)
+#   -e EVALS  evaluations per law (default 100)
 #   -c CPUS   CPUs per law (smc_mc --jobs; default 2)
 #   -p, -t    sbatch --partition / --time
 #   -W        wait for the merge job (sbatch --wait) and return its status
@@ -24,7 +24,7 @@
 # passed to the jobs (sbatch exports it). Prints the two job ids.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-BUILD=build OUT=out/tune EVALS=150 CPUS=2 PART="" TIME="" WAIT=0
+BUILD=build OUT=out/tune EVALS=100 CPUS=2 PART="" TIME="" WAIT=0
 while getopts "b:o:e:c:p:t:W" opt; do
   case $opt in
     b) BUILD=$OPTARG ;;
@@ -40,7 +40,7 @@ done
 shift $((OPTIND - 1))
 [ "${1:-}" = "--" ] && shift
 LAWS=("$@")
-[ ${#LAWS[@]} -gt 0 ] || read -r -a LAWS <<< "${TUNE_LAWS:-smc ntsmc svntsmc svntsmc_fa smc_dob ntsmc_dob svntsmc_dob pid indi}"
+[ ${#LAWS[@]} -gt 0 ] || read -r -a LAWS <<< "${TUNE_LAWS:-ismc intsmc smc_dob ntsmc_dob svntsmc_dob pid indi smc ntsmc svntsmc svntsmc_fa}"
 case $EVALS in ''|*[!0-9]*|0) echo "tune_slurm: -e $EVALS: expected a positive integer" >&2; exit 2 ;; esac
 case $CPUS in ''|*[!0-9]*|0) echo "tune_slurm: -c $CPUS: expected a positive integer" >&2; exit 2 ;; esac
 command -v sbatch >/dev/null || { echo "tune_slurm: sbatch not found (Slurm client)" >&2; exit 2; }

@@ -45,6 +45,7 @@ def run_smc_mc(smc_mc, scenario, laws, runs, seed, sets=(), jobs=None, csv_path=
     for s in sets:
         cmd += ["--set", s]
     try:
+        # OSError (no such binary, being relinked) propagates: no campaign's fault
         p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
         if p.returncode != 0:
             raise CampaignError("%s exited %d: %s" % (" ".join(cmd), p.returncode, p.stderr.strip()))

@@ -27,8 +27,9 @@ The state (every evaluation) is saved atomically after each evaluation;
 --resume replays it (the search is deterministic: same options, same
 candidates) and continues; SIGINT/SIGTERM stop after writing the best
 feasible gains found so far and the history. Exit 0: feasible gains written
-to --out; 1: none feasible (--out untouched); 2: bad input; 130/143:
-interrupted (best so far written if feasible).
+to --out; 1: none feasible (--out untouched); 2: bad input; 3: smc_mc could
+not be run or another error (state kept); 130/143: interrupted (best so far
+written if feasible).
 """
 
 import json
@@ -52,14 +53,21 @@ CHATTER_TOTAL = 0.48  # N m/s: the paper PID's median on mc_paper.ini (docs/TUNI
 AXES = mc.AXES
 STATE_VERSION = 1
 # Keys the design rule does not set but each controller's users may tune
-# (docs/TUNING.md section 3, "free keys"): start value, and whether per axis.
+# (docs/TUNING.md section 3, "free keys"): key, start value, per axis or not.
 EXTRA_KEYS = {
     "pid": [("pid.i_max", 0.4, True)],
-    "indi": [("indi.filt_zeta", 0.70710678, False), ("indi.act_tau", 0.02, False)],
+    "indi": [("indi.filt_zeta", 0.70710678, True), ("indi.act_tau", None, True), ("indi.g1_scale", 1.0, True),
+             ("indi.rate_lp_hz", 100.0, True)],
+    "ismc": [("ctrl.incr_zeta", 0.70710678, False), ("ctrl.incr_act_tau", None, False)],
+    "intsmc": [("ctrl.incr_zeta", 0.70710678, False), ("ctrl.incr_act_tau", None, False)],
 }
-# Hard limits of keys (core or SITL rules): (low, high) in the key's units.
-LIMITS = {"dob_L": (None, 900.0), "f_max": (1.0, None), "filt_zeta": (0.2, 2.0), "filt_hz": (0.5, 100.0),
-          "act_tau": (0.002, 0.2)}
+# Laws without a rule of their own take the rule of the law whose surface and
+# reaching law they share (CONTROL_SPEC 4.7), their filter INDI's rule.
+RULE_OF = {"ismc": "smc", "intsmc": "ntsmc"}
+# Hard limits of keys (core or SITL rules, or a physical range): (low, high).
+LIMITS = {"dob_L": (None, 900.0), "f_max": (1.0, None), "zeta": (0.2, 2.0), "rate_lp_hz": (2.0, 249.0),
+          "filt_hz": (0.5, 100.0), "act_tau": (0.002, 0.2), "g1_scale": (0.2, 5.0), "incr_wn": (3.0, 600.0),
+          "i_max": (0.01, 10.0)}
 LOG_RANGE = 3.0  # search box: start x e^{+-3} (a factor of 20 either way)
 
 
@@ -188,16 +196,39 @@ def section_text(law, params):
 
 
 def design_start(a, law, chatter):
+    """Start point of `law` from tools/smc_design.py's rule at chattering budget `chatter`."""
     v = smc_design.vehicle_defaults()
     smc_design.read_scenario(a.scenario, v)
     v["chatter"] = chatter
-    pairs = mc.parse_section(smc_design.ini_block(smc_design.design(v), [law]), law)
+    g = smc_design.design(v)
+    rule = RULE_OF.get(law, law)
+    pairs = mc.parse_section(smc_design.ini_block(g, [rule]), rule)
+    if law == "pid":
+        pairs = pid_gains(pairs, smc_design.jprime(v))
+    elif law == "indi":
+        pairs = [(k, x) for k, x in pairs if k != "indi.filt_hz"]
+        pairs += [("indi.filt_hz_%s" % ax, g["indi"]["filt_hz"]) for ax in AXES]
+    elif law in RULE_OF:  # the incremental laws: INDI's filter (rule step 5)
+        pairs.append(("ctrl.incr_wn", 2.0 * math.pi * g["indi"]["filt_hz"]))
     have = dict(pairs)
     for key, x0, per_axis in EXTRA_KEYS.get(law, []):
         for k in (["%s_%s" % (key, ax) for ax in AXES] if per_axis else [key]):
             if k not in have:
-                pairs.append((k, x0))
+                pairs.append((k, v["motor_tau"] if x0 is None else x0))
     return pairs
+
+
+def pid_gains(pairs, jp):
+    """Free PID gains from the rule's poles: (s+p1)(s+p2)(s+p3) placed on J'
+    (baseline_pid_gains_place): kd = J' a1, kp = J' a2, ki = J' a3, kff = J'."""
+    d = dict(pairs)
+    out = []
+    for i, ax in enumerate(AXES):
+        p = [d["pid.p%d_%s" % (n, ax)] for n in (1, 2, 3)]
+        a1, a2, a3 = sum(p), p[0] * p[1] + p[0] * p[2] + p[1] * p[2], p[0] * p[1] * p[2]
+        out += [("pid.kp_" + ax, jp[i] * a2), ("pid.ki_" + ax, jp[i] * a3), ("pid.kd_" + ax, jp[i] * a1),
+                ("pid.kff_" + ax, jp[i])]
+    return out
 
 
 def limits(key):
@@ -407,15 +438,15 @@ def parse_args(argv):
     ap.add_argument("--start-tries", type=_count(1), default=5,
                     help="design start: budget cuts (x0.7 each) tried until feasible")
     ap.add_argument("--set", action="append", default=[], help="SECTION.KEY=VALUE for every campaign")
-    ap.add_argument("--scales", type=_scales, default=[0.02, 0.2, 1.0], help="training aero scales")
+    ap.add_argument("--scales", type=_scales, default=[0.02, 1.0], help="training aero scales")
     ap.add_argument("--stress-scales", type=_scales, default=[1.0], help="aero scales of the stress set")
     ap.add_argument("--fault-campaign", action="append", default=[], help="a fault campaign file (repeatable)")
-    ap.add_argument("--train-runs", type=_count(1), default=12)
+    ap.add_argument("--train-runs", type=_count(1), default=8)
     ap.add_argument("--train-seed", type=_count(0), default=1001)
-    ap.add_argument("--stress-runs", type=_count(1), default=6)
+    ap.add_argument("--stress-runs", type=_count(1), default=4)
     ap.add_argument("--stress-seed", type=_count(0), default=2002)
     ap.add_argument("--duration", type=_pos_float, default=7.0, help="s per training run (gust at 4-6 s)")
-    ap.add_argument("--evals", type=_count(1), default=150, help="smc_mc evaluations (every law the same)")
+    ap.add_argument("--evals", type=_count(1), default=100, help="smc_mc evaluations (every law the same)")
     ap.add_argument("--sigma0", type=_pos_float, default=0.5, help="CMA-ES initial step in ln(gain)")
     ap.add_argument("--seed", type=_count(0), default=1, help="CMA-ES seed")
     ap.add_argument("--jobs", type=_count(1), default=None)
@@ -428,9 +459,9 @@ def parse_args(argv):
         raise InputError("--scales: at least one aero scale")
     a.json = a.json or os.path.splitext(a.out)[0] + ".json"
     a.state = a.state or os.path.splitext(a.out)[0] + ".state.json"
-    if a.start == "design" and a.law not in smc_design.LAWS:
+    if a.start == "design" and a.law not in smc_design.LAWS and a.law not in RULE_OF:
         raise InputError("--law %s: tools/smc_design.py has no rule for it (laws: %s); give --start FILE"
-                         % (a.law, ", ".join(smc_design.LAWS)))
+                         % (a.law, ", ".join(smc_design.LAWS + tuple(RULE_OF))))
     if a.start != "design" and not os.path.isfile(a.start):
         raise InputError("--start %s: no such file" % a.start)
     for f in [a.scenario] + a.fault_campaign:
@@ -514,5 +545,22 @@ def main(argv):
     return 0 if ok else 1
 
 
+def entry(argv):
+    """Exit codes: 0 feasible, 1 infeasible (only), 2 bad input, 3 environment or
+    internal error (the state so far is kept: --resume), 130/143 signals."""
+    try:
+        return main(argv)
+    except InputError as e:
+        print("%s: %s" % (PROG, e), file=sys.stderr)
+        return 2
+    except (OutputError, OSError) as e:
+        print("%s: %s (state kept: --resume continues)" % (PROG, e), file=sys.stderr)
+        return 3
+    except Exception as e:  # noqa: BLE001 - the promise is: never a traceback, never exit 1 (= infeasible)
+        print("%s: internal error: %s: %s" % (PROG, type(e).__name__, str(e).splitlines()[0] if str(e) else ""),
+              file=sys.stderr)
+        return 3
+
+
 if __name__ == "__main__":
-    sys.exit(tool_io.run_main(PROG, main, sys.argv[1:]))
+    sys.exit(entry(sys.argv[1:]))

@@ -192,7 +192,7 @@ class Infeasible(unittest.TestCase):
         env = dict(os.environ, TUNE_LAWS="smc pid", FAKE_MODE="chatter", FAKE_BAD_LAWS="pid",
                    PYTHON=sys.executable, TUNE_ARGS="--train-runs 2 --stress-runs 1 --scales 0.02 "
                    "--stress-scales 0.02 --start-tries 1")
-        p = subprocess.run(["sh", os.path.join(SCRIPTS, "tune.sh"), build, os.path.join(d, "out"), "3"],
+        p = subprocess.run(["bash", os.path.join(SCRIPTS, "tune.sh"), build, os.path.join(d, "out"), "3"],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, env=env)
         self.assertEqual(p.returncode, 1, p.stderr)  # a law ended infeasible
         with open(os.path.join(d, "out", "sections.ini")) as f:
