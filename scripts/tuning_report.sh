@@ -15,8 +15,8 @@
 # Environment: PYTHON (default python3), MC_SEED (default 1), MC_JOBS (default: all cores),
 # TUNING_SCALES (default 0.02,0.1,0.2,0.5,1), TUNING_FAULTS (default conf/sitl/mc_fault_*.ini),
 # TUNING_SCENARIO (default conf/sitl/mc_tuned.ini), TUNING_REFS=0 (skip the paper and design tables),
-# TUNING_EQUIV (a [law.indi] INI of the best law's equivalent gains; default: OUT/tuned/indi_equivalent.ini
-# written by tools/equivalent_gains.py when that tool exists).
+# TUNING_EQUIV (a [law.indi] INI of the best law's equivalent gains; default auto: tools/equivalent_gains.py
+# of the best law chosen on the training draws).
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
@@ -32,10 +32,7 @@ JOBS=""
 FARGS=""
 for f in $FAULTS; do FARGS="$FARGS --fault-campaign $f"; done
 mkdir -p "$OUT"
-EQ=""
-if [ -n "${TUNING_EQUIV:-}" ]; then
-  EQ="--equivalent-ini $TUNING_EQUIV"
-fi
+EQ="--equivalent-ini ${TUNING_EQUIV:-auto}"
 # shellcheck disable=SC2086
 "$PY" tools/tuning_report.py --smc-mc "$BUILD/sw/sitl/smc_mc" --scenario "$SCEN" \
       --runs "$RUNS" --seed "$SEED" --scales "$SCALES" $FARGS $EQ --label "tuned gains" $JOBS --out "$OUT/tuned"

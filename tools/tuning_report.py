@@ -86,6 +86,19 @@ def law_sections(text):
     return "\n".join(out) + "\n"
 
 
+def drop_section(text, name):
+    """text without the [name] section (INDI's tuned keys, per axis, would
+    otherwise override the equivalent gains' all-axes keys)."""
+    out, skip = [], False
+    for raw in text.splitlines():
+        t = raw.strip()
+        if t.startswith("[") and t.endswith("]"):
+            skip = t[1:-1].strip() == name
+        if not skip:
+            out.append(raw)
+    return "\n".join(out) + "\n"
+
+
 def laws_in(rows):
     out = []
     for r in rows:
@@ -212,17 +225,38 @@ def held_out(a, conds, name, text, sets, laws):
     path = os.path.join(d, "runs.csv")
     if a.reuse and os.path.exists(path):
         with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    else:
-        rows = conds.run(text, laws, a.runs, a.seed, sets, csv_path=path)
-    if a.equivalent_ini:
-        eq = os.path.join(d, "runs_indi_eq.csv")
-        if not (a.reuse and os.path.exists(eq)):
-            eq_text = text + "\n" + a.eq_section
-            conds.run(eq_text, ["indi"], a.runs, a.seed, sets, csv_path=eq)
-        with open(eq, newline="") as f:
-            rows += [dict(r, law=EQ) for r in csv.DictReader(f)]
-    return rows
+            return list(csv.DictReader(f))
+    return conds.run(text, laws, a.runs, a.seed, sets, csv_path=path)
+
+
+def held_out_eq(a, conds, name, text, sets):
+    """INDI flown with the equivalent gains alone (its tuned section dropped), same draws."""
+    eq = os.path.join(a.out, name, "runs_indi_eq.csv")
+    if not (a.reuse and os.path.exists(eq)):
+        conds.run(drop_section(text, "law.indi") + "\n" + a.eq_section, ["indi"], a.runs, a.seed, sets,
+                  csv_path=eq)
+    with open(eq, newline="") as f:
+        return [dict(r, law=EQ) for r in csv.DictReader(f)]
+
+
+EDOT_REF = 0.5  # rad/s: the secant of intsmc's derivative gain (tools/equivalent_gains.py --edot-ref)
+
+
+def equivalent_section(a, best):
+    """[law.indi] of the best law's linear part inside its boundary layer
+    (tools/equivalent_gains.py): the incremental laws with their own filter;
+    another law of the SMC surface through its lambda, mu, phi_bl (as ismc),
+    of the NTSMC surface through its mu, xi, phi_bl (as intsmc, secant at EDOT_REF)."""
+    import subprocess
+    ntsmc_like = "ntsmc" in best or best == "intsmc"
+    cmd = [sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "equivalent_gains.py"),
+           "--ini", a.scenario, "--law", "intsmc" if ntsmc_like else "ismc", "--section", "law." + best]
+    if ntsmc_like:
+        cmd += ["--edot-ref", "%g" % EDOT_REF]
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
+    if p.returncode != 0:
+        raise InputError("equivalent gains of %s: %s" % (best, p.stderr.strip()))
+    return p.stdout
 
 
 def parse_args(argv):
@@ -234,7 +268,8 @@ def parse_args(argv):
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--scales", default="0.02,0.1,0.2,0.5,1")
     ap.add_argument("--fault-campaign", action="append", default=[])
-    ap.add_argument("--equivalent-ini", help="[law.indi] section: INDI with the best law's equivalent gains")
+    ap.add_argument("--equivalent-ini", help="[law.indi] section: INDI with the best law's equivalent gains "
+                    "(auto: tools/equivalent_gains.py of the best law; default none)")
     ap.add_argument("--train-runs", type=int, default=16)
     ap.add_argument("--train-seed", type=int, default=1001)
     ap.add_argument("--train-duration", type=float, default=7.0)
@@ -256,7 +291,7 @@ def parse_args(argv):
     if not (os.path.isfile(a.smc_mc) and os.access(a.smc_mc, os.X_OK)):
         raise InputError("--smc-mc %s: not an executable (build first: make)" % a.smc_mc)
     a.eq_section = ""
-    if a.equivalent_ini:
+    if a.equivalent_ini and a.equivalent_ini != "auto":
         t = read_ini_text(a.equivalent_ini, "--equivalent-ini")
         a.eq_section = law_sections(t)
         if "[law.indi]" not in a.eq_section.replace(" ", ""):
@@ -277,21 +312,26 @@ def main(argv):
         t0 = time.monotonic()
         try:
             rows = held_out(a, conds, name, ctext, sets, laws)
+            if laws is None:
+                laws = laws_in(rows)
+            if i == 0 and not a.no_paired:
+                best, score = choose_best(a, conds, laws)
+                out += ["Best sliding-mode-family law on the TRAINING draws (seed %d, %d per condition, %g s; "
+                        "lost draws, then mean ln P over the conditions): **%s** (%s).\n"
+                        % (a.train_seed, a.train_runs, a.train_duration, best,
+                           ", ".join("%s %d lost %.3f" % (k, v[0], v[1]) for k, v in
+                                     sorted(score.items(), key=lambda kv: (kv[1][0], kv[1][1]))))]
+                if a.equivalent_ini == "auto" and best:
+                    a.eq_section = equivalent_section(a, best)
+                if a.eq_section:
+                    out += ["`%s` is INDI flown with %s's equivalent linear gains (tools/equivalent_gains.py; "
+                            "INDI's other keys at their defaults):\n" % (EQ, best),
+                            "```\n" + a.eq_section.strip() + "\n```\n"]
+            if a.eq_section:
+                rows = rows + held_out_eq(a, conds, name, ctext, sets)
         except mc.CampaignError as e:
             raise InputError("%s: %s" % (name, e)) from None
-        if laws is None:
-            laws = [x for x in laws_in(rows) if x != EQ]
-        shown = laws + ([EQ] if a.equivalent_ini else [])
-        if i == 0 and not a.no_paired:
-            try:
-                best, score = choose_best(a, conds, laws)
-            except mc.CampaignError as e:
-                raise InputError("training campaign: %s" % e) from None
-            out += ["Best sliding-mode-family law on the TRAINING draws (seed %d, %d per condition, %g s; lost "
-                    "draws, then mean ln P over the conditions): **%s** (%s).\n"
-                    % (a.train_seed, a.train_runs, a.train_duration, best,
-                       ", ".join("%s %d lost %.3f" % (k, v[0], v[1]) for k, v in
-                                 sorted(score.items(), key=lambda kv: (kv[1][0], kv[1][1]))))]
+        shown = laws + ([EQ] if a.eq_section else [])
         title = name.replace("aero_", "Aero scale ").replace("fault_", "Fault campaign ")
         out += ["## %s%s\n" % (title, " (aero.cd_area = %.6g, aero.k_flap = %.6g)" % (
             0.025 * float(name[5:]), 0.001 * float(name[5:])) if name.startswith("aero_") else "")]
