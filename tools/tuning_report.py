@@ -277,6 +277,8 @@ def parse_args(argv):
     ap.add_argument("--label", default="tuned gains")
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--no-paired", action="store_true", help="absolute tables only (no best-law choice)")
+    ap.add_argument("--gains-table", action="store_true",
+                    help="print the Markdown table of the scenario's [law.NAME] sections and exit")
     ap.add_argument("--reuse", action="store_true", help="read DIR/COND/runs.csv if present instead of running")
     a = ap.parse_args(argv)
     try:
@@ -299,9 +301,30 @@ def parse_args(argv):
     return a
 
 
+def gains_table(text):
+    """docs/TUNING.md section 4: one row per [law.NAME] section, prefixes dropped."""
+    out = ["| law | tuned gains (`[law.NAME]` of the campaign file; ctrl./pid./indi. prefixes dropped) |",
+           "|---|---|"]
+    law, keys = None, []
+    for raw in (text + "\n[end]").splitlines():
+        t = raw.split("#")[0].strip()
+        if t.startswith("[") and t.endswith("]"):
+            if law:
+                out.append("| %s | %s |" % (law, ", ".join("`%s`" % k for k in keys)))
+            name = t[1:-1].strip()
+            law, keys = (name[4:] if name.startswith("law.") else None), []
+        elif law and "=" in t:
+            k, v = (x.strip() for x in t.split("=", 1))
+            keys.append("%s=%s" % (k.split(".", 1)[-1], v))
+    return "\n".join(out)
+
+
 def main(argv):
     a = parse_args(argv)
     text = read_ini_text(a.scenario, "--scenario")
+    if a.gains_table:
+        print(gains_table(text))
+        return 0
     conds = Conditions(a, text)
     tool_io.prepare_outdir(a.out, "--out")
     laws = laws_of(text)
