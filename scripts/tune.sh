@@ -89,7 +89,7 @@ echo "tune.sh: $(($(date +%s) - T0)) s for: $LAWS" >&2
 {
   echo "# Tuned campaign (docs/TUNING.md): $SCEN (its keys below, its leading"
   echo "# comment dropped) with each law's tuned gains in its [law.NAME] section"
-  echo "# (scripts/tune.sh, $EVALS evaluations per law; only feasible gains:${BAD:- every law})."
+  echo "# (scripts/tune.sh, $EVALS evaluations per law; only feasible gains are merged)."
   [ -n "$BAD" ] && echo "# Without a section (no feasible gains found, their defaults fly):$BAD"
   echo "#   build/sw/sitl/smc_mc --scenario conf/sitl/mc_tuned.ini --runs 200 --seed 1 --out runs.csv"
   echo "# Held-out tables at five aero scales and the fault campaigns: scripts/tuning_report.sh."
