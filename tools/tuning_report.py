@@ -277,14 +277,19 @@ def parse_args(argv):
     ap.add_argument("--label", default="tuned gains")
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--no-paired", action="store_true", help="absolute tables only (no best-law choice)")
+    ap.add_argument("--best", help="the best sliding-mode-family law as chosen on training draws elsewhere "
+                    "(the lowest training objective of tools/smc_tune.py, out/tune/LAW.json), instead of "
+                    "choosing it here; for reports split over several processes")
     ap.add_argument("--gains-table", action="store_true",
                     help="print the Markdown table of the scenario's [law.NAME] sections and exit")
     ap.add_argument("--reuse", action="store_true", help="read DIR/COND/runs.csv if present instead of running")
     a = ap.parse_args(argv)
     try:
-        a.scales = [float(x) for x in a.scales.split(",")]
+        a.scales = [float(x) for x in a.scales.split(",")] if a.scales.strip() else []
     except ValueError:
         raise InputError("--scales %s: expected comma-separated numbers" % a.scales) from None
+    if not a.scales and not a.fault_campaign:
+        raise InputError("--scales empty and no --fault-campaign: nothing to report")
     if not all(math.isfinite(s) and s > 0 for s in a.scales):
         raise InputError("--scales %s: every scale a finite number > 0" % ",".join(map(str, a.scales)))
     for k in ("runs", "train_runs", "boot"):
@@ -337,14 +342,19 @@ def main(argv):
             rows = held_out(a, conds, name, ctext, sets, laws)
             if laws is None:
                 laws = laws_in(rows)
-            if i == 0 and not a.no_paired:
+            if i == 0 and not a.no_paired and a.best:
+                best = a.best
+                out += ["Best sliding-mode-family law, chosen on the TRAINING draws by the tuner's objective "
+                        "(given, --best): **%s**.\n" % best]
+            elif i == 0 and not a.no_paired:
                 best, score = choose_best(a, conds, laws)
                 out += ["Best sliding-mode-family law on the TRAINING draws (seed %d, %d per condition, %g s; "
                         "lost draws, then mean ln P over the conditions): **%s** (%s).\n"
                         % (a.train_seed, a.train_runs, a.train_duration, best,
                            ", ".join("%s %d lost %.3f" % (k, v[0], v[1]) for k, v in
                                      sorted(score.items(), key=lambda kv: (kv[1][0], kv[1][1]))))]
-                if a.equivalent_ini == "auto" and best:
+            if i == 0 and best:
+                if a.equivalent_ini == "auto":
                     a.eq_section = equivalent_section(a, best)
                 if a.eq_section:
                     out += ["`%s` is INDI flown with %s's equivalent linear gains (tools/equivalent_gains.py; "
@@ -355,7 +365,7 @@ def main(argv):
         except mc.CampaignError as e:
             raise InputError("%s: %s" % (name, e)) from None
         shown = laws + ([EQ] if a.eq_section else [])
-        title = name.replace("aero_", "Aero scale ").replace("fault_", "Fault campaign ")
+        title = ("Aero scale " + name[5:]) if name.startswith("aero_") else ("Fault campaign " + name[6:])
         out += ["## %s%s\n" % (title, " (aero.cd_area = %.6g, aero.k_flap = %.6g)" % (
             0.025 * float(name[5:]), 0.001 * float(name[5:])) if name.startswith("aero_") else "")]
         out += condition_text(a, name, rows, shown, best)
