@@ -75,10 +75,11 @@
   <section name="STABILIZATION_SMC" prefix="STABILIZATION_SMC_">
     <define name="TESTBED" value="TRUE"/>
     <define name="USE_REF" value="FALSE"/>
-    <!-- the best tuned law for this rig (docs/TUNING.md section 4; held-out 18 m/s
-         campaign conf/sitl/mc_tuned.ini): SMC with a per-axis disturbance observer.
-         The defines below are printed by tools/smc_design.py (options from-ini and
-         airframe-law, docs/TUNING.md section 4) from the [law.smc_dob] section.
+    <!-- SMC with a per-axis disturbance observer, the best sliding-mode-family law on
+         the tuner's training draws (docs/TUNING.md section 5; the tuned INDI beats it on
+         the held-out draws). The defines below are the previous tuning round's, printed
+         by tools/smc_design.py (options from-ini and airframe-law, docs/TUNING.md
+         section 4) from that round's [law.smc_dob] section; not regenerated for issue 23.
          The paper's law and gains: LAW 2, PHI_BL 1, MU_* 6, LAMBDA_* 5, no DOB_*.
          PHI_BL is shared by every law: after switching law in flight, set it too. -->
     <define name="LAW" value="6" description="SMC_DOB"/>
