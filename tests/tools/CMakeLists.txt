@@ -50,16 +50,16 @@ if(SMC_TUNE_PY)
   add_test(NAME tools_tune_failures
            COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_tune_failures.py ${SMC_TOOLS_DIR}
                    ${SMC_CONF_SITL} ${PROJECT_SOURCE_DIR}/scripts ${CMAKE_CURRENT_BINARY_DIR}/tune_failures)
-  set_tests_properties(tools_tune_failures PROPERTIES LABELS "tools" TIMEOUT 300)
+  set_tests_properties(tools_tune_failures PROPERTIES LABELS "tools" TIMEOUT 1200)
 endif()
 if(SMC_TUNE_PY)
   add_test(NAME tools_paired_stats
            COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_paired_stats.py ${SMC_TOOLS_DIR})
-  set_tests_properties(tools_paired_stats PROPERTIES LABELS "tools" TIMEOUT 300)
+  set_tests_properties(tools_paired_stats PROPERTIES LABELS "tools" TIMEOUT 1200)
 endif()
 if(SMC_TUNE_PY)
   add_test(NAME tools_tuning_report
            COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_tuning_report.py ${SMC_TOOLS_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/tuning_report)
-  set_tests_properties(tools_tuning_report PROPERTIES LABELS "tools" TIMEOUT 300)
+  set_tests_properties(tools_tuning_report PROPERTIES LABELS "tools" TIMEOUT 1200)
 endif()

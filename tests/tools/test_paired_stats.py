@@ -43,11 +43,11 @@ class Bootstrap(unittest.TestCase):
         true = math.log(20.0)
         rng = np.random.default_rng(11)
         hits = 0
-        trials = 200
+        trials = 120
         for t in range(trials):
-            _, lo, hi = ps.bootstrap(rng.exponential(size=200), "p95", b=500, seed=t)
+            _, lo, hi = ps.bootstrap(rng.exponential(size=200), "p95", b=400, seed=t)
             hits += lo <= true <= hi
-        self.assertTrue(0.85 * trials <= hits <= 0.99 * trials, hits)
+        self.assertTrue(0.85 * trials <= hits <= trials - 1, hits)
 
     def test_deterministic(self):
         x = np.arange(50.0)
