@@ -22,7 +22,8 @@
  * @file tests/robustness/test_faults.c
  * @brief The fault scenarios conf/sitl/fault_*.ini, flown by every law
  *        (smc, ntsmc, svntsmc, svntsmc_fa, the observer laws ntsmc_dob,
- *        svntsmc_dob, smc_dob, pid, indi), against the outcomes documented
+ *        svntsmc_dob, smc_dob, pid, indi, the incremental laws ismc,
+ *        intsmc), against the outcomes documented
  *        in docs/ROBUSTNESS.md "Faults":
  *        - the run completes (no divergence);
  *        - no NaN/Inf anywhere in the log except the injected measurement
@@ -50,10 +51,10 @@
 #define R2D (180.0 / 3.14159265358979323846)
 
 /* the four sliding-mode laws first, then the three observer laws
- * (test_com_error relies on the order) */
+ * (test_com_error relies on the order), the baselines, the incremental laws */
 static const char *const LAWS[] = { "smc", "ntsmc", "svntsmc", "svntsmc_fa", "ntsmc_dob", "svntsmc_dob",
-                                    "smc_dob", "pid", "indi" };
-#define NLAWS 9
+                                    "smc_dob", "pid", "indi", "ismc", "intsmc" };
+#define NLAWS 11
 #define NSLIDING 4
 #define NDOB 3
 
@@ -208,9 +209,10 @@ END_TEST
  * CoM offset c = 0.015 m while the controllers assume 0.03 m. With the
  * paper's mu = 6 the sliding-mode laws (SVNTSMC_FA too) lose the rig (the surplus
  * gravity compensation m g (c_nom - c) sin(phi) out-pushes their bounded
- * switching term); the PID (stiffer), INDI (measures the torque) and the
- * observer laws with the same mu = 6 (they estimate the surplus) hold it
- * within 1 deg; with mu = 30 every law completes.
+ * switching term); the PID (stiffer), INDI and the incremental laws
+ * (they measure the torque) and the observer laws with the same mu = 6
+ * (they estimate the surplus) hold it within 1 deg (intsmc: 3.5, its
+ * surface's own pace); with mu = 30 every law completes.
  */
 START_TEST(test_com_error)
 {
@@ -238,10 +240,66 @@ START_TEST(test_com_error)
       /* svntsmc_dob: its surface starts flat (f0 = f_max) and reaches the
        * 10 deg step slowly, as svntsmc does with the right c (7.0 deg after
        * 1 s); the c error itself costs it nothing */
-      const double bound = (strcmp(law, "svntsmc_dob") == 0) ? 7.5 : 1.0;
+      /* intsmc: the paper's NTSMC surface reaches the step as slowly
+       * (3.06 deg after 1 s with the right c, 2.34 with this error): the
+       * increment measures the c error, which costs it nothing either */
+      const double bound = (strcmp(law, "svntsmc_dob") == 0) ? 7.5 : (strcmp(law, "intsmc") == 0) ? 3.5 : 1.0;
       ck_assert_msg(m.axis[0].max_err_after_1s_deg < bound, "%s: max roll error %.3f deg", law,
                     m.axis[0].max_err_after_1s_deg);
     }
+  }
+}
+END_TEST
+
+/** One run of paper.ini with the given keys; the metrics. */
+static void fly(const char *const *sets, size_t n, struct sitl_metrics *m)
+{
+  char path[1024], err[512];
+  snprintf(path, sizeof path, "%s/paper.ini", SITL_CONF_DIR);
+  static struct sitl_scenario sc;
+  sitl_scenario_defaults(&sc);
+  ck_assert_msg(sitl_scenario_load_file(&sc, path, err, sizeof err) == 0, "%s", err);
+  for (size_t k = 0; k < n; k++) {
+    ck_assert_msg(sitl_scenario_set(&sc, sets[k], err, sizeof err) == 0, "%s: %s", sets[k], err);
+  }
+  const int rc = sitl_run_ex(&sc, NULL, m, err, sizeof err);
+  ck_assert_msg(rc == SITL_RUN_OK, "%s: exit %d (%s %s)", sets[0], rc, err, m->reason);
+}
+
+/*
+ * CONTROL_SPEC 4.7.6, "the actuator model is wrong": the paper's experiment
+ * with rotors 2x slower than both controllers' model (plant.motor_tau 0.04 s,
+ * act_tau 0.02 s). ismc with the hand gains of conf/sitl/tuned.ini against
+ * INDI with exactly ismc's linear part (tools/equivalent_gains.py: kp =
+ * lambda mu / Phi, kd = lambda + mu / Phi): with the model right both fly
+ * the same tail error (1 %), with the rotors slow the bounded switching term
+ * keeps ismc's roll error after 1 s at 0.37x INDI's (measured 0.053 vs 0.145
+ * deg; bound 0.6x), and both stay under 0.1 / 0.2 deg.
+ */
+START_TEST(test_slow_rotors)
+{
+  const double tau = (_i == 0) ? 0.02 : 0.04;
+  char mt[48];
+  snprintf(mt, sizeof mt, "plant.motor_tau=%g", tau);
+  const char *ismc[] = { "run.law=ismc", mt, "ctrl.incr_act_tau=0.02", "ctrl.phi_bl=1", "ctrl.lambda_phi=11",
+                         "ctrl.mu_phi=22", "ctrl.lambda_theta=6.6", "ctrl.mu_theta=30.8", "ctrl.lambda_psi=4.3",
+                         "ctrl.mu_psi=18", "ctrl.incr_wn=50" };
+  /* the equivalent gains, by hand: kp = lambda mu / Phi, kd = lambda + mu / Phi */
+  const char *indi[] = { "run.law=indi", mt, "indi.act_tau=0.02", "indi.kp_phi=242", "indi.kd_phi=33",
+                         "indi.kp_theta=203.28", "indi.kd_theta=37.4", "indi.kp_psi=77.4", "indi.kd_psi=22.3",
+                         "indi.filt_hz=7.957747155", "indi.filt_zeta=0.70710678" };
+  struct sitl_metrics a, b;
+  fly(ismc, sizeof ismc / sizeof ismc[0], &a);
+  fly(indi, sizeof indi / sizeof indi[0], &b);
+  const double ea = a.axis[0].max_err_after_1s_deg, eb = b.axis[0].max_err_after_1s_deg;
+  printf("slow rotors: motor_tau %.2f s: ismc %.4f deg, indi (equivalent gains) %.4f deg, ratio %.2f\n", tau, ea,
+         eb, ea / eb);
+  if (_i == 0) {
+    CK_CLOSE(ea, eb, 0.01 * eb);
+    ck_assert(eb < 0.1);
+  } else {
+    ck_assert_msg(ea <= 0.6 * eb, "ismc %.4f deg not <= 0.6 x INDI's %.4f", ea, eb);
+    ck_assert(eb < 0.2 && ea < 0.1);
   }
 }
 END_TEST
@@ -253,6 +311,7 @@ int main(void)
   tcase_set_timeout(tc, 120);
   tcase_add_loop_test(tc, test_fault_outcome, 0, (int)(NCASES * NLAWS));
   tcase_add_loop_test(tc, test_com_error, 0, 2 * NLAWS);
+  tcase_add_loop_test(tc, test_slow_rotors, 0, 2);
   suite_add_tcase(s, tc);
   return test_run_suite(s);
 }
