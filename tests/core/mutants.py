@@ -10,7 +10,8 @@ tests/core against it and runs `ctest -LE slow`. Every mutant must be
 KILLED (some core_* test fails). A mutant whose source text is no longer in
 the core is reported NOT APPLIED (the core changed: update the list).
 
-Usage: tests/core/mutants.py [index ...]     (default: all mutants; 50.. are the observer's)
+Usage: tests/core/mutants.py [index ...]     (default: all mutants; 50.. are the observer's,
+       67.. the incremental laws')
 """
 
 import os
@@ -103,12 +104,39 @@ M=[
  ("ctrl: shortfall not in the realised acceleration", "smc_controller.c", "const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];", "const float a_prev = ctrl->dob_v_prev[i] + 0.0f * u_real[i];"),
  ("ctrl: estimate added to v", "smc_controller.c", "    v[i] -= o->dhat[i];", "    v[i] += o->dhat[i];"),
  ("ctrl: J' of the observer without m c^2", "smc_controller.c", "ctrl->dob_inv_j[i] = 1.0f / ctrl->model_c.j[i];", "ctrl->dob_inv_j[i] = 1.0f / ((i == 0) ? ctrl->cfg.model.Jxx : (i == 1) ? ctrl->cfg.model.Jyy : ctrl->model_c.j[i]);"),
- ("ctrl: SAFE keeps the estimate", "smc_controller.c", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_RESET);\n  }", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);\n  }"),
- ("ctrl: hold does not freeze the estimate", "smc_controller.c", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);\n  } else {", "  } else {"),
+ ("ctrl: SAFE keeps the estimate", "smc_controller.c", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_RESET);\n    smc_incr_sync", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);\n    smc_incr_sync"),
+ ("ctrl: hold does not freeze the estimate", "smc_controller.c", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);\n    smc_incr_sync(ctrl, SMC_INCR_SYNC_LAST);\n  } else {", "    smc_incr_sync(ctrl, SMC_INCR_SYNC_LAST);\n  } else {"),
  ("ctrl: switch into an observer law not anchored", "smc_controller.c", "  if (smc_law_has_dob(law) && !smc_law_has_dob(ctrl->cfg.law)) {", "  if (false) {"),
  ("config: observer L dt <= 2 accepted", "smc_config.c", "if (!(g->axis[i].dob_L * dt < 2.0f)) {", "if (!(g->axis[i].dob_L * dt <= 2.0f)) {"),
  ("config: dob_tau = 0 refused", "smc_config.c", "g->axis[i].dob_tau >= 0.0f)) {", "g->axis[i].dob_tau > 0.0f)) {"),
  ("config: SMC_DOB on the NTSMC surface", "smc_config.h", "    case SMC_LAW_SMC_DOB: return SMC_LAW_SMC;", "    case SMC_LAW_SMC_DOB: return SMC_LAW_NTSMC;"),
+ # the incremental laws ismc, intsmc (smc_incr.[ch], CONTROL_SPEC 4.7): from index 67
+ ("incr: filter input column sign", "smc_incr.c", "c->fb[1] = -c->fa[1][0];", "c->fb[1] = c->fa[1][0];"),
+ ("incr: filter DC gain not unity", "smc_incr.c", "c->fb[0] = 1.0f - c->fa[0][0];", "c->fb[0] = 1.0f - 0.99f * c->fa[0][0];"),
+ ("incr: damping term sign", "smc_incr.c", "c->fa[1][1] = ed * (cw - a * s);", "c->fa[1][1] = ed * (cw + a * s);"),
+ ("incr: series sin/x near zeta = 1 off", "smc_incr.c", "sT = 1.0f + q / 6.0f *", "sT = 1.0f + q / 3.0f *"),
+ ("incr: overdamped sinh as cosh", "smc_incr.c", "sT = 0.5f * (ep - em) / x;", "sT = 0.5f * (ep + em) / x;"),
+ ("incr: exp kernel log2(e) rounded", "smc_incr.c", "const float y = x * 1.442695041f;", "const float y = x * 1.4427f;"),
+ ("incr: actuator lag gain tanh only", "smc_incr.c", "return 2.0f * t / (1.0f + t);", "return t;"),
+ ("incr: actuator model skipped", "smc_incr.h", "const float act = prev->act[i] + c->act_k * (u_real[i] - prev->act[i]);", "const float act = u_real[i] + 0.0f * c->act_k * prev->act[i];"),
+ ("incr: u_f not through the same filter", "smc_incr.h", "    smc_incr_lpf2(c, &uf, &ufd, act);\n", "    uf = act;\n"),
+ ("incr: increment adds omegadot_f", "smc_incr.h", "u[i] = s->u_f[i] + j[i] * (nu[i] - s->accel_f[i]);", "u[i] = s->u_f[i] + j[i] * (nu[i] + s->accel_f[i]);"),
+ ("incr: Mdot term of the p-row dropped", "smc_incr.h", "nu[0] = v[0] - v[2] * t->stheta - psid * thd * t->ctheta;", "nu[0] = v[0] - v[2] * t->stheta;"),
+ ("incr: q-row Mdot sign", "smc_incr.h", "- thd * phid * t->sphi + psid * phid * ccth", "+ thd * phid * t->sphi + psid * phid * ccth"),
+ ("incr: anchor keeps a rate as acceleration", "smc_incr.c", "    s->accel_f[i] = 0.0f;", "    s->accel_f[i] = rates[i];"),
+ ("incr: anchor at zero torque always", "smc_incr.c", "    s->u_f[i] = u_real[i];", "    s->u_f[i] = 0.0f * u_real[i];"),
+ ("ctrl: incr ignores the mixer's report", "smc_controller.c", "  if (ctrl->fb_valid) {\n    return ctrl->fb_u;\n  }\n", ""),
+ ("ctrl: incr after SAFE anchored at the last command", "smc_controller.c", "    smc_incr_sync(ctrl, SMC_INCR_SYNC_ZERO);\n  }", "    smc_incr_sync(ctrl, SMC_INCR_SYNC_LAST);\n  }"),
+ ("ctrl: incr hold does not re-anchor", "smc_controller.c", "    smc_incr_sync(ctrl, SMC_INCR_SYNC_LAST);\n  } else {", "  } else {"),
+ ("ctrl: switch into incr not anchored", "smc_controller.c", "  if (smc_law_is_incr(law) && !smc_law_is_incr(ctrl->cfg.law)) {", "  if (false) {"),
+ ("ctrl: ismc <-> intsmc re-anchors", "smc_controller.c", "  if (smc_law_is_incr(law) && !smc_law_is_incr(ctrl->cfg.law)) {", "  if (smc_law_is_incr(law)) {"),
+ ("ctrl: incr anchors every tick", "smc_controller.c", "  ctrl->incr_sync = SMC_INCR_SYNC_RUN;\n", ""),
+ ("ctrl: incr laws on the model inversion", "smc_controller.c", "  if (ctrl->is_incr) {\n    /* spec 4.7", "  if (false) {\n    /* spec 4.7"),
+ ("config: incr wn dt < 2 pi accepted", "smc_config.c", "if (!(g->incr_wn * dt < SMC_PI)) {", "if (!(g->incr_wn * dt < 2.0f * SMC_PI)) {"),
+ ("config: incr act_tau = 0 refused", "smc_config.c", "g->incr_act_tau >= 0.0f)) {", "g->incr_act_tau > 0.0f)) {"),
+ ("config: incr zeta unbounded", "smc_config.c", "g->incr_zeta <= SMC_INCR_ZETA_MAX)) {", "g->incr_zeta <= 100.0f * SMC_INCR_ZETA_MAX)) {"),
+ ("config: INTSMC on the SMC surface", "smc_config.h", "    case SMC_LAW_INTSMC: return SMC_LAW_NTSMC;", "    case SMC_LAW_INTSMC: return SMC_LAW_SMC;"),
+ ("config: incr rules skipped", "smc_config.c", "  return (err != SMC_OK) ? err : smc_incr_gains_validate(g);", "  return err;"),
 ]
 
 
