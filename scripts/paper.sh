@@ -134,7 +134,7 @@ PY
 # paper scenario with its default gains (paper.ini) and with its tuned gains
 # (conf/sitl/tuned.ini: the same scenario plus one [law.NAME] section per law).
 TUNED=$HERE/conf/sitl/tuned.ini
-LAWS="smc ntsmc svntsmc svntsmc_fa smc_dob ntsmc_dob svntsmc_dob pid indi"
+LAWS="smc ntsmc svntsmc svntsmc_fa smc_dob ntsmc_dob svntsmc_dob pid indi ismc intsmc"
 echo "== paper's gains vs tuned gains ($TUNED): every law"
 for law in $LAWS; do
   RUN_SCEN=""

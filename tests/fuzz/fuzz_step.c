@@ -93,6 +93,9 @@ static void fuzz_gains(struct fz_reader *r, struct smc_gains *g)
   g->tau_f = fz_float(r, 5.0f);
   g->f_min = fz_float(r, 2.0f);
   g->f_max = fz_float(r, 50.0f);
+  g->incr_wn = fz_float(r, 2000.0f); /* beyond wn dt = pi sometimes */
+  g->incr_zeta = fz_float(r, 12.0f);
+  g->incr_act_tau = fz_float(r, 0.5f);
 }
 
 static void fuzz_model(struct fz_reader *r, struct smc_model *m)
