@@ -12,6 +12,7 @@ the core is reported NOT APPLIED (the core changed: update the list).
 
 Usage: tests/core/mutants.py [index ...]     (default: all mutants; 50.. are the observer's,
        67.. the incremental laws')
+       MUTANTS_TESTS=core_incr MUTANTS_JOBS=2 tests/core/mutants.py 67 68   (a subset of the tests)
 """
 
 import os
@@ -140,6 +141,13 @@ M=[
 ]
 
 
+# MUTANTS_TESTS=REGEX runs only the matching core tests (ctest -R), MUTANTS_JOBS=N
+# runs them N at a time: a quicker check of the mutants of one concept on a
+# loaded machine (the default, every core test, is the reference).
+CTEST_EXTRA = ((["-R", os.environ["MUTANTS_TESTS"]] if os.environ.get("MUTANTS_TESTS") else []) +
+               (["-j", os.environ["MUTANTS_JOBS"]] if os.environ.get("MUTANTS_JOBS") else []))
+
+
 def main():
     only = set(sys.argv[1:])
     work = tempfile.mkdtemp(prefix="smc_mutants_")
@@ -170,7 +178,7 @@ def main():
         if b.returncode != 0:
             print("%2d %-45s BUILD FAILED" % (idx, name), flush=True)
             continue
-        t = subprocess.run(["ctest", "-LE", "slow", "--timeout", "300"], cwd=build,
+        t = subprocess.run(["ctest", "-LE", "slow", "--timeout", "300"] + CTEST_EXTRA, cwd=build,
                            capture_output=True, text=True)
         failed = [l.split("- ")[1].split()[0] for l in t.stdout.splitlines()
                   if l.startswith("\t") and "(" in l]

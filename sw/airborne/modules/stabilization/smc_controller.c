@@ -611,8 +611,9 @@ void smc_step(struct smc_ctrl *ctrl, const struct smc_input *in, struct smc_outp
   if (ctrl->is_incr) {
     /* spec 4.7: the filters advance in place; a tick rejected below raises
      * incr_sync (smc_reject), so the next valid tick re-anchors them */
-    smc_incr_step(&ctrl->incr_c, &ctrl->incr, ctrl->incr_sync != SMC_INCR_SYNC_RUN, in->rates,
-                  smc_incr_u_real(ctrl), &trig, xdot, v, ctrl->model_c.j, o->u);
+    const struct smc_incr_in iin = { in->rates, smc_incr_u_real(ctrl), ctrl->model_c.j, v, trig,
+                                     { xdot[0], xdot[1], xdot[2] }, ctrl->incr_sync != SMC_INCR_SYNC_RUN };
+    smc_incr_step(&ctrl->incr_c, &ctrl->incr, &iin, o->u);
   } else {
     smc_model_torques_inline(&ctrl->model_c, &trig, xdot, in->omr, v, o->u);
   }

@@ -115,16 +115,15 @@ void smc_incr_anchor(struct smc_incr *s, const float rates[SMC_AXES], const floa
   }
 }
 
-void smc_incr_step(const struct smc_incr_coeffs *c, struct smc_incr *s, bool anchor, const float rates[SMC_AXES],
-                   const float u_real[SMC_AXES], const struct smc_trig *t, const float xdot[SMC_AXES],
-                   const float v[SMC_AXES], const float j[SMC_AXES], float u[SMC_AXES])
+void smc_incr_step(const struct smc_incr_coeffs *c, struct smc_incr *s, const struct smc_incr_in *in,
+                   float u[SMC_AXES])
 {
-  if (anchor) {
-    smc_incr_anchor(s, rates, u_real);
+  if (in->anchor) {
+    smc_incr_anchor(s, in->rates, in->u_real);
   } else {
-    smc_incr_filter(c, s, s, rates, u_real);
+    smc_incr_filter(c, s, s, in->rates, in->u_real);
   }
   float nu[SMC_AXES];
-  smc_incr_body_accel(t, xdot, v, nu);
-  smc_incr_torques(j, s, nu, u);
+  smc_incr_body_accel(&in->t, in->xdot, in->v, nu);
+  smc_incr_torques(in->j, s, nu, u);
 }

@@ -143,16 +143,30 @@ static inline void smc_incr_torques(const float j[SMC_AXES], const struct smc_in
   }
 }
 
+/** What one tick of an incremental law reads. Only the step's inputs and
+ *  a copy of v: were the addresses of the step's own trigonometry and Euler
+ *  rates passed, the step would keep them in memory for every law (measured:
+ *  20 more Cortex-A8 instructions a step for the other laws); the tick
+ *  recomputes them instead (smc_incr_step). */
+struct smc_incr_in {
+  const float *rates;       ///< measured body rates p, q, r (the input)
+  const float *u_real;      ///< torque realised on the last tick (spec 4.7.2)
+  const float *j;           ///< Jx', Jy', Jzz
+  const float *v;           ///< the law's desired Euler accelerations
+  struct smc_trig t;        ///< sines and cosines of roll and pitch
+  float xdot[SMC_AXES];     ///< Euler rates
+  bool anchor;              ///< re-anchor at rest instead of a filter step (spec 4.7.4)
+};
+
 /**
  * One tick of an incremental law (spec 4.7, Eqs. I1-I3), in place on s:
- * re-anchor (anchor: smc_incr_anchor) or advance the filters with the
- * rates and the torque u_real realised on the last tick, then map the law's
- * Euler acceleration v to nu and return the torques u (before the u_max
- * clamp). j: Jx', Jy', Jzz. Not inline: the other laws' step stays as it was.
+ * re-anchor (smc_incr_anchor) or advance the filters with the rates and
+ * the torque realised on the last tick, then map the law's Euler
+ * acceleration v to nu and return the torques u (before the u_max clamp).
+ * Not inline, its inputs by one pointer: the other laws' step stays as it was.
  */
-void smc_incr_step(const struct smc_incr_coeffs *c, struct smc_incr *s, bool anchor, const float rates[SMC_AXES],
-                   const float u_real[SMC_AXES], const struct smc_trig *t, const float xdot[SMC_AXES],
-                   const float v[SMC_AXES], const float j[SMC_AXES], float u[SMC_AXES]);
+void smc_incr_step(const struct smc_incr_coeffs *c, struct smc_incr *s, const struct smc_incr_in *in,
+                   float u[SMC_AXES]);
 
 #ifdef __cplusplus
 }
