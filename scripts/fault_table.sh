@@ -2,9 +2,11 @@
 # The measured fault table of docs/ROBUSTNESS.md section 3: every fault
 # scenario of conf/sitl/ with every law, for one switching function.
 # Per cell: worst roll/pitch/yaw error after the onset (t >= 3 s) / the same
-# 3 s after the onset / bad-input ticks; for stale and missed (the step comes
-# with the fault) the first figure is the max roll instead; a run that loses
-# the rig reads "lost at T s (reason)".
+# 3 s after the onset / bad-input ticks; for stale, missed, lag and delay (the
+# step comes at 3 s, with the fault or under it) the first figure is the max
+# roll instead; a run that loses the rig reads "lost at T s (reason)".
+# lag, delay and vib are issue 23's (rotor lag 2x the models', one-sample
+# sensor delay, 5 deg/s gyro vibration at the 68 Hz rotor harmonic).
 #
 # usage: scripts/fault_table.sh [BUILD [SWITCH]]   (defaults: build tanh)
 set -eu
@@ -27,7 +29,7 @@ fi
 
 echo "| fault ($SW) | $(echo $LAWS | sed 's/ / | /g') |"
 echo "|---|$(for l in $LAWS; do printf -- '---:|'; done)"
-for f in rotor gyro_step stale missed spike nan; do
+for f in rotor gyro_step stale missed spike nan lag delay vib; do
   row="| $f"
   for law in $LAWS; do
     rc=0
@@ -47,8 +49,9 @@ for f in rotor gyro_step stale missed spike nan; do
           if ($2 * 57.29577951308232 > mphi) mphi = $2 * 57.29577951308232
         }
         END {
-          first = (f == "stale" || f == "missed") ? mphi : after
-          fmt = ((f == "stale" || f == "missed") && first >= 9.995) ? "%.1f / %.2f / %s" : "%.2f / %.2f / %s"
+          step = (f == "stale" || f == "missed" || f == "lag" || f == "delay")
+          first = step ? mphi : after
+          fmt = (step && first >= 9.995) ? "%.1f / %.2f / %s" : "%.2f / %.2f / %s"
           printf fmt, first, late, bad
         }' "$TMP/log.csv")
     fi

@@ -20,10 +20,10 @@
 
 /**
  * @file tests/robustness/test_faults.c
- * @brief The fault scenarios conf/sitl/fault_*.ini, flown by every law
- *        (smc, ntsmc, svntsmc, svntsmc_fa, the observer laws ntsmc_dob,
- *        svntsmc_dob, smc_dob, pid, indi), against the outcomes documented
- *        in docs/ROBUSTNESS.md "Faults":
+ * @brief The fault scenarios conf/sitl/fault_*.ini, flown by every law the
+ *        controller registry holds (sitl_controller.h: the sliding-mode
+ *        laws, the observer laws, pid, indi, and any law registered later),
+ *        against the outcomes documented in docs/ROBUSTNESS.md "Faults":
  *        - the run completes (no divergence);
  *        - no NaN/Inf anywhere in the log except the injected measurement
  *          columns (meas_*), in particular in torques, thrusts, sigma, f;
@@ -44,13 +44,14 @@
 
 #include "test_main.h"
 
+#include "sitl_controller.h"
 #include "sitl_scenario.h"
 #include "sitl_sim.h"
 
 #define R2D (180.0 / 3.14159265358979323846)
 
-/* the four sliding-mode laws first, then the three observer laws
- * (test_com_error relies on the order) */
+/* test_com_error's laws: the four sliding-mode laws first, then the three
+ * observer laws (it relies on the order); the fault cases fly the registry. */
 static const char *const LAWS[] = { "smc", "ntsmc", "svntsmc", "svntsmc_fa", "ntsmc_dob", "svntsmc_dob",
                                     "smc_dob", "pid", "indi" };
 #define NLAWS 9
@@ -145,8 +146,9 @@ struct fault_case {
 /*
  * Bounds: the measured worst case over the five laws of the first study (docs/ROBUSTNESS.md,
  * "Faults") with a margin of about 50 %. For the step-at-fault cases
- * (stale, missed) the error after the onset includes the 10 deg step itself,
- * so they are judged by the overshoot (max roll) and the late error.
+ * (stale, missed, and lag and delay, whose step comes at 3 s) the error
+ * after the onset includes the 10 deg step itself, so they are judged by
+ * the overshoot (max roll) and the late error.
  */
 static const struct fault_case CASES[] = {
   { "fault_rotor.ini", 3.0, 20.0, 18.0, 10.5, 0, 0, 0 },
@@ -155,13 +157,20 @@ static const struct fault_case CASES[] = {
   { "fault_missed.ini", 3.0, 10.01, 3.5, 11.0, 0, 0, 50 },
   { "fault_spike.ini", 3.0, 1.0, 0.5, 10.5, 10, 0, 0 },
   { "fault_nan.ini", 3.0, 3.5, 0.5, 10.5, 20, 20, 0 },
+  /* issue 23 (measured worst over the nine laws: lag 10.0 / 0.77, delay
+   * 10.0 / 0.40, vib 0.33 / 0.10 deg) */
+  { "fault_lag.ini", 3.0, 10.01, 1.2, 11.0, 0, 0, 0 },
+  { "fault_delay.ini", 3.0, 10.01, 0.6, 11.0, 0, 0, 0 },
+  { "fault_vib.ini", 3.0, 0.5, 0.15, 10.5, 0, 0, 0 },
 };
 #define NCASES (sizeof CASES / sizeof CASES[0])
 
+#define NREG ((int)sitl_controller_count())
+
 START_TEST(test_fault_outcome)
 {
-  const struct fault_case *fc = &CASES[_i / NLAWS];
-  const char *law = LAWS[_i % NLAWS];
+  const struct fault_case *fc = &CASES[_i / NREG];
+  const char *law = sitl_controller_at((size_t)(_i % NREG))->name;
   char path[1024], err[512], set[64];
   snprintf(path, sizeof path, "%s/%s", SITL_CONF_DIR, fc->file);
   static struct sitl_scenario sc;
@@ -191,7 +200,8 @@ START_TEST(test_fault_outcome)
   ck_assert_msg(o.max_phi <= fc->bound_phi, "%s %s: max roll %.3f > %.3f deg", fc->file, law, o.max_phi,
                 fc->bound_phi);
   /* the figures of the docs/ROBUSTNESS.md fault table (ctest -V prints them) */
-  const int step_case = strstr(fc->file, "stale") != NULL || strstr(fc->file, "missed") != NULL;
+  const int step_case = strstr(fc->file, "stale") != NULL || strstr(fc->file, "missed") != NULL ||
+                        strstr(fc->file, "lag") != NULL || strstr(fc->file, "delay") != NULL;
   printf("fault %-20s %-12s %s %.2f / late %.2f / bad input %u\n", fc->file, law,
          step_case ? "max roll" : "error after", step_case ? o.max_phi : o.max_err_after, o.max_err_late,
          (unsigned)m.bad_input_ticks);
@@ -251,7 +261,7 @@ int main(void)
   Suite *s = suite_create("faults");
   TCase *tc = tcase_create("faults");
   tcase_set_timeout(tc, 120);
-  tcase_add_loop_test(tc, test_fault_outcome, 0, (int)(NCASES * NLAWS));
+  tcase_add_loop_test(tc, test_fault_outcome, 0, (int)NCASES * NREG);
   tcase_add_loop_test(tc, test_com_error, 0, 2 * NLAWS);
   suite_add_tcase(s, tc);
   return test_run_suite(s);

@@ -12,7 +12,11 @@ mixer realised, low-passed with dob_tau, clamped at dob_max), the setpoint
 clamping of section 6, the test-bed mixer of
 section 5, and the run semantics of docs/spec/SITL_INTERFACE.md (row n = state at tick
 n and the command computed from it; Omr estimate from the mixer of tick n-1;
-plant Omr from the mixer of tick n).
+plant Omr from the mixer of tick n), and the sensor pipeline of
+docs/spec/SITL_INTERFACE.md / docs/SITL_MODEL.md section 4 without noise: a
+delay of sensors.delay ticks (the truth of tick max(0, n - N)), a constant
+gyro bias and the gyro vibration vib_amp sin(2 pi vib_hz n dt + vib_phase +
+k 2 pi/3) of issue 23.
 
 It runs the same case as `smc_sitl` (given as `--set`-style overrides of
 the defaults below), reads smc_sitl's CSV log and compares every column of
@@ -48,6 +52,8 @@ DEFAULTS = {
     "ctrl.phi_bl": "1", "ctrl.tau_f": "1", "ctrl.f_min": "0.1", "ctrl.f_max": "10",
     "ctrl.arm_threshold": "1", "ctrl.T_min": "0.096",
     "ctrl.dob_L": "30", "ctrl.dob_tau": "0.02", "ctrl.dob_max": "200",
+    "sensors.delay": "0", "sensors.gyro_bias_p": "0", "sensors.gyro_bias_q": "0", "sensors.gyro_bias_r": "0",
+    "sensors.vib_amp": "0", "sensors.vib_hz": "0", "sensors.vib_phase": "0",
 }
 AXES = ("phi", "theta", "psi")
 # The scenario smc_sitl runs: the contract's ideal case, every other key
@@ -233,6 +239,18 @@ class Controller:
         return u, sigma, fs, sp
 
 
+def measure(cfg, hist, n):
+    """What the controller reads at tick n (no noise): the truth of tick
+    max(0, n - delay), the gyro plus bias and vibration (deg/s in the keys)."""
+    x = hist[max(0, n - int(cfg["sensors.delay"]))]
+    amp, hz = float(cfg["sensors.vib_amp"]), float(cfg["sensors.vib_hz"])
+    ph = float(cfg["sensors.vib_phase"]) * D2R + 2.0 * math.pi * hz * n * DT
+    w = body_rates(x)
+    for k, a in enumerate("pqr"):
+        w[k] += (float(cfg["sensors.gyro_bias_" + a]) + amp * math.sin(ph + k * 2.0 * math.pi / 3.0)) * D2R
+    return x[:3], w
+
+
 def mixer_testbed(u, p, t_min):
     """Spec 5, Eqs. 36-38 (test-bed mode, no upper limit)."""
     a = math.sqrt(2.0) / (4.0 * p["L"])
@@ -265,6 +283,7 @@ def simulate(cfg):
     omr_est = 0.0
     u_real = [0.0] * 3
     rows = []
+    hist = []
     for n in range(n_ticks):
         t = n * DT
         w = body_rates(x)
@@ -272,7 +291,9 @@ def simulate(cfg):
                 or max(abs(v) for v in x[3:] + w) > 50.0):
             return rows, True  # diverged: the log stops before this tick
         refs = [ref_eval(cfg["ref." + a], t) for a in ("phi", "theta", "psi")]
-        u, sigma, fs, sp = ctrl.step(x[:3], body_rates(x), [r[0] for r in refs], [r[1] for r in refs],
+        hist.append(list(x))
+        att, w_meas = measure(cfg, hist, n)
+        u, sigma, fs, sp = ctrl.step(att, w_meas, [r[0] for r in refs], [r[1] for r in refs],
                                      [r[2] for r in refs], omr_est, u_real)
         u1, T, omr, u_real = mixer_testbed(u, p, float(cfg["ctrl.T_min"]))
         rows.append([t] + x + [r[0] for r in refs] + [u1] + u + T + sigma + fs)

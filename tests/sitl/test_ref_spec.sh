@@ -53,6 +53,14 @@ done
 run ntsmc_dob_no_filter_clamped run.law=ntsmc_dob run.duration=4 ctrl.dob_tau=0 ctrl.dob_L=200 \
     ctrl.dob_max=0.5 plant.c=0.015 ctrl.c=0.03 ref.theta=sine:5@0.5
 run ntsmc_dob_holds_losing_com run.law=ntsmc_dob run.duration=4 plant.c=0.015 ctrl.c=0.03
+# issue 23's sensor conditions: a one- and a three-sample delay, a gyro
+# vibration at the rotor harmonic (and one above the Nyquist rate, aliased),
+# a constant bias
+run smc_delay1 run.law=smc run.duration=4 sensors.delay=1 ref.theta=step:5@0.5
+run ntsmc_dob_delay3 run.law=ntsmc_dob run.duration=4 sensors.delay=3 plant.c=0.02 ctrl.c=0.03
+run svntsmc_vibration run.law=svntsmc run.duration=4 sensors.vib_amp=5 sensors.vib_hz=68 sensors.vib_phase=40
+run smc_dob_vib_aliased_bias run.law=smc_dob run.duration=4 sensors.vib_amp=3 sensors.vib_hz=430 \
+    sensors.gyro_bias_p=2 sensors.gyro_bias_r=-1.5
 # the CoM error that loses the rig (docs/ROBUSTNESS.md): both must diverge at the same tick
 run ntsmc_diverges run.law=ntsmc run.duration=4 plant.c=0.015 ctrl.c=0.03
 exit $fail
