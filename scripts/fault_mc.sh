@@ -1,7 +1,9 @@
 #!/bin/sh
 # The Monte Carlo fault table of docs/ROBUSTNESS.md section 3 (issue 23):
-# the four fault campaigns conf/sitl/mc_fault_{rotor,lag,gyro,delay}.ini,
-# every law, once with the paper's gains (observer defaults) and once per
+# the four fault campaigns conf/sitl/mc_fault_{rotor,lag,gyro,delay}.ini and,
+# as the reference without fault, conf/sitl/mc_paper.ini ("none": the fault
+# draws have their own stream, so run i of every campaign flies the same
+# plant, wind and noise: the campaigns are paired), every law, once with the paper's gains (observer defaults) and once per
 # GAINS file with the [law.NAME] sections that file carries (default
 # conf/sitl/mc_tuned.ini; any campaign file with [law.NAME] sections works,
 # e.g. the tuner's). Per campaign and law: runs lost, median and p95 RMS
@@ -34,7 +36,7 @@ PYTHON=${PYTHON:-/usr/bin/python3}
 export PYTHON
 JOBS=""
 [ -n "${MC_JOBS:-}" ] && JOBS="--jobs $MC_JOBS"
-CAMPAIGNS="rotor lag gyro delay"
+CAMPAIGNS="none rotor lag gyro delay"
 for g in "$@"; do
   grep -q '^\[law\.' "$g" || { echo "fault_mc.sh: $g has no [law.NAME] section" >&2; exit 2; }
 done
@@ -46,13 +48,15 @@ run_set() {
   label=$1 gains=$2
   args=""
   for c in $CAMPAIGNS; do
-    scen="conf/sitl/mc_fault_$c.ini"
+    base="conf/sitl/mc_fault_$c.ini"
+    [ "$c" = none ] && base=conf/sitl/mc_paper.ini
+    scen=$base
     if [ -n "$gains" ]; then
       scen="$TMP/${label}_$c.ini"
-      { cat "conf/sitl/mc_fault_$c.ini"; echo; sed -n '/^\[law\./,$p' "$gains"; } > "$scen"
+      { cat "$base"; echo; sed -n '/^\[law\./,$p' "$gains"; } > "$scen"
     fi
     mkdir -p "$OUT/$label/$c"
-    echo "fault_mc.sh: $label, mc_fault_$c, $RUNS runs per law, seed $SEED"
+    echo "fault_mc.sh: $label, $(basename "$base" .ini), $RUNS runs per law, seed $SEED"
     # shellcheck disable=SC2086
     "$MC" --scenario "$scen" --runs "$RUNS" --seed "$SEED" $JOBS ${FAULT_MC_SETS:-} \
           --out "$OUT/$label/$c/runs.csv" --report "$OUT/$label/$c"

@@ -93,6 +93,19 @@ got=$(sed -n 's/.*"phi": {"rms_err_deg": \([^,]*\),.*/\1/p' "$W/f.json")
 want=$(col "$W/f_gyro.csv" rms_phi_deg)
 awk -v a="$got" -v b="$want" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b > 0 && d <= 1e-4 * b) }' \
   || fail "reproduce: smc_sitl rms_phi $got, the row says $want"
+# Turning another fault on moves neither the plant draws nor the rotor draw.
+"$MC" --scenario "$CONF/mc_fault_rotor.ini" $short --set mc.laws=indi,pid --set mc.gyro_bias=2 --runs 3 --seed 7 \
+  --out "$W/f_rb.csv" >/dev/null || fail "rotor + bias run"
+[ "$(cut -d, -f1-13,30-32 "$W/f_rb.csv")" = "$(cut -d, -f1-13,30-32 "$W/f_rotor.csv")" ] \
+  || fail "a gyro-bias draw moved the plant or rotor draws"
+[ "$(col "$W/f_rb.csv" gyro_bias_p)" = 0 ] && fail "mc.gyro_bias drew nothing"
+# Shards of a fault campaign merge into the whole campaign, fault columns included.
+for k in 1 2; do
+  "$MC" --scenario "$CONF/mc_fault_gyro.ini" $short --set mc.laws=indi,pid --runs 3 --seed 7 --shard $k/2 \
+    --out "$W/f_g$k.csv" >/dev/null || fail "gyro shard $k"
+done
+"$MC" --merge "$W/f_g1.csv" "$W/f_g2.csv" --out "$W/f_gm.csv" >/dev/null || fail "merge of fault shards"
+cmp -s "$W/f_gm.csv" "$W/f_gyro.csv" || fail "merged fault shards differ from the whole campaign"
 check_err "mc.rotor_loss_min = 0.5 is above mc.rotor_loss_max = 0.4" --scenario "$CONF/mc_fault_rotor.ini" \
   --set mc.rotor_loss_min=0.5 --runs 1 --out "$W/e.csv"
 check_err "whole ticks" --scenario "$S" --set mc.delay_max=1.5 --runs 1 --out "$W/e.csv"

@@ -280,6 +280,21 @@ static bool indi_input_ok(const float att[3], const float rates[3], const float 
          && (u_applied == NULL || all_bounded(u_applied, 3, INDI_TORQUE_MAX));
 }
 
+/* Start the filters at rest on the first sample (no derivative kick). */
+static void indi_start(struct baseline_indi *indi, const float rates[3], const float applied[3])
+{
+  for (int i = 0; i < 3; i++) {
+    indi->gyro.y[i] = rates[i];
+    indi->gyro.yd[i] = 0.0f;
+    indi->act_state[i] = applied[i];
+    indi->act.y[i] = applied[i];
+    indi->act.yd[i] = 0.0f;
+    indi->rate_lp_x[i] = rates[i]; /* Paparazzi starts its rate filter at the current rate */
+    indi->rate_lp_y[i] = rates[i];
+  }
+  indi->started = true;
+}
+
 bool baseline_indi_step(struct baseline_indi *indi, const float att[3], const float rates[3],
                         const float sp[3], const float sp_dot[3], const float sp_ddot[3],
                         const float u_applied[3], float u[3])
@@ -300,17 +315,7 @@ bool baseline_indi_step(struct baseline_indi *indi, const float att[3], const fl
   }
 
   if (!indi->started) {
-    /* Start the filters at rest on the first sample (no derivative kick). */
-    for (int i = 0; i < 3; i++) {
-      indi->gyro.y[i] = rates[i];
-      indi->gyro.yd[i] = 0.0f;
-      indi->act_state[i] = applied[i];
-      indi->act.y[i] = applied[i];
-      indi->act.yd[i] = 0.0f;
-      indi->rate_lp_x[i] = rates[i]; /* Paparazzi starts its rate filter at the current rate */
-      indi->rate_lp_y[i] = rates[i];
-    }
-    indi->started = true;
+    indi_start(indi, rates, applied);
   } else {
     /* Actuator model: first-order lag of the applied torque (ZOH). */
     for (int i = 0; i < 3; i++) {
