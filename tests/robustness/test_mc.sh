@@ -106,9 +106,9 @@ for k in 1 2; do
 done
 "$MC" --merge "$W/f_g1.csv" "$W/f_g2.csv" --out "$W/f_gm.csv" >/dev/null || fail "merge of fault shards"
 cmp -s "$W/f_gm.csv" "$W/f_gyro.csv" || fail "merged fault shards differ from the whole campaign"
-check_err "mc.rotor_loss_min = 0.5 is above mc.rotor_loss_max = 0.4" --scenario "$CONF/mc_fault_rotor.ini" \
+check_err "mc.rotor_loss_min = 0.5 (--set), mc.rotor_loss_max = 0.4 (.*mc_fault_rotor.ini:[0-9]*): a draw range needs min <= max" --scenario "$CONF/mc_fault_rotor.ini" \
   --set mc.rotor_loss_min=0.5 --runs 1 --out "$W/e.csv"
-check_err "whole ticks" --scenario "$S" --set mc.delay_max=1.5 --runs 1 --out "$W/e.csv"
+check_err "mc.delay_max = 1.5 (--set): delays are whole ticks" --scenario "$S" --set mc.delay_max=1.5 --runs 1 --out "$W/e.csv"
 check_err "mc.vib_hz_max" --scenario "$S" --set mc.vib_hz_max=-1 --runs 1 --out "$W/e.csv"
 
 # Report (skipped without matplotlib).

@@ -117,8 +117,10 @@ uint64_t mc_campaign_hash(const struct mc_campaign *c);
 /* mc_draw.c */
 /** true when an [mc] fault key asks for fault draws (then the CSV records them). */
 int mc_draws_faults(const struct sitl_mc_config *mc);
-/** The [mc] fault ranges are ordered (min <= max); 0, or 1 with err naming both keys. */
-int mc_check_fault_ranges(const struct sitl_mc_config *mc, char *err, size_t errlen);
+/** The [mc] fault ranges of sc are ordered (min <= max, whole delays); 0, or 1
+ *  with err naming both keys, their values and where they came from (src may be NULL). */
+int mc_check_fault_ranges(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err,
+                          size_t errlen);
 void mc_make_draw(const struct sitl_scenario *base, uint64_t S, long i, struct mc_draw *d);
 void mc_apply_draw(const struct sitl_scenario *base, const struct mc_draw *d, struct sitl_scenario *sc);
 

@@ -62,8 +62,10 @@ int mc_draws_faults(const struct sitl_mc_config *mc)
          mc->gyro_bias > 0.0 || mc->vib_amp_max > 0.0 || mc->delay_max > 0.0;
 }
 
-int mc_check_fault_ranges(const struct sitl_mc_config *mc, char *err, size_t errlen)
+int mc_check_fault_ranges(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err,
+                          size_t errlen)
 {
+  const struct sitl_mc_config *mc = &sc->mc;
   const struct { const char *lo_key, *hi_key; double lo, hi; } r[] = {
     { "mc.rotor_loss_min", "mc.rotor_loss_max", mc->rotor_loss_min, mc->rotor_loss_max },
     { "mc.rotor_t_min", "mc.rotor_t_max", mc->rotor_t_min, mc->rotor_t_max },
@@ -72,17 +74,16 @@ int mc_check_fault_ranges(const struct sitl_mc_config *mc, char *err, size_t err
     { "mc.vib_hz_min", "mc.vib_hz_max", mc->vib_hz_min, mc->vib_hz_max },
     { "mc.delay_min", "mc.delay_max", mc->delay_min, mc->delay_max },
   };
+  char a[256], b[256];
   for (size_t k = 0; k < sizeof r / sizeof r[0]; k++) {
-    if (r[k].lo > r[k].hi) {
-      snprintf(err, errlen, "%s = %g is above %s = %g (a draw range needs min <= max)", r[k].lo_key, r[k].lo,
-               r[k].hi_key, r[k].hi);
+    const int bad_delay = (k == 5) && (r[k].lo != floor(r[k].lo) || r[k].hi != floor(r[k].hi));
+    if (r[k].lo > r[k].hi || bad_delay) {
+      sitl_scenario_describe(sc, src, r[k].lo_key, a, sizeof a);
+      sitl_scenario_describe(sc, src, r[k].hi_key, b, sizeof b);
+      snprintf(err, errlen, "%s, %s: %s", a, b,
+               bad_delay ? "delays are whole ticks" : "a draw range needs min <= max");
       return 1;
     }
-  }
-  if (mc->delay_min != floor(mc->delay_min) || mc->delay_max != floor(mc->delay_max)) {
-    snprintf(err, errlen, "mc.delay_min = %g, mc.delay_max = %g: delays are whole ticks", mc->delay_min,
-             mc->delay_max);
-    return 1;
   }
   return 0;
 }

@@ -243,8 +243,8 @@ int mc_setup(const struct mc_opts *o, struct mc_campaign *c)
     fprintf(stderr, "smc_mc: %s\n", err);
     return MC_EXIT_INPUT;
   }
-  if (mc_check_fault_ranges(&c->base.mc, err, sizeof err) != 0) {
-    fprintf(stderr, "smc_mc: %s: %s\n", o->scenario, err);
+  if (mc_check_fault_ranges(&c->base, &src, err, sizeof err) != 0) {
+    fprintf(stderr, "smc_mc: %s\n", err);
     return MC_EXIT_INPUT;
   }
   /* Nominal controller: fix its model copy before the plant is perturbed. */
