@@ -60,6 +60,9 @@ METRICS = [
 ]
 BOXES = ["rms_phi_deg", "max_phi_deg", "chattering", "saturation_time_s", "control_effort"]
 DRAWN = ["Jxx", "Jyy", "Jzz", "c", "kT", "kM", "motor_tau", "wind_speed", "gust_amp", "noise_scale"]
+# The fault columns of a campaign that draws faults (issue 23; absent otherwise).
+DRAWN_FAULTS = ["fault_rotor", "fault_rotor_eff", "fault_rotor_t", "fault_lag_scale", "gyro_bias_p",
+                "gyro_bias_q", "gyro_bias_r", "vib_amp", "vib_hz", "vib_phase", "delay"]
 
 
 def fnum(text):
@@ -259,7 +262,7 @@ def main(argv):
     L.append("| parameter | min | median | max |")
     L.append("|---|---:|---:|---:|")
     first = [r for r in rows if r["law"] == laws[0]]
-    for col in DRAWN:
+    for col in DRAWN + [c for c in DRAWN_FAULTS if first and c in first[0]]:
         v = np.array([fnum(r[col]) for r in first if math.isfinite(fnum(r[col]))])
         if v.size:
             L.append("| %s | %.4g | %.4g | %.4g |" % (col, v.min(), np.median(v), v.max()))
