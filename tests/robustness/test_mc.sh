@@ -120,6 +120,20 @@ if "$PY" -c 'import matplotlib, numpy' >/dev/null 2>&1; then
     grep -q "^| $law | 4 |" "$W/rep/report.md" || fail "report lacks the $law row"
   done
   [ -s "$W/rep/box_rms_phi_deg.png" ] || fail "no box plot"
+  # The Monte Carlo fault table (scripts/fault_mc.sh): its median and p95
+  # against an independent computation (numpy's linear quantile), lost runs.
+  "$PY" "$(dirname "$0")/../../tools/fault_mc_table.py" --title T --out "$W/ft.md" rotor="$W/f_rotor.csv" \
+    lag="$W/f_lag.csv" >/dev/null || fail "fault_mc_table run"
+  want=$(awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == "rms_phi_deg") c = k }
+    NR > 1 && $1 == "pid" && $14 == "ok" { v[n++] = $c } NR > 1 && $1 == "pid" && $15 == 1 { lost++ }
+    END { for (i = 0; i < n; i++) for (j = i + 1; j < n; j++) if (v[j] < v[i]) { t = v[i]; v[i] = v[j]; v[j] = t }
+          p = 0.95 * (n - 1); lo = int(p); hi = (lo + 1 < n) ? lo + 1 : lo
+          printf "| lag | pid | %d | %d | %.3g | %.3g |", n + lost, lost, (n % 2) ? v[(n - 1) / 2] : (v[n / 2 - 1] + v[n / 2]) / 2,
+                 v[lo] + (v[hi] - v[lo]) * (p - lo) }' "$W/f_lag.csv")
+  grep -qF "$want" "$W/ft.md" || { fail "fault table row: want '$want'"; grep "lag | pid" "$W/ft.md"; }
+  "$PY" "$(dirname "$0")/../../tools/fault_mc_table.py" --title T --out "$W/ft.md" "$W/f_lag.csv" >/dev/null 2>"$W/err.txt"
+  [ $? -eq 2 ] && grep -q "expected NAME=RUNS.csv" "$W/err.txt" || fail "fault_mc_table: bad argument not refused"
+
 else
   echo "skip: no matplotlib for $PY"
 fi
