@@ -12,7 +12,7 @@
 # usage: scripts/fault_mc.sh [BUILD [OUT [RUNS [GAINS ...]]]]
 #   BUILD  CMake build directory holding sw/sitl/smc_mc (default build)
 #   OUT    output directory (default out/fault_mc): OUT/<label>/<campaign>/{runs.csv,report.md,box_*.png},
-#          OUT/<label>/table.md
+#          OUT/<label>/table.md (every figure), OUT/<label>/compact.md (lost / RMS roll p95)
 #   RUNS   runs per law (default 200)
 #   GAINS  campaign files whose [law.*] sections give the laws their gains
 # Environment: PYTHON (default /usr/bin/python3), MC_SEED (default 1),
@@ -64,7 +64,8 @@ run_set() {
   done
   title="Monte Carlo fault campaigns, $label ($RUNS runs per law, seed $SEED${FAULT_MC_SETS:+, $FAULT_MC_SETS}):"
   # shellcheck disable=SC2086
-  "$PYTHON" tools/fault_mc_table.py --title "$title" --out "$OUT/$label/table.md" $args
+  "$PYTHON" tools/fault_mc_table.py --title "$title" --out "$OUT/$label/table.md" --compact "$OUT/$label/compact.md" \
+    $args
 }
 
 run_set paper ""

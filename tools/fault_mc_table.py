@@ -10,7 +10,10 @@ error after 1 s, and the median chattering, the statistics over the runs
 that completed, computed as tools/mc_report.py computes them (numpy median
 and percentile), so the two agree.
 
-usage: fault_mc_table.py --title TEXT --out TABLE.md NAME=RUNS.csv [NAME=RUNS.csv ...]
+With --compact FILE.md also a compact table, one row per law and one column
+per campaign, each cell "lost / RMS roll p95".
+
+usage: fault_mc_table.py --title TEXT --out TABLE.md [--compact FILE.md] NAME=RUNS.csv [NAME=RUNS.csv ...]
 """
 
 import os
@@ -21,23 +24,45 @@ from mc_report import completed, fmt, fnum, load, stats  # noqa: E402
 from tool_io import ArgParser, InputError, run_main, write_atomic  # noqa: E402
 
 
-def table(title, campaigns):
+def law_row(rows, law):
+    """runs, lost, and (median, p95, worst) of RMS roll, max roll error, chattering over completed runs."""
+    mine = [r for r in rows if r["law"] == law]
+    ok = completed(rows, law)
+    lost = sum(1 for r in mine if r["diverged"] == "1")
+    return (len(mine), lost, stats([fnum(r["rms_phi_deg"]) for r in ok]),
+            stats([fnum(r["max_phi_deg"]) for r in ok]), stats([fnum(r["chattering"]) for r in ok]))
+
+
+def table(title, data):
     L = ["%s" % title, "",
          "| campaign | law | runs | lost | RMS roll median (deg) | RMS roll p95 (deg) "
          "| max roll err p95 (deg) | chattering median (N m/s) |",
          "|---|---|---:|---:|---:|---:|---:|---:|"]
-    for name, path in campaigns:
-        rows, laws = load(path)
+    for name, rows, laws in data:
         for law in laws:
-            mine = [r for r in rows if r["law"] == law]
-            ok = completed(rows, law)
-            lost = sum(1 for r in mine if r["diverged"] == "1")
-            rms = stats([fnum(r["rms_phi_deg"]) for r in ok])
-            mx = stats([fnum(r["max_phi_deg"]) for r in ok])
-            ch = stats([fnum(r["chattering"]) for r in ok])
+            n, lost, rms, mx, ch = law_row(rows, law)
             L.append("| %s | %s | %d | %d | %s | %s | %s | %s |" % (
-                name, law, len(mine), lost, fmt("%.3g", rms[0]), fmt("%.3g", rms[1]), fmt("%.3g", mx[1]),
+                name, law, n, lost, fmt("%.3g", rms[0]), fmt("%.3g", rms[1]), fmt("%.3g", mx[1]),
                 fmt("%.3g", ch[0])))
+    return "\n".join(L) + "\n"
+
+
+def compact(title, data):
+    laws = []
+    for _, _, ls in data:
+        laws += [law for law in ls if law not in laws]
+    L = ["%s, lost runs / RMS roll p95 (deg) per campaign:" % title.rstrip(":"), "",
+         "| law | %s |" % " | ".join(name for name, _, _ in data),
+         "|---|%s" % "".join("---:|" for _ in data)]
+    for law in laws:
+        cells = []
+        for _, rows, ls in data:
+            if law in ls:
+                _, lost, rms, _, _ = law_row(rows, law)
+                cells.append("%d / %s" % (lost, fmt("%.3g", rms[1])))
+            else:
+                cells.append("")
+        L.append("| %s | %s |" % (law, " | ".join(cells)))
     return "\n".join(L) + "\n"
 
 
@@ -45,6 +70,7 @@ def main(argv):
     ap = ArgParser(prog="fault_mc_table.py", description=__doc__.splitlines()[0])
     ap.add_argument("--title", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--compact")
     ap.add_argument("runs", nargs="+", help="NAME=RUNS.csv")
     a = ap.parse_args(argv[1:])
     campaigns = []
@@ -53,13 +79,16 @@ def main(argv):
             raise InputError("'%s': expected NAME=RUNS.csv" % item)
         name, path = item.split("=", 1)
         campaigns.append((name, path))
-    text = table(a.title, campaigns)
-
-    def write(tmp):
-        with open(tmp, "w") as fh:
-            fh.write(text)
-    write_atomic(a.out, write)
-    print("fault_mc_table: wrote %s" % a.out)
+    data = [(name,) + tuple(load(path)) for name, path in campaigns]
+    outs = [(a.out, table(a.title, data))]
+    if a.compact:
+        outs.append((a.compact, compact(a.title, data)))
+    for path, text in outs:
+        def write(tmp, text=text):
+            with open(tmp, "w") as fh:
+                fh.write(text)
+        write_atomic(path, write)
+        print("fault_mc_table: wrote %s" % path)
     return 0
 
 
