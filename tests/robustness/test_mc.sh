@@ -93,9 +93,22 @@ got=$(sed -n 's/.*"phi": {"rms_err_deg": \([^,]*\),.*/\1/p' "$W/f.json")
 want=$(col "$W/f_gyro.csv" rms_phi_deg)
 awk -v a="$got" -v b="$want" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b > 0 && d <= 1e-4 * b) }' \
   || fail "reproduce: smc_sitl rms_phi $got, the row says $want"
-check_err "mc.rotor_loss_min = 0.5 is above mc.rotor_loss_max = 0.4" --scenario "$CONF/mc_fault_rotor.ini" \
+# Turning another fault on moves neither the plant draws nor the rotor draw.
+"$MC" --scenario "$CONF/mc_fault_rotor.ini" $short --set mc.laws=indi,pid --set mc.gyro_bias=2 --runs 3 --seed 7 \
+  --out "$W/f_rb.csv" >/dev/null || fail "rotor + bias run"
+[ "$(cut -d, -f1-13,30-32 "$W/f_rb.csv")" = "$(cut -d, -f1-13,30-32 "$W/f_rotor.csv")" ] \
+  || fail "a gyro-bias draw moved the plant or rotor draws"
+[ "$(col "$W/f_rb.csv" gyro_bias_p)" = 0 ] && fail "mc.gyro_bias drew nothing"
+# Shards of a fault campaign merge into the whole campaign, fault columns included.
+for k in 1 2; do
+  "$MC" --scenario "$CONF/mc_fault_gyro.ini" $short --set mc.laws=indi,pid --runs 3 --seed 7 --shard $k/2 \
+    --out "$W/f_g$k.csv" >/dev/null || fail "gyro shard $k"
+done
+"$MC" --merge "$W/f_g1.csv" "$W/f_g2.csv" --out "$W/f_gm.csv" >/dev/null || fail "merge of fault shards"
+cmp -s "$W/f_gm.csv" "$W/f_gyro.csv" || fail "merged fault shards differ from the whole campaign"
+check_err "mc.rotor_loss_min = 0.5 (--set), mc.rotor_loss_max = 0.4 (.*mc_fault_rotor.ini:[0-9]*): a draw range needs min <= max" --scenario "$CONF/mc_fault_rotor.ini" \
   --set mc.rotor_loss_min=0.5 --runs 1 --out "$W/e.csv"
-check_err "whole ticks" --scenario "$S" --set mc.delay_max=1.5 --runs 1 --out "$W/e.csv"
+check_err "mc.delay_max = 1.5 (--set): delays are whole ticks" --scenario "$S" --set mc.delay_max=1.5 --runs 1 --out "$W/e.csv"
 check_err "mc.vib_hz_max" --scenario "$S" --set mc.vib_hz_max=-1 --runs 1 --out "$W/e.csv"
 
 # Report (skipped without matplotlib).
@@ -107,6 +120,20 @@ if "$PY" -c 'import matplotlib, numpy' >/dev/null 2>&1; then
     grep -q "^| $law | 4 |" "$W/rep/report.md" || fail "report lacks the $law row"
   done
   [ -s "$W/rep/box_rms_phi_deg.png" ] || fail "no box plot"
+  # The Monte Carlo fault table (scripts/fault_mc.sh): its median and p95
+  # against an independent computation (numpy's linear quantile), lost runs.
+  "$PY" "$(dirname "$0")/../../tools/fault_mc_table.py" --title T --out "$W/ft.md" rotor="$W/f_rotor.csv" \
+    lag="$W/f_lag.csv" >/dev/null || fail "fault_mc_table run"
+  want=$(awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == "rms_phi_deg") c = k }
+    NR > 1 && $1 == "pid" && $14 == "ok" { v[n++] = $c } NR > 1 && $1 == "pid" && $15 == 1 { lost++ }
+    END { for (i = 0; i < n; i++) for (j = i + 1; j < n; j++) if (v[j] < v[i]) { t = v[i]; v[i] = v[j]; v[j] = t }
+          p = 0.95 * (n - 1); lo = int(p); hi = (lo + 1 < n) ? lo + 1 : lo
+          printf "| lag | pid | %d | %d | %.3g | %.3g |", n + lost, lost, (n % 2) ? v[(n - 1) / 2] : (v[n / 2 - 1] + v[n / 2]) / 2,
+                 v[lo] + (v[hi] - v[lo]) * (p - lo) }' "$W/f_lag.csv")
+  grep -qF "$want" "$W/ft.md" || { fail "fault table row: want '$want'"; grep "lag | pid" "$W/ft.md"; }
+  "$PY" "$(dirname "$0")/../../tools/fault_mc_table.py" --title T --out "$W/ft.md" "$W/f_lag.csv" >/dev/null 2>"$W/err.txt"
+  [ $? -eq 2 ] && grep -q "expected NAME=RUNS.csv" "$W/err.txt" || fail "fault_mc_table: bad argument not refused"
+
 else
   echo "skip: no matplotlib for $PY"
 fi
