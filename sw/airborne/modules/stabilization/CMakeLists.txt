@@ -10,6 +10,8 @@ add_library(smc_core STATIC
   smc_mixer.c
   # the attitude reference model of the Paparazzi glue is plain float code too
   smc_ref_model.c
+  # the identification manoeuvre (docs/TUNING.md section 1)
+  smc_ident.c
 )
 target_include_directories(smc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(smc_core PUBLIC m)
