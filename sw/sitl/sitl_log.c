@@ -50,6 +50,22 @@ static void g_meas_flags(const void *r, int i, struct sitl_cell *c) { (void)i; s
 static void g_wind(const void *r, int i, struct sitl_cell *c) { sitl_cell_num(c, ROW(r)->tr->v_air_ned[i]); }
 static void g_taud(const void *r, int i, struct sitl_cell *c) { sitl_cell_num(c, ROW(r)->tr->tau_d[i]); }
 static void g_T_act(const void *r, int i, struct sitl_cell *c) { sitl_cell_num(c, ROW(r)->tr->T[i]); }
+static void g_ua(const void *r, int i, struct sitl_cell *c) { sitl_cell_num(c, ROW(r)->mix->u[i + 1]); }
+/* The manoeuvre's columns read 0 (idle, axis -1, no excitation) when it is not configured. */
+static void g_id_phase(const void *r, int i, struct sitl_cell *c)
+{
+  (void)i;
+  sitl_cell_uint(c, ROW(r)->ident != NULL ? ROW(r)->ident->phase : 0u);
+}
+static void g_id_axis(const void *r, int i, struct sitl_cell *c)
+{
+  (void)i;
+  sitl_cell_num(c, ROW(r)->ident != NULL ? (double)ROW(r)->ident->axis : -1.0);
+}
+static void g_id_exc(const void *r, int i, struct sitl_cell *c)
+{
+  sitl_cell_num(c, ROW(r)->ident != NULL ? (double)ROW(r)->ident->exc[i] : 0.0);
+}
 
 static const struct sitl_col columns[] = {
   {"t", "s", g_t, 0},
@@ -75,11 +91,15 @@ static const struct sitl_col columns[] = {
   {"wind_n", "m/s", g_wind, 0}, {"wind_e", "m/s", g_wind, 1}, {"wind_d", "m/s", g_wind, 2},
   {"taud_x", "N m", g_taud, 0}, {"taud_y", "N m", g_taud, 1}, {"taud_z", "N m", g_taud, 2},
   {"Tact1", "N", g_T_act, 0}, {"Tact2", "N", g_T_act, 1}, {"Tact3", "N", g_T_act, 2}, {"Tact4", "N", g_T_act, 3},
+  /* section 4.1: the identification manoeuvre's (docs/SITL.md "Identification") */
+  {"ua2", "N m", g_ua, 0}, {"ua3", "N m", g_ua, 1}, {"ua4", "N m", g_ua, 2},
+  {"ident_phase", "", g_id_phase, 0}, {"ident_axis", "", g_id_axis, 0},
+  {"exc_x", "N m", g_id_exc, 0}, {"exc_y", "N m", g_id_exc, 1}, {"exc_z", "N m", g_id_exc, 2},
 };
 
 #define NCOLS (sizeof columns / sizeof columns[0])
 
-/* 50 cells of at most 24 characters ("-1.23456789e-308," is 16). */
+/* 58 cells of at most 24 characters ("-1.23456789e-308," is 16). */
 #define LINE_MAX_LEN (NCOLS * 24u + 2u)
 
 const struct sitl_col *sitl_log_columns(size_t *n)

@@ -38,6 +38,7 @@ extern "C" {
 #include "sitl_columns.h"
 #include "sitl_controller.h"
 #include "sitl_physics.h"
+#include "smc_ident.h"
 #include "smc_mixer.h"
 
 /** Columns fixed by the interface (section 4); the others follow them. */
@@ -53,6 +54,7 @@ struct sitl_log_row {
   const struct sitl_ctrl_out *co;       ///< the controller's output (held on a missed tick)
   float omr_in;                         ///< Omr estimate given to the controller, rad/s
   int missed;                           ///< 1 on a missed tick
+  const struct smc_ident *ident;        ///< the identification manoeuvre, NULL when not configured
 };
 
 /** The log's column table and its length. */

@@ -155,6 +155,18 @@ struct sitl_baseline_config {
 #undef SITL_BASELINE_KEY
 };
 
+/** [ident]: the identification manoeuvre (smc_ident.h; docs/SITL.md section 3, "Identification"). */
+struct sitl_ident_config {
+  int enable;       ///< ident.enable: 1 = fly the manoeuvre from ident.start
+  double start;     ///< ident.start: time it starts, s
+  double amp[3];    ///< ident.amp (+ _phi, _theta, _psi): PRBS torque per axis, N m (0 skips the axis)
+  int bit_ticks;    ///< ident.bit_ticks: ticks per PRBS bit
+  int bits;         ///< ident.bits: PRBS bits per axis
+  int rest_ticks;   ///< ident.rest_ticks: plain hold before each axis and after the last, ticks
+  double angle_max; ///< ident.angle_max: abort bound on the attitude, deg
+  double rate_max;  ///< ident.rate_max: abort bound on the body rates, deg/s
+};
+
 /** [law.NAME] sections (sitl_law_sets.h): "SECTION.KEY=VALUE" per law, in file order. */
 #define SITL_LAW_SETS_MAX 128
 #define SITL_LAW_SET_LEN 80
@@ -178,6 +190,7 @@ struct sitl_scenario {
   struct sitl_loop_faults loop_fault; ///< ... and fault.missed_* (the run loop's)
   struct sitl_mc_config mc;           ///< [mc]
   struct sitl_baseline_config bl;     ///< [pid], [indi], ...
+  struct sitl_ident_config ident;     ///< [ident]
   struct sitl_law_sets law_sets; ///< [law.NAME] sections, applied by the run loop
 };
 

@@ -105,6 +105,17 @@ void sitl_scenario_defaults(struct sitl_scenario *sc)
   }
   ctrl_defaults(&sc->ctrl);
 
+  sc->ident.enable = 0;
+  sc->ident.start = 1.0;
+  for (int i = 0; i < 3; i++) {
+    sc->ident.amp[i] = 0.02;
+  }
+  sc->ident.bit_ticks = 5;
+  sc->ident.bits = 127;
+  sc->ident.rest_ticks = 250;
+  sc->ident.angle_max = 20.0;
+  sc->ident.rate_max = 200.0;
+
 #define SITL_MC_KEY(nm, def, lo, hi, unit, doc) sc->mc.nm = (def);
 #include "sitl_mc_keys.def"
 #undef SITL_MC_KEY

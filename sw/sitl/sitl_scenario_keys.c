@@ -140,6 +140,18 @@ const struct sitl_key_def sitl_keys[] = {
   {"fault", "nan_t", KT_DOUBLE, OFF(fault.nan_t), 0, SITL_KEY_BIG, 0, "s", "NaN-estimate onset"},
   {"fault", "missed_ticks", KT_UINT, OFF(loop_fault.missed_ticks), 0, 1e7, 0, "ticks", "control ticks skipped from fault.missed_t (previous command held)"},
   {"fault", "missed_t", KT_DOUBLE, OFF(loop_fault.missed_t), 0, SITL_KEY_BIG, 0, "s", "first skipped control tick"},
+  /* ident: the identification manoeuvre (smc_ident.h; ranges are smc_ident_init's) */
+  {"ident", "enable", KT_INT, OFF(ident.enable), 0, 1, 0, "", "1: fly the identification manoeuvre from ident.start"},
+  {"ident", "start", KT_DOUBLE, OFF(ident.start), 0, SITL_KEY_BIG, 0, "s", "time the manoeuvre starts"},
+  {"ident", "amp", KT_DOUBLE3, OFF(ident.amp), 0, 1, 0, "N m", "PRBS excitation torque, all three axes"},
+  {"ident", "amp_phi", KT_DOUBLE, OFF(ident.amp[0]), 0, 1, 0, "N m", "PRBS excitation torque, roll (0 skips the axis)"},
+  {"ident", "amp_theta", KT_DOUBLE, OFF(ident.amp[1]), 0, 1, 0, "N m", "PRBS excitation torque, pitch (0 skips the axis)"},
+  {"ident", "amp_psi", KT_DOUBLE, OFF(ident.amp[2]), 0, 1, 0, "N m", "PRBS excitation torque, yaw (0 skips the axis)"},
+  {"ident", "bit_ticks", KT_INT, OFF(ident.bit_ticks), 1, 1000, 0, "ticks", "control ticks per PRBS bit"},
+  {"ident", "bits", KT_INT, OFF(ident.bits), 1, 508, 0, "", "PRBS bits per axis (the sequence's period is 127)"},
+  {"ident", "rest_ticks", KT_INT, OFF(ident.rest_ticks), 0, 10000, 0, "ticks", "plain hold before each axis and after the last"},
+  {"ident", "angle_max", KT_DOUBLE, OFF(ident.angle_max), 0.001, 68, 0, "deg", "abort to plain hold when |phi|, |theta| or |psi - psi at start| exceeds it"},
+  {"ident", "rate_max", KT_DOUBLE, OFF(ident.rate_max), 0.001, 1145, 0, "deg/s", "abort to plain hold when |p|, |q| or |r| exceeds it"},
   /* mc */
 #define SITL_MC_KEY(nm, def, lo, hi, unit, doc) {"mc", #nm, KT_DOUBLE, OFF(mc.nm), lo, hi, 0, unit, doc},
 #include "sitl_mc_keys.def"

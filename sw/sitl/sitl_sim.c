@@ -49,6 +49,7 @@
 #include <string.h>
 
 #include "sitl_log.h"
+#include "smc_ident.h"
 #include "smc_units.h"
 
 /** Divergence limits (docs/spec/SITL_INTERFACE.md): |phi|, |theta| <= 90 deg, rates <= 50 rad/s. */
@@ -92,6 +93,8 @@ struct run {
   struct sitl_metrics_acc acc;       ///< the metrics sink
   uint32_t missed_ticks;             ///< ticks skipped by fault.missed_*
   char why_buf[96];                  ///< divergence reason with its value
+  struct smc_ident ident;            ///< the identification manoeuvre (ident.enable)
+  bool ident_started;                ///< it was started (once, at ident.start)
 };
 
 /** What one tick computed (the sinks read it). */
@@ -122,6 +125,39 @@ static void run_free(struct run *r)
   r->w = NULL;
 }
 
+/* The manoeuvre of ident.* (ranges checked by the key table; smc_ident_init
+ * checks them again). @return 0, or -1 with the refusal in msg. */
+static int ident_open(struct run *r, const struct sitl_setup *s, char *msg, size_t len)
+{
+  const struct sitl_ident_config *k = &s->sc.ident;
+  const struct smc_ident_config c = {
+    {(float)k->amp[0], (float)k->amp[1], (float)k->amp[2]},
+    (uint16_t)k->bit_ticks, (uint16_t)k->bits, (uint16_t)k->rest_ticks,
+    (float)(k->angle_max * SMC_DEG2RAD_D), (float)(k->rate_max * SMC_DEG2RAD_D),
+  };
+  if (smc_ident_init(&r->ident, &c) != 0) {
+    snprintf(msg, len, "ident.*: refused by the manoeuvre (smc_ident_init)");
+    return -1;
+  }
+  return 0;
+}
+
+/* The manoeuvre's tick (ident.enable): started once at ident.start, its
+ * excitation added to the controller's torques before the mixer, so the
+ * log's u2..u4 and ua2..ua4 include it (docs/SITL.md "Identification"). */
+static void tick_ident(struct run *r, const struct smc_input *in, double t)
+{
+  if (!r->ident_started && t >= r->s->sc.ident.start) {
+    smc_ident_start(&r->ident, in->att[2]);
+    r->ident_started = true;
+  }
+  float exc[3];
+  (void)smc_ident_step(&r->ident, in->att, in->rates, exc); /* zero unless exciting */
+  for (int i = 0; i < 3; i++) {
+    r->co.u[i] += exc[i];
+  }
+}
+
 /**
  * Everything before the first tick on a checked setup: create the
  * controller, initialise the world and the metrics.
@@ -142,6 +178,10 @@ static int run_open(struct run *r, const struct sitl_setup *s, char *err, size_t
     return cfg_error(err, errlen, "out of memory");
   }
   if (sitl_physics_init(r->w, &s->physics, s->eul0, s->rates0, msg, sizeof msg) != 0) {
+    run_free(r);
+    return cfg_error(err, errlen, msg);
+  }
+  if (s->sc.ident.enable && ident_open(r, s, msg, sizeof msg) != 0) {
     run_free(r);
     return cfg_error(err, errlen, msg);
   }
@@ -192,6 +232,9 @@ static void tick_control(struct run *r, long long n, struct tick *k)
     }
     in.omr = k->omr_in;
     r->s->ops->step(r->ctrl, &in, &r->co);
+    if (s->sc.ident.enable) {
+      tick_ident(r, &in, k->t);
+    }
     smc_mixer_run(&r->s->mixer, r->s->thrust, r->co.u, r->co.safe != 0, &r->mix);
     if (r->s->ops->feedback != NULL) {
       r->s->ops->feedback(r->ctrl, &r->mix.u[1]); /* realised u2..u4 (observer laws, INDI actuator model) */
@@ -246,7 +289,8 @@ static void tick_metrics(struct run *r, const struct tick *k, long long n)
 /* The log sink's row of this tick. */
 static void tick_log(FILE *log, const struct run *r, const struct tick *k)
 {
-  const struct sitl_log_row row = { k->t, &k->tr, &k->meas, k->xd, &r->mix, &r->co, k->omr_in, k->missed };
+  const struct sitl_log_row row = { k->t, &k->tr, &k->meas, k->xd, &r->mix, &r->co, k->omr_in, k->missed,
+                                    r->s->sc.ident.enable ? &r->ident : NULL };
   (void)sitl_log_write_row(log, &row); /* a write error is caught when the output is finished */
 }
 

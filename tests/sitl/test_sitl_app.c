@@ -421,7 +421,7 @@ START_TEST(t_log_columns)
   size_t n = 0;
   const struct sitl_col *cols = sitl_log_columns(&n);
   char hdr[4096], row[4096];
-  ck_assert_uint_eq(n, 50); /* docs/spec/SITL_INTERFACE.md 4.1: "the log has 50" */
+  ck_assert_uint_eq(n, 58); /* docs/spec/SITL_INTERFACE.md 4.1: "the log has 58" */
   ck_assert_int_eq(sitl_cols_header(cols, n, hdr, sizeof hdr), 0);
   ck_assert_uint_eq(fields_of(hdr), n);
   ck_assert(strncmp(hdr, header24, strlen(header24)) == 0 && hdr[strlen(header24)] == ',');
@@ -439,7 +439,7 @@ START_TEST(t_log_columns)
   co.status = 0xffffffffu;
   co.bad_input_count = 0xffffffffu;
   meas.flags = 15u;
-  const struct sitl_log_row r = { 1e-300, &tr, &meas, xd, &mix, &co, NAN, 1 };
+  const struct sitl_log_row r = { 1e-300, &tr, &meas, xd, &mix, &co, NAN, 1, NULL };
   ck_assert_int_eq(sitl_cols_row(cols, n, &r, SITL_NAN_TEXT, row, sizeof row), 0);
   ck_assert_uint_eq(fields_of(row), n);
   ck_assert(strstr(row, "-nan") == NULL);
