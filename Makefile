@@ -10,6 +10,7 @@
 #   make mc           Monte Carlo robustness campaign and its report
 #   make tune         tune every law's gains (docs/TUNING.md), into $(OUT)/tune
 #   make tuning-report  held-out tables of docs/TUNING.md at five aero scales, into $(OUT)/tuning
+#   make identify-demo  SITL Monte Carlo: fly the identification manoeuvre, identify, design (docs/TUNING.md 1)
 #   make fuzz         libFuzzer runs of the step function and the scenario parser
 #   make install PAPARAZZI_HOME=/path/to/paparazzi
 #   make ppz-build    real Paparazzi: ap and nps firmware of the example airframes
@@ -32,6 +33,8 @@ PAPARAZZI_HOME ?= $(abspath ../shared/paparazzi)
 export PAPARAZZI_HOME
 
 .PHONY: ppz-build nps-test
+
+.PHONY: identify-demo
 .PHONY: all build test test-host test-asan paper sitl target target-test bench bench-sitl mc tune tuning-report fuzz install clean
 
 all: build
@@ -86,6 +89,9 @@ tune: build
 
 tuning-report: build
 	PYTHON="$(PYTHON)" scripts/tuning_report.sh $(BUILD) $(OUT)/tuning
+
+identify-demo: build
+	$(PYTHON) tools/identify_demo.py --sitl $(BUILD)/sw/sitl/smc_sitl --out $(OUT)/identify --n 40 --n-eval 20 --check
 
 fuzz:
 	scripts/fuzz.sh 60

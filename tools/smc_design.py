@@ -42,6 +42,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import smc_campaign  # noqa: E402
+import vehicle_model  # noqa: E402
 
 LAWS = ("smc", "ntsmc", "svntsmc", "svntsmc_fa", "smc_dob", "ntsmc_dob", "svntsmc_dob", "pid", "indi")
 DOB_BASE = {"smc_dob": "smc", "ntsmc_dob": "ntsmc", "svntsmc_dob": "svntsmc"}
@@ -350,6 +351,8 @@ def parse_args(argv):
     d = vehicle_defaults()
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--scenario", help="SITL scenario to take the vehicle, noise and [mc] budget from")
+    ap.add_argument("--model", help="model.json of tools/smc_identify.py: its inertias, c, motor_tau "
+                    "(and mass) replace the vehicle's; prints the [ctrl] model keys too")
     for k, x in d.items():
         ap.add_argument("--" + k.replace("_", "-"), dest=k, type=type(x), default=None,
                         help="default %g" % x)
@@ -361,6 +364,8 @@ def parse_args(argv):
     a = ap.parse_args(argv)
     if a.scenario:
         read_scenario(a.scenario, d)
+    if a.model:
+        vehicle_model.design_inputs(vehicle_model.load(a.model), d)
     for k in list(d):
         if getattr(a, k) is not None:
             d[k] = getattr(a, k)
@@ -381,11 +386,14 @@ def main(argv=None):
             if law not in gains:
                 raise DesignError("--laws: unknown law %r (valid: %s)" % (law, ", ".join(LAWS)))
         print(summary(v, gains))
+        if a.model:
+            print(vehicle_model.ctrl_lines(vehicle_model.load(a.model)) + "\n")
         if a.format in ("ini", "both"):
             print(ini_block(gains, laws))
         if a.format in ("xml", "both"):
-            print(airframe_block(a.airframe_law, gains[a.airframe_law] if a.airframe_law in gains else {}, v))
-    except (DesignError, ValueError, OSError) as e:
+            block = airframe_block(a.airframe_law, gains[a.airframe_law] if a.airframe_law in gains else {}, v)
+            print(vehicle_model.with_airframe_model(block, vehicle_model.load(a.model)) if a.model else block)
+    except (DesignError, vehicle_model.ModelError, ValueError, OSError) as e:
         print("smc_design: %s" % e, file=sys.stderr)
         return 2
     return 0

@@ -173,9 +173,12 @@ class Problem:
     def f(self, x):
         return x if self.filt is None else signal.filtfilt(self.filt[0], self.filt[1], x, axis=-1)
 
-    def regressors(self, i):
-        cols = [self.wdot[i]] + ([self.s[i]] if i < 2 else []) + [-np.ones_like(self.wdot[i])]
-        return np.stack(cols, axis=1)  # torque = J' wdot + K sin - d
+    def regressors(self, i, tau):
+        """Columns of omegadot_i = a tau_i - b sin_i + e (a = 1 / J', b = K / J', e = d / J'):
+        the noisy, differentiated rate is the dependent variable, not a regressor
+        (a noisy regressor would bias 1 / J' toward zero)."""
+        cols = [self.torque(i, tau)] + ([-self.s[i]] if i < 2 else []) + [np.ones_like(self.wdot[i])]
+        return np.stack(cols, axis=1)
 
     def torque(self, i, tau):
         """The realised torque of axis i at motor_tau = tau: through the rotors'
@@ -186,21 +189,25 @@ class Problem:
         return self.f(lagged_means(self.u[i], tau, self.dt))
 
     def linear(self, tau):
-        """Per-axis (params, residual RMS / torque RMS) at motor_tau = tau."""
+        """Per-axis ((J', K, d), residual RMS / omegadot RMS) at motor_tau = tau."""
         out = []
         for i in range(3):
-            A, y = self.regressors(i), self.torque(i, tau)
-            p = np.linalg.lstsq(A, y, rcond=None)[0]
-            out.append((p, math.sqrt(np.mean((A @ p - y) ** 2) / max(np.mean(y * y), 1e-300))))
+            A, y = self.regressors(i, tau), self.wdot[i]
+            q = np.linalg.lstsq(A, y, rcond=None)[0]
+            e = math.sqrt(np.mean((A @ q - y) ** 2) / max(np.mean(y * y), 1e-300))
+            J = 1.0 / q[0] if q[0] != 0 else math.inf
+            out.append((np.array([J] + [x * J for x in q[1:]]), e))
         return out
 
     def residuals(self, theta):
+        """omegadot residuals, per axis over its scale, of theta = [tau, J'x, Kx, dx, J'y, Ky, dy, J'z, dz]."""
         tau, k, r = theta[0], 1, []
         for i in range(3):
             n = 3 if i < 2 else 2
             p = theta[k:k + n]
             k += n
-            r.append((self.regressors(i) @ p - self.torque(i, tau)) / self.scale[i])
+            A = self.regressors(i, tau)
+            r.append((A @ np.concatenate([[1.0], p[1:]]) / p[0] - self.wdot[i]) / self.scale[i])
         return np.concatenate(r)
 
 
@@ -210,7 +217,7 @@ def fit(pb, tau_max):
     tau0 = optimize.minimize_scalar(cost, bounds=(0.0, tau_max), method="bounded",
                                     options={"xatol": 1e-5}).x
     lin = pb.linear(tau0)
-    pb.scale = [max(e, 1e-12) * math.sqrt(np.mean(pb.torque(i, tau0) ** 2)) for i, (_, e) in enumerate(lin)]
+    pb.scale = [max(e, 1e-12) * math.sqrt(np.mean(pb.wdot[i] ** 2)) for i, (_, e) in enumerate(lin)]
     theta0 = np.concatenate([[tau0]] + [p for p, _ in lin])
     lb = np.full(theta0.size, -np.inf)
     lb[0] = 0.0

@@ -74,3 +74,16 @@ def ctrl_lines(model):
     for k in ("Jxx", "Jyy", "Jzz", "c"):
         out.append("%s = %.6g" % (k, model[k][0]))
     return "\n".join(out)
+
+
+#: airframe defines of the controller's model (smc_airframe_defaults.h) per model.json key.
+AIRFRAME_DEFINES = (("JXX", "Jxx"), ("JYY", "Jyy"), ("JZZ", "Jzz"), ("COM_OFFSET", "c"))
+
+
+def with_airframe_model(block, model):
+    """The STABILIZATION_SMC <section> block with the model's defines added."""
+    lines = ['    <define name="%s" value="%.6g"/>' % (d, model[k][0]) for d, k in AIRFRAME_DEFINES]
+    if "m" in model:
+        lines.append('    <define name="MASS" value="%.6g"/>' % model["m"][0])
+    head, tail = block.rsplit("  </section>", 1)
+    return head + "    <!-- model: tools/smc_identify.py -->\n" + "\n".join(lines) + "\n  </section>" + tail

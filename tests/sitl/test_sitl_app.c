@@ -58,7 +58,8 @@ enum {
   C_U1, C_U2, C_U3, C_U4, C_T1, C_T2, C_T3, C_T4, C_S1, C_S2, C_S3, C_F1, C_F2, C_F3,
   C_P, C_Q, C_R, C_STATUS, C_BAD, C_MIXF, C_MISSED, C_OMR_EST, C_OMR,
   C_MPHI, C_MTHETA, C_MPSI, C_MP, C_MQ, C_MR, C_MFLAGS, C_WN, C_WE, C_WD,
-  C_TDX, C_TDY, C_TDZ, C_TA1, C_TA2, C_TA3, C_TA4, C_NCOL
+  C_TDX, C_TDY, C_TDZ, C_TA1, C_TA2, C_TA3, C_TA4,
+  C_UA2, C_UA3, C_UA4, C_IDPH, C_IDAX, C_EXX, C_EXY, C_EXZ, C_NCOL
 };
 
 /* ------------------------------------------------------------------ */

@@ -21,3 +21,26 @@ if(TARGET smc_mc AND TARGET smc_sitl)
                    $<TARGET_FILE:smc_mc> $<TARGET_FILE:smc_sitl> ${SMC_CONF_SITL} ${CMAKE_CURRENT_BINARY_DIR}/tune)
   set_tests_properties(tools_smc_tune PROPERTIES LABELS "tools")
 endif()
+
+# Identification (docs/TUNING.md section 1): tools/smc_identify.py and the
+# short SITL Monte Carlo of make identify-demo; they need numpy and scipy.
+set(SMC_SCIPY_PY "")
+foreach(py ${Python3_EXECUTABLE} /usr/bin/python3 python3)
+  if(NOT SMC_SCIPY_PY AND py)
+    execute_process(COMMAND ${py} -c "import numpy, scipy.optimize, scipy.signal" RESULT_VARIABLE rc
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(SMC_SCIPY_PY ${py})
+    endif()
+  endif()
+endforeach()
+if(SMC_SCIPY_PY AND TARGET smc_sitl)
+  add_test(NAME tools_smc_identify
+           COMMAND ${SMC_SCIPY_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_smc_identify.py ${SMC_TOOLS_DIR}
+                   $<TARGET_FILE:smc_sitl> ${SMC_CONF_SITL} ${CMAKE_CURRENT_BINARY_DIR}/identify)
+  add_test(NAME tools_identify_demo
+           COMMAND ${SMC_SCIPY_PY} ${SMC_TOOLS_DIR}/identify_demo.py --sitl $<TARGET_FILE:smc_sitl>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/identify_demo --n 6 --n-eval 3
+                   --laws smc,ntsmc,ntsmc_dob,pid,indi --check)
+  set_tests_properties(tools_smc_identify tools_identify_demo PROPERTIES LABELS "tools")
+endif()
