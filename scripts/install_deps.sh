@@ -14,7 +14,7 @@ HOST_PKGS=(
   libeigen3-dev                         # independent matrix references (tests only)
   libinih-dev                           # scenario INI parser
   python3 python3-matplotlib python3-numpy  # plots and reports
-  python3-scipy                         # identification (tools/smc_identify.py), tuner
+  python3-scipy                         # identification (tools/smc_identify.py)
   libxml2-utils                         # xmllint: module/airframe XML against Paparazzi's DTDs
   clang libclang-rt-14-dev              # libFuzzer harnesses
   valgrind                              # instruction counts (smc_bench)
