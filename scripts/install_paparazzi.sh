@@ -81,6 +81,8 @@ sw/airborne/modules/stabilization/smc_mixer.c
 sw/airborne/modules/stabilization/smc_mixer.h
 sw/airborne/modules/stabilization/smc_ref_model.c
 sw/airborne/modules/stabilization/smc_ref_model.h
+sw/airborne/modules/stabilization/smc_ident.c
+sw/airborne/modules/stabilization/smc_ident.h
 sw/airborne/modules/stabilization/smc_airframe_defaults.h
 sw/airborne/modules/stabilization/stabilization_attitude_smc.c
 sw/airborne/modules/stabilization/stabilization_attitude_smc.h

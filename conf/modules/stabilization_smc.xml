@@ -162,6 +162,8 @@
     <file name="smc_controller.c"/>
     <file name="smc_mixer.c"/>
     <file name="smc_ref_model.c"/>
+    <!-- the identification manoeuvre (docs/TUNING.md section 1) -->
+    <file name="smc_ident.c"/>
     <file name="stabilization_attitude_smc.c"/>
   </makefile>
 </module>
