@@ -10,6 +10,7 @@
 #   sw/airborne/modules/actuators/      the SMC motor-mixing module
 #   conf/modules/                       stabilization_smc.xml, smc_motor_mixing.xml
 #   conf/modules/                       smc_nps_truth.xml (NPS-only truth telemetry)
+#   conf/modules/                       stabilization_smc_ident.xml (identification manoeuvre)
 #   conf/airframes/                     smc_testbed_ardrone2.xml, smc_ardrone2.xml (examples)
 #   conf/flight_plans/, conf/telemetry/ the NPS step flight plan, the telemetry file
 # and merges conf/messages/smc_messages.xml (the modules' own messages) into
@@ -83,6 +84,8 @@ sw/airborne/modules/stabilization/smc_ref_model.c
 sw/airborne/modules/stabilization/smc_ref_model.h
 sw/airborne/modules/stabilization/smc_ident.c
 sw/airborne/modules/stabilization/smc_ident.h
+sw/airborne/modules/stabilization/stabilization_smc_ident.c
+sw/airborne/modules/stabilization/stabilization_smc_ident.h
 sw/airborne/modules/stabilization/smc_airframe_defaults.h
 sw/airborne/modules/stabilization/stabilization_attitude_smc.c
 sw/airborne/modules/stabilization/stabilization_attitude_smc.h
@@ -93,9 +96,11 @@ sw/airborne/modules/stabilization/smc_nps_truth.h
 conf/modules/stabilization_smc.xml
 conf/modules/smc_motor_mixing.xml
 conf/modules/smc_nps_truth.xml
+conf/modules/stabilization_smc_ident.xml
 conf/airframes/smc_testbed_ardrone2.xml
 conf/airframes/smc_ardrone2.xml
 conf/flight_plans/smc_nps_steps.xml
+conf/flight_plans/smc_nps_identify.xml
 conf/telemetry/smc_rotorcraft.xml
 "
 

@@ -72,8 +72,8 @@ def _sitl_log(path):
 
 
 #: Fields of SMC_IDENT (conf/messages/smc_ident.xml), in order.
-PPRZ_FIELDS = ("phase", "axis", "exc_x", "exc_y", "exc_z", "ua_x", "ua_y", "ua_z", "p", "q", "r",
-               "phi", "theta", "psi")
+PPRZ_FIELDS = ("phase", "axis", "exc_x", "exc_y", "exc_z", "u_x", "u_y", "u_z", "ua_x", "ua_y", "ua_z",
+               "p", "q", "r", "phi", "theta", "psi")
 
 
 def _pprz_log(path):

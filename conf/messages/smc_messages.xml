@@ -4,7 +4,7 @@
   step (scripts/install_paparazzi.sh, scripts/merge_messages.py) merges them
   into $PAPARAZZI_HOME/conf/messages.xml, which Paparazzi's build uses
   instead of pprzlink's messages.xml when it exists (top-level Makefile,
-  CUSTOM_MESSAGES_XML). Ids 192, 194, 195 are unused in pprzlink
+  CUSTOM_MESSAGES_XML). Ids 192, 194, 195, 212 are unused in pprzlink
   ac28897e79ac (messages.xml v1.0); the merge refuses an id that is taken.
   Angles in rad, rates in rad/s, torques in N m, thrusts in N.
 -->
@@ -37,6 +37,26 @@
     <field name="motor_cmd" type="int16[4]">motor commands, rotor order 1..4</field>
     <field name="nb_saturation" type="uint32">ticks where desaturation gave something up</field>
     <field name="nb_safe" type="uint32">ticks with the safe command</field>
+  </message>
+  <message name="SMC_IDENT" id="212">
+    <description>The identification manoeuvre (stabilization_smc_ident), one control tick: what tools/smc_identify.py reads</description>
+    <field name="phase" type="uint8" values="IDLE|RUNNING|DONE|ABORTED">enum smc_ident_phase after the tick</field>
+    <field name="axis" type="int8">axis excited or rested before (0 roll, 1 pitch, 2 yaw; -1 none)</field>
+    <field name="exc_x" type="float" unit="N.m">excitation torque, roll</field>
+    <field name="exc_y" type="float" unit="N.m">excitation torque, pitch</field>
+    <field name="exc_z" type="float" unit="N.m">excitation torque, yaw</field>
+    <field name="u_x" type="float" unit="N.m">commanded torque u2 (law + excitation)</field>
+    <field name="u_y" type="float" unit="N.m">commanded torque u3</field>
+    <field name="u_z" type="float" unit="N.m">commanded torque u4</field>
+    <field name="ua_x" type="float" unit="N.m">torque the SMC mixer realised from them, roll</field>
+    <field name="ua_y" type="float" unit="N.m">realised, pitch</field>
+    <field name="ua_z" type="float" unit="N.m">realised, yaw</field>
+    <field name="p" type="float" unit="rad/s">measured body rate p</field>
+    <field name="q" type="float" unit="rad/s">measured body rate q</field>
+    <field name="r" type="float" unit="rad/s">measured body rate r</field>
+    <field name="phi" type="float" unit="rad">measured phi</field>
+    <field name="theta" type="float" unit="rad">measured theta</field>
+    <field name="psi" type="float" unit="rad">measured psi</field>
   </message>
   <message name="SMC_NPS_TRUTH" id="195">
     <description>NPS only (module smc_nps_truth): the attitude setpoint, the estimate and the simulator's true attitude, for any stabilization</description>

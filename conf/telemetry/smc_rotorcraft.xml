@@ -26,6 +26,7 @@
       <message name="SMC_ATTITUDE"          period="0.02"/>
       <message name="SMC_MIXER"             period="0.02"/>
       <message name="SMC_NPS_TRUTH"         period="0.02"/>
+      <message name="SMC_IDENT"             period="0.02"/>
     </mode>
   </process>
 </telemetry>

@@ -113,3 +113,17 @@ endif()
 # ones (nm); skipped without a ppz-build.
 add_test(NAME pprz_ap_elf COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_ap_elf.sh ${PPRZ_REPO})
 set_tests_properties(pprz_ap_elf PROPERTIES LABELS paparazzi SKIP_RETURN_CODE 77)
+
+# The identification manoeuvre's glue (module stabilization_smc_ident) in the
+# SMC glue's loop: the SMC glue and the mixer built with it enabled.
+add_library(pprz_mod_ident STATIC
+  ${PPRZ_AIRBORNE}/modules/stabilization/stabilization_attitude_smc.c
+  ${PPRZ_AIRBORNE}/modules/stabilization/stabilization_smc_ident.c
+  ${PPRZ_AIRBORNE}/modules/actuators/smc_motor_mixing.c
+  ${PPRZ_SHIM}/pprz_shim.c)
+target_include_directories(pprz_mod_ident PUBLIC ${PPRZ_SHIM} ${PPRZ_AIRBORNE} ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(pprz_mod_ident PUBLIC PERIODIC_TELEMETRY=1 USE_SMC_MOTOR_MIXING=1
+                           USE_STABILIZATION_SMC_IDENT=1)
+target_compile_options(pprz_mod_ident PRIVATE -ffp-contract=off)
+target_link_libraries(pprz_mod_ident PUBLIC smc_core m)
+pprz_test(pprz_glue_ident test_glue_ident.c pprz_mod_ident ${PPRZ_PHYSICS})

@@ -227,6 +227,22 @@ void pprz_msg_send_SMC_MIXER(struct transport_tx *trans, struct link_device *dev
   shim_smc_mix_u[3] = *nb_safe;
 }
 
+float shim_smc_ident_f[15];
+int shim_smc_ident_phase, shim_smc_ident_axis;
+
+void pprz_msg_send_SMC_IDENT(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, uint8_t *phase, int8_t *axis, float *exc_x, float *exc_y, float *exc_z, float *u_x, float *u_y, float *u_z, float *ua_x, float *ua_y, float *ua_z, float *p, float *q, float *r, float *phi, float *theta, float *psi)
+{
+  (void)trans;
+  (void)dev;
+  (void)ac_id;
+  const float *v[15] = {exc_x, exc_y, exc_z, u_x, u_y, u_z, ua_x, ua_y, ua_z, p, q, r, phi, theta, psi};
+  for (int i = 0; i < 15; i++) {
+    shim_smc_ident_f[i] = *v[i];
+  }
+  shim_smc_ident_phase = *phase;
+  shim_smc_ident_axis = *axis;
+}
+
 void pprz_msg_send_MOTOR_MIXING(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
                                 uint8_t nb_values, int16_t *values)
 {

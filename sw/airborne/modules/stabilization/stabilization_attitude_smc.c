@@ -84,6 +84,20 @@ static void mixer_set_safe(bool safe) { (void)safe; }
 #error "PERIODIC_FREQUENCY (the control rate) must be defined"
 #endif
 
+/* The identification manoeuvre (module stabilization_smc_ident, docs/TUNING.md
+ * section 1): its excitation is added to the law's torques after the step. */
+#if defined(USE_STABILIZATION_SMC_IDENT) && USE_STABILIZATION_SMC_IDENT
+#include "modules/stabilization/stabilization_smc_ident.h"
+static void ident_run(struct StabilizationSmc *s, bool active)
+{
+  float u_real[SMC_AXES];
+  const bool have = mixer_realised(u_real);
+  stabilization_smc_ident_run(s->in.att, s->in.rates, s->out.u, have ? u_real : NULL, active);
+}
+#else
+static void ident_run(struct StabilizationSmc *s, bool active) { (void)s; (void)active; }
+#endif
+
 struct StabilizationSmc stabilization_smc;
 
 /** Torque (N m) to command: u / u_max * MAX_PPRZ, rounded, clamped. */
@@ -425,6 +439,7 @@ void stabilization_attitude_run(bool in_flight, struct StabilizationSetpoint *sp
   arm_from_command(s, active, sp_ok);
   core_setpoint(s, active, sp_ok, raw);
   step_core(s);
+  ident_run(s, active);
   write_commands(s, active, cmd);
 }
 
