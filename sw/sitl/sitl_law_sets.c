@@ -34,7 +34,7 @@
 /* Sections a law may not scope: they describe the plant, the environment or
  * the campaign, which every law of a paired comparison must share. */
 static const char *const law_sets_denied[] = { "run", "plant", "init", "ref", "wind",
-                                               "aero", "sensors", "fault", "mc" };
+                                               "aero", "sensors", "fault", "mc", "ident" };
 
 static int law_sets_section_denied(const char *sec, size_t n)
 {

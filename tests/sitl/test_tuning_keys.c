@@ -197,6 +197,7 @@ START_TEST(t_law_sections_refused)
     { "[law.smc]\nmu = 3\n", "law.smc", "SECTION.KEY" },
     { "[law.smc]\nplant.c = 0.01\n", "plant.c", "shared by every law" },
     { "[law.ntsmc]\nmc.c_spread = 0\n", "mc.c_spread", "shared" },
+    { "[law.smc]\nident.amp = 0.05\n", "ident.amp", "shared by every law" },
     { "[law.ntsmc]\nctrl.mu_phi = x\n", "ctrl.mu_phi", "'x'" },
     { "[law.ntsmc]\nctrl.nokey = 1\n", "ctrl.nokey", "unknown key" },
     { "[law.pid]\npid.p1_phi = -2\n", "pid.p1_phi", "out of range" },

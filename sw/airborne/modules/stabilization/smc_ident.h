@@ -20,7 +20,7 @@
 
 /**
  * @file modules/stabilization/smc_ident.h
- * @brief Identification manoeuvre (docs/TUNING.md section 1, CONTROL_SPEC 10):
+ * @brief Identification manoeuvre (docs/TUNING.md section 1):
  *        a per-axis pseudo-random binary torque sequence added to the
  *        attitude-hold torques, bounded in angle and rate, aborting to plain
  *        hold on any bound or bad input.
