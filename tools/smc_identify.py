@@ -237,6 +237,10 @@ def model_from_fit(theta, se, cov, mass):
     for ax, k in zip("xyz", iD):
         m["d_" + ax] = (theta[k], se[k])
     c, c_se = 0.0, 0.0
+    K = 0.5 * (theta[2] + theta[5])
+    if mass is None and abs(K) > 3.0 * math.hypot(se[2], se[5]) * 0.5:
+        print("smc_identify: gravity stiffness m g c = %.3g N m/rad is significant: without --mass, c is "
+              "reported as 0 and Jxx, Jyy are the inertias about the pivot" % K, file=sys.stderr)
     if mass is not None:
         g = np.zeros(theta.size)
         g[list(iK)] = 0.5 / (mass * G)
