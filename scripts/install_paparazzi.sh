@@ -102,6 +102,7 @@ conf/airframes/smc_ardrone2.xml
 conf/flight_plans/smc_nps_steps.xml
 conf/flight_plans/smc_nps_identify.xml
 conf/telemetry/smc_rotorcraft.xml
+conf/telemetry/smc_ident.xml
 "
 
 # check everything first: install all or nothing

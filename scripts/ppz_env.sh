@@ -31,15 +31,18 @@ PPZ_AIRCRAFT_ALL=("${PPZ_AIRCRAFTS[@]}" ${PPZ_EXTRA_AIRCRAFTS:-})
 
 # ppz_aircraft_entry NAME AC_ID: one <aircraft> of conf/conf.xml
 ppz_aircraft_entry() {
-  local name=$1 id=$2 airframe fp
+  local name=$1 id=$2 airframe fp tm
   airframe="airframes/$name.xml"
   fp="flight_plans/rotorcraft_basic.xml"
+  tm="telemetry/smc_rotorcraft.xml"
   case $name in smc_ardrone2*) fp="flight_plans/smc_nps_steps.xml" ;; esac
+  # the identification flight of scripts/nps_identify.sh: its plan, SMC_IDENT every tick
+  case $name in *_ident_fly) fp="flight_plans/smc_nps_identify.xml"; tm="telemetry/smc_ident.xml" ;; esac
   cat <<EOF
   <aircraft name="$name" ac_id="$id"
    airframe="$airframe"
    radio="radios/dummy.xml"
-   telemetry="telemetry/smc_rotorcraft.xml"
+   telemetry="$tm"
    flight_plan="$fp"
    settings="settings/rotorcraft_basic.xml settings/nps.xml"
    settings_modules=""

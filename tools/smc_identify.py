@@ -72,13 +72,25 @@ def _sitl_log(path):
 
 
 #: Fields of SMC_IDENT (conf/messages/smc_ident.xml), in order.
-PPRZ_FIELDS = ("phase", "axis", "exc_x", "exc_y", "exc_z", "u_x", "u_y", "u_z", "ua_x", "ua_y", "ua_z",
+PPRZ_FIELDS = ("time", "phase", "axis", "exc_x", "exc_y", "exc_z", "u_x", "u_y", "u_z", "ua_x", "ua_y", "ua_z",
                "p", "q", "r", "phi", "theta", "psi")
+
+
+PHASES = {"IDLE": 0, "RUNNING": 1, "DONE": 2, "ABORTED": 3}
+
+
+def _num(tok, path, ln):
+    try:
+        return float(PHASES.get(tok, tok))
+    except ValueError:
+        raise IdentError("%s:%d: SMC_IDENT field %r is not a number" % (path, ln, tok))
 
 
 def _pprz_log(path):
     """SMC_IDENT messages of a Paparazzi .data log ("TIME AC_ID SMC_IDENT f1 f2 ..."),
-    resampled on a uniform grid at their median period."""
+    on the message's own clock (its time field: control ticks / PERIODIC_FREQUENCY,
+    not the logger's reception time), resampled on a uniform grid at the
+    median period (interpolating over lost messages)."""
     rows = []
     with open(path) as f:
         for ln, line in enumerate(f, 1):
@@ -87,15 +99,21 @@ def _pprz_log(path):
                 if len(p) != 3 + len(PPRZ_FIELDS):
                     raise IdentError("%s:%d: SMC_IDENT with %d fields, expected %d"
                                      % (path, ln, len(p) - 3, len(PPRZ_FIELDS)))
-                rows.append([float(x) for x in [p[0]] + p[3:]])
+                rows.append([_num(x, path, ln) for x in p[3:]])
     if len(rows) < 10:
         raise IdentError("%s: %d SMC_IDENT messages (the manoeuvre's telemetry is missing)" % (path, len(rows)))
     a = np.array(rows)
+    a = a[np.argsort(a[:, 0], kind="stable")]
+    a = a[np.concatenate([[True], np.diff(a[:, 0]) > 0])]  # repeated records of one tick
     t0 = a[:, 0]
     dt = float(np.median(np.diff(t0)))
-    t = np.arange(t0[0], t0[-1], dt)
-    col = lambda k: np.interp(t, t0, a[:, 1 + PPRZ_FIELDS.index(k)])
-    ph = a[np.searchsorted(t0, t, side="right") - 1, 1]  # phases are held, not interpolated
+    t = t0[0] + dt * np.arange(int(round((t0[-1] - t0[0]) / dt)) + 1)
+    col = lambda k: np.interp(t, t0, a[:, PPRZ_FIELDS.index(k)])
+    ph = a[np.clip(np.searchsorted(t0, t + 0.5 * dt, side="right") - 1, 0, None), 1]  # held, not interpolated
+    lost = 1.0 - len(t0) / float(len(t))
+    if lost > 0.05:
+        print("smc_identify: %s: %.1f %% of the ticks have no SMC_IDENT (interpolated)" % (path, 100 * lost),
+              file=sys.stderr)
     return {"t": t, "att": np.stack([col("phi"), col("theta")]), "w": np.stack([col(k) for k in "pqr"]),
             "u": np.stack([col(k) for k in ("ua_x", "ua_y", "ua_z")]),
             "exc": np.stack([col(k) for k in ("exc_x", "exc_y", "exc_z")]), "phase": ph, "T": None}

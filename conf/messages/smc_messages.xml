@@ -40,7 +40,8 @@
   </message>
   <message name="SMC_IDENT" id="212">
     <description>The identification manoeuvre (stabilization_smc_ident), one control tick: what tools/smc_identify.py reads</description>
-    <field name="phase" type="uint8" values="IDLE|RUNNING|DONE|ABORTED">enum smc_ident_phase after the tick</field>
+    <field name="time" type="float" unit="s">control ticks since init / PERIODIC_FREQUENCY (the log's clock)</field>
+    <field name="phase" type="uint8">enum smc_ident_phase after the tick: 0 idle, 1 running, 2 done, 3 aborted</field>
     <field name="axis" type="int8">axis excited or rested before (0 roll, 1 pitch, 2 yaw; -1 none)</field>
     <field name="exc_x" type="float" unit="N.m">excitation torque, roll</field>
     <field name="exc_y" type="float" unit="N.m">excitation torque, pitch</field>

@@ -151,6 +151,8 @@ START_TEST(test_manoeuvre_in_loop)
   CK_EXACT(shim_smc_ident_f[3], stabilization_smc_ident.rec.u[0]);
   CK_EXACT(shim_smc_ident_f[14], stabilization_smc_ident.rec.att[2]);
   ck_assert_int_eq(shim_smc_ident_phase, SMC_IDENT_DONE);
+  CK_EXACT(shim_smc_ident_time, (float)stabilization_smc_ident.rec.tick / (float)(PERIODIC_FREQUENCY));
+  ck_assert_uint_eq(stabilization_smc_ident.rec.tick + 1u, stabilization_smc_ident.ticks);
 }
 END_TEST
 

@@ -94,8 +94,8 @@ d = np.genfromtxt(log, delimiter=",", names=True)
 data = os.path.join(WORK, "flight.data")
 with open(data, "w") as f:
     for r in d:
-        f.write("%.4f 1 SMC_IDENT %d %d %g %g %g %g %g %g %g %g %g %g %g %g %g %g %g\n" % (
-            r["t"] + 12.0, r["ident_phase"], r["ident_axis"], r["exc_x"], r["exc_y"], r["exc_z"],
+        f.write("%.4f 1 SMC_IDENT %.9g %d %d %g %g %g %g %g %g %g %g %g %g %g %g %g %g %g\n" % (
+            r["t"] * 0.25 + 12.0, r["t"] + 3.0, r["ident_phase"], r["ident_axis"], r["exc_x"], r["exc_y"], r["exc_z"],
             r["u2"], r["u3"], r["u4"], r["ua2"], r["ua3"], r["ua4"], r["meas_p"], r["meas_q"], r["meas_r"],
             r["meas_phi"], r["meas_theta"], r["meas_psi"]))
         f.write("%.4f 1 ATTITUDE 0 0 0\n" % (r["t"] + 12.0))

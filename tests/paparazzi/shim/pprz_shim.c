@@ -229,8 +229,9 @@ void pprz_msg_send_SMC_MIXER(struct transport_tx *trans, struct link_device *dev
 
 float shim_smc_ident_f[15];
 int shim_smc_ident_phase, shim_smc_ident_axis;
+float shim_smc_ident_time;
 
-void pprz_msg_send_SMC_IDENT(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, uint8_t *phase, int8_t *axis, float *exc_x, float *exc_y, float *exc_z, float *u_x, float *u_y, float *u_z, float *ua_x, float *ua_y, float *ua_z, float *p, float *q, float *r, float *phi, float *theta, float *psi)
+void pprz_msg_send_SMC_IDENT(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, float *time, uint8_t *phase, int8_t *axis, float *exc_x, float *exc_y, float *exc_z, float *u_x, float *u_y, float *u_z, float *ua_x, float *ua_y, float *ua_z, float *p, float *q, float *r, float *phi, float *theta, float *psi)
 {
   (void)trans;
   (void)dev;
@@ -239,6 +240,7 @@ void pprz_msg_send_SMC_IDENT(struct transport_tx *trans, struct link_device *dev
   for (int i = 0; i < 15; i++) {
     shim_smc_ident_f[i] = *v[i];
   }
+  shim_smc_ident_time = *time;
   shim_smc_ident_phase = *phase;
   shim_smc_ident_axis = *axis;
 }

@@ -65,7 +65,8 @@ struct StabilizationSmcIdent stabilization_smc_ident;
 static void send_smc_ident(struct transport_tx *trans, struct link_device *dev)
 {
   struct SmcIdentRecord *r = &stabilization_smc_ident.rec;
-  pprz_msg_send_SMC_IDENT(trans, dev, AC_ID, &r->phase, &r->axis, &r->exc[0], &r->exc[1], &r->exc[2],
+  float t = (float)r->tick / (float)(PERIODIC_FREQUENCY);
+  pprz_msg_send_SMC_IDENT(trans, dev, AC_ID, &t, &r->phase, &r->axis, &r->exc[0], &r->exc[1], &r->exc[2],
                           &r->u[0], &r->u[1], &r->u[2], &r->u_real[0], &r->u_real[1], &r->u_real[2],
                           &r->rates[0], &r->rates[1], &r->rates[2], &r->att[0], &r->att[1], &r->att[2]);
 }
@@ -142,6 +143,7 @@ void stabilization_smc_ident_run(const float att[3], const float rates[3], float
     s->cur.u[i] = u[i];
   }
   s->cur.phase = phase;
+  s->cur.tick = ++s->ticks;
   s->cur.axis = s->id.axis;
   s->run = (phase == SMC_IDENT_RUNNING || s->start_req) ? 1u : 0u;
 }

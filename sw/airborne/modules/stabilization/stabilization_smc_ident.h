@@ -55,6 +55,7 @@ struct SmcIdentRecord {
   float u_real[3];  ///< torques the mixer realised from them, N m
   uint8_t phase;    ///< enum smc_ident_phase after the tick
   int8_t axis;      ///< axis excited (-1: none)
+  uint32_t tick;    ///< control ticks since init (SMC_IDENT time = tick / PERIODIC_FREQUENCY)
 };
 
 /** State of the manoeuvre's glue (one instance; the settings are its fields). */
@@ -67,6 +68,7 @@ struct StabilizationSmcIdent {
   uint32_t settings_refused;    ///< settings refused since init
   struct SmcIdentRecord rec;    ///< the last complete tick (SMC_IDENT)
   struct SmcIdentRecord cur;    ///< this tick, waiting for its realised torques
+  uint32_t ticks;               ///< control ticks since init
 };
 
 extern struct StabilizationSmcIdent stabilization_smc_ident;

@@ -51,13 +51,14 @@ extern int8_t register_periodic_telemetry(struct periodic_telemetry *_pt, uint8_
 
 extern void pprz_msg_send_SMC_ATTITUDE(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, float *time, uint8_t *law, uint8_t *active, uint16_t *status, uint32_t *bad_input, float *att_cmd, float *att_ref, float *att, float *rates, float *err, float *sigma, float *slope, float *u, int32_t *cmd, float *dhat);
 extern void pprz_msg_send_SMC_MIXER(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, uint8_t *flags, uint8_t *motors_on, float *thrust, float *u, float *omr, int16_t *motor_cmd, uint32_t *nb_saturation, uint32_t *nb_safe);
-extern void pprz_msg_send_SMC_IDENT(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, uint8_t *phase, int8_t *axis, float *exc_x, float *exc_y, float *exc_z, float *u_x, float *u_y, float *u_z, float *ua_x, float *ua_y, float *ua_z, float *p, float *q, float *r, float *phi, float *theta, float *psi);
+extern void pprz_msg_send_SMC_IDENT(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, float *time, uint8_t *phase, int8_t *axis, float *exc_x, float *exc_y, float *exc_z, float *u_x, float *u_y, float *u_z, float *ua_x, float *ua_y, float *ua_z, float *p, float *q, float *r, float *phi, float *theta, float *psi);
 extern void pprz_msg_send_MOTOR_MIXING(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
                                        uint8_t nb_values, int16_t *values);
 
 /* ---- test hooks ---- */
-/** Last SMC_IDENT: its 15 floats in order (exc_x .. psi); phase, axis. */
+/** Last SMC_IDENT: its 15 floats in order (exc_x .. psi); time; phase, axis. */
 extern float shim_smc_ident_f[15];
+extern float shim_smc_ident_time;
 extern int shim_smc_ident_phase, shim_smc_ident_axis;
 #define SHIM_MAX_CBS 8
 /** Call every registered callback of message id; returns how many ran. */
