@@ -17,6 +17,7 @@
 #                     (vendored Paparazzi in build-ppz/ unless PAPARAZZI_HOME is given)
 #   make nps-test     NPS flights of the free-flight airframe, every law vs int_quat and INDI
 #                     (NPS_SHORT=1: the short version CI runs)
+#   make nps-identify NPS: wrong airframe, identification manoeuvre, identify, regenerate, step plan (docs/TUNING.md 1)
 
 BUILD      ?= build
 BUILD_ASAN ?= build-asan
@@ -32,7 +33,7 @@ PPZ_HOME_ENV := $(if $(filter environment command%,$(origin PAPARAZZI_HOME)),PAP
 PAPARAZZI_HOME ?= $(abspath ../shared/paparazzi)
 export PAPARAZZI_HOME
 
-.PHONY: ppz-build nps-test
+.PHONY: ppz-build nps-test nps-identify
 
 .PHONY: identify-demo
 .PHONY: all build test test-host test-asan paper sitl target target-test bench bench-sitl mc tune tuning-report fuzz install clean
@@ -104,6 +105,9 @@ ppz-build:
 
 nps-test:
 	env $(PPZ_HOME_ENV) NPS_SHORT=$(NPS_SHORT) PYTHON="$(PYTHON)" scripts/nps_test.sh $(OUT)/nps
+
+nps-identify:
+	env $(PPZ_HOME_ENV) PYTHON="$(PYTHON)" scripts/nps_identify.sh $(OUT)/nps_identify
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_ARM)
