@@ -5,8 +5,9 @@
 # fly the identification manoeuvre (flight plan smc_nps_identify.xml,
 # module stabilization_smc_ident, SMC_IDENT logged every tick), identify
 # (tools/smc_identify.py), write the airframe with the identified model, and
-# fly the step plan smc_nps_steps.xml with it, with the wrong model and with
-# the JSBSim model's true values (tools/ppz/nps_summary.py compares them).
+# fly the step plan smc_nps_steps.xml with it and with the JSBSim model's
+# true values (tools/ppz/nps_summary.py compares them; NPS_IDENT_WITH_WRONG=1
+# also flies the steps with the wrong model).
 #
 #   scripts/nps_identify.sh [OUT_DIR]          (default out/nps_identify)
 #
@@ -27,7 +28,10 @@ FLY=smc_ardrone2_ident_fly        # wrong model + the manoeuvre
 WRONG_AC=smc_ardrone2_ident_wrong # wrong model, step plan
 MODEL_AC=smc_ardrone2_ident_model # identified model, step plan
 TRUE_AC=smc_ardrone2_ident_true   # the JSBSim model's values, step plan
-export PPZ_EXTRA_AIRCRAFTS="$FLY $WRONG_AC $MODEL_AC $TRUE_AC"
+WITH_WRONG=${NPS_IDENT_WITH_WRONG:-}
+STEPS=("$MODEL_AC" "$TRUE_AC")
+[ -n "$WITH_WRONG" ] && STEPS+=("$WRONG_AC")
+export PPZ_EXTRA_AIRCRAFTS="$FLY ${STEPS[*]}"
 . "$SRC/scripts/ppz_env.sh"
 [ -x "$PAPARAZZI_HOME/var/aircrafts/smc_ardrone2/nps/simsitl" ] || {
   echo "nps_identify: no NPS build of smc_ardrone2 in $PAPARAZZI_HOME: run make ppz-build first" >&2; exit 1; }
@@ -64,7 +68,7 @@ build() {
 # 1. the manoeuvre on the wrong airframe
 "$PYTHON" "$SRC/scripts/nps_ident_variants.py" "$BASE" "$AF" "$FLY:wrong:$WRONG" "$WRONG_AC:wrong_steps:$WRONG" \
   "$TRUE_AC:true"
-build "$FLY" "$WRONG_AC" "$TRUE_AC"
+build "$FLY" "$TRUE_AC" ${WITH_WRONG:+"$WRONG_AC"}
 fly "$FLY" 30
 # 2. identify from its telemetry
 "$PYTHON" "$SRC/tools/smc_identify.py" "$OUT/logs/$FLY.data" --mass "$MASS" --out "$OUT/model.json" \
@@ -72,7 +76,9 @@ fly "$FLY" 30
 # 3. the airframe with the identified model, and the three step flights
 "$PYTHON" "$SRC/scripts/nps_ident_variants.py" "$BASE" "$AF" "$MODEL_AC:model:$OUT/model.json"
 build "$MODEL_AC"
-for ac in "$MODEL_AC" "$WRONG_AC" "$TRUE_AC"; do
+summ=()
+for ac in "${STEPS[@]}"; do
   fly "$ac" 66
+  summ+=("$ac:smc_dob:0")
 done
-"$PYTHON" "$SRC/tools/ppz/nps_summary.py" "$OUT" "" "$TRUE_AC:smc_dob:0" "$MODEL_AC:smc_dob:0" "$WRONG_AC:smc_dob:0"
+"$PYTHON" "$SRC/tools/ppz/nps_summary.py" "$OUT" "" "${summ[@]}"
