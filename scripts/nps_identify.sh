@@ -79,6 +79,6 @@ build "$MODEL_AC"
 summ=()
 for ac in "${STEPS[@]}"; do
   fly "$ac" 66
-  summ+=("$ac:smc_dob:0")
+  summ+=("$ac:${ac#smc_ardrone2_ident_}-model:0")   # the table's first column: which model
 done
 "$PYTHON" "$SRC/tools/ppz/nps_summary.py" "$OUT" "" "${summ[@]}"
