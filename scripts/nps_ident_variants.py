@@ -58,8 +58,18 @@ def get_define(s, name):
     return float(m.group(1))
 
 
+#: the telemetry's UDP ports of these flights (NPS_IDENT_PORT, +1 uplink): not make nps-test's
+#: 4242, so that another NPS run on the machine does not feed the logger
+PORT = int(os.environ.get("NPS_IDENT_PORT", "4272"))
+NPS_TELEMETRY = '<configure name="MODEM_BROADCAST" value="FALSE"/>'
+
+
 def variant(base, name, kind, arg):
     s = base.replace('<airframe name="smc_ardrone2">', '<airframe name="%s">' % name)
+    if NPS_TELEMETRY not in s:
+        fail("base airframe has no NPS telemetry configure %s" % NPS_TELEMETRY)
+    s = s.replace(NPS_TELEMETRY, NPS_TELEMETRY + '\n        <configure name="MODEM_PORT_OUT" value="%d"/>'
+                  '\n        <configure name="MODEM_PORT_IN" value="%d"/>' % (PORT, PORT + 1), 1)
     if kind in ("wrong", "wrong_steps"):
         for k in ("JXX", "JYY", "JZZ"):
             s = set_define(s, k, "%.6g" % (get_define(base, k) * float(arg)))

@@ -21,7 +21,9 @@ mkdir -p "$OUT" && OUT=$(cd "$OUT" && pwd)
 WRONG=${NPS_IDENT_WRONG:-1.4}
 NPS_TIME_FACTOR=${NPS_TIME_FACTOR:-4}
 PYTHON=${PYTHON:-/usr/bin/python3}
-IVY_BUS=127.255.255.255:2099
+PORT=${NPS_IDENT_PORT:-4272}     # telemetry UDP port of these flights (nps_ident_variants.py)
+export NPS_IDENT_PORT=$PORT
+IVY_BUS=127.255.255.255:${NPS_IDENT_IVY_PORT:-2172}
 MASS=0.4   # MASS of conf/airframes/smc_ardrone2.xml (the JSBSim model's emptywt)
 
 FLY=smc_ardrone2_ident_fly        # wrong model + the manoeuvre
@@ -48,7 +50,7 @@ fly() {
   local name=$1 secs=$2 wall logger_pid
   wall=$(awk -v s="$secs" -v f="$NPS_TIME_FACTOR" 'BEGIN { printf "%.1f", 3 * s / f + 10 }')
   "$PYTHON" "$SRC/tools/ppz/udp_data_logger.py" "$OUT/logs/$name.data" "$wall" \
-    --sim-seconds "$secs" 2>"$OUT/logs/$name.logger" &
+    --sim-seconds "$secs" --port "$PORT" 2>"$OUT/logs/$name.logger" &
   logger_pid=$!
   sleep 0.5
   (cd "$PAPARAZZI_HOME" && exec "$PAPARAZZI_HOME/var/aircrafts/$name/nps/simsitl" --norc --nodisplay \
