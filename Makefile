@@ -10,12 +10,14 @@
 #   make mc           Monte Carlo robustness campaign and its report
 #   make tune         tune every law's gains (docs/TUNING.md), into $(OUT)/tune
 #   make tuning-report  held-out tables of docs/TUNING.md at five aero scales, into $(OUT)/tuning
+#   make identify-demo  SITL Monte Carlo: fly the identification manoeuvre, identify, design (docs/TUNING.md 1)
 #   make fuzz         libFuzzer runs of the step function and the scenario parser
 #   make install PAPARAZZI_HOME=/path/to/paparazzi
 #   make ppz-build    real Paparazzi: ap and nps firmware of the example airframes
 #                     (vendored Paparazzi in build-ppz/ unless PAPARAZZI_HOME is given)
 #   make nps-test     NPS flights of the free-flight airframe, every law vs int_quat and INDI
 #                     (NPS_SHORT=1: the short version CI runs)
+#   make nps-identify NPS: wrong airframe, identification manoeuvre, identify, regenerate, step plan (docs/TUNING.md 1)
 
 BUILD      ?= build
 BUILD_ASAN ?= build-asan
@@ -31,7 +33,9 @@ PPZ_HOME_ENV := $(if $(filter environment command%,$(origin PAPARAZZI_HOME)),PAP
 PAPARAZZI_HOME ?= $(abspath ../shared/paparazzi)
 export PAPARAZZI_HOME
 
-.PHONY: ppz-build nps-test
+.PHONY: ppz-build nps-test nps-identify
+
+.PHONY: identify-demo
 .PHONY: all build test test-host test-asan paper sitl target target-test bench bench-sitl mc tune tuning-report fuzz install clean
 
 all: build
@@ -87,6 +91,9 @@ tune: build
 tuning-report: build
 	PYTHON="$(PYTHON)" scripts/tuning_report.sh $(BUILD) $(OUT)/tuning
 
+identify-demo: build
+	$(PYTHON) tools/identify_demo.py --sitl $(BUILD)/sw/sitl/smc_sitl --out $(OUT)/identify --n 40 --n-eval 20 --check
+
 fuzz:
 	scripts/fuzz.sh 60
 
@@ -98,6 +105,9 @@ ppz-build:
 
 nps-test:
 	env $(PPZ_HOME_ENV) NPS_SHORT=$(NPS_SHORT) PYTHON="$(PYTHON)" scripts/nps_test.sh $(OUT)/nps
+
+nps-identify:
+	env $(PPZ_HOME_ENV) PYTHON="$(PYTHON)" scripts/nps_identify.sh $(OUT)/nps_identify
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_ARM)

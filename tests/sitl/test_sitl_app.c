@@ -58,7 +58,8 @@ enum {
   C_U1, C_U2, C_U3, C_U4, C_T1, C_T2, C_T3, C_T4, C_S1, C_S2, C_S3, C_F1, C_F2, C_F3,
   C_P, C_Q, C_R, C_STATUS, C_BAD, C_MIXF, C_MISSED, C_OMR_EST, C_OMR,
   C_MPHI, C_MTHETA, C_MPSI, C_MP, C_MQ, C_MR, C_MFLAGS, C_WN, C_WE, C_WD,
-  C_TDX, C_TDY, C_TDZ, C_TA1, C_TA2, C_TA3, C_TA4, C_NCOL
+  C_TDX, C_TDY, C_TDZ, C_TA1, C_TA2, C_TA3, C_TA4,
+  C_UA2, C_UA3, C_UA4, C_IDPH, C_IDAX, C_EXX, C_EXY, C_EXZ, C_NCOL
 };
 
 /* ------------------------------------------------------------------ */
@@ -421,7 +422,7 @@ START_TEST(t_log_columns)
   size_t n = 0;
   const struct sitl_col *cols = sitl_log_columns(&n);
   char hdr[4096], row[4096];
-  ck_assert_uint_eq(n, 50); /* docs/spec/SITL_INTERFACE.md 4.1: "the log has 50" */
+  ck_assert_uint_eq(n, 58); /* docs/spec/SITL_INTERFACE.md 4.1: "the log has 58" */
   ck_assert_int_eq(sitl_cols_header(cols, n, hdr, sizeof hdr), 0);
   ck_assert_uint_eq(fields_of(hdr), n);
   ck_assert(strncmp(hdr, header24, strlen(header24)) == 0 && hdr[strlen(header24)] == ',');
@@ -439,7 +440,7 @@ START_TEST(t_log_columns)
   co.status = 0xffffffffu;
   co.bad_input_count = 0xffffffffu;
   meas.flags = 15u;
-  const struct sitl_log_row r = { 1e-300, &tr, &meas, xd, &mix, &co, NAN, 1 };
+  const struct sitl_log_row r = { 1e-300, &tr, &meas, xd, &mix, &co, NAN, 1, NULL };
   ck_assert_int_eq(sitl_cols_row(cols, n, &r, SITL_NAN_TEXT, row, sizeof row), 0);
   ck_assert_uint_eq(fields_of(row), n);
   ck_assert(strstr(row, "-nan") == NULL);
