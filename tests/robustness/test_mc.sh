@@ -96,7 +96,10 @@ awk -v a="$got" -v b="$want" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b > 0
 # Turning another fault on moves neither the plant draws nor the rotor draw.
 "$MC" --scenario "$CONF/mc_fault_rotor.ini" $short --set mc.laws=indi,pid --set mc.gyro_bias=2 --runs 3 --seed 7 \
   --out "$W/f_rb.csv" >/dev/null || fail "rotor + bias run"
-[ "$(cut -d, -f1-13,30-32 "$W/f_rb.csv")" = "$(cut -d, -f1-13,30-32 "$W/f_rotor.csv")" ] \
+# the plant draws (fields 1-13) and the rotor draw, found by name (columns may be added before them)
+rf=$(head -1 "$W/f_rotor.csv" | tr , '\n' | grep -n '^fault_rotor' | cut -d: -f1 | paste -sd,)
+[ -n "$rf" ] || fail "mc_fault_rotor: no fault_rotor columns"
+[ "$(cut -d, -f"1-13,$rf" "$W/f_rb.csv")" = "$(cut -d, -f"1-13,$rf" "$W/f_rotor.csv")" ] \
   || fail "a gyro-bias draw moved the plant or rotor draws"
 [ "$(col "$W/f_rb.csv" gyro_bias_p)" = 0 ] && fail "mc.gyro_bias drew nothing"
 # Shards of a fault campaign merge into the whole campaign, fault columns included.
