@@ -308,6 +308,41 @@ START_TEST(test_streams_independent)
 }
 END_TEST
 
+/* sitl_wind_gust_off (the stage cache of the aerodynamic torque): true only
+ * where the gust is exactly 0 at every substep time, false over its window
+ * and across either edge; always true without a gust. */
+START_TEST(test_gust_off)
+{
+  struct sitl_wind_config c;
+  sitl_wind_config_default(&c);
+  c.gust_amp = 6.0;
+  c.gust_start = 1.5;
+  c.gust_duration = 2.0;
+  const double h = 0.0005;
+  int off = 0, on = 0;
+  for (int n = 0; n < 8000; n++) {
+    const double t = (double)n * h;
+    if (sitl_wind_gust_off(&c, t, t + h)) {
+      off++;
+      ck_assert(sitl_wind_gust(&c, t) == 0.0);
+      ck_assert(sitl_wind_gust(&c, t + 0.5 * h) == 0.0);
+      ck_assert(sitl_wind_gust(&c, t + h) == 0.0);
+    } else {
+      on++;
+    }
+  }
+  /* the 2 s window is 4000 substeps, plus the margins at each edge */
+  ck_assert_int_ge(on, 4000);
+  ck_assert_int_le(on, 4006);
+  ck_assert_int_eq(off + on, 8000);
+  ck_assert(!sitl_wind_gust_off(&c, 1.4999, 1.5004));
+  ck_assert(!sitl_wind_gust_off(&c, 3.4999, 3.5004));
+  ck_assert(!sitl_wind_gust_off(&c, 2.5, 2.5005));
+  c.gust_amp = 0.0;
+  ck_assert(sitl_wind_gust_off(&c, 2.5, 2.5005));
+}
+END_TEST
+
 /* 1-cosine gust: 0 at start and end, A at mid, A/2 at the quarter points. */
 START_TEST(test_gust_shape)
 {
@@ -354,6 +389,7 @@ int main(void)
   tcase_add_test(tc, test_determinism);
   tcase_add_test(tc, test_streams_independent);
   tcase_add_test(tc, test_gust_shape);
+  tcase_add_test(tc, test_gust_off);
   suite_add_tcase(s, tc);
   return test_run_suite(s);
 }

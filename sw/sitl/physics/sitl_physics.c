@@ -143,7 +143,7 @@ static void aero_dist(void *ctx, double t, const struct sitl_plant *pl, const st
   struct sitl_physics *w = (struct sitl_physics *)ctx;
   (void)pl;
   (void)x; /* its attitude is in k */
-  if (!w->v_wind_valid || w->v_wind_t != t) {
+  if (!w->v_wind_valid || (w->v_wind_t != t && !w->v_wind_steady)) {
     sitl_wind_velocity(&w->wind, t, w->v_wind);
     w->v_wind_t = t;
     w->v_wind_valid = true;
@@ -155,9 +155,9 @@ static void aero_dist(void *ctx, double t, const struct sitl_plant *pl, const st
 static void wind_substep(void *ctx, double t, double h)
 {
   struct sitl_physics *w = (struct sitl_physics *)ctx;
-  (void)t;
   sitl_wind_step(&w->wind, h);
   w->v_wind_valid = false; /* the turbulence moved */
+  w->v_wind_steady = sitl_wind_gust_off(&w->c.wind, t, t + h);
 }
 
 void sitl_physics_truth(const struct sitl_physics *w, struct sitl_truth *tr)

@@ -94,6 +94,7 @@ struct sitl_physics {
   /* The wind velocity of the last RK4 stage: the two middle stages of a
    * substep are at the same time with the same turbulence state. */
   bool v_wind_valid;            ///< v_wind holds the wind at v_wind_t
+  bool v_wind_steady;           ///< no gust over the current substep: v_wind holds at all its stages
   double v_wind_t;              ///< its time, s
   double v_wind[3];             ///< NED, m/s
 };

@@ -168,10 +168,31 @@ static void trig_step(double *s, double *c, double a_new, double d)
 void sitl_kin_trig_advance(const struct sitl_kin_trig *k0, const double eul0[3], const double eul1[3],
                            struct sitl_kin_trig *k1)
 {
-  *k1 = *k0;
-  trig_step(&k1->sf, &k1->cf, eul1[0], eul1[0] - eul0[0]);
-  trig_step(&k1->st, &k1->ct, eul1[1], eul1[1] - eul0[1]);
-  trig_step(&k1->ss, &k1->cs, eul1[2], eul1[2] - eul0[2]);
+  const double d[3] = { eul1[0] - eul0[0], eul1[1] - eul0[1], eul1[2] - eul0[2] };
+  if (!(fabs(d[0]) <= SITL_TRIG_STEP_MAX && fabs(d[1]) <= SITL_TRIG_STEP_MAX && fabs(d[2]) <= SITL_TRIG_STEP_MAX)) {
+    *k1 = *k0;
+    trig_step(&k1->sf, &k1->cf, eul1[0], d[0]);
+    trig_step(&k1->st, &k1->ct, eul1[1], d[1]);
+    trig_step(&k1->ss, &k1->cs, eul1[2], d[2]);
+    return;
+  }
+  /* the common case: the three angles side by side (trig_step's series and
+   * sums in the same order, one loop the compiler runs on vector lanes) */
+  const double s0[3] = { k0->sf, k0->st, k0->ss }, c0[3] = { k0->cf, k0->ct, k0->cs };
+  double s1[3], c1[3];
+  for (int i = 0; i < 3; i++) {
+    const double d2 = d[i] * d[i];
+    const double sd = d[i] + d[i] * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0)));
+    const double cm1 = d2 * (-0.5 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0 + d2 * (1.0 / 40320.0))));
+    s1[i] = s0[i] + (s0[i] * cm1 + c0[i] * sd);
+    c1[i] = c0[i] + (c0[i] * cm1 - s0[i] * sd);
+  }
+  k1->sf = s1[0];
+  k1->cf = c1[0];
+  k1->st = s1[1];
+  k1->ct = c1[1];
+  k1->ss = s1[2];
+  k1->cs = c1[2];
 }
 
 /* Euler rates from body rates, given sin/cos of phi and theta

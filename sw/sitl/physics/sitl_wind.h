@@ -131,6 +131,14 @@ void sitl_wind_turbulence(const struct sitl_wind *w, double uvw[3]);
 double sitl_wind_gust(const struct sitl_wind_config *c, double t);
 
 /**
+ * True when sitl_wind_gust() is exactly 0 at every time of [t0, t1] (with a
+ * margin of the interval's length on each side, so that stage times computed
+ * by rounding near the ends are covered): the wind velocity is then the same
+ * at every RK4 stage of a substep.
+ */
+bool sitl_wind_gust_off(const struct sitl_wind_config *c, double t0, double t1);
+
+/**
  * Air velocity in NED at time t: speed d + gust(t) d + current turbulence
  * rotated to NED (the turbulence is the one of the last sitl_wind_step).
  */
