@@ -8,7 +8,8 @@
 #      smc_step / baseline_pid_step / smc_mixer_run only) and ratios to the PID;
 #   3. Cortex-A8 object: .text/.rodata/.data/.bss of the core objects
 #      (arm-linux-gnueabihf-size), worst stack frame (-fstack-usage), heap
-#      references (nm), fused or NEON float arithmetic (objdump);
+#      references (nm), fused or NEON float arithmetic (objdump), the .text
+#      the flight tick can reach (scripts/text_reach.py, issue 21);
 #   4. Cortex-A8 instructions per step (qemu-arm instruction trace);
 #   5. issue 11: every law against Paparazzi's INDI-simple step and law +
 #      mixer against INDI-simple + the stock mixer (smc_bench --anchors), on
@@ -72,6 +73,9 @@ grep -v "obj=baseline_pid" "$TMP/size.txt" | awk -F'[ =]' '{ t += $5; r += $7; d
   END { printf "size smc_core text=%d rodata=%d data=%d bss=%d (target: text < 8192)\n", t, r, d, b }'
 grep -Ev "obj=(baseline_pid|smc_ref_model)" "$TMP/size.txt" | awk -F'[ =]' '{ t += $5; r += $7; d += $9; b += $11 }
   END { printf "size laws+mixer (smc_core without smc_ref_model) text=%d rodata=%d data=%d bss=%d\n", t, r, d, b }'
+
+echo "-- code the flight tick can run: .text of the functions the static call graph of smc_step and smc_mixer_run reaches"
+"$PY" scripts/text_reach.py arm-linux-gnueabihf-nm "$OBJ" smc_step smc_mixer_run
 
 echo "-- stack (-fstack-usage), largest frames of the core"
 cat "$OBJ"/*.su | sort -t "$(printf '\t')" -k2,2n | tail -4 | sed 's/^/stack /'

@@ -15,3 +15,8 @@ target_include_directories(smc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(smc_core PUBLIC m)
 # Single precision throughout; no contraction so host and target round alike.
 target_compile_options(smc_core PRIVATE -ffp-contract=off -fno-math-errno)
+# Compiled for size (issue 21): the configuration's defaults and validation
+# run at set-up, never in the tick, and smc_fmath.c holds only the kernels'
+# out-of-range paths (0, subnormal, huge, Inf, NaN inputs); the kernels the
+# tick runs are inline in smc_fmath.h. The same values (golden, config tests).
+set_source_files_properties(smc_config.c smc_fmath.c PROPERTIES COMPILE_OPTIONS -Os)

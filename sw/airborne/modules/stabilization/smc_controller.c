@@ -284,7 +284,7 @@ static uint32_t smc_input_status(const struct smc_ctrl *ctrl, const struct smc_i
   const uint32_t *b = ctrl->in_bound32;
   uint32_t st = smc_lane(b[SMC_IN_OMR], &in->omr);
   uint32_t sp = 0x80000000u;
-  SMC_UNROLL
+  /* not unrolled: unrolled it is 144 B larger and saves no instruction (issue 21) */
   for (int i = 0; i < SMC_AXES; i++) {
     st &= smc_lane(b[i], &in->att[i]) & smc_lane(b[3 + i], &in->rates[i]);
     sp &= smc_lane(b[6 + i], &in->sp[i]) & smc_lane(b[9 + i], &in->sp_dot[i]) & smc_lane(b[12 + i], &in->sp_ddot[i]);
@@ -407,7 +407,7 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
   if (ctrl->has_slope) {
     float th = 0.0f;
     float q = 0.0f;
-    SMC_UNROLL
+    /* not unrolled: +740 B of .text for 19 host instructions (issue 21) */
     for (int i = 0; i < SMC_AXES; i++) {
       /* Axes armed on the same tick (entry, law change: the usual case)
        * share tanh(t / tau_f) and q = (1 - tanh^2) / tau_f. */

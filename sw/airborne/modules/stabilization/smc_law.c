@@ -42,24 +42,6 @@ void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_
   smc_pow_k_init(&c->pow_2r, (int32_t)(2 * (int64_t)g->alpha - g->beta), g->alpha);
 }
 
-float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
-                   const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
-                   float f, float fdot, float *sigma)
-{
-  /* an observer law: its base law's v (the estimate is the controller's) */
-  return smc_law_eval(smc_law_base(law), sw, phi_bl, c, e, edot, xddot_d, f, fdot, sigma);
-}
-
-void smc_model_torques(const struct smc_model *m, const float att[3], const float xdot[3],
-                       float omr, const float v[3], float u[3])
-{
-  struct smc_trig t;
-  struct smc_model_coeffs mc;
-  smc_trig_from_att(att, &t);
-  smc_model_coeffs_from_model(m, &mc);
-  smc_model_torques_inline(&mc, &t, xdot, omr, v, u);
-}
-
 void smc_model_coeffs_from_model(const struct smc_model *m, struct smc_model_coeffs *mc)
 {
   const float mc2 = m->m * m->c * m->c;

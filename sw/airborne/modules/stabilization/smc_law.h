@@ -49,6 +49,59 @@ struct smc_axis_coeffs {
 /** Derive the coefficients of one axis (gains assumed validated). */
 void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_coeffs *c);
 
+
+/** Per-axis inputs of smc_law_axes_inline() (arrays of SMC_AXES, not copied). */
+struct smc_law_in {
+  const float *e;       ///< x - x_d (yaw wrapped)
+  const float *edot;    ///< xdot - xdot_d
+  const float *xddot_d; ///< reference accelerations
+  const float *f;       ///< slope function (1 without)
+  const float *fdot;    ///< its derivative (0 without)
+};
+
+/** smc_law_axis() of the three axes in one call (the controller's tick:
+ *  one call, the kernels inline, instead of three). */
+/** smc_law_axis() of a base law (inline into the three-axis loop). */
+static inline float smc_law_eval(enum smc_law law, enum smc_switch sw, float phi_bl,
+                                 const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
+                                 float f, float fdot, float *sigma)
+{
+  /* The surface of each law first, then its switching term once: one copy
+   * of the switching kernel in the step instead of one per law (the same
+   * operations on the same values, so the same bits). */
+  float sig_r = 0.0f;
+  float sig_2r = 0.0f;
+  float s;
+  if (law == SMC_LAW_SMC) {
+    s = edot + c->lambda * e; /* spec 4.1, paper Eqs. 9-19 */
+  } else {
+    smc_sig_pow_pair_k(&c->pow_r, &c->pow_2r, edot, &sig_r, &sig_2r);
+    /* NTSMC sigma = e + xi sig(edot)^r; the SVNTSMC laws with the slope f */
+    s = (law == SMC_LAW_NTSMC) ? e + c->xi * sig_r : e + f * c->xi * sig_r;
+  }
+  *sigma = s;
+  const float sws = smc_switchf(sw, s, phi_bl);
+  if (law == SMC_LAW_SMC) {
+    return xddot_d - c->lambda * edot - c->mu * sws;
+  }
+  if (law == SMC_LAW_NTSMC) {
+    /* spec 4.2, paper Eqs. 20-29; xddot_d enters unscaled (the paper's
+     * k xddot_d is a typo, see CONTROL_SPEC 4.2). */
+    return xddot_d - c->k * (sig_2r + c->mu * sws);
+  }
+  if (law == SMC_LAW_SVNTSMC_FA) {
+    /* The variant spec 4.3 invites: the same surface, the switching term
+     * k mu s(sigma) outside the 1/f factor, so the disturbance authority
+     * stays k mu while f0 > 1. sigmadot = -f mu |edot|^(r-1) s(sigma), still
+     * sigma sigmadot <= 0 since f > 0 (docs/CONTROL.md). */
+    return xddot_d - (c->k / f) * (sig_2r + c->xi * fdot * edot) - c->k * c->mu * sws;
+  }
+  /* SVNTSMC, spec 4.3, paper Eqs. 30-35: sigma = e + f xi sig(edot)^r,
+   * v = xddot_d - (k/f) [sig(edot)^(2-r) + xi fdot edot + mu s(sigma)] */
+  const float bracket = sig_2r + c->xi * fdot * edot + c->mu * sws;
+  return xddot_d - (c->k / f) * bracket;
+}
+
 /**
  * One axis of one law.
  * @param law     SMC, NTSMC, SVNTSMC or SVNTSMC_FA; an observer law gives
@@ -67,56 +120,16 @@ void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_
  * SMC:     sigma = edot + lambda e,             v = xddot_d - lambda edot - mu s(sigma)
  * NTSMC:   sigma = e + xi sig(edot)^r,          v = xddot_d - k [sig(edot)^(2-r) + mu s(sigma)]
  * SVNTSMC: sigma = e + f xi sig(edot)^r,        v = xddot_d - (k/f) [sig(edot)^(2-r) + xi fdot edot + mu s(sigma)]
+ *
+ * Inline (as the step's law loop, smc_law_axes_inline()): the tests and tools
+ * call it, the flight code does not, so it adds nothing to the flight objects.
  */
-float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
-                   const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
-                   float f, float fdot, float *sigma);
-
-/** Per-axis inputs of smc_law_axes_inline() (arrays of SMC_AXES, not copied). */
-struct smc_law_in {
-  const float *e;       ///< x - x_d (yaw wrapped)
-  const float *edot;    ///< xdot - xdot_d
-  const float *xddot_d; ///< reference accelerations
-  const float *f;       ///< slope function (1 without)
-  const float *fdot;    ///< its derivative (0 without)
-};
-
-/** smc_law_axis() of the three axes in one call (the controller's tick:
- *  one call, the kernels inline, instead of three). */
-/** smc_law_axis() of a base law (inline into the three-axis loop). */
-static inline float smc_law_eval(enum smc_law law, enum smc_switch sw, float phi_bl,
+static inline float smc_law_axis(enum smc_law law, enum smc_switch sw, float phi_bl,
                                  const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
                                  float f, float fdot, float *sigma)
 {
-  if (law == SMC_LAW_SMC) {
-    /* spec 4.1, paper Eqs. 9-19 */
-    const float s = edot + c->lambda * e;
-    *sigma = s;
-    return xddot_d - c->lambda * edot - c->mu * smc_switchf(sw, s, phi_bl);
-  }
-  float sig_r;
-  float sig_2r;
-  smc_sig_pow_pair_k(&c->pow_r, &c->pow_2r, edot, &sig_r, &sig_2r);
-  if (law == SMC_LAW_NTSMC) {
-    /* spec 4.2, paper Eqs. 20-29; xddot_d enters unscaled (the paper's
-     * k xddot_d is a typo, see CONTROL_SPEC 4.2). */
-    const float s = e + c->xi * sig_r;
-    *sigma = s;
-    return xddot_d - c->k * (sig_2r + c->mu * smc_switchf(sw, s, phi_bl));
-  }
-  const float s = e + f * c->xi * sig_r;
-  *sigma = s;
-  if (law == SMC_LAW_SVNTSMC_FA) {
-    /* The variant spec 4.3 invites: the same surface, the switching term
-     * k mu s(sigma) outside the 1/f factor, so the disturbance authority
-     * stays k mu while f0 > 1. sigmadot = -f mu |edot|^(r-1) s(sigma), still
-     * sigma sigmadot <= 0 since f > 0 (docs/CONTROL.md). */
-    return xddot_d - (c->k / f) * (sig_2r + c->xi * fdot * edot) - c->k * c->mu * smc_switchf(sw, s, phi_bl);
-  }
-  /* SVNTSMC, spec 4.3, paper Eqs. 30-35: sigma = e + f xi sig(edot)^r,
-   * v = xddot_d - (k/f) [sig(edot)^(2-r) + xi fdot edot + mu s(sigma)] */
-  const float bracket = sig_2r + c->xi * fdot * edot + c->mu * smc_switchf(sw, s, phi_bl);
-  return xddot_d - (c->k / f) * bracket;
+  /* an observer law: its base law's v (the estimate is the controller's) */
+  return smc_law_eval(smc_law_base(law), sw, phi_bl, c, e, edot, xddot_d, f, fdot, sigma);
 }
 
 /** The three axes' laws of a base law (smc_law_base), inline: the controller's
@@ -132,19 +145,6 @@ static inline void smc_law_axes_inline(enum smc_law base, enum smc_switch sw, fl
   }
 }
 
-/**
- * Model inversion (CONTROL_SPEC section 4, paper Eqs. 14-16 structure):
- *   u2 = Jx' v1 + (Jzz - Jyy - m c^2) thetadot psidot - Jr Omr thetadot + m g c sin(phi)
- *   u3 = Jy' v2 + (Jxx + m c^2 - Jzz) phidot psidot  + Jr Omr phidot   + m g c sin(theta)
- *   u4 = Jzz v3 + (Jyy - Jxx) phidot thetadot
- * @param[in]  att  phi, theta, psi
- * @param[in]  xdot Euler rates
- * @param[in]  omr  estimate of Omega1 - Omega2 + Omega3 - Omega4
- * @param[in]  v    desired Euler accelerations
- * @param[out] u    u2, u3, u4 (N m)
- */
-void smc_model_torques(const struct smc_model *m, const float att[3], const float xdot[3],
-                       float omr, const float v[3], float u[3]);
 
 /** Model constants of the inversion (Eq. 8), derived once per model
  *  (smc_model_coeffs_from_model) so that the tick does not recompute them. */
@@ -166,6 +166,28 @@ static inline void smc_model_torques_inline(const struct smc_model_coeffs *mc, c
   u[0] = mc->j[0] * v[0] + mc->cor[0] * xdot[1] * xdot[2] - jr_omr * xdot[1] + mc->mgc * t->sphi;
   u[1] = mc->j[1] * v[1] + mc->cor[1] * xdot[0] * xdot[2] + jr_omr * xdot[0] + mc->mgc * t->stheta;
   u[2] = mc->j[2] * v[2] + mc->cor[2] * xdot[0] * xdot[1];
+}
+
+/**
+ * Model inversion (CONTROL_SPEC section 4, paper Eqs. 14-16 structure):
+ *   u2 = Jx' v1 + (Jzz - Jyy - m c^2) thetadot psidot - Jr Omr thetadot + m g c sin(phi)
+ *   u3 = Jy' v2 + (Jxx + m c^2 - Jzz) phidot psidot  + Jr Omr phidot   + m g c sin(theta)
+ *   u4 = Jzz v3 + (Jyy - Jxx) phidot thetadot
+ * @param[in]  att  phi, theta, psi
+ * @param[in]  xdot Euler rates
+ * @param[in]  omr  estimate of Omega1 - Omega2 + Omega3 - Omega4
+ * @param[in]  v    desired Euler accelerations
+ * @param[out] u    u2, u3, u4 (N m)
+ * Inline, for the tests and tools (the step inverts with smc_model_torques_inline()).
+ */
+static inline void smc_model_torques(const struct smc_model *m, const float att[3], const float xdot[3],
+                                     float omr, const float v[3], float u[3])
+{
+  struct smc_trig t;
+  struct smc_model_coeffs mc;
+  smc_trig_from_att(att, &t);
+  smc_model_coeffs_from_model(m, &mc);
+  smc_model_torques_inline(&mc, &t, xdot, omr, v, u);
 }
 
 #ifdef __cplusplus

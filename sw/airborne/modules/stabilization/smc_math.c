@@ -57,26 +57,3 @@ float smc_wrap_pi_slow(float a)
   return w;
 }
 
-void smc_trig_from_att(const float att[3], struct smc_trig *t)
-{
-  smc_trig_from_att_inline(att, t);
-}
-
-void smc_euler_rates_from_body(const float att[3], const float pqr[3], float xdot[3])
-{
-  struct smc_trig t;
-  smc_trig_from_att(att, &t);
-  smc_euler_rates_inline(&t, pqr, xdot);
-}
-
-void smc_body_rates_from_euler(const float att[3], const float xdot[3], float pqr[3])
-{
-  /* omega = M(x) xdot, paper Eq. 1 (ZYX Euler angles). */
-  const float sphi = sinf(att[0]);
-  const float cphi = cosf(att[0]);
-  const float stheta = sinf(att[1]);
-  const float ctheta = cosf(att[1]);
-  pqr[0] = xdot[0] - stheta * xdot[2];
-  pqr[1] = cphi * xdot[1] + sphi * ctheta * xdot[2];
-  pqr[2] = -sphi * xdot[1] + cphi * ctheta * xdot[2];
-}

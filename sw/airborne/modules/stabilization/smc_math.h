@@ -163,8 +163,12 @@ static inline void smc_euler_rates_inline(const struct smc_trig *t, const float 
   xdot[2] = psidot;
 }
 
-/** Fill struct smc_trig from phi, theta. */
-void smc_trig_from_att(const float att[3], struct smc_trig *t);
+/** Fill struct smc_trig from phi, theta (inline, for the tests and tools;
+ *  the step calls smc_trig_from_att_inline()). */
+static inline void smc_trig_from_att(const float att[3], struct smc_trig *t)
+{
+  smc_trig_from_att_inline(att, t);
+}
 
 /**
  * Euler rates from body rates, the exact inverse of paper Eq. 1:
@@ -175,10 +179,25 @@ void smc_trig_from_att(const float att[3], struct smc_trig *t);
  * @param[in]  pqr   p, q, r (rad/s)
  * @param[out] xdot  phidot, thetadot, psidot (rad/s)
  */
-void smc_euler_rates_from_body(const float att[3], const float pqr[3], float xdot[3]);
+static inline void smc_euler_rates_from_body(const float att[3], const float pqr[3], float xdot[3])
+{
+  struct smc_trig t;
+  smc_trig_from_att_inline(att, &t);
+  smc_euler_rates_inline(&t, pqr, xdot);
+}
 
-/** Body rates from Euler rates (paper Eq. 1, omega = M(x) xdot). */
-void smc_body_rates_from_euler(const float att[3], const float xdot[3], float pqr[3]);
+/** Body rates from Euler rates (paper Eq. 1, omega = M(x) xdot; inline, for
+ *  the tests and tools: no flight code calls it). */
+static inline void smc_body_rates_from_euler(const float att[3], const float xdot[3], float pqr[3])
+{
+  const float sphi = sinf(att[0]);
+  const float cphi = cosf(att[0]);
+  const float stheta = sinf(att[1]);
+  const float ctheta = cosf(att[1]);
+  pqr[0] = xdot[0] - stheta * xdot[2];
+  pqr[1] = cphi * xdot[1] + sphi * ctheta * xdot[2];
+  pqr[2] = -sphi * xdot[1] + cphi * ctheta * xdot[2];
+}
 
 /** Clamp x to [lo, hi]; NaN is returned unchanged (callers check first). */
 static inline float smc_clampf(float x, float lo, float hi)

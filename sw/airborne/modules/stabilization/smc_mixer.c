@@ -185,13 +185,12 @@ static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_
   /* the map and the rounding chosen once, not per rotor: x = T / T_full or omega / omega_full */
   const float *mapped = thrust_map ? T : omega;
   const float full = thrust_map ? t_full : omega_full;
+  /* these two not unrolled: +340 B of Cortex-A8 .text for 13 instructions (issue 21) */
   if (nonneg) {
-    SMC_UNROLL_ROTORS
     for (int i = 0; i < SMC_ROTORS; i++) {
       out->cmd[i] = (int32_t)(smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax) + 0.5f);
     }
   } else {
-    SMC_UNROLL_ROTORS
     for (int i = 0; i < SMC_ROTORS; i++) {
       out->cmd[i] = smc_floor_i32(smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax) + 0.5f);
     }

@@ -29,11 +29,6 @@
 #include <math.h>
 #include <stdint.h>
 
-float smc_slope_f0(float e0, float edot0, float xi, float r, float f_min, float f_max)
-{
-  return smc_slope_f0_sig(e0, smc_sig_powf(edot0, r), xi, f_min, f_max);
-}
-
 float smc_slope_f0_sig(float e0, float sig_r, float xi, float f_min, float f_max)
 {
   /* Rows of the spec 4.3 table, tried top-down. */
@@ -59,9 +54,4 @@ void smc_slope_arm(struct smc_slope *s, float f0)
 }
 
 
-
-void smc_slope_eval(const struct smc_slope *s, float dt, float tau_f, float *f, float *fdot)
-{
-  smc_slope_eval_tanh(s, smc_slope_tanh(s, dt, tau_f), tau_f, f, fdot);
-}
 

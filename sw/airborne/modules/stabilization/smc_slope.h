@@ -34,6 +34,7 @@ extern "C" {
 #include <stdint.h>
 
 #include "smc_fmath.h"
+#include "smc_math.h" /* smc_sig_powf of the inline smc_slope_f0 */
 
 /** Per-axis slope-function state: f0 chosen at the arming tick, ticks since. */
 struct smc_slope {
@@ -41,27 +42,26 @@ struct smc_slope {
   uint32_t ticks; ///< control ticks since arming (saturates, never wraps)
 };
 
-/**
- * f0 from the state at arming, the table of CONTROL_SPEC 4.3, rows top-down:
- * e0 == 0 -> 1; f0_raw = -e0 / (xi sig(edot0)^r) not finite -> f_max;
- * f0_raw <= 0 -> 1; otherwise clamp(f0_raw, f_min, f_max).
- */
-float smc_slope_f0(float e0, float edot0, float xi, float r, float f_min, float f_max);
 
 /** smc_slope_f0() given sig_r = sig(edot0)^r as the surface computes it (the
  *  controller passes the kernel's smc_sig_pow_k, so that the armed state lies
  *  on the surface to the rounding of one product). */
 float smc_slope_f0_sig(float e0, float sig_r, float xi, float f_min, float f_max);
 
+/**
+ * f0 from the state at arming, the table of CONTROL_SPEC 4.3, rows top-down:
+ * e0 == 0 -> 1; f0_raw = -e0 / (xi sig(edot0)^r) not finite -> f_max;
+ * f0_raw <= 0 -> 1; otherwise clamp(f0_raw, f_min, f_max).
+ * Inline, for the tests and tools (the controller arms through smc_slope_f0_sig()).
+ */
+static inline float smc_slope_f0(float e0, float edot0, float xi, float r, float f_min, float f_max)
+{
+  return smc_slope_f0_sig(e0, smc_sig_powf(edot0, r), xi, f_min, f_max);
+}
+
 /** Arm: f = f0 at this tick. */
 void smc_slope_arm(struct smc_slope *s, float f0);
 
-/**
- * f and fdot at the current tick, t = ticks * dt (Eq. 32):
- *   f    = f0 + (1 - f0) tanh(t / tau_f)
- *   fdot = (1 - f0) (1 - tanh^2(t / tau_f)) / tau_f
- */
-void smc_slope_eval(const struct smc_slope *s, float dt, float tau_f, float *f, float *fdot);
 
 /** tanh(t / tau_f) of Eq. 32 at the slope's current tick (the float kernel;
  *  inline, as the next two: every tick of the SVNTSMC laws). */
@@ -97,6 +97,18 @@ static inline void smc_slope_advance(struct smc_slope *s, float dt, float tau_f)
   if (s->ticks < UINT32_MAX && (float)s->ticks * dt < SMC_SLOPE_SETTLED * tau_f) {
     s->ticks++;
   }
+}
+
+/**
+ * f and fdot at the current tick, t = ticks * dt (Eq. 32):
+ *   f    = f0 + (1 - f0) tanh(t / tau_f)
+ *   fdot = (1 - f0) (1 - tanh^2(t / tau_f)) / tau_f
+ * Inline, for the tests and tools (the controller evaluates the slope with
+ * smc_slope_eval_q()).
+ */
+static inline void smc_slope_eval(const struct smc_slope *s, float dt, float tau_f, float *f, float *fdot)
+{
+  smc_slope_eval_tanh(s, smc_slope_tanh(s, dt, tau_f), tau_f, f, fdot);
 }
 
 #ifdef __cplusplus
