@@ -16,7 +16,8 @@
 # usage: scripts/sitl_tick_cost.sh [BUILD [TOP]]
 #   BUILD  build directory holding sw/sitl/smc_sitl (default build)
 #   TOP    how many functions of the 4 s run to list, by exclusive
-#          instructions per tick (default 12; 0 = none)
+#          instructions (divided by its 2000 ticks, start-up included;
+#          default 12; 0 = none)
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
@@ -48,12 +49,12 @@ case_cost() { # NAME SETS...
     # exclusive instructions of the 4 s run per function, per tick of the run
     callgrind_annotate --inclusive=no "$TMP/cg4" 2>/dev/null |
       awk -v n="$TOP" -v t=2000 '
-        /^-+$/ { sep++; next }
-        sep >= 3 && $1 ~ /^[0-9,]+$/ && shown < n {
-          ir = $1; gsub(",", "", ir); fn = $NF; sub(/ \[.*$/, "", fn)
+        /PROGRAM TOTALS/ { tot = $1; gsub(",", "", tot); next }
+        $1 ~ /^[0-9,]+$/ && $0 ~ /:/ && shown < n && tot > 0 {
+          ir = $1; gsub(",", "", ir); fn = ""
           for (i = 2; i <= NF; i++) if ($i ~ /:/) { fn = $i; break }
           sub(/^.*:/, "", fn)
-          printf "  %-36s %7.0f per tick  %s\n", fn, ir / t, $2; shown++ }'
+          printf "  %-32s %7.0f per tick of the 4 s run (%4.1f %%)\n", fn, ir / t, 100 * ir / tot; shown++ }'
   fi
 }
 
