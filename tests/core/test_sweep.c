@@ -45,6 +45,7 @@
 #include <string.h>
 
 #include "smc_controller.h"
+#include "smc_defaults.h"
 #include "smc_mixer.h"
 #include "smc_ref.h"
 #include "test_main.h"
@@ -105,6 +106,11 @@ static void rnd_gains(uint64_t *s, struct smc_gains *g)
   g->tau_f = (float)exp(ref_rand_range(s, log(0.05), log(5.0)));
   g->f_min = (float)ref_rand_range(s, 0.01, 1.0);
   g->f_max = (float)ref_rand_range(s, 1.0, 100.0);
+  /* The incremental laws' filter (spec 4.7) at its core defaults: set, not left as
+   * stack garbage (ASan's differs from the host's), without drawing from s. */
+  g->incr_wn = (float)SMC_DEFAULT_INCR_WN;
+  g->incr_zeta = (float)SMC_DEFAULT_INCR_ZETA;
+  g->incr_act_tau = (float)SMC_DEFAULT_INCR_ACT_TAU;
 }
 
 /* Break one rule of a valid set. */
