@@ -50,7 +50,8 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -n "$OUT" ] || { echo "mc_slurm: --out RUNS.csv is required" >&2; exit 2; }
-case $SHARDS in ''|*[!0-9]*|0) echo "mc_slurm: -n $SHARDS: expected a positive integer" >&2; exit 2 ;; esac
+case $SHARDS in ''|*[!0-9]*|0|0*) echo "mc_slurm: -n $SHARDS: expected a positive integer without leading zeros" >&2; exit 2 ;; esac
+[ "${#SHARDS}" -le 4 ] && [ "$SHARDS" -le 1000 ] || { echo "mc_slurm: -n $SHARDS: at most 1000 shards (smc_mc --merge takes up to 1000 parts)" >&2; exit 2; }
 case $CPUS in ''|*[!0-9]*|0) echo "mc_slurm: -c $CPUS: expected a positive integer" >&2; exit 2 ;; esac
 command -v sbatch >/dev/null || { echo "mc_slurm: sbatch not found (Slurm client)" >&2; exit 2; }
 MC=$(cd "$BUILD/sw/sitl" 2>/dev/null && pwd)/smc_mc

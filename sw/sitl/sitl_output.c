@@ -65,8 +65,13 @@ static void pending_set(const char *tmp, int add)
     }
   }
   if (add && !handlers) {
-    signal(SIGINT, on_signal);
-    signal(SIGTERM, on_signal);
+    /* Every catchable signal that ends the process (docs/SITL.md 1.1):
+     * the temporary files go, then the process dies of that signal. */
+    static const int sigs[] = { SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGUSR1, SIGUSR2, SIGALRM,
+                                SIGVTALRM, SIGPROF, SIGXCPU, SIGXFSZ };
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
+      signal(sigs[i], on_signal);
+    }
     handlers = 1;
   }
 }

@@ -31,4 +31,9 @@ if(TARGET smc_mc)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_mc_stream.sh $<TARGET_FILE:smc_mc>
                    ${PROJECT_SOURCE_DIR}/conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/mc_stream)
   set_tests_properties(robustness_mc_stream PROPERTIES LABELS "robustness")
+  # Content-checked resume and merge, locks, signals, closed pipes (bad-input table of docs/SCALING.md 2).
+  add_test(NAME robustness_mc_integrity
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_mc_integrity.sh $<TARGET_FILE:smc_mc>
+                   ${PROJECT_SOURCE_DIR}/conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/mc_integrity)
+  set_tests_properties(robustness_mc_integrity PROPERTIES LABELS "robustness")
 endif()

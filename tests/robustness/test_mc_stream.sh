@@ -114,7 +114,7 @@ check2 2 "missing or given twice" "$MC" --merge --out "$W/m.csv" "$W/p1.csv" "$W
       --out "$W/q3.csv" >/dev/null
 check2 2 "not of the campaign" "$MC" --merge --out "$W/m.csv" "$W/p1.csv" "$W/p2.csv" "$W/q3.csv"
 sed -i '5d' "$W/p2.csv" # a lost row
-check2 2 "missing or not in its place" "$MC" --merge --out "$W/m.csv" "$W/p1.csv" "$W/p2.csv" "$W/p3.csv"
+check2 2 "p2.csv:5: not the row of ntsmc run 103: field 2 (run)" "$MC" --merge --out "$W/m.csv" "$W/p1.csv" "$W/p2.csv" "$W/p3.csv"
 [ -e "$W/m.csv" ] || [ -e "$W/m.csv.partial" ] && fail "a refused merge left an output"
 # shellcheck disable=SC2086
 check2 2 "--report needs the whole campaign" "$MC" $C --shard 1/3 --out "$W/p.csv" --report "$W/rep"

@@ -5,8 +5,10 @@ if(NOT TARGET sitl_app)
 endif()
 find_package(Threads REQUIRED)
 
-# mc_csv.c: smc_mc's runs CSV shares the log's column-table mechanism (t_mc_csv_columns).
-add_executable(test_sitl_app test_sitl_app.c ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc/mc_csv.c)
+# mc_csv.c: smc_mc's runs CSV shares the log's column-table mechanism (t_mc_csv_columns);
+# mc_check.c: a row read back is checked cell by cell (t_mc_row_check).
+add_executable(test_sitl_app test_sitl_app.c ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc/mc_csv.c
+               ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc/mc_check.c)
 target_include_directories(test_sitl_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc)
 target_link_libraries(test_sitl_app PRIVATE sitl_app smc_test_main Threads::Threads)
 target_compile_definitions(test_sitl_app PRIVATE SITL_CONF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../conf/sitl")

@@ -492,11 +492,12 @@ START_TEST(t_mc_csv_columns)
   m.bad_input_events = 2u;
   ck_assert_ptr_nonnull(cols);
   ck_assert_uint_eq(n, 29);
-  ck_assert_uint_eq(fields_of(hdr), n);
+  ck_assert_uint_eq(fields_of(hdr), n + 1u); /* the table's columns and crc32 */
+  ck_assert(strstr(hdr, ",crc32\n") != NULL);
   ck_assert(hdr[strlen(hdr) - 1] == '\n');
   for (int rc = SITL_RUN_OK; rc <= SITL_RUN_CONFIG; rc++) {
     ck_assert_int_eq(mc_csv_row(row, sizeof row, "ntsmc", 12, &d, rc, &m), 0);
-    ck_assert_uint_eq(fields_of(row), n);
+    ck_assert_uint_eq(fields_of(row), n + 1u);
     ck_assert(row[strlen(row) - 1] == '\n');
     /* the key reader finds the column the table calls "diverged" */
     char law[32];
@@ -517,10 +518,72 @@ START_TEST(t_mc_csv_columns)
   }
   /* NaN and inf are empty fields; a refused configuration has no metrics. */
   ck_assert_int_eq(mc_csv_row(row, sizeof row, "smc", 0, &d, SITL_RUN_OK, &m), 0);
-  ck_assert(strstr(row, ",ok,0,0,0,0,0,0,0,0,,0,0,,0,7,2\n") != NULL);
+  ck_assert(strstr(row, ",ok,0,0,0,0,0,0,0,0,,0,0,,0,7,2,") != NULL);
   ck_assert_int_eq(mc_csv_row(row, sizeof row, "smc", 0, &d, SITL_RUN_CONFIG, &m), 0);
-  ck_assert(strstr(row, ",config,0,,,,,,,,,,,,,,\n") != NULL);
+  ck_assert(strstr(row, ",config,0,,,,,,,,,,,,,,") != NULL);
   ck_assert_int_eq(mc_csv_row(row, 20, "smc", 0, &d, SITL_RUN_OK, &m), -1);
+}
+END_TEST
+
+/* Edit one byte of row at the first occurrence of what, to by. */
+static int refused_after(const char *row, const char *what, const char *by, const struct mc_row_want *w,
+                         const char *field_named)
+{
+  char ed[MC_ROW_LEN], err[MC_ERR_LEN];
+  const char *p = strstr(row, what);
+  int div = 0;
+  ck_assert_ptr_nonnull(p);
+  snprintf(ed, sizeof ed, "%.*s%s%s", (int)(p - row), row, by, p + strlen(what));
+  const int rc = mc_csv_row_check(ed, strlen(ed), w, &div, err, sizeof err);
+  ck_assert_msg(rc != 0 || strcmp(what, by) == 0, "accepted: %s", ed);
+  if (rc != 0) {
+    ck_assert_msg(strstr(err, field_named) != NULL, "'%s' does not name %s", err, field_named);
+  }
+  return rc;
+}
+
+/* A row read back (resume, merge): the row as written passes; an edit of a
+ * drawn field, of the status, of a metric's form, of the field count, or of
+ * any byte under the checksum is refused, naming the field. */
+START_TEST(t_mc_row_check)
+{
+  char row[MC_ROW_LEN], err[MC_ERR_LEN];
+  struct mc_draw d = { 42u, 0.01, 0.02, 0.03, -0.001, 1e-5, 2e-7, 0.05, 3.0, 1.5, 1.0 };
+  struct sitl_metrics m;
+  int div = -1;
+  memset(&m, 0, sizeof m);
+  m.axis[0].rms_err_deg = 1.25;
+  m.control_effort = 3.5;
+  m.bad_input_ticks = 7u;
+  /* the CRC-32 check value of the zlib polynomial */
+  ck_assert_uint_eq(mc_crc32("123456789", 9u), 0xCBF43926u);
+  const struct mc_row_want w = { "smc", 3, &d }, nodraw = { "smc", 3, NULL }, other = { "smc", 4, &d };
+  for (int rc = SITL_RUN_OK; rc <= SITL_RUN_CONFIG; rc++) {
+    ck_assert_int_eq(mc_csv_row(row, sizeof row, "smc", 3, &d, rc, &m), 0);
+    ck_assert_int_eq(mc_csv_row_check(row, strlen(row), &w, &div, err, sizeof err), 0);
+    ck_assert_int_eq(div, rc == SITL_RUN_DIVERGED);
+    ck_assert_int_eq(mc_csv_row_check(row, strlen(row), &nodraw, &div, err, sizeof err), 0);
+    ck_assert_int_ne(mc_csv_row_check(row, strlen(row), &other, &div, err, sizeof err), 0);
+    ck_assert(strstr(err, "(run)") != NULL);
+  }
+  ck_assert_int_eq(mc_csv_row(row, sizeof row, "smc", 3, &d, SITL_RUN_OK, &m), 0);
+  refused_after(row, "smc,3,42,", "smc,3,43,", &w, "(seed)");
+  refused_after(row, ",0.01,", ",0.011,", &w, "(Jxx)");
+  refused_after(row, ",ok,0,", ",ko,0,", &w, "(status)");
+  refused_after(row, ",ok,0,", ",diverged,0,", &w, "(diverged)");
+  refused_after(row, ",1.25,", ",x1.25,", &w, "(rms_phi_deg)");
+  refused_after(row, ",1.25,", ",1.250,", &w, "(rms_phi_deg)"); /* not the form %.9g writes */
+  refused_after(row, ",1.25,", ",nan,", &w, "(rms_phi_deg)");
+  refused_after(row, ",1.25,", ",1.26,", &w, "(crc32)"); /* a well-formed edit: only the checksum sees it */
+  refused_after(row, ",7,", ",-7,", &w, "(bad_input_ticks)");
+  refused_after(row, ",7,", ",7,1,", &w, "fields");
+  refused_after(row, "\n", "\r\n", &w, "(crc32)");
+  /* the drawn columns without the draw (merge): only their form is checked */
+  refused_after(row, ",0.01,", ",0.01x,", &nodraw, "(Jxx)");
+  refused_after(row, ",0.01,", ",0.011,", &nodraw, "(crc32)");
+  row[5] = '\0';
+  ck_assert_int_ne(mc_csv_row_check(row, strlen(row + 6) + 6u, &w, &div, err, sizeof err), 0);
+  ck_assert(strstr(err, "NUL byte at column 6") != NULL);
 }
 END_TEST
 
@@ -985,6 +1048,7 @@ static Suite *make_suite(const char *name)
     tcase_add_test(tc, t_header_rows);
     tcase_add_test(tc, t_log_columns);
     tcase_add_test(tc, t_mc_csv_columns);
+    tcase_add_test(tc, t_mc_row_check);
     tcase_add_test(tc, t_substeps_limit);
     tcase_add_test(tc, t_ideal_torque_identity);
     tcase_add_test(tc, t_omr_estimate);

@@ -8,6 +8,7 @@ add_executable(smc_mc
   ${CMAKE_CURRENT_LIST_DIR}/mc_setup.c
   ${CMAKE_CURRENT_LIST_DIR}/mc_draw.c
   ${CMAKE_CURRENT_LIST_DIR}/mc_csv.c
+  ${CMAKE_CURRENT_LIST_DIR}/mc_check.c
   ${CMAKE_CURRENT_LIST_DIR}/mc_out.c
   ${CMAKE_CURRENT_LIST_DIR}/mc_meta.c
   ${CMAKE_CURRENT_LIST_DIR}/mc_resume.c

@@ -53,7 +53,7 @@
 #define MC_EXIT_OK 0
 #define MC_EXIT_IO 1      ///< an output could not be written
 #define MC_EXIT_INPUT 2   ///< bad usage, scenario, configuration or input file
-#define MC_EXIT_SIGNAL 130 ///< stopped by SIGINT/SIGTERM (finished rows kept)
+#define MC_EXIT_SIGNAL 130 ///< stopped by a signal (SIGINT, SIGTERM, SIGHUP, ...: finished rows kept)
 #define MC_RESUME_DONE (-2) ///< mc_out_resume(): the shard part is already complete (not an exit code)
 
 /** The command line. */
@@ -115,8 +115,29 @@ const char *mc_csv_header(void);
 const struct sitl_col *mc_csv_columns(size_t *n);
 int mc_csv_row(char *buf, size_t len, const char *law, long i, const struct mc_draw *d, int rc,
                const struct sitl_metrics *m);
+/** The cell of column col (< the table's length) in that row. */
+void mc_csv_cell(size_t col, const char *law, long i, const struct mc_draw *d, int rc,
+                 const struct sitl_metrics *m, struct sitl_cell *cell);
+/** CRC-32 of n bytes (zlib's): the crc32 field that ends every row. */
+uint32_t mc_crc32(const char *p, size_t n);
 int mc_csv_row_key(const char *line, char *law, size_t lawlen, long *run, int *diverged);
-int mc_csv_row_is(const char *line, const char *law, long run, int *diverged);
+
+/* mc_check.c: a row read back (--resume, --merge) against what the campaign writes there. */
+/** What the row must be: law, run and, when known, that run's fresh draw. */
+struct mc_row_want {
+  const char *law;
+  long run;
+  const struct mc_draw *draw; ///< NULL: the drawn columns are only parsed (not recomputed)
+};
+/**
+ * 0 when the n bytes of line are a row this campaign could have written
+ * for w (its diverged flag in *diverged); -1 otherwise, with the field and
+ * the reason in err ("field 4 (Jxx): '0.02' where run 3 draws '0.0213'").
+ */
+int mc_csv_row_check(const char *line, size_t n, const struct mc_row_want *w, int *diverged, char *err,
+                     size_t errlen);
+
+struct mc_meta;
 
 /* mc_out.c: output files (docs/SCALING.md section 2). */
 struct mc_out {
@@ -132,7 +153,9 @@ int mc_out_prepare(struct mc_out *o, const char *path, const char *scenario);
 int mc_out_create(struct mc_out *o, const struct mc_campaign *c);
 int mc_out_resume(struct mc_out *o, const struct mc_campaign *c, long div[MC_MAX_LAWS]);
 int mc_out_line(struct mc_out *o, const char *line);
-int mc_out_commit(struct mc_out *o, const struct mc_campaign *c);
+int mc_out_lock(const struct mc_out *o);
+/** Close, check and rename into place, with PATH.meta naming the campaign m (NULL: none, direct mode). */
+int mc_out_commit(struct mc_out *o, const struct mc_meta *m);
 void mc_out_close(struct mc_out *o);
 int mc_check_report_dir(const char *dir);
 
@@ -153,6 +176,8 @@ int mc_meta_same(const struct mc_meta *a, const struct mc_meta *b, int same_shar
 /* mc_pool.c: the workers and the in-order writer. */
 extern volatile int mc_stop_signal;
 void mc_install_signals(void);
+/** "SIGHUP" for SIGHUP, ... (the signals mc_install_signals catches). */
+const char *mc_signal_name(int sig);
 int mc_pool_run(const struct mc_campaign *c, struct mc_out *out, long jobs, long div[MC_MAX_LAWS],
                 long *threads, long *refused, double *wall);
 

@@ -23,8 +23,14 @@
  * @brief One row of the runs CSV (docs/ROBUSTNESS.md), formatted
  *        into a buffer so that it is written, flushed and checked at once,
  *        and the key of a row read back (resume, merge).
+ *
+ * Every row ends with one more field after the table's columns, crc32: the
+ * CRC-32 (zlib's, 8 lowercase hex digits) of the row's bytes before the
+ * comma that precedes it, so that an edited or corrupted row kept by
+ * --resume or given to --merge is refused (mc_check.c).
  */
 
+#include <inttypes.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -109,12 +115,30 @@ static const struct sitl_col columns[] = {
 /** Field 15 (1-based): diverged, read back by mc_csv_row_key. */
 #define DIVERGED_FIELD 15
 
-static char header[NCOLS * 24u];
+/** The name of the checksum field that ends every row. */
+#define CRC_NAME "crc32"
+
+static char header[NCOLS * 24u + sizeof CRC_NAME];
 static pthread_once_t header_once = PTHREAD_ONCE_INIT;
 
 static void header_init(void)
 {
   (void)sitl_cols_header(columns, NCOLS, header, sizeof header); /* fits: names are short */
+  const size_t n = strlen(header);
+  snprintf(header + n - 1u, sizeof header - n + 1u, "," CRC_NAME "\n");
+}
+
+/** CRC-32 (the polynomial of zlib and PNG, reflected 0xEDB88320), bit by bit. */
+uint32_t mc_crc32(const char *p, size_t n)
+{
+  uint32_t crc = 0xFFFFFFFFu;
+  for (size_t i = 0; i < n; i++) {
+    crc ^= (unsigned char)p[i];
+    for (int b = 0; b < 8; b++) {
+      crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+  }
+  return ~crc;
 }
 
 const char *mc_csv_header(void)
@@ -133,7 +157,26 @@ int mc_csv_row(char *buf, size_t len, const char *law, long i, const struct mc_d
                const struct sitl_metrics *m)
 {
   const struct mc_row r = { law, i, d, rc, m };
-  return sitl_cols_row(columns, NCOLS, &r, SITL_NONFINITE_EMPTY, buf, len);
+  if (sitl_cols_row(columns, NCOLS, &r, SITL_NONFINITE_EMPTY, buf, len) != 0) {
+    return -1;
+  }
+  const size_t n = strlen(buf) - 1u; /* the row without its '\n' */
+  const int w = snprintf(buf + n, len - n, ",%08" PRIx32 "\n", mc_crc32(buf, n));
+  if (w < 0 || (size_t)w >= len - n) {
+    buf[0] = '\0';
+    return -1;
+  }
+  return 0;
+}
+
+/** Cell col of the row mc_csv_row would write (mc_check.c compares rows cell by cell). */
+void mc_csv_cell(size_t col, const char *law, long i, const struct mc_draw *d, int rc,
+                 const struct sitl_metrics *m, struct sitl_cell *cell)
+{
+  const struct mc_row r = { law, i, d, rc, m };
+  cell->kind = SITL_CELL_TEXT;
+  cell->text = "";
+  columns[col].get(&r, columns[col].idx, cell);
 }
 
 /**
@@ -161,16 +204,5 @@ int mc_csv_row_key(const char *line, char *law, size_t lawlen, long *run, int *d
     return -1;
   }
   *diverged = (f[1] == '1');
-  return 0;
-}
-
-/** 0 when line is the row of (law, run) (its diverged flag in *diverged), -1 otherwise. */
-int mc_csv_row_is(const char *line, const char *law, long run, int *diverged)
-{
-  char got[SITL_LAW_NAME_MAX + 1];
-  long r = -1;
-  if (mc_csv_row_key(line, got, sizeof got, &r, diverged) != 0 || strcmp(got, law) != 0 || r != run) {
-    return -1;
-  }
   return 0;
 }

@@ -26,6 +26,10 @@
  *        hash, seed, runs, laws, N) and the parts must be the shards 1..N,
  *        each once; each row is checked to be the one of its place (law,
  *        run index), so a gap, a duplicate or a foreign row is refused.
+ *        Every row is checked (mc_check.c: field count, the exact form of
+ *        each field, its checksum); the output may not be one of the parts
+ *        and gets PATH.meta naming the whole campaign (shard 1/1). Nothing
+ *        is printed on stdout unless the merged file is in place.
  *        Rows are law-major in every part, so the output takes, law by law,
  *        each part's rows of that law in shard order.
  */
@@ -35,6 +39,7 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "mc.h"
 
@@ -42,6 +47,7 @@ struct part {
   const char *path;
   struct mc_meta m;
   FILE *fp;
+  long line; ///< lines read (the header is line 1)
 };
 
 /* Read every part's .meta and check they are the shards 1..N of one campaign. */
@@ -97,10 +103,23 @@ static int copy_rows(struct part *p, const char *law, struct mc_out *out, long *
 {
   for (long r = 0; r < p->m.count; r++) {
     int d = 0;
+    char err[MC_ERR_LEN];
     const ssize_t n = getline(line, cap, p->fp);
-    if (n <= 0 || (*line)[n - 1] != '\n' || mc_csv_row_is(*line, law, p->m.first + r, &d) != 0) {
-      fprintf(stderr, "smc_mc: --merge: %s: the row of %s run %ld is missing or not in its place\n",
-              p->path, law, p->m.first + r);
+    const struct mc_row_want w = { law, p->m.first + r, NULL };
+    p->line++;
+    if (mc_stop_signal) {
+      fprintf(stderr, "smc_mc: --merge: interrupted by %s: no output written (the parts are untouched)\n",
+              mc_signal_name(mc_stop_signal));
+      return MC_EXIT_SIGNAL;
+    }
+    if (n <= 0 || (*line)[n - 1] != '\n') {
+      fprintf(stderr, "smc_mc: --merge: %s:%ld: the row of %s run %ld is missing (truncated part)\n", p->path,
+              p->line, law, w.run);
+      return MC_EXIT_INPUT;
+    }
+    if (mc_csv_row_check(*line, (size_t)n, &w, &d, err, sizeof err) != 0) {
+      fprintf(stderr, "smc_mc: --merge: %s:%ld: not the row of %s run %ld: %s\n", p->path, p->line, law, w.run,
+              err);
       return MC_EXIT_INPUT;
     }
     *div += d;
@@ -113,14 +132,19 @@ static int copy_rows(struct part *p, const char *law, struct mc_out *out, long *
 }
 
 /* Open the parts, check headers, copy law by law, check each part ends. */
-static int merge_rows(struct part *pt, int n, struct mc_out *out, char **line, size_t *cap)
+static int merge_rows(struct part *pt, int n, struct mc_out *out, char **line, size_t *cap,
+                      char summary[MC_MAX_LAWS][64])
 {
   char laws[512];
   char *names[MC_MAX_LAWS];
   snprintf(laws, sizeof laws, "%s", pt[0].m.laws);
   const int nl = split_laws(laws, names);
+  for (int k = 0; k < MC_MAX_LAWS; k++) {
+    summary[k][0] = '\0';
+  }
   for (int i = 0; i < n; i++) {
     pt[i].fp = fopen(pt[i].path, "r");
+    pt[i].line = 1;
     if (pt[i].fp == NULL || getline(line, cap, pt[i].fp) <= 0 || strcmp(*line, mc_csv_header()) != 0) {
       return mc_fail(MC_EXIT_INPUT, "--merge: %s: cannot open, or not a runs file", pt[i].path);
     }
@@ -133,7 +157,7 @@ static int merge_rows(struct part *pt, int n, struct mc_out *out, char **line, s
         return rc;
       }
     }
-    printf("smc_mc: %-8s diverged %ld/%ld\n", names[k], div, pt[0].m.runs);
+    snprintf(summary[k], sizeof summary[k], "smc_mc: %-8s diverged %ld/%ld\n", names[k], div, pt[0].m.runs);
   }
   for (int i = 0; i < n; i++) {
     if (getline(line, cap, pt[i].fp) > 0) {
@@ -143,17 +167,49 @@ static int merge_rows(struct part *pt, int n, struct mc_out *out, char **line, s
   return 0;
 }
 
+/* The output must not be one of the parts (nor a part's .meta): it would be replaced before it is read. */
+static int out_not_input(const struct mc_opts *o)
+{
+  struct stat so, sp;
+  if (stat(o->out, &so) != 0) {
+    return 0; /* a new file is no input */
+  }
+  for (int i = 0; i < o->nparts; i++) {
+    char meta[MC_PATH_LEN + 8];
+    snprintf(meta, sizeof meta, "%s.meta", o->parts[i]);
+    const int same = (stat(o->parts[i], &sp) == 0 && sp.st_dev == so.st_dev && sp.st_ino == so.st_ino) ||
+                     (stat(meta, &sp) == 0 && sp.st_dev == so.st_dev && sp.st_ino == so.st_ino);
+    if (same) {
+      return mc_fail(MC_EXIT_INPUT, "--merge: --out %s is one of the inputs (%s or its .meta): give another "
+                     "output path", o->out, o->parts[i]);
+    }
+  }
+  return 0;
+}
+
+/* The merged file is the whole campaign: its .meta says shard 1/1 of it. */
+static void whole_meta(const struct mc_meta *part, struct mc_meta *m)
+{
+  *m = *part;
+  m->shard_k = m->shard_n = 1;
+  m->first = 0;
+  m->count = m->runs;
+}
+
 int mc_merge(const struct mc_opts *o)
 {
   static struct part pt[MC_MAX_PARTS];
+  static char summary[MC_MAX_LAWS][64];
   struct mc_out out;
+  struct mc_meta whole;
   char *line = NULL;
   size_t cap = 0u;
   for (int i = 0; i < o->nparts; i++) {
     pt[i].path = o->parts[i];
     pt[i].fp = NULL;
   }
-  int rc = check_parts(pt, o->nparts);
+  int rc = out_not_input(o);
+  rc = (rc == 0) ? check_parts(pt, o->nparts) : rc;
   if (rc == 0) {
     rc = mc_out_prepare(&out, o->out, NULL);
   }
@@ -161,8 +217,9 @@ int mc_merge(const struct mc_opts *o)
     rc = mc_check_report_dir(o->report);
   }
   if (rc == 0 && (rc = mc_out_create(&out, NULL)) == 0) {
-    rc = merge_rows(pt, o->nparts, &out, &line, &cap);
-    rc = (rc == 0) ? mc_out_commit(&out, NULL) : rc;
+    rc = merge_rows(pt, o->nparts, &out, &line, &cap, summary);
+    whole_meta(&pt[0].m, &whole);
+    rc = (rc == 0) ? mc_out_commit(&out, &whole) : rc;
     if (rc != 0) {
       out.rows = 0; /* a merge is redone from its parts: keep no partial file */
       mc_out_close(&out);
@@ -175,6 +232,9 @@ int mc_merge(const struct mc_opts *o)
   }
   free(line);
   if (rc == 0) {
+    for (int k = 0; k < MC_MAX_LAWS && summary[k][0] != '\0'; k++) {
+      fputs(summary[k], stdout); /* only once the merged file is in place */
+    }
     printf("smc_mc: merged %d parts (%ld runs per law) -> %s\n", o->nparts, pt[0].m.runs, o->out);
     fflush(stdout);
     if (o->report != NULL && mc_report(o->out, o->report, pt[0].m.scenario, pt[0].m.report) != 0) {

@@ -28,7 +28,9 @@
  * seed, runs, laws, shard). On success the partial file is renamed to PATH
  * (an earlier PATH is replaced only then); on SIGINT/SIGTERM or a failed
  * write it stays, and --resume checks its .meta, keeps its complete rows
- * and runs the rest. A --shard part also gets PATH.meta, read by --merge.
+ * and runs the rest. Every finished file gets PATH.meta (read by --merge
+ * and by --resume of a finished campaign). PATH.partial is locked while
+ * written, so a second smc_mc on the same --out is refused.
  * A target that exists and is not a regular file (/dev/stdout, /dev/full,
  * a pipe) is written in place, every write checked, without resume.
  */
@@ -109,7 +111,8 @@ int mc_out_create(struct mc_out *o, const struct mc_campaign *c)
   if (o->fp == NULL) {
     return io_fail("--out", o->tmp, "cannot create");
   }
-  const int rc = (c != NULL) ? write_partial_meta(o, c) : 0;
+  int rc = mc_out_lock(o);
+  rc = (rc == 0 && c != NULL) ? write_partial_meta(o, c) : rc;
   if (rc != 0) {
     mc_out_close(o);
     unlink(o->tmp);
@@ -130,8 +133,8 @@ int mc_out_line(struct mc_out *o, const char *line)
   return 0;
 }
 
-/** Flush, sync, close and rename into place; a shard also gets PATH.meta. */
-int mc_out_commit(struct mc_out *o, const struct mc_campaign *c)
+/** Flush, sync, close and rename into place; PATH.meta names what it holds (docs/SCALING.md section 2). */
+int mc_out_commit(struct mc_out *o, const struct mc_meta *m)
 {
   FILE *fp = o->fp;
   o->fp = NULL;
@@ -141,12 +144,10 @@ int mc_out_commit(struct mc_out *o, const struct mc_campaign *c)
   if (o->direct) {
     return 0;
   }
-  if (c != NULL && c->shard_n > 1) {
+  if (m != NULL) {
     char meta[MC_PATH_LEN + 8];
-    struct mc_meta m;
     snprintf(meta, sizeof meta, "%s.meta", o->path);
-    mc_meta_of(c, &m);
-    if (mc_meta_write(meta, &m) != 0) {
+    if (mc_meta_write(meta, m) != 0) {
       return MC_EXIT_IO;
     }
   }
@@ -155,6 +156,28 @@ int mc_out_commit(struct mc_out *o, const struct mc_campaign *c)
   }
   unlink(o->meta);
   return 0;
+}
+
+/**
+ * Lock PATH.partial for this process (a POSIX record lock, released when
+ * it ends however it ends): a second smc_mc on the same --out is refused
+ * instead of writing into the first one's file.
+ */
+int mc_out_lock(const struct mc_out *o)
+{
+  struct flock fl;
+  memset(&fl, 0, sizeof fl);
+  fl.l_type = F_WRLCK;
+  fl.l_whence = SEEK_SET;
+  if (o->direct || fcntl(fileno(o->fp), F_SETLK, &fl) == 0) {
+    return 0;
+  }
+  if (errno == EACCES || errno == EAGAIN) {
+    fprintf(stderr, "smc_mc: --out %s: %s is being written by another smc_mc: wait for it, or stop it first\n",
+            o->path, o->tmp);
+    return MC_EXIT_INPUT;
+  }
+  return io_fail("--out", o->tmp, "cannot lock");
 }
 
 /** Close without committing: the partial file stays (interrupt, failure). */

@@ -52,14 +52,36 @@ static void on_signal(int sig)
   mc_stop_signal = sig;
 }
 
+/* Every signal whose default is to end the process and that can be caught
+ * (docs/SCALING.md section 2): each stops the campaign the same way. */
+static const int stop_signals[] = { SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM,
+                                    SIGVTALRM, SIGPROF, SIGXCPU, SIGXFSZ };
+
 void mc_install_signals(void)
 {
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, NULL);
-  sigaction(SIGTERM, &sa, NULL);
+  for (size_t i = 0; i < sizeof stop_signals / sizeof stop_signals[0]; i++) {
+    sigaction(stop_signals[i], &sa, NULL);
+  }
+  /* A reader that closes the pipe early: writes then fail with EPIPE, and
+   * are reported as the write errors they are (exit 1), not a silent death. */
+  sa.sa_handler = SIG_IGN;
+  sigaction(SIGPIPE, &sa, NULL);
+}
+
+const char *mc_signal_name(int sig)
+{
+  static const char *const names[] = { "SIGINT", "SIGTERM", "SIGHUP", "SIGQUIT", "SIGUSR1", "SIGUSR2",
+                                       "SIGALRM", "SIGVTALRM", "SIGPROF", "SIGXCPU", "SIGXFSZ" };
+  for (size_t i = 0; i < sizeof stop_signals / sizeof stop_signals[0]; i++) {
+    if (stop_signals[i] == sig) {
+      return names[i];
+    }
+  }
+  return "a signal";
 }
 
 struct slot {

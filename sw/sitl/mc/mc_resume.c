@@ -23,8 +23,9 @@
  * @brief --resume: reopen PATH.partial of an interrupted campaign, check it
  *        is this campaign's (its .meta: scenario hash, seed, runs, laws,
  *        shard), keep its complete rows (each checked to be the row of its
- *        place: law and run index), cut a torn last line, and append from
- *        there. The rows kept were written by the same program from the same
+ *        place: law and run index, the draw recomputed from the seed, every
+ *        field in the program's own form, the row's checksum: mc_check.c),
+ *        cut a torn last line, and append from there. The rows kept were written by the same program from the same
  *        draws, so the finished file has the bytes of an uninterrupted run.
  */
 
@@ -60,6 +61,27 @@ static int same_campaign(const struct mc_out *o, const struct mc_campaign *c)
   return 0;
 }
 
+/* Row `lineno` of the file must be the row of law k, run first + j % count:
+ * its key, its drawn columns recomputed from the seed, its result fields
+ * and its checksum (mc_check.c). */
+static int keep_row(const char *path, long lineno, const char *line, size_t n, const struct mc_campaign *c, int k,
+                    long *div)
+{
+  const long run = c->first + (lineno - 2) % c->count;
+  struct mc_draw d;
+  char err[MC_ERR_LEN];
+  int dv = 0;
+  mc_make_draw(&c->base, c->seed, run, &d);
+  const struct mc_row_want w = { c->laws[k]->name, run, &d };
+  if (mc_csv_row_check(line, n, &w, &dv, err, sizeof err) != 0) {
+    fprintf(stderr, "smc_mc: --resume: %s:%ld: not the row of %s run %ld: %s (refused: remove the file or fix "
+            "it; nothing was changed)\n", path, lineno, w.law, run, err);
+    return MC_EXIT_INPUT;
+  }
+  *div += dv;
+  return 0;
+}
+
 /* Read and check the rows; *keep = bytes of the header and the good rows. */
 static int scan_rows(struct mc_out *o, const struct mc_campaign *c, long div[MC_MAX_LAWS], off_t *keep)
 {
@@ -77,15 +99,15 @@ static int scan_rows(struct mc_out *o, const struct mc_campaign *c, long div[MC_
   o->rows = 0;
   while ((n = getline(&line, &cap, o->fp)) > 0 && line[n - 1] == '\n') {
     const long j = o->rows;
-    const int k = (int)(j / (c->count > 0 ? c->count : 1));
-    int d = 0;
-    if (j >= total || mc_csv_row_is(line, c->laws[k]->name, c->first + j % c->count, &d) != 0) {
-      fprintf(stderr, "smc_mc: --resume: %s:%ld: not the row expected there (%s run %ld)\n", o->tmp, j + 2,
-              j < total ? c->laws[k]->name : "none", j < total ? c->first + j % c->count : -1L);
+    if (j >= total) {
+      fprintf(stderr, "smc_mc: --resume: %s:%ld: a row beyond the campaign's %ld\n", o->tmp, j + 2, total);
       rc = MC_EXIT_INPUT;
       break;
     }
-    div[k] += d;
+    const int k = (int)(j / c->count);
+    if ((rc = keep_row(o->tmp, j + 2, line, (size_t)n, c, k, &div[k])) != 0) {
+      break;
+    }
     *keep += (off_t)n;
     o->rows++;
   }
@@ -93,16 +115,13 @@ static int scan_rows(struct mc_out *o, const struct mc_campaign *c, long div[MC_
   return rc;
 }
 
-/* A finished shard part of this very campaign (PATH.meta matches, every
- * row there): a requeued shard job has nothing left to do. */
+/* A finished file of this very campaign or shard (PATH.meta matches, every
+ * row there): a requeued job has nothing left to do. */
 static int part_complete(const struct mc_out *o, const struct mc_campaign *c)
 {
   char meta[MC_PATH_LEN + 8], err[MC_ERR_LEN], line[64];
   struct mc_meta want, got;
   long lines = 0;
-  if (c->shard_n < 2) {
-    return 0; /* a whole campaign's file has no .meta: it is redone (and replaced only when done) */
-  }
   snprintf(meta, sizeof meta, "%s.meta", o->path);
   mc_meta_of(c, &want);
   if (mc_meta_read(meta, &got, err, sizeof err) != 0 || !mc_meta_same(&got, &want, 1)) {
@@ -143,7 +162,8 @@ int mc_out_resume(struct mc_out *o, const struct mc_campaign *c, long div[MC_MAX
     return MC_EXIT_IO;
   }
   off_t keep = 0;
-  rc = scan_rows(o, c, div, &keep);
+  rc = mc_out_lock(o);
+  rc = (rc == 0) ? scan_rows(o, c, div, &keep) : rc;
   if (rc == 0 && (fflush(o->fp) != 0 || ftruncate(fileno(o->fp), keep) != 0 || fseeko(o->fp, keep, SEEK_SET) != 0)) {
     fprintf(stderr, "smc_mc: --resume: cannot cut %s after its last complete row: %s\n", o->tmp, strerror(errno));
     rc = MC_EXIT_IO;

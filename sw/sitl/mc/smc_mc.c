@@ -87,10 +87,11 @@ static int finish(const struct mc_campaign *c, struct mc_out *out, int rc, long 
 {
   if (rc == MC_EXIT_SIGNAL) {
     if (out->rows > 0 || !out->created) {
-      fprintf(stderr, "smc_mc: interrupted: %ld of %ld rows kept in %s; rerun with --resume to finish\n",
-              out->rows, (long)c->nlaws * c->count, out->tmp);
+      fprintf(stderr, "smc_mc: interrupted by %s: %ld of %ld rows kept in %s; rerun with --resume to finish\n",
+              mc_signal_name(mc_stop_signal), out->rows, (long)c->nlaws * c->count, out->tmp);
     } else {
-      fprintf(stderr, "smc_mc: interrupted before the first row: nothing written\n");
+      fprintf(stderr, "smc_mc: interrupted by %s before the first row: nothing written\n",
+              mc_signal_name(mc_stop_signal));
     }
     mc_out_close(out);
     return rc;
@@ -105,7 +106,9 @@ static int finish(const struct mc_campaign *c, struct mc_out *out, int rc, long 
     mc_out_close(out);
     return rc;
   }
-  return mc_out_commit(out, c);
+  struct mc_meta m;
+  mc_meta_of(c, &m);
+  return mc_out_commit(out, &m);
 }
 
 int main(int argc, char **argv)
@@ -119,10 +122,10 @@ int main(int argc, char **argv)
   if (rc >= 0) {
     return rc;
   }
+  mc_install_signals(); /* from here a signal stops the campaign or merge cleanly (before its first run too) */
   if (o.merge) {
     return mc_merge(&o);
   }
-  mc_install_signals(); /* from here a signal stops the campaign cleanly (before its first run too) */
   if ((rc = mc_setup(&o, &c)) != 0 || (rc = open_outputs(&o, &c, &out, div)) != 0) {
     if (rc == MC_RESUME_DONE) {
       printf("smc_mc: %s is complete (its .meta names this campaign): nothing to run\n", o.out);
