@@ -101,6 +101,10 @@ static int parse_args(int argc, char **argv, struct args *a)
       snprintf(err, sizeof err, "%s needs a value", s);
       return fail(err);
     }
+    if (*slot != NULL && slot != &a->sets[a->nsets]) { /* one value would be silently dropped */
+      snprintf(err, sizeof err, "%s given twice (each option but --set is given once)", s);
+      return fail(err);
+    }
     *slot = argv[++i];
     if (slot == &a->sets[a->nsets]) {
       a->nsets++;

@@ -204,7 +204,11 @@ int sitl_output_open(struct sitl_output *o, const char *opt, const char *path, c
     return open_in_place(o, err, errlen);
   }
   if (stat(path, &st) != 0) {
-    return (errno == ENOENT) ? open_beside(o, err, errlen) : refuse(o, "cannot open", errno, err, errlen);
+    const int e = errno;
+    if (e == ENOENT && lstat(path, &st) == 0 && S_ISLNK(st.st_mode)) {
+      return refuse(o, "a symbolic link to nothing (refused: give the file itself)", 0, err, errlen);
+    }
+    return (e == ENOENT) ? open_beside(o, err, errlen) : refuse(o, "cannot open", e, err, errlen);
   }
   if (S_ISDIR(st.st_mode)) {
     return refuse(o, "is a directory (expected a file name)", 0, err, errlen);

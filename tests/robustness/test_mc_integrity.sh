@@ -135,6 +135,29 @@ for sig in HUP QUIT USR1 USR2 ALRM; do
   [ -e "$W/s.csv" ] && fail "SIG$sig: the output exists after an interrupted campaign"
 done
 
+# An option given twice is refused (--set repeats).
+# shellcheck disable=SC2086
+check 2 "--out given twice (each option but --set is given once)" "$MC" $C --out "$W/a.csv" --out "$W/b.csv"
+# shellcheck disable=SC2086
+check 2 "--seed given twice" "$MC" $C --seed 4 --out "$W/a.csv"
+check 2 "--merge given twice" "$MC" --merge --merge --out "$W/a.csv" "$W/p1.csv" "$W/p2.csv"
+[ -e "$W/a.csv" ] || [ -e "$W/b.csv" ] && fail "a refused command line wrote an output"
+
+# An output that is a link to a file: that file is replaced, the link stays
+# (as smc_sitl does); a link to nothing is refused.
+echo "earlier" > "$W/target.csv"
+ln -s target.csv "$W/link.csv"
+# shellcheck disable=SC2086
+"$MC" $C --out "$W/link.csv" >/dev/null || fail "--out a link"
+[ -L "$W/link.csv" ] || fail "--out a link: the link was replaced by a file"
+cmp -s "$W/target.csv" "$W/ref.csv" || fail "--out a link: the file it points to is not the campaign"
+ln -s nowhere.csv "$W/dangling.csv"
+# shellcheck disable=SC2086
+check 2 "--out $W/dangling.csv: a symbolic link to nothing" "$MC" $C --out "$W/dangling.csv"
+[ -e "$W/nowhere.csv" ] || [ -e "$W/dangling.csv.partial" ] && fail "a dangling --out link was written"
+"$MC" --merge --out "$W/link.csv" "$W/p1.csv" "$W/p2.csv" >/dev/null || fail "--merge --out a link"
+[ -L "$W/link.csv" ] && cmp -s "$W/target.csv" "$W/ref.csv" || fail "--merge --out a link: link or target wrong"
+
 # A reader that closes the pipe early.
 # shellcheck disable=SC2086
 ( "$MC" $C --out /dev/stdout 2>"$W/pipe.err"; echo $? > "$W/pipe.rc" ) | head -n 1 > /dev/null

@@ -134,6 +134,47 @@ case "$CASE" in
     same "$W/log.csv" "$W/log.bak"
     [ ! -e "$W/s.json" ] || fail "a summary appeared"
     if ls -a "$W" | grep -q '^\.'"log.csv\.\|^\.s\.json\."; then fail "temporary file left behind"; fi ;;
+  signals)
+    # Every catchable signal that ends the process: the earlier log stays, no
+    # temporary file is left, and the process dies of that signal (128 + signo).
+    $RUN --out "$W/log.csv" || fail "first run"
+    cp "$W/log.csv" "$W/log.bak"
+    for pair in HUP:1 QUIT:3 USR1:10 USR2:12 ALRM:14 PIPE:13 TERM:15; do # Linux numbers
+      sig=${pair%:*} num=${pair#*:}
+      $RUN --set run.duration=3600 --out "$W/log.csv" --summary "$W/s.json" &
+      pid=$!
+      sleep 0.3
+      kill "-$sig" "$pid"
+      wait "$pid"
+      rc=$?
+      [ "$rc" -eq $((128 + num)) ] || fail "SIG$sig: exit $rc, want $((128 + num))"
+      same "$W/log.csv" "$W/log.bak"
+      [ ! -e "$W/s.json" ] || fail "SIG$sig: a summary appeared"
+      if ls -a "$W" | grep -q '^\.log\.csv\.\|^\.s\.json\.'; then fail "SIG$sig: temporary file left behind"; fi
+    done ;;
+  repeated_option)
+    # An option with a value given twice is refused (one value would be dropped); --set repeats.
+    expect 2 "--out given twice (each option but --set is given once)" $RUN --out "$W/a.csv" --out "$W/b.csv"
+    expect 2 "--scenario given twice" $RUN --scenario "$W/ok.ini"
+    expect 2 "--summary given twice" $RUN --summary "$W/a.json" --summary "$W/b.json"
+    [ ! -e "$W/a.csv" ] && [ ! -e "$W/b.csv" ] || fail "a refused command line wrote a log"
+    expect 0 "" $RUN --set run.duration=0.2 --set run.duration=0.1 --quiet --quiet ;;
+  out_link)
+    # A link to a file: that file is replaced, the link stays; a link to nothing is refused.
+    $RUN --out "$W/real.csv" || fail "first run"
+    ln -s real.csv "$W/link.csv"
+    expect 0 "" $RUN --set run.duration=0.2 --out "$W/link.csv"
+    [ -L "$W/link.csv" ] || fail "the link was replaced by a file"
+    [ "$(wc -l <"$W/real.csv")" -eq 101 ] || fail "the file the link points to was not replaced"
+    ln -s nowhere.csv "$W/dangling.csv"
+    expect 2 "--out $W/dangling.csv: a symbolic link to nothing (refused: give the file itself)" \
+      $RUN --out "$W/dangling.csv"
+    [ ! -e "$W/nowhere.csv" ] || fail "a dangling link's target was created" ;;
+  closed_pipe)
+    # A reader that closes the pipe early: no temporary file, death by SIGPIPE (141).
+    ( $SITL --scenario "$W/ok.ini" --set run.duration=20 --out - 2>"$W/e.txt"; echo $? >"$W/rc" ) | head -n 1 >/dev/null
+    [ "$(cat "$W/rc")" -eq 141 ] || fail "closed pipe: exit $(cat "$W/rc"), want 141"
+    if ls -a "$W" | grep -q '^\..*\.[A-Za-z0-9]\{6\}$'; then fail "temporary file left behind"; fi ;;
   divergence_reason)
     expect 1 "rad/s (limit |rate| <= 50) at t = " \
       $SITL --scenario "$CONF/fault_rotor.ini" --set run.law=smc --set run.switch=sign --quiet ;;

@@ -196,15 +196,36 @@ static int check_mode(const struct mc_opts *o)
   return 0;
 }
 
+/* An option other than --set given a second time: refused, as one of its
+ * values would otherwise be silently dropped (docs/SCALING.md section 2). */
+static int repeated(const char *opt, unsigned *seen)
+{
+  static const char *const once[] = { "--scenario", "--out", "--report", "--runs", "--jobs",
+                                      "--seed", "--shard", "--resume", "--merge" };
+  for (size_t i = 0; i < sizeof once / sizeof once[0]; i++) {
+    if (strcmp(opt, once[i]) == 0) {
+      const unsigned bit = 1u << i;
+      const int again = (*seen & bit) != 0u;
+      *seen |= bit;
+      return again;
+    }
+  }
+  return 0;
+}
+
 /** @return -1 to go on, or the exit code (0 for --help). */
 int mc_parse_args(int argc, char **argv, struct mc_opts *o)
 {
+  unsigned seen = 0u;
   memset(o, 0, sizeof *o);
   o->runs = -1;
   o->seed = 1u;
   o->shard_k = o->shard_n = 1;
   for (int a = 1; a < argc; a++) {
     const char *opt = argv[a];
+    if (repeated(opt, &seen)) {
+      return usage_error("%s given twice (each option but --set is given once)", opt);
+    }
     if (strcmp(opt, "-h") == 0 || strcmp(opt, "--help") == 0) {
       mc_usage(stdout);
       return 0;

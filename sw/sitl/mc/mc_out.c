@@ -32,10 +32,12 @@
  * and by --resume of a finished campaign). PATH.partial is locked while
  * written, so a second smc_mc on the same --out is refused.
  * A target that exists and is not a regular file (/dev/stdout, /dev/full,
- * a pipe) is written in place, every write checked, without resume.
+ * a pipe) is written in place, every write checked, without resume. A
+ * symbolic link to a regular file: that file is replaced (PATH.partial
+ * beside it), the link stays; a link to nothing is refused.
  */
 
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* realpath */
 
 #include <errno.h>
 #include <fcntl.h>
@@ -63,9 +65,21 @@ int mc_out_prepare(struct mc_out *o, const char *path, const char *scenario)
     fprintf(stderr, "smc_mc: --out '%s': empty or too long a path\n", path);
     return MC_EXIT_INPUT;
   }
+  if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode) && stat(path, &ss) != 0) {
+    fprintf(stderr, "smc_mc: --out %s: a symbolic link to nothing (refused: give the file itself)\n", path);
+    return MC_EXIT_INPUT;
+  }
   snprintf(o->path, sizeof o->path, "%s", path);
-  snprintf(o->tmp, sizeof o->tmp, "%s.partial", path);
-  snprintf(o->meta, sizeof o->meta, "%s.partial.meta", path);
+  if (stat(path, &st) == 0 && S_ISREG(st.st_mode)) {
+    /* A link to a file: the file it points to is replaced, the link stays (as smc_sitl does). */
+    char *real = realpath(path, NULL);
+    if (real != NULL && strlen(real) + 16u < sizeof o->path) {
+      snprintf(o->path, sizeof o->path, "%s", real);
+    }
+    free(real);
+  }
+  snprintf(o->tmp, sizeof o->tmp, "%.*s.partial", (int)sizeof o->path - 16, o->path);
+  snprintf(o->meta, sizeof o->meta, "%.*s.partial.meta", (int)sizeof o->path - 16, o->path);
   if (stat(path, &st) == 0) {
     if (S_ISDIR(st.st_mode)) {
       fprintf(stderr, "smc_mc: --out %s: is a directory\n", path);
