@@ -25,7 +25,13 @@ Reads the RUNS.csv written by build/sw/sitl/smc_mc and writes, in DIR:
                    (statistics over the runs that completed; diverged runs
                    are counted, not averaged); paired wins (same draw);
   box_<metric>.png box plots, every law side by side.
-Usage: mc_report.py --runs RUNS.csv --out DIR [--scenario FILE] [--meta k=v;k=v] [--title TEXT]
+Usage: mc_report.py --runs RUNS.csv --out DIR [--scenario FILE] [--meta k=v;k=v] [--title TEXT] [--skip-bad-rows]
+Every row is checked (status, diverged flag, finite metrics >= 0, drawn
+parameters, the crc32 checksum when the column is there, no (law, run)
+twice): the first bad one is an error naming file:line and column (exit 2),
+or with --skip-bad-rows every bad row is left out, counted and listed in the
+report. An undefined metric (an empty field: NaN or inf in the run) is
+counted in the table ("k undefined").
 Needs numpy and matplotlib (Debian python3-matplotlib: /usr/bin/python3).
 """
 
@@ -33,6 +39,7 @@ import argparse
 import math
 import os
 import sys
+import zlib
 
 try:
     import numpy as np
@@ -44,7 +51,7 @@ except ImportError as _e:
     sys.exit("mc_report: needs numpy and matplotlib (Debian: python3-matplotlib, /usr/bin/python3): %s" % _e)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from tool_io import ArgParser, prepare_outdir, read_csv_rows, run_main, write_atomic  # noqa: E402
+from tool_io import ArgParser, InputError, prepare_outdir, read_csv_rows, run_main, write_atomic  # noqa: E402
 
 RATIO = 5.0  # laws whose medians differ by more than this get a log axis
 
@@ -62,6 +69,9 @@ BOXES = ["rms_phi_deg", "max_phi_deg", "chattering", "saturation_time_s", "contr
 DRAWN = ["Jxx", "Jyy", "Jzz", "c", "kT", "kM", "motor_tau", "wind_speed", "gust_amp", "noise_scale"]
 
 
+STATUS = {"ok": "0", "diverged": "1", "config": "0"}  # status word -> its diverged flag
+
+
 def fnum(text):
     if text is None or text == "":
         return math.nan
@@ -71,15 +81,73 @@ def fnum(text):
         return math.nan
 
 
-def load(path):
+def strict_num(text):
+    """A finite number as smc_mc writes it (no 'nan', 'inf', spaces); None otherwise."""
+    t = text.strip()
+    if t != text or not t or t.lower().lstrip("+-") in ("nan", "inf", "infinity"):
+        return None
+    try:
+        v = float(t)
+    except ValueError:
+        return None
+    return v if math.isfinite(v) else None
+
+
+def row_problem(header, r):
+    """(column index, why) of the first bad field of a row, or None (docs/SCALING.md section 2)."""
+    col = {name: i for i, name in enumerate(header)}
+    law, run, status = r[col["law"]], r[col["run"]], r[col["status"]]
+    if not law or not all(ch.isalnum() or ch == "_" for ch in law):
+        return col["law"], "'%.20s' is not a law name" % law
+    if not run.isdigit() or (len(run) > 1 and run[0] == "0"):
+        return col["run"], "'%.20s' is not a run index" % run
+    if status not in STATUS:
+        return col["status"], "'%.20s' is not a status (ok, diverged, config)" % status
+    if r[col["diverged"]] != STATUS[status]:
+        return col["diverged"], "'%.20s' disagrees with status %s" % (r[col["diverged"]], status)
+    for name in [m[0] for m in METRICS]:
+        v = r[col[name]]
+        if status == "config" and v != "":
+            return col[name], "'%.20s' in a run whose configuration was refused (no metrics)" % v
+        x = strict_num(v) if v != "" else 0.0
+        if x is None or x < 0.0:
+            return col[name], "'%.20s' is not a finite number >= 0 (an undefined value is an empty field)" % v
+    for name in [d for d in DRAWN if d in col]:
+        if strict_num(r[col[name]]) is None:
+            return col[name], "'%.20s' is not a finite number" % r[col[name]]
+    if "crc32" in col and col["crc32"] == len(header) - 1:
+        text = ",".join(r[:-1])
+        if r[-1] != "%08x" % zlib.crc32(text.encode("ascii")):
+            return col["crc32"], "'%.20s' is not the checksum of the row (edited or corrupted)" % r[-1]
+    return None
+
+
+def load(path, skip_bad=False):
+    """Rows as dicts and the laws in order; a bad or duplicated row is an
+    InputError naming file:line and column, or with skip_bad is left out and
+    listed in the returned skipped lines."""
     need = ["run", "law", "status", "diverged"] + [m[0] for m in METRICS]
     header, body = read_csv_rows(path, "runs", need)
-    rows = [dict(zip(header, r)) for r in body]
-    laws = []
-    for r in rows:
-        if r["law"] not in laws:
-            laws.append(r["law"])
-    return rows, laws
+    rows, laws, skipped, seen = [], [], [], {}
+    for n, r in enumerate(body, start=2):
+        bad = row_problem(header, r)
+        if bad is None and (r[header.index("law")], r[header.index("run")]) in seen:
+            bad = (header.index("run"), "%s run %s again (first at line %d)" % (
+                r[header.index("law")], r[header.index("run")], seen[(r[header.index("law")], r[header.index("run")])]))
+        if bad is not None:
+            msg = "%s:%d: column %d (%s): %s" % (path, n, bad[0] + 1, header[bad[0]], bad[1])
+            if not skip_bad:
+                raise InputError("runs %s (give --skip-bad-rows to leave such rows out, counted)" % msg)
+            skipped.append(msg)
+            continue
+        d = dict(zip(header, r))
+        seen[(d["law"], d["run"])] = n
+        rows.append(d)
+        if d["law"] not in laws:
+            laws.append(d["law"])
+    if not rows:
+        raise InputError("runs %s: no valid row (%d left out)" % (path, len(skipped)))
+    return rows, laws, skipped
 
 
 def stats(values):
@@ -91,6 +159,12 @@ def stats(values):
 
 def fmt(fmtstr, x):
     return "n/a" if not math.isfinite(x) else fmtstr % x
+
+
+def undefined_note(rows, law, col):
+    """' (k undefined)' when k completed runs have no value (NaN/inf: an empty field) for col."""
+    k = sum(1 for r in completed(rows, law) if r[col] == "")
+    return " (%d undefined)" % k if k else ""
 
 
 def completed(rows, law):
@@ -155,9 +229,12 @@ def main(argv):
     ap.add_argument("--scenario", default="", help="scenario file (named in the report)")
     ap.add_argument("--meta", default="", help="k=v;k=v from smc_mc (seed, spreads, throughput)")
     ap.add_argument("--title", default="", help="report title (default: the scenario's name)")
+    ap.add_argument("--skip-bad-rows", action="store_true",
+                    help="leave out malformed or duplicated rows, counted and listed in the report "
+                         "(default: the first one is an error naming file:line and column)")
     a = ap.parse_args(argv)
 
-    rows, laws = load(a.runs)
+    rows, laws, skipped = load(a.runs, a.skip_bad_rows)
     prepare_outdir(a.out, "report directory")
     meta = dict(kv.split("=", 1) for kv in a.meta.split(";") if "=" in kv)
     title = a.title or (os.path.splitext(os.path.basename(a.scenario))[0] if a.scenario else "Monte Carlo")
@@ -184,6 +261,15 @@ def main(argv):
                      meta.get("kM_spread", "?"), meta.get("tau_spread", "?"), wind, noise))
         if meta.get("sets"):
             L.append("Overrides: `%s`." % meta["sets"])
+    if skipped:
+        L.append("")
+        L.append("**%d malformed or duplicated row%s left out** (`--skip-bad-rows`); not counted anywhere below:" % (
+            len(skipped), "s" if len(skipped) > 1 else ""))
+        L.append("")
+        for m in skipped[:20]:
+            L.append("- `%s`" % m)
+        if len(skipped) > 20:
+            L.append("- ... and %d more" % (len(skipped) - 20))
     L.append("")
     L.append("Every law flies the same draws (run i of each law: same plant, wind and noise "
              "seed). Statistics are over the runs that completed; diverged runs "
@@ -215,7 +301,7 @@ def main(argv):
         cells = []
         for law in laws:
             s = stats([fnum(r[col]) for r in completed(rows, law)])
-            cells.append("%s / %s / %s" % (fmt(f, s[0]), fmt(f, s[1]), fmt(f, s[2])))
+            cells.append("%s / %s / %s%s" % (fmt(f, s[0]), fmt(f, s[1]), fmt(f, s[2]), undefined_note(rows, law, col)))
         L.append("| %s (%s) | %s |" % (label, unit, " | ".join(cells)))
     L.append("")
 
@@ -279,7 +365,8 @@ def main(argv):
             f.write("\n".join(L))
 
     write_atomic(report, write_report)
-    print("mc_report: wrote %s and %d plots" % (report, len(boxes)))
+    print("mc_report: wrote %s and %d plots%s" % (report, len(boxes), (
+        "; %d bad rows left out (listed in the report)" % len(skipped)) if skipped else ""))
     return 0
 
 

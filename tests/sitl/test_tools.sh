@@ -108,6 +108,44 @@ case "$CASE" in
     bad "runs $W/empty.csv: empty file" $R --runs "$W/empty.csv" --out "$W/r"
     bad "runs $W/none.csv: no such file" $R --runs "$W/none.csv" --out "$W/r"
     bad "not the expected CSV: header lacks" $R --runs "$W/file" --out "$W/r" ;;
+  report_rows)
+    # Every bad row of a runs CSV is an error naming file:line and column
+    # (never dropped while the table counts it); --skip-bad-rows counts and lists them.
+    [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
+    R="$PY $TOOLS/mc_report.py"
+    runs_csv >"$W/good.csv"
+    edit() { sed "$1" "$W/good.csv" >"$W/e.csv"; }
+    edit '3s/,pid,ok,0,/,pid,okay,0,/'; bad "e.csv:3: column 3 (status): 'okay' is not a status" $R --runs "$W/e.csv" --out "$W/r"
+    edit '3s/,pid,ok,0,/,pid,ok,1,/'; bad "e.csv:3: column 4 (diverged): '1' disagrees with status ok" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/,smc,ok,0,4.0,/,smc,ok,0,nan,/'; bad "e.csv:2: column 5 (rms_phi_deg): 'nan' is not a finite number" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/,smc,ok,0,4.0,/,smc,ok,0,inf,/'; bad "e.csv:2: column 5 (rms_phi_deg): 'inf'" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/,smc,ok,0,4.0,/,smc,ok,0,4.0x,/'; bad "e.csv:2: column 5 (rms_phi_deg): '4.0x'" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/,smc,ok,0,4.0,/,smc,ok,0,-4.0,/'; bad "e.csv:2: column 5 (rms_phi_deg): '-4.0' is not a finite number >= 0" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/,1,1,1,1,1,1,1,1,1,1$/,1,1,1,1,1,1,1,1,1,x/'; bad "e.csv:2: column 21 (noise_scale): 'x' is not a finite number" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/^0,smc,/x,smc,/'; bad "e.csv:2: column 1 (run): 'x' is not a run index" $R --runs "$W/e.csv" --out "$W/r"
+    edit '4s/^1,smc,/0,smc,/'; bad "e.csv:4: column 1 (run): smc run 0 again (first at line 2)" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/,smc,ok,0,4.0,6.0,0.0,0,0.01,1,1,/,smc,config,0,4.0,,,,,,,/'
+    bad "e.csv:2: column 5 (rms_phi_deg): '4.0' in a run whose configuration was refused" $R --runs "$W/e.csv" --out "$W/r"
+    # smc_mc's own file: its crc32 column is checked
+    if [ -x "$(dirname "$SITL")/smc_mc" ]; then
+      "$(dirname "$SITL")/smc_mc" --scenario "$(dirname "$TOOLS")/conf/sitl/mc_paper.ini" --set run.duration=0.5 \
+        --set mc.laws=smc,pid --runs 3 --out "$W/mc.csv" >/dev/null || fail "smc_mc"
+      $R --runs "$W/mc.csv" --out "$W/rmc" >/dev/null || fail "report of smc_mc's own file"
+      sed '3s/^\(smc,1,[0-9]*,\)[0-9]/\19/' "$W/mc.csv" >"$W/e.csv"
+      bad "e.csv:3: column 30 (crc32):" $R --runs "$W/e.csv" --out "$W/r"
+    fi
+    [ ! -e "$W/r" ] || fail "a refused report wrote its directory"
+    # --skip-bad-rows: left out, counted on stdout and listed in the report
+    edit '3s/,pid,ok,0,/,pid,okay,0,/;4s/^1,smc,/0,smc,/'
+    $R --runs "$W/e.csv" --out "$W/r" --skip-bad-rows >"$W/o.txt" || fail "--skip-bad-rows exit"
+    grep -q "2 bad rows left out" "$W/o.txt" || fail "--skip-bad-rows: not counted on stdout"
+    grep -q '^\*\*2 malformed or duplicated rows left out\*\*' "$W/r/report.md" || fail "--skip-bad-rows: not in the report"
+    grep -q "e.csv:3: column 3 (status)" "$W/r/report.md" || fail "--skip-bad-rows: row not listed"
+    grep -q '^| smc | 6 | 1 |' "$W/r/report.md" || fail "--skip-bad-rows: smc counts 6 runs"
+    # an undefined (empty) metric of a completed run is counted in the table
+    edit '2s/,smc,ok,0,4.0,6.0,/,smc,ok,0,4.0,,/'
+    $R --runs "$W/e.csv" --out "$W/u" >/dev/null || fail "empty metric"
+    grep -q "max roll error after 1 s (deg) | .* (1 undefined) |" "$W/u/report.md" || fail "undefined metric not counted" ;;
   report_good)
     [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
     runs_csv >"$W/runs.csv"
