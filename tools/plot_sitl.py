@@ -21,13 +21,20 @@ panels and a run that stopped before run.duration is marked as diverged
 (without it: a run that stopped before the longest one). A panel where every
 line is zero says so; when the runs' peaks on a panel differ by more than 5x
 its y axis is symmetric-log so the smaller one stays readable.
-Bad input (missing, empty, non-CSV log; an --out that is a file) exits 2
-with one line on stderr; PNGs are replaced only once completely written.
+Bad input (missing, empty, non-CSV log; a line with a field more or less,
+a field that is not a number: named FILE:LINE and column; an --out that
+is a file) exits 2 with one line on stderr; PNGs are replaced only once
+completely written. NaN and inf values (gaps in the lines) are flagged on
+the figure and in the "wrote" line ("NON-FINITE (not drawn) A: phi 12").
+A log is streamed: every line is read and checked but at most --max-points
+rows (default 20000: every k-th tick and the last) are kept, so an
+hour-long log (1.8 million ticks) is drawn in the memory of a short one;
+a decimated log says so on the figure ("decimated: A 1800000 rows ->
+20000 points").
 """
 
 import argparse
 import configparser
-import io
 import math
 import os
 import sys
@@ -43,7 +50,7 @@ except ImportError as _e:
         os.path.basename(__file__), _e))
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from tool_io import ArgParser, InputError, numeric_columns, prepare_outdir, read_csv_rows, read_text, run_main, write_atomic  # noqa: E402,E501
+from tool_io import ArgParser, InputError, prepare_outdir, read_text, run_main, stream_log, write_atomic  # noqa: E402,E501
 
 PROG = "plot_sitl.py"
 R2D = 180.0 / math.pi
@@ -56,16 +63,39 @@ BASE = ("t,phi,theta,psi,phidot,thetadot,psidot,phi_d,theta_d,psi_d,u1,u2,u3,u4,
 RATIO = 5.0  # runs whose peaks differ by more than this get a log axis
 
 
-def load(path):
-    """Columns of a log as a dict of numpy arrays; InputError on a bad log."""
-    header, body = read_csv_rows(path, "log", BASE)
-    text = read_text(path, "log")
-    try:
-        data = np.loadtxt(io.StringIO(text), delimiter=",", skiprows=1, ndmin=2)
-    except ValueError:
-        numeric_columns(path, "log", header, body)  # raises with file:line
-        raise
-    return {name: data[:, i] for i, name in enumerate(header)}
+MAX_POINTS = 20000  # rows kept per log (every k-th tick and the last): bounded memory for any length
+
+
+def load(path, max_points=MAX_POINTS):
+    """Columns of a log as a dict of numpy arrays; InputError on a bad log.
+
+    Streamed (tool_io.stream_log): every line is checked, at most max_points
+    rows are kept. "_rows" is the log's row count, "_nonfinite" the count of
+    NaN/inf per column over every row (flagged on the figures)."""
+    header, kept, nrows, nonfinite = stream_log(path, "log", BASE, max_points)
+    data = np.array(kept, dtype=float).reshape(len(kept), len(header))
+    d = {name: data[:, i] for i, name in enumerate(header)}
+    d["_rows"], d["_nonfinite"] = nrows, nonfinite
+    return d
+
+
+def nonfinite_note(runs, cols):
+    """'A: phi 12, psi 3' for the NaN/inf values of cols in every run (none drawn: matplotlib skips them)."""
+    parts = []
+    for label, d in runs:
+        counts = d.get("_nonfinite")
+        if counts is None:  # a run built in memory (ppz_log_plot.py): count its arrays
+            counts = {c: int(np.count_nonzero(~np.isfinite(np.asarray(d[c], dtype=float)))) for c in cols if c in d}
+        hits = ["%s %d" % (c, counts[c]) for c in cols if counts.get(c)]
+        if hits:
+            parts.append("%s: %s" % (label, ", ".join(hits)))
+    return "; ".join(parts)
+
+
+def decimation_note(runs):
+    """'A 1800000 rows -> 20000 points' for the logs drawn decimated."""
+    return "; ".join("%s %d rows -> %d points" % (label, d["_rows"], len(d["t"])) for label, d in runs
+                     if d.get("_rows", 0) > len(d["t"]))
 
 
 def load_scenario(path):
@@ -127,8 +157,14 @@ def decorate(ax, ctx):
     return notes
 
 
-def finish(fig, axes, title, path, ctx):
+def finish(fig, axes, title, path, ctx, runs=(), cols=()):
     handles, notes = {}, []
+    bad = nonfinite_note(runs, cols)
+    if bad:  # NaN/inf are gaps in the lines: say so on the figure and in the summary line
+        fig.text(0.01, 0.995, "non-finite values (not drawn): " + bad, ha="left", va="top", fontsize=7, color="r")
+    dec = decimation_note(runs)
+    if dec:
+        fig.text(0.99, 0.995, "decimated: " + dec, ha="right", va="top", fontsize=7, color="0.4")
     for ax in np.atleast_1d(axes).ravel():
         notes += decorate(ax, ctx)
         ax.grid(True, alpha=0.3)
@@ -145,6 +181,7 @@ def finish(fig, axes, title, path, ctx):
     plt.close(fig)
     # what was drawn, in one line (tests read it): legend entries, special panels
     extra = ["%d %ss" % (notes.count(n), n) for n in sorted(set(notes))]
+    extra += (["NON-FINITE (not drawn) %s" % bad] if bad else []) + (["decimated %s" % dec] if dec else [])
     print("wrote %s: %s" % (path, "; ".join(list(handles.keys()) + extra)))
 
 
@@ -159,7 +196,8 @@ def plot_angles(runs, title, out, ctx):
         ax.plot(d0["t"], d0[a + "_d"] * R2D, "k--", lw=1.0, label="reference")
         ax.set_ylabel(GREEK[a] + " (deg)")
     axes[-1].set_xlabel("t (s)")
-    finish(fig, axes, title + " - Euler angles" if title else "Euler angles", os.path.join(out, "angles.png"), ctx)
+    finish(fig, axes, title + " - Euler angles" if title else "Euler angles", os.path.join(out, "angles.png"), ctx,
+           runs, list(AXES) + [a + "_d" for a in AXES])
 
 
 def plot_rates(runs, title, out, ctx):
@@ -170,7 +208,8 @@ def plot_rates(runs, title, out, ctx):
             ax.plot(d["t"], d[a + "dot"] * R2D, label=label, **style(k))
         ax.set_ylabel(r"$\dot{%s}$ (deg/s)" % ("\\" + a))
     axes[-1].set_xlabel("t (s)")
-    finish(fig, axes, title + " - Euler rates" if title else "Euler rates", os.path.join(out, "rates.png"), ctx)
+    finish(fig, axes, title + " - Euler rates" if title else "Euler rates", os.path.join(out, "rates.png"), ctx,
+           runs, [a + "dot" for a in AXES])
 
 
 def plot_sliding(runs, title, out, ctx):
@@ -185,7 +224,7 @@ def plot_sliding(runs, title, out, ctx):
     axes[-1, 0].set_xlabel("t (s)")
     axes[-1, 1].set_xlabel("t (s)")
     finish(fig, axes, title + " - sliding variables" if title else "Sliding variables",
-           os.path.join(out, "sliding.png"), ctx)
+           os.path.join(out, "sliding.png"), ctx, runs, ["sigma%d" % i for i in (1, 2, 3)] + ["f%d" % i for i in (1, 2, 3)])
 
 
 def plot_thrusts(runs, title, out, ctx):
@@ -201,7 +240,8 @@ def plot_thrusts(runs, title, out, ctx):
                 ax.plot(d["t"], d[act], ls=":", color=style(k)["color"], lw=1.0, label=label + " (actual)")
         if math.isfinite(t_min):
             ax.axhline(t_min, color="r", ls="--", lw=0.8, label="T_min (ctrl.T_min)")
-        top = max(float(np.nanmax(d["T%d" % (r + 1)])) for _, d in runs)
+        tops = [np.asarray(d["T%d" % (r + 1)], dtype=float) for _, d in runs]
+        top = max([float(np.max(v[np.isfinite(v)])) for v in tops if np.isfinite(v).any()] or [math.nan])
         if math.isfinite(t_max) and t_max <= 1.5 * top:
             ax.axhline(t_max, color="r", ls="-", lw=0.8, label="T_max (ctrl.T_max)")
         elif math.isfinite(t_max):
@@ -211,7 +251,8 @@ def plot_thrusts(runs, title, out, ctx):
         ax.set_ylabel("T%d (N)" % (r + 1))
     axes[1, 0].set_xlabel("t (s)")
     axes[1, 1].set_xlabel("t (s)")
-    finish(fig, axes, title + " - rotor thrusts" if title else "Rotor thrusts", os.path.join(out, "thrusts.png"), ctx)
+    finish(fig, axes, title + " - rotor thrusts" if title else "Rotor thrusts", os.path.join(out, "thrusts.png"), ctx,
+           runs, ["T%d" % i for i in (1, 2, 3, 4)] + ["Tact%d" % i for i in (1, 2, 3, 4)])
 
 
 def plot_torques(runs, title, out, ctx):
@@ -226,7 +267,8 @@ def plot_torques(runs, title, out, ctx):
             ax.plot(d0["t"], d0[dist[i]], "k:", lw=1.0, label="disturbance torque (%s run)" % runs[0][0])
         ax.set_ylabel(names[i] + " (N m)")
     axes[-1].set_xlabel("t (s)")
-    finish(fig, axes, title + " - torques" if title else "Torques", os.path.join(out, "torques.png"), ctx)
+    finish(fig, axes, title + " - torques" if title else "Torques", os.path.join(out, "torques.png"), ctx,
+           runs, ["u2", "u3", "u4", "taud_x", "taud_y", "taud_z"])
 
 
 def context(runs, sc):
@@ -259,7 +301,11 @@ def main(argv):
     ap.add_argument("--title", default="", help="figure title prefix")
     ap.add_argument("--scenario", default="", help="resolved scenario (smc_sitl --print-scenario) of the runs")
     ap.add_argument("--out", required=True, help="output folder for the PNGs")
+    ap.add_argument("--max-points", type=int, default=MAX_POINTS,
+                    help="rows kept per log (every k-th tick and the last; default %d)" % MAX_POINTS)
     args = ap.parse_args(argv)
+    if args.max_points < 2:
+        raise InputError("--max-points %d: expected an integer >= 2" % args.max_points)
 
     labels = args.labels.split(",") if args.labels else []
     runs = []
@@ -267,7 +313,7 @@ def main(argv):
         path, _, label = spec.partition("=")
         if not label:
             label = labels[k] if k < len(labels) else os.path.splitext(os.path.basename(path))[0]
-        runs.append((label, load(path)))
+        runs.append((label, load(path, args.max_points)))
     ctx = context(runs, load_scenario(args.scenario))
     prepare_outdir(args.out, "--out")
     for plot in (plot_angles, plot_rates, plot_sliding, plot_thrusts, plot_torques):

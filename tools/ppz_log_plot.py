@@ -16,7 +16,12 @@ The field order comes from the .log next to the .data (the message
 definitions Paparazzi's server stores there) when it exists, else from the
 project's conf/messages/smc_messages.xml.
 
-usage: ppz_log_plot.py [--title TEXT] [--ac AC_ID] --out DIR LOG.data[=LABEL] [SITL.csv[=LABEL] ...]
+usage: ppz_log_plot.py [--title TEXT] [--ac AC_ID] [--skip-bad-lines] --out DIR LOG.data[=LABEL] [SITL.csv[=LABEL] ...]
+
+A malformed SMC_ATTITUDE / SMC_MIXER line (a field more or less, a value
+that is not a number, a line cut while writing) is an error naming
+FILE:LINE and the field (exit 2); with --skip-bad-lines such lines are left
+out and counted on stdout. NaN and inf values are flagged on the figures.
 """
 
 import argparse
@@ -53,37 +58,80 @@ def field_specs(data_path):
     return specs
 
 
+def line_values(path, n, p, spec):
+    """The values of one SMC message line; InputError naming file:line and field otherwise."""
+    if len(p) - 3 != len(spec):
+        raise InputError("%s:%d: %s has %d fields, its definition %d (a line cut while writing? "
+                         "--skip-bad-lines leaves such lines out, counted)" % (path, n, p[2], len(p) - 3, len(spec)))
+    vals = []
+    for k, ((name, arr), v) in enumerate([(("(time)", False), p[0])] + list(zip(spec, p[3:]))):
+        try:
+            vals.append([float(x) for x in v.split(",")] if arr else float(v))
+        except ValueError:
+            raise InputError("%s:%d: %s field %s (column %d): '%.20s' is not a number" % (
+                path, n, p[2], name, k + 3 if k else 1, v)) from None
+    return vals
+
+
+def check_widths(path, n, msg, spec, vals, d):
+    """An array field has as many values as on the message's earlier lines."""
+    for (name, arr), v in zip(spec, vals[1:]):
+        if arr and d.get(name) and len(d[name][0]) != len(v):
+            raise InputError("%s:%d: %s field %s has %d values, %d on earlier lines" % (
+                path, n, msg, name, len(v), len(d[name][0])))
+
+
 def parse_data(path, ac_id=None):
-    """{MSG: {"_t": [log times], field: [values]}} of the SMC messages of one aircraft."""
+    """{MSG: {"_t": [log times], field: [values]}}; the first malformed line is an InputError."""
+    return read_data(path, ac_id, False)[0]
+
+
+def read_data(path, ac_id=None, skip_bad=False):
+    """{MSG: {"_t": [log times], field: [values]}} of the SMC messages of one
+    aircraft, and the malformed lines left out (only with skip_bad: otherwise
+    the first one is an InputError naming file:line)."""
     if not os.path.isfile(path):
         raise InputError("%s: no such flight log (a .data file)" % path)
     specs = field_specs(path)
     out = {m: {"_t": []} for m in WANTED}
+    skipped = []
     try:
-        fp = open(path, "r", encoding="ascii", errors="replace")
+        fp = open(path, "r", encoding="ascii", errors="strict")
     except OSError as e:
         raise InputError("%s: cannot read: %s" % (path, e.strerror or e)) from None
     with fp:
-        for n, line in enumerate(fp, 1):
-            p = line.split()
-            if len(p) < 3 or p[2] not in specs or (ac_id is not None and p[1] != str(ac_id)):
-                continue
-            spec = specs[p[2]]
-            if len(p) - 3 != len(spec):
-                continue  # truncated line (log cut while writing)
-            try:
-                vals = [[float(x) for x in v.split(",")] if arr else float(v)
-                        for (name, arr), v in zip(spec, p[3:])]
-            except ValueError:
-                raise InputError("%s line %d: a field of %s is not a number" % (path, n, p[2]))
-            d = out[p[2]]
-            d["_t"].append(float(p[0]))
-            for (name, _), v in zip(spec, vals):
-                d.setdefault(name, []).append(v)
+        n = 0
+        try:
+            for n, line in enumerate(fp, 1):
+                p = line.split()
+                if not p:
+                    continue  # a blank line carries nothing
+                if len(p) < 3 and (ac_id is None or (len(p) > 1 and p[1] == str(ac_id))):
+                    bad = "%s:%d: not a '<time> <ac_id> <MESSAGE> <fields>' line: '%.40s'" % (path, n, line.strip())
+                    if not skip_bad:
+                        raise InputError(bad)
+                    skipped.append(bad)
+                    continue
+                if len(p) < 3 or p[2] not in specs or (ac_id is not None and p[1] != str(ac_id)):
+                    continue  # another aircraft's or another module's message
+                try:
+                    vals = line_values(path, n, p, specs[p[2]])
+                    check_widths(path, n, p[2], specs[p[2]], vals, out[p[2]])
+                except InputError as e:
+                    if not skip_bad:
+                        raise
+                    skipped.append(str(e).split(" (a line cut")[0])
+                    continue
+                d = out[p[2]]
+                d["_t"].append(vals[0])
+                for (name, _), v in zip(specs[p[2]], vals[1:]):
+                    d.setdefault(name, []).append(v)
+        except UnicodeDecodeError:
+            raise InputError("%s:%d: not a text flight log (a byte is not ASCII)" % (path, n + 1)) from None
     if not out["SMC_ATTITUDE"]["_t"]:
         raise InputError("%s has no SMC_ATTITUDE message%s" %
                          (path, "" if ac_id is None else " of aircraft %s" % ac_id))
-    return out
+    return out, skipped
 
 
 def euler_rates(att, rates):
@@ -132,6 +180,8 @@ def main(argv):
     ap.add_argument("--title", default="", help="figure title prefix")
     ap.add_argument("--ac", default=None, help="aircraft id to keep (default: every line)")
     ap.add_argument("--out", required=True, help="output folder for the PNGs")
+    ap.add_argument("--skip-bad-lines", action="store_true",
+                    help="leave out malformed SMC lines, counted on stdout (default: the first is an error)")
     args = ap.parse_args(argv)
     runs = []
     for spec in args.logs:
@@ -140,7 +190,11 @@ def main(argv):
         if path.endswith(".csv"):
             runs.append((label, plot_sitl.load(path)))
         else:
-            runs.append((label, to_sitl_columns(parse_data(path, args.ac))))
+            msgs, skipped = read_data(path, args.ac, args.skip_bad_lines)
+            if skipped:
+                print("%s: %d malformed line%s left out (--skip-bad-lines), first: %s" % (
+                    path, len(skipped), "s" if len(skipped) > 1 else "", skipped[0]))
+            runs.append((label, to_sitl_columns(msgs)))
     prepare_outdir(args.out, "--out")
     # A flight log has no scenario: no gust window, no fault onsets, and runs
     # of different lengths are flights, not divergences.

@@ -139,3 +139,100 @@ def write_atomic(path, write):
 
 def finite(values):
     return [x for x in values if math.isfinite(x)]
+
+
+# A log field as smc_sitl writes it: digits, sign, point, exponent, and the
+# words nan / inf. One regex over the whole line keeps the per-row check in C.
+_LOG_CHARS = None
+
+
+def _log_line_ok(line):
+    global _LOG_CHARS
+    if _LOG_CHARS is None:
+        import re
+        _LOG_CHARS = re.compile(r"[0-9eE+\-.,naif]*")
+    return _LOG_CHARS.fullmatch(line) is not None
+
+
+def _count_lines(path, what):
+    n = 0
+    try:
+        with open(path, "rb") as f:
+            for block in iter(lambda: f.read(1 << 20), b""):
+                n += block.count(b"\n")
+    except OSError as e:
+        raise InputError("%s %s: cannot read: %s" % (what, path, e.strerror or e)) from None
+    return n
+
+
+def _log_fields(path, what, n, line, width, header):
+    """The floats of one data line; InputError naming file:line:column otherwise."""
+    if not line.endswith("\n"):
+        raise InputError("%s %s:%d: last line cut (no newline): truncated log" % (what, path, n))
+    text = line[:-2] if line.endswith("\r\n") else line[:-1]
+    fields = text.split(",")
+    if len(fields) != width:
+        raise InputError("%s %s:%d: %d fields, the header has %d (truncated or not this CSV)" % (
+            what, path, n, len(fields), width))
+    if _log_line_ok(text):
+        try:
+            return [float(v) for v in fields]
+        except ValueError:
+            pass
+    for i, v in enumerate(fields):  # name the first bad field
+        try:
+            if not _log_line_ok(v) or not v:
+                raise ValueError(v)
+            float(v)
+        except ValueError:
+            raise InputError("%s %s:%d: column %d (%s): '%.20s' is not a number" % (
+                what, path, n, i + 1, header[i], v)) from None
+    raise InputError("%s %s:%d: not a line of numbers" % (what, path, n))
+
+
+def stream_log(path, what, required, max_points):
+    """A numeric CSV log read line by line in bounded memory (plot_sitl.py).
+
+    Every line is checked (field count, each field a number; a bad one is an
+    InputError naming file:line and column); at most max_points rows are kept
+    (every k-th, and always the last), so an hour-long log costs no more
+    memory than a short one. Returns (header, rows kept as lists of floats,
+    total data rows, {column: count of NaN/inf over every row})."""
+    if os.path.isdir(path):
+        raise InputError("%s %s: is a directory" % (what, path))
+    if not os.path.exists(path):
+        raise InputError("%s %s: no such file" % (what, path))
+    total = max(_count_lines(path, what) - 1, 1)
+    stride = max(1, -(-total // max(int(max_points), 2)))
+    kept, nonfinite, last, nrows = [], {}, None, 0
+    try:
+        with open(path, "r", encoding="ascii", newline="") as f:
+            first = f.readline()
+            if not first.strip():
+                raise InputError("%s %s: empty file" % (what, path))
+            header = first.rstrip("\r\n").split(",")
+            missing = [c for c in required if c not in header]
+            if missing:
+                raise InputError("%s %s: not the expected CSV: header lacks column%s %s (first line: '%.60s')" % (
+                    what, path, "s" if len(missing) > 1 else "", ", ".join(missing[:4]), first.rstrip("\r\n")))
+            for n, line in enumerate(f, start=2):
+                vals = _log_fields(path, what, n, line, len(header), header)
+                if "n" in line:  # nan or inf somewhere
+                    for i, v in enumerate(vals):
+                        if not math.isfinite(v):
+                            nonfinite[header[i]] = nonfinite.get(header[i], 0) + 1
+                if nrows % stride == 0:
+                    kept.append(vals)
+                    last = None
+                else:
+                    last = vals
+                nrows += 1
+    except UnicodeDecodeError as e:
+        raise InputError("%s %s: not a CSV text file (byte %d is not ASCII)" % (what, path, e.start)) from None
+    except OSError as e:
+        raise InputError("%s %s: cannot read: %s" % (what, path, e.strerror or e)) from None
+    if last is not None:
+        kept.append(last)
+    if nrows == 0:
+        raise InputError("%s %s: header only, no rows" % (what, path))
+    return header, kept, nrows, nonfinite

@@ -97,15 +97,57 @@ def main(tmp):
         ppz_log_plot.parse_data(bad)
         check(False, "a malformed field was accepted")
     except ppz_log_plot.InputError as e:
-        check("line 4" in str(e) and "SMC_ATTITUDE" in str(e), "unclear refusal: %s" % e)
+        check(":4: SMC_ATTITUDE field" in str(e) and "'x' is not a number" in str(e), "unclear refusal: %s" % e)
     # the command line: bad input is exit 2 and one line, never a traceback
     for args, want in (([os.path.join(tmp, "missing.data")], "no such flight log"),
-                       ([bad], "line 4"), ([os.path.join(tmp, "nodir", "x.data")], "no such flight log")):
+                       ([bad], "bad.data:4: SMC_ATTITUDE field"), ([os.path.join(tmp, "nodir", "x.data")], "no such flight log")):
         r = subprocess.run([sys.executable, os.path.join(TOOLS, "ppz_log_plot.py"), "--out", os.path.join(tmp, "e")]
                            + args, capture_output=True, text=True)
         lines = r.stderr.strip().splitlines()
         check(r.returncode == 2 and len(lines) == 1 and want in lines[0] and "Traceback" not in r.stderr,
               "ppz_log_plot %s: exit %d, stderr %r" % (args, r.returncode, r.stderr))
+
+    # a line cut while writing, an array field of another width, a short line:
+    # each an error naming file:line; --skip-bad-lines leaves them out, counted
+    cut = os.path.join(tmp, "cut.data")
+    with open(data) as f, open(cut, "w") as g:
+        lines = f.readlines()
+        lines[5] = " ".join(lines[5].split()[:8]) + "\n"
+        lines[7] = lines[7].replace(arr((0.01, 0.02, 0.03)), "0.01,0.02", 1)
+        lines[9] = "12.5 32\n"
+        g.writelines(lines)
+    with open(cut) as f:
+        bad_lines = f.readlines()
+    for k, want in ((6, "cut6.data:6: SMC_ATTITUDE has 5 fields"), (8, "cut8.data:8: SMC_MIXER field u has 3 values, 4 on earlier lines"),
+                    (10, "cut10.data:10: not a '<time> <ac_id> <MESSAGE> <fields>' line")):
+        with open(data) as f:
+            lines = f.readlines()
+        lines[k - 1] = bad_lines[k - 1]
+        part = os.path.join(tmp, "cut%d.data" % k)
+        with open(part, "w") as g:
+            g.writelines(lines)
+        try:
+            ppz_log_plot.parse_data(part)
+            check(False, "a malformed line %d was accepted" % k)
+        except ppz_log_plot.InputError as e:
+            check(want in str(e), "line %d: unclear refusal: %s" % (k, e))
+    r = subprocess.run([sys.executable, os.path.join(TOOLS, "ppz_log_plot.py"), "--skip-bad-lines", "--out",
+                        os.path.join(tmp, "skip"), cut], capture_output=True, text=True)
+    check(r.returncode == 0 and "3 malformed lines left out (--skip-bad-lines)" in r.stdout,
+          "--skip-bad-lines: exit %d, %r %r" % (r.returncode, r.stdout, r.stderr))
+    # NaN in a logged value: drawn as a gap, flagged
+    nanf = os.path.join(tmp, "nan.data")
+    with open(data) as f, open(nanf, "w") as g:
+        lines = f.readlines()
+        p = lines[2].split()  # an SMC_ATTITUDE line: time, 4 scalars, att_cmd, att_ref, att
+        check(p[2] == "SMC_ATTITUDE", "sample layout")
+        p[10] = "nan," + p[10].split(",", 1)[1]  # att[0] = phi (after att_cmd, att_ref)
+        lines[2] = " ".join(p) + "\n"
+        g.writelines(lines)
+    r = subprocess.run([sys.executable, os.path.join(TOOLS, "ppz_log_plot.py"), "--out", os.path.join(tmp, "nanfig"),
+                        nanf + "=N"], capture_output=True, text=True)
+    check(r.returncode == 0 and "angles.png" in r.stdout and "NON-FINITE (not drawn) N: phi 1" in r.stdout,
+          "NaN not flagged: %r %r" % (r.stdout, r.stderr))
 
     out = os.path.join(tmp, "fig")
     ppz_log_plot.main(["--out", out, "--title", "sample", data + "=sample"])

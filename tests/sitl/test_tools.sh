@@ -96,6 +96,30 @@ case "$CASE" in
       { fail "thrust panels lack a limit, the gust or the divergence"; cat "$W/o.txt"; }
     grep -q "angles.png: A; B; reference; gust window; B diverged at 0.98 s" "$W/o.txt" || { fail "angles legend"; cat "$W/o.txt"; }
     echo "ok: 5 PNGs" ;;
+  plot_rows)
+    # plot_sitl.py: a malformed line is named FILE:LINE and column; NaN/inf are
+    # flagged; a long log is decimated to --max-points rows (bounded memory).
+    [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
+    P="$PY $TOOLS/plot_sitl.py"
+    "$SITL" --scenario /dev/null --set run.duration=2 --out "$W/ok.csv" || fail "log"
+    sed '5s/^\([^,]*\),[^,]*,/\1,abc,/' "$W/ok.csv" >"$W/e.csv"
+    bad "log $W/e.csv:5: column 2 (phi): 'abc' is not a number" $P --out "$W/p" "$W/e.csv"
+    sed '5s/^\([^,]*\),[^,]*,/\1,1_0,/' "$W/ok.csv" >"$W/e.csv"
+    bad "log $W/e.csv:5: column 2 (phi): '1_0' is not a number" $P --out "$W/p" "$W/e.csv"
+    sed '6s/$/,1/' "$W/ok.csv" >"$W/e.csv"
+    bad "log $W/e.csv:6: 51 fields, the header has 50" $P --out "$W/p" "$W/e.csv"
+    head -c -1 "$W/ok.csv" >"$W/e.csv"
+    bad "log $W/e.csv:1001: last line cut (no newline)" $P --out "$W/p" "$W/e.csv"
+    bad "--max-points 1: expected an integer >= 2" $P --max-points 1 --out "$W/p" "$W/ok.csv"
+    [ ! -e "$W/p" ] || fail "a refused plot wrote its directory"
+    sed '5s/^\([^,]*\),[^,]*,[^,]*,/\1,nan,inf,/;7s/^\([^,]*\),[^,]*,/\1,-inf,/' "$W/ok.csv" >"$W/n.csv"
+    $P --out "$W/n" "$W/n.csv=N" >"$W/o.txt" || fail "NaN log: exit"
+    grep -q "angles.png: .*NON-FINITE (not drawn) N: phi 2, theta 1" "$W/o.txt" || { fail "NaN/inf not flagged"; cat "$W/o.txt"; }
+    grep -q "rates.png: .*NON-FINITE" "$W/o.txt" && fail "rates flagged without a NaN in them"
+    sed 's/$/\r/' "$W/ok.csv" >"$W/crlf.csv"
+    $P --out "$W/c" "$W/crlf.csv" >/dev/null || fail "a CRLF log was refused"
+    $P --max-points 100 --out "$W/d" "$W/ok.csv=A" >"$W/o.txt" || fail "decimated plot"
+    grep -q "angles.png: .*decimated A 1000 rows -> 101 points" "$W/o.txt" || { fail "decimation not said"; cat "$W/o.txt"; } ;;
   report_bad)
     [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
     runs_csv >"$W/runs.csv"
