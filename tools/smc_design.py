@@ -90,6 +90,36 @@ def check_inputs(v):
         raise DesignError("alpha = %r, beta = %r: odd with alpha < beta < 2 alpha" % (a, b))
     if v["margin"] <= 1.0:
         raise DesignError("margin = %g: the switching gain must exceed the bound (margin > 1)" % v["margin"])
+    if v["f_max"] < 1.0:
+        raise DesignError("f_max = %g: the slope function's upper bound must be >= 1 (the core refuses "
+                          "ctrl.f_max < 1)" % v["f_max"])
+
+
+FLT_MIN, FLT_MAX = 1.1754943508222875e-38, 3.4028234663852886e38  # the core's single precision
+
+
+def jtext(v):
+    """J' of the three axes for a message (the inputs that most often leave the rule's range)."""
+    try:
+        return "J' = %s kg m^2" % ", ".join("%g" % j for j in jprime(v))
+    except ArithmeticError:
+        return "m c^2 overflows: m = %g, c = %g" % (v["m"], v["c"])
+
+
+def check_outputs(text, v):
+    """Every gain of the INI block is a number the core takes: finite, > 0
+    (dob_tau >= 0), a normal single-precision value; otherwise the inputs are
+    beyond the rule's range and the one line names the gain and the inputs."""
+    for line in text.splitlines():
+        key, eq, val = line.partition(" = ")
+        if not eq or line.startswith("#"):
+            continue
+        x = float(val)
+        ok = math.isfinite(x) and (x > 0 or (x == 0 and key.startswith("ctrl.dob_tau"))) and \
+            (x == 0 or FLT_MIN <= x <= FLT_MAX)
+        if not ok:
+            raise DesignError("the rule gives %s = %s, which the core refuses (not a finite single-precision "
+                              "number > 0): the inputs are outside its range (%s)" % (key, val, jtext(v)))
 
 
 def jprime(v):
@@ -367,6 +397,28 @@ def parse_args(argv):
     return a, d
 
 
+def render(a, v):
+    """The whole output (summary, INI block, airframe block), or DesignError: all or nothing."""
+    laws = [x for x in a.laws.split(",") if x]
+    for law in laws:
+        if law not in LAWS:
+            raise DesignError("--laws: unknown law %r (valid: %s)" % (law, ", ".join(LAWS)))
+    try:
+        gains = design(v)
+        check_outputs(ini_block(gains, LAWS), v)  # every law's, whatever --laws prints
+        out = [summary(v, gains)]
+        if a.format in ("ini", "both"):
+            out.append(ini_block(gains, laws))
+        if a.format in ("xml", "both"):
+            out.append(airframe_block(a.airframe_law, gains[a.airframe_law] if a.airframe_law in gains else {}, v))
+    except (ArithmeticError, ValueError) as e:
+        if isinstance(e, DesignError):
+            raise
+        raise DesignError("the inputs are outside the rule's range (%s: %s; %s)" % (
+            type(e).__name__, e, jtext(v))) from None
+    return "\n".join(out)
+
+
 def main(argv=None):
     try:
         a, v = parse_args(sys.argv[1:] if argv is None else argv)
@@ -375,19 +427,13 @@ def main(argv=None):
                 pairs = smc_campaign.parse_section(f.read(), a.airframe_law)
             print(airframe_block(a.airframe_law, gains_from_section(pairs), v))
             return 0
-        gains = design(v)
-        laws = [x for x in a.laws.split(",") if x]
-        for law in laws:
-            if law not in gains:
-                raise DesignError("--laws: unknown law %r (valid: %s)" % (law, ", ".join(LAWS)))
-        print(summary(v, gains))
-        if a.format in ("ini", "both"):
-            print(ini_block(gains, laws))
-        if a.format in ("xml", "both"):
-            print(airframe_block(a.airframe_law, gains[a.airframe_law] if a.airframe_law in gains else {}, v))
+        print(render(a, v))
     except (DesignError, ValueError, OSError) as e:
-        print("smc_design: %s" % e, file=sys.stderr)
+        print("smc_design: %s" % (str(e).splitlines()[0] if str(e) else type(e).__name__), file=sys.stderr)
         return 2
+    except Exception as e:  # noqa: BLE001 - the promise is: never a traceback
+        print("smc_design: internal error: %s: %s" % (type(e).__name__, e), file=sys.stderr)
+        return 1
     return 0
 
 

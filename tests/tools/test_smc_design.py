@@ -9,7 +9,10 @@ usage: test_smc_design.py TOOLS_DIR [SMC_SITL CONF_DIR]"""
 
 import math
 import os
+import contextlib
+import io
 import subprocess
+import types
 import sys
 import tempfile
 import unittest
@@ -185,8 +188,83 @@ class BadInput(unittest.TestCase):
         self.assertEqual(p.stdout, "")
 
 
+EXTREMES = ("0", "-1", "nan", "inf", "-inf", "1e39", "1e-39", "1e300", "1e-300", "abc", "")
+
+
+def run_cli(*args):
+    """smc_design's main in this process (as its command line: exit code, stdout, stderr)."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            rc = sd.main(list(args))
+        except SystemExit as e:  # argparse's refusal of a value that is not a number
+            rc = e.code
+    return types.SimpleNamespace(returncode=rc, stdout=out.getvalue(), stderr=err.getvalue())
+
+
+class ExtremeInputs(unittest.TestCase):
+    """Every numeric option at every extreme: exit 0 with a design whose every
+    gain the core takes, or exit 2 and one line; never a traceback, never a
+    half-printed design (the issue's --Jxx 1e39 and --f-max 0.5)."""
+
+    def test_named_cases(self):
+        p = run_cli("--Jxx", "1e39")
+        self.assertEqual((p.returncode, p.stdout), (2, ""), p.stderr)
+        self.assertIn("outside the rule's range", p.stderr)
+        p = run_cli("--f-max", "0.5")
+        self.assertEqual((p.returncode, p.stdout), (2, ""), p.stderr)
+        self.assertIn("f_max = 0.5: the slope function's upper bound must be >= 1", p.stderr)
+
+    def test_every_option(self):
+        accepted = []
+        for k in sd.vehicle_defaults():
+            for x in EXTREMES:
+                p = run_cli("--" + k.replace("_", "-"), x, "--format", "ini")
+                ctx = "--%s %s: exit %d, stderr %r" % (k, x, p.returncode, p.stderr[-300:])
+                self.assertNotIn("Traceback", p.stderr, ctx)
+                self.assertIn(p.returncode, (0, 2), ctx)
+                if p.returncode == 2:
+                    self.assertEqual(p.stdout, "", ctx)
+                    if not p.stderr.startswith("usage:"):  # argparse's own refusal: usage + one line
+                        self.assertEqual(len(p.stderr.strip().splitlines()), 1, ctx)
+                else:
+                    for line in p.stdout.splitlines():
+                        key, eq, val = line.partition(" = ")
+                        if eq and not line.startswith("#"):
+                            v = float(val)
+                            self.assertTrue(v == 0 or sd.FLT_MIN <= abs(v) <= sd.FLT_MAX, ctx + " " + line)
+                    accepted.append((k, x, p.stdout))
+        self.assertTrue(accepted)  # some extremes are in range (e.g. --chatter 1e300)
+        if SITL is not None:
+            for k, x, text in accepted[:6]:
+                refused = sections_refused(text)
+                self.assertEqual(refused, [], "--%s %s: the core refuses %s" % (k, x, refused))
+
+
+def sections_refused(text, laws=sd.LAWS):
+    """The laws whose [law.NAME] section of text smc_sitl refuses (each flown 1 tick)."""
+    with open(os.path.join(CONF, "paper.ini")) as f:
+        base = f.read()
+    with tempfile.NamedTemporaryFile("w", suffix=".ini", delete=False) as f:
+        f.write(base + "\n" + text)
+    bad = []
+    try:
+        for law in laws:
+            p = subprocess.run([SITL, "--scenario", f.name, "--set", "run.law=" + law, "--set",
+                                "run.duration=0.002", "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               universal_newlines=True)
+            if p.returncode != 0:
+                bad.append("%s (%s)" % (law, p.stderr.strip()))
+    finally:
+        os.remove(f.name)
+    return bad
+
+
 @unittest.skipIf(SITL is None, "no smc_sitl given")
 class LoadsInTheSitl(unittest.TestCase):
+    def test_every_law_section_flies(self):
+        self.assertEqual(sections_refused(sd.ini_block(sd.design(sd.vehicle_defaults()))), [])
+
     def test_ini_block_loads(self):
         text = sd.ini_block(sd.design(sd.vehicle_defaults()))
         with open(os.path.join(CONF, "paper.ini")) as f:
