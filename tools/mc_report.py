@@ -41,16 +41,12 @@ import os
 import sys
 import zlib
 
-try:
-    import numpy as np
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt  # noqa: E402
-except ImportError as _e:
-    sys.exit("mc_report: needs numpy and matplotlib (Debian: python3-matplotlib, /usr/bin/python3): %s" % _e)
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tool_io  # noqa: E402
+
+tool_io.require_plotting("mc_report", __name__ == "__main__")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 from tool_io import ArgParser, InputError, prepare_outdir, read_csv_rows, run_main, write_atomic  # noqa: E402
 
 RATIO = 5.0  # laws whose medians differ by more than this get a log axis

@@ -39,17 +39,12 @@ import math
 import os
 import sys
 
-try:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt  # noqa: E402
-    import numpy as np  # noqa: E402
-except ImportError as _e:
-    sys.exit("%s: needs numpy and matplotlib (Debian: python3-matplotlib, /usr/bin/python3): %s" % (
-        os.path.basename(__file__), _e))
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tool_io  # noqa: E402
+
+tool_io.require_plotting("plot_sitl.py", __name__ == "__main__")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 from tool_io import ArgParser, InputError, prepare_outdir, read_text, run_main, stream_log, write_atomic  # noqa: E402,E501
 
 PROG = "plot_sitl.py"

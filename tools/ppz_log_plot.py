@@ -30,9 +30,11 @@ import os
 import sys
 import xml.etree.ElementTree as ET
 
-import numpy as np
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tool_io  # noqa: E402
+
+tool_io.require_plotting("ppz_log_plot", __name__ == "__main__")
+import numpy as np  # noqa: E402
 import plot_sitl  # noqa: E402  (the figures are plot_sitl's own)
 from tool_io import ArgParser, InputError, prepare_outdir, run_main  # noqa: E402
 

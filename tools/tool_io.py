@@ -18,6 +18,34 @@ import sys
 import tempfile
 
 
+PLOT_PYTHON = "/usr/bin/python3"  # Debian's, with python3-numpy and python3-matplotlib (scripts/install_deps.sh)
+
+
+def require_plotting(prog, main_script):
+    """numpy and matplotlib (Agg backend), or, run as a script by a Python that
+    lacks them (a pyenv or venv python3 first on PATH), the same command again
+    under $PYTHON or /usr/bin/python3 when that one has them; otherwise one
+    line saying what to install, exit 2 (docs/SITL.md section 8)."""
+    try:
+        import numpy  # noqa: F401
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot  # noqa: F401
+        return
+    except ImportError as e:
+        err = e
+    if main_script and not os.environ.get("SMC_TOOLS_REEXEC"):
+        for cand in [os.environ.get("PYTHON", ""), PLOT_PYTHON]:
+            if cand and os.access(cand, os.X_OK):
+                os.environ["SMC_TOOLS_REEXEC"] = "1"  # once: no loop between two Pythons without numpy
+                os.execv(cand, [cand, os.path.abspath(sys.argv[0])] + sys.argv[1:])
+    print("%s: needs numpy and matplotlib, which %s lacks (%s): install them (Debian: apt-get install "
+          "python3-numpy python3-matplotlib; elsewhere: pip install numpy matplotlib), or run it with a "
+          "Python that has them (PYTHON=/usr/bin/python3 or /usr/bin/python3 %s)" % (
+              prog, sys.executable, err, sys.argv[0]), file=sys.stderr)
+    sys.exit(2)
+
+
 class InputError(Exception):
     """Bad input: exit 2."""
 
@@ -203,7 +231,7 @@ def stream_log(path, what, required, max_points):
     if not os.path.exists(path):
         raise InputError("%s %s: no such file" % (what, path))
     total = max(_count_lines(path, what) - 1, 1)
-    stride = max(1, -(-total // max(int(max_points), 2)))
+    stride = max(1, -(-total // (max(int(max_points), 2) - 1)))  # rows kept + the last <= max_points
     kept, nonfinite, last, nrows = [], {}, None, 0
     try:
         with open(path, "r", encoding="ascii", newline="") as f:

@@ -119,7 +119,25 @@ case "$CASE" in
     sed 's/$/\r/' "$W/ok.csv" >"$W/crlf.csv"
     $P --out "$W/c" "$W/crlf.csv" >/dev/null || fail "a CRLF log was refused"
     $P --max-points 100 --out "$W/d" "$W/ok.csv=A" >"$W/o.txt" || fail "decimated plot"
-    grep -q "angles.png: .*decimated A 1000 rows -> 101 points" "$W/o.txt" || { fail "decimation not said"; cat "$W/o.txt"; } ;;
+    kept=$(sed -n 's/.*angles.png: .*decimated A 1000 rows -> \([0-9]*\) points.*/\1/p' "$W/o.txt")
+    [ -n "$kept" ] && [ "$kept" -le 100 ] && [ "$kept" -ge 90 ] || { fail "decimation: '$kept' points kept of 1000 (max 100)"; cat "$W/o.txt"; } ;;
+  direct)
+    # The tools the docs run directly are executable and, started by a python3
+    # without numpy (first on PATH), rerun themselves under /usr/bin/python3,
+    # or say in one line what to install.
+    [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
+    mkdir -p "$W/bin"
+    printf '#!/bin/sh\nexec %s -S "$@"\n' "$(command -v "$PY")" >"$W/bin/python3" # -S: no site-packages, no numpy
+    chmod +x "$W/bin/python3"
+    "$W/bin/python3" -c 'import numpy' 2>/dev/null && { echo "cannot hide numpy"; exit 77; }
+    for t in plot_sitl.py mc_report.py ppz_log_plot.py smc_design.py; do
+      [ -x "$TOOLS/$t" ] || fail "$t is not executable"
+      PATH="$W/bin:$PATH" PYTHON="$PY" "$TOOLS/$t" --help >"$W/h.txt" 2>"$W/e.txt" || { fail "$t --help run directly"; cat "$W/e.txt"; }
+      grep -q "^usage: $t" "$W/h.txt" || fail "$t --help: no usage"
+    done
+    PATH="$W/bin:$PATH" SMC_TOOLS_REEXEC=1 "$TOOLS/plot_sitl.py" --help >"$W/h.txt" 2>"$W/e.txt"
+    [ $? -eq 2 ] && [ "$(wc -l <"$W/e.txt")" -eq 1 ] && grep -q "needs numpy and matplotlib.*apt-get install python3-numpy python3-matplotlib" "$W/e.txt" ||
+      { fail "no Python with numpy: not one line saying what to install"; cat "$W/e.txt"; } ;;
   report_bad)
     [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
     runs_csv >"$W/runs.csv"
