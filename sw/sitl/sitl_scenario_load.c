@@ -54,10 +54,50 @@ struct load_ctx {
   int long_line;     ///< first overlong line (0 = none)
   int cur_truncated; ///< the line last handed to inih was truncated
   int failed;        ///< line of the first handler error (0 = none)
+  int odd_line;      ///< first line of a construct inih accepts but we refuse (0 = none)
+  const char *odd_why; ///< what that construct is
   struct sitl_sources *src; ///< where to record each key's line, or NULL
   char *err;
   size_t errlen;
 };
+
+/*
+ * Constructs inih accepts that a scenario refuses (docs/SITL.md section 1):
+ * an indented line (inih joins it to the previous key as a second value of
+ * that key, so "duration = 1" then "  5" would set 5), ':' as the key
+ * separator, and text after a section's ']'. NULL when the line is fine.
+ */
+static const char *odd_construct(const char *line, size_t n)
+{
+  size_t i = 0u;
+  while (i < n && (line[i] == ' ' || line[i] == '\t')) {
+    i++;
+  }
+  if (i == n || line[i] == ';' || line[i] == '#' || line[i] == '\r') {
+    return NULL; /* blank or comment */
+  }
+  if (i > 0u) {
+    return "indented line (an INI continuation line: inih would take it as another value of the key before; "
+           "write key = value at the start of the line)";
+  }
+  if (line[0] == '[') {
+    const char *close = memchr(line, ']', n);
+    if (close == NULL) {
+      return NULL; /* inih's own syntax error */
+    }
+    for (const char *q = close + 1; q < line + n && *q != ';' && *q != '#'; q++) {
+      if (*q != ' ' && *q != '\t' && *q != '\r') {
+        return "text after the section's ']' (write it on a line of its own)";
+      }
+    }
+    return NULL;
+  }
+  const size_t eq = strcspn(line, "=:");
+  if (eq < n && line[eq] == ':') {
+    return "':' as the separator (write key = value)";
+  }
+  return NULL;
+}
 
 /* fgets-like reader: one physical line (truncated to SITL_LINE_MAX, rest
  * discarded and flagged), counted. */
@@ -95,6 +135,9 @@ static char *load_reader(char *str, int num, void *stream)
   }
   c->line++;
   c->cur_truncated = truncated;
+  if (c->odd_line == 0 && (c->odd_why = odd_construct(str, (size_t)n)) != NULL) {
+    c->odd_line = c->line;
+  }
   if (truncated && c->long_line == 0) {
     c->long_line = c->line;
   }
@@ -150,6 +193,10 @@ static int load_common(struct load_ctx *c)
   int rc = ini_parse_stream(load_reader, c, load_handler, c);
   /* inih returns the line of its first error, ours included: a syntax
    * error on an earlier line than our first handler error wins. */
+  if (c->odd_line != 0 && (c->failed == 0 || c->odd_line < c->failed) && !(rc > 0 && rc < c->odd_line)) {
+    snprintf(c->err, c->errlen, "%s:%d: %s", c->name, c->odd_line, c->odd_why);
+    return 1;
+  }
   if (c->failed && !(rc > 0 && rc < c->failed)) {
     return 1;
   }

@@ -66,7 +66,8 @@ set_tests_properties(sitl_layers PROPERTIES LABELS "sitl")
 # source, and earlier results left untouched.
 foreach(case scenario_dir out_dev_full out_proc out_dir refused_keeps_old failed_write_keeps_old
              core_key subnormal summary_checked_first equal_outputs result_line duration_rounding
-             interrupt_keeps_old divergence_reason signals repeated_option out_link closed_pipe)
+             interrupt_keeps_old divergence_reason signals repeated_option out_link closed_pipe
+             ini_constructs)
   add_test(NAME sitl_bad_${case}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_io.sh ${case} $<TARGET_FILE:smc_sitl>
                    ${CMAKE_CURRENT_SOURCE_DIR}/../../conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/bad_io)

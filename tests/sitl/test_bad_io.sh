@@ -175,6 +175,24 @@ case "$CASE" in
     ( $SITL --scenario "$W/ok.ini" --set run.duration=20 --out - 2>"$W/e.txt"; echo $? >"$W/rc" ) | head -n 1 >/dev/null
     [ "$(cat "$W/rc")" -eq 141 ] || fail "closed pipe: exit $(cat "$W/rc"), want 141"
     if ls -a "$W" | grep -q '^\..*\.[A-Za-z0-9]\{6\}$'; then fail "temporary file left behind"; fi ;;
+  ini_constructs)
+    # What inih accepts beyond "[section]" and "key = value": refused or as documented.
+    printf '[run]\nduration = 1\n  5\n' >"$W/cont.ini"
+    expect 2 "$W/cont.ini:3: indented line (an INI continuation line" $SITL --scenario "$W/cont.ini"
+    printf '[run]\n  duration = 0.1\n' >"$W/indent.ini"
+    expect 2 "$W/indent.ini:2: indented line" $SITL --scenario "$W/indent.ini"
+    printf '[run]\nduration: 0.1\n' >"$W/colon.ini"
+    expect 2 "$W/colon.ini:2: ':' as the separator (write key = value)" $SITL --scenario "$W/colon.ini"
+    printf '[run] junk\nduration = 0.1\n' >"$W/after.ini"
+    expect 2 "$W/after.ini:1: text after the section's ']'" $SITL --scenario "$W/after.ini"
+    printf '[run]\nduration\n' >"$W/novalue.ini"
+    expect 2 "$W/novalue.ini:2: syntax error" $SITL --scenario "$W/novalue.ini"
+    printf '[run]\nduration =\n' >"$W/empty.ini"
+    expect 2 "$W/empty.ini:2: run.duration: bad value ''" $SITL --scenario "$W/empty.ini"
+    # accepted: BOM, CRLF, indented comments, a repeated section (merged), a repeated key (last wins)
+    printf '\357\273\277[run]\r\nduration = 0.5\r\n   ; note\r\n[ctrl]\r\n[run]\r\nlaw = smc\r\nduration = 0.1 ; inline\r\n' >"$W/ok2.ini"
+    expect 0 "" $SITL --scenario "$W/ok2.ini" --print-scenario
+    grep -q '^duration = 0.1$' "$W/out.txt" && grep -q '^law = smc$' "$W/out.txt" || fail "BOM/CRLF/merge: wrong values" ;;
   divergence_reason)
     expect 1 "rad/s (limit |rate| <= 50) at t = " \
       $SITL --scenario "$CONF/fault_rotor.ini" --set run.law=smc --set run.switch=sign --quiet ;;
