@@ -8,3 +8,6 @@ if(TARGET smc_mc AND NOT CMAKE_CROSSCOMPILING)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(slurm_mc PROPERTIES LABELS "slurm;slow" TIMEOUT 300)
 endif()
+# mc_slurm.sh's own refusals of -n, checked before Slurm is needed (no daemons).
+add_test(NAME slurm_args COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_args.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_args PROPERTIES LABELS "robustness")
