@@ -36,4 +36,9 @@ if(TARGET smc_mc)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_mc_integrity.sh $<TARGET_FILE:smc_mc>
                    ${PROJECT_SOURCE_DIR}/conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/mc_integrity)
   set_tests_properties(robustness_mc_integrity PROPERTIES LABELS "robustness")
+  # A disk full mid-write (a 64 KiB tmpfs; skipped, 77, where it cannot be mounted).
+  add_test(NAME robustness_full_disk
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_full_disk.sh $<TARGET_FILE:smc_mc> $<TARGET_FILE:smc_sitl>
+                   ${PROJECT_SOURCE_DIR}/conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
+  set_tests_properties(robustness_full_disk PROPERTIES LABELS "robustness" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endif()

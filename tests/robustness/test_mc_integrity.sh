@@ -164,5 +164,11 @@ check 2 "--out $W/dangling.csv: a symbolic link to nothing" "$MC" $C --out "$W/d
 [ "$(cat "$W/pipe.rc")" -eq 1 ] || fail "closed pipe: exit $(cat "$W/pipe.rc"), want 1"
 grep -q "smc_mc: --out /dev/stdout: write failed: Broken pipe" "$W/pipe.err" || fail "closed pipe: $(cat "$W/pipe.err")"
 [ "$(wc -l < "$W/pipe.err")" -eq 1 ] || fail "closed pipe: more than one line on stderr"
+# stdout closed early: the campaign still completes (SIGPIPE ignored, the result is in place)
+# shellcheck disable=SC2086
+( "$MC" $C --out "$W/so.csv" 2>"$W/so.err"; echo $? > "$W/so.rc" ) | head -c 1 > /dev/null
+[ "$(cat "$W/so.rc")" -eq 0 ] || fail "stdout closed: exit $(cat "$W/so.rc"): $(cat "$W/so.err")"
+cmp -s "$W/so.csv" "$W/ref.csv" || fail "stdout closed: the campaign file is not complete"
+[ -e "$W/so.csv.partial" ] && fail "stdout closed: a partial file left"
 echo "$fails failure(s)"
 [ "$fails" -eq 0 ]
