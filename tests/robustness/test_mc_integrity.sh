@@ -97,12 +97,32 @@ check 2 "is one of the inputs" "$MC" --merge --out "$W/p1.csv" "$W/p1.csv" "$W/p
 cmp -s "$W/p1.csv" "$W/p1.bak" || fail "--merge overwrote its input"
 [ -s "$W/out.txt" ] && fail "a refused merge printed on stdout: $(cat "$W/out.txt")"
 sed '4s/^\(smc,2,[0-9]*,\)[^,]*/\10.5/' "$W/p1.bak" > "$W/p1.csv"
-check 2 "p1.csv:4: not the row of smc run 2: field 30 (crc32)" "$MC" --merge --out "$W/m3.csv" "$W/p1.csv" "$W/p2.csv"
+check 2 "p1.csv:4: not the row of smc run 2: field 4 (Jxx): '0.5' where smc run 2 has" "$MC" --merge --out "$W/m3.csv" "$W/p1.csv" "$W/p2.csv"
 [ -s "$W/out.txt" ] && fail "a refused merge printed per-law results: $(cat "$W/out.txt")"
 [ -e "$W/m3.csv" ] || [ -e "$W/m3.csv.partial" ] && fail "a refused merge left an output"
+sed '5s/,ok,0,\([^,]*\),[0-9.]*,/,ok,0,\1,1,/' "$W/p1.bak" > "$W/p1.csv" # a well-formed metric edit
+check 2 "p1.csv:5: not the row of smc run 3: field 30 (crc32)" "$MC" --merge --out "$W/m3.csv" "$W/p1.csv" "$W/p2.csv"
 sed '4s/,ok,0,/,okay,0,/' "$W/p1.bak" > "$W/p1.csv"
 check 2 "p1.csv:4: .*field 14 (status)" "$MC" --merge --out "$W/m3.csv" "$W/p1.csv" "$W/p2.csv"
+# a foreign row (another seed's, its checksum intact): its drawn columns are recomputed
+# shellcheck disable=SC2086
+"$MC" --scenario "$S" --set run.duration=1 --set mc.laws=smc,pid --runs 20 --seed 4 --shard 1/2 \
+      --out "$W/f1.csv" >/dev/null || fail "foreign shard"
+{ head -n 3 "$W/p1.bak"; sed -n 4p "$W/f1.csv"; tail -n +5 "$W/p1.bak"; } > "$W/p1.csv"
+check 2 "p1.csv:4: not the row of smc run 2: field 3 (seed)" "$MC" --merge --out "$W/m3.csv" "$W/p1.csv" "$W/p2.csv"
 cp "$W/p1.bak" "$W/p1.csv"
+# the scenario gone: the merge still joins the parts, checking the drawn columns for form, and says so
+mkdir -p "$W/moved"
+cp "$S" "$W/moved/s.ini"
+# shellcheck disable=SC2086
+for k in 1 2; do
+  "$MC" --scenario "$W/moved/s.ini" --set run.duration=1 --set mc.laws=smc,pid --runs 20 --seed 3 --shard "$k/2" \
+        --out "$W/mv$k.csv" >/dev/null || fail "shard $k/2 of the moved scenario"
+done
+rm -r "$W/moved"
+"$MC" --merge --out "$W/mv.csv" "$W/mv1.csv" "$W/mv2.csv" >/dev/null 2>"$W/err.txt" || fail "merge without its scenario"
+grep -q "note: the scenario $W/moved/s.ini is not there" "$W/err.txt" || fail "merge without its scenario: no note"
+cmp -s "$W/mv.csv" "$W/ref.csv" || fail "merge without its scenario: differs"
 
 # A long campaign: a second smc_mc on its --out is refused while it runs;
 # then each signal stops it resumably.

@@ -69,6 +69,7 @@ struct mc_opts {
   int merge;           ///< --merge
   const char *parts[MC_MAX_PARTS]; ///< --merge inputs
   int nparts;
+  int quiet;           ///< mc_setup for --merge's draws: no message, no check of the drawn runs
 };
 
 /** A resolved campaign (or one shard of it). */

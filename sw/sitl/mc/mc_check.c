@@ -33,7 +33,10 @@
  *        - the crc32 field is the CRC-32 of the bytes before it.
  *        Which columns are fixed is found from the column table itself: a
  *        column whose text is the same for very different results is fixed
- *        by the draw, so new columns are checked without a list here.
+ *        by the draw, so new columns are checked without a list here. The
+ *        results (and, without a draw, the draws) tried are byte patterns:
+ *        a column accessor must take any value of its inputs (no table
+ *        indexed by a stored integer without a bounds check).
  */
 
 #include <errno.h>
@@ -47,7 +50,7 @@
 
 #define NVAR 6           /* 3 result patterns x (1 draw, or 2 draw patterns when the draw is unknown) */
 #define CELL_LEN 128
-#define FIELD_MAX 64     /* more fields than any table here: the count is checked first */
+#define FIELD_MAX 512    /* more fields than any table will have: the count is checked first */
 
 /* The outcome of a run, every one the CSV can show. */
 static const int run_kinds[] = { SITL_RUN_OK, SITL_RUN_DIVERGED, SITL_RUN_CONFIG };

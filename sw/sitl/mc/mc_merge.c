@@ -26,8 +26,9 @@
  *        hash, seed, runs, laws, N) and the parts must be the shards 1..N,
  *        each once; each row is checked to be the one of its place (law,
  *        run index), so a gap, a duplicate or a foreign row is refused.
- *        Every row is checked (mc_check.c: field count, the exact form of
- *        each field, its checksum); the output may not be one of the parts
+ *        Every row is checked (mc_check.c: field count, the drawn columns
+ *        recomputed from the campaign rebuilt from the .meta, the exact
+ *        form of each field, its checksum); the output may not be one of the parts
  *        and gets PATH.meta naming the whole campaign (shard 1/1). Nothing
  *        is printed on stdout unless the merged file is in place.
  *        Rows are law-major in every part, so the output takes, law by law,
@@ -98,14 +99,51 @@ static int split_laws(char *laws, char *names[MC_MAX_LAWS])
   return n;
 }
 
+/*
+ * The campaign of the parts, rebuilt from their .meta (scenario path as
+ * given, --set list, seed, runs) so that each row's drawn columns can be
+ * recomputed as --resume does; @return the campaign, or NULL when the
+ * scenario is not there any more or no longer gives the parts' hash (then
+ * the drawn columns are checked for form only, and the merge says so).
+ */
+static const struct mc_campaign *rebuild(const struct mc_meta *m)
+{
+  static struct mc_opts o;
+  static struct mc_campaign c;
+  static char sets[sizeof m->report];
+  const char *list = strstr(m->report, ";sets=");
+  memset(&o, 0, sizeof o);
+  o.scenario = m->scenario;
+  o.runs = m->runs;
+  o.seed = m->seed;
+  o.shard_k = o.shard_n = 1;
+  o.quiet = 1;
+  snprintf(sets, sizeof sets, "%s", list != NULL ? list + 6 : "");
+  char *save = NULL;
+  for (char *t = strtok_r(sets, " ", &save); t != NULL && o.nsets < MC_MAX_SETS; t = strtok_r(NULL, " ", &save)) {
+    o.sets[o.nsets++] = t;
+  }
+  if (mc_setup(&o, &c) == 0 && c.hash == m->hash) {
+    return &c;
+  }
+  fprintf(stderr, "smc_mc: --merge: note: the scenario %s is not there or no longer gives the parts' campaign: "
+          "the drawn columns are checked for form and checksum only\n", m->scenario);
+  return NULL;
+}
+
 /* Copy part p's rows of law `law` (checked) to the output. */
-static int copy_rows(struct part *p, const char *law, struct mc_out *out, long *div, char **line, size_t *cap)
+static int copy_rows(struct part *p, const char *law, const struct mc_campaign *c, struct mc_out *out, long *div,
+                     char **line, size_t *cap)
 {
   for (long r = 0; r < p->m.count; r++) {
     int d = 0;
     char err[MC_ERR_LEN];
     const ssize_t n = getline(line, cap, p->fp);
-    const struct mc_row_want w = { law, p->m.first + r, NULL };
+    struct mc_draw d0;
+    if (c != NULL) {
+      mc_make_draw(&c->base, c->seed, p->m.first + r, &d0);
+    }
+    const struct mc_row_want w = { law, p->m.first + r, c != NULL ? &d0 : NULL };
     p->line++;
     if (mc_stop_signal) {
       fprintf(stderr, "smc_mc: --merge: interrupted by %s: no output written (the parts are untouched)\n",
@@ -139,6 +177,7 @@ static int merge_rows(struct part *pt, int n, struct mc_out *out, char **line, s
   char *names[MC_MAX_LAWS];
   snprintf(laws, sizeof laws, "%s", pt[0].m.laws);
   const int nl = split_laws(laws, names);
+  const struct mc_campaign *c = rebuild(&pt[0].m);
   for (int k = 0; k < MC_MAX_LAWS; k++) {
     summary[k][0] = '\0';
   }
@@ -152,7 +191,7 @@ static int merge_rows(struct part *pt, int n, struct mc_out *out, char **line, s
   for (int k = 0; k < nl; k++) {
     long div = 0;
     for (int i = 0; i < n; i++) {
-      const int rc = copy_rows(&pt[i], names[k], out, &div, line, cap);
+      const int rc = copy_rows(&pt[i], names[k], c, out, &div, line, cap);
       if (rc != 0) {
         return rc;
       }

@@ -221,15 +221,13 @@ int mc_setup(const struct mc_opts *o, struct mc_campaign *c)
   sitl_sources_init(&src);
   if (mc_load_scenario(&c->base, &src, o->scenario, laws, sizeof laws, err, sizeof err) != 0 ||
       apply_sets(o, c, &src, laws, sizeof laws, err, sizeof err) != 0) {
-    fprintf(stderr, "smc_mc: %s\n", err);
-    return MC_EXIT_INPUT;
+    return o->quiet ? MC_EXIT_INPUT : mc_fail(MC_EXIT_INPUT, "%s", err);
   }
   if (laws[0] == '\0') {
     default_laws(laws, sizeof laws); /* every registered law */
   }
   if (mc_parse_laws(c, laws, err, sizeof err) != 0 || preflight_laws(c, &src, err, sizeof err) != 0) {
-    fprintf(stderr, "smc_mc: %s\n", err);
-    return MC_EXIT_INPUT;
+    return o->quiet ? MC_EXIT_INPUT : mc_fail(MC_EXIT_INPUT, "%s", err);
   }
   /* Nominal controller: fix its model copy before the plant is perturbed. */
   sitl_scenario_resolve(&c->base);
@@ -245,9 +243,8 @@ int mc_setup(const struct mc_opts *o, struct mc_campaign *c)
   snprintf(c->scenario, sizeof c->scenario, "%s", o->scenario);
   report_sets(o, c->sets, sizeof c->sets);
   c->hash = mc_campaign_hash(c);
-  if (c->count > 0 && check_configs(c, err, sizeof err) != 0) {
-    fprintf(stderr, "smc_mc: %s\n", err);
-    return MC_EXIT_INPUT;
+  if (!o->quiet && c->count > 0 && check_configs(c, err, sizeof err) != 0) {
+    return mc_fail(MC_EXIT_INPUT, "%s", err);
   }
   return 0;
 }
