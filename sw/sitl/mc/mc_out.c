@@ -65,12 +65,13 @@ int mc_out_prepare(struct mc_out *o, const char *path, const char *scenario)
     fprintf(stderr, "smc_mc: --out '%s': empty or too long a path\n", path);
     return MC_EXIT_INPUT;
   }
-  if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode) && stat(path, &ss) != 0) {
+  const int link = (lstat(path, &st) == 0 && S_ISLNK(st.st_mode));
+  if (link && stat(path, &ss) != 0) {
     fprintf(stderr, "smc_mc: --out %s: a symbolic link to nothing (refused: give the file itself)\n", path);
     return MC_EXIT_INPUT;
   }
   snprintf(o->path, sizeof o->path, "%s", path);
-  if (stat(path, &st) == 0 && S_ISREG(st.st_mode)) {
+  if (link && stat(path, &st) == 0 && S_ISREG(st.st_mode)) {
     /* A link to a file: the file it points to is replaced, the link stays (as smc_sitl does). */
     char *real = realpath(path, NULL);
     if (real != NULL && strlen(real) + 16u < sizeof o->path) {
