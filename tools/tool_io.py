@@ -26,6 +26,8 @@ def require_plotting(prog, main_script):
     lacks them (a pyenv or venv python3 first on PATH), the same command again
     under $PYTHON or /usr/bin/python3 when that one has them; otherwise one
     line saying what to install, exit 2 (docs/SITL.md section 8)."""
+    if main_script:
+        _early_signals(prog)
     try:
         import numpy  # noqa: F401
         import matplotlib
@@ -61,10 +63,59 @@ class ArgParser(argparse.ArgumentParser):
         raise InputError("%s (try --help)" % message)
 
 
+class Interrupted(Exception):
+    """A signal that ends the process arrived (raised from its handler)."""
+
+    def __init__(self, signo):
+        Exception.__init__(self, signo)
+        self.signo = signo
+
+
+STOP_SIGNALS = ("SIGTERM", "SIGHUP", "SIGQUIT", "SIGUSR1", "SIGUSR2", "SIGALRM", "SIGXCPU", "SIGXFSZ")
+
+
+def _on_signal(signo, frame):
+    raise Interrupted(signo)
+
+
+def _early_signals(prog):
+    """Until run_main: a signal while the libraries load (nothing written yet) is one line, exit 128 + signo."""
+    import signal
+
+    def handler(signo, frame):
+        try:
+            os.write(2, ("%s: interrupted by %s (no output replaced)\n" % (prog, signal.Signals(signo).name)).encode())
+        finally:
+            os._exit(128 + signo)
+
+    for name in ("SIGINT",) + STOP_SIGNALS:
+        if hasattr(signal, name):
+            signal.signal(getattr(signal, name), handler)
+
+
 def run_main(prog, main, argv):
-    """Run main(argv) and turn every failure into one line and an exit code."""
+    """Run main(argv) and turn every failure into one line and an exit code.
+
+    SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1/2, SIGALRM, SIGXCPU, SIGXFSZ
+    unwind like an exception, so that write_atomic removes its temporary
+    file and no earlier output is replaced: one line, exit 128 + signo. A
+    reader that closes stdout early: exit 141 (SIGPIPE's), no message."""
+    import signal
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # KeyboardInterrupt, below
+    for name in STOP_SIGNALS:
+        if hasattr(signal, name):
+            signal.signal(getattr(signal, name), _on_signal)
     try:
         return main(argv)
+    except Interrupted as e:
+        print("%s: interrupted by %s (no output replaced)" % (prog, signal.Signals(e.signo).name), file=sys.stderr)
+        return 128 + e.signo
+    except BrokenPipeError:
+        try:
+            sys.stdout = open(os.devnull, "w")  # no second error when Python flushes stdout at exit
+        except OSError:
+            pass
+        return 141
     except InputError as e:
         print("%s: %s" % (prog, e), file=sys.stderr)
         return 2

@@ -78,7 +78,7 @@ endforeach()
 # input exits 2 with one line (never a traceback); good input gives PNGs.
 # Skipped (77) without a python3 that has matplotlib.
 if(TARGET smc_bench)
-  foreach(case bench_help plot_bad plot_good report_bad report_good report_rows plot_rows direct)
+  foreach(case bench_help plot_bad plot_good report_bad report_good report_rows plot_rows direct plot_signal)
     add_test(NAME tools_${case}
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_tools.sh ${case} $<TARGET_FILE:smc_sitl>
                      $<TARGET_FILE:smc_bench> ${CMAKE_CURRENT_SOURCE_DIR}/../../tools

@@ -121,6 +121,29 @@ case "$CASE" in
     $P --max-points 100 --out "$W/d" "$W/ok.csv=A" >"$W/o.txt" || fail "decimated plot"
     kept=$(sed -n 's/.*angles.png: .*decimated A 1000 rows -> \([0-9]*\) points.*/\1/p' "$W/o.txt")
     [ -n "$kept" ] && [ "$kept" -le 100 ] && [ "$kept" -ge 90 ] || { fail "decimation: '$kept' points kept of 1000 (max 100)"; cat "$W/o.txt"; } ;;
+  plot_signal)
+    # SIGTERM / SIGHUP while plotting: one line, exit 128 + signo, no temporary
+    # file left, every earlier PNG whole (old or new, never half-written).
+    [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
+    "$SITL" --scenario /dev/null --set run.duration=120 --out "$W/long.csv" || fail "log"
+    $PY "$TOOLS/plot_sitl.py" --out "$W/p" "$W/long.csv" >/dev/null || fail "first plot"
+    for d in 1 3; do
+      for sig in TERM HUP; do
+        $PY "$TOOLS/plot_sitl.py" --title "again" --out "$W/p" "$W/long.csv" >/dev/null 2>"$W/e.txt" &
+        pid=$!
+        sleep "$d"
+        kill "-$sig" "$pid" 2>/dev/null
+        wait "$pid"
+        rc=$?
+        case $sig in TERM) want=143 ;; HUP) want=129 ;; esac
+        if [ "$rc" -ne 0 ]; then
+          [ "$rc" -eq "$want" ] || fail "SIG$sig after $d s: exit $rc, want $want"
+          grep -q "^plot_sitl.py: interrupted by SIG$sig (no output replaced)$" "$W/e.txt" || fail "SIG$sig: $(cat "$W/e.txt")"
+        fi
+        ls -A "$W/p" | grep -q '^\.' && fail "SIG$sig after $d s: temporary file left: $(ls -A "$W/p")"
+        for f in angles rates sliding thrusts torques; do png "$W/p/$f.png"; done
+      done
+    done ;;
   direct)
     # The tools the docs run directly are executable and, started by a python3
     # without numpy (first on PATH), rerun themselves under /usr/bin/python3,
