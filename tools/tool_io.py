@@ -93,29 +93,55 @@ def _early_signals(prog):
             signal.signal(getattr(signal, name), handler)
 
 
+class _QuietWhenClosed:
+    """stdout that drops what a reader which closed the pipe will not read
+    (the work goes on: the outputs are files, stdout only says what was written)."""
+
+    def __init__(self, stream):
+        self._s, self._closed = stream, False
+
+    def write(self, text):
+        if not self._closed:
+            try:
+                return self._s.write(text)
+            except BrokenPipeError:
+                self._closed = True
+        return len(text)
+
+    def flush(self):
+        if not self._closed:
+            try:
+                self._s.flush()
+            except BrokenPipeError:
+                self._closed = True
+
+    def __getattr__(self, name):
+        return getattr(self._s, name)
+
+
 def run_main(prog, main, argv):
     """Run main(argv) and turn every failure into one line and an exit code.
 
     SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1/2, SIGALRM, SIGXCPU, SIGXFSZ
     unwind like an exception, so that write_atomic removes its temporary
     file and no earlier output is replaced: one line, exit 128 + signo. A
-    reader that closes stdout early: exit 141 (SIGPIPE's), no message."""
+    reader that closes stdout early loses only the rest of stdout: the work
+    goes on and the exit status is what it would have been."""
     import signal
     signal.signal(signal.SIGINT, signal.default_int_handler)  # KeyboardInterrupt, below
     for name in STOP_SIGNALS:
         if hasattr(signal, name):
             signal.signal(getattr(signal, name), _on_signal)
+    sys.stdout = _QuietWhenClosed(sys.stdout)
     try:
-        return main(argv)
+        rc = main(argv)
+        sys.stdout.flush()  # here, not at exit
+        if sys.stdout._closed:
+            sys.stdout._s = open(os.devnull, "w")  # no second error when Python flushes at exit
+        return rc
     except Interrupted as e:
         print("%s: interrupted by %s (no output replaced)" % (prog, signal.Signals(e.signo).name), file=sys.stderr)
         return 128 + e.signo
-    except BrokenPipeError:
-        try:
-            sys.stdout = open(os.devnull, "w")  # no second error when Python flushes stdout at exit
-        except OSError:
-            pass
-        return 141
     except InputError as e:
         print("%s: %s" % (prog, e), file=sys.stderr)
         return 2

@@ -118,6 +118,11 @@ case "$CASE" in
     grep -q "rates.png: .*NON-FINITE" "$W/o.txt" && fail "rates flagged without a NaN in them"
     sed 's/$/\r/' "$W/ok.csv" >"$W/crlf.csv"
     $P --out "$W/c" "$W/crlf.csv" >/dev/null || fail "a CRLF log was refused"
+    # a reader that closes stdout early: the work goes on, exit 0, no traceback, every PNG written
+    ( $P --out "$W/sp" "$W/ok.csv" 2>"$W/sp.err"; echo $? >"$W/sp.rc" ) | head -c 1 >/dev/null
+    [ "$(cat "$W/sp.rc")" -eq 0 ] || fail "closed stdout: exit $(cat "$W/sp.rc")"
+    [ -s "$W/sp.err" ] && fail "closed stdout: stderr: $(cat "$W/sp.err")"
+    png "$W/sp/torques.png"
     $P --max-points 100 --out "$W/d" "$W/ok.csv=A" >"$W/o.txt" || fail "decimated plot"
     kept=$(sed -n 's/.*angles.png: .*decimated A 1000 rows -> \([0-9]*\) points.*/\1/p' "$W/o.txt")
     [ -n "$kept" ] && [ "$kept" -le 100 ] && [ "$kept" -ge 90 ] || { fail "decimation: '$kept' points kept of 1000 (max 100)"; cat "$W/o.txt"; } ;;
