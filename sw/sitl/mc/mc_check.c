@@ -132,10 +132,37 @@ static int form_ok(const char *f, const struct sitl_cell *kind, char (*var)[CELL
   return strcmp(buf, f) == 0;
 }
 
-/* Column i against the variants of result kind rc; 0 or -1 with err set. */
-static int check_col(size_t i, const char *f, const struct mc_row_want *w, int rc, const struct patterns *p,
+/*
+ * What the full check found for (draw known?, run kind, column): 0 not yet
+ * seen, 1 fixed by the draw, 2 filled by the result. A shortcut only: a
+ * field that does not pass quick_ok gets the full check, so a class learnt
+ * on another row can make a check faster, never refuse a good row. (Rows
+ * are checked by the main thread alone: --resume and --merge.)
+ */
+static unsigned char col_class[2][3][FIELD_MAX];
+
+/* 1 when field f of column i passes the check with one cell instead of six. */
+static int quick_ok(size_t i, const char *f, const struct mc_row_want *w, size_t r, const struct patterns *p)
+{
+  const unsigned char cls = col_class[w->draw != NULL][r][i];
+  struct sitl_cell cell;
+  char t[CELL_LEN];
+  if (cls == 0u) {
+    return 0;
+  }
+  mc_csv_cell(i, w->law, w->run, w->draw != NULL ? w->draw : &p->d[0], run_kinds[r], &p->m[0], &cell);
+  if (cls == 1u) {
+    cell_text(&cell, t, sizeof t);
+    return strcmp(f, t) == 0;
+  }
+  return cell.kind != SITL_CELL_TEXT && form_ok(f, &cell, NULL, 0);
+}
+
+/* Column i against the variants of run kind r; 0 or -1 with err set. */
+static int check_col(size_t i, const char *f, const struct mc_row_want *w, size_t r, const struct patterns *p,
                      char *err, size_t errlen)
 {
+  const int rc = run_kinds[r];
   const struct sitl_metrics *m = p->m;
   const struct mc_draw *d = p->d;
   char var[NVAR][CELL_LEN];
@@ -150,6 +177,7 @@ static int check_col(size_t i, const char *f, const struct mc_row_want *w, int r
       fixed &= (strcmp(var[nvar], var[0]) == 0);
     }
   }
+  col_class[w->draw != NULL][r][i] = fixed ? 1u : 2u;
   if (fixed ? strcmp(f, var[0]) == 0 : form_ok(f, &cell[0], var, nvar)) {
     return 0;
   }
@@ -190,7 +218,7 @@ static int check_cols(char *f[], size_t ncols, const struct mc_row_want *w, int 
   for (size_t r = 0; r < sizeof run_kinds / sizeof run_kinds[0]; r++) {
     char e[MC_ERR_LEN];
     size_t i = 0u;
-    while (i < ncols && check_col(i, f[i], w, run_kinds[r], &pats, e, sizeof e) == 0) {
+    while (i < ncols && (quick_ok(i, f[i], w, r, &pats) || check_col(i, f[i], w, r, &pats, e, sizeof e) == 0)) {
       i++;
     }
     if (i == ncols) {
