@@ -5,8 +5,10 @@ if(NOT TARGET sitl_app)
 endif()
 find_package(Threads REQUIRED)
 
-# mc_csv.c: smc_mc's runs CSV shares the log's column-table mechanism (t_mc_csv_columns).
-add_executable(test_sitl_app test_sitl_app.c ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc/mc_csv.c)
+# mc_csv.c: smc_mc's runs CSV shares the log's column-table mechanism (t_mc_csv_columns);
+# mc_check.c: a row read back is checked cell by cell (t_mc_row_check).
+add_executable(test_sitl_app test_sitl_app.c ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc/mc_csv.c
+               ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc/mc_check.c)
 target_include_directories(test_sitl_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../sw/sitl/mc)
 target_link_libraries(test_sitl_app PRIVATE sitl_app smc_test_main Threads::Threads)
 target_compile_definitions(test_sitl_app PRIVATE SITL_CONF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../conf/sitl")
@@ -64,7 +66,8 @@ set_tests_properties(sitl_layers PROPERTIES LABELS "sitl")
 # source, and earlier results left untouched.
 foreach(case scenario_dir out_dev_full out_proc out_dir refused_keeps_old failed_write_keeps_old
              core_key subnormal summary_checked_first equal_outputs result_line duration_rounding
-             interrupt_keeps_old divergence_reason)
+             interrupt_keeps_old divergence_reason signals repeated_option out_link closed_pipe
+             ini_constructs)
   add_test(NAME sitl_bad_${case}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_io.sh ${case} $<TARGET_FILE:smc_sitl>
                    ${CMAKE_CURRENT_SOURCE_DIR}/../../conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/bad_io)
@@ -75,7 +78,7 @@ endforeach()
 # input exits 2 with one line (never a traceback); good input gives PNGs.
 # Skipped (77) without a python3 that has matplotlib.
 if(TARGET smc_bench)
-  foreach(case bench_help plot_bad plot_good report_bad report_good)
+  foreach(case bench_help plot_bad plot_good report_bad report_good report_rows plot_rows direct plot_signal)
     add_test(NAME tools_${case}
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_tools.sh ${case} $<TARGET_FILE:smc_sitl>
                      $<TARGET_FILE:smc_bench> ${CMAKE_CURRENT_SOURCE_DIR}/../../tools

@@ -134,6 +134,65 @@ case "$CASE" in
     same "$W/log.csv" "$W/log.bak"
     [ ! -e "$W/s.json" ] || fail "a summary appeared"
     if ls -a "$W" | grep -q '^\.'"log.csv\.\|^\.s\.json\."; then fail "temporary file left behind"; fi ;;
+  signals)
+    # Every catchable signal that ends the process: the earlier log stays, no
+    # temporary file is left, and the process dies of that signal (128 + signo).
+    $RUN --out "$W/log.csv" || fail "first run"
+    cp "$W/log.csv" "$W/log.bak"
+    for pair in HUP:1 QUIT:3 USR1:10 USR2:12 ALRM:14 PIPE:13 TERM:15; do # Linux numbers
+      sig=${pair%:*} num=${pair#*:}
+      $RUN --set run.duration=3600 --out "$W/log.csv" --summary "$W/s.json" &
+      pid=$!
+      sleep 0.3
+      kill "-$sig" "$pid"
+      wait "$pid"
+      rc=$?
+      [ "$rc" -eq $((128 + num)) ] || fail "SIG$sig: exit $rc, want $((128 + num))"
+      same "$W/log.csv" "$W/log.bak"
+      [ ! -e "$W/s.json" ] || fail "SIG$sig: a summary appeared"
+      if ls -a "$W" | grep -q '^\.log\.csv\.\|^\.s\.json\.'; then fail "SIG$sig: temporary file left behind"; fi
+    done ;;
+  repeated_option)
+    # An option with a value given twice is refused (one value would be dropped); --set repeats.
+    expect 2 "--out given twice (each option but --set is given once)" $RUN --out "$W/a.csv" --out "$W/b.csv"
+    expect 2 "--scenario given twice" $RUN --scenario "$W/ok.ini"
+    expect 2 "--summary given twice" $RUN --summary "$W/a.json" --summary "$W/b.json"
+    [ ! -e "$W/a.csv" ] && [ ! -e "$W/b.csv" ] || fail "a refused command line wrote a log"
+    expect 0 "" $RUN --set run.duration=0.2 --set run.duration=0.1 --quiet --quiet ;;
+  out_link)
+    # A link to a file: that file is replaced, the link stays; a link to nothing is refused.
+    $RUN --out "$W/real.csv" || fail "first run"
+    ln -s real.csv "$W/link.csv"
+    expect 0 "" $RUN --set run.duration=0.2 --out "$W/link.csv"
+    [ -L "$W/link.csv" ] || fail "the link was replaced by a file"
+    [ "$(wc -l <"$W/real.csv")" -eq 101 ] || fail "the file the link points to was not replaced"
+    ln -s nowhere.csv "$W/dangling.csv"
+    expect 2 "--out $W/dangling.csv: a symbolic link to nothing (refused: give the file itself)" \
+      $RUN --out "$W/dangling.csv"
+    [ ! -e "$W/nowhere.csv" ] || fail "a dangling link's target was created" ;;
+  closed_pipe)
+    # A reader that closes the pipe early: no temporary file, death by SIGPIPE (141).
+    ( $SITL --scenario "$W/ok.ini" --set run.duration=20 --out - 2>"$W/e.txt"; echo $? >"$W/rc" ) | head -n 1 >/dev/null
+    [ "$(cat "$W/rc")" -eq 141 ] || fail "closed pipe: exit $(cat "$W/rc"), want 141"
+    if ls -a "$W" | grep -q '^\..*\.[A-Za-z0-9]\{6\}$'; then fail "temporary file left behind"; fi ;;
+  ini_constructs)
+    # What inih accepts beyond "[section]" and "key = value": refused or as documented.
+    printf '[run]\nduration = 1\n  5\n' >"$W/cont.ini"
+    expect 2 "$W/cont.ini:3: indented line (an INI continuation line" $SITL --scenario "$W/cont.ini"
+    printf '[run]\n  duration = 0.1\n' >"$W/indent.ini"
+    expect 2 "$W/indent.ini:2: indented line" $SITL --scenario "$W/indent.ini"
+    printf '[run]\nduration: 0.1\n' >"$W/colon.ini"
+    expect 2 "$W/colon.ini:2: ':' as the separator (write key = value)" $SITL --scenario "$W/colon.ini"
+    printf '[run] junk\nduration = 0.1\n' >"$W/after.ini"
+    expect 2 "$W/after.ini:1: text after the section's ']'" $SITL --scenario "$W/after.ini"
+    printf '[run]\nduration\n' >"$W/novalue.ini"
+    expect 2 "$W/novalue.ini:2: syntax error" $SITL --scenario "$W/novalue.ini"
+    printf '[run]\nduration =\n' >"$W/empty.ini"
+    expect 2 "$W/empty.ini:2: run.duration: bad value ''" $SITL --scenario "$W/empty.ini"
+    # accepted: BOM, CRLF, indented comments, a repeated section (merged), a repeated key (last wins)
+    printf '\357\273\277[run]\r\nduration = 0.5\r\n   ; note\r\n[ctrl]\r\n[run]\r\nlaw = smc\r\nduration = 0.1 ; inline\r\n' >"$W/ok2.ini"
+    expect 0 "" $SITL --scenario "$W/ok2.ini" --print-scenario
+    grep -q '^duration = 0.1$' "$W/out.txt" && grep -q '^law = smc$' "$W/out.txt" || fail "BOM/CRLF/merge: wrong values" ;;
   divergence_reason)
     expect 1 "rad/s (limit |rate| <= 50) at t = " \
       $SITL --scenario "$CONF/fault_rotor.ini" --set run.law=smc --set run.switch=sign --quiet ;;

@@ -96,6 +96,76 @@ case "$CASE" in
       { fail "thrust panels lack a limit, the gust or the divergence"; cat "$W/o.txt"; }
     grep -q "angles.png: A; B; reference; gust window; B diverged at 0.98 s" "$W/o.txt" || { fail "angles legend"; cat "$W/o.txt"; }
     echo "ok: 5 PNGs" ;;
+  plot_rows)
+    # plot_sitl.py: a malformed line is named FILE:LINE and column; NaN/inf are
+    # flagged; a long log is decimated to --max-points rows (bounded memory).
+    [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
+    P="$PY $TOOLS/plot_sitl.py"
+    "$SITL" --scenario /dev/null --set run.duration=2 --out "$W/ok.csv" || fail "log"
+    sed '5s/^\([^,]*\),[^,]*,/\1,abc,/' "$W/ok.csv" >"$W/e.csv"
+    bad "log $W/e.csv:5: column 2 (phi): 'abc' is not a number" $P --out "$W/p" "$W/e.csv"
+    sed '5s/^\([^,]*\),[^,]*,/\1,1_0,/' "$W/ok.csv" >"$W/e.csv"
+    bad "log $W/e.csv:5: column 2 (phi): '1_0' is not a number" $P --out "$W/p" "$W/e.csv"
+    sed '6s/$/,1/' "$W/ok.csv" >"$W/e.csv"
+    bad "log $W/e.csv:6: 51 fields, the header has 50" $P --out "$W/p" "$W/e.csv"
+    head -c -1 "$W/ok.csv" >"$W/e.csv"
+    bad "log $W/e.csv:1001: last line cut (no newline)" $P --out "$W/p" "$W/e.csv"
+    bad "--max-points 1: expected an integer >= 2" $P --max-points 1 --out "$W/p" "$W/ok.csv"
+    [ ! -e "$W/p" ] || fail "a refused plot wrote its directory"
+    sed '5s/^\([^,]*\),[^,]*,[^,]*,/\1,nan,inf,/;7s/^\([^,]*\),[^,]*,/\1,-inf,/' "$W/ok.csv" >"$W/n.csv"
+    $P --out "$W/n" "$W/n.csv=N" >"$W/o.txt" || fail "NaN log: exit"
+    grep -q "angles.png: .*NON-FINITE (not drawn) N: phi 2, theta 1" "$W/o.txt" || { fail "NaN/inf not flagged"; cat "$W/o.txt"; }
+    grep -q "rates.png: .*NON-FINITE" "$W/o.txt" && fail "rates flagged without a NaN in them"
+    sed 's/$/\r/' "$W/ok.csv" >"$W/crlf.csv"
+    $P --out "$W/c" "$W/crlf.csv" >/dev/null || fail "a CRLF log was refused"
+    # a reader that closes stdout early: the work goes on, exit 0, no traceback, every PNG written
+    ( $P --out "$W/sp" "$W/ok.csv" 2>"$W/sp.err"; echo $? >"$W/sp.rc" ) | head -c 1 >/dev/null
+    [ "$(cat "$W/sp.rc")" -eq 0 ] || fail "closed stdout: exit $(cat "$W/sp.rc")"
+    [ -s "$W/sp.err" ] && fail "closed stdout: stderr: $(cat "$W/sp.err")"
+    png "$W/sp/torques.png"
+    $P --max-points 100 --out "$W/d" "$W/ok.csv=A" >"$W/o.txt" || fail "decimated plot"
+    kept=$(sed -n 's/.*angles.png: .*decimated A 1000 rows -> \([0-9]*\) points.*/\1/p' "$W/o.txt")
+    [ -n "$kept" ] && [ "$kept" -le 100 ] && [ "$kept" -ge 90 ] || { fail "decimation: '$kept' points kept of 1000 (max 100)"; cat "$W/o.txt"; } ;;
+  plot_signal)
+    # SIGTERM / SIGHUP while plotting: one line, exit 128 + signo, no temporary
+    # file left, every earlier PNG whole (old or new, never half-written).
+    [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
+    "$SITL" --scenario /dev/null --set run.duration=120 --out "$W/long.csv" || fail "log"
+    $PY "$TOOLS/plot_sitl.py" --out "$W/p" "$W/long.csv" >/dev/null || fail "first plot"
+    for d in 1 3; do
+      for sig in TERM HUP; do
+        $PY "$TOOLS/plot_sitl.py" --title "again" --out "$W/p" "$W/long.csv" >/dev/null 2>"$W/e.txt" &
+        pid=$!
+        sleep "$d"
+        kill "-$sig" "$pid" 2>/dev/null
+        wait "$pid"
+        rc=$?
+        case $sig in TERM) want=143 ;; HUP) want=129 ;; esac
+        if [ "$rc" -ne 0 ]; then
+          [ "$rc" -eq "$want" ] || fail "SIG$sig after $d s: exit $rc, want $want"
+          grep -q "^plot_sitl.py: interrupted by SIG$sig (no output replaced)$" "$W/e.txt" || fail "SIG$sig: $(cat "$W/e.txt")"
+        fi
+        ls -A "$W/p" | grep -q '^\.' && fail "SIG$sig after $d s: temporary file left: $(ls -A "$W/p")"
+        for f in angles rates sliding thrusts torques; do png "$W/p/$f.png"; done
+      done
+    done ;;
+  direct)
+    # The tools the docs run directly are executable and, started by a python3
+    # without numpy (first on PATH), rerun themselves under /usr/bin/python3,
+    # or say in one line what to install.
+    [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
+    mkdir -p "$W/bin"
+    printf '#!/bin/sh\nexec %s -S "$@"\n' "$(command -v "$PY")" >"$W/bin/python3" # -S: no site-packages, no numpy
+    chmod +x "$W/bin/python3"
+    "$W/bin/python3" -c 'import numpy' 2>/dev/null && { echo "cannot hide numpy"; exit 77; }
+    for t in plot_sitl.py mc_report.py ppz_log_plot.py smc_design.py; do
+      [ -x "$TOOLS/$t" ] || fail "$t is not executable"
+      PATH="$W/bin:$PATH" PYTHON="$PY" "$TOOLS/$t" --help >"$W/h.txt" 2>"$W/e.txt" || { fail "$t --help run directly"; cat "$W/e.txt"; }
+      grep -q "^usage: $t" "$W/h.txt" || fail "$t --help: no usage"
+    done
+    PATH="$W/bin:$PATH" SMC_TOOLS_REEXEC=1 "$TOOLS/plot_sitl.py" --help >"$W/h.txt" 2>"$W/e.txt"
+    [ $? -eq 2 ] && [ "$(wc -l <"$W/e.txt")" -eq 1 ] && grep -q "needs numpy and matplotlib.*apt-get install python3-numpy python3-matplotlib" "$W/e.txt" ||
+      { fail "no Python with numpy: not one line saying what to install"; cat "$W/e.txt"; } ;;
   report_bad)
     [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
     runs_csv >"$W/runs.csv"
@@ -108,6 +178,44 @@ case "$CASE" in
     bad "runs $W/empty.csv: empty file" $R --runs "$W/empty.csv" --out "$W/r"
     bad "runs $W/none.csv: no such file" $R --runs "$W/none.csv" --out "$W/r"
     bad "not the expected CSV: header lacks" $R --runs "$W/file" --out "$W/r" ;;
+  report_rows)
+    # Every bad row of a runs CSV is an error naming file:line and column
+    # (never dropped while the table counts it); --skip-bad-rows counts and lists them.
+    [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
+    R="$PY $TOOLS/mc_report.py"
+    runs_csv >"$W/good.csv"
+    edit() { sed "$1" "$W/good.csv" >"$W/e.csv"; }
+    edit '3s/,pid,ok,0,/,pid,okay,0,/'; bad "e.csv:3: column 3 (status): 'okay' is not a status" $R --runs "$W/e.csv" --out "$W/r"
+    edit '3s/,pid,ok,0,/,pid,ok,1,/'; bad "e.csv:3: column 4 (diverged): '1' disagrees with status ok" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/,smc,ok,0,4.0,/,smc,ok,0,nan,/'; bad "e.csv:2: column 5 (rms_phi_deg): 'nan' is not a finite number" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/,smc,ok,0,4.0,/,smc,ok,0,inf,/'; bad "e.csv:2: column 5 (rms_phi_deg): 'inf'" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/,smc,ok,0,4.0,/,smc,ok,0,4.0x,/'; bad "e.csv:2: column 5 (rms_phi_deg): '4.0x'" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/,smc,ok,0,4.0,/,smc,ok,0,-4.0,/'; bad "e.csv:2: column 5 (rms_phi_deg): '-4.0' is not a finite number >= 0" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/,1,1,1,1,1,1,1,1,1,1$/,1,1,1,1,1,1,1,1,1,x/'; bad "e.csv:2: column 21 (noise_scale): 'x' is not a finite number" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/^0,smc,/x,smc,/'; bad "e.csv:2: column 1 (run): 'x' is not a run index" $R --runs "$W/e.csv" --out "$W/r"
+    edit '4s/^1,smc,/0,smc,/'; bad "e.csv:4: column 1 (run): smc run 0 again (first at line 2)" $R --runs "$W/e.csv" --out "$W/r"
+    edit '2s/,smc,ok,0,4.0,6.0,0.0,0,0.01,1,1,/,smc,config,0,4.0,,,,,,,/'
+    bad "e.csv:2: column 5 (rms_phi_deg): '4.0' in a run whose configuration was refused" $R --runs "$W/e.csv" --out "$W/r"
+    # smc_mc's own file: its crc32 column is checked
+    if [ -x "$(dirname "$SITL")/smc_mc" ]; then
+      "$(dirname "$SITL")/smc_mc" --scenario "$(dirname "$TOOLS")/conf/sitl/mc_paper.ini" --set run.duration=0.5 \
+        --set mc.laws=smc,pid --runs 3 --out "$W/mc.csv" >/dev/null || fail "smc_mc"
+      $R --runs "$W/mc.csv" --out "$W/rmc" >/dev/null || fail "report of smc_mc's own file"
+      sed '3s/^\(smc,1,[0-9]*,\)[0-9]/\19/' "$W/mc.csv" >"$W/e.csv"
+      bad "e.csv:3: column 30 (crc32):" $R --runs "$W/e.csv" --out "$W/r"
+    fi
+    [ ! -e "$W/r" ] || fail "a refused report wrote its directory"
+    # --skip-bad-rows: left out, counted on stdout and listed in the report
+    edit '3s/,pid,ok,0,/,pid,okay,0,/;4s/^1,smc,/0,smc,/'
+    $R --runs "$W/e.csv" --out "$W/r" --skip-bad-rows >"$W/o.txt" || fail "--skip-bad-rows exit"
+    grep -q "2 bad rows left out" "$W/o.txt" || fail "--skip-bad-rows: not counted on stdout"
+    grep -q '^\*\*2 malformed or duplicated rows left out\*\*' "$W/r/report.md" || fail "--skip-bad-rows: not in the report"
+    grep -q "e.csv:3: column 3 (status)" "$W/r/report.md" || fail "--skip-bad-rows: row not listed"
+    grep -q '^| smc | 6 | 1 |' "$W/r/report.md" || fail "--skip-bad-rows: smc counts 6 runs"
+    # an undefined (empty) metric of a completed run is counted in the table
+    edit '2s/,smc,ok,0,4.0,6.0,/,smc,ok,0,4.0,,/'
+    $R --runs "$W/e.csv" --out "$W/u" >/dev/null || fail "empty metric"
+    grep -q "max roll error after 1 s (deg) | .* (1 undefined) |" "$W/u/report.md" || fail "undefined metric not counted" ;;
   report_good)
     [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
     runs_csv >"$W/runs.csv"

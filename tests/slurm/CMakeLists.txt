@@ -17,3 +17,6 @@ if(TARGET smc_mc AND NOT CMAKE_CROSSCOMPILING)
     set_tests_properties(slurm_tune PROPERTIES LABELS "slurm;slow" TIMEOUT 300 RUN_SERIAL TRUE)
   endif()
 endif()
+# mc_slurm.sh's own refusals of -n, checked before Slurm is needed (no daemons).
+add_test(NAME slurm_args COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_args.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_args PROPERTIES LABELS "robustness")
