@@ -564,7 +564,8 @@ static int refused_after(const char *row, const char *what, const char *by, cons
 START_TEST(t_mc_row_check)
 {
   char row[MC_ROW_LEN], err[MC_ERR_LEN];
-  struct mc_draw d = { 42u, 0.01, 0.02, 0.03, -0.001, 1e-5, 2e-7, 0.05, 3.0, 1.5, 1.0 };
+  struct mc_draw d = { .seed = 42u, .Jxx = 0.01, .Jyy = 0.02, .Jzz = 0.03, .c = -0.001, .kT = 1e-5, .kM = 2e-7,
+                       .motor_tau = 0.05, .wind_speed = 3.0, .gust_amp = 1.5, .noise_scale = 1.0 };
   struct sitl_metrics m;
   int div = -1;
   memset(&m, 0, sizeof m);
@@ -573,7 +574,7 @@ START_TEST(t_mc_row_check)
   m.bad_input_ticks = 7u;
   /* the CRC-32 check value of the zlib polynomial */
   ck_assert_uint_eq(mc_crc32("123456789", 9u), 0xCBF43926u);
-  const struct mc_row_want w = { "smc", 3, &d }, nodraw = { "smc", 3, NULL }, other = { "smc", 4, &d };
+  const struct mc_row_want w = { "smc", 3, &d, 0 }, nodraw = { "smc", 3, NULL, 0 }, other = { "smc", 4, &d, 0 };
   for (int rc = SITL_RUN_OK; rc <= SITL_RUN_CONFIG; rc++) {
     ck_assert_int_eq(mc_csv_row(row, sizeof row, "smc", 3, &d, rc, &m), 0);
     ck_assert_int_eq(mc_csv_row_check(row, strlen(row), &w, &div, err, sizeof err), 0);
