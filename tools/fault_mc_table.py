@@ -79,7 +79,7 @@ def main(argv):
             raise InputError("'%s': expected NAME=RUNS.csv" % item)
         name, path = item.split("=", 1)
         campaigns.append((name, path))
-    data = [(name,) + tuple(load(path)) for name, path in campaigns]
+    data = [(name,) + tuple(load(path)[:2]) for name, path in campaigns]  # (rows, laws); a bad row is an error
     outs = [(a.out, table(a.title, data))]
     if a.compact:
         outs.append((a.compact, compact(a.title, data)))

@@ -70,7 +70,7 @@ head -1 "$W/a.csv" | grep -q 'fault_rotor' && fail "mc_paper has fault columns"
 for c in rotor lag gyro delay; do
   "$MC" --scenario "$CONF/mc_fault_$c.ini" $short --set mc.laws=indi,pid --runs 3 --seed 7 --out "$W/f_$c.csv" \
     >/dev/null || fail "mc_fault_$c run"
-  head -1 "$W/f_$c.csv" | grep -q ',bad_input_events,chattering_phi,chattering_theta,chattering_psi,fault_rotor,fault_rotor_eff,fault_rotor_t,fault_lag_scale,gyro_bias_p,gyro_bias_q,gyro_bias_r,vib_amp,vib_hz,vib_phase,delay$' \
+  head -1 "$W/f_$c.csv" | grep -q ',bad_input_events,chattering_phi,chattering_theta,chattering_psi,fault_rotor,fault_rotor_eff,fault_rotor_t,fault_lag_scale,gyro_bias_p,gyro_bias_q,gyro_bias_r,vib_amp,vib_hz,vib_phase,delay,crc32$' \
     || fail "mc_fault_$c: fault columns"
 done
 col() { awk -F, -v want="$2" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == want) c = k } NR > 1 && $1 == "indi" && $2 == 1 { print $c }' "$1"; }

@@ -64,10 +64,10 @@ resume_refused '7s/,ok,0,/,diverged,0,/' "r.csv.partial:7: .*field 15 (diverged)
 resume_refused '7s/,ok,0,/,bogus,0,/' "r.csv.partial:7: .*field 14 (status)" "status word"
 resume_refused '8s/,ok,0,\([^,]*\),[^,]*,/,ok,0,\1,abc,/' "r.csv.partial:8: .*field 17 (rms_phi_deg): 'abc'" "metric"
 resume_refused '8s/,ok,0,\([^,]*\),[^,]*,/,ok,0,\1,nan,/' "field 17 (rms_phi_deg): 'nan'" "nan metric"
-resume_refused '8s/,ok,0,\([^,]*\),[0-9.]*,/,ok,0,\1,1,/' "r.csv.partial:8: .*field 30 (crc32)" "edited metric"
-resume_refused '9s/$/,1/' "r.csv.partial:9: .*31 fields, the header has 30" "extra field"
-resume_refused '9s/,[^,]*$//' "r.csv.partial:9: .*29 fields, the header has 30" "missing field"
-resume_refused '9s/$/\r/' "r.csv.partial:9: .*field 30 (crc32)" "CRLF"
+resume_refused '8s/,ok,0,\([^,]*\),[0-9.]*,/,ok,0,\1,1,/' "r.csv.partial:8: .*field 33 (crc32)" "edited metric"
+resume_refused '9s/$/,1/' "r.csv.partial:9: .*34 fields, the header has 33" "extra field"
+resume_refused '9s/,[^,]*$//' "r.csv.partial:9: .*32 fields, the header has 33" "missing field"
+resume_refused '9s/$/\r/' "r.csv.partial:9: .*field 33 (crc32)" "CRLF"
 resume_refused '10s/^smc,8,/smc,9,/' "r.csv.partial:10: not the row of smc run 8: field 2 (run)" "run index"
 resume_refused '1s/,crc32$//' "not a runs file (header differs)" "old header"
 partial '5s/^smc,3,/smc,3\x00,/'
@@ -101,7 +101,7 @@ check 2 "p1.csv:4: not the row of smc run 2: field 4 (Jxx): '0.5' where smc run 
 [ -s "$W/out.txt" ] && fail "a refused merge printed per-law results: $(cat "$W/out.txt")"
 [ -e "$W/m3.csv" ] || [ -e "$W/m3.csv.partial" ] && fail "a refused merge left an output"
 sed '5s/,ok,0,\([^,]*\),[0-9.]*,/,ok,0,\1,1,/' "$W/p1.bak" > "$W/p1.csv" # a well-formed metric edit
-check 2 "p1.csv:5: not the row of smc run 3: field 30 (crc32)" "$MC" --merge --out "$W/m3.csv" "$W/p1.csv" "$W/p2.csv"
+check 2 "p1.csv:5: not the row of smc run 3: field 33 (crc32)" "$MC" --merge --out "$W/m3.csv" "$W/p1.csv" "$W/p2.csv"
 sed '4s/,ok,0,/,okay,0,/' "$W/p1.bak" > "$W/p1.csv"
 check 2 "p1.csv:4: .*field 14 (status)" "$MC" --merge --out "$W/m3.csv" "$W/p1.csv" "$W/p2.csv"
 # a foreign row (another seed's, its checksum intact): its drawn columns are recomputed

@@ -107,7 +107,7 @@ case "$CASE" in
     sed '5s/^\([^,]*\),[^,]*,/\1,1_0,/' "$W/ok.csv" >"$W/e.csv"
     bad "log $W/e.csv:5: column 2 (phi): '1_0' is not a number" $P --out "$W/p" "$W/e.csv"
     sed '6s/$/,1/' "$W/ok.csv" >"$W/e.csv"
-    bad "log $W/e.csv:6: 51 fields, the header has 50" $P --out "$W/p" "$W/e.csv"
+    bad "log $W/e.csv:6: 59 fields, the header has 58" $P --out "$W/p" "$W/e.csv"
     head -c -1 "$W/ok.csv" >"$W/e.csv"
     bad "log $W/e.csv:1001: last line cut (no newline)" $P --out "$W/p" "$W/e.csv"
     bad "--max-points 1: expected an integer >= 2" $P --max-points 1 --out "$W/p" "$W/ok.csv"
@@ -202,7 +202,7 @@ case "$CASE" in
         --set mc.laws=smc,pid --runs 3 --out "$W/mc.csv" >/dev/null || fail "smc_mc"
       $R --runs "$W/mc.csv" --out "$W/rmc" >/dev/null || fail "report of smc_mc's own file"
       sed '3s/^\(smc,1,[0-9]*,\)[0-9]/\19/' "$W/mc.csv" >"$W/e.csv"
-      bad "e.csv:3: column 30 (crc32):" $R --runs "$W/e.csv" --out "$W/r"
+      bad "e.csv:3: column 33 (crc32):" $R --runs "$W/e.csv" --out "$W/r"
     fi
     [ ! -e "$W/r" ] || fail "a refused report wrote its directory"
     # --skip-bad-rows: left out, counted on stdout and listed in the report
