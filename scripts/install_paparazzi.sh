@@ -10,6 +10,7 @@
 #   sw/airborne/modules/actuators/      the SMC motor-mixing module
 #   conf/modules/                       stabilization_smc.xml, smc_motor_mixing.xml
 #   conf/modules/                       smc_nps_truth.xml (NPS-only truth telemetry)
+#   conf/modules/                       smc_nps_run.xml (NPS-only run-time setup and record)
 #   conf/airframes/                     smc_testbed_ardrone2.xml, smc_ardrone2.xml (examples)
 #   conf/flight_plans/, conf/telemetry/ the NPS step flight plan, the telemetry file
 # and merges conf/messages/smc_messages.xml (the modules' own messages) into
@@ -88,9 +89,12 @@ sw/airborne/modules/actuators/smc_motor_mixing.c
 sw/airborne/modules/actuators/smc_motor_mixing.h
 sw/airborne/modules/stabilization/smc_nps_truth.c
 sw/airborne/modules/stabilization/smc_nps_truth.h
+sw/airborne/modules/stabilization/smc_nps_run.c
+sw/airborne/modules/stabilization/smc_nps_run.h
 conf/modules/stabilization_smc.xml
 conf/modules/smc_motor_mixing.xml
 conf/modules/smc_nps_truth.xml
+conf/modules/smc_nps_run.xml
 conf/airframes/smc_testbed_ardrone2.xml
 conf/airframes/smc_ardrone2.xml
 conf/flight_plans/smc_nps_steps.xml

@@ -31,6 +31,7 @@
       </module>
       <module name="fdm" type="jsbsim"/>
       <module name="smc_nps_truth"/>
+      <module name="smc_nps_run"/>
     </target>
 
     <configure name="PERIODIC_FREQUENCY" value="512"/>

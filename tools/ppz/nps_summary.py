@@ -35,7 +35,8 @@ def read_truth(path):
     with open(path) as f:
         for line in f:
             p = line.split()
-            if len(p) < 3 or p[2] != "SMC_NPS_TRUTH":
+            # SMC_NPS_REC (module smc_nps_run) starts with the SMC_NPS_TRUTH fields
+            if len(p) < 3 or p[2] not in ("SMC_NPS_TRUTH", "SMC_NPS_REC"):
                 continue
             try:
                 v = p[3:]
