@@ -112,6 +112,10 @@ def to_sitl_columns(msgs):
         d["sigma%d" % (i + 1)] = sig[:, i]
         d["f%d" % (i + 1)] = f[:, i]
         d["u%d" % (i + 2)] = u[:, i]
+    if a.get("dhat"):
+        dh = np.array(a["dhat"])
+        for i in range(3):
+            d["dhat%d" % (i + 1)] = dh[:, i]
     m = msgs["SMC_MIXER"]
     if m["_t"]:
         # the mixer message has no clock of its own: map its log time onto the
@@ -124,6 +128,30 @@ def to_sitl_columns(msgs):
         for r in range(4):
             d["T%d" % (r + 1)] = np.full_like(d["t"], np.nan)
     return d
+
+
+def plot_dhat(runs, title, out, ctx):
+    """dhat.png: the observer's disturbance estimate per axis (SMC_ATTITUDE.dhat,
+    rad/s^2; 0 for the laws without observer), for the logs that carry it."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    have = [(label, d) for label, d in runs if "dhat1" in d]
+    if not have:
+        return
+    fig, ax = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
+    for label, d in have:
+        for i, name in enumerate(("roll", "pitch", "yaw")):
+            ax[i].plot(d["t"], d["dhat%d" % (i + 1)], lw=1, label=label)
+            ax[i].set_ylabel("dhat %s (rad/s$^2$)" % name)
+    for x in ax:
+        x.grid(True, alpha=0.3)
+    ax[0].legend(fontsize=8, loc="upper right")
+    ax[0].set_title((title + " " if title else "") + "disturbance estimate")
+    ax[2].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "dhat.png"), dpi=90)
+    plt.close(fig)
 
 
 def main(argv):
@@ -146,7 +174,7 @@ def main(argv):
     # of different lengths are flights, not divergences.
     ctx = {"gust": (0.0, 0.0), "diverged": [], "faults": [], "T_limits": (math.nan, math.nan)}
     for plot in (plot_sitl.plot_angles, plot_sitl.plot_rates, plot_sitl.plot_sliding,
-                 plot_sitl.plot_thrusts, plot_sitl.plot_torques):
+                 plot_sitl.plot_thrusts, plot_sitl.plot_torques, plot_dhat):
         plot(runs, args.title, args.out, ctx)
     return 0
 

@@ -38,7 +38,7 @@ if [ -f "$PL/messages.h" ]; then
       sed -e 's/[[:space:]][[:space:]]*/ /g' -e 's/( /(/' -e 's/\*_/*/g'
   }
   msgid() { sed -n "s/^#define PPRZ_MSG_ID_$2 \([0-9][0-9]*\).*/\1/p" "$1" | head -n 1; }
-  for msg in SMC_ATTITUDE SMC_MIXER MOTOR_MIXING; do
+  for msg in SMC_ATTITUDE SMC_MIXER MOTOR_MIXING STAB_ATTITUDE; do
     real=$(sig "$PL/telemetry/$msg.h" "$msg")
     shim=$(sig "$SHIM_TM" "$msg")
     if [ -z "$real" ] || [ "$real" != "$shim" ]; then
@@ -54,7 +54,7 @@ if [ -f "$PL/messages.h" ]; then
       status=1
     fi
   done
-  [ $status -eq 0 ] && echo "OK: shim telemetry senders = generated pprzlink (3 prototypes, 3 ids)"
+  [ $status -eq 0 ] && echo "OK: shim telemetry senders = generated pprzlink (4 prototypes, 4 ids)"
 fi
 for defs in "-DUSE_SMC_MOTOR_MIXING=1" \
             "-DUSE_SMC_MOTOR_MIXING=1 -DSTABILIZATION_SMC_TESTBED=0 -DSTABILIZATION_SMC_USE_REF=0" \

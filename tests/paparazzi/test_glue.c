@@ -313,6 +313,21 @@ START_TEST(telemetry_fields)
     ck_assert_msg(shim_smc_att_dhat[i] == s->out.dhat[i], "SMC_ATTITUDE dhat %d", i);
   }
 
+  /* STAB_ATTITUDE, the GCS attitude page's message: commanded, measured and
+   * reference attitude, rates and torques of the same tick, in its order */
+  ck_assert_int_eq(shim_telemetry_send(PPRZ_MSG_ID_STAB_ATTITUDE), 1);
+  const uint8_t want_nb[9] = { 3, 3, 3, 3, 1, 1, 1, 1, 3 };
+  const float *want_v[9] = { s->sp_cmd, s->in.att, s->out.sp, s->in.rates, NULL, NULL, NULL, NULL, s->out.u };
+  for (int k = 0; k < 9; k++) {
+    ck_assert_uint_eq(shim_stab_att_nb[k], want_nb[k]);
+    for (int i = 0; i < 3; i++) {
+      float w = (want_v[k] != NULL) ? want_v[k][i] : 0.0f;
+      ck_assert_msg(shim_stab_att[k][i] == w, "STAB_ATTITUDE field %d [%d]", k, i);
+    }
+  }
+  CK_CLOSE(shim_stab_att[0][0], 10.0f * DEG, 1e-7);   /* the commanded roll, not a copy of another field */
+  CK_CLOSE(shim_stab_att[1][0], 3.0f * DEG, 1e-7);
+
   /* SMC_MIXER */
   ck_assert_int_eq(shim_telemetry_send(PPRZ_MSG_ID_SMC_MIXER), 1);
   const struct SmcMotorMixing *mm = &smc_motor_mixing;

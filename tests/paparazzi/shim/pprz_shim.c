@@ -227,6 +227,26 @@ void pprz_msg_send_SMC_MIXER(struct transport_tx *trans, struct link_device *dev
   shim_smc_mix_u[3] = *nb_safe;
 }
 
+uint8_t shim_stab_att_nb[9];
+float shim_stab_att[9][3];
+
+void pprz_msg_send_STAB_ATTITUDE(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, uint8_t nb_att_des, float *att_des, uint8_t nb_att, float *att, uint8_t nb_att_ref, float *att_ref, uint8_t nb_angular_rate, float *angular_rate, uint8_t nb_angular_rate_ref, float *angular_rate_ref, uint8_t nb_angular_accel, float *angular_accel, uint8_t nb_angular_accel_ref, float *angular_accel_ref, uint8_t nb_angular_jerk_ref, float *angular_jerk_ref, uint8_t nb_u, float *u)
+{
+  (void)trans;
+  (void)dev;
+  (void)ac_id;
+  const uint8_t nb[9] = { nb_att_des, nb_att, nb_att_ref, nb_angular_rate, nb_angular_rate_ref,
+                          nb_angular_accel, nb_angular_accel_ref, nb_angular_jerk_ref, nb_u };
+  const float *v[9] = { att_des, att, att_ref, angular_rate, angular_rate_ref, angular_accel,
+                        angular_accel_ref, angular_jerk_ref, u };
+  for (int k = 0; k < 9; k++) {
+    shim_stab_att_nb[k] = nb[k];
+    for (int i = 0; i < 3; i++) {
+      shim_stab_att[k][i] = (i < nb[k]) ? v[k][i] : 0.0f;
+    }
+  }
+}
+
 void pprz_msg_send_MOTOR_MIXING(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
                                 uint8_t nb_values, int16_t *values)
 {

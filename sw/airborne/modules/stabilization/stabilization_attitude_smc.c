@@ -115,6 +115,23 @@ static void send_smc_attitude(struct transport_tx *trans, struct link_device *de
                              s->sp_cmd, s->out.sp, s->in.att, s->in.rates, s->out.e,
                              s->out.sigma, s->out.f, s->out.u, cmd, s->out.dhat);
 }
+
+/* STAB_ATTITUDE (pprzlink's standard message, the one the stock INDI
+ * controllers send and the GCS attitude page reads): the same tick in its
+ * fields; what the SMC laws have no value for is a one-element zero, as
+ * stabilization_indi_simple.c does */
+static void send_stab_attitude(struct transport_tx *trans, struct link_device *dev)
+{
+  struct StabilizationSmc *s = &stabilization_smc;
+  float zero = 0.0f;
+  pprz_msg_send_STAB_ATTITUDE(trans, dev, AC_ID,
+                              SMC_AXES, s->sp_cmd,     /* att des: commanded attitude */
+                              SMC_AXES, s->in.att,     /* att: measured attitude */
+                              SMC_AXES, s->out.sp,     /* att ref: x_d used by the law */
+                              SMC_AXES, s->in.rates,   /* angular rate: p, q, r */
+                              1, &zero, 1, &zero, 1, &zero, 1, &zero,
+                              SMC_AXES, s->out.u);     /* u: torques u2..u4, N m */
+}
 #endif
 
 /** The three per-axis airframe values STABILIZATION_SMC_<G>_PHI, _THETA, _PSI as floats. */
@@ -254,6 +271,7 @@ void stabilization_attitude_init(void)
 
 #if defined(PERIODIC_TELEMETRY) && PERIODIC_TELEMETRY
   register_periodic_telemetry(DefaultPeriodic, PPRZ_MSG_ID_SMC_ATTITUDE, send_smc_attitude);
+  register_periodic_telemetry(DefaultPeriodic, PPRZ_MSG_ID_STAB_ATTITUDE, send_stab_attitude);
 #endif
 }
 

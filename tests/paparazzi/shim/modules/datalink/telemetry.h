@@ -42,6 +42,7 @@ extern struct periodic_telemetry pprz_telemetry;
  * check_real_headers.sh compares them and the sender prototypes below with a
  * generated pprzlink when one is installed */
 #define PPRZ_MSG_ID_MOTOR_MIXING 112
+#define PPRZ_MSG_ID_STAB_ATTITUDE 216
 /* the SMC modules' own messages (conf/messages/smc_messages.xml) */
 #define PPRZ_MSG_ID_SMC_ATTITUDE 192
 #define PPRZ_MSG_ID_SMC_MIXER 194
@@ -50,6 +51,7 @@ extern int8_t register_periodic_telemetry(struct periodic_telemetry *_pt, uint8_
 
 extern void pprz_msg_send_SMC_ATTITUDE(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, float *time, uint8_t *law, uint8_t *active, uint16_t *status, uint32_t *bad_input, float *att_cmd, float *att_ref, float *att, float *rates, float *err, float *sigma, float *slope, float *u, int32_t *cmd, float *dhat);
 extern void pprz_msg_send_SMC_MIXER(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, uint8_t *flags, uint8_t *motors_on, float *thrust, float *u, float *omr, int16_t *motor_cmd, uint32_t *nb_saturation, uint32_t *nb_safe);
+extern void pprz_msg_send_STAB_ATTITUDE(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, uint8_t nb_att_des, float *att_des, uint8_t nb_att, float *att, uint8_t nb_att_ref, float *att_ref, uint8_t nb_angular_rate, float *angular_rate, uint8_t nb_angular_rate_ref, float *angular_rate_ref, uint8_t nb_angular_accel, float *angular_accel, uint8_t nb_angular_accel_ref, float *angular_accel_ref, uint8_t nb_angular_jerk_ref, float *angular_jerk_ref, uint8_t nb_u, float *u);
 extern void pprz_msg_send_MOTOR_MIXING(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
                                        uint8_t nb_values, int16_t *values);
 
@@ -63,6 +65,10 @@ extern float shim_smc_att_time;
 extern float shim_smc_att_f[24];
 extern uint32_t shim_smc_att_u[4];
 extern int32_t shim_smc_att_cmd[4];
+/** Last STAB_ATTITUDE: the nine array lengths, then the first three values
+ *  of each array (a shorter array leaves the rest 0). */
+extern uint8_t shim_stab_att_nb[9];
+extern float shim_stab_att[9][3];
 /** ... and dhat[3]. */
 extern float shim_smc_att_dhat[3];
 /** Last SMC_MIXER: thrust[4], u[4], omr as 9 floats; flags, motors_on,
