@@ -15,6 +15,7 @@
 #   make ppz-build    real Paparazzi: ap and nps firmware of the example airframes
 #                     (vendored Paparazzi in build-ppz/ unless PAPARAZZI_HOME is given)
 #   make nps-test     NPS flights of the free-flight airframe, every law vs int_quat and INDI
+#   make nps-campaign randomized paired NPS campaign (RUNS, SEED, CONTROLLERS, NPS_JOBS, SHARD)
 #                     (NPS_SHORT=1: the short version CI runs)
 
 BUILD      ?= build
@@ -31,7 +32,7 @@ PPZ_HOME_ENV := $(if $(filter environment command%,$(origin PAPARAZZI_HOME)),PAP
 PAPARAZZI_HOME ?= $(abspath ../shared/paparazzi)
 export PAPARAZZI_HOME
 
-.PHONY: ppz-build nps-test
+.PHONY: ppz-build nps-test nps-campaign
 .PHONY: all build test test-host test-asan paper sitl target target-test bench bench-sitl mc tune tuning-report fuzz install clean
 
 all: build
@@ -98,6 +99,14 @@ ppz-build:
 
 nps-test:
 	env $(PPZ_HOME_ENV) NPS_SHORT=$(NPS_SHORT) PYTHON="$(PYTHON)" scripts/nps_test.sh $(OUT)/nps
+
+# randomized paired NPS campaign: make nps-campaign RUNS=200 SEED=1 CONTROLLERS="smc_dob indi_simple"
+RUNS ?= 200
+SEED ?= 1
+nps-campaign:
+	env $(PPZ_HOME_ENV) RUNS=$(RUNS) SEED=$(SEED) $(if $(CONTROLLERS),CONTROLLERS="$(CONTROLLERS)") \
+	  $(if $(NPS_JOBS),JOBS=$(NPS_JOBS)) $(if $(SHARD),SHARD=$(SHARD)) PYTHON="$(PYTHON)" \
+	  scripts/nps_campaign.sh $(OUT)/nps_campaign
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_ARM)

@@ -3,10 +3,11 @@
 
     nps_variants.py BASE_AIRFRAME OUT_DIR NAME:CONTROLLER:WIND ...
 
-CONTROLLER is an SMC-family law name (smc, ntsmc, svntsmc, svntsmc_fa, ...:
+CONTROLLER is "own" (the base airframe renamed only: the SMC build whose law
+is chosen at run time by the module smc_nps_run), an SMC-family law name (smc, ntsmc, svntsmc, svntsmc_fa, ...:
 the airframe gets LAW = SMC_LAW_<NAME>, so a law added to enum smc_law needs
 no change here) or one of Paparazzi's stock controllers "int_quat" and
-"indi_simple" (stock motor_mixing instead of the SMC modules, gains below
+"indi_simple", and "int_quat_i" (int_quat with its integrator on) (stock motor_mixing instead of the SMC modules, gains below
 derived from the same JSBSim model). WIND is 0 or a wind speed in m/s (NPS
 wind from the west, Milspec turbulence of the base airframe's severity).
 Everything else (model, guidance, flight plan, telemetry) is the base
@@ -103,7 +104,17 @@ def remove_section(s, name):
     return re.sub(r'\n  <section name="%s".*?</section>\n' % name, "\n", s, flags=re.S)
 
 
+# the stock controllers a variant can fly; int_quat_i is int_quat with its
+# integrator on (IGAIN 200 on every axis, the value most of Paparazzi's
+# int_quat examples use; the ardrone2 example has 0)
+STOCK_CONTROLLERS = ("int_quat", "int_quat_i", "indi_simple")
+INT_QUAT_IGAIN = "200"
+
+
 def stock(s, ctrl):
+    if ctrl == "int_quat_i":
+        s = stock(s, "int_quat")
+        return re.sub(r'(<define name="(PHI|THETA|PSI)_IGAIN" value=")0"', r'\g<1>%s"' % INT_QUAT_IGAIN, s)
     s = s.replace('<module name="stabilization" type="smc"/>', '<module name="stabilization" type="%s"/>' % ctrl)
     s = s.replace('<module name="smc_motor_mixing"/>', '<module name="motor_mixing"/>')
     s = re.sub(r"\n  <command_laws>.*?</command_laws>\n", "\n", s, flags=re.S)
@@ -116,8 +127,12 @@ def stock(s, ctrl):
 
 
 def variant(base, name, ctrl, wind):
-    s = base.replace('<airframe name="smc_ardrone2">', '<airframe name="%s">' % name)
-    if ctrl in ("int_quat", "indi_simple"):
+    s, n = re.subn(r'<airframe name="[^"]*">', '<airframe name="%s">' % name, base, count=1)
+    if n != 1:
+        fail("base airframe has no <airframe name=...> element")
+    if ctrl == "own":
+        return s    # the user's airframe as it is (AIRFRAME=path): the law at run time
+    if ctrl in STOCK_CONTROLLERS:
         s = stock(s, ctrl)
     else:
         if not re.fullmatch(r"[a-z][a-z0-9_]*", ctrl):

@@ -123,18 +123,54 @@ build_jsbsim() {
 }
 
 # conf/conf.xml: the project's aircraft (ids from ppz_env.sh)
+# user_aircraft CONF " OURS " "IDS": the <aircraft> entries of CONF that are
+# not the project's (name not in OURS, not an smc_ardrone2_nps_ variant);
+# one whose ac_id clashes with ours is dropped with a warning
+user_aircraft() {
+  /usr/bin/python3 - "$@" <<'PY'
+import sys
+import xml.etree.ElementTree as ET
+conf, ours, ids = sys.argv[1], sys.argv[2].split(), sys.argv[3].split()
+try:
+    root = ET.parse(conf).getroot()
+except ET.ParseError as e:
+    sys.exit("ppz_build: error: %s is not well-formed XML (%s): fix or remove it" % (conf, e))
+for ac in root.findall("aircraft"):
+    name = ac.get("name", "")
+    if name in ours or name.startswith("smc_ardrone2_nps_"):
+        continue
+    if ac.get("ac_id") in ids:
+        print("ppz_build: warning: aircraft %s of %s dropped: its ac_id %s is one of the project's (%s-%s)"
+              % (name, conf, ac.get("ac_id"), ids[0], ids[-1]), file=sys.stderr)
+        continue
+    ac.tail = "\n"
+    print("  " + ET.tostring(ac, encoding="unicode").strip())
+PY
+}
+
 write_conf() {
   local conf="$PAPARAZZI_HOME/conf/conf.xml" i
   if [ -f "$conf" ] && ! grep -q "written by the SMC module's ppz_build" "$conf"; then
     cp "$conf" "$conf.before-smc"
     log "kept the existing conf.xml as conf.xml.before-smc"
   fi
+  if [ -n "${FLIGHT_PLAN:-}" ]; then
+    [ -f "$FLIGHT_PLAN" ] || die "FLIGHT_PLAN=$FLIGHT_PLAN: no such file"
+    mkdir -p "$PAPARAZZI_HOME/conf/flight_plans/user"
+    cp "$FLIGHT_PLAN" "$PAPARAZZI_HOME/conf/flight_plans/user/"
+  fi
+  local ours ids=() keep=""
+  ours=" ${PPZ_AIRCRAFT_ALL[*]} "
+  for i in "${!PPZ_AIRCRAFT_ALL[@]}"; do ids+=($((PPZ_AC_ID0 + i))); done
+  # a user's own aircraft in conf.xml are kept (ours are rewritten)
+  [ -f "$conf" ] && keep=$(user_aircraft "$conf" "$ours" "${ids[*]}")
   {
-    echo '<!-- written by the SMC module'"'"'s ppz_build.sh: the project'"'"'s aircraft -->'
+    echo '<!-- written by the SMC module'"'"'s ppz_build.sh: the project'"'"'s aircraft, then the user'"'"'s -->'
     echo '<conf>'
     for i in "${!PPZ_AIRCRAFT_ALL[@]}"; do
       ppz_aircraft_entry "${PPZ_AIRCRAFT_ALL[$i]}" $((PPZ_AC_ID0 + i))
     done
+    [ -z "$keep" ] || echo "$keep"
     echo '</conf>'
   } >"$conf.tmp"
   # unchanged: keep its date (Paparazzi regenerates every aircraft's files otherwise)

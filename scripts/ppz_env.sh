@@ -29,12 +29,23 @@ PPZ_AC_ID0=31
 # nps_test.sh appends its variants here before calling write_conf
 PPZ_AIRCRAFT_ALL=("${PPZ_AIRCRAFTS[@]}" ${PPZ_EXTRA_AIRCRAFTS:-})
 
+# FLIGHT_PLAN=path: a user's flight plan for the free-flight aircraft and its
+# NPS variants (copied into conf/flight_plans/user/ by ppz_build.sh's
+# write_conf); default the project's step plan
+ppz_flight_plan() {
+  if [ -n "${FLIGHT_PLAN:-}" ]; then
+    echo "flight_plans/user/$(basename "$FLIGHT_PLAN")"
+  else
+    echo "flight_plans/smc_nps_steps.xml"
+  fi
+}
+
 # ppz_aircraft_entry NAME AC_ID: one <aircraft> of conf/conf.xml
 ppz_aircraft_entry() {
   local name=$1 id=$2 airframe fp
   airframe="airframes/$name.xml"
   fp="flight_plans/rotorcraft_basic.xml"
-  case $name in smc_ardrone2*) fp="flight_plans/smc_nps_steps.xml" ;; esac
+  case $name in smc_ardrone2*) fp=$(ppz_flight_plan) ;; esac
   cat <<EOF
   <aircraft name="$name" ac_id="$id"
    airframe="$airframe"

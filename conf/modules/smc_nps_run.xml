@@ -16,7 +16,8 @@
       SMC_NPS_RECORD (file written at 64 Hz, one SMC_NPS_REC line per row in
       the .data format: the SMC_NPS_TRUTH fields and dhat) and
       SMC_NPS_STOP_S (simulated time at which simsitl closes the record and
-      exits 0). A malformed value stops simsitl with exit 2 and a message
+      exits 0), SMC_NPS_STOP_TILT (rad: the same, early, once the true roll
+      or pitch exceeds it: a crashed flight's record ends early). A malformed value stops simsitl with exit 2 and a message
       naming the variable and the value. Compiles to nothing on the real
       aircraft (the makefile section is for the nps target only).
     </description>

@@ -113,3 +113,9 @@ endif()
 # ones (nm); skipped without a ppz-build.
 add_test(NAME pprz_ap_elf COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_ap_elf.sh ${PPRZ_REPO})
 set_tests_properties(pprz_ap_elf PROPERTIES LABELS paparazzi SKIP_RETURN_CODE 77)
+
+# The NPS campaign's draws, JSBSim model variants and report (no simulator).
+if(PPZ_PLOT_PY)
+  add_test(NAME pprz_nps_campaign COMMAND ${PPZ_PLOT_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_nps_campaign.py ${PPRZ_REPO})
+  set_tests_properties(pprz_nps_campaign PROPERTIES LABELS paparazzi)
+endif()

@@ -76,6 +76,7 @@ static const struct smc_nps_setting smc_nps_settings[] = { SMC_NPS_SETTINGS(SMC_
 struct SmcNpsRun {
   FILE *rec;            ///< record file (NULL: no record)
   double stop_s;        ///< simulated end time (<= 0: none)
+  double stop_tilt;     ///< true roll or pitch (rad) that ends the flight early (<= 0: none)
   double wind_speed;    ///< base wind, m/s
   double gust[3];       ///< t0 (s), duration (s), extra speed (m/s)
   bool gust_on;         ///< the gust is being applied
@@ -187,6 +188,7 @@ void smc_nps_run_init(void)
     sensors.gyro.noise_std_dev.z = g;
   }
   r->stop_s = smc_nps_numbers("SMC_NPS_STOP_S", &stop, 1) ? stop : 0.0;
+  r->stop_tilt = smc_nps_numbers("SMC_NPS_STOP_TILT", &stop, 1) ? stop : 0.0;
   const char *path = getenv("SMC_NPS_RECORD");
   if (path != NULL && path[0] != '\0') {
     r->rec = fopen(path, "w");
@@ -230,7 +232,10 @@ void smc_nps_run_periodic(void)
   if (r->rec != NULL) {
     smc_nps_record(r->rec, t);
   }
-  if (r->stop_s > 0.0 && t >= r->stop_s) {
+  /* a vehicle tipped over is a crash: the rest of its record would only cost time */
+  bool tipped = r->stop_tilt > 0.0 && (fabs(fdm.ltp_to_body_eulers.phi) > r->stop_tilt ||
+                                       fabs(fdm.ltp_to_body_eulers.theta) > r->stop_tilt);
+  if ((r->stop_s > 0.0 && t >= r->stop_s) || tipped) {
     if (r->rec != NULL && fclose(r->rec) != 0) {
       fprintf(stderr, "smc_nps_run: closing the record failed: %s\n", strerror(errno));
       exit(1);

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Randomized, paired NPS campaign of the free-flight airframe (make nps-campaign).
+#
+#   scripts/nps_campaign.sh [OUT_DIR]        (default out/nps_campaign)
+#
+# RUNS (200), SEED (1), CONTROLLERS (SMC-family law names of enum smc_law and
+# the stock int_quat, int_quat_i, indi_simple; default: every SMC-family law
+# and the stock controllers), JOBS (flights at once, default the number of
+# cores), SHARD (K/M: this job flies the runs r with r % M == K; Slurm:
+# SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set), NPS_TIME_FACTOR (100).
+# One NPS build per controller: the SMC-family laws fly smc_ardrone2's own
+# simsitl (make ppz-build), the law chosen at run time; each stock controller
+# gets one variant (scripts/nps_variants.py), built when missing or changed.
+# Then tools/ppz/nps_campaign.py flies (streaming rows, resumable) and
+# reports (OUT_DIR/summary.json, summary.md, plots). NPS_CAMPAIGN_REPORT=0
+# flies only (shards; the report then merges every shard's rows);
+# NPS_CAMPAIGN_FLY=0 builds only. On a Slurm cluster: scripts/nps_slurm.sh.
+set -euo pipefail
+
+SRC=$(cd "$(dirname "$0")/.." && pwd)
+OUT=${1:-$SRC/out/nps_campaign}
+mkdir -p "$OUT" && OUT=$(cd "$OUT" && pwd)
+PYTHON=${PYTHON:-/usr/bin/python3}
+RUNS=${RUNS:-200}
+SEED=${SEED:-1}
+. "$SRC/scripts/nps_builds.sh"
+CONTROLLERS=${CONTROLLERS:-$(nps_law_names) indi_simple int_quat_i}
+JOBS=${JOBS:-$(nproc)}
+NPS_TIME_FACTOR=${NPS_TIME_FACTOR:-100}
+SHARD=${SHARD:-}
+if [ -z "$SHARD" ] && [ -n "${SLURM_ARRAY_TASK_ID:-}" ]; then
+  SHARD="$SLURM_ARRAY_TASK_ID/${SLURM_ARRAY_TASK_COUNT:?SLURM_ARRAY_TASK_COUNT unset}"
+fi
+
+stock=()
+for c in $CONTROLLERS; do
+  if nps_is_stock "$c"; then stock+=("smc_ardrone2_nps_$c"); else nps_law_number "$c" >/dev/null; fi
+done
+export PPZ_EXTRA_AIRCRAFTS="${stock[*]}"
+. "$SRC/scripts/ppz_env.sh"
+[ -x "$PAPARAZZI_HOME/var/aircrafts/smc_ardrone2/nps/simsitl" ] || {
+  echo "nps_campaign: no NPS build of smc_ardrone2 in $PAPARAZZI_HOME: run make ppz-build first" >&2; exit 1; }
+nps_build_stock "$SRC/conf/airframes/smc_ardrone2.xml" "$OUT/build.log" $CONTROLLERS
+
+[ "${NPS_CAMPAIGN_FLY:-1}" != 0 ] || exit 0    # builds only (scripts/nps_slurm.sh)
+args=(--runs "$RUNS" --seed "$SEED" --controllers "$CONTROLLERS" --jobs "$JOBS" --time-factor "$NPS_TIME_FACTOR")
+# each shard on its own Ivy ports: shards may share a node
+if [ -n "$SHARD" ]; then
+  args+=(--shard "$SHARD" --ivy-port $(( 23100 + ${SHARD%%/*} * JOBS )))
+fi
+"$PYTHON" "$SRC/tools/ppz/nps_campaign.py" fly "$OUT" "${args[@]}"
+if [ "${NPS_CAMPAIGN_REPORT:-1}" != 0 ]; then
+  "$PYTHON" "$SRC/tools/ppz/nps_campaign.py" report "$OUT" --controllers "$CONTROLLERS"
+fi

@@ -1,0 +1,324 @@
+#!/usr/bin/env python3
+"""Randomized, paired NPS campaign of the free-flight airframe (make nps-campaign).
+
+    nps_campaign.py fly    OUT_DIR --runs N --seed S --controllers "smc_dob indi_simple ..."
+                           [--jobs J] [--shard K/M] [--time-factor F] [--sim-seconds T]
+    nps_campaign.py report OUT_DIR [--controllers ...]
+
+fly: for every run r of this shard (r % M == K), draws one set of
+disturbances from (S, r) (the same draw for every controller: a paired
+campaign), writes the JSBSim model variant of simple_ardrone2.xml into a
+per-run Paparazzi home of symbolic links (JSBSim reads the model at run time,
+so no firmware is rebuilt), and flies every controller on it with one build
+per controller: the SMC-family laws all on smc_ardrone2's simsitl (the law
+chosen at run time, SMC_NPS_SET of the module smc_nps_run), each stock
+controller on its own variant. Each flight is recorded by the simulator itself
+(SMC_NPS_RECORD), stamped with the simulated clock and on its own Ivy bus,
+so J flights run at once and the record does not depend on the time factor.
+A row per flight (draw, metrics on the estimate and on the JSBSim truth,
+wall and CPU seconds) is appended to OUT_DIR/rows[.K].jsonl as soon as it
+is flown; a second call skips the flights already there (resumable).
+
+report: merges every OUT_DIR/rows*.jsonl into OUT_DIR/summary.json,
+summary.md and the plots (attitude, dhat, rotor commands of the hardest run).
+"""
+import argparse
+import concurrent.futures
+import glob
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SRC = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+import nps_summary  # noqa: E402  (read_truth, measure: the same metrics as make nps-test)
+
+MODEL = "simple_ardrone2"
+STOCK = ("int_quat", "int_quat_i", "indi_simple")
+LBF_PER_CMD = 0.35
+HARD_CG_M = 0.045   # CG offsets beyond this are "near the authority limit" (~7 cm, docs)
+
+
+def smc_laws():
+    """The SMC-family laws and their numbers: enum smc_law, the one registry."""
+    path = os.path.join(SRC, "sw", "airborne", "modules", "stabilization", "smc_config.h")
+    laws = {}
+    for m in re.finditer(r"^\s*SMC_LAW_([A-Z0-9_]+)\s*=\s*(\d+)\s*,", open(path).read(), re.M):
+        laws[m.group(1).lower()] = int(m.group(2))
+    return laws
+
+
+def draw(seed, run):
+    """One run's disturbances, from (seed, run) only: every controller gets the same."""
+    g = np.random.default_rng([seed, run])
+    d = {"run": run}
+    cg, ang = float(g.uniform(0.0, 0.055)), float(g.uniform(0.0, 2.0 * math.pi))
+    d["cg_x_m"], d["cg_y_m"], d["cg_m"] = cg * math.cos(ang), cg * math.sin(ang), cg
+    d["eff"] = [float(x) for x in g.uniform(0.92, 1.0, 4)]          # ne, se, sw, nw
+    d["loss"] = None
+    if g.uniform() < 0.3:   # a sudden loss of one rotor's effectiveness mid-flight
+        d["loss"] = {"rotor": int(g.integers(0, 4)), "t_s": float(g.uniform(20.0, 45.0)),
+                     "eff": float(g.uniform(0.7, 0.85))}
+    d["mass_scale"] = float(g.uniform(0.95, 1.1))
+    d["inertia_scale"] = [float(x) for x in g.uniform(0.8, 1.25, 3)]
+    d["motor_tau_s"] = float(g.uniform(0.005, 0.04))
+    d["wind"] = [float(g.uniform(0.0, 6.0)), float(g.uniform(0.0, 2.0 * math.pi)), int(g.integers(0, 4))]
+    d["gust"] = [float(g.uniform(10.0, 50.0)), float(g.uniform(1.0, 4.0)), float(g.uniform(0.0, 4.0))]
+    d["gyro_noise"] = float(g.uniform(0.002, 0.02))
+    d["hard"] = bool(cg > HARD_CG_M or d["loss"] is not None)
+    return d
+
+
+ROTORS = ("ne", "se", "sw", "nw")
+
+
+def rotor_factor(d, i):
+    """JSBSim function factor of rotor i: its efficiency, dropped at the loss time."""
+    e = d["eff"][i]
+    loss = d["loss"]
+    if loss is None or loss["rotor"] != i:
+        return "<value>%.6f</value>" % e
+    return ("<ifthen><gt><property>simulation/sim-time-sec</property><value>%.3f</value></gt>"
+            "<value>%.6f</value><value>%.6f</value></ifthen>" % (loss["t_s"], e * loss["eff"], e))
+
+
+def model_variant(base, d):
+    """The JSBSim model with the run's CG, mass, inertia, rotor efficiency and motor lag."""
+    s = base
+    for k, ax in enumerate(("ixx", "iyy", "izz")):
+        s, n = re.subn(r"(<%s unit=\"SLUG\*FT2\">)\s*([0-9.eE+-]+)\s*(</%s>)" % (ax, ax),
+                       lambda m: "%s %.6g %s" % (m.group(1), float(m.group(2)) * d["inertia_scale"][k], m.group(3)), s)
+        assert n == 1, ax
+    s, n = re.subn(r"(<emptywt unit=\"KG\">)\s*([0-9.eE+-]+)\s*(</emptywt>)",
+                   lambda m: "%s %.6g %s" % (m.group(1), float(m.group(2)) * d["mass_scale"], m.group(3)), s)
+    assert n == 1
+    s, n = re.subn(r"(<location name=\"CG\" unit=\"M\">\s*<x>)[^<]*(</x>\s*<y>)[^<]*(</y>)",
+                   lambda m: "%s %.6f %s %.6f %s" % (m.group(1), d["cg_x_m"], m.group(2), d["cg_y_m"], m.group(3)), s)
+    assert n == 1
+    for i, r in enumerate(ROTORS):
+        # every force of rotor r (lift and yaw couple) takes the lagged command times its efficiency
+        s, n = re.subn(r"<property>fcs/%s_motor</property>(\s*)<value> 0.35 </value>" % r,
+                       lambda m, i=i, r=r: "<property>fcs/%s_motor_lag</property>%s<value> %g </value>%s%s" % (
+                           r, m.group(1), LBF_PER_CMD, m.group(1), rotor_factor(d, i)), s)
+        assert n == 3, (r, n)
+        s = s.replace("<property>fcs/%s_motor</property>\n" % r,
+                      "<property>fcs/%s_motor</property>\n    <property>fcs/%s_motor_lag</property>\n" % (r, r), 1)
+    lags = "".join('      <lag_filter name="%s_lag"><input>fcs/%s_motor</input><c1>%.4f</c1>'
+                   '<output>fcs/%s_motor_lag</output></lag_filter>\n' % (r, r, 1.0 / d["motor_tau_s"], r)
+                   for r in ROTORS)
+    fcs = '<flight_control name="FGFCS">\n    <channel name="motors">\n%s    </channel>\n  </flight_control>' % lags
+    s, n = re.subn(r'<flight_control name="FGFCS"\s*/>', fcs, s)
+    assert n == 1
+    return s
+
+
+def link_tree(src, dst, keep):
+    """dst mirrors src with symbolic links, except the entry named keep (a real directory)."""
+    os.makedirs(dst, exist_ok=True)
+    for e in os.listdir(src):
+        if e != keep and not os.path.lexists(os.path.join(dst, e)):
+            os.symlink(os.path.join(src, e), os.path.join(dst, e))
+    os.makedirs(os.path.join(dst, keep), exist_ok=True)
+    return os.path.join(dst, keep)
+
+
+HOME_LOCK = threading.Lock()
+
+
+def run_home(ppz, work, d):
+    """A Paparazzi home for run d: links to ppz, with the run's JSBSim model."""
+    home = os.path.join(work, "home%04d" % d["run"])
+    acdir = os.path.join(ppz, "conf", "simulator", "jsbsim", "aircraft")
+    with HOME_LOCK:   # the controllers of one run share its home
+        return make_home(ppz, home, acdir, d)
+
+
+def make_home(ppz, home, acdir, d):
+    if not os.path.isfile(os.path.join(home, ".ready")):
+        conf = link_tree(ppz, home, "conf")
+        sim = link_tree(os.path.join(ppz, "conf"), conf, "simulator")
+        jsb = link_tree(os.path.join(ppz, "conf", "simulator"), sim, "jsbsim")
+        ac = link_tree(os.path.join(ppz, "conf", "simulator", "jsbsim"), jsb, "aircraft")
+        for e in os.listdir(acdir):
+            if e != MODEL + ".xml" and not os.path.lexists(os.path.join(ac, e)):
+                os.symlink(os.path.join(acdir, e), os.path.join(ac, e))
+        with open(os.path.join(ac, MODEL + ".xml"), "w") as f:
+            f.write(model_variant(open(os.path.join(acdir, MODEL + ".xml")).read(), d))
+        open(os.path.join(home, ".ready"), "w").close()
+    return home
+
+
+def build_name(ctrl):
+    return "smc_ardrone2" if ctrl not in STOCK else "smc_ardrone2_nps_" + ctrl
+
+
+def flight_env(ppz, home, ctrl, laws, d, rec, sim_s):
+    env = dict(os.environ, PAPARAZZI_HOME=home, PAPARAZZI_SRC=ppz, SMC_NPS_RECORD=rec,
+               SMC_NPS_STOP_S="%g" % sim_s, SMC_NPS_STOP_TILT="1.5", SMC_NPS_WIND="%.4f %.4f %d" % tuple(d["wind"]),
+               SMC_NPS_GUST="%.3f %.3f %.3f" % tuple(d["gust"]), SMC_NPS_GYRO_NOISE="%.5f" % d["gyro_noise"])
+    env.pop("SMC_NPS_SET", None)
+    if ctrl not in STOCK:
+        env["SMC_NPS_SET"] = "law=%d" % laws[ctrl]
+    return env
+
+
+def fly_one(a, ppz, laws, d, ctrl, slot):
+    """Fly one controller on run d; returns its row (metrics, draw, times)."""
+    home = run_home(ppz, os.path.join(a.out, "work"), d)
+    logs = os.path.join(a.out, "logs")
+    rec = os.path.join(logs, "r%04d_%s.data" % (d["run"], ctrl))
+    sim = os.path.join(ppz, "var", "aircrafts", build_name(ctrl), "nps", "simsitl")
+    cmd = [sim, "--norc", "--nodisplay", "--ivy_bus", "127.255.255.255:%d" % (a.ivy_port + slot),
+           "--time_factor", "%g" % a.time_factor]
+    t0 = time.time()
+    with open(rec + ".out", "w") as out:
+        p = subprocess.Popen(cmd, cwd=home, env=flight_env(ppz, home, ctrl, laws, d, rec, a.sim_seconds),
+                             stdout=out, stderr=subprocess.STDOUT)
+        timer = threading.Timer(a.wall_limit, p.kill)
+        timer.start()
+        _, status, ru = os.wait4(p.pid, 0)
+        timer.cancel()
+        p.returncode = os.waitstatus_to_exitcode(status)
+    row = {"run": d["run"], "controller": ctrl, "exit": p.returncode,
+           "wall_s": round(time.time() - t0, 3), "cpu_s": round(ru.ru_utime + ru.ru_stime, 3), "draw": d}
+    rows = nps_summary.read_truth(rec)
+    row.update(nps_summary.measure(rows))
+    row.update(extra_metrics(rows))
+    if p.returncode != 0:
+        row["crashed"] = True
+        row["reason"] = (row.get("reason", "") + " simsitl exit %d" % p.returncode).strip()
+    if d["run"] >= a.keep_runs:
+        for f in (rec, rec + ".out"):
+            if os.path.exists(f):
+                os.remove(f)
+    return row
+
+
+def extra_metrics(rows):
+    """rms_deg (roll and pitch together) and max_after_1s_deg, on the estimate and the truth."""
+    deg = 180.0 / math.pi
+    t, sp = rows["t"], rows["sp"]
+    start = next((i for i, s in enumerate(sp) if max(abs(s[0]), abs(s[1])) * deg > nps_summary.STEP_DEG), None)
+    if start is None:
+        return {}
+    stop = next((i for i in range(start, len(t)) if t[i] > t[start] + nps_summary.WINDOW_S), len(t))
+    out, last, prev, settled = {}, t[start], sp[start], []
+    for i in range(start, stop):
+        if max(abs(nps_summary.wrap(sp[i][k] - prev[k])) for k in range(3)) * deg > 0.5:
+            last = t[i]
+        prev = sp[i]
+        if t[i] - last >= 1.0:
+            settled.append(i)
+    for src, sfx in (("est", ""), ("true", "_truth")):
+        e = [[nps_summary.wrap(rows[src][i][k] - sp[i][k]) * deg for k in range(2)] for i in range(start, stop)]
+        out["rms_deg" + sfx] = round(math.sqrt(sum(x * x for r in e for x in r) / (2 * len(e))), 4)
+        es = [max(abs(nps_summary.wrap(rows[src][i][k] - sp[i][k])) for k in range(2)) * deg for i in settled]
+        if es:
+            out["max_after_1s_deg" + sfx] = round(max(es), 4)
+    return out
+
+
+def rows_path(a):
+    return os.path.join(a.out, "rows.jsonl" if a.shard is None else "rows.%d.jsonl" % a.shard[0])
+
+
+def done_keys(out):
+    keys = set()
+    for p in glob.glob(os.path.join(out, "rows*.jsonl")):
+        for line in open(p):
+            try:
+                r = json.loads(line)
+                keys.add((r["run"], r["controller"]))
+            except (ValueError, KeyError):
+                continue   # a line cut by an interrupted run is flown again
+    return keys
+
+
+def fly(a):
+    laws = smc_laws()
+    ppz = os.environ.get("PAPARAZZI_HOME", "")
+    for c in a.controllers:
+        if c not in laws and c not in STOCK:
+            sys.exit("nps_campaign: controller '%s' is neither an enum smc_law name (%s) nor one of %s"
+                     % (c, ", ".join(sorted(laws)), ", ".join(STOCK)))
+        sim = os.path.join(ppz, "var", "aircrafts", build_name(c), "nps", "simsitl")
+        if not os.access(sim, os.X_OK):
+            sys.exit("nps_campaign: no NPS build %s for controller %s (make ppz-build, then make nps-campaign builds it)"
+                     % (sim, c))
+    os.makedirs(os.path.join(a.out, "logs"), exist_ok=True)
+    done = done_keys(a.out)
+    runs = [r for r in range(a.runs) if a.shard is None or r % a.shard[1] == a.shard[0]]
+    todo = [(draw(a.seed, r), c) for r in runs for c in a.controllers if (r, c) not in done]
+    print("nps_campaign: %d flights to fly (%d already recorded), %d at once"
+          % (len(todo), len(runs) * len(a.controllers) - len(todo), a.jobs), flush=True)
+    lock, slots = threading.Lock(), list(range(a.jobs))
+    t0 = time.time()
+
+    def task(item):
+        with lock:
+            slot = slots.pop()
+        try:
+            return fly_one(a, ppz, laws, item[0], item[1], slot)
+        finally:
+            with lock:
+                slots.append(slot)
+
+    with open(rows_path(a), "a") as fh, concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
+        for n, row in enumerate(ex.map(task, todo), 1):
+            fh.write(json.dumps(row, sort_keys=True) + "\n")
+            fh.flush()
+            print("nps_campaign: %d/%d run %d %s: %s hold %.3f/%.3f deg (est/truth), %.1f s wall, %.1f s CPU"
+                  % (n, len(todo), row["run"], row["controller"], "CRASHED" if row.get("crashed") else "ok",
+                     row.get("rms_hold_deg", float("nan")), row.get("rms_hold_deg_truth", float("nan")),
+                     row["wall_s"], row["cpu_s"]), flush=True)
+    el = time.time() - t0
+    with open(os.path.join(a.out, "timing%s.json" % ("" if a.shard is None else ".%d" % a.shard[0])), "a") as fh:
+        fh.write(json.dumps({"flights": len(todo), "wall_s": round(el, 2), "jobs": a.jobs,
+                             "time_factor": a.time_factor, "load_avg": os.getloadavg()}) + "\n")
+    return 0
+
+
+def parse_shard(s):
+    m = re.fullmatch(r"(\d+)/(\d+)", s or "")
+    if not m or not int(m.group(1)) < int(m.group(2)):
+        raise argparse.ArgumentTypeError("--shard must be K/M with 0 <= K < M, got '%s'" % s)
+    return int(m.group(1)), int(m.group(2))
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("mode", choices=("fly", "report"))
+    ap.add_argument("out")
+    ap.add_argument("--runs", type=int, default=200)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--controllers", default="smc_dob smc indi_simple int_quat_i")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--shard", type=parse_shard, default=None)
+    ap.add_argument("--time-factor", type=float, default=100.0)
+    ap.add_argument("--sim-seconds", type=float, default=66.0)
+    ap.add_argument("--wall-limit", type=float, default=300.0)
+    ap.add_argument("--ivy-port", type=int, default=23100)
+    ap.add_argument("--keep-runs", type=int, default=4, help="keep the records of the first runs (plots)")
+    ap.add_argument("--reference", default="indi_simple")
+    a = ap.parse_args(argv[1:])
+    a.controllers = a.controllers.split()
+    a.out = os.path.abspath(a.out)
+    if a.runs < 1 or a.jobs < 1:
+        sys.exit("nps_campaign: --runs and --jobs must be >= 1 (got %d, %d)" % (a.runs, a.jobs))
+    if a.mode == "fly":
+        return fly(a)
+    import nps_campaign_report
+    return nps_campaign_report.report(a)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
