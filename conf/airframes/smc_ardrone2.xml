@@ -40,8 +40,11 @@
     <module name="actuators" type="ardrone2"/>
     <module name="imu" type="ardrone2"/>
     <module name="gps" type="ublox"/>
-    <module name="ahrs" type="int_cmpl_quat"/>
-    <module name="ins" type="extended"/>
+    <!-- attitude and position from one invariant filter that models the
+         acceleration from GPS velocity: int_cmpl_quat + ins extended let the
+         accelerometer pull the attitude in accelerated flight (true roll 20 deg
+         for an estimated 15, 5 deg off after the return to 0; docs/PAPARAZZI.md 12) -->
+    <module name="ins" type="float_invariant"/>
     <module name="bat_voltage_ardrone2"/>
     <module name="air_data"/>
     <module name="geo_mag"/>
@@ -177,6 +180,10 @@
 
   <section name="INS" prefix="INS_">
     <define name="SONAR_MAX_RANGE" value="2.2"/>
+    <!-- local magnetic field of the invariant filter (the AHRS section's values) -->
+    <define name="H_X" value="0.513081"/>
+    <define name="H_Y" value="-0.00242783"/>
+    <define name="H_Z" value="0.858336"/>
   </section>
 
   <!-- hover: m g / THRUST_FULL = 3.924 / 6.2276 = 0.63 -->

@@ -13,7 +13,9 @@ Merges OUT_DIR/rows*.jsonl (one row per flight; the last row of a
 flights_per_hour counts flights over the campaign's flying wall time (builds
 excluded, timing*.json); flights_per_hour_cpu is 3600 s x cores / the mean
 CPU seconds of one flight (what the machine gives when nothing else runs).
-Crashed flights count in "crashed" and are left out of the error statistics.
+Crashed flights count in "crashed" (of which "tipped_over": true tilt over
+60 deg; the others sank upright to under 0.3 m) and are left out of the
+error statistics.
 "paired" compares each controller with the reference (indi_simple) on the
 runs both flew without a crash: median of the per-run differences with a
 bootstrap 95 % interval, and the p95 of each side; "hard" is the runs near the
@@ -53,7 +55,9 @@ def stat(v):
 def controller_stats(rows):
     ok = [r for r in rows if not r.get("crashed")]
     s = {"flights": len(rows), "crashed": len(rows) - len(ok),
-         "crashed_runs": sorted(r["run"] for r in rows if r.get("crashed"))}
+         "crashed_runs": sorted(r["run"] for r in rows if r.get("crashed")),
+         # how it crashed: tipped over (true tilt over 60 deg) or sank upright to the ground
+         "tipped_over": sum(1 for r in rows if r.get("crashed") and (r.get("max_tilt_deg") or 0) > 60.0)}
     for name, key in METRICS:
         for sfx in ("", "_truth"):
             s[name + sfx] = stat([r.get(key + sfx) for r in ok])
@@ -158,11 +162,11 @@ def plot_run(out, run, ctrls):
 
 
 def table(summary):
-    cols = ["flights", "crashed"] + ["%s%s %s" % (n, s, q) for n, _ in METRICS for s in ("", "_truth")
+    cols = ["flights", "crashed", "tipped_over"] + ["%s%s %s" % (n, s, q) for n, _ in METRICS for s in ("", "_truth")
                                      for q in ("median", "p95")]
     lines = ["| controller | " + " | ".join(cols) + " |", "|---|" + "---|" * len(cols)]
     for c, s in summary["controllers"].items():
-        vals = [s["flights"], s["crashed"]] + [s[n + sf][q] for n, _ in METRICS for sf in ("", "_truth")
+        vals = [s["flights"], s["crashed"], s["tipped_over"]] + [s[n + sf][q] for n, _ in METRICS for sf in ("", "_truth")
                                                for q in ("median", "p95")]
         lines.append("| %s | " % c + " | ".join("-" if v is None else str(v) for v in vals) + " |")
     return "\n".join(lines) + "\n"
