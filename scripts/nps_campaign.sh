@@ -7,7 +7,8 @@
 # the stock int_quat, int_quat_i, indi_simple; default: every SMC-family law
 # and the stock controllers), JOBS (flights at once, default the number of
 # cores), SHARD (K/M: this job flies the runs r with r % M == K; Slurm:
-# SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set), NPS_TIME_FACTOR (100).
+# SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set), NPS_TIME_FACTOR (100),
+# NPS_IVY_PORT (23100: the first of the Ivy ports, one per flight at once).
 # One NPS build per controller: the SMC-family laws fly smc_ardrone2's own
 # simsitl (make ppz-build), the law chosen at run time; each stock controller
 # gets one variant (scripts/nps_variants.py), built when missing or changed.
@@ -29,7 +30,8 @@ JOBS=${JOBS:-$(nproc)}
 NPS_TIME_FACTOR=${NPS_TIME_FACTOR:-100}
 SHARD=${SHARD:-}
 if [ -z "$SHARD" ] && [ -n "${SLURM_ARRAY_TASK_ID:-}" ]; then
-  SHARD="$SLURM_ARRAY_TASK_ID/${SLURM_ARRAY_TASK_COUNT:?SLURM_ARRAY_TASK_COUNT unset}"
+  # Slurm numbers array tasks from 1 (nps_slurm.sh: --array 1-N), shards from 0
+  SHARD="$((SLURM_ARRAY_TASK_ID - 1))/${SLURM_ARRAY_TASK_COUNT:?SLURM_ARRAY_TASK_COUNT unset}"
 fi
 
 stock=()
@@ -46,7 +48,9 @@ nps_build_stock "$SRC/conf/airframes/smc_ardrone2.xml" "$OUT/build.log" $CONTROL
 args=(--runs "$RUNS" --seed "$SEED" --controllers "$CONTROLLERS" --jobs "$JOBS" --time-factor "$NPS_TIME_FACTOR")
 # each shard on its own Ivy ports: shards may share a node
 if [ -n "$SHARD" ]; then
-  args+=(--shard "$SHARD" --ivy-port $(( 23100 + ${SHARD%%/*} * JOBS )))
+  args+=(--shard "$SHARD" --ivy-port $(( ${NPS_IVY_PORT:-23100} + ${SHARD%%/*} * JOBS )))
+else
+  args+=(--ivy-port "${NPS_IVY_PORT:-23100}")
 fi
 "$PYTHON" "$SRC/tools/ppz/nps_campaign.py" fly "$OUT" "${args[@]}"
 if [ "${NPS_CAMPAIGN_REPORT:-1}" != 0 ]; then

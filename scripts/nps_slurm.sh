@@ -37,7 +37,7 @@ OUT=$(cd "$1" && pwd)
 NPS_CAMPAIGN_FLY=0 scripts/nps_campaign.sh "$OUT"
 
 q() { printf '%q' "$1"; }
-envs="RUNS=$(q "${RUNS:-200}") SEED=$(q "${SEED:-1}") NPS_TIME_FACTOR=$(q "${NPS_TIME_FACTOR:-100}")"
+envs="RUNS=$(q "${RUNS:-200}") SEED=$(q "${SEED:-1}") NPS_TIME_FACTOR=$(q "${NPS_TIME_FACTOR:-100}") NPS_IVY_PORT=$(q "${NPS_IVY_PORT:-23100}")"
 [ -n "${CONTROLLERS:-}" ] && envs+=" CONTROLLERS=$(q "$CONTROLLERS")"
 [ -n "${PAPARAZZI_HOME:-}" ] && envs+=" PAPARAZZI_HOME=$(q "$PAPARAZZI_HOME")"
 cat >"$OUT/shard.sh" <<EOS

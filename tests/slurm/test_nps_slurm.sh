@@ -17,11 +17,12 @@ for b in munged slurmctld slurmd sbatch squeue sinfo; do
   command -v "$b" >/dev/null || { echo "FAIL: $b not found: install slurm-wlm and munge (scripts/install_deps.sh) or exclude with ctest -LE slurm"; exit 1; }
 done
 . "$(dirname "$0")/slurm_local.sh"
-export PAPARAZZI_HOME=$PH RUNS=2 SEED=5 CONTROLLERS="smc_dob ntsmc"
+# Ivy ports of their own: a campaign may be flying beside the test
+export PAPARAZZI_HOME=$PH RUNS=2 SEED=5 CONTROLLERS="smc_dob ntsmc" NPS_IVY_PORT=24100
 PY=/usr/bin/python3
 # the local campaign (ports apart from the shards')
 $PY "$SRC/tools/ppz/nps_campaign.py" fly "$T/local" --runs 2 --seed 5 --controllers "$CONTROLLERS" \
-    --jobs 2 --ivy-port 23900 >"$T/local.log" 2>&1 || die "local campaign"
+    --jobs 2 --ivy-port 24900 >"$T/local.log" 2>&1 || die "local campaign"
 timeout 500 "$SRC/scripts/nps_slurm.sh" -n 2 -c 1 -W "$T/work" >"$T/submit.log" 2>&1 ||
   die "nps_slurm.sh failed or did not finish in 500 s: $(tail -5 "$T/submit.log")"
 $PY - "$T/local" "$T/work" <<'PY' || die "Slurm campaign differs from the local one"
