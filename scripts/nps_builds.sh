@@ -56,9 +56,10 @@ nps_build_stock() {
   echo "nps: built ${build[*]} in $(( $(date +%s) - t0 )) s"
 }
 
-# nps_build_key AIRFRAME: what a stock build depends on of ours (its airframe
-# and the module sources it links), as one checksum
+# nps_build_key AIRFRAME: what a stock build depends on of ours (its airframe,
+# the flight plan compiled into it and the module sources it links), as one checksum
 nps_build_key() {
-  cat "$1" "$SRC"/sw/airborne/modules/stabilization/*.[ch] "$SRC"/sw/airborne/modules/actuators/smc_*.[ch] \
+  cat "$1" "${FLIGHT_PLAN:-$SRC/conf/flight_plans/smc_nps_steps.xml}" \
+    "$SRC"/sw/airborne/modules/stabilization/*.[ch] "$SRC"/sw/airborne/modules/actuators/smc_*.[ch] \
     "$SRC"/conf/modules/*.xml | sha1sum | cut -d' ' -f1
 }

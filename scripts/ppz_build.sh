@@ -156,8 +156,7 @@ write_conf() {
   fi
   if [ -n "${FLIGHT_PLAN:-}" ]; then
     [ -f "$FLIGHT_PLAN" ] || die "FLIGHT_PLAN=$FLIGHT_PLAN: no such file"
-    mkdir -p "$PAPARAZZI_HOME/conf/flight_plans/user"
-    cp "$FLIGHT_PLAN" "$PAPARAZZI_HOME/conf/flight_plans/user/"
+    cp "$FLIGHT_PLAN" "$PAPARAZZI_HOME/conf/flight_plans/user_$(basename "$FLIGHT_PLAN")"
   fi
   local ours ids=() keep=""
   ours=" ${PPZ_AIRCRAFT_ALL[*]} "

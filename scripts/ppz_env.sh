@@ -30,11 +30,12 @@ PPZ_AC_ID0=31
 PPZ_AIRCRAFT_ALL=("${PPZ_AIRCRAFTS[@]}" ${PPZ_EXTRA_AIRCRAFTS:-})
 
 # FLIGHT_PLAN=path: a user's flight plan for the free-flight aircraft and its
-# NPS variants (copied into conf/flight_plans/user/ by ppz_build.sh's
-# write_conf); default the project's step plan
+# NPS variants (copied to conf/flight_plans/user_<name> by ppz_build.sh's
+# write_conf: beside flight_plan.dtd, which plans name relatively); default
+# the project's step plan
 ppz_flight_plan() {
   if [ -n "${FLIGHT_PLAN:-}" ]; then
-    echo "flight_plans/user/$(basename "$FLIGHT_PLAN")"
+    echo "flight_plans/user_$(basename "$FLIGHT_PLAN")"
   else
     echo "flight_plans/smc_nps_steps.xml"
   fi
