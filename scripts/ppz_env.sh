@@ -29,13 +29,25 @@ PPZ_AC_ID0=31
 # nps_test.sh appends its variants here before calling write_conf
 PPZ_AIRCRAFT_ALL=("${PPZ_AIRCRAFTS[@]}" ${PPZ_EXTRA_AIRCRAFTS:-})
 
+# FLIGHT_PLAN=path: a user's flight plan for the free-flight aircraft and its
+# NPS variants (copied to conf/flight_plans/user_<name> by ppz_build.sh's
+# write_conf: beside flight_plan.dtd, which plans name relatively); default
+# the project's step plan
+ppz_flight_plan() {
+  if [ -n "${FLIGHT_PLAN:-}" ]; then
+    echo "flight_plans/user_$(basename "$FLIGHT_PLAN")"
+  else
+    echo "flight_plans/smc_nps_steps.xml"
+  fi
+}
+
 # ppz_aircraft_entry NAME AC_ID: one <aircraft> of conf/conf.xml
 ppz_aircraft_entry() {
   local name=$1 id=$2 airframe fp tm
   airframe="airframes/$name.xml"
   fp="flight_plans/rotorcraft_basic.xml"
   tm="telemetry/smc_rotorcraft.xml"
-  case $name in smc_ardrone2*) fp="flight_plans/smc_nps_steps.xml" ;; esac
+  case $name in smc_ardrone2*) fp=$(ppz_flight_plan) ;; esac
   # the identification flight of scripts/nps_identify.sh: its plan, SMC_IDENT every tick
   case $name in *_ident_fly) fp="flight_plans/smc_nps_identify.xml"; tm="telemetry/smc_ident.xml" ;; esac
   cat <<EOF

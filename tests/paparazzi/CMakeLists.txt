@@ -127,3 +127,8 @@ target_compile_definitions(pprz_mod_ident PUBLIC PERIODIC_TELEMETRY=1 USE_SMC_MO
 target_compile_options(pprz_mod_ident PRIVATE -ffp-contract=off)
 target_link_libraries(pprz_mod_ident PUBLIC smc_core m)
 pprz_test(pprz_glue_ident test_glue_ident.c pprz_mod_ident ${PPRZ_PHYSICS})
+# The NPS campaign's draws, JSBSim model variants and report (no simulator).
+if(PPZ_PLOT_PY)
+  add_test(NAME pprz_nps_campaign COMMAND ${PPZ_PLOT_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_nps_campaign.py ${PPRZ_REPO})
+  set_tests_properties(pprz_nps_campaign PROPERTIES LABELS paparazzi)
+endif()

@@ -20,3 +20,11 @@ endif()
 # mc_slurm.sh's own refusals of -n, checked before Slurm is needed (no daemons).
 add_test(NAME slurm_args COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_args.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_args PROPERTIES LABELS "robustness")
+
+# scripts/nps_slurm.sh (the NPS campaign) on the same local Slurm; needs a
+# make ppz-build (skipped, 77, without). "nps": a few NPS flights.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME slurm_nps_campaign
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_nps_slurm.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm_nps_campaign PROPERTIES LABELS "slurm;slow;nps" TIMEOUT 900 SKIP_RETURN_CODE 77)
+endif()
