@@ -19,6 +19,11 @@ class CampaignError(RuntimeError):
     """smc_mc refused the campaign or its CSV is not what it writes."""
 
 
+class SmcMcCrashed(OSError):
+    """smc_mc died of a signal: the environment's fault, not the candidate's
+    (the tuner stops with exit 3, its state kept for --resume)."""
+
+
 def quantile(xs, q):
     """Linear-interpolation quantile (numpy's default), NaN when empty."""
     xs = sorted(xs)
@@ -47,6 +52,8 @@ def run_smc_mc(smc_mc, scenario, laws, runs, seed, sets=(), jobs=None, csv_path=
     try:
         # OSError (no such binary, being relinked) propagates: no campaign's fault
         p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
+        if p.returncode < 0:
+            raise SmcMcCrashed("%s died of signal %d: %s" % (" ".join(cmd), -p.returncode, p.stderr.strip()[-200:]))
         if p.returncode != 0:
             raise CampaignError("%s exited %d: %s" % (" ".join(cmd), p.returncode, p.stderr.strip()))
         with open(csv_path, newline="") as f:

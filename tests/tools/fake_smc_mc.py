@@ -8,7 +8,8 @@ known (every searched gain at FAKE_OPT times its start is best).
 
 Environment: FAKE_MODE = ok (default) | nan (every RMS is NaN) |
 chatter (every draw chatters 1 N m/s per axis: never feasible) | lost (every
-draw diverges); FAKE_BAD_LAWS: comma-separated laws that get FAKE_MODE, the
+draw diverges) | crash (smc_mc dies of SIGABRT, no runs.csv, from the call after FAKE_CRASH_AFTER
+calls counted in FAKE_CALLS, default 0); FAKE_BAD_LAWS: comma-separated laws that get FAKE_MODE, the
 others ok (default: all get it); FAKE_SLEEP seconds per call; FAKE_CALLS a
 file that gets one line per call."""
 
@@ -48,6 +49,14 @@ def main(argv):
         with open(os.environ["FAKE_CALLS"], "a") as f:
             f.write(laws + "\n")
     time.sleep(float(os.environ.get("FAKE_SLEEP", "0")))
+    calls = 0
+    if os.environ.get("FAKE_CALLS") and os.path.exists(os.environ["FAKE_CALLS"]):
+        with open(os.environ["FAKE_CALLS"]) as f:
+            calls = sum(1 for _ in f)
+    if os.environ.get("FAKE_MODE") == "crash" and calls > int(os.environ.get("FAKE_CRASH_AFTER", "0")):
+        print("smc_mc: stand-in crash (FAKE_MODE=crash)", file=sys.stderr)
+        sys.stderr.flush()
+        os.abort()
     rows = [COLS]
     for law in laws.split(","):
         rows += law_rows(law, args)

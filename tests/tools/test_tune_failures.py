@@ -202,6 +202,27 @@ class Infeasible(unittest.TestCase):
         self.assertIn("pid", p.stderr)
 
 
+class SmcMcFails(unittest.TestCase):
+    def test_smc_mc_failure_is_exit_3_with_the_state_kept(self):
+        d = fresh("crash")
+        out = os.path.join(d, "x.ini")
+        calls = os.path.join(d, "calls")
+        # the reference campaigns and a few evaluations pass, then smc_mc fails
+        p = run(out, env={"FAKE_MODE": "crash", "FAKE_CALLS": calls, "FAKE_CRASH_AFTER": "12"})
+        self.assertEqual(p.returncode, 3, "rc %d %s" % (p.returncode, p.stderr))
+        self.assertIn("--resume", p.stderr)
+        no_traceback(self, p)
+        self.assertFalse(os.path.exists(out))
+        state = os.path.splitext(out)[0] + ".state.json"
+        self.assertTrue(os.path.exists(state), "no state kept")
+        # a smc_mc that dies on the very first (reference) campaign: the same
+        os.remove(calls)
+        p = run(os.path.join(d, "y.ini"), env={"FAKE_MODE": "crash", "FAKE_CALLS": calls})
+        self.assertEqual(p.returncode, 3, "rc %d %s" % (p.returncode, p.stderr))
+        self.assertIn("signal 6", p.stderr)
+        no_traceback(self, p)
+
+
 class BadOptions(unittest.TestCase):
     def test_refused_with_a_clear_message(self):
         d = fresh("bad")
