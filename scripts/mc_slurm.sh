@@ -24,6 +24,7 @@
 # shards over ssh (docs/SCALING.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/slurm_lib.sh
 BUILD=build SHARDS=4 CPUS=2 WORK="" PART="" TIME="" REPORT="" WAIT=0
 while getopts "b:n:c:w:p:t:r:W" opt; do
   case $opt in
@@ -52,8 +53,8 @@ done
 [ -n "$OUT" ] || { echo "mc_slurm: --out RUNS.csv is required" >&2; exit 2; }
 case $SHARDS in ''|*[!0-9]*|0|0*) echo "mc_slurm: -n $SHARDS: expected a positive integer without leading zeros" >&2; exit 2 ;; esac
 [ "${#SHARDS}" -le 4 ] && [ "$SHARDS" -le 1000 ] || { echo "mc_slurm: -n $SHARDS: at most 1000 shards (smc_mc --merge takes up to 1000 parts)" >&2; exit 2; }
-case $CPUS in ''|*[!0-9]*|0) echo "mc_slurm: -c $CPUS: expected a positive integer" >&2; exit 2 ;; esac
-command -v sbatch >/dev/null || { echo "mc_slurm: sbatch not found (Slurm client)" >&2; exit 2; }
+slurm_posint mc_slurm -c "$CPUS"
+slurm_need_sbatch mc_slurm
 MC=$(cd "$BUILD/sw/sitl" 2>/dev/null && pwd)/smc_mc
 [ -x "$MC" ] || { echo "mc_slurm: $BUILD/sw/sitl/smc_mc not found: build first (make)" >&2; exit 2; }
 WORK=${WORK:-$OUT.d}
@@ -84,9 +85,7 @@ for k in $(seq 1 "$SHARDS"); do PARTS+=("$WORK/part_$k.csv"); done
 } > "$WORK/merge.sh"
 chmod +x "$WORK/shard.sh" "$WORK/merge.sh"
 
-SB=(sbatch --parsable)
-[ -n "$PART" ] && SB+=(--partition "$PART")
-[ -n "$TIME" ] && SB+=(--time "$TIME")
+slurm_sbatch_base "$PART" "$TIME"
 array=$("${SB[@]}" --job-name smc_mc --array "1-$SHARDS" --cpus-per-task "$CPUS" --requeue \
         --output "$WORK/shard_%a.log" "$WORK/shard.sh")
 array=${array%%;*}

@@ -16,6 +16,7 @@
 #   report job and returns its status.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/slurm_lib.sh
 SHARDS=4 CPUS=2 PART="" TIME="" WAIT=0
 while getopts "n:c:p:t:W" opt; do
   case $opt in
@@ -29,9 +30,9 @@ while getopts "n:c:p:t:W" opt; do
 done
 shift $((OPTIND - 1))
 [ $# -eq 1 ] || { echo "nps_slurm: exactly one OUT_DIR expected" >&2; exit 2; }
-case $SHARDS in ''|*[!0-9]*|0) echo "nps_slurm: -n $SHARDS: expected a positive integer" >&2; exit 2 ;; esac
-case $CPUS in ''|*[!0-9]*|0) echo "nps_slurm: -c $CPUS: expected a positive integer" >&2; exit 2 ;; esac
-command -v sbatch >/dev/null || { echo "nps_slurm: sbatch not found (Slurm client)" >&2; exit 2; }
+slurm_posint nps_slurm -n "$SHARDS"
+slurm_posint nps_slurm -c "$CPUS"
+slurm_need_sbatch nps_slurm
 mkdir -p "$1"
 OUT=$(cd "$1" && pwd)
 NPS_CAMPAIGN_FLY=0 scripts/nps_campaign.sh "$OUT"
@@ -53,9 +54,7 @@ cd $(q "$PWD")
 exec ${PYTHON:-/usr/bin/python3} tools/ppz/nps_campaign.py report $(q "$OUT") ${CONTROLLERS:+--controllers $(q "$CONTROLLERS")}
 EOS
 chmod +x "$OUT/shard.sh" "$OUT/report.sh"
-SB=(sbatch --parsable)
-[ -n "$PART" ] && SB+=(--partition "$PART")
-[ -n "$TIME" ] && SB+=(--time "$TIME")
+slurm_sbatch_base "$PART" "$TIME"
 array=$("${SB[@]}" --job-name nps_campaign --array "1-$SHARDS" --cpus-per-task "$CPUS" --requeue \
         --output "$OUT/shard_%a.log" "$OUT/shard.sh")
 array=${array%%;*}

@@ -24,6 +24,7 @@
 # passed to the jobs (sbatch exports it). Prints the two job ids.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/slurm_lib.sh
 BUILD=build OUT=out/tune EVALS=100 CPUS=2 PART="" TIME="" WAIT=0
 while getopts "b:o:e:c:p:t:W" opt; do
   case $opt in
@@ -41,9 +42,9 @@ shift $((OPTIND - 1))
 [ "${1:-}" = "--" ] && shift
 LAWS=("$@")
 [ ${#LAWS[@]} -gt 0 ] || read -r -a LAWS <<< "${TUNE_LAWS:-ismc intsmc smc_dob ntsmc_dob svntsmc_dob pid indi smc ntsmc svntsmc svntsmc_fa}"
-case $EVALS in ''|*[!0-9]*|0) echo "tune_slurm: -e $EVALS: expected a positive integer" >&2; exit 2 ;; esac
-case $CPUS in ''|*[!0-9]*|0) echo "tune_slurm: -c $CPUS: expected a positive integer" >&2; exit 2 ;; esac
-command -v sbatch >/dev/null || { echo "tune_slurm: sbatch not found (Slurm client)" >&2; exit 2; }
+slurm_posint tune_slurm -e "$EVALS"
+slurm_posint tune_slurm -c "$CPUS"
+slurm_need_sbatch tune_slurm
 [ -x "$BUILD/sw/sitl/smc_mc" ] || { echo "tune_slurm: $BUILD/sw/sitl/smc_mc not found: build first (make)" >&2; exit 2; }
 BUILD=$(cd "$BUILD" && pwd)
 mkdir -p "$OUT/slurm"
@@ -71,9 +72,7 @@ q() { printf ' %q' "$@"; }
   echo "TUNE_MERGE_ONLY=1 TUNE_LAWS=$(printf %q "${LAWS[*]}") exec scripts/tune.sh $(printf %q "$BUILD") $(printf %q "$OUT") $EVALS"
 } > "$W/merge.sh"
 chmod +x "$W/law.sh" "$W/merge.sh"
-SB=(sbatch --parsable)
-[ -n "$PART" ] && SB+=(--partition "$PART")
-[ -n "$TIME" ] && SB+=(--time "$TIME")
+slurm_sbatch_base "$PART" "$TIME"
 array=$("${SB[@]}" --job-name smc_tune --array "0-$((${#LAWS[@]} - 1))" --cpus-per-task "$CPUS" --requeue \
         --output "$W/law_%a.log" "$W/law.sh")
 array=${array%%;*}
