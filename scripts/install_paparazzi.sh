@@ -98,6 +98,8 @@ sw/airborne/modules/stabilization/smc_nps_truth.c
 sw/airborne/modules/stabilization/smc_nps_truth.h
 sw/airborne/modules/stabilization/smc_nps_run.c
 sw/airborne/modules/stabilization/smc_nps_run.h
+sw/airborne/modules/stabilization/smc_nps_ident_rec.c
+sw/airborne/modules/stabilization/smc_nps_ident_rec.h
 conf/modules/stabilization_smc.xml
 conf/modules/smc_motor_mixing.xml
 conf/modules/smc_nps_truth.xml

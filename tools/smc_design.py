@@ -382,7 +382,8 @@ def parse_args(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--scenario", help="SITL scenario to take the vehicle, noise and [mc] budget from")
     ap.add_argument("--model", help="model.json of tools/smc_identify.py: its inertias, c, motor_tau "
-                    "(and mass) replace the vehicle's; prints the [ctrl] model keys too")
+                    "(and mass) replace the vehicle's; prints the [ctrl] model keys and the [plant] "
+                    "of the identified vehicle too")
     for k, x in d.items():
         ap.add_argument("--" + k.replace("_", "-"), dest=k, type=type(x), default=None,
                         help="default %g" % x)
@@ -415,6 +416,7 @@ def render(a, v):
         out = [summary(v, gains)]
         if model is not None:
             out.append(vehicle_model.ctrl_lines(model) + "\n")
+            out.append(vehicle_model.plant_lines(model) + "\n")
         if a.format in ("ini", "both"):
             out.append(ini_block(gains, laws))
         if a.format in ("xml", "both"):

@@ -76,6 +76,15 @@ def ctrl_lines(model):
     return "\n".join(out)
 
 
+def plant_lines(model):
+    """The [plant] keys of the identified vehicle (the SITL check of the
+    design flies the new gains on the model: docs/TUNING.md section 1, step 4)."""
+    out = ["[plant]"]
+    for k in ("Jxx", "Jyy", "Jzz", "c", "motor_tau"):
+        out.append("%s = %.6g" % (k, model[k][0]))
+    return "\n".join(out)
+
+
 #: airframe defines of the controller's model (smc_airframe_defaults.h) per model.json key.
 AIRFRAME_DEFINES = (("JXX", "Jxx"), ("JYY", "Jyy"), ("JZZ", "Jzz"), ("COM_OFFSET", "c"))
 

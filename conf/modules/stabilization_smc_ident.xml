@@ -15,7 +15,10 @@
       the GCS setting "ident" (1 start, 0 stop). Telemetry: SMC_IDENT
       (conf/messages/smc_messages.xml): per control tick the excitation,
       commanded and realised torques, rates and attitude, the input of
-      tools/smc_identify.py. Needs stabilization_smc (which calls it each
+      tools/smc_identify.py. In NPS, the environment variable
+      SMC_NPS_IDENT_RECORD names a file the simulator writes every control
+      tick into (SMC_IDENT and the JSBSim truth, smc_nps_ident_rec.c): no
+      tick lost to the telemetry link. Needs stabilization_smc (which calls it each
       tick when USE_STABILIZATION_SMC_IDENT is set, as this module does) and,
       for the realised torques, smc_motor_mixing.
     </description>
@@ -50,5 +53,8 @@
   <makefile target="ap|nps" firmware="rotorcraft">
     <define name="USE_STABILIZATION_SMC_IDENT" value="1"/>
     <file name="stabilization_smc_ident.c"/>
+  </makefile>
+  <makefile target="nps" firmware="rotorcraft">
+    <file name="smc_nps_ident_rec.c"/>
   </makefile>
 </module>

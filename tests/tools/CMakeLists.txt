@@ -84,5 +84,9 @@ if(SMC_SCIPY_PY AND TARGET smc_sitl)
            COMMAND ${SMC_SCIPY_PY} ${SMC_TOOLS_DIR}/identify_demo.py --sitl $<TARGET_FILE:smc_sitl>
                    --out ${CMAKE_CURRENT_BINARY_DIR}/identify_demo --n 6 --n-eval 3
                    --laws smc,ntsmc,ntsmc_dob,pid,indi --check)
-  set_tests_properties(tools_smc_identify tools_identify_demo PROPERTIES LABELS "tools")
+  # every command of docs/TUNING.md section 1, as written (the tuner at a small budget)
+  add_test(NAME tools_tuning_quickstart
+           COMMAND ${SMC_SCIPY_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_tuning_quickstart.py ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/quickstart)
+  set_tests_properties(tools_smc_identify tools_identify_demo tools_tuning_quickstart PROPERTIES LABELS "tools")
 endif()

@@ -56,6 +56,25 @@ check(np.max(np.abs(got_lin - ref_lin)) < 1e-10, "first-order lag interval means
 check(np.max(np.abs(got_rot - ref_rot)) < 1e-7, "rotor-speed lag thrust means = ODE (%.2g, Simpson)"
       % np.max(np.abs(got_rot - ref_rot)))
 
+# 1b. The delayed lag (a transport delay of 1.3 ticks, as NPS's half tick and
+# more) against solve_ivp over the pieces where the delayed held input is constant.
+D = 1.3 * dt
+got_del = smc_identify.lagged_means(u, tau, dt, D)
+x, ref_del = u[0], []
+for n in range(u.size):
+    acc, t0 = 0.0, n * dt
+    for lo, hi in ((t0, t0 + 0.3 * dt), (t0 + 0.3 * dt, t0 + dt)):
+        j = max(int(math.floor((lo + 1e-12 * dt - D) / dt + 1e-9)), 0)   # the input held on [lo, hi)
+        s = integrate.solve_ivp(lambda t, y, j=j: [(u[j] - y[0]) / tau, y[0]], (lo, hi), [x, 0.0],
+                                rtol=1e-12, atol=1e-14)
+        x, acc = s.y[0, -1], acc + s.y[1, -1]
+    ref_del.append(acc / dt)
+check(np.max(np.abs(got_del - ref_del)) < 1e-10, "delayed first-order lag interval means = ODE (%.2g)"
+      % np.max(np.abs(got_del - ref_del)))
+shifted = 0.7 * np.concatenate([u[:1], u[:-1]]) + 0.3 * np.concatenate([u[:1], u[:1], u[:-2]])
+check(np.max(np.abs(smc_identify.lagged_means(u, 0.0, dt, D) - shifted)) < 1e-12,
+      "delay without lag: 0.7 u[n-1] + 0.3 u[n-2] for 1.3 ticks")
+
 # 2. A rig the controller does not know: identified within 3 %.
 truth = {"Jxx": 2.6e-3, "Jyy": 1.3e-3, "Jzz": 6.1e-3, "motor_tau": 0.012, "c": 0.04}
 ini = os.path.join(CONF, "identify.ini")
@@ -119,6 +138,26 @@ with open(bad, "w") as f:
     json.dump({k: v for k, v in doc.items() if k != "motor_tau"}, f)
 p = run([PY, os.path.join(TOOLS, "smc_design.py"), "--model", bad])
 check(p.returncode == 2 and "motor_tau missing" in p.stderr, "a missing key refused: %s" % p.stderr.strip())
+
+# 6. --free-flight (a free-flying vehicle: no gravity moment about the CoM):
+# a rig with c = 0 is fitted without the stiffness, c reported as exactly 0,
+# and an offset rig under --free-flight is not passed off as one (its
+# pendulum moment lands in the inertias: the error shows).
+free = dict(truth, c=0.0)
+logf = os.path.join(WORK, "free.csv")
+p = run([SITL, "--scenario", ini, "--out", logf, "--quiet"] + sum((["--set", "plant.%s=%g" % kv] for kv in free.items()), []))
+check(p.returncode == 0, "smc_sitl identify.ini with c = 0 completes (%s)" % p.stderr.strip())
+mf, _ = smc_identify.identify(logf, 0.42, free_flight=True)
+check(mf["c"] == (0.0, 0.0), "free flight: c = 0 by the model (%r)" % (mf["c"],))
+for k in ("Jxx", "Jyy", "Jzz", "motor_tau"):
+    e = (mf[k][0] - free[k]) / free[k]
+    check(abs(e) < 0.03, "free flight: %s = %.5g, truth %.5g (error %.2f %%)" % (k, mf[k][0], free[k], 100 * e))
+try:
+    mo, _ = smc_identify.identify(log, 0.42, free_flight=True)
+    e = abs(mo["Jxx"][0] - truth["Jxx"]) / truth["Jxx"]
+    check(e > 0.05, "the pivoted rig under --free-flight is visibly off (Jxx error %.1f %%)" % (100 * e))
+except smc_identify.IdentError as ex:
+    check(True, "the pivoted rig under --free-flight is refused (%s)" % ex)
 
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)

@@ -26,6 +26,7 @@
 #include "generated/airframe.h"
 
 #include "modules/stabilization/stabilization_smc_ident.h"
+#include "modules/stabilization/smc_nps_ident_rec.h"
 
 #include <math.h>
 #include <string.h>
@@ -57,6 +58,10 @@
 #endif
 
 struct StabilizationSmcIdent stabilization_smc_ident;
+
+/* NPS only (smc_nps_ident_rec.c, the module's nps makefile): the record at
+ * the control rate; null on the real aircraft, which logs SMC_IDENT */
+#pragma weak smc_nps_ident_record
 
 #if defined(PERIODIC_TELEMETRY) && PERIODIC_TELEMETRY
 #include "modules/datalink/telemetry.h"
@@ -146,6 +151,9 @@ void stabilization_smc_ident_run(const float att[3], const float rates[3], float
   s->cur.tick = ++s->ticks;
   s->cur.axis = s->id.axis;
   s->run = (phase == SMC_IDENT_RUNNING || s->start_req) ? 1u : 0u;
+  if (smc_nps_ident_record != NULL) {
+    smc_nps_ident_record(&s->rec, s->cur.tick);
+  }
 }
 
 void stabilization_smc_ident_set_run(float v)
