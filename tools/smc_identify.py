@@ -19,7 +19,9 @@ free-flight vehicle is the case c = 0), as the SITL's plant (docs/SITL_MODEL.md)
     tau_i' = (u_i - tau_i) / motor_tau                  (first-order rotor lag)
 
 u_i is the torque the mixer realised (log ua2..ua4, including the
-excitation); the lag is exact for a zero-order-held u over each tick, and
+excitation), on a log without rotor commands (a Paparazzi log) after a
+transport delay (model.json "delay", s; fitted up to --max-delay-ticks:
+NPS applies a tick's torque half a tick late); the lag is exact for a zero-order-held u over each tick, and
 the regression is written on tick intervals: (omega_{n+1} - omega_n) / dt
 against the interval means of tau and sin(angle). The gyroscopic and
 cross-coupling terms are second order while one axis is excited and are left
@@ -27,8 +29,8 @@ out. With noisy rates, both sides go through the same zero-phase low-pass
 (Butterworth, --cutoff Hz, scipy.signal.filtfilt): a linear filter applied to
 both sides of a linear relation keeps it, and removes the differentiated noise.
 
-Method: for a trial motor_tau the model is linear in (J', K, d) per axis
-(numpy least squares); motor_tau (shared by the four rotors) is the bounded
+Method: for a trial motor_tau (and delay, on a grid of quarter ticks) the
+model is linear in (J', K, d) per axis (numpy least squares); motor_tau (shared by the four rotors) is the bounded
 1-D minimiser of the summed normalised residual (scipy minimize_scalar); then
 scipy.optimize.least_squares refines all parameters at once and the standard
 errors come from its Jacobian, sigma^2 (J^T J)^-1. The inertias about the CoM
