@@ -90,8 +90,14 @@ def variant(base, name, kind, arg):
     s = s.replace(NPS_TELEMETRY, NPS_TELEMETRY + '\n        <configure name="MODEM_PORT_OUT" value="%d"/>'
                   '\n        <configure name="MODEM_PORT_IN" value="%d"/>' % (PORT, PORT + 1), 1)
     if kind in ("wrong", "wrong_steps"):
+        try:
+            scale = float(arg)
+        except ValueError:
+            scale = float("nan")
+        if not (0.1 <= scale <= 10.0):
+            fail("%s:%s:%s: the inertia scale (NPS_IDENT_WRONG) must be a number in [0.1, 10]" % (name, kind, arg))
         for k in ("JXX", "JYY", "JZZ"):
-            s = set_define(s, k, "%.6g" % (get_define(base, k) * float(arg)))
+            s = set_define(s, k, "%.6g" % (get_define(base, k) * scale))
     if kind == "wrong":
         if '<module name="smc_motor_mixing"/>' not in s:
             fail("base airframe has no smc_motor_mixing module")
@@ -162,7 +168,12 @@ def home(argv):
     d = {"run": 0, "inertia_scale": [1.0, 1.0, 1.0], "mass_scale": 1.0, "cg_x_m": -cgx, "cg_y_m": cgy,
          "eff": [1.0] * 4, "loss": None, "motor_tau_s": tau}
     acdir = os.path.join(ppz, "conf", "simulator", "jsbsim", "aircraft")
-    h = nps_campaign.make_home(ppz, run_home, acdir, d)
+    if not os.path.isfile(os.path.join(acdir, nps_campaign.MODEL + ".xml")):
+        fail("home: PAPARAZZI_HOME %s has no JSBSim model %s.xml in %s" % (ppz, nps_campaign.MODEL, acdir))
+    try:
+        h = nps_campaign.make_home(ppz, run_home, acdir, d)
+    except (OSError, AssertionError) as e:
+        fail("home: cannot write the NPS home %s from %s (%s)" % (run_home, ppz, e or "unexpected JSBSim model"))
     with open(os.path.join(h, "conf", "simulator", "jsbsim", "aircraft", nps_campaign.MODEL + ".xml")) as f:
         model = f.read()
     with open(json_out, "w") as f:

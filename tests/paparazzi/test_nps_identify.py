@@ -120,6 +120,11 @@ def test_design():
     check(d.get("DOB_L_PHI") == "14.9", "a define the base lacks is added to STABILIZATION_SMC")
     check(d["MU_THETA"] == "8.0", "the others kept")
     check(sum(1 for e in root.iter("section") if e.get("name") == "STABILIZATION_SMC") == 1, "one section")
+    p = subprocess.run([PY, os.path.join(REPO, "scripts", "nps_ident_variants.py"),
+                        os.path.join(REPO, "conf", "airframes", "smc_ardrone2.xml"), tempfile.gettempdir(), "x:wrong:abc"],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
+    check(p.returncode != 0 and "x:wrong:abc" in p.stderr and "NPS_IDENT_WRONG" in p.stderr,
+          "a scale that is not a number refused, naming it: %s" % p.stderr.strip())
 
 
 def test_report():
