@@ -71,8 +71,11 @@ for o in $CORE_O $PID_O; do
 done | tee "$TMP/size.txt"
 grep -v "obj=baseline_pid" "$TMP/size.txt" | awk -F'[ =]' '{ t += $5; r += $7; d += $9; b += $11 }
   END { printf "size smc_core text=%d rodata=%d data=%d bss=%d (target: text < 8192)\n", t, r, d, b }'
-grep -Ev "obj=(baseline_pid|smc_ref_model)" "$TMP/size.txt" | awk -F'[ =]' '{ t += $5; r += $7; d += $9; b += $11 }
-  END { printf "size laws+mixer (smc_core without smc_ref_model) text=%d rodata=%d data=%d bss=%d\n", t, r, d, b }'
+# laws + mixer: what smc_step, smc_mixer_run and their configuration need;
+# not the glue's attitude reference model nor the identification manoeuvre
+# (smc_ref_model, smc_ident: neither a law nor the mixer)
+grep -Ev "obj=(baseline_pid|smc_ref_model|smc_ident)" "$TMP/size.txt" | awk -F'[ =]' '{ t += $5; r += $7; d += $9; b += $11 }
+  END { printf "size laws+mixer (smc_core without smc_ref_model, smc_ident) text=%d rodata=%d data=%d bss=%d (issue 21 target: text <= 12288)\n", t, r, d, b }'
 
 echo "-- code the flight tick can run: .text of the functions the static call graph of smc_step and smc_mixer_run reaches"
 "$PY" scripts/text_reach.py arm-linux-gnueabihf-nm "$OBJ" smc_step smc_mixer_run

@@ -394,7 +394,6 @@ static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES]
     }
   } else if (ctrl->dob_sync == SMC_DOB_SYNC_RUN) {
     const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->dob_u_out;
-    SMC_UNROLL
     for (int i = 0; i < SMC_AXES; i++) {
       const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
       dhat[i] = smc_dob_update_to(&c[i], &ctrl->dob[i], &dob[i], xdot[i], a_prev);
@@ -415,7 +414,8 @@ static float smc_slope_th(const struct smc_ctrl *ctrl, const struct smc_slope *s
   if (s->ticks >= ctrl->slope_stop && ctrl->slope_flat) {
     return 1.0f;
   }
-  return smc_slope_tanh(s, ctrl->cfg.dt, ctrl->cfg.gains.tau_f);
+  /* smc_slope_tanh() with the kernel out of line (the same bits; issue 21) */
+  return smc_tanh_k_call(((float)s->ticks * ctrl->cfg.dt) / ctrl->cfg.gains.tau_f);
 }
 
 /** Slope function and law of every axis: v = law - dhat (spec 4.1-4.3, smc_dob.h). */
@@ -525,7 +525,6 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
   if (has_slope) {
     memcpy(slope, ctrl->slope, sizeof ctrl->slope);
   }
-  SMC_UNROLL
   for (int i = 0; i < SMC_AXES; i++) {
     const bool arm_now = ((arm >> i) & 1u) != 0u;
     float step = 0.0f;
@@ -538,7 +537,7 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
     if (arm_now || fabsf(step) > cfg->arm_threshold) {
       if (has_slope) {
         const struct smc_axis_coeffs *c = &ctrl->coeffs[i];
-        smc_slope_arm(&slope[i], smc_slope_f0_sig(o->e[i], smc_sig_pow_k(&c->pow_r, o->edot[i]), c->xi,
+        smc_slope_arm(&slope[i], smc_slope_f0_sig(o->e[i], smc_sig_pow_k_call(&c->pow_r, o->edot[i]), c->xi,
                                                   cfg->gains.f_min, cfg->gains.f_max));
       }
       status |= SMC_STATUS_ARMED(i);
@@ -563,7 +562,6 @@ static const float *smc_incr_u_real(const struct smc_ctrl *ctrl)
 static uint32_t smc_clamp_torques(const struct smc_config *cfg, float u[SMC_AXES])
 {
   uint32_t status = 0u;
-  SMC_UNROLL
   for (int i = 0; i < SMC_AXES; i++) {
     if (fabsf(u[i]) > cfg->u_max[i]) {
       u[i] = smc_clampf(u[i], -cfg->u_max[i], cfg->u_max[i]);

@@ -60,6 +60,16 @@ float smc_pow_k_wide(const struct smc_fixed_pow *k, float a)
   return smc_scale2(smc_exp2_frac(g - (float)jg), n + jg);
 }
 
+float smc_tanh_k_call(float x)
+{
+  return smc_tanh_k(x);
+}
+
+float smc_sig_pow_k_call(const struct smc_fixed_pow *k, float z)
+{
+  return smc_sig_pow_k(k, z);
+}
+
 void smc_sig_pow_pair_wide(const struct smc_fixed_pow *k, const struct smc_fixed_pow *k2, float z, float *sig_r,
                            float *sig_2r)
 {

@@ -228,6 +228,14 @@ static inline float smc_sig_pow_k(const struct smc_fixed_pow *k, float z)
   return (z > 0.0f) ? p : -p;
 }
 
+/** smc_sig_pow_k() out of line, the same bits: the slope's arming, which
+ *  runs on arming ticks only (issue 21: one inline copy fewer in smc_step). */
+float smc_sig_pow_k_call(const struct smc_fixed_pow *k, float z);
+
+/** smc_tanh_k() out of line, the same bits: the slope function's tanh(t / tau_f),
+ *  once a tick until it settles, and configuration-time code (issue 21). */
+float smc_tanh_k_call(float x);
+
 /** smc_sig_pow_pair_k() for any z (out of line: outside the fast range of smc_pow_k). */
 void smc_sig_pow_pair_wide(const struct smc_fixed_pow *k, const struct smc_fixed_pow *k2, float z, float *sig_r,
                            float *sig_2r);

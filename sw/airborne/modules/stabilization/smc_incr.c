@@ -93,7 +93,7 @@ static void smc_incr_discretise(float wn, float zeta, float T, struct smc_incr_c
  *  2 t / (1 + t), t = tanh(x / 2): no cancellation for small x. */
 static float smc_incr_lag_gain(float x)
 {
-  const float t = smc_tanh_k(0.5f * x);
+  const float t = smc_tanh_k_call(0.5f * x);
   return 2.0f * t / (1.0f + t);
 }
 

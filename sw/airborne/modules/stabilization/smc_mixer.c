@@ -272,7 +272,7 @@ void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float ta
   } else {
     coll = lo; /* Eq. 38: u1 = 4 (T_min - min ubar) */
   }
-  SMC_UNROLL_ROTORS
+  /* not unrolled: -132 B of Cortex-A8 .text (issue 21) */
   for (int i = 0; i < SMC_ROTORS; i++) {
     /* the final clamp only removes rounding of the band arithmetic */
     out->T[i] = smc_clampf(coll + ub[i], c->T_min, c->T_max);
