@@ -50,6 +50,8 @@ extern "C" {
 #include <math.h>
 #include <stddef.h>
 
+#include "sitl_plant.h" /* struct sitl_kin_trig, sitl_kin_dcm_trig() */
+
 /** Aerodynamic parameters (scenario keys aero.*), SI. */
 struct sitl_aero_config {
   double rho;      ///< aero.rho: air density, kg/m^3 (1.225, ISA sea level)
@@ -105,6 +107,20 @@ static inline void sitl_aero_rotate_to_body(const double R[3][3], const double v
   for (int i = 0; i < 3; i++) {
     v_body[i] = R[0][i] * v_ned[0] + R[1][i] * v_ned[1] + R[2][i] * v_ned[2];
   }
+}
+
+/**
+ * The torque of sitl_aero_torque() in the air velocity v_ned (NED) at the
+ * attitude whose sines and cosines are k: v = R^T v_ned first (inline: the
+ * plant's every RK4 stage and the truth of every tick call it).
+ */
+static inline void sitl_aero_torque_trig(const struct sitl_aero_config *c, const double v_ned[3],
+                                         const struct sitl_kin_trig *k, const double T[4], double tau[3])
+{
+  double v_b[3], R[3][3];
+  sitl_kin_dcm_trig(k, R);
+  sitl_aero_rotate_to_body(R, v_ned, v_b);
+  sitl_aero_torque(c, v_b, T, tau);
 }
 
 /** v_body = R(eul)^T v_ned (ZYX Euler angles, rad). */

@@ -130,38 +130,21 @@ void sitl_physics_measure(struct sitl_physics *w, struct sitl_measurement *m)
   sitl_sensors_sample(&w->sensors, w->plant.x.eul, pqr, m);
 }
 
-/* Aerodynamic torque in the wind v_ned at the attitude whose sin/cos are k. */
-static void aero_torque_at(const struct sitl_physics *w, const double v_ned[3], const struct sitl_kin_trig *k,
-                           const double T[SITL_ROTORS], double tau_d[3])
-{
-  double v_b[3], R[3][3];
-  sitl_kin_dcm_trig(k, R);
-  sitl_aero_rotate_to_body(R, v_ned, v_b);
-  sitl_aero_torque(&w->c.aero, v_b, T, tau_d);
-}
-
-/** Aerodynamic torque of the wind at a stage (sitl_dist_fn). */
-static void aero_dist(void *ctx, double t, const struct sitl_plant *pl, const struct sitl_plant_state *x,
-                      const struct sitl_kin_trig *k, const double T[SITL_ROTORS], double tau_d[3])
-{
-  struct sitl_physics *w = (struct sitl_physics *)ctx;
-  (void)pl;
-  (void)x; /* its attitude is in k */
-  if (!w->v_wind_valid || (w->v_wind_t != t && !w->v_wind_steady)) {
-    sitl_wind_velocity(&w->wind, t, w->v_wind);
-    w->v_wind_t = t;
-    w->v_wind_valid = true;
-  }
-  aero_torque_at(w, w->v_wind, k, T, tau_d);
-}
-
-/** Turbulence advanced at the plant step (sitl_substep_fn). */
+/** Turbulence advanced at the plant step, then the wind at the substep's
+ *  stage times (sitl_substep_fn; sitl_plant_input.air). */
 static void wind_substep(void *ctx, double t, double h)
 {
   struct sitl_physics *w = (struct sitl_physics *)ctx;
   sitl_wind_step(&w->wind, h);
-  w->v_wind_valid = false; /* the turbulence moved */
-  w->v_wind_steady = sitl_wind_gust_off(&w->c.wind, t, t + h);
+  sitl_wind_velocity(&w->wind, t, w->air[0]);
+  if (sitl_wind_gust_off(&w->c.wind, t, t + h)) {
+    /* no gust over the substep: the same velocity at every stage */
+    memcpy(w->air[1], w->air[0], sizeof w->air[0]);
+    memcpy(w->air[2], w->air[0], sizeof w->air[0]);
+  } else {
+    sitl_wind_velocity(&w->wind, t + 0.5 * h, w->air[1]);
+    sitl_wind_velocity(&w->wind, t + h, w->air[2]);
+  }
 }
 
 void sitl_physics_truth(const struct sitl_physics *w, struct sitl_truth *tr)
@@ -183,7 +166,7 @@ void sitl_physics_truth(const struct sitl_physics *w, struct sitl_truth *tr)
     struct sitl_kin_trig k;
     sitl_plant_trig(pl, &pl->x, &k);
     sitl_wind_velocity(&w->wind, tr->t, tr->v_air_ned);
-    aero_torque_at(w, tr->v_air_ned, &k, tr->T, tr->tau_d);
+    sitl_aero_torque_trig(&w->c.aero, tr->v_air_ned, &k, tr->T, tr->tau_d);
   }
 }
 
@@ -203,8 +186,8 @@ int sitl_physics_step(struct sitl_physics *w, const double T_cmd[SITL_ROTORS], c
     }
   }
   if (w->wind_on) {
-    in.dist = aero_dist;
-    in.dist_ctx = w;
+    in.aero = &w->c.aero;
+    in.air = w->air;
     in.substep = wind_substep;
     in.substep_ctx = w;
   }

@@ -91,12 +91,11 @@ struct sitl_physics {
   long n;                       ///< next tick to integrate
   bool ideal;                   ///< sitl_physics_is_ideal(&c)
   bool wind_on;                 ///< any wind (steady, turbulence or gust)
-  /* The wind velocity of the last RK4 stage: the two middle stages of a
-   * substep are at the same time with the same turbulence state. */
-  bool v_wind_valid;            ///< v_wind holds the wind at v_wind_t
-  bool v_wind_steady;           ///< no gust over the current substep: v_wind holds at all its stages
-  double v_wind_t;              ///< its time, s
-  double v_wind[3];             ///< NED, m/s
+  /* The wind velocity (NED, m/s) at the current RK4 substep's start,
+   * middle and end (sitl_plant_input.air), written once a substep: the two
+   * middle stages share a time and the turbulence state, and without a gust
+   * over the substep all four stages share one velocity. */
+  double air[3][3];
 };
 
 /** Largest run.substeps: the scenario's key table and physics share this one limit. */

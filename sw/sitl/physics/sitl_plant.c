@@ -25,6 +25,7 @@
  */
 
 #include "sitl_plant.h"
+#include "sitl_aero.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -128,6 +129,8 @@ void sitl_plant_input_init(struct sitl_plant_input *in)
   in->dist_ctx = NULL;
   in->substep = NULL;
   in->substep_ctx = NULL;
+  in->aero = NULL;
+  in->air = NULL;
 }
 
 /* ---- kinematics (CONTROL_SPEC section 1) ---- */
@@ -387,6 +390,9 @@ struct tick_ctx {
   bool thrusts;               ///< the actual thrusts are needed (Eq. 7 or the disturbance)
   bool full;                  ///< model FULL
   bool lag;                   ///< motor_tau > 0
+  /** the campaigns' case: Eq. 7 of the lagged rotors' thrusts, the
+   *  aerodynamic torque and no other disturbance, Omr from the rotors */
+  bool fast;
 };
 
 static void omega_cmds(const struct sitl_plant_config *p, const struct sitl_plant_input *in,
@@ -405,28 +411,41 @@ static void tick_ctx_init(struct tick_ctx *c, const struct sitl_plant *pl, const
   c->kMkT = p->kM / p->kT;
   c->mgc = p->m * p->g * p->c;
   c->Omr = in->Omr;
-  c->thrusts = !in->torque_override || in->dist != NULL;
+  c->thrusts = !in->torque_override || in->dist != NULL || in->aero != NULL;
   c->full = (p->model != SITL_PLANT_PAPER);
   c->lag = p->motor_tau > 0.0;
+  c->fast = c->lag && in->aero != NULL && !in->torque_override && in->dist == NULL && !isfinite(in->Omr);
 }
 
-/* The derivative at a stage x whose attitude sines and cosines are k
+#if defined(__GNUC__)
+#define SITL_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define SITL_ALWAYS_INLINE inline
+#endif
+
+/*
+ * The derivative at a stage x whose attitude sines and cosines are k
  * (advanced from stage to stage by sitl_kin_trig_advance(), no libm call in
- * the common case). */
-static void plant_deriv(const struct tick_ctx *c, double t, const struct sitl_plant_state *x,
-                        const struct sitl_kin_trig *k, struct sitl_plant_state *dx)
+ * the common case), in the air velocity v_air (with in->aero). Inlined into
+ * the tick with fast (tick_ctx.fast) and full as constants, so the
+ * campaigns' case runs without the tests of the other cases; the same
+ * operations in the same order either way, so the same bits.
+ */
+static SITL_ALWAYS_INLINE void plant_deriv_k(const struct tick_ctx *c, double t, const double *v_air,
+                                             const struct sitl_plant_state *x, const struct sitl_kin_trig *k,
+                                             struct sitl_plant_state *dx, const bool fast, const bool full)
 {
   const struct sitl_plant *pl = c->pl;
   const struct sitl_plant_input *in = c->in;
   double T[SITL_ROTORS] = { 0.0, 0.0, 0.0, 0.0 };
-  if (c->thrusts) {
+  if (fast || c->thrusts) {
     for (int i = 0; i < SITL_ROTORS; i++) {
       T[i] = c->kTe[i] * x->Omega[i] * x->Omega[i];
     }
   }
 
   double tau[3];
-  if (in->torque_override) {
+  if (!fast && in->torque_override) {
     for (int i = 0; i < 3; i++) {
       tau[i] = in->tau[i];
     }
@@ -435,7 +454,14 @@ static void plant_deriv(const struct tick_ctx *c, double t, const struct sitl_pl
   }
 
   double td[3] = { in->tau_d[0], in->tau_d[1], in->tau_d[2] };
-  if (in->dist != NULL) {
+  if (fast || in->aero != NULL) {
+    double extra[3];
+    sitl_aero_torque_trig(in->aero, v_air, k, T, extra);
+    for (int i = 0; i < 3; i++) {
+      td[i] += extra[i];
+    }
+  }
+  if (!fast && in->dist != NULL) {
     double extra[3] = { 0.0, 0.0, 0.0 };
     in->dist(in->dist_ctx, t, pl, x, k, T, extra);
     for (int i = 0; i < 3; i++) {
@@ -443,8 +469,8 @@ static void plant_deriv(const struct tick_ctx *c, double t, const struct sitl_pl
     }
   }
 
-  const double Omr = isfinite(c->Omr) ? c->Omr : sitl_plant_omr(x);
-  if (c->full) {
+  const double Omr = (!fast && isfinite(c->Omr)) ? c->Omr : sitl_plant_omr(x);
+  if (full) {
     deriv_full(pl, c->mgc, x, k, Omr, tau, td, dx);
   } else {
     deriv_paper(pl, c->mgc, x, k, Omr, tau, td, dx);
@@ -452,7 +478,7 @@ static void plant_deriv(const struct tick_ctx *c, double t, const struct sitl_pl
 
   for (int i = 0; i < SITL_ROTORS; i++) {
     /* algebraic without lag: held at Omega_cmd by sitl_plant_tick() */
-    dx->Omega[i] = c->lag ? (c->Om_cmd[i] - x->Omega[i]) / pl->p.motor_tau : 0.0;
+    dx->Omega[i] = (fast || c->lag) ? (c->Om_cmd[i] - x->Omega[i]) / pl->p.motor_tau : 0.0;
   }
 }
 
@@ -471,7 +497,8 @@ void sitl_plant_deriv(const struct sitl_plant *pl, double t, const struct sitl_p
   tick_ctx_init(&c, pl, in);
   struct sitl_kin_trig k;
   sitl_kin_trig_of(x->eul, &k);
-  plant_deriv(&c, t, x, &k, dx);
+  /* the air velocity of the substep's start, as the tick's first stage */
+  plant_deriv_k(&c, t, (in->aero != NULL) ? in->air[0] : NULL, x, &k, dx, false, c.full);
 }
 
 /* y = x + a k over the packed state (the RK4 stages). */
@@ -520,6 +547,42 @@ static bool state_finite(const struct sitl_plant_state *x)
   return true;
 }
 
+/* The tick's RK4 substeps from x, with the sines and cosines kx of x
+ * (inlined with fast and full as constants, plant_deriv_k). */
+static SITL_ALWAYS_INLINE void plant_substeps(const struct tick_ctx *c, double t0, double h, int substeps,
+                                              struct sitl_plant_state *xp, const bool fast, const bool full)
+{
+  const struct sitl_plant_input *in = c->in;
+  const bool aero = fast || in->aero != NULL;
+  struct sitl_plant_state x = *xp, y, k[4];
+  /* libm's sines and cosines once a tick; each stage and substep advances
+   * them by its own angle increment (sitl_kin_trig_advance) */
+  struct sitl_kin_trig kx, ky;
+  sitl_plant_trig(c->pl, &x, &kx);
+  for (int s = 0; s < substeps; s++) {
+    const double t = t0 + (double)s * h;
+    if (in->substep != NULL) {
+      in->substep(in->substep_ctx, t, h);
+    }
+    plant_deriv_k(c, t, aero ? in->air[0] : NULL, &x, &kx, &k[0], fast, full);
+    state_axpy(&x, 0.5 * h, &k[0], &y);
+    sitl_kin_trig_advance(&kx, x.eul, y.eul, &ky);
+    plant_deriv_k(c, t + 0.5 * h, aero ? in->air[1] : NULL, &y, &ky, &k[1], fast, full);
+    state_axpy(&x, 0.5 * h, &k[1], &y);
+    sitl_kin_trig_advance(&kx, x.eul, y.eul, &ky);
+    plant_deriv_k(c, t + 0.5 * h, aero ? in->air[1] : NULL, &y, &ky, &k[2], fast, full);
+    state_axpy(&x, h, &k[2], &y);
+    sitl_kin_trig_advance(&kx, x.eul, y.eul, &ky);
+    plant_deriv_k(c, t + h, aero ? in->air[2] : NULL, &y, &ky, &k[3], fast, full);
+    y = x;
+    state_rk4(&x, h, k);
+    if (s + 1 < substeps) {
+      sitl_kin_trig_advance(&kx, y.eul, x.eul, &kx);
+    }
+  }
+  *xp = x;
+}
+
 int sitl_plant_tick(struct sitl_plant *pl, const struct sitl_plant_input *in, double dt, int substeps)
 {
   if (substeps < 1) {
@@ -534,31 +597,13 @@ int sitl_plant_tick(struct sitl_plant *pl, const struct sitl_plant_input *in, do
   }
   const double h = dt / (double)substeps;
   const double t0 = pl->t;
-  struct sitl_plant_state x = pl->x, y, k[4];
-  /* libm's sines and cosines once a tick; each stage and substep advances
-   * them by its own angle increment (sitl_kin_trig_advance) */
-  struct sitl_kin_trig kx, ky;
-  sitl_plant_trig(pl, &x, &kx);
-  for (int s = 0; s < substeps; s++) {
-    const double t = t0 + (double)s * h;
-    if (in->substep != NULL) {
-      in->substep(in->substep_ctx, t, h);
-    }
-    plant_deriv(&c, t, &x, &kx, &k[0]);
-    state_axpy(&x, 0.5 * h, &k[0], &y);
-    sitl_kin_trig_advance(&kx, x.eul, y.eul, &ky);
-    plant_deriv(&c, t + 0.5 * h, &y, &ky, &k[1]);
-    state_axpy(&x, 0.5 * h, &k[1], &y);
-    sitl_kin_trig_advance(&kx, x.eul, y.eul, &ky);
-    plant_deriv(&c, t + 0.5 * h, &y, &ky, &k[2]);
-    state_axpy(&x, h, &k[2], &y);
-    sitl_kin_trig_advance(&kx, x.eul, y.eul, &ky);
-    plant_deriv(&c, t + h, &y, &ky, &k[3]);
-    y = x;
-    state_rk4(&x, h, k);
-    if (s + 1 < substeps) {
-      sitl_kin_trig_advance(&kx, y.eul, x.eul, &kx);
-    }
+  struct sitl_plant_state x = pl->x;
+  if (c.fast && c.full) {
+    plant_substeps(&c, t0, h, substeps, &x, true, true);
+  } else if (c.fast) {
+    plant_substeps(&c, t0, h, substeps, &x, true, false);
+  } else {
+    plant_substeps(&c, t0, h, substeps, &x, false, c.full);
   }
   pl->x = x;
   pl->t = t0 + dt;

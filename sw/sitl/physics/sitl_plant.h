@@ -153,6 +153,8 @@ typedef void (*sitl_dist_fn)(void *ctx, double t, const struct sitl_plant *pl,
  */
 typedef void (*sitl_substep_fn)(void *ctx, double t, double h);
 
+struct sitl_aero_config;
+
 /** Inputs held over one control tick (zero-order hold). Init with sitl_plant_input_init(). */
 struct sitl_plant_input {
   double T_cmd[SITL_ROTORS]; ///< commanded rotor thrusts from the mixer, N
@@ -174,6 +176,19 @@ struct sitl_plant_input {
   void *dist_ctx;            ///< user pointer of dist
   sitl_substep_fn substep;   ///< optional per-substep hook (NULL = none)
   void *substep_ctx;         ///< user pointer of substep
+  /**
+   * Optional aerodynamic torque (NULL = none): at every stage,
+   * sitl_aero_torque_trig() of the air velocity air[] and the stage's
+   * attitude and thrusts is added to tau_d before dist (inline in the
+   * stage, where a dist callback costs a call and the wind a test a stage).
+   */
+  const struct sitl_aero_config *aero;
+  /**
+   * With aero: the air velocity, NED, m/s, at the current substep's start
+   * (air[0], stage 1), middle (air[1], stages 2 and 3) and end (air[2],
+   * stage 4); the substep hook writes it before the substep's first stage.
+   */
+  const double (*air)[3];
 };
 
 /** The plant: parameters, state, time and rotor efficiencies. */
