@@ -66,7 +66,7 @@ PID_O=$(ls "$BUILD_ARM_PERF"/sw/sitl/baselines/CMakeFiles/sitl_baselines.dir/bas
 echo "-- sizes (arm-linux-gnueabihf-size -A, bytes)"
 for o in $CORE_O $PID_O; do
   arm-linux-gnueabihf-size -A "$o" | awk -v f="$(basename "$o" .c.o)" '
-    $1 == ".text" { t += $2 } $1 ~ /^\.rodata/ { r += $2 } $1 ~ /^\.data/ { d += $2 } $1 ~ /^\.bss/ { b += $2 }
+    $1 ~ /^\.text/ { t += $2 } $1 ~ /^\.rodata/ { r += $2 } $1 ~ /^\.data/ { d += $2 } $1 ~ /^\.bss/ { b += $2 }
     END { printf "size obj=%s text=%d rodata=%d data=%d bss=%d\n", f, t, r, d, b }'
 done | tee "$TMP/size.txt"
 grep -v "obj=baseline_pid" "$TMP/size.txt" | awk -F'[ =]' '{ t += $5; r += $7; d += $9; b += $11 }

@@ -22,4 +22,4 @@ target_compile_options(smc_core PRIVATE -ffp-contract=off -fno-math-errno)
 # run at set-up, never in the tick, and smc_fmath.c holds only the kernels'
 # out-of-range paths (0, subnormal, huge, Inf, NaN inputs); the kernels the
 # tick runs are inline in smc_fmath.h. The same values (golden, config tests).
-set_source_files_properties(smc_config.c smc_fmath.c PROPERTIES COMPILE_OPTIONS -Os)
+set_source_files_properties(smc_config.c smc_fmath.c smc_incr.c PROPERTIES COMPILE_OPTIONS -Os)

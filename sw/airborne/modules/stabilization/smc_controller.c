@@ -38,7 +38,7 @@
  * (float)n dt < SMC_SLOPE_SETTLED tau_f is monotone in n, so a bisection
  * over uint32_t (32 steps, configuration time) finds it exactly.
  */
-static uint32_t smc_slope_stop_ticks(float dt, float tau_f)
+SMC_COLD static uint32_t smc_slope_stop_ticks(float dt, float tau_f)
 {
   uint32_t lo = 0u;
   uint32_t hi = UINT32_MAX; /* smc_slope_advance never advances from UINT32_MAX */
@@ -54,7 +54,7 @@ static uint32_t smc_slope_stop_ticks(float dt, float tau_f)
 }
 
 /** What the tick reads of the law, derived once (smc_init, smc_set_law). */
-static void smc_derive_law(struct smc_ctrl *ctrl)
+SMC_COLD static void smc_derive_law(struct smc_ctrl *ctrl)
 {
   ctrl->law_base = smc_law_base(ctrl->cfg.law);
   ctrl->has_slope = smc_law_has_slope(ctrl->cfg.law);
@@ -62,7 +62,7 @@ static void smc_derive_law(struct smc_ctrl *ctrl)
   ctrl->is_incr = smc_law_is_incr(ctrl->cfg.law);
 }
 
-static void smc_derive_coeffs(struct smc_ctrl *ctrl)
+SMC_COLD static void smc_derive_coeffs(struct smc_ctrl *ctrl)
 {
   const float dt = ctrl->cfg.dt;
   const float tau_f = ctrl->cfg.gains.tau_f;
@@ -114,7 +114,7 @@ typedef char smc_input_is_flat[(sizeof(struct smc_input) == SMC_INPUT_FLOATS * s
  * setpoint angles are rejected only beyond the sanity bound; the command
  * limits clamp later.
  */
-static void smc_derive_bounds(struct smc_ctrl *ctrl)
+SMC_COLD static void smc_derive_bounds(struct smc_ctrl *ctrl)
 {
   const struct smc_limits *l = &ctrl->cfg.limits;
   const float b[SMC_INPUT_FLOATS] = {
@@ -138,7 +138,7 @@ static void smc_derive_bounds(struct smc_ctrl *ctrl)
   memcpy(ctrl->in_bound_sp, sp, sizeof sp);
 }
 
-enum smc_err smc_init(struct smc_ctrl *ctrl, const struct smc_config *cfg)
+SMC_COLD enum smc_err smc_init(struct smc_ctrl *ctrl, const struct smc_config *cfg)
 {
   if (ctrl == NULL) {
     return SMC_ERR_NULL;
@@ -192,7 +192,7 @@ void smc_arm_axis(struct smc_ctrl *ctrl, int axis)
   }
 }
 
-enum smc_err smc_set_gains(struct smc_ctrl *ctrl, const struct smc_gains *gains)
+SMC_COLD enum smc_err smc_set_gains(struct smc_ctrl *ctrl, const struct smc_gains *gains)
 {
   enum smc_err err = smc_gains_validate(gains);
   if (err == SMC_OK) {
@@ -208,7 +208,7 @@ enum smc_err smc_set_gains(struct smc_ctrl *ctrl, const struct smc_gains *gains)
   return SMC_OK;
 }
 
-enum smc_err smc_set_law(struct smc_ctrl *ctrl, enum smc_law law, enum smc_switch sw)
+SMC_COLD enum smc_err smc_set_law(struct smc_ctrl *ctrl, enum smc_law law, enum smc_switch sw)
 {
   if ((int)law < 0 || law >= SMC_LAW_COUNT) {
     return SMC_ERR_LAW;
@@ -234,7 +234,7 @@ enum smc_err smc_set_law(struct smc_ctrl *ctrl, enum smc_law law, enum smc_switc
   return SMC_OK;
 }
 
-enum smc_err smc_set_model(struct smc_ctrl *ctrl, const struct smc_model *model)
+SMC_COLD enum smc_err smc_set_model(struct smc_ctrl *ctrl, const struct smc_model *model)
 {
   const enum smc_err err = smc_model_validate(model);
   if (err == SMC_OK) {
@@ -245,7 +245,7 @@ enum smc_err smc_set_model(struct smc_ctrl *ctrl, const struct smc_model *model)
   return err;
 }
 
-enum smc_err smc_set_limits(struct smc_ctrl *ctrl, const struct smc_limits *limits)
+SMC_COLD enum smc_err smc_set_limits(struct smc_ctrl *ctrl, const struct smc_limits *limits)
 {
   const enum smc_err err = smc_limits_validate(limits);
   if (err == SMC_OK) {
@@ -338,7 +338,7 @@ static uint32_t smc_clamp_setpoint(const struct smc_limits *l, const struct smc_
 }
 
 /** The safe command: zero torque, neutral slope, last used setpoint. */
-static void smc_safe_output(const struct smc_ctrl *ctrl, uint32_t status, struct smc_output *out)
+SMC_COLD static void smc_safe_output(const struct smc_ctrl *ctrl, uint32_t status, struct smc_output *out)
 {
   memset(out, 0, sizeof(*out));
   for (int i = 0; i < SMC_AXES; i++) {
@@ -350,7 +350,7 @@ static void smc_safe_output(const struct smc_ctrl *ctrl, uint32_t status, struct
 }
 
 /** Bad tick: hold the last valid command, then the safe command (spec 6). */
-static void smc_reject(struct smc_ctrl *ctrl, uint32_t status, struct smc_output *out)
+SMC_COLD static void smc_reject(struct smc_ctrl *ctrl, uint32_t status, struct smc_output *out)
 {
   if (ctrl->bad_input_count < UINT32_MAX) {
     ctrl->bad_input_count++;
@@ -375,6 +375,27 @@ static void smc_reject(struct smc_ctrl *ctrl, uint32_t status, struct smc_output
   }
 }
 
+/** The observer's rare ticks, out of line (smc_dob_tick): a law without
+ *  observer fading what an observer law left, or the re-anchor of an
+ *  observer law (dob_sync: entry, hold, gain, model or law change). */
+SMC_COLD static void smc_dob_rare(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES], struct smc_dob dob[SMC_AXES],
+                                  float dhat[SMC_AXES])
+{
+  const struct smc_dob_coeffs *c = ctrl->dob_c;
+  if (!ctrl->has_dob) {
+    memcpy(dob, ctrl->dob, sizeof ctrl->dob);
+    for (int i = 0; i < SMC_AXES; i++) {
+      dhat[i] = (dob[i].est != 0.0f) ? smc_dob_fade(&c[i], &dob[i]) : 0.0f;
+    }
+  } else {
+    const bool reset = (ctrl->dob_sync == SMC_DOB_SYNC_RESET);
+    for (int i = 0; i < SMC_AXES; i++) {
+      smc_dob_anchor(&c[i], &dob[i], reset ? 0.0f : ctrl->dob[i].est, xdot[i]); /* sets every field */
+      dhat[i] = dob[i].est;
+    }
+  }
+}
+
 /**
  * The observer's part of a tick, on a working copy dob[] (committed with the
  * rest of the step): an observer law updates from the virtual acceleration
@@ -386,24 +407,16 @@ static void smc_reject(struct smc_ctrl *ctrl, uint32_t status, struct smc_output
 static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES], struct smc_dob dob[SMC_AXES],
                          float dhat[SMC_AXES])
 {
+  if (!ctrl->has_dob || ctrl->dob_sync != SMC_DOB_SYNC_RUN) {
+    smc_dob_rare(ctrl, xdot, dob, dhat);
+    return;
+  }
   const struct smc_dob_coeffs *c = ctrl->dob_c;
-  if (!ctrl->has_dob) {
-    memcpy(dob, ctrl->dob, sizeof ctrl->dob);
-    for (int i = 0; i < SMC_AXES; i++) {
-      dhat[i] = (dob[i].est != 0.0f) ? smc_dob_fade(&c[i], &dob[i]) : 0.0f;
-    }
-  } else if (ctrl->dob_sync == SMC_DOB_SYNC_RUN) {
-    const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->dob_u_out;
-    for (int i = 0; i < SMC_AXES; i++) {
-      const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
-      dhat[i] = smc_dob_update_to(&c[i], &ctrl->dob[i], &dob[i], xdot[i], a_prev);
-    }
-  } else {
-    const bool reset = (ctrl->dob_sync == SMC_DOB_SYNC_RESET);
-    for (int i = 0; i < SMC_AXES; i++) {
-      smc_dob_anchor(&c[i], &dob[i], reset ? 0.0f : ctrl->dob[i].est, xdot[i]); /* sets every field */
-      dhat[i] = dob[i].est;
-    }
+  const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->dob_u_out;
+  SMC_UNROLL
+  for (int i = 0; i < SMC_AXES; i++) {
+    const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
+    dhat[i] = smc_dob_update_to(&c[i], &ctrl->dob[i], &dob[i], xdot[i], a_prev);
   }
 }
 
@@ -562,6 +575,7 @@ static const float *smc_incr_u_real(const struct smc_ctrl *ctrl)
 static uint32_t smc_clamp_torques(const struct smc_config *cfg, float u[SMC_AXES])
 {
   uint32_t status = 0u;
+  SMC_UNROLL
   for (int i = 0; i < SMC_AXES; i++) {
     if (fabsf(u[i]) > cfg->u_max[i]) {
       u[i] = smc_clampf(u[i], -cfg->u_max[i], cfg->u_max[i]);

@@ -28,7 +28,7 @@
 
 #include <math.h>
 
-void smc_dob_coeffs_from_gains(const struct smc_axis_gains *g, float dt, struct smc_dob_coeffs *c)
+SMC_COLD void smc_dob_coeffs_from_gains(const struct smc_axis_gains *g, float dt, struct smc_dob_coeffs *c)
 {
   c->L = g->dob_L;
   c->Ldt = g->dob_L * dt;
@@ -36,7 +36,7 @@ void smc_dob_coeffs_from_gains(const struct smc_axis_gains *g, float dt, struct 
   c->dmax = g->dob_max;
 }
 
-void smc_dob_anchor(const struct smc_dob_coeffs *c, struct smc_dob *d, float est, float xdot)
+SMC_COLD void smc_dob_anchor(const struct smc_dob_coeffs *c, struct smc_dob *d, float est, float xdot)
 {
   const float e = smc_clampf(est, -c->dmax, c->dmax);
   d->raw = e;

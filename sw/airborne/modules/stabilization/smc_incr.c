@@ -38,7 +38,7 @@
  * here): 2^(x log2 e), the same bits on every target, unlike libm's expf
  * (host and Cortex-A8 outputs stay bit-identical, golden vectors).
  */
-static float smc_incr_exp(float x)
+SMC_COLD static float smc_incr_exp(float x)
 {
   const float y = x * 1.442695041f;
   const float k = floorf(y + 0.5f);
@@ -55,7 +55,7 @@ static float smc_incr_exp(float x)
  * [x; 0], so the input column is (I - exp(A T)) [1; 0]. Closed form in
  * float with the target-independent kernels: no matrix series, no libm.
  */
-static void smc_incr_discretise(float wn, float zeta, float T, struct smc_incr_coeffs *c)
+SMC_COLD static void smc_incr_discretise(float wn, float zeta, float T, struct smc_incr_coeffs *c)
 {
   const float a = zeta * wn;
   const float ed = smc_incr_exp(-a * T);
@@ -91,13 +91,13 @@ static void smc_incr_discretise(float wn, float zeta, float T, struct smc_incr_c
 
 /** 1 - e^-x for x > 0, the exact ZOH gain of a first-order lag, as
  *  2 t / (1 + t), t = tanh(x / 2): no cancellation for small x. */
-static float smc_incr_lag_gain(float x)
+SMC_COLD static float smc_incr_lag_gain(float x)
 {
   const float t = smc_tanh_k_call(0.5f * x);
   return 2.0f * t / (1.0f + t);
 }
 
-void smc_incr_coeffs_init(const struct smc_gains *g, float dt, struct smc_incr_coeffs *c)
+SMC_COLD void smc_incr_coeffs_init(const struct smc_gains *g, float dt, struct smc_incr_coeffs *c)
 {
   smc_incr_discretise(g->incr_wn, g->incr_zeta, dt, c);
   /* exact ZOH of the first-order lag; act_tau = 0: the model is the torque itself */

@@ -28,7 +28,7 @@
 
 #include <math.h>
 
-void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_coeffs *c)
+SMC_COLD void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_coeffs *c)
 {
   c->xi = g->xi;
   c->mu = g->mu;
@@ -42,7 +42,7 @@ void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_
   smc_pow_k_init(&c->pow_2r, (int32_t)(2 * (int64_t)g->alpha - g->beta), g->alpha);
 }
 
-void smc_model_coeffs_from_model(const struct smc_model *m, struct smc_model_coeffs *mc)
+SMC_COLD void smc_model_coeffs_from_model(const struct smc_model *m, struct smc_model_coeffs *mc)
 {
   const float mc2 = m->m * m->c * m->c;
   const float jx = m->Jxx + mc2; /* Jx' */

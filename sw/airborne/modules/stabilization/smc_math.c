@@ -32,18 +32,7 @@ float smc_signf(float z)
   return (z > 0.0f) ? 1.0f : ((z < 0.0f) ? -1.0f : 0.0f);
 }
 
-float smc_sig_powf(float z, float a)
-{
-  /* sig(z)^a = sign(z) |z|^a. powf of a negative base with a fractional
-   * exponent is NaN, so the sign is taken apart (spec section 1). */
-  if (z == 0.0f) {
-    return 0.0f;
-  }
-  const float mag = powf(fabsf(z), a);
-  return (z > 0.0f) ? mag : -mag;
-}
-
-float smc_wrap_pi_slow(float a)
+SMC_COLD float smc_wrap_pi_slow(float a)
 {
   /* remainderf gives [-pi, pi] in one bounded step; move -pi to +pi so the
    * range is (-pi, pi] as the spec asks for the yaw error. */

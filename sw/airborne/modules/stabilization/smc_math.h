@@ -65,6 +65,17 @@ extern "C" {
 #define SMC_UNROLL_ROTORS
 #endif
 
+/** On set-up and rejection code, which the ordinary tick never runs
+ *  (smc_init, smc_set_*, the coefficients, the hold and safe paths):
+ *  compiled for size and, with GCC, placed in .text.unlikely, away from the
+ *  tick's code in the instruction cache (issue 21). It changes no
+ *  arithmetic: no -ffast-math, no contraction, the same bits. */
+#if defined(__GNUC__)
+#define SMC_COLD __attribute__((cold))
+#else
+#define SMC_COLD
+#endif
+
 /** Switching function s(sigma) of the laws (CONTROL_SPEC section 1). */
 enum smc_switch {
   SMC_SWITCH_SIGN = 0, ///< sign(sigma), sign(0) = 0 (paper Eq. 13)
@@ -77,9 +88,20 @@ float smc_signf(float z);
 
 /**
  * Signed power sig(z)^a = sign(z) |z|^a (CONTROL_SPEC section 1).
- * Defined for every finite z and a > 0; sig(0)^a = 0, never NaN.
+ * Defined for every finite z and a > 0; sig(0)^a = 0, never NaN. Inline:
+ * only the tests and tools call it (smc_slope_f0); the tick uses the float
+ * kernels of smc_fmath.h (issue 21: no copy in the flight objects).
  */
-float smc_sig_powf(float z, float a);
+static inline float smc_sig_powf(float z, float a)
+{
+  /* sig(z)^a = sign(z) |z|^a. powf of a negative base with a fractional
+   * exponent is NaN, so the sign is taken apart (spec section 1). */
+  if (z == 0.0f) {
+    return 0.0f;
+  }
+  const float mag = powf(fabsf(z), a);
+  return (z > 0.0f) ? mag : -mag;
+}
 
 /** Switching function: sign(sigma) or tanh(sigma / phi_bl) (the float
  *  kernel smc_tanh_k, smc_fmath.h; inline: three calls every tick). */

@@ -37,7 +37,7 @@
 /** sqrt(2) / 2 */
 #define SMC_SQRT1_2 0.70710678118654752f
 
-void smc_mixer_config_default(struct smc_mixer_config *c)
+SMC_COLD void smc_mixer_config_default(struct smc_mixer_config *c)
 {
   c->mode = SMC_MIXER_TESTBED;
   c->map = SMC_MAP_OMEGA;
@@ -52,7 +52,7 @@ void smc_mixer_config_default(struct smc_mixer_config *c)
   c->cmd_max = 9600; /* MAX_PPRZ */
 }
 
-enum smc_err smc_mixer_config_validate(const struct smc_mixer_config *c)
+SMC_COLD enum smc_err smc_mixer_config_validate(const struct smc_mixer_config *c)
 {
   if (c == NULL) {
     return SMC_ERR_NULL;
@@ -199,7 +199,7 @@ static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_
   out->omr = omega[0] - omega[1] + omega[2] - omega[3];
 }
 
-static void smc_mixer_safe(const struct smc_mixer_config *c, uint32_t flags, struct smc_mixer_output *out)
+SMC_COLD static void smc_mixer_safe(const struct smc_mixer_config *c, uint32_t flags, struct smc_mixer_output *out)
 {
   const float t = (c->mode == SMC_MIXER_TESTBED) ? c->T_min
                   : smc_clampf(0.25f * c->failsafe_u1, c->T_min, c->T_max);
@@ -272,7 +272,7 @@ void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float ta
   } else {
     coll = lo; /* Eq. 38: u1 = 4 (T_min - min ubar) */
   }
-  /* not unrolled: -132 B of Cortex-A8 .text (issue 21) */
+  /* not unrolled: -132 B of Cortex-A8 .text for 12 instructions (issue 21) */
   for (int i = 0; i < SMC_ROTORS; i++) {
     /* the final clamp only removes rounding of the band arithmetic */
     out->T[i] = smc_clampf(coll + ub[i], c->T_min, c->T_max);
