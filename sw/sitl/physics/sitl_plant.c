@@ -257,10 +257,12 @@ void sitl_plant_set_attitude(struct sitl_plant *pl, const double eul[3], const d
 
 double sitl_plant_omega_cmd(const struct sitl_plant_config *p, double T_cmd)
 {
-  /* fmax(NaN, 0) = 0 in C99, so a NaN command stops the rotor instead of
-   * poisoning the state. */
-  double T = fmax(T_cmd, 0.0);
-  T = fmin(T, p->T_max);
+  /* max(T_cmd, 0) with NaN -> 0 (fmax's C99 rule), so a NaN command stops
+   * the rotor instead of poisoning the state; then min(T, T_max) (T_max > 0,
+   * validated). Comparisons, not libm's fmax/fmin calls (four rotors a
+   * tick): the same doubles, -0.0 included (+0.0, as glibc's fmax gives). */
+  double T = (T_cmd > 0.0) ? T_cmd : 0.0;
+  T = (T < p->T_max) ? T : p->T_max;
   return sqrt(T / p->kT);
 }
 

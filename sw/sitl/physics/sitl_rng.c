@@ -36,11 +36,6 @@ static uint64_t splitmix64(uint64_t *x)
   return z ^ (z >> 31);
 }
 
-static uint64_t rotl(uint64_t x, int k)
-{
-  return (x << k) | (x >> (64 - k));
-}
-
 void sitl_rng_seed(struct sitl_rng *r, uint64_t seed, uint64_t stream)
 {
   /* Mix the stream number in with a different odd constant, then run it
@@ -56,41 +51,4 @@ void sitl_rng_seed(struct sitl_rng *r, uint64_t seed, uint64_t stream)
   }
   r->spare = 0.0;
   r->has_spare = false;
-}
-
-uint64_t sitl_rng_next(struct sitl_rng *r)
-{
-  uint64_t *s = r->s;
-  const uint64_t result = rotl(s[1] * 5u, 7) * 9u;
-  const uint64_t t = s[1] << 17;
-  s[2] ^= s[0];
-  s[3] ^= s[1];
-  s[1] ^= s[2];
-  s[0] ^= s[3];
-  s[2] ^= t;
-  s[3] = rotl(s[3], 45);
-  return result;
-}
-
-double sitl_rng_uniform(struct sitl_rng *r)
-{
-  return (double)(sitl_rng_next(r) >> 11) * 0x1.0p-53;
-}
-
-double sitl_rng_gauss(struct sitl_rng *r)
-{
-  if (r->has_spare) {
-    r->has_spare = false;
-    return r->spare;
-  }
-  double u, v, s;
-  do {
-    u = 2.0 * sitl_rng_uniform(r) - 1.0;
-    v = 2.0 * sitl_rng_uniform(r) - 1.0;
-    s = u * u + v * v;
-  } while (s >= 1.0 || s == 0.0);
-  const double k = sqrt(-2.0 * log(s) / s);
-  r->spare = v * k;
-  r->has_spare = true;
-  return u * k;
 }

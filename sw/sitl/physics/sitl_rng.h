@@ -39,6 +39,7 @@
 extern "C" {
 #endif
 
+#include <math.h>
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -66,14 +67,52 @@ struct sitl_rng {
  */
 void sitl_rng_seed(struct sitl_rng *r, uint64_t seed, uint64_t stream);
 
+/* Inline (as the three below): the turbulence draws five gaussians every
+ * RK4 substep, the sensors two a tick. */
+static inline uint64_t sitl_rng_rotl(uint64_t x, int k)
+{
+  return (x << k) | (x >> (64 - k));
+}
+
 /** Next 64-bit output of xoshiro256**. */
-uint64_t sitl_rng_next(struct sitl_rng *r);
+static inline uint64_t sitl_rng_next(struct sitl_rng *r)
+{
+  uint64_t *s = r->s;
+  const uint64_t result = sitl_rng_rotl(s[1] * 5u, 7) * 9u;
+  const uint64_t t = s[1] << 17;
+  s[2] ^= s[0];
+  s[3] ^= s[1];
+  s[1] ^= s[2];
+  s[0] ^= s[3];
+  s[2] ^= t;
+  s[3] = sitl_rng_rotl(s[3], 45);
+  return result;
+}
 
 /** Uniform double in [0, 1) with 53 random bits. */
-double sitl_rng_uniform(struct sitl_rng *r);
+static inline double sitl_rng_uniform(struct sitl_rng *r)
+{
+  return (double)(sitl_rng_next(r) >> 11) * 0x1.0p-53;
+}
 
 /** Standard normal N(0, 1) (Marsaglia polar method). */
-double sitl_rng_gauss(struct sitl_rng *r);
+static inline double sitl_rng_gauss(struct sitl_rng *r)
+{
+  if (r->has_spare) {
+    r->has_spare = false;
+    return r->spare;
+  }
+  double u, v, s;
+  do {
+    u = 2.0 * sitl_rng_uniform(r) - 1.0;
+    v = 2.0 * sitl_rng_uniform(r) - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  const double k = sqrt(-2.0 * log(s) / s);
+  r->spare = v * k;
+  r->has_spare = true;
+  return u * k;
+}
 
 #ifdef __cplusplus
 }

@@ -146,8 +146,9 @@ static double channel_output(const struct sitl_dryden_channel *ch)
   if (ch->order == 1) {
     return ch->x[0];
   }
-  const double a = 1.0 / ch->T;
-  return sqrt(3.0) * a * ch->x[0] - (sqrt(3.0) - 1.0) * a * a * ch->x[1];
+  /* sqrt3 a x1 - (sqrt3 - 1) a^2 x2, left to right with the factors of
+   * channel_init: the same doubles as computing them here every substep */
+  return ch->y0 * ch->x[0] - ch->y1 * ch->x[1];
 }
 
 static void channel_init(struct sitl_dryden_channel *ch, int order, double sigma, double T,
@@ -157,6 +158,9 @@ static void channel_init(struct sitl_dryden_channel *ch, int order, double sigma
   ch->order = order;
   ch->sigma = sigma;
   ch->T = T;
+  const double inv_T = 1.0 / T;
+  ch->y0 = sqrt(3.0) * inv_T;
+  ch->y1 = (sqrt(3.0) - 1.0) * inv_T * inv_T;
   sitl_rng_seed(&ch->rng, seed, stream);
   if (!(sigma > 0.0)) {
     return;

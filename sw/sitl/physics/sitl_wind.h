@@ -91,6 +91,8 @@ struct sitl_dryden_channel {
   double h;           ///< step the coefficients below were computed for (0 = none)
   double Phi[2][2];   ///< state transition over h
   double Lq[2][2];    ///< lower Cholesky factor of the process-noise covariance Qd(h)
+  double y0;          ///< order 2: sqrt3 a of the output y = y0 x1 - y1 x2 (a = 1/T)
+  double y1;          ///< order 2: (sqrt3 - 1) a^2, as (sqrt3 - 1) a a
   struct sitl_rng rng; ///< this channel's own stream
 };
 
