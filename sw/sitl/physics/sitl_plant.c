@@ -319,6 +319,14 @@ double sitl_plant_omr(const struct sitl_plant_state *x)
   return x->Omega[0] - x->Omega[1] + x->Omega[2] - x->Omega[3];
 }
 
+/* Inlined with constant arguments where the tick calls it (the stage and
+ * the substeps specialised for the campaigns' case, plant_deriv_k). */
+#if defined(__GNUC__)
+#define SITL_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define SITL_ALWAYS_INLINE inline
+#endif
+
 /* CONTROL_SPEC Eq. 7 with a = sqrt(2) / 2 L and kMkT = kM / kT given. */
 static inline void torques_eq7(double a, double kMkT, const double T[SITL_ROTORS], double tau[3])
 {
@@ -336,7 +344,7 @@ void sitl_plant_torques(const struct sitl_plant_config *p, const double T[SITL_R
  * factors (J' differences over J') are the plant's precomputed ones: the
  * expression is evaluated left to right, so (a / b) * c * d is the same
  * double whether a / b is computed here or at init. */
-static void deriv_paper(const struct sitl_plant *pl, double mgc, const struct sitl_plant_state *x,
+static SITL_ALWAYS_INLINE void deriv_paper(const struct sitl_plant *pl, double mgc, const struct sitl_plant_state *x,
                         const struct sitl_kin_trig *k, double Omr, const double tau[3], const double td[3],
                         struct sitl_plant_state *dx)
 {
@@ -355,7 +363,7 @@ static void deriv_paper(const struct sitl_plant *pl, double mgc, const struct si
 
 /* Jp omegadot = tau + tau_g + tau_d - omega x (Jp omega) - omega x h,
  * h = [0, 0, -Jr Omr]; Euler rates by the exact kinematics. */
-static void deriv_full(const struct sitl_plant *pl, double mgc, const struct sitl_plant_state *x,
+static SITL_ALWAYS_INLINE void deriv_full(const struct sitl_plant *pl, double mgc, const struct sitl_plant_state *x,
                        const struct sitl_kin_trig *k, double Omr, const double tau[3], const double td[3],
                        struct sitl_plant_state *dx)
 {
@@ -418,12 +426,6 @@ static void tick_ctx_init(struct tick_ctx *c, const struct sitl_plant *pl, const
   c->lag = p->motor_tau > 0.0;
   c->fast = c->lag && in->aero != NULL && !in->torque_override && in->dist == NULL && !isfinite(in->Omr);
 }
-
-#if defined(__GNUC__)
-#define SITL_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define SITL_ALWAYS_INLINE inline
-#endif
 
 /*
  * The derivative at a stage x whose attitude sines and cosines are k
