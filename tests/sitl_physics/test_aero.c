@@ -135,6 +135,99 @@ START_TEST(test_wind_equilibrium)
 }
 END_TEST
 
+/* A substep's three air velocities, for the inline path (sitl_plant_input.air)
+ * and for the same torque through a dist callback picking one by stage time. */
+struct air_ctx {
+  const struct sitl_aero_config *aero;
+  double air[3][3];
+  double t_sub, h;
+  int substeps_seen;
+};
+
+static void air_substep(void *ctx, double t, double h)
+{
+  struct air_ctx *a = (struct air_ctx *)ctx;
+  a->t_sub = t;
+  a->h = h;
+  a->substeps_seen++;
+  /* a different velocity at each stage time, changing from substep to substep */
+  for (int j = 0; j < 3; j++) {
+    const double tj = t + 0.5 * h * (double)j;
+    a->air[j][0] = 3.0 * sin(40.0 * tj);
+    a->air[j][1] = 18.0 + 2.0 * cos(25.0 * tj);
+    a->air[j][2] = -1.5 + 0.5 * sin(60.0 * tj);
+  }
+}
+
+static void air_dist(void *ctx, double t, const struct sitl_plant *pl, const struct sitl_plant_state *x,
+                     const struct sitl_kin_trig *k, const double T[SITL_ROTORS], double tau_d[3])
+{
+  const struct air_ctx *a = (const struct air_ctx *)ctx;
+  (void)pl;
+  (void)x;
+  const int j = (t == a->t_sub) ? 0 : (t == a->t_sub + 0.5 * a->h) ? 1 : 2;
+  sitl_aero_torque_trig(a->aero, a->air[j], k, T, tau_d);
+}
+
+/*
+ * The plant's inline aerodynamic torque (sitl_plant_input.aero and air, the
+ * stage specialised for the campaigns' case) gives the same bits as the same
+ * torque through a dist callback (the general stage): FULL and PAPER with
+ * lagged rotors, FULL without lag, and with a torque override too.
+ */
+START_TEST(test_inline_aero_is_the_callback)
+{
+  struct sitl_aero_config aero;
+  sitl_aero_config_default(&aero);
+  const struct { enum sitl_plant_model model; double tau; bool override; } cases[4] = {
+    { SITL_PLANT_FULL, 0.02, false }, { SITL_PLANT_PAPER, 0.02, false },
+    { SITL_PLANT_FULL, 0.0, false }, { SITL_PLANT_FULL, 0.02, true },
+  };
+  for (int c = 0; c < 4; c++) {
+    struct sitl_plant_config pc;
+    sitl_plant_config_default(&pc);
+    pc.model = cases[c].model;
+    pc.motor_tau = cases[c].tau;
+    struct sitl_plant pa, pb;
+    char err[128];
+    ck_assert_int_eq(sitl_plant_init(&pa, &pc, err, sizeof(err)), 0);
+    ck_assert_int_eq(sitl_plant_init(&pb, &pc, err, sizeof(err)), 0);
+    const double e0[3] = { 0.1, -0.05, 0.3 }, r0[3] = { 0.2, -0.1, 0.05 };
+    sitl_plant_set_attitude(&pa, e0, r0);
+    sitl_plant_set_attitude(&pb, e0, r0);
+    struct air_ctx ca = { &aero, { { 0.0 } }, 0.0, 0.0, 0 }, cb = ca;
+    struct sitl_plant_input ia, ib;
+    sitl_plant_input_init(&ia);
+    sitl_plant_input_init(&ib);
+    ia.aero = &aero;
+    ia.air = ca.air;
+    ia.substep = air_substep;
+    ia.substep_ctx = &ca;
+    ib.dist = air_dist;
+    ib.dist_ctx = &cb;
+    ib.substep = air_substep;
+    ib.substep_ctx = &cb;
+    for (int n = 0; n < 300; n++) {
+      for (int i = 0; i < SITL_ROTORS; i++) {
+        ia.T_cmd[i] = ib.T_cmd[i] = 0.5 + 0.3 * sin(0.05 * (double)(n + 7 * i));
+      }
+      ia.torque_override = ib.torque_override = cases[c].override;
+      for (int i = 0; i < 3; i++) {
+        ia.tau[i] = ib.tau[i] = 0.01 * cos(0.03 * (double)(n + i));
+      }
+      pa.t = pb.t = 0.002 * (double)n;
+      ck_assert_int_eq(sitl_plant_tick(&pa, &ia, 0.002, 4), 0);
+      ck_assert_int_eq(sitl_plant_tick(&pb, &ib, 0.002, 4), 0);
+      ck_assert_msg(memcmp(&pa.x, &pb.x, sizeof pa.x) == 0, "case %d tick %d: phi %.17g vs %.17g", c, n,
+                    pa.x.eul[0], pb.x.eul[0]);
+    }
+    ck_assert_int_eq(ca.substeps_seen, 1200);
+    /* the wind moved the rig: the test compares something */
+    ck_assert(fabs(pa.x.eul[0] - e0[0]) > 1e-3);
+  }
+}
+END_TEST
+
 /*
  * The 18 m/s ratio of docs/SITL_MODEL.md: steady 18 m/s wind along body y
  * at level attitude; the controller holds the roll with u2 = -tau_x while
@@ -176,6 +269,7 @@ int main(void)
   tcase_add_test(tc, test_closed_forms);
   tcase_add_test(tc, test_wind_equilibrium);
   tcase_add_test(tc, test_authority_ratio);
+  tcase_add_test(tc, test_inline_aero_is_the_callback);
   suite_add_tcase(s, tc);
   return test_run_suite(s);
 }
