@@ -19,7 +19,10 @@ target_link_libraries(smc_core PUBLIC m)
 # Single precision throughout; no contraction so host and target round alike.
 target_compile_options(smc_core PRIVATE -ffp-contract=off -fno-math-errno)
 # Compiled for size (issue 21): the configuration's defaults and validation
-# run at set-up, never in the tick, and smc_fmath.c holds only the kernels'
-# out-of-range paths (0, subnormal, huge, Inf, NaN inputs); the kernels the
-# tick runs are inline in smc_fmath.h. The same values (golden, config tests).
+# run at set-up, never in the tick; smc_fmath.c holds the kernels'
+# out-of-range paths (0, subnormal, huge, Inf, NaN inputs) and the one
+# out-of-line copy of tanh and the signed power that the slope's arming and
+# set-up call (the kernels of the ordinary tick are inline in smc_fmath.h);
+# smc_incr.c, the incremental laws, is smaller and on the Cortex-A8 also
+# faster at -Os (docs/PERFORMANCE.md 4.8). The same values (golden, config tests).
 set_source_files_properties(smc_config.c smc_fmath.c smc_incr.c PROPERTIES COMPILE_OPTIONS -Os)
