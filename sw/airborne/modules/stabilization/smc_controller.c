@@ -538,6 +538,8 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
   if (has_slope) {
     memcpy(slope, ctrl->slope, sizeof ctrl->slope);
   }
+  /* not unrolled: -980 B of Cortex-A8 .text for 13 host instructions
+   * (issue 21); the arming power is out of line, it runs on arming ticks */
   for (int i = 0; i < SMC_AXES; i++) {
     const bool arm_now = ((arm >> i) & 1u) != 0u;
     float step = 0.0f;
