@@ -66,13 +66,16 @@ PID_O=$(ls "$BUILD_ARM_PERF"/sw/sitl/baselines/CMakeFiles/sitl_baselines.dir/bas
 echo "-- sizes (arm-linux-gnueabihf-size -A, bytes)"
 for o in $CORE_O $PID_O; do
   arm-linux-gnueabihf-size -A "$o" | awk -v f="$(basename "$o" .c.o)" '
-    $1 == ".text" { t += $2 } $1 ~ /^\.rodata/ { r += $2 } $1 ~ /^\.data/ { d += $2 } $1 ~ /^\.bss/ { b += $2 }
+    $1 ~ /^\.text/ { t += $2 } $1 ~ /^\.rodata/ { r += $2 } $1 ~ /^\.data/ { d += $2 } $1 ~ /^\.bss/ { b += $2 }
     END { printf "size obj=%s text=%d rodata=%d data=%d bss=%d\n", f, t, r, d, b }'
 done | tee "$TMP/size.txt"
 grep -v "obj=baseline_pid" "$TMP/size.txt" | awk -F'[ =]' '{ t += $5; r += $7; d += $9; b += $11 }
   END { printf "size smc_core text=%d rodata=%d data=%d bss=%d (target: text < 8192)\n", t, r, d, b }'
-grep -Ev "obj=(baseline_pid|smc_ref_model)" "$TMP/size.txt" | awk -F'[ =]' '{ t += $5; r += $7; d += $9; b += $11 }
-  END { printf "size laws+mixer (smc_core without smc_ref_model) text=%d rodata=%d data=%d bss=%d\n", t, r, d, b }'
+# laws + mixer: what smc_step, smc_mixer_run and their configuration need;
+# not the glue's attitude reference model nor the identification manoeuvre
+# (smc_ref_model, smc_ident: neither a law nor the mixer)
+grep -Ev "obj=(baseline_pid|smc_ref_model|smc_ident)" "$TMP/size.txt" | awk -F'[ =]' '{ t += $5; r += $7; d += $9; b += $11 }
+  END { printf "size laws+mixer (smc_core without smc_ref_model, smc_ident) text=%d rodata=%d data=%d bss=%d (issue 21 target: text <= 12288)\n", t, r, d, b }'
 
 echo "-- code the flight tick can run: .text of the functions the static call graph of smc_step and smc_mixer_run reaches"
 "$PY" scripts/text_reach.py arm-linux-gnueabihf-nm "$OBJ" smc_step smc_mixer_run
