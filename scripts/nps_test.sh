@@ -70,6 +70,27 @@ fi
 nps_build_stock "$BASE_AIRFRAME" "$OUT/logs/build.log" $NPS_STOCK
 echo "nps_test: builds ready in $(( $(date +%s) - t0 )) s"
 
+# refused VAR VALUE AIRCRAFT MESSAGE: a bad run-time setting stops simsitl
+# with exit 2 and a message naming it (module smc_nps_run), before any flight
+refused() {
+  local out rc=0
+  out=$(cd "$PAPARAZZI_HOME" && env "$1=$2" SMC_NPS_STOP_S=1 timeout 60 \
+    "$PAPARAZZI_HOME/var/aircrafts/$3/nps/simsitl" --norc --nodisplay --ivy_bus 127.255.255.255:22999 2>&1) || rc=$?
+  if [ "$rc" != 2 ] || [[ "$out" != *"$1='"*"$4"* ]]; then
+    echo "nps_test: $1='$2' on $3: expected exit 2 and '$4', got exit $rc: $(echo "$out" | grep smc_nps_run)" >&2
+    exit 1
+  fi
+  echo "nps_test: $1='$2' on $3 refused: $4"
+}
+refused SMC_NPS_SET "mu_phi=-1" smc_ardrone2 "refused by the SMC settings handler"
+refused SMC_NPS_INDI "kp_p=1" smc_ardrone2 "this build has no INDI-simple stabilization"
+if [[ " $NPS_STOCK " == *" indi_simple "* ]]; then
+  refused SMC_NPS_INDI "kp_p=3000" smc_ardrone2_nps_indi_simple "outside the setting's range"
+  refused SMC_NPS_INDI "kd_q=0" smc_ardrone2_nps_indi_simple "outside the setting's range"
+  refused SMC_NPS_INDI "kp=1" smc_ardrone2_nps_indi_simple "no such INDI-simple setting"
+  refused SMC_NPS_SET "law=6" smc_ardrone2_nps_indi_simple "this build has no SMC stabilization"
+fi
+
 # fly_one NAME CONTROLLER WIND SLOT: one flight, recorded by the simulator
 fly_one() {
   local name=$1 c=$2 wind=$3 slot=$4 ac set=""

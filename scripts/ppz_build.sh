@@ -183,9 +183,14 @@ ground() {
 }
 
 compile_ac() {
-  local ac=$1 tgt=$2 l="$PPZ_BUILD/logs/$1.$2.log"
+  local ac=$1 tgt=$2 l="$PPZ_BUILD/logs/$1.$2.log" dir="$PAPARAZZI_HOME/var/aircrafts/$1/$2" key
+  # Paparazzi's generated headers (modules.h) survive an airframe change and
+  # then name modules it no longer links: a changed airframe builds afresh
+  key=$(sha1sum <"$PAPARAZZI_HOME/conf/airframes/$ac.xml" | cut -d' ' -f1)
+  [ "$(cat "$dir/smc_airframe.sha1" 2>/dev/null)" = "$key" ] || rm -rf "$dir"
   make -C "$PAPARAZZI_HOME" AIRCRAFT="$ac" "$tgt.compile" >"$l" 2>&1 ||
     { grep -E "error|Error" "$l" | head -20; die "$ac $tgt.compile failed (log $l)"; }
+  echo "$key" >"$dir/smc_airframe.sha1"
   # Paparazzi's own warning flags; the SMC sources must be clean under them
   if grep -E "(smc_|stabilization_attitude_smc)[a-z_]*\.[ch]:[0-9]+:[0-9]+: warning:" "$l"; then
     die "$ac $tgt.compile: warnings in the SMC sources (log $l)"

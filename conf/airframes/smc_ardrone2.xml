@@ -22,6 +22,12 @@
   <firmware name="rotorcraft">
     <target name="ap" board="ardrone2">
       <module name="telemetry" type="transparent_udp"/>
+      <!-- the local magnetic field from the WMM at the GPS position, for the
+           invariant filter; not in NPS, whose magnetometer sees the INS_H /
+           AHRS_H field of this airframe: geo_mag's WMM field differs from it by
+           0.6 deg of heading, which the filter turns into up to 0.35 deg of
+           roll error in every pitch step (docs/PAPARAZZI.md 11) -->
+      <module name="geo_mag"/>
     </target>
     <target name="nps" board="pc">
       <!-- telemetry to the local machine only (the logger of make nps-test) -->
@@ -47,7 +53,6 @@
     <module name="ins" type="float_invariant"/>
     <module name="bat_voltage_ardrone2"/>
     <module name="air_data"/>
-    <module name="geo_mag"/>
 
     <!-- the two SMC modules: replace stabilization int_quat and motor_mixing -->
     <module name="stabilization" type="smc"/>
@@ -180,6 +185,11 @@
 
   <section name="INS" prefix="INS_">
     <define name="SONAR_MAX_RANGE" value="2.2"/>
+    <!-- speed error on attitude, 3x Paparazzi's default 2: the attitude error
+         the filter keeps after each 15 deg step decays 3x faster (true hold
+         error 0.061 deg for 0.036 estimated, against 0.109 / 0.023 with 2, one
+         nominal smc_dob flight; docs/PAPARAZZI.md 11) -->
+    <define name="INV_LV" value="6"/>
     <!-- local magnetic field of the invariant filter (the AHRS section's values) -->
     <define name="H_X" value="0.513081"/>
     <define name="H_Y" value="-0.00242783"/>

@@ -5,8 +5,8 @@
 
     test_nps_campaign.py REPO
 
-No simulator needed: the draws are a function of (seed, run) only and within
-their ranges; the model variant of simple_ardrone2.xml (a copy of its
+No simulator needed: the draws are a function of (seed, run) only, within
+their ranges and within the rotors' authority (the hover solved by numpy); the model variant of simple_ardrone2.xml (a copy of its
 mass_balance and one rotor written here, the structure Paparazzi's has)
 carries the draw's CG, mass, inertia, rotor efficiencies and the motor lag,
 and parses as XML; the report's statistics equal numpy's computed
@@ -27,6 +27,7 @@ REPO = sys.argv[1]
 sys.path.insert(0, os.path.join(REPO, "tools", "ppz"))
 import nps_campaign as c  # noqa: E402
 import nps_campaign_report as rep  # noqa: E402
+import nps_authority as auth  # noqa: E402
 
 FAILS = []
 
@@ -64,13 +65,44 @@ def test_draws():
     check(a == b, "a run's draw depends on (seed, run) only")
     check(c.draw(7, 4) != a and c.draw(8, 3) != a, "another run or seed draws differently")
     ds = [c.draw(1, r) for r in range(300)]
-    check(all(0.0 <= d["cg_m"] <= 0.055 and abs(math.hypot(d["cg_x_m"], d["cg_y_m"]) - d["cg_m"]) < 1e-12
-              for d in ds), "CG offset within 0..5.5 cm, its components of that length")
+    check(all(abs(math.hypot(d["cg_x_m"], d["cg_y_m"]) - d["cg_m"]) < 1e-12 for d in ds),
+          "CG offset components of its length")
     check(all(0.92 <= e <= 1.0 for d in ds for e in d["eff"]), "rotor efficiencies in [0.92, 1]")
     losses = [d for d in ds if d["loss"]]
     check(0.2 < len(losses) / len(ds) < 0.4, "about 30 %% of the runs lose a rotor (%d/300)" % len(losses))
-    check(all(d["hard"] == (d["cg_m"] > c.HARD_CG_M or d["loss"] is not None) for d in ds),
-          "hard = CG beyond 4.5 cm or a rotor loss")
+    check(all(0.7 <= d["loss"]["eff"] <= 0.85 or (d["loss_bounded"] and d["loss"]["eff"] > 0.7) for d in losses),
+          "a loss keeps U(0.70, 0.85) of the rotor's efficiency, or is reduced to stay hoverable")
+    us = [max(hover_numpy(d)) for d in ds]
+    check(all(u <= auth.HOVER_U_MAX + 1e-9 for u in us),
+          "every draw hovers (trimmed, after any loss) with every rotor at most %.2f of full command (numpy solve)"
+          % auth.HOVER_U_MAX)
+    check(max(us) > auth.HOVER_U_MAX - 0.01, "and some draws come within 1 %% of that bound (max %.4f)" % max(us))
+    check(all(abs(u - d["hover_u_max"]) < 1e-9 for u, d in zip(us, ds)), "the recorded hover_u_max is numpy's")
+    check(all(abs(d["cg_authority_frac"] - d["cg_m"] / d["cg_limit_m"]) < 1e-12 and d["cg_authority_frac"] < 1
+              for d in ds), "CG offset recorded as a fraction (< 1) of the draw's limit at full command")
+    d0 = {"cg_x_m": 0.0, "cg_y_m": 0.0, "mass_scale": 1.0, "eff": [1.0] * 4, "loss": None}
+    check(abs(max(hover_numpy(d0)) - 0.4 * 9.81 / 4 / auth.T_MAX_N) < 1e-12, "nominal hover: m g / 4 per rotor")
+    # the nominal limits: on a body axis 2 rotors share the load, on a diagonal one rotor carries it
+    a = 4.87 * 0.0254
+    h = 4 * auth.T_MAX_N / (0.4 * 9.81) - 1
+    check(abs(auth.cg_limit(0.0, 0.4, [1.0] * 4) - a * h) < 1e-12
+          and abs(auth.cg_limit(math.pi / 4, 0.4, [1.0] * 4) - a * h / math.sqrt(2)) < 1e-12,
+          "nominal CG limit %.2f cm on an axis, %.2f cm on a diagonal" % (100 * a * h, 100 * a * h / math.sqrt(2)))
+    check(all(d["hard"] == (d["hover_u_max"] > c.HARD_HOVER_U or d["loss"] is not None) for d in ds),
+          "hard = the most loaded rotor over %.2f at hover, or a rotor loss" % c.HARD_HOVER_U)
+
+
+def hover_numpy(d):
+    """Rotor commands at trimmed hover, solved from the 4 equations (lift, 2 moments, yaw) by numpy."""
+    x = np.array([-1.0, 1.0, 1.0, -1.0]) * 4.87 * 0.0254   # ne se sw nw, structural frame
+    y = np.array([1.0, 1.0, -1.0, -1.0]) * 4.87 * 0.0254
+    A = np.array([np.ones(4), x - d["cg_x_m"], y - d["cg_y_m"], [1.0, -1.0, 1.0, -1.0]])
+    w = 0.4 * d["mass_scale"] * 9.81
+    f = np.linalg.solve(A, [w, 0.0, 0.0, 0.0])
+    eff = list(d["eff"])
+    if d["loss"]:
+        eff[d["loss"]["rotor"]] *= d["loss"]["eff"]
+    return f / (np.array(eff) * 0.35 * 4.4482216152605)
 
 
 def test_model():
@@ -141,7 +173,43 @@ def test_report():
     check(p["hard"]["n"] == 10, "hard subset: the 10 hard runs")
 
 
+def test_tuned():
+    laws = {"smc": 0, "smc_dob": 6}
+    with tempfile.TemporaryDirectory() as tmp:
+        f = os.path.join(tmp, "tuned.json")
+        with open(f, "w") as fh:
+            json.dump({"smc_dob": {"variable": "SMC_NPS_SET", "settings": "lambda_phi=7,mu_phi=9"},
+                       "indi_simple": {"variable": "SMC_NPS_INDI", "settings": "kp_p=200"}}, fh)
+        check(c.controller_settings("smc_dob", laws, f) == {"SMC_NPS_SET": "law=6"}, "a law flies by its number")
+        check(c.controller_settings("smc_dob_tuned", laws, f) == {"SMC_NPS_SET": "law=6,lambda_phi=7,mu_phi=9"},
+              "NAME_tuned: the law, then its tuned settings")
+        check(c.controller_settings("indi_simple_tuned", laws, f) == {"SMC_NPS_INDI": "kp_p=200"}
+              and c.controller_settings("indi_simple", laws, f) == {}, "INDI tuned through SMC_NPS_INDI only")
+        check(c.build_name("indi_simple_tuned") == c.build_name("indi_simple") == "smc_ardrone2_nps_indi_simple"
+              and c.build_name("smc_dob_tuned") == "smc_ardrone2", "NAME_tuned flies NAME's build")
+        try:
+            c.controller_settings("smc_tuned", laws, f)
+            check(False, "a controller without tuned gains is refused")
+        except SystemExit as e:
+            check("smc" in str(e) and f in str(e), "a controller without tuned gains is refused, naming it and the file")
+
+
+def test_tune():
+    import nps_tune as t
+    rows = [{"rms_hold_deg_truth": 0.2, "max_after_1s_deg_truth": 1.0}, {"crashed": True},
+            {"rms_hold_deg_truth": float("nan"), "max_after_1s_deg_truth": 1.0}]
+    check(abs(t.objective(rows) - (1.2 + 2 * t.CRASH_DEG) / 3) < 1e-12,
+          "tuner objective: mean of hold + max after 1 s, a crash or a missing metric counting %g" % t.CRASH_DEG)
+    s = t.settings_string("smc_dob", [6, 8, 1, 30, 3, 4])
+    check(s == "lambda_phi=6,lambda_theta=6,mu_phi=8,mu_theta=8,phi_bl=1,dob_L_phi=30,dob_L_theta=30,"
+          "lambda_psi=3,mu_psi=4", "roll and pitch tied in the SMC knobs")
+    check(len(t.KNOBS["smc_dob"][1]) == len(t.KNOBS["indi_simple"][1]), "as many knobs for SMC_DOB as for INDI-simple")
+    check(all(lo <= x0 <= hi for k in t.KNOBS.values() for _, _, x0, lo, hi in k[1]), "start values within the ranges")
+
+
 test_draws()
+test_tune()
+test_tuned()
 test_model()
 test_report()
 print("%d failure(s)" % len(FAILS))

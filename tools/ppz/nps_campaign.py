@@ -2,7 +2,7 @@
 """Randomized, paired NPS campaign of the free-flight airframe (make nps-campaign).
 
     nps_campaign.py fly    OUT_DIR --runs N --seed S --controllers "smc_dob indi_simple ..."
-                           [--jobs J] [--shard K/M] [--time-factor F] [--sim-seconds T]
+                           [--jobs J] [--shard K/M] [--time-factor F] [--sim-seconds T] [--nominal]
     nps_campaign.py report OUT_DIR [--controllers ...]
 
 fly: for every run r of this shard (r % M == K), draws one set of
@@ -40,12 +40,13 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
+import nps_authority as auth  # noqa: E402  (the rotor authority of a draw)
 import nps_summary  # noqa: E402  (read_truth, measure: the same metrics as make nps-test)
 
 MODEL = "simple_ardrone2"
 STOCK = ("int_quat", "int_quat_i", "indi_simple")
 LBF_PER_CMD = 0.35
-HARD_CG_M = 0.045   # CG offsets beyond this are "near the authority limit" (~7 cm, docs)
+HARD_HOVER_U = 0.8  # a run is hard when its most loaded rotor needs more than this at hover (or a rotor loss)
 
 
 def smc_laws():
@@ -58,11 +59,18 @@ def smc_laws():
 
 
 def draw(seed, run):
-    """One run's disturbances, from (seed, run) only: every controller gets the same."""
+    """One run's disturbances, from (seed, run) only: every controller gets the same.
+
+    The CG offset is a fraction U(0, 1) of the largest one the draw's rotors can
+    hold at trimmed hover within nps_authority.HOVER_U_MAX (in the drawn direction,
+    with the drawn mass and efficiencies, after any rotor loss); a loss that
+    would leave the centred vehicle beyond that bound is reduced to it
+    ("loss_bounded"). Each draw records its authority: the CG limit at full
+    command, the fraction of it used and the hover command of the most loaded rotor.
+    """
     g = np.random.default_rng([seed, run])
     d = {"run": run}
-    cg, ang = float(g.uniform(0.0, 0.055)), float(g.uniform(0.0, 2.0 * math.pi))
-    d["cg_x_m"], d["cg_y_m"], d["cg_m"] = cg * math.cos(ang), cg * math.sin(ang), cg
+    frac, ang = float(g.uniform(0.0, 1.0)), float(g.uniform(0.0, 2.0 * math.pi))
     d["eff"] = [float(x) for x in g.uniform(0.92, 1.0, 4)]          # ne, se, sw, nw
     d["loss"] = None
     if g.uniform() < 0.3:   # a sudden loss of one rotor's effectiveness mid-flight
@@ -74,7 +82,32 @@ def draw(seed, run):
     d["wind"] = [float(g.uniform(0.0, 6.0)), float(g.uniform(0.0, 2.0 * math.pi)), int(g.integers(0, 4))]
     d["gust"] = [float(g.uniform(10.0, 50.0)), float(g.uniform(1.0, 4.0)), float(g.uniform(0.0, 4.0))]
     d["gyro_noise"] = float(g.uniform(0.002, 0.02))
-    d["hard"] = bool(cg > HARD_CG_M or d["loss"] is not None)
+    mass = auth.MASS_KG * d["mass_scale"]
+    post = list(d["eff"])       # the efficiencies after the loss: the authority that remains
+    if d["loss"] is not None:
+        i = d["loss"]["rotor"]
+        lo = auth.min_loss_eff(mass, d["eff"][i])
+        d["loss_bounded"] = d["loss"]["eff"] < lo
+        d["loss"]["eff"] = max(d["loss"]["eff"], lo)
+        post[i] *= d["loss"]["eff"]
+    cg = frac * auth.cg_limit(ang, mass, post, auth.HOVER_U_MAX)
+    d["cg_x_m"], d["cg_y_m"], d["cg_m"] = cg * math.cos(ang), cg * math.sin(ang), cg
+    d["cg_limit_m"] = auth.cg_limit(ang, mass, post, 1.0)
+    d["cg_authority_frac"] = cg / d["cg_limit_m"]
+    d["hover_u_max"] = max(auth.hover_commands(d["cg_x_m"], d["cg_y_m"], mass, post))
+    d["hard"] = bool(d["hover_u_max"] > HARD_HOVER_U or d["loss"] is not None)
+    return d
+
+
+def nominal(run):
+    """The undisturbed vehicle (--nominal): the model as it is, no wind, no gyro noise."""
+    d = {"run": run, "cg_x_m": 0.0, "cg_y_m": 0.0, "cg_m": 0.0, "eff": [1.0] * 4, "loss": None, "mass_scale": 1.0,
+         "inertia_scale": [1.0] * 3, "motor_tau_s": 0.005, "wind": [0.0, 0.0, 0], "gust": [0.0, 0.0, 0.0],
+         "gyro_noise": 0.0}
+    d["cg_limit_m"] = auth.cg_limit(0.0, auth.MASS_KG, d["eff"])
+    d["cg_authority_frac"] = 0.0
+    d["hover_u_max"] = max(auth.hover_commands(0.0, 0.0, auth.MASS_KG, d["eff"]))
+    d["hard"] = False
     return d
 
 
@@ -157,31 +190,66 @@ def make_home(ppz, home, acdir, d):
     return home
 
 
+TUNED_FILE = os.path.join(SRC, "conf", "nps_tuned.json")   # gains of the *_tuned controllers (nps_tune.py)
+TUNED_SUFFIX = "_tuned"
+
+
+def base_controller(ctrl):
+    """The build/law a controller flies: NAME_tuned flies NAME with the gains of TUNED_FILE."""
+    return ctrl[:-len(TUNED_SUFFIX)] if ctrl.endswith(TUNED_SUFFIX) else ctrl
+
+
 def build_name(ctrl):
-    return "smc_ardrone2" if ctrl not in STOCK else "smc_ardrone2_nps_" + ctrl
+    c = base_controller(ctrl)
+    return "smc_ardrone2" if c not in STOCK else "smc_ardrone2_nps_" + c
 
 
-def flight_env(ppz, home, ctrl, laws, d, rec, sim_s):
+def tuned_gains(ctrl, path=TUNED_FILE):
+    """The run-time settings of NAME_tuned: {"SMC_NPS_SET"|"SMC_NPS_INDI": "name=value,..."}."""
+    try:
+        t = json.load(open(path))[base_controller(ctrl)]
+    except (OSError, ValueError, KeyError) as e:
+        sys.exit("nps_campaign: no tuned gains of %s in %s (%s): run tools/ppz/nps_tune.py %s first"
+                 % (base_controller(ctrl), path, e, base_controller(ctrl)))
+    return {t["variable"]: t["settings"]}
+
+
+def controller_settings(ctrl, laws, tuned_file=TUNED_FILE):
+    """Run-time settings of one controller: its law (SMC family) and, for NAME_tuned, its tuned gains."""
+    env = tuned_gains(ctrl, tuned_file) if ctrl.endswith(TUNED_SUFFIX) else {}
+    c = base_controller(ctrl)
+    if c not in STOCK:
+        env["SMC_NPS_SET"] = ",".join(["law=%d" % laws[c]] + ([env["SMC_NPS_SET"]] if "SMC_NPS_SET" in env else []))
+    return env
+
+
+def flight_env(ppz, home, settings, d, rec, sim_s):
     env = dict(os.environ, PAPARAZZI_HOME=home, PAPARAZZI_SRC=ppz, SMC_NPS_RECORD=rec,
                SMC_NPS_STOP_S="%g" % sim_s, SMC_NPS_STOP_TILT="1.5", SMC_NPS_WIND="%.4f %.4f %d" % tuple(d["wind"]),
                SMC_NPS_GUST="%.3f %.3f %.3f" % tuple(d["gust"]), SMC_NPS_GYRO_NOISE="%.5f" % d["gyro_noise"])
     env.pop("SMC_NPS_SET", None)
-    if ctrl not in STOCK:
-        env["SMC_NPS_SET"] = "law=%d" % laws[ctrl]
+    env.pop("SMC_NPS_INDI", None)
+    env.update(settings)
     return env
 
 
-def fly_one(a, ppz, laws, d, ctrl, slot):
-    """Fly one controller on run d; returns its row (metrics, draw, times)."""
+def fly_one(a, ppz, laws, d, ctrl, slot, settings=None, label=None):
+    """Fly one controller on run d; returns its row (metrics, draw, times).
+
+    settings: the run-time settings (default controller_settings(ctrl)); label:
+    the record's name (default the controller's).
+    """
     home = run_home(ppz, os.path.join(a.out, "work"), d)
     logs = os.path.join(a.out, "logs")
-    rec = os.path.join(logs, "r%04d_%s.data" % (d["run"], ctrl))
+    rec = os.path.join(logs, "r%04d_%s.data" % (d["run"], label or ctrl))
     sim = os.path.join(ppz, "var", "aircrafts", build_name(ctrl), "nps", "simsitl")
     cmd = [sim, "--norc", "--nodisplay", "--ivy_bus", "127.255.255.255:%d" % (a.ivy_port + slot),
            "--time_factor", "%g" % a.time_factor]
+    if settings is None:
+        settings = controller_settings(ctrl, laws)
     t0 = time.time()
     with open(rec + ".out", "w") as out:
-        p = subprocess.Popen(cmd, cwd=home, env=flight_env(ppz, home, ctrl, laws, d, rec, a.sim_seconds),
+        p = subprocess.Popen(cmd, cwd=home, env=flight_env(ppz, home, settings, d, rec, a.sim_seconds),
                              stdout=out, stderr=subprocess.STDOUT)
         timer = threading.Timer(a.wall_limit, p.kill)
         timer.start()
@@ -247,9 +315,11 @@ def fly(a):
     laws = smc_laws()
     ppz = os.environ.get("PAPARAZZI_HOME", "")
     for c in a.controllers:
-        if c not in laws and c not in STOCK:
+        if base_controller(c) not in laws and base_controller(c) not in STOCK:
             sys.exit("nps_campaign: controller '%s' is neither an enum smc_law name (%s) nor one of %s"
-                     % (c, ", ".join(sorted(laws)), ", ".join(STOCK)))
+                     " (either may end in %s)" % (c, ", ".join(sorted(laws)), ", ".join(STOCK), TUNED_SUFFIX))
+        if c.endswith(TUNED_SUFFIX):
+            tuned_gains(c)
         sim = os.path.join(ppz, "var", "aircrafts", build_name(c), "nps", "simsitl")
         if not os.access(sim, os.X_OK):
             sys.exit("nps_campaign: no NPS build %s for controller %s (make ppz-build, then make nps-campaign builds it)"
@@ -257,7 +327,8 @@ def fly(a):
     os.makedirs(os.path.join(a.out, "logs"), exist_ok=True)
     done = done_keys(a.out)
     runs = [r for r in range(a.runs) if a.shard is None or r % a.shard[1] == a.shard[0]]
-    todo = [(draw(a.seed, r), c) for r in runs for c in a.controllers if (r, c) not in done]
+    gen = (lambda r: nominal(r)) if a.nominal else (lambda r: draw(a.seed, r))
+    todo = [(gen(r), c) for r in runs for c in a.controllers if (r, c) not in done]
     print("nps_campaign: %d flights to fly (%d already recorded), %d at once"
           % (len(todo), len(runs) * len(a.controllers) - len(todo), a.jobs), flush=True)
     lock, slots = threading.Lock(), list(range(a.jobs))
@@ -304,11 +375,13 @@ def main(argv):
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--shard", type=parse_shard, default=None)
     ap.add_argument("--time-factor", type=float, default=100.0)
-    ap.add_argument("--sim-seconds", type=float, default=66.0)
+    # the steps end 44 s after the first (at 11-12.2 s): 60 s keeps a margin, 66 s cost 10 % more CPU
+    ap.add_argument("--sim-seconds", type=float, default=60.0)
     ap.add_argument("--wall-limit", type=float, default=300.0)
     ap.add_argument("--ivy-port", type=int, default=23100)
     ap.add_argument("--keep-runs", type=int, default=4, help="keep the records of the first runs (plots)")
     ap.add_argument("--reference", default="indi_simple")
+    ap.add_argument("--nominal", action="store_true", help="fly the undisturbed vehicle (every run the same)")
     a = ap.parse_args(argv[1:])
     a.controllers = a.controllers.split()
     a.out = os.path.abspath(a.out)

@@ -19,7 +19,11 @@ error statistics.
 "paired" compares each controller with the reference (indi_simple) on the
 runs both flew without a crash: median of the per-run differences with a
 bootstrap 95 % interval, and the p95 of each side; "hard" is the runs near the
-authority limit (CG offset over 4.5 cm) or with a rotor losing effectiveness.
+authority limit (the most loaded rotor over 0.8 of full command at trimmed
+hover, nps_authority) or with a rotor losing effectiveness.
+"paired_by_reference" holds the same against each stock reference flown
+(indi_simple and indi_simple_tuned); "authority" the spread of the draws'
+hover_u_max (bounded by nps_authority.HOVER_U_MAX).
 Also writes summary.md and plots of the hardest kept run: attitude (setpoint,
 estimate, truth), dhat, rotor commands.
 """
@@ -30,6 +34,9 @@ import os
 
 import numpy as np
 
+from nps_authority import HOVER_U_MAX
+
+REFERENCES = ("indi_simple", "indi_simple_tuned")
 METRICS = (("rms_deg", "rms_deg"), ("hold_deg", "rms_hold_deg"), ("max_after_1s_deg", "max_after_1s_deg"))
 
 
@@ -57,7 +64,10 @@ def controller_stats(rows):
     s = {"flights": len(rows), "crashed": len(rows) - len(ok),
          "crashed_runs": sorted(r["run"] for r in rows if r.get("crashed")),
          # how it crashed: tipped over (true tilt over 60 deg) or sank upright to the ground
-         "tipped_over": sum(1 for r in rows if r.get("crashed") and (r.get("max_tilt_deg") or 0) > 60.0)}
+         "tipped_over": sum(1 for r in rows if r.get("crashed") and (r.get("max_tilt_deg") or 0) > 60.0),
+         # the authority the crashed runs' draws used (nps_authority: the most loaded rotor at trimmed hover)
+         "crashed_hover_u_max": [round(r["draw"].get("hover_u_max", float("nan")), 3)
+                                 for r in sorted(rows, key=lambda r: r["run"]) if r.get("crashed")]}
     for name, key in METRICS:
         for sfx in ("", "_truth"):
             s[name + sfx] = stat([r.get(key + sfx) for r in ok])
@@ -172,11 +182,11 @@ def table(summary):
     return "\n".join(lines) + "\n"
 
 
-def paired_table(summary, ref):
+def paired_table(paired, ref):
     lines = ["\nPaired against %s (truth; median of per-run differences, bootstrap 95 %% CI; p95 ratio):\n" % ref,
              "| controller | metric | subset | n | median diff | CI95 | p95 | p95 ref | p95 ratio |",
              "|---|---|---|---|---|---|---|---|---|"]
-    for c, m in summary["paired"].items():
+    for c, m in paired.items():
         for name in ("hold_deg_truth", "max_after_1s_deg_truth"):
             for sub, r in m[name].items():
                 if "median_diff" in r:
@@ -198,13 +208,22 @@ def report(a):
                "hard_runs": len({r["run"] for r in rows if r["draw"]["hard"]}),
                "controllers": {c: controller_stats(list(by[c].values())) for c in ctrls},
                "paired": {c: paired(by, c, a.reference) for c in ctrls if c != a.reference and a.reference in by}}
+    # every stock reference flown (Paparazzi's gains and tuned by tools/ppz/nps_tune.py)
+    refs = [r for r in REFERENCES if r in by]
+    summary["paired_by_reference"] = {ref: {c: paired(by, c, ref) for c in ctrls if c != ref} for ref in refs}
+    u = [r["draw"]["hover_u_max"] for r in rows if "hover_u_max" in r["draw"]]
+    if u:
+        summary["authority"] = {"hover_u_max_bound": HOVER_U_MAX, "hover_u_max": {
+            "median": round(float(np.median(u)), 3), "p95": round(float(np.percentile(u, 95)), 3),
+            "max": round(float(np.max(u)), 3)}}
     hard = sorted({r["run"] for r in rows if r["draw"]["hard"]}, key=lambda run: -by[ctrls[0]].get(run, {"draw": {"cg_m": 0}})["draw"]["cg_m"])
     kept = [run for run in hard + sorted({r["run"] for r in rows}) if any(
         os.path.isfile(os.path.join(a.out, "logs", "r%04d_%s.data" % (run, c))) for c in ctrls)]
     summary["plots"] = [p for p in [plot_run(a.out, kept[0], ctrls)] if p] if kept else []
     with open(os.path.join(a.out, "summary.json"), "w") as fh:
         json.dump(summary, fh, indent=1)
-    md = table(summary) + paired_table(summary, a.reference)
+    md = table(summary) + "".join(paired_table(summary["paired_by_reference"][r], r)
+                                  for r in summary["paired_by_reference"])
     md += "\nflights per hour (wall, builds excluded): %s; from CPU time: %s; %s\n" % (fph, fph_cpu, timing)
     with open(os.path.join(a.out, "summary.md"), "w") as fh:
         fh.write(md)

@@ -28,7 +28,9 @@
  * The record is stamped with the autopilot's own (simulated) clock, so it is
  * the same whatever NPS's time factor and whatever else runs on the host.
  * The SMC glue is reached through weak references: with a stock controller
- * (int_quat, INDI) they are null and only SMC_NPS_SET is refused.
+ * (int_quat, INDI) they are null and only SMC_NPS_SET is refused. Likewise
+ * Paparazzi's INDI-simple (the struct indi) for SMC_NPS_INDI: its GCS
+ * settings by their shortnames, so a campaign tunes INDI at run time too.
  */
 
 #include "modules/stabilization/smc_nps_run.h"
@@ -45,6 +47,7 @@
 #include "mcu_periph/sys_time.h"
 #include "firmwares/rotorcraft/stabilization.h"
 #include "modules/stabilization/stabilization_attitude_smc.h"
+#include "firmwares/rotorcraft/stabilization/stabilization_indi_simple.h"
 #include "nps_fdm.h"
 #include "nps_autopilot.h"
 #include "nps_atmosphere.h"
@@ -52,6 +55,8 @@
 
 /* absent (null) unless the SMC stabilization is linked */
 #pragma weak stabilization_smc
+/* absent (null) unless Paparazzi's INDI-simple is linked */
+#pragma weak indi
 
 /** One SMC setting by its GCS shortname (conf/modules/stabilization_smc.xml). */
 struct smc_nps_setting {
@@ -166,6 +171,75 @@ static void smc_nps_apply_settings(void)
   }
 }
 
+/** One INDI-simple setting: its GCS shortname (Paparazzi's
+ *  conf/modules/stabilization_indi_simple.xml), its range there (the gains
+ *  kd_* must also be > 0: the attitude loop divides by them). */
+struct smc_nps_indi_setting {
+  const char *name;
+  float min, max;
+};
+
+static const struct smc_nps_indi_setting smc_nps_indi_settings[] = {
+  { "kp_p", 0.f, 2500.f }, { "kd_p", 1e-3f, 100.f }, { "ctl_eff_p", 0.001f, 10.f },
+  { "kp_q", 0.f, 2500.f }, { "kd_q", 1e-3f, 100.f }, { "ctl_eff_q", 0.001f, 10.f },
+  { "kp_r", 0.f, 2500.f }, { "kd_r", 1e-3f, 100.f }, { "ctl_eff_r", 0.0001f, 10.f },
+  { "g2", 0.f, 10.f }, { "use_adaptive", 0.f, 1.f },
+};
+
+/** The field of struct indi that setting i writes (the same order as the table). */
+static void smc_nps_indi_write(size_t i, float v)
+{
+  float *f[] = { &indi.gains.att.p, &indi.gains.rate.p, &indi.g1.p, &indi.gains.att.q, &indi.gains.rate.q,
+                 &indi.g1.q, &indi.gains.att.r, &indi.gains.rate.r, &indi.g1.r, &indi.g2
+               };
+  if (i < sizeof(f) / sizeof(f[0])) {
+    *f[i] = v;
+  } else {
+    indi.adaptive = v > 0.5f;
+  }
+}
+
+/** Apply SMC_NPS_INDI ("kp_p=..,kd_p=..,..."), once, after every init. */
+static void smc_nps_apply_indi(void)
+{
+  const char *s = getenv("SMC_NPS_INDI");
+  if (s == NULL || s[0] == '\0') {
+    return;
+  }
+  if (&indi == NULL) {
+    smc_nps_fail("SMC_NPS_INDI", s, "this build has no INDI-simple stabilization");
+  }
+  const char *p = s;
+  while (*p != '\0') {
+    size_t len = strcspn(p, ", ");
+    char buf[64];
+    if (len == 0 || len >= sizeof(buf)) {
+      smc_nps_fail("SMC_NPS_INDI", s, "empty or overlong item");
+    }
+    memcpy(buf, p, len);
+    buf[len] = '\0';
+    char *eq = strchr(buf, '=');
+    char *end = NULL;
+    double v = (eq != NULL) ? strtod(eq + 1, &end) : 0.0;
+    if (eq == NULL || end == eq + 1 || *end != '\0' || !isfinite(v)) {
+      smc_nps_fail("SMC_NPS_INDI", buf, "expected name=number");
+    }
+    *eq = '\0';
+    size_t n = sizeof(smc_nps_indi_settings) / sizeof(smc_nps_indi_settings[0]), i = 0;
+    while (i < n && strcmp(smc_nps_indi_settings[i].name, buf) != 0) { i++; }
+    if (i == n) {
+      smc_nps_fail("SMC_NPS_INDI", buf, "no such INDI-simple setting");
+    }
+    if (v < smc_nps_indi_settings[i].min || v > smc_nps_indi_settings[i].max) {
+      *eq = '=';
+      smc_nps_fail("SMC_NPS_INDI", buf, "outside the setting's range");
+    }
+    smc_nps_indi_write(i, (float)v);
+    p += len;
+    while (*p == ',' || *p == ' ') { p++; }
+  }
+}
+
 void smc_nps_run_init(void)
 {
   struct SmcNpsRun *r = &smc_nps_run;
@@ -222,6 +296,7 @@ void smc_nps_run_periodic(void)
   float t = get_sys_time_float();
   if (!r->settings_done) {
     smc_nps_apply_settings();
+    smc_nps_apply_indi();
     r->settings_done = true;
   }
   bool gust = r->gust[1] > 0.0 && t >= r->gust[0] && t < r->gust[0] + r->gust[1];

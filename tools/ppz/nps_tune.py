@@ -1,0 +1,178 @@
+#!/usr/bin/env python3
+# Copyright (C) 2026 The SMC attitude module authors
+# SPDX-License-Identifier: GPL-2.0-or-later
+"""Tune a controller's run-time gains in NPS, the same way for every controller.
+
+    nps_tune.py CONTROLLER OUT_DIR [--budget 30] [--popsize 6] [--train-seed 1001]
+                [--train-runs 8] [--jobs J] [--tuned-file conf/nps_tuned.json]
+
+CONTROLLER is smc_dob or indi_simple (KNOBS: six knobs each, roll and pitch
+tied, the gains each controller's users set from the GCS: SMC's lambda, mu,
+PHI_BL, observer gain L and the yaw lambda, mu; INDI-simple's attitude and
+rate gains kp, kd and effectiveness ctl_eff on roll/pitch and on yaw).
+The procedure is the one of tools/smc_tune.py (docs/TUNING.md section 3)
+reduced to NPS's cost: CMA-ES (the cmaes library) in log space around the
+controller's untuned gains (sigma 0.3, i.e. x/1.35 .. x1.35 at one sigma,
+bounded by the settings' ranges), population --popsize, --budget candidates
+after the start point, every candidate flown on the same --train-runs draws
+of the campaign's generator with seed --train-seed (never the campaign's
+SEED: the report is on held-out draws). Objective per candidate: the mean
+over the draws of the true hold error plus the true largest error after
+1 s (deg, the goal's two metrics), a crashed flight counting CRASH_DEG.
+Every evaluation is appended to OUT_DIR/history.jsonl; the best candidate
+(the start point if none beats it) is written into --tuned-file under the
+controller's name, where nps_campaign.py's CONTROLLER_tuned reads it.
+Exit 0: written; 2: bad input.
+"""
+import argparse
+import concurrent.futures
+import json
+import math
+import os
+import sys
+import tempfile
+import threading
+import time
+import types
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import nps_campaign as camp  # noqa: E402
+
+CRASH_DEG = 30.0
+SIGMA0 = 0.3
+# controller: (run-time variable, [(knob, settings it writes, start value, min, max)])
+KNOBS = {
+    "smc_dob": ("SMC_NPS_SET", [
+        ("lambda", ("lambda_phi", "lambda_theta"), 6.0, 0.1, 50.0),
+        ("mu", ("mu_phi", "mu_theta"), 8.0, 0.1, 50.0),
+        ("phi_bl", ("phi_bl",), 1.0, 0.01, 10.0),
+        ("dob_L", ("dob_L_phi", "dob_L_theta"), 30.0, 0.5, 900.0),
+        ("lambda_psi", ("lambda_psi",), 3.0, 0.1, 50.0),
+        ("mu_psi", ("mu_psi",), 4.0, 0.1, 50.0)]),
+    # the start: the INDI section of scripts/nps_variants.py (Paparazzi's gains, the model's G1)
+    "indi_simple": ("SMC_NPS_INDI", [
+        ("kp", ("kp_p", "kp_q"), 170.0, 1.0, 2500.0),
+        ("kd", ("kd_p", "kd_q"), 14.3, 0.1, 100.0),
+        ("ctl_eff", ("ctl_eff_p", "ctl_eff_q"), 0.0118, 0.001, 10.0),
+        ("kp_r", ("kp_r",), 170.0, 1.0, 2500.0),
+        ("kd_r", ("kd_r",), 14.3, 0.1, 100.0),
+        ("ctl_eff_r", ("ctl_eff_r",), 0.0048, 0.0001, 10.0)]),
+}
+
+
+def settings_string(ctrl, x):
+    """name=value,... of the knob values x."""
+    return ",".join("%s=%.6g" % (n, v) for (_, names, _, _, _), v in zip(KNOBS[ctrl][1], x) for n in names)
+
+
+def objective(rows):
+    """Mean over the training draws of true hold + true max after 1 s (deg); CRASH_DEG per crash."""
+    v = []
+    for r in rows:
+        j = (r.get("rms_hold_deg_truth", math.nan) + r.get("max_after_1s_deg_truth", math.nan)
+             if not r.get("crashed") else CRASH_DEG)
+        v.append(j if math.isfinite(j) else CRASH_DEG)
+    return float(np.mean(v))
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("controller", choices=sorted(KNOBS))
+    ap.add_argument("out")
+    ap.add_argument("--budget", type=int, default=30)
+    ap.add_argument("--popsize", type=int, default=6)
+    ap.add_argument("--train-seed", type=int, default=1001)
+    ap.add_argument("--train-runs", type=int, default=8)
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--tuned-file", default=camp.TUNED_FILE)
+    ap.add_argument("--time-factor", type=float, default=100.0)
+    ap.add_argument("--ivy-port", type=int, default=23500)
+    a = ap.parse_args(argv[1:])
+    if a.budget < 1 or a.popsize < 2 or a.train_runs < 1 or a.jobs < 1:
+        sys.exit("nps_tune: --budget >= 1, --popsize >= 2, --train-runs >= 1, --jobs >= 1 (got %d, %d, %d, %d)"
+                 % (a.budget, a.popsize, a.train_runs, a.jobs))
+    import cmaes
+    ctrl, (var, knobs) = a.controller, KNOBS[a.controller]
+    ppz = os.environ.get("PAPARAZZI_HOME", "")
+    sim = os.path.join(ppz, "var", "aircrafts", camp.build_name(ctrl), "nps", "simsitl")
+    if not os.access(sim, os.X_OK):
+        sys.exit("nps_tune: no NPS build %s (make nps-campaign CONTROLLERS=%s builds it)" % (sim, ctrl))
+    fa = types.SimpleNamespace(out=os.path.abspath(a.out), ivy_port=a.ivy_port, time_factor=a.time_factor,
+                               sim_seconds=60.0, wall_limit=300.0, keep_runs=0)
+    os.makedirs(os.path.join(fa.out, "logs"), exist_ok=True)
+    laws = camp.smc_laws()
+    draws = [camp.draw(a.train_seed, r) for r in range(a.train_runs)]
+    start = np.array([k[2] for k in knobs])
+    lo = np.log(np.array([k[3] for k in knobs]) / start)
+    hi = np.log(np.array([k[4] for k in knobs]) / start)
+    lock, slots = threading.Lock(), list(range(a.jobs))
+    hist = open(os.path.join(fa.out, "history.jsonl"), "a")
+
+    def fly(item):
+        k, x, d = item
+        with lock:
+            slot = slots.pop()
+        try:
+            env = camp.controller_settings(ctrl, laws)
+            s = settings_string(ctrl, x)
+            env[var] = ",".join(v for v in (env.get(var), s) if v)
+            return k, camp.fly_one(fa, ppz, laws, d, ctrl, slot, settings=env, label="%s_c%03d" % (ctrl, k))
+        finally:
+            with lock:
+                slots.append(slot)
+
+    def evaluate(cands, first):
+        items = [(first + i, x, d) for i, x in enumerate(cands) for d in draws]
+        res = {}
+        with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
+            for k, row in ex.map(fly, items):
+                res.setdefault(k, []).append(row)
+        out = []
+        for i, x in enumerate(cands):
+            j = objective(res[first + i])
+            crashed = sum(1 for r in res[first + i] if r.get("crashed"))
+            hist.write(json.dumps({"candidate": first + i, "settings": settings_string(ctrl, x), "objective": j,
+                                   "crashed": crashed, "cpu_s": sum(r["cpu_s"] for r in res[first + i])}) + "\n")
+            hist.flush()
+            print("nps_tune %s: candidate %d objective %.4f (%d crashed) %s"
+                  % (ctrl, first + i, j, crashed, settings_string(ctrl, x)), flush=True)
+            out.append(j)
+        return out
+
+    t0 = time.time()
+    best_x, best_j = start, evaluate([start], 0)[0]
+    start_j, n = best_j, 1
+    opt = cmaes.CMA(mean=np.zeros(len(knobs)), sigma=SIGMA0, bounds=np.array([lo, hi]).T, seed=0,
+                    population_size=a.popsize)
+    while n <= a.budget:
+        zs = [opt.ask() for _ in range(opt.population_size)]
+        js = evaluate([start * np.exp(z) for z in zs], n)
+        n += len(zs)
+        opt.tell(list(zip(zs, js)))
+        for z, j in zip(zs, js):
+            if j < best_j:
+                best_x, best_j = start * np.exp(z), j
+    try:
+        tuned = json.load(open(a.tuned_file))
+    except (OSError, ValueError):
+        tuned = {}
+    tuned[ctrl] = {"variable": var, "settings": settings_string(ctrl, best_x), "objective": round(best_j, 4),
+                   "start_objective": round(start_j, 4), "evaluations": n, "train_seed": a.train_seed,
+                   "train_runs": a.train_runs, "popsize": a.popsize,
+                   "command": "tools/ppz/nps_tune.py %s OUT --budget %d --popsize %d --train-seed %d --train-runs %d"
+                   % (ctrl, a.budget, a.popsize, a.train_seed, a.train_runs)}
+    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(a.tuned_file)))
+    with os.fdopen(fd, "w") as f:
+        json.dump(tuned, f, indent=1, sort_keys=True)
+        f.write("\n")
+    os.replace(tmp, a.tuned_file)
+    print("nps_tune %s: best objective %.4f (start %.4f) after %d candidates, %.0f s: %s"
+          % (ctrl, best_j, start_j, n, time.time() - t0, tuned[ctrl]["settings"]), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
