@@ -5,9 +5,9 @@
 #
 #   scripts/nps_tune.sh [OUT_DIR]      (default out/nps_tune)
 #
-# TUNE_CONTROLLERS ("smc_dob indi_simple"), TUNE_BUDGET (30 candidates after
+# TUNE_CONTROLLERS ("smc_dob indi_simple"), TUNE_BUDGET (12 candidates after
 # the start point), TUNE_POPSIZE (6), TUNE_SEED (1001: training draws, never
-# the campaign's SEED), TUNE_RUNS (8 draws per candidate), JOBS (flights at
+# the campaign's SEED), TUNE_RUNS (6 draws per candidate), JOBS (flights at
 # once, default the number of cores). Builds what is missing first (as
 # scripts/nps_campaign.sh).
 set -euo pipefail
@@ -19,7 +19,7 @@ mkdir -p "$OUT" && OUT=$(cd "$OUT" && pwd)
 CONTROLLERS="$TUNE_CONTROLLERS" NPS_CAMPAIGN_FLY=0 "$SRC/scripts/nps_campaign.sh" "$OUT/builds"
 . "$SRC/scripts/ppz_env.sh"
 for c in $TUNE_CONTROLLERS; do
-  "$PYTHON" "$SRC/tools/ppz/nps_tune.py" "$c" "$OUT/$c" --budget "${TUNE_BUDGET:-30}" \
-    --popsize "${TUNE_POPSIZE:-6}" --train-seed "${TUNE_SEED:-1001}" --train-runs "${TUNE_RUNS:-8}" \
+  "$PYTHON" "$SRC/tools/ppz/nps_tune.py" "$c" "$OUT/$c" --budget "${TUNE_BUDGET:-12}" \
+    --popsize "${TUNE_POPSIZE:-6}" --train-seed "${TUNE_SEED:-1001}" --train-runs "${TUNE_RUNS:-6}" \
     --jobs "${JOBS:-$(nproc)}"
 done

@@ -207,7 +207,22 @@ def test_tune():
     check(all(lo <= x0 <= hi for k in t.KNOBS.values() for _, _, x0, lo, hi in k[1]), "start values within the ranges")
 
 
+def test_window():
+    import nps_summary
+    # 64 Hz: a take-off whose position hold asks for 6-8 deg (moving every tick) for 5 s,
+    # then a constant 15 deg step at 8 s
+    t = [i / 64.0 for i in range(64 * 20)]
+    sp = [[math.radians(7.0 + math.sin(40 * x)), 0.0, 0.0] if 3.0 <= x < 8.0 else
+          [math.radians(15.0) if x >= 8.0 else 0.0, 0.0, 0.0] for x in t]
+    rows = {"t": t, "sp": sp}
+    i = nps_summary.window_start(rows)
+    check(i is not None and abs(t[i] - 8.0) < 1e-9, "the window starts at the held step (8 s), not the take-off's bank")
+    check(nps_summary.window_start({"t": t[:64 * 8 + 32], "sp": sp[:64 * 8 + 32]}) is None,
+          "a step held under 1 s is no window start")
+
+
 test_draws()
+test_window()
 test_tune()
 test_tuned()
 test_model()

@@ -158,10 +158,18 @@ def link_tree(src, dst, keep):
     """dst mirrors src with symbolic links, except the entry named keep (a real directory)."""
     os.makedirs(dst, exist_ok=True)
     for e in os.listdir(src):
-        if e != keep and not os.path.lexists(os.path.join(dst, e)):
-            os.symlink(os.path.join(src, e), os.path.join(dst, e))
+        if e != keep:
+            symlink(os.path.join(src, e), os.path.join(dst, e))
     os.makedirs(os.path.join(dst, keep), exist_ok=True)
     return os.path.join(dst, keep)
+
+
+def symlink(src, dst):
+    """dst -> src, unless dst is there (another process of the campaign made it)."""
+    try:
+        os.symlink(src, dst)
+    except FileExistsError:
+        pass
 
 
 HOME_LOCK = threading.Lock()
@@ -182,10 +190,14 @@ def make_home(ppz, home, acdir, d):
         jsb = link_tree(os.path.join(ppz, "conf", "simulator"), sim, "jsbsim")
         ac = link_tree(os.path.join(ppz, "conf", "simulator", "jsbsim"), jsb, "aircraft")
         for e in os.listdir(acdir):
-            if e != MODEL + ".xml" and not os.path.lexists(os.path.join(ac, e)):
-                os.symlink(os.path.join(acdir, e), os.path.join(ac, e))
-        with open(os.path.join(ac, MODEL + ".xml"), "w") as f:
+            if e != MODEL + ".xml":
+                symlink(os.path.join(acdir, e), os.path.join(ac, e))
+        # written whole then renamed: a process flying the same run beside this one
+        # (a second invocation on the same OUT_DIR) never reads half a model
+        tmp = os.path.join(ac, "%s.xml.%d" % (MODEL, os.getpid()))
+        with open(tmp, "w") as f:
             f.write(model_variant(open(os.path.join(acdir, MODEL + ".xml")).read(), d))
+        os.replace(tmp, os.path.join(ac, MODEL + ".xml"))
         open(os.path.join(home, ".ready"), "w").close()
     return home
 
@@ -275,7 +287,7 @@ def extra_metrics(rows):
     """rms_deg (roll and pitch together) and max_after_1s_deg, on the estimate and the truth."""
     deg = 180.0 / math.pi
     t, sp = rows["t"], rows["sp"]
-    start = next((i for i, s in enumerate(sp) if max(abs(s[0]), abs(s[1])) * deg > nps_summary.STEP_DEG), None)
+    start = nps_summary.window_start(rows)
     if start is None:
         return {}
     stop = next((i for i in range(start, len(t)) if t[i] > t[start] + nps_summary.WINDOW_S), len(t))
@@ -369,7 +381,7 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("mode", choices=("fly", "report"))
     ap.add_argument("out")
-    ap.add_argument("--runs", type=int, default=200)
+    ap.add_argument("--runs", type=int, default=None, help="fly: runs (200); report: only the runs below it")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--controllers", default="smc_dob smc indi_simple int_quat_i")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
@@ -385,8 +397,10 @@ def main(argv):
     a = ap.parse_args(argv[1:])
     a.controllers = a.controllers.split()
     a.out = os.path.abspath(a.out)
-    if a.runs < 1 or a.jobs < 1:
-        sys.exit("nps_campaign: --runs and --jobs must be >= 1 (got %d, %d)" % (a.runs, a.jobs))
+    if a.mode == "fly" and a.runs is None:
+        a.runs = 200
+    if (a.runs is not None and a.runs < 1) or a.jobs < 1:
+        sys.exit("nps_campaign: --runs and --jobs must be >= 1 (got %s, %d)" % (a.runs, a.jobs))
     if a.mode == "fly":
         return fly(a)
     import nps_campaign_report

@@ -197,6 +197,9 @@ def paired_table(paired, ref):
 
 def report(a):
     rows = load_rows(a.out)
+    if getattr(a, "runs", None):
+        # the runs 0 .. N-1 only: every controller on the same draws when a campaign was cut short
+        rows = [r for r in rows if r["run"] < a.runs]
     if not rows:
         raise SystemExit("nps_campaign: no rows in %s (fly first)" % a.out)
     ctrls = [c for c in a.controllers if any(r["controller"] == c for r in rows)]

@@ -5,7 +5,9 @@
 
 Reads OUT_DIR/logs/NAME.data (Paparazzi .data logs with SMC_NPS_TRUTH),
 measures each flight from the first attitude step (|setpoint| > 5 deg in
-roll or pitch) over the 44 s of steps: RMS roll and pitch error, the largest roll or
+roll or pitch, then unchanged for 1 s: the position hold of the take-off
+also asks for more than 5 deg in a strong wind, but never holds it
+constant) over the 44 s of steps: RMS roll and pitch error, the largest roll or
 pitch error, and the RMS roll/pitch error over the "hold" samples (setpoint
 unchanged for 2 s: the step response is over, wind and bias remain),
 against the AHRS estimate and against JSBSim's true attitude,
@@ -22,6 +24,7 @@ import os
 import sys
 
 STEP_DEG = 5.0      # setpoint magnitude that marks the first step
+STEP_HELD_S = 1.0   # ... held unchanged this long (a step, not the take-off's position hold)
 HOLD_S = 2.0        # a setpoint unchanged this long: the step response is over
 WINDOW_S = 44.0     # the steps of smc_nps_steps.xml: 8 x 4 s roll/pitch, 2 x 6 s yaw
                     # (stage_time counts whole seconds: "until stage_time > 3" lasts 4 s)
@@ -55,11 +58,29 @@ def wrap(a):
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
+def window_start(rows):
+    """Index of the first attitude step: roll or pitch setpoint over STEP_DEG, unchanged for STEP_HELD_S.
+
+    None when there is none. An attitude step of the flight plan is a constant
+    setpoint; the position hold of the take-off in a strong wind also asks for
+    more than STEP_DEG, but its setpoint moves every tick.
+    """
+    t, sp = rows["t"], rows["sp"]
+    for i, s in enumerate(sp):
+        if max(abs(s[0]), abs(s[1])) * 180.0 / math.pi <= STEP_DEG:
+            continue
+        j = i
+        while j < len(t) and t[j] < t[i] + STEP_HELD_S and max(abs(sp[j][k] - s[k]) for k in range(3)) < 1e-5:
+            j += 1
+        if j < len(t) and t[j] >= t[i] + STEP_HELD_S:
+            return i
+    return None
+
+
 def measure(rows):
     deg = 180.0 / math.pi
     t = rows["t"]
-    start = next((i for i, sp in enumerate(rows["sp"])
-                  if max(abs(sp[0]), abs(sp[1])) * deg > STEP_DEG), None)
+    start = window_start(rows)
     res = {"samples": len(t)}
     if start is None:
         res["crashed"] = True

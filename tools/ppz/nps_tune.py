@@ -3,8 +3,8 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 """Tune a controller's run-time gains in NPS, the same way for every controller.
 
-    nps_tune.py CONTROLLER OUT_DIR [--budget 30] [--popsize 6] [--train-seed 1001]
-                [--train-runs 8] [--jobs J] [--tuned-file conf/nps_tuned.json]
+    nps_tune.py CONTROLLER OUT_DIR [--budget 12] [--popsize 6] [--train-seed 1001]
+                [--train-runs 6] [--jobs J] [--tuned-file conf/nps_tuned.json]
 
 CONTROLLER is smc_dob or indi_simple (KNOBS: six knobs each, roll and pitch
 tied, the gains each controller's users set from the GCS: SMC's lambda, mu,
@@ -19,7 +19,9 @@ of the campaign's generator with seed --train-seed (never the campaign's
 SEED: the report is on held-out draws). Objective per candidate: the mean
 over the draws of the true hold error plus the true largest error after
 1 s (deg, the goal's two metrics), a crashed flight counting CRASH_DEG.
-Every evaluation is appended to OUT_DIR/history.jsonl; the best candidate
+Every evaluation is appended to OUT_DIR/history.jsonl (a second call with
+the same options takes the candidates recorded there instead of flying them
+again: the search is deterministic); the best candidate
 (the start point if none beats it) is written into --tuned-file under the
 controller's name, where nps_campaign.py's CONTROLLER_tuned reads it.
 Exit 0: written; 2: bad input.
@@ -82,10 +84,10 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("controller", choices=sorted(KNOBS))
     ap.add_argument("out")
-    ap.add_argument("--budget", type=int, default=30)
+    ap.add_argument("--budget", type=int, default=12)
     ap.add_argument("--popsize", type=int, default=6)
     ap.add_argument("--train-seed", type=int, default=1001)
-    ap.add_argument("--train-runs", type=int, default=8)
+    ap.add_argument("--train-runs", type=int, default=6)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--tuned-file", default=camp.TUNED_FILE)
     ap.add_argument("--time-factor", type=float, default=100.0)
@@ -109,7 +111,18 @@ def main(argv):
     lo = np.log(np.array([k[3] for k in knobs]) / start)
     hi = np.log(np.array([k[4] for k in knobs]) / start)
     lock, slots = threading.Lock(), list(range(a.jobs))
-    hist = open(os.path.join(fa.out, "history.jsonl"), "a")
+    # resumable: the search is deterministic (CMA-ES seed 0, the same draws), so a
+    # candidate already in the history with the same settings is not flown again
+    done = {}
+    hpath = os.path.join(fa.out, "history.jsonl")
+    if os.path.isfile(hpath):
+        for line in open(hpath):
+            try:
+                h = json.loads(line)
+                done[(h["candidate"], h["settings"])] = h["objective"]
+            except (ValueError, KeyError):
+                continue
+    hist = open(hpath, "a")
 
     def fly(item):
         k, x, d = item
@@ -125,13 +138,19 @@ def main(argv):
                 slots.append(slot)
 
     def evaluate(cands, first):
-        items = [(first + i, x, d) for i, x in enumerate(cands) for d in draws]
+        known = {i: done[(first + i, settings_string(ctrl, x))] for i, x in enumerate(cands)
+                 if (first + i, settings_string(ctrl, x)) in done}
+        items = [(first + i, x, d) for i, x in enumerate(cands) if i not in known for d in draws]
         res = {}
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
             for k, row in ex.map(fly, items):
                 res.setdefault(k, []).append(row)
         out = []
         for i, x in enumerate(cands):
+            if i in known:
+                print("nps_tune %s: candidate %d objective %.4f (recorded)" % (ctrl, first + i, known[i]), flush=True)
+                out.append(known[i])
+                continue
             j = objective(res[first + i])
             crashed = sum(1 for r in res[first + i] if r.get("crashed"))
             hist.write(json.dumps({"candidate": first + i, "settings": settings_string(ctrl, x), "objective": j,
