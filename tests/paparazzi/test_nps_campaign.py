@@ -156,6 +156,10 @@ def test_report():
         rep.report(a)
         s = json.load(open(os.path.join(out, "summary.json")))
     check(s["flights_per_hour"] == 2000.0, "flights per hour = 80 flights / 144 s")
+    # two shards at once over [0, 100] and [50, 120], a third invocation later over [200, 230]
+    w = rep.flying_wall([{"t_start": 0, "t_end": 100, "wall_s": 100}, {"t_start": 50, "t_end": 120, "wall_s": 70},
+                         {"t_start": 200, "t_end": 230, "wall_s": 30}])
+    check(w == 150.0, "overlapping invocations count once in the flying wall time (150 s, got %s)" % w)
     sd, si = s["controllers"]["smc_dob"], s["controllers"]["indi_simple"]
     check(sd["flights"] == 40 and sd["crashed"] == 0 and si["crashed"] == 1 and si["crashed_runs"] == [5],
           "flights and crashes counted per controller (a cut line ignored)")

@@ -366,6 +366,7 @@ def fly(a):
     el = time.time() - t0
     with open(os.path.join(a.out, "timing%s.json" % ("" if a.shard is None else ".%d" % a.shard[0])), "a") as fh:
         fh.write(json.dumps({"flights": len(todo), "wall_s": round(el, 2), "jobs": a.jobs,
+                             "t_start": round(t0, 1), "t_end": round(t0 + el, 1),
                              "time_factor": a.time_factor, "load_avg": os.getloadavg()}) + "\n")
     return 0
 

@@ -11,7 +11,8 @@ Merges OUT_DIR/rows*.jsonl (one row per flight; the last row of a
                                               "p95": ., "p95_ref": ., "p95_ratio": .}}}}}
 
 flights_per_hour counts flights over the campaign's flying wall time (builds
-excluded, timing*.json); flights_per_hour_cpu is 3600 s x cores / the mean
+excluded, timing*.json: the union of the invocations' intervals, so shards
+flying at once count once; lines without them add up); flights_per_hour_cpu is 3600 s x cores / the mean
 CPU seconds of one flight (what the machine gives when nothing else runs).
 Crashed flights count in "crashed" (of which "tipped_over": true tilt over
 60 deg; the others sank upright to under 0.3 m) and are left out of the
@@ -103,13 +104,22 @@ def paired(by, ctrl, ref):
     return out
 
 
+def flying_wall(lines):
+    """Wall time the campaign flew: the union of the invocations' [t_start, t_end] when every
+    line has them (shards and invocations that overlapped count once), else the sum of wall_s."""
+    if lines and all("t_start" in t and "t_end" in t for t in lines):
+        wall, end = 0.0, -math.inf
+        for a, b in sorted((t["t_start"], t["t_end"]) for t in lines):
+            wall += max(0.0, b - max(a, end))
+            end = max(end, b)
+        return wall
+    return sum(t["wall_s"] for t in lines)
+
+
 def rates(out, rows):
-    wall, n = 0.0, 0
-    for p in glob.glob(os.path.join(out, "timing*.json")):
-        for line in open(p):
-            t = json.loads(line)
-            wall += t["wall_s"]
-            n += t["flights"]
+    lines = [json.loads(line) for p in glob.glob(os.path.join(out, "timing*.json")) for line in open(p)]
+    n = sum(t["flights"] for t in lines)
+    wall = flying_wall(lines)
     cpu = [r["cpu_s"] for r in rows if r.get("cpu_s")]
     fph = round(n / wall * 3600.0, 1) if wall > 0 else None
     fph_cpu = round(3600.0 * (os.cpu_count() or 1) / float(np.mean(cpu)), 1) if cpu else None
