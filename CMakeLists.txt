@@ -55,6 +55,8 @@ endif()
 
 if(SMC_BUILD_SITL)
   add_subdirectory(sw/sitl)
+  # the texts generated from the gains' table smc_params.def (host tool)
+  add_subdirectory(sw/tools)
 endif()
 add_subdirectory(bench)
 add_subdirectory(tests)

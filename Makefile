@@ -35,7 +35,7 @@ PAPARAZZI_HOME ?= $(abspath ../shared/paparazzi)
 export PAPARAZZI_HOME
 
 .PHONY: ppz-build nps-test nps-identify nps-campaign identify-demo
-.PHONY: all build test test-host test-asan paper sitl target target-test bench bench-sitl mc tune tuning-report fuzz install clean
+.PHONY: all build params test test-host test-asan paper sitl target target-test bench bench-sitl mc tune tuning-report fuzz install clean
 
 all: build
 
@@ -46,6 +46,11 @@ build: $(BUILD)/CMakeCache.txt
 	$(CMAKE) --build $(BUILD) -j $(JOBS)
 
 sitl: build
+
+# Regenerate the committed texts of the gains' table (smc_params.def):
+# smc_params_airframe.h and the gains table of docs/spec/SITL_INTERFACE.md.
+params: build
+	$(BUILD)/sw/tools/smc_params_gen write .
 
 test: test-host test-asan target-test
 

@@ -69,6 +69,8 @@ sw/airborne/modules/stabilization/smc_units.h
 sw/airborne/modules/stabilization/smc_fmath.c
 sw/airborne/modules/stabilization/smc_fmath.h
 sw/airborne/modules/stabilization/smc_defaults.h
+sw/airborne/modules/stabilization/smc_params.def
+sw/airborne/modules/stabilization/smc_params_airframe.h
 sw/airborne/modules/stabilization/smc_config.c
 sw/airborne/modules/stabilization/smc_config.h
 sw/airborne/modules/stabilization/smc_slope.c

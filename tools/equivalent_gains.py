@@ -24,7 +24,7 @@ kp = k mu / Phi (exact: linear in e) and the SECANT derivative gain at
 r = beta / alpha; without --edot-ref it is refused.
 
 The values come, in increasing priority, from the core's defaults
-(sw/airborne/modules/stabilization/smc_defaults.h, their one definition),
+(the rows of sw/airborne/modules/stabilization/smc_params.def, their one definition),
 the file's [ctrl] section, the law's section ([law.ismc] by default) and
 --set KEY=VALUE; per-axis keys (ctrl.mu_phi) override the all-axes key.
 
@@ -45,10 +45,9 @@ import sys
 AXES = ("phi", "theta", "psi")
 LAWS = ("ismc", "intsmc")
 DEFAULTS_H = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "sw", "airborne", "modules",
-                          "stabilization", "smc_defaults.h")
-# key -> the core's default name in smc_defaults.h
-DEFAULT_NAMES = {"lambda": "LAMBDA", "mu": "MU", "xi": "XI", "alpha": "ALPHA", "beta": "BETA",
-                 "phi_bl": "PHI_BL", "incr_wn": "INCR_WN", "incr_zeta": "INCR_ZETA"}
+                          "stabilization", "smc_params.def")
+# the keys whose core defaults (rows of smc_params.def) the equivalence reads
+DEFAULT_NAMES = ("lambda", "mu", "xi", "alpha", "beta", "phi_bl", "incr_wn", "incr_zeta")
 PER_AXIS = ("lambda", "mu", "xi", "alpha", "beta")
 
 
@@ -57,18 +56,19 @@ class GainsError(ValueError):
 
 
 def core_defaults(path=DEFAULTS_H):
-    """The core's defaults of the keys above, parsed from smc_defaults.h."""
+    """The core's defaults of the keys above: the DEF column of their rows in smc_params.def
+    (SMC_PARAM(NAME, AF, AXES, TYPE, UNIT, DEF, ...))."""
     try:
         with open(path, encoding="utf-8") as f:
             text = f.read()
     except OSError as e:
         raise GainsError("cannot read the core's defaults %s: %s" % (path, e.strerror))
     out = {}
-    for key, name in DEFAULT_NAMES.items():
-        m = re.search(r"^#define SMC_DEFAULT_%s\s+([-+0-9.eE]+)\b" % name, text, re.M)
+    for key in DEFAULT_NAMES:
+        m = re.search(r'^SMC_PARAM\(%s, \w+, \w+, \w+, "[^"]*", ([-+0-9.eE]+),' % key, text, re.M)
         if m is None:
-            raise GainsError("%s: no SMC_DEFAULT_%s" % (path, name))
-        out[key] = (float(m.group(1)), "default (smc_defaults.h)")
+            raise GainsError("%s: no row %s" % (path, key))
+        out[key] = (float(m.group(1)), "default (smc_params.def)")
     return out
 
 

@@ -31,17 +31,10 @@
 
 #include "smc_units.h"
 
-static float pick(const struct sitl_gain3 *g, int axis)
+/* An axis's value of a per-axis key: its override when set, else the all-axes key. */
+static double pick(const struct sitl_gain3 *g, int axis)
 {
-  double v = isnan(g->axis[axis]) ? g->all : g->axis[axis];
-  return (float)v;
-}
-
-static int32_t pick_int(const struct sitl_gain3 *g, int axis)
-{
-  double v = isnan(g->axis[axis]) ? g->all : g->axis[axis];
-  /* The parser only stores integers within +-1e6 here. */
-  return (int32_t)v;
+  return isnan(g->axis[axis]) ? g->all : g->axis[axis];
 }
 
 void sitl_scenario_smc_config(const struct sitl_scenario *sc_in, enum smc_law law, struct smc_config *cfg)
@@ -59,23 +52,17 @@ void sitl_scenario_smc_config(const struct sitl_scenario *sc_in, enum smc_law la
   cfg->model.kM = (float)sc.ctrl.kM;
   cfg->model.c = (float)sc.ctrl.c;
   cfg->model.g = (float)sc.ctrl.g;
-  for (int i = 0; i < SMC_AXES; i++) {
-    cfg->gains.axis[i].alpha = pick_int(&sc.ctrl.alpha, i);
-    cfg->gains.axis[i].beta = pick_int(&sc.ctrl.beta, i);
-    cfg->gains.axis[i].xi = pick(&sc.ctrl.xi, i);
-    cfg->gains.axis[i].mu = pick(&sc.ctrl.mu, i);
-    cfg->gains.axis[i].lambda = pick(&sc.ctrl.lambda, i);
-    cfg->gains.axis[i].dob_L = pick(&sc.ctrl.dob_L, i);
-    cfg->gains.axis[i].dob_tau = pick(&sc.ctrl.dob_tau, i);
-    cfg->gains.axis[i].dob_max = pick(&sc.ctrl.dob_max, i);
+  /* every row of smc_params.def: the per-axis key when set, else the all-axes key */
+#define GAIN_AS_F32(v) ((float)(v))
+#define GAIN_AS_ODD(v) ((int32_t)(v)) /* the parser only stores odd integers of the row's range */
+#define GAIN_SET_AXIS(name, type)                                                \
+  for (int i = 0; i < SMC_AXES; i++) {                                           \
+    cfg->gains.axis[i].name = GAIN_AS_##type(pick(&sc.ctrl.name, i));            \
   }
-  cfg->gains.phi_bl = (float)sc.ctrl.phi_bl;
-  cfg->gains.tau_f = (float)sc.ctrl.tau_f;
-  cfg->gains.f_min = (float)sc.ctrl.f_min;
-  cfg->gains.f_max = (float)sc.ctrl.f_max;
-  cfg->gains.incr_wn = (float)sc.ctrl.incr_wn;
-  cfg->gains.incr_zeta = (float)sc.ctrl.incr_zeta;
-  cfg->gains.incr_act_tau = (float)sc.ctrl.incr_act_tau;
+#define GAIN_SET_ONE(name, type) cfg->gains.name = GAIN_AS_##type(sc.ctrl.name);
+#define SMC_PARAM(name, af, axes, type, ...) GAIN_SET_##axes(name, type)
+#include "smc_params.def"
+#undef SMC_PARAM
   cfg->law = law;
   cfg->sw = sc.run.sw;
   cfg->dt = SMC_DEFAULT_F(SMC_DEFAULT_DT);

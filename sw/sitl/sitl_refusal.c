@@ -38,10 +38,10 @@ enum field_at { AT_AXIS, AT_CFG, AT_MIXER };
 /** The rule a field breaks on its own (CONTROL_SPEC 6, smc_config.c). */
 enum field_rule {
   FR_JOINT, ///< only jointly with the other fields of its code
+  FR_ROW,   ///< its row's range (smc_params.def, smc_param_ok)
   FR_POS,   ///< finite and > 0
   FR_NONNEG, ///< finite and >= 0
-  FR_FINITE, ///< finite
-  FR_ODD    ///< odd and > 0 (int32)
+  FR_FINITE ///< finite
 };
 
 /** One field the core validates: its code, key (without "ctrl."), where, rule. */
@@ -51,6 +51,7 @@ struct field {
   enum field_at at;
   size_t off;
   enum field_rule rule;
+  int param; ///< enum smc_param_id of a gain, -1 otherwise
 };
 
 #define AXF(f) offsetof(struct smc_axis_gains, f)
@@ -58,44 +59,41 @@ struct field {
 
 /* Every code the host can provoke through a key. A code not listed here
  * (a rule the core gains later) is still refused, with the core's text. */
+#define ROW_AT_AXIS AT_AXIS
+#define ROW_AT_ONE AT_CFG
+#define ROW_OFF_AXIS(n) AXF(n)
+#define ROW_OFF_ONE(n) CFF(gains.n)
+
 static const struct field fields[] = {
-  {SMC_ERR_ALPHA, "alpha", AT_AXIS, AXF(alpha), FR_ODD},
-  {SMC_ERR_BETA, "beta", AT_AXIS, AXF(beta), FR_ODD},
-  {SMC_ERR_ALPHA_BETA_ORDER, "alpha", AT_AXIS, AXF(alpha), FR_JOINT},
-  {SMC_ERR_ALPHA_BETA_ORDER, "beta", AT_AXIS, AXF(beta), FR_JOINT},
-  {SMC_ERR_XI, "xi", AT_AXIS, AXF(xi), FR_POS},
-  {SMC_ERR_MU, "mu", AT_AXIS, AXF(mu), FR_POS},
-  {SMC_ERR_LAMBDA, "lambda", AT_AXIS, AXF(lambda), FR_POS},
-  {SMC_ERR_PHI_BL, "phi_bl", AT_CFG, CFF(gains.phi_bl), FR_POS},
-  {SMC_ERR_TAU_F, "tau_f", AT_CFG, CFF(gains.tau_f), FR_POS},
-  {SMC_ERR_F_MIN, "f_min", AT_CFG, CFF(gains.f_min), FR_JOINT},
-  {SMC_ERR_F_MAX, "f_max", AT_CFG, CFF(gains.f_max), FR_JOINT},
-  {SMC_ERR_MODEL_MASS, "m", AT_CFG, CFF(model.m), FR_POS},
-  {SMC_ERR_MODEL_ARM, "L", AT_CFG, CFF(model.L), FR_POS},
-  {SMC_ERR_MODEL_INERTIA, "Jxx", AT_CFG, CFF(model.Jxx), FR_POS},
-  {SMC_ERR_MODEL_INERTIA, "Jyy", AT_CFG, CFF(model.Jyy), FR_POS},
-  {SMC_ERR_MODEL_INERTIA, "Jzz", AT_CFG, CFF(model.Jzz), FR_POS},
-  {SMC_ERR_MODEL_INERTIA, "Jr", AT_CFG, CFF(model.Jr), FR_NONNEG},
-  {SMC_ERR_MODEL_ROTOR, "kT", AT_CFG, CFF(model.kT), FR_POS},
-  {SMC_ERR_MODEL_ROTOR, "kM", AT_CFG, CFF(model.kM), FR_POS},
-  {SMC_ERR_MODEL_COM, "c", AT_CFG, CFF(model.c), FR_FINITE},
-  {SMC_ERR_MODEL_COM, "g", AT_CFG, CFF(model.g), FR_NONNEG},
-  {SMC_ERR_ARM_THRESHOLD, "arm_threshold", AT_CFG, CFF(arm_threshold), FR_POS},
-  {SMC_ERR_DOB_L, "dob_L", AT_AXIS, AXF(dob_L), FR_POS},
-  {SMC_ERR_DOB_L_DT, "dob_L", AT_AXIS, AXF(dob_L), FR_JOINT},
-  {SMC_ERR_DOB_TAU, "dob_tau", AT_AXIS, AXF(dob_tau), FR_NONNEG},
-  {SMC_ERR_DOB_MAX, "dob_max", AT_AXIS, AXF(dob_max), FR_POS},
-  {SMC_ERR_INCR_WN, "incr_wn", AT_CFG, CFF(gains.incr_wn), FR_POS},
-  {SMC_ERR_INCR_WN_DT, "incr_wn", AT_CFG, CFF(gains.incr_wn), FR_JOINT},
-  {SMC_ERR_INCR_ZETA, "incr_zeta", AT_CFG, CFF(gains.incr_zeta), FR_JOINT},
-  {SMC_ERR_INCR_ACT_TAU, "incr_act_tau", AT_CFG, CFF(gains.incr_act_tau), FR_NONNEG},
-  {SMC_ERR_MIXER_THRUST, "T_min", AT_MIXER, 0, FR_JOINT},
-  {SMC_ERR_MIXER_THRUST, "T_max", AT_MIXER, 0, FR_JOINT},
-  {SMC_ERR_MIXER_THRUST, "thrust", AT_MIXER, 0, FR_JOINT},
-  {SMC_ERR_MIXER_MAP, "T_max", AT_MIXER, 0, FR_JOINT},
-  {SMC_ERR_MIXER_SCALE, "L", AT_MIXER, 0, FR_JOINT},
-  {SMC_ERR_MIXER_SCALE, "kT", AT_MIXER, 0, FR_JOINT},
-  {SMC_ERR_MIXER_SCALE, "kM", AT_MIXER, 0, FR_JOINT},
+  /* every gain: its own range, the row of smc_params.def (key = the row's name) */
+#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, ...) \
+  {err, #name, ROW_AT_##axes, ROW_OFF_##axes(name), FR_ROW, SMC_PARAM_##name},
+#include "smc_params.def"
+#undef SMC_PARAM
+  /* the core's rules over several values (smc_config.c) */
+  {SMC_ERR_ALPHA_BETA_ORDER, "alpha", AT_AXIS, AXF(alpha), FR_JOINT, SMC_PARAM_alpha},
+  {SMC_ERR_ALPHA_BETA_ORDER, "beta", AT_AXIS, AXF(beta), FR_JOINT, SMC_PARAM_beta},
+  {SMC_ERR_DOB_L_DT, "dob_L", AT_AXIS, AXF(dob_L), FR_JOINT, SMC_PARAM_dob_L},
+  {SMC_ERR_INCR_WN_DT, "incr_wn", AT_CFG, CFF(gains.incr_wn), FR_JOINT, SMC_PARAM_incr_wn},
+  /* the model, the arming threshold and the mixer */
+  {SMC_ERR_MODEL_MASS, "m", AT_CFG, CFF(model.m), FR_POS, -1},
+  {SMC_ERR_MODEL_ARM, "L", AT_CFG, CFF(model.L), FR_POS, -1},
+  {SMC_ERR_MODEL_INERTIA, "Jxx", AT_CFG, CFF(model.Jxx), FR_POS, -1},
+  {SMC_ERR_MODEL_INERTIA, "Jyy", AT_CFG, CFF(model.Jyy), FR_POS, -1},
+  {SMC_ERR_MODEL_INERTIA, "Jzz", AT_CFG, CFF(model.Jzz), FR_POS, -1},
+  {SMC_ERR_MODEL_INERTIA, "Jr", AT_CFG, CFF(model.Jr), FR_NONNEG, -1},
+  {SMC_ERR_MODEL_ROTOR, "kT", AT_CFG, CFF(model.kT), FR_POS, -1},
+  {SMC_ERR_MODEL_ROTOR, "kM", AT_CFG, CFF(model.kM), FR_POS, -1},
+  {SMC_ERR_MODEL_COM, "c", AT_CFG, CFF(model.c), FR_FINITE, -1},
+  {SMC_ERR_MODEL_COM, "g", AT_CFG, CFF(model.g), FR_NONNEG, -1},
+  {SMC_ERR_ARM_THRESHOLD, "arm_threshold", AT_CFG, CFF(arm_threshold), FR_POS, -1},
+  {SMC_ERR_MIXER_THRUST, "T_min", AT_MIXER, 0, FR_JOINT, -1},
+  {SMC_ERR_MIXER_THRUST, "T_max", AT_MIXER, 0, FR_JOINT, -1},
+  {SMC_ERR_MIXER_THRUST, "thrust", AT_MIXER, 0, FR_JOINT, -1},
+  {SMC_ERR_MIXER_MAP, "T_max", AT_MIXER, 0, FR_JOINT, -1},
+  {SMC_ERR_MIXER_SCALE, "L", AT_MIXER, 0, FR_JOINT, -1},
+  {SMC_ERR_MIXER_SCALE, "kT", AT_MIXER, 0, FR_JOINT, -1},
+  {SMC_ERR_MIXER_SCALE, "kM", AT_MIXER, 0, FR_JOINT, -1},
 };
 
 #define NFIELDS (sizeof fields / sizeof fields[0])
@@ -110,10 +108,8 @@ static bool breaks_alone(const struct field *f, const struct smc_config *cfg, in
   if (f->rule == FR_JOINT || f->at == AT_MIXER) {
     return false;
   }
-  if (f->rule == FR_ODD) {
-    int32_t n;
-    memcpy(&n, base + f->off, sizeof n);
-    return !(n > 0 && n % 2 == 1);
+  if (f->rule == FR_ROW) {
+    return !smc_param_ok(&cfg->gains, (enum smc_param_id)f->param, axis);
   }
   {
     float v;

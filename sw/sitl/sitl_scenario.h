@@ -119,14 +119,18 @@ struct sitl_gain3 {
   double axis[3]; ///< ctrl.NAME_phi, NAME_theta, NAME_psi (NaN: use all)
 };
 
+/** A scenario member per row of smc_params.def: AXIS rows a struct
+ *  sitl_gain3 (ODD rows hold integers), ONE rows a double. */
+#define SITL_CTRL_MEMBER_AXIS(name) struct sitl_gain3 name;
+#define SITL_CTRL_MEMBER_ONE(name) double name;
+
 /** [ctrl] */
 struct sitl_ctrl_config {
-  struct sitl_gain3 xi, mu, alpha, beta, lambda; ///< alpha, beta hold integers
-  struct sitl_gain3 dob_L, dob_tau, dob_max;     ///< disturbance observer of the *_dob laws
-  double phi_bl;        ///< boundary layer Phi of tanh(sigma/Phi)
-  double tau_f, f_min, f_max; ///< SVNTSMC slope function
-  double incr_wn, incr_zeta; ///< incremental laws' gyro/actuator filter: rad/s, 1 (CONTROL_SPEC 4.7)
-  double incr_act_tau;  ///< their actuator model time constant, s, NaN = plant.motor_tau
+  /* the gains, one member per row of smc_params.def (ctrl.incr_act_tau:
+   * NaN = plant.motor_tau, the row's SCEN PLANT) */
+#define SMC_PARAM(name, af, axes, ...) SITL_CTRL_MEMBER_##axes(name)
+#include "smc_params.def"
+#undef SMC_PARAM
   double arm_threshold; ///< deg
   unsigned hold_ticks;  ///< ticks the last valid command is held on bad input
   double T_min;         ///< N

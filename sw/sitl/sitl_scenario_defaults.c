@@ -36,34 +36,24 @@
  *  name of SMC_LAW_NTSMC; tests/xml/test_defaults.c checks the pair). */
 #define SITL_DEFAULT_LAW_NAME "ntsmc"
 
-/* [ctrl]: the core's gains, observer, slope function, arming threshold,
- * hold and the mixer's T_min (smc_defaults.h, the one definition shared
- * with the airframe defaults); no per-axis override; the controller's model
- * copy and the mixer's T_max and collective are the plant's (NaN). */
+/* [ctrl]: the core's gains (smc_params.def), arming threshold, hold and
+ * the mixer's T_min (smc_defaults.h), the one definitions shared with the
+ * airframe defaults; the controller's model copy and the mixer's T_max and
+ * collective are the plant's (NaN).
+ * A row of smc_params.def at its default: an AXIS row's all-axes key (its
+ * per-axis keys unset, NaN), a ONE row; NaN for a SCEN PLANT row (the plant's
+ * value, sitl_scenario_resolve). The double of the row's DEF token. */
+#define GAIN_DEF_DEF(def) (def)
+#define GAIN_DEF_PLANT(def) NAN
+#define GAIN_DEFAULT_AXIS(name, v) k->name.all = (v); k->name.axis[0] = k->name.axis[1] = k->name.axis[2] = NAN;
+#define GAIN_DEFAULT_ONE(name, v) k->name = (v);
+
 static void ctrl_defaults(struct sitl_ctrl_config *k)
 {
-  struct sitl_gain3 *const per_axis[] = { &k->xi, &k->mu, &k->alpha, &k->beta, &k->lambda,
-                                          &k->dob_L, &k->dob_tau, &k->dob_max };
-  for (size_t g = 0; g < sizeof per_axis / sizeof per_axis[0]; g++) {
-    for (int i = 0; i < 3; i++) {
-      per_axis[g]->axis[i] = NAN;
-    }
-  }
-  k->xi.all = SMC_DEFAULT_XI;
-  k->mu.all = SMC_DEFAULT_MU;
-  k->alpha.all = SMC_DEFAULT_ALPHA;
-  k->beta.all = SMC_DEFAULT_BETA;
-  k->lambda.all = SMC_DEFAULT_LAMBDA;
-  k->dob_L.all = SMC_DEFAULT_DOB_L;
-  k->dob_tau.all = SMC_DEFAULT_DOB_TAU;
-  k->dob_max.all = SMC_DEFAULT_DOB_MAX;
-  k->phi_bl = SMC_DEFAULT_PHI_BL;
-  k->tau_f = SMC_DEFAULT_TAU_F;
-  k->f_min = SMC_DEFAULT_F_MIN;
-  k->f_max = SMC_DEFAULT_F_MAX;
-  k->incr_wn = SMC_DEFAULT_INCR_WN;
-  k->incr_zeta = SMC_DEFAULT_INCR_ZETA;
-  k->incr_act_tau = NAN; /* the nominal rotor lag, as indi.act_tau */
+#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, ...) \
+  GAIN_DEFAULT_##axes(name, GAIN_DEF_##scen(def))
+#include "smc_params.def"
+#undef SMC_PARAM
   k->arm_threshold = SMC_DEFAULT_ARM_THRESHOLD_DEG;
   k->hold_ticks = SMC_DEFAULT_HOLD_TICKS;
   k->T_min = SMC_DEFAULT_T_MIN;

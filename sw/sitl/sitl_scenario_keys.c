@@ -63,28 +63,26 @@ const struct sitl_key_def sitl_keys[] = {
   {"ref", "phi", KT_REF, OFF(ref[0]), 0, 0, 0, "deg", "roll reference: const:A, step:A@T0 or sine:A@F"},
   {"ref", "theta", KT_REF, OFF(ref[1]), 0, 0, 0, "deg", "pitch reference"},
   {"ref", "psi", KT_REF, OFF(ref[2]), 0, 0, 0, "deg", "yaw reference"},
-  /* ctrl gains: all-axes keys then per-axis overrides */
-#define GAIN3(nm, type, lo, hi, fl, unit, doc)                                                 \
-  {"ctrl", #nm, type, OFF(ctrl.nm.all), lo, hi, fl, unit, doc " (all axes)"},                  \
-  {"ctrl", #nm "_phi", type, OFF(ctrl.nm.axis[0]), lo, hi, fl, unit, doc " (roll; overrides ctrl." #nm ")"}, \
-  {"ctrl", #nm "_theta", type, OFF(ctrl.nm.axis[1]), lo, hi, fl, unit, doc " (pitch)"},        \
-  {"ctrl", #nm "_psi", type, OFF(ctrl.nm.axis[2]), lo, hi, fl, unit, doc " (yaw)"}
-  GAIN3(xi, KT_DOUBLE, -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "NTSMC surface gain xi"),
-  GAIN3(mu, KT_DOUBLE, -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "switching gain mu"),
-  GAIN3(alpha, KT_ODD, -1e6, 1e6, 0, "", "alpha, odd, alpha < beta < 2 alpha"),
-  GAIN3(beta, KT_ODD, -1e6, 1e6, 0, "", "beta, odd"),
-  GAIN3(lambda, KT_DOUBLE, -SITL_KEY_BIG, SITL_KEY_BIG, 0, "1/s", "SMC surface slope lambda"),
-  GAIN3(dob_L, KT_DOUBLE, -SITL_KEY_BIG, SITL_KEY_BIG, 0, "1/s", "disturbance-observer gain L of the *_dob laws, L dt < 2"),
-  GAIN3(dob_tau, KT_DOUBLE, -SITL_KEY_BIG, SITL_KEY_BIG, 0, "s", "low-pass time constant of the disturbance estimate (0: none)"),
-  GAIN3(dob_max, KT_DOUBLE, -SITL_KEY_BIG, SITL_KEY_BIG, 0, "rad/s^2", "clamp of the disturbance estimate"),
-#undef GAIN3
-  {"ctrl", "phi_bl", KT_DOUBLE, OFF(ctrl.phi_bl), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "boundary layer Phi of tanh(sigma/Phi)"},
-  {"ctrl", "tau_f", KT_DOUBLE, OFF(ctrl.tau_f), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "s", "SVNTSMC slope-function time constant"},
-  {"ctrl", "f_min", KT_DOUBLE, OFF(ctrl.f_min), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "SVNTSMC lower clamp of f0"},
-  {"ctrl", "f_max", KT_DOUBLE, OFF(ctrl.f_max), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "SVNTSMC upper clamp of f0 (f0 of a step from rest)"},
-  {"ctrl", "incr_wn", KT_DOUBLE, OFF(ctrl.incr_wn), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "rad/s", "ismc/intsmc second-order gyro/actuator filter natural frequency, wn dt < pi"},
-  {"ctrl", "incr_zeta", KT_DOUBLE, OFF(ctrl.incr_zeta), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "", "ismc/intsmc filter damping ratio, 0 < zeta <= 10"},
-  {"ctrl", "incr_act_tau", KT_DOUBLE, OFF(ctrl.incr_act_tau), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "s", "ismc/intsmc first-order actuator model time constant (default plant.motor_tau; 0: none)"},
+  /* ctrl gains: the rows of smc_params.def, the core's type, unit, range and
+   * description; an AXIS row is the all-axes key then the per-axis overrides */
+#define GAIN_KT_F32 KT_DOUBLE
+#define GAIN_KT_ODD KT_ODD
+#define GAIN_SCEN_DEF 0u
+#define GAIN_SCEN_PLANT KF_PLANT
+#define GAIN_FLAGS(bounds, scen) \
+  ((((bounds) & SMC_PB_OC) ? KF_LO_OPEN : 0u) | (((bounds) & SMC_PB_CO) ? KF_HI_OPEN : 0u) | GAIN_SCEN_##scen)
+#define GAIN_KEY(nm, field, type, lo, hi, fl, unit, doc) \
+  {"ctrl", nm, GAIN_KT_##type, OFF(ctrl.field), (double)(lo), (double)(hi), fl, unit, doc},
+#define GAIN_ROW_AXIS(nm, type, unit, lo, hi, fl, doc)                                     \
+  GAIN_KEY(#nm, nm.all, type, lo, hi, fl, unit, doc " (all axes)")                          \
+  GAIN_KEY(#nm "_phi", nm.axis[0], type, lo, hi, fl, unit, doc " (roll; overrides ctrl." #nm ")") \
+  GAIN_KEY(#nm "_theta", nm.axis[1], type, lo, hi, fl, unit, doc " (pitch)")                \
+  GAIN_KEY(#nm "_psi", nm.axis[2], type, lo, hi, fl, unit, doc " (yaw)")
+#define GAIN_ROW_ONE(nm, type, unit, lo, hi, fl, doc) GAIN_KEY(#nm, nm, type, lo, hi, fl, unit, doc)
+#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, gmin, gmax, gstep, doc) \
+  GAIN_ROW_##axes(name, type, unit, lo, hi, GAIN_FLAGS(bounds, scen), doc)
+#include "smc_params.def"
+#undef SMC_PARAM
   {"ctrl", "arm_threshold", KT_DOUBLE, OFF(ctrl.arm_threshold), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "deg", "setpoint step that re-arms an SVNTSMC axis"},
   {"ctrl", "hold_ticks", KT_UINT, OFF(ctrl.hold_ticks), 0, 1e6, 0, "ticks", "ticks the last valid command is held on bad input"},
   {"ctrl", "T_min", KT_DOUBLE, OFF(ctrl.T_min), 0, SITL_KEY_BIG, 0, "N", "minimum rotor thrust of the mixer"},

@@ -133,9 +133,9 @@ static int store_integer(const struct sitl_key_def *k, char *dst, const char *vb
     memcpy(dst, &u, sizeof u);
     return 0;
   }
-  if (!sitl_parse_int(vbuf, (long long)k->lo, (long long)k->hi, &v)) {
-    snprintf(err, errlen, "%s: bad value '%s' (expected an integer in [%.0f, %.0f])", kn,
-             sval, k->lo, k->hi);
+  if (!sitl_parse_int(vbuf, (long long)k->lo, (long long)k->hi, &v) || (k->type == KT_ODD && v % 2 == 0)) {
+    snprintf(err, errlen, "%s: bad value '%s' (expected %s integer in [%.0f, %.0f])", kn, sval,
+             (k->type == KT_ODD) ? "an odd" : "an", k->lo, k->hi);
     return 1;
   }
   if (k->type == KT_INT) {
@@ -145,7 +145,7 @@ static int store_integer(const struct sitl_key_def *k, char *dst, const char *vb
     unsigned uv = (unsigned)v;
     memcpy(dst, &uv, sizeof uv);
   } else {
-    /* Oddness and order are the core's rules (smc_config_validate). */
+    /* Oddness and range are the row's (smc_params.def); the order alpha < beta < 2 alpha is the core's. */
     double dv = (double)v;
     memcpy(dst, &dv, sizeof dv);
   }

@@ -36,11 +36,11 @@
 #define LAW_RTOL 1e-5
 
 static const struct smc_axis_gains k_gain_sets[] = {
-  {11, 13, 0.5f, 6.0f, 5.0f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT}, /* the paper's */
-  {5, 7, 0.4f, 8.0f, 3.0f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT},
-  {7, 9, 1.0f, 10.0f, 8.0f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT},
-  {3, 5, 0.3f, 4.0f, 3.0f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT},
-  {9, 17, 2.0f, 0.5f, 0.7f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT},
+  {11, 13, 0.5f, 6.0f, 5.0f, 30.0f, 0.02f, 200.0f}, /* the paper's */
+  {5, 7, 0.4f, 8.0f, 3.0f, 30.0f, 0.02f, 200.0f},
+  {7, 9, 1.0f, 10.0f, 8.0f, 30.0f, 0.02f, 200.0f},
+  {3, 5, 0.3f, 4.0f, 3.0f, 30.0f, 0.02f, 200.0f},
+  {9, 17, 2.0f, 0.5f, 0.7f, 30.0f, 0.02f, 200.0f},
 };
 #define N_GAINS (sizeof(k_gain_sets) / sizeof(k_gain_sets[0]))
 
@@ -125,7 +125,7 @@ END_TEST
 /* States built so that sigma is exactly 0 in float: sign(0) = 0 must drop the switching term. */
 START_TEST(test_law_on_surface)
 {
-  struct smc_axis_gains gg = {11, 13, 0.5f, 6.0f, 5.0f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT};
+  struct smc_axis_gains gg = {11, 13, 0.5f, 6.0f, 5.0f, 30.0f, 0.02f, 200.0f};
   struct smc_axis_coeffs c;
   smc_axis_coeffs_from_gains(&gg, &c);
   double k = 11.0 / (0.5 * 13.0);
@@ -271,7 +271,7 @@ END_TEST
 /* Tiny and denormal arguments: the law stays finite and odd. */
 START_TEST(test_law_tiny)
 {
-  struct smc_axis_gains gg = {11, 13, 0.5f, 6.0f, 5.0f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT};
+  struct smc_axis_gains gg = {11, 13, 0.5f, 6.0f, 5.0f, 30.0f, 0.02f, 200.0f};
   struct smc_axis_coeffs c;
   smc_axis_coeffs_from_gains(&gg, &c);
   const float tiny[] = {1.4e-45f, 1e-40f, 1e-38f, 1e-30f, 1e-20f};

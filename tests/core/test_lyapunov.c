@@ -76,9 +76,9 @@ static int g_grid = 5;
 static int g_random = 60;
 
 static const struct smc_axis_gains k_sets[] = {
-  {11, 13, 0.5f, 6.0f, 5.0f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT}, /* the paper's, roll/pitch/yaw defaults */
-  {5, 7, 0.4f, 8.0f, 3.0f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT},
-  {7, 9, 1.0f, 10.0f, 8.0f, SMC_DOB_L_DEFAULT, SMC_DOB_TAU_DEFAULT, SMC_DOB_MAX_DEFAULT},
+  {11, 13, 0.5f, 6.0f, 5.0f, 30.0f, 0.02f, 200.0f}, /* the paper's, roll/pitch/yaw defaults */
+  {5, 7, 0.4f, 8.0f, 3.0f, 30.0f, 0.02f, 200.0f},
+  {7, 9, 1.0f, 10.0f, 8.0f, 30.0f, 0.02f, 200.0f},
 };
 #define N_SETS (sizeof(k_sets) / sizeof(k_sets[0]))
 

@@ -108,9 +108,9 @@ static void rnd_gains(uint64_t *s, struct smc_gains *g)
   g->f_max = (float)ref_rand_range(s, 1.0, 100.0);
   /* The incremental laws' filter (spec 4.7) at its core defaults: set, not left as
    * stack garbage (ASan's differs from the host's), without drawing from s. */
-  g->incr_wn = (float)SMC_DEFAULT_INCR_WN;
-  g->incr_zeta = (float)SMC_DEFAULT_INCR_ZETA;
-  g->incr_act_tau = (float)SMC_DEFAULT_INCR_ACT_TAU;
+  g->incr_wn = smc_params[SMC_PARAM_incr_wn].def;
+  g->incr_zeta = smc_params[SMC_PARAM_incr_zeta].def;
+  g->incr_act_tau = smc_params[SMC_PARAM_incr_act_tau].def;
 }
 
 /* Break one rule of a valid set. */

@@ -130,7 +130,7 @@ check2 2 "unknown key ctrl.foo" "$MC" $short --out "$W/e.csv" --set ctrl.foo=1
 grep -q -- "--set --set" "$W/err.txt" && fail "--set named twice: $(cat "$W/err.txt")"
 echo "earlier result" > "$W/old.csv"
 # shellcheck disable=SC2086
-check2 2 "configuration refused (no run made)" "$MC" $short --out "$W/old.csv" --set ctrl.alpha=30
+check2 2 "configuration refused (no run made)" "$MC" $short --out "$W/old.csv" --set ctrl.beta=23
 grep -q "diverged" "$W/out.txt" && fail "a refused configuration was counted as runs"
 [ "$(cat "$W/old.csv")" = "earlier result" ] || fail "a refused configuration touched the old --out"
 [ -e "$W/old.csv.partial" ] && fail "a refused configuration left a .partial"

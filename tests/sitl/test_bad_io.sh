@@ -60,10 +60,14 @@ case "$CASE" in
     expect 2 "--out $W: is a directory" $RUN --out "$W"
     expect 2 "--summary $W: is a directory" $RUN --summary "$W" ;;
   refused_keeps_old)
-    # A gain the core refuses: the earlier log and summary stay as they were.
+    # A gain the core refuses, and one outside its row's range (smc_params.def,
+    # refused by the parser): the earlier log and summary stay as they were.
     $RUN --out "$W/log.csv" --summary "$W/s.json" || fail "first run"
     cp "$W/log.csv" "$W/log.bak"; cp "$W/s.json" "$W/s.bak"
-    expect 2 "ctrl.alpha = 12 (--set), roll axis: refused by the core: alpha must be an odd positive integer" \
+    expect 2 "ctrl.alpha = 11 (default), ctrl.beta = 23 (--set), roll axis: refused by the core: need alpha < beta < 2 alpha" \
+      $RUN --set ctrl.beta=23 --out "$W/log.csv" --summary "$W/s.json"
+    same "$W/log.csv" "$W/log.bak"; same "$W/s.json" "$W/s.bak"
+    expect 2 "--set: ctrl.alpha: bad value '12' (expected an odd integer in [1, 2147483647])" \
       $RUN --set ctrl.alpha=12 --out "$W/log.csv" --summary "$W/s.json"
     same "$W/log.csv" "$W/log.bak"; same "$W/s.json" "$W/s.bak" ;;
   failed_write_keeps_old)
@@ -84,8 +88,11 @@ case "$CASE" in
     expect 2 "ctrl.Jyy = -1 (--set): refused by the core: need Jxx, Jyy, Jzz finite > 0" $RUN --set ctrl.Jyy=-1
     expect 2 "ctrl.dob_L_theta = 1500 (--set), pitch axis: refused by the core: discrete observer unstable: need dob_L * dt < 2" \
       $RUN --set run.law=ntsmc_dob --set ctrl.dob_L_theta=1500
-    expect 2 "ctrl.dob_max_psi = 0 (--set), yaw axis: refused by the core: observer clamp dob_max must be finite and > 0" \
+    # outside the row's range: the parser; inside in double but 0 as the core's float: the core
+    expect 2 "--set: ctrl.dob_max_psi: value '0' out of range (0, inf)" \
       $RUN --set run.law=ntsmc_dob --set ctrl.dob_max_psi=0
+    expect 2 "ctrl.dob_max_psi = 1e-50 (--set) (0 in single precision), yaw axis: refused by the core: observer clamp dob_max must be finite and > 0" \
+      $RUN --set run.law=ntsmc_dob --set ctrl.dob_max_psi=1e-50
     expect 2 "ctrl.T_min = 3 (--set) must be below ctrl.T_max = 2.5 (--set)" $RUN --set ctrl.T_max=2.5 --set ctrl.T_min=3
     expect 2 "ctrl.T_min = 0.096 (default) must be below ctrl.T_max = 0.05 (default: plant.T_max, --set)" $RUN --set plant.T_max=0.05 ;;
   subnormal)

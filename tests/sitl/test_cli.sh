@@ -42,7 +42,7 @@ expect 2 "$W/none.ini: cannot open" "$SITL" --scenario "$W/none.ini"
 expect 2 "$W/badsec.ini:5: unknown section [nosuch]" "$SITL" --scenario "$W/badsec.ini"
 expect 2 "$W/badkey.ini:4: unknown key plant.mass" "$SITL" --scenario "$W/badkey.ini"
 expect 2 "$W/badval.ini:5: ctrl.mu: bad value 'six'" "$SITL" --scenario "$W/badval.ini"
-expect 2 "alpha must be an odd positive integer" "$SITL" --scenario "$W/badgain.ini"
+expect 2 "badgain.ini:4: ctrl.alpha: bad value '12' (expected an odd integer in [1, 2147483647])" "$SITL" --scenario "$W/badgain.ini"
 expect 2 "--set 'runlaw=smc': expected SECTION.KEY=VALUE" "$SITL" --scenario "$W/ok.ini" --set runlaw=smc
 expect 2 "--set 'run.law': expected SECTION.KEY=VALUE (no '=')" "$SITL" --scenario "$W/ok.ini" --set run.law
 expect 2 "--set: unknown section [nope]" "$SITL" --scenario "$W/ok.ini" --set nope.x=1

@@ -724,15 +724,19 @@ START_TEST(t_refused_gains)
 {
   struct sitl_scenario sc;
   char err[512];
-  scen(&sc, "[ctrl]\nalpha = 12\n");
-  ck_assert_int_eq(sitl_run_ex(&sc, NULL, NULL, err, sizeof err), SITL_RUN_CONFIG);
-  ck_assert_msg(strstr(err, smc_err_str(SMC_ERR_ALPHA)) != NULL, "%s", err);
+  /* a gain outside its row's range (smc_params.def): refused while parsing, naming the key */
+  sitl_scenario_defaults(&sc);
+  ck_assert_int_ne(sitl_scenario_load_string(&sc, "[ctrl]\nalpha = 12\n", err, sizeof err), 0);
+  ck_assert_msg(strstr(err, "ctrl.alpha: bad value '12' (expected an odd integer") != NULL, "%s", err);
+  ck_assert_int_ne(sitl_scenario_load_string(&sc, "[ctrl]\nmu_theta = -1\n", err, sizeof err), 0);
+  ck_assert_msg(strstr(err, "ctrl.mu_theta: value '-1' out of range (0, inf)") != NULL, "%s", err);
+  /* the core's rule over two gains, and a range broken only by the float the core receives */
   scen(&sc, "[ctrl]\nalpha = 13\nbeta = 11\n");
   ck_assert_int_eq(sitl_run_ex(&sc, NULL, NULL, err, sizeof err), SITL_RUN_CONFIG);
   ck_assert_msg(strstr(err, smc_err_str(SMC_ERR_ALPHA_BETA_ORDER)) != NULL, "%s", err);
-  scen(&sc, "[ctrl]\nmu = -1\n");
+  scen(&sc, "[ctrl]\nmu = 1e-50\n");
   ck_assert_int_eq(sitl_run_ex(&sc, NULL, NULL, err, sizeof err), SITL_RUN_CONFIG);
-  ck_assert_msg(strstr(err, smc_err_str(SMC_ERR_MU)) != NULL, "%s", err);
+  ck_assert_msg(strstr(err, smc_err_str(SMC_ERR_MU)) != NULL && strstr(err, "ctrl.mu = 1e-50") != NULL, "%s", err);
   scen(&sc, "[ctrl]\nT_min = 3\nT_max = 2\n");
   ck_assert_int_eq(sitl_run_ex(&sc, NULL, NULL, err, sizeof err), SITL_RUN_CONFIG);
   ck_assert_msg(strstr(err, "ctrl.T_min") != NULL, "%s", err);

@@ -15,3 +15,12 @@ if(TARGET sitl_app)
   add_test(NAME defaults_one_definition COMMAND test_defaults ${PPRZ_XML_REPO})
   set_tests_properties(defaults_one_definition PROPERTIES LABELS "xml")
 endif()
+
+# The gains' table smc_params.def against the module XML, the core's range
+# check and the scenario parser (test_params.c).
+if(TARGET sitl_app)
+  add_executable(test_params test_params.c)
+  target_link_libraries(test_params PRIVATE sitl_app smc_test_main)
+  add_test(NAME params_xml COMMAND test_params ${PPRZ_XML_REPO})
+  set_tests_properties(params_xml PROPERTIES LABELS "xml")
+endif()

@@ -2,7 +2,9 @@
 # Cross-checks between the module XML, the airframe and the C sources that
 # no DTD can see:
 #  1. every dl_settings handler of stabilization_smc.xml is declared in the
-#     glue header as stabilization_attitude_smc_<handler>(float);
+#     glue header as stabilization_attitude_smc_<handler>(float), or is the
+#     handler the glue's X-macro declares for a row of smc_params.def
+#     (set_NAME, or set_NAME_phi/_theta/_psi for an AXIS row);
 #  2. every airframe define with a default in smc_airframe_defaults.h is
 #     documented in the <doc> of one of the two module XML files;
 #  3. every define of the example airframes' STABILIZATION_SMC_ and
@@ -18,14 +20,20 @@ R=$1
 MOD=$R/conf/modules/stabilization_smc.xml
 MIX=$R/conf/modules/smc_motor_mixing.xml
 HDR=$R/sw/airborne/modules/stabilization/stabilization_attitude_smc.h
-DEF=$R/sw/airborne/modules/stabilization/smc_airframe_defaults.h
+DEF="$R/sw/airborne/modules/stabilization/smc_airframe_defaults.h $R/sw/airborne/modules/stabilization/smc_params_airframe.h"
+PARAMS=$R/sw/airborne/modules/stabilization/smc_params.def
 AFS="$R/conf/airframes/smc_testbed_ardrone2.xml $R/conf/airframes/smc_ardrone2.xml"
 status=0
 
 handlers=$(grep -o 'handler="[a-z_0-9]*"' "$MOD" | sed 's/handler="\(.*\)"/\1/' | sort -u)
+table_handlers=$(sed -n 's/^SMC_PARAM(\([a-zA-Z_0-9]*\), [A-Z_0-9]*, \(AXIS\|ONE\),.*/\1 \2/p' "$PARAMS" |
+  while read -r name axes; do
+    if [ "$axes" = AXIS ]; then echo "set_${name}_phi set_${name}_theta set_${name}_psi"; else echo "set_$name"; fi
+  done)
 nh=0
 for h in $handlers; do
   nh=$((nh + 1))
+  case " $(echo $table_handlers) " in *" $h "*) continue ;; esac
   if ! grep -q "void stabilization_attitude_smc_$h(float" "$HDR"; then
     echo "FAIL: handler $h of $MOD has no stabilization_attitude_smc_$h(float) in $HDR"
     status=1
@@ -34,7 +42,7 @@ done
 echo "$nh settings handlers checked"
 
 nd=0
-for d in $(grep -o '^#ifndef \(STABILIZATION_SMC\|SMC_MOTOR_MIXING\)_[A-Z_0-9]*' "$DEF" | sed 's/#ifndef //'); do
+for d in $(grep -ho '^#ifndef \(STABILIZATION_SMC\|SMC_MOTOR_MIXING\)_[A-Z_0-9]*' $DEF | sed 's/#ifndef //'); do
   nd=$((nd + 1))
   case $d in
     STABILIZATION_SMC_*) short=${d#STABILIZATION_SMC_}; files="$MOD" ;;
@@ -53,7 +61,7 @@ for prefix in STABILIZATION_SMC_ SMC_MOTOR_MIXING_; do
   names=$(sed -n "/<section name=\"${prefix%_}\"/,/<\/section>/p" "$AF" | grep -o '<define name="[A-Z_0-9]*"' | sed 's/<define name="\(.*\)"/\1/')
   for n in $names; do
     na=$((na + 1))
-    if ! grep -q "^#ifndef $prefix$n\$" "$DEF"; then
+    if ! grep -q "^#ifndef $prefix$n\$" $DEF; then
       echo "FAIL: $AF defines $prefix$n, which no code reads (typo?)"
       status=1
     fi

@@ -27,6 +27,7 @@
 #include "baseline_indi.h"
 #include "smc_math.h"
 #include "smc_units.h"
+#include "smc_config.h" /* the gains' defaults (smc_params.def) */
 #include "smc_defaults.h"
 
 #include <math.h>
@@ -61,8 +62,8 @@ void baseline_indi_config_default(struct baseline_indi_config *p)
 {
   /* Paper test bed (CONTROL_SPEC section 2, smc_defaults.h): Jx' = Jxx + m c^2. */
   const float m = SMC_DEFAULT_F(SMC_DEFAULT_MASS), c = SMC_DEFAULT_F(SMC_DEFAULT_COM);
-  const float lambda = SMC_DEFAULT_F(SMC_DEFAULT_LAMBDA), mu = SMC_DEFAULT_F(SMC_DEFAULT_MU);
-  const float phi_bl = SMC_DEFAULT_F(SMC_DEFAULT_PHI_BL);
+  const float lambda = smc_params[SMC_PARAM_lambda].def, mu = smc_params[SMC_PARAM_mu].def;
+  const float phi_bl = smc_params[SMC_PARAM_phi_bl].def;
   p->J[0] = SMC_DEFAULT_F(SMC_DEFAULT_JXX) + m * c * c;
   p->J[1] = SMC_DEFAULT_F(SMC_DEFAULT_JYY) + m * c * c;
   p->J[2] = SMC_DEFAULT_F(SMC_DEFAULT_JZZ);

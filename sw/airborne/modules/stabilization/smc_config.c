@@ -28,6 +28,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 static const char *const smc_err_text[SMC_ERR_COUNT] = {
   [SMC_OK] = "ok",
@@ -89,25 +90,93 @@ void smc_model_default(struct smc_model *m)
   m->g = SMC_DEFAULT_F(SMC_DEFAULT_GRAVITY);
 }
 
+/* ---- the rows of smc_params.def ---- */
+
+/** Where a row's value lives, by AXES. */
+#define SMC_PARAM_OFF_AXIS(n) offsetof(struct smc_axis_gains, n)
+#define SMC_PARAM_OFF_ONE(n) offsetof(struct smc_gains, n)
+#define SMC_PARAM_PER_AXIS_AXIS 1u
+#define SMC_PARAM_PER_AXIS_ONE 0u
+#define SMC_PARAM_IS_ODD_F32 0u
+#define SMC_PARAM_IS_ODD_ODD 1u
+/** A default token as the float the core stores (DEF##f: never rounded through double). */
+#define SMC_PARAM_DEF_F32(x) SMC_DEFAULT_F(x)
+#define SMC_PARAM_DEF_ODD(x) ((float)(x))
+
+const struct smc_param_def smc_params[SMC_PARAM_COUNT] = {
+#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, gmin, gmax, gstep, doc) \
+  { (uint16_t)SMC_PARAM_OFF_##axes(name), SMC_PARAM_PER_AXIS_##axes, SMC_PARAM_IS_ODD_##type, (uint8_t)(bounds), \
+    (uint8_t)(err), SMC_PARAM_DEF_##type(def), (float)(lo), (float)(hi) },
+#include "smc_params.def"
+#undef SMC_PARAM
+};
+
+/* The address of row p's value on axis in g. */
+static const char *param_at(const struct smc_gains *g, const struct smc_param_def *p, int axis)
+{
+  const char *base = p->per_axis ? (const char *)&g->axis[axis] : (const char *)g;
+  return base + p->off;
+}
+
+float smc_param_get(const struct smc_gains *g, enum smc_param_id id, int axis)
+{
+  const struct smc_param_def *p = &smc_params[id];
+  if (p->is_odd) {
+    int32_t n;
+    memcpy(&n, param_at(g, p, axis), sizeof n);
+    return (float)n;
+  }
+  float v;
+  memcpy(&v, param_at(g, p, axis), sizeof v);
+  return v;
+}
+
+bool smc_param_ok(const struct smc_gains *g, enum smc_param_id id, int axis)
+{
+  const struct smc_param_def *p = &smc_params[id];
+  const float v = smc_param_get(g, id, axis);
+  if (p->is_odd) {
+    int32_t n;
+    memcpy(&n, param_at(g, p, axis), sizeof n);
+    if ((n % 2) == 0) {
+      return false;
+    }
+  }
+  const bool above = (p->bounds & SMC_PB_OC) ? (v > p->lo) : (v >= p->lo);
+  const bool below = (p->bounds & SMC_PB_CO) ? (v < p->hi) : (v <= p->hi);
+  return isfinite(v) && above && below;
+}
+
+enum smc_err smc_params_check(const struct smc_gains *g, enum smc_param_id first, enum smc_param_id last)
+{
+  /* Rule-major: each row over axes 0, 1, 2 before the next row, so the code
+   * returned is that of the first row any axis breaks. */
+  for (int id = (int)first; id <= (int)last; id++) {
+    const int axes = smc_params[id].per_axis ? SMC_AXES : 1;
+    for (int i = 0; i < axes; i++) {
+      if (!smc_param_ok(g, (enum smc_param_id)id, i)) {
+        return (enum smc_err)smc_params[id].err;
+      }
+    }
+  }
+  return SMC_OK;
+}
+
 void smc_gains_default(struct smc_gains *g)
 {
-  for (int i = 0; i < SMC_AXES; i++) {
-    g->axis[i].alpha = SMC_DEFAULT_ALPHA;
-    g->axis[i].beta = SMC_DEFAULT_BETA;
-    g->axis[i].xi = SMC_DEFAULT_F(SMC_DEFAULT_XI);
-    g->axis[i].mu = SMC_DEFAULT_F(SMC_DEFAULT_MU);
-    g->axis[i].lambda = SMC_DEFAULT_F(SMC_DEFAULT_LAMBDA);
-    g->axis[i].dob_L = SMC_DOB_L_DEFAULT;
-    g->axis[i].dob_tau = SMC_DOB_TAU_DEFAULT;
-    g->axis[i].dob_max = SMC_DOB_MAX_DEFAULT;
+  for (int id = 0; id < SMC_PARAM_COUNT; id++) {
+    const struct smc_param_def *p = &smc_params[id];
+    const int axes = p->per_axis ? SMC_AXES : 1;
+    for (int i = 0; i < axes; i++) {
+      char *at = (char *)(p->per_axis ? (void *)&g->axis[i] : (void *)g) + p->off;
+      if (p->is_odd) {
+        const int32_t n = (int32_t)p->def;
+        memcpy(at, &n, sizeof n);
+      } else {
+        memcpy(at, &p->def, sizeof p->def);
+      }
+    }
   }
-  g->phi_bl = SMC_DEFAULT_F(SMC_DEFAULT_PHI_BL);
-  g->tau_f = SMC_DEFAULT_F(SMC_DEFAULT_TAU_F);
-  g->f_min = SMC_DEFAULT_F(SMC_DEFAULT_F_MIN);
-  g->f_max = SMC_DEFAULT_F(SMC_DEFAULT_F_MAX);
-  g->incr_wn = SMC_DEFAULT_F(SMC_DEFAULT_INCR_WN);
-  g->incr_zeta = SMC_DEFAULT_F(SMC_DEFAULT_INCR_ZETA);
-  g->incr_act_tau = SMC_DEFAULT_F(SMC_DEFAULT_INCR_ACT_TAU);
 }
 
 void smc_limits_default(struct smc_limits *l)
@@ -146,101 +215,25 @@ static bool pos_finite(float x)
   return isfinite(x) && x > 0.0f;
 }
 
-static bool odd_positive(int32_t n)
-{
-  return n > 0 && (n % 2) == 1;
-}
-
-/** The observer rules of smc_gains_validate(), rule-major like the others. */
-static enum smc_err smc_dob_gains_validate(const struct smc_gains *g)
-{
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (!pos_finite(g->axis[i].dob_L)) {
-      return SMC_ERR_DOB_L;
-    }
-  }
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (!(isfinite(g->axis[i].dob_tau) && g->axis[i].dob_tau >= 0.0f)) {
-      return SMC_ERR_DOB_TAU;
-    }
-  }
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (!pos_finite(g->axis[i].dob_max)) {
-      return SMC_ERR_DOB_MAX;
-    }
-  }
-  return SMC_OK;
-}
-
-/** The incremental laws' rules of smc_gains_validate() (spec 4.7). */
-static enum smc_err smc_incr_gains_validate(const struct smc_gains *g)
-{
-  if (!pos_finite(g->incr_wn)) {
-    return SMC_ERR_INCR_WN;
-  }
-  if (!(pos_finite(g->incr_zeta) && g->incr_zeta <= SMC_INCR_ZETA_MAX)) {
-    return SMC_ERR_INCR_ZETA;
-  }
-  if (!(isfinite(g->incr_act_tau) && g->incr_act_tau >= 0.0f)) {
-    return SMC_ERR_INCR_ACT_TAU;
-  }
-  return SMC_OK;
-}
-
 enum smc_err smc_gains_validate(const struct smc_gains *g)
 {
   if (g == NULL) {
     return SMC_ERR_NULL;
   }
-  /* Rule-major: each rule in enum order over axes 0, 1, 2, so the code
-   * returned is that of the first rule any axis breaks. */
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (!odd_positive(g->axis[i].alpha)) {
-      return SMC_ERR_ALPHA;
-    }
+  /* The rows' ranges (smc_params.def) in row order; the one rule over two
+   * rows, alpha < beta < 2 alpha (1 < r < 2, spec section 2), right after
+   * the rows it reads: 2 alpha in 64 bits so a huge alpha cannot overflow. */
+  enum smc_err err = smc_params_check(g, SMC_PARAM_alpha, SMC_PARAM_beta);
+  if (err != SMC_OK) {
+    return err;
   }
   for (int i = 0; i < SMC_AXES; i++) {
-    if (!odd_positive(g->axis[i].beta)) {
-      return SMC_ERR_BETA;
-    }
-  }
-  for (int i = 0; i < SMC_AXES; i++) {
-    /* alpha < beta < 2 alpha keeps 1 < r < 2 (spec section 2); 2*alpha in
-     * 64 bits so a huge alpha cannot overflow. */
     const struct smc_axis_gains *a = &g->axis[i];
     if (!(a->alpha < a->beta && (int64_t)a->beta < 2 * (int64_t)a->alpha)) {
       return SMC_ERR_ALPHA_BETA_ORDER;
     }
   }
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (!pos_finite(g->axis[i].xi)) {
-      return SMC_ERR_XI;
-    }
-  }
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (!pos_finite(g->axis[i].mu)) {
-      return SMC_ERR_MU;
-    }
-  }
-  for (int i = 0; i < SMC_AXES; i++) {
-    if (!pos_finite(g->axis[i].lambda)) {
-      return SMC_ERR_LAMBDA;
-    }
-  }
-  if (!pos_finite(g->phi_bl)) {
-    return SMC_ERR_PHI_BL;
-  }
-  if (!pos_finite(g->tau_f)) {
-    return SMC_ERR_TAU_F;
-  }
-  if (!(pos_finite(g->f_min) && g->f_min <= 1.0f)) {
-    return SMC_ERR_F_MIN;
-  }
-  if (!(isfinite(g->f_max) && g->f_max >= 1.0f)) {
-    return SMC_ERR_F_MAX;
-  }
-  const enum smc_err err = smc_dob_gains_validate(g);
-  return (err != SMC_OK) ? err : smc_incr_gains_validate(g);
+  return smc_params_check(g, (enum smc_param_id)(SMC_PARAM_beta + 1), (enum smc_param_id)(SMC_PARAM_COUNT - 1));
 }
 
 enum smc_err smc_gains_validate_dt(const struct smc_gains *g, float dt)

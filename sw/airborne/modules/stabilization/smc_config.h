@@ -44,16 +44,12 @@ extern "C" {
 /** Number of controlled axes (roll, pitch, yaw). */
 #define SMC_AXES 3
 
-/** Default disturbance-observer gain L, 1/s, float (smc_defaults.h). */
-#define SMC_DOB_L_DEFAULT SMC_DEFAULT_F(SMC_DEFAULT_DOB_L)
+/** Default disturbance-observer gain L, 1/s, float (smc_params.def). */
+#define SMC_DOB_L_DEFAULT (smc_params[SMC_PARAM_dob_L].def)
 /** Default low-pass time constant of the estimate, s, float. */
-#define SMC_DOB_TAU_DEFAULT SMC_DEFAULT_F(SMC_DEFAULT_DOB_TAU)
+#define SMC_DOB_TAU_DEFAULT (smc_params[SMC_PARAM_dob_tau].def)
 /** Default clamp of the estimate, rad/s^2, float. */
-#define SMC_DOB_MAX_DEFAULT SMC_DEFAULT_F(SMC_DEFAULT_DOB_MAX)
-
-/** Largest filter damping ratio of the incremental laws (spec 4.7): beyond
- *  it the filter is two first-order lags far apart, not a filter design. */
-#define SMC_INCR_ZETA_MAX 10.0f
+#define SMC_DOB_MAX_DEFAULT (smc_params[SMC_PARAM_dob_max].def)
 
 /** The three attitude laws of CONTROL_SPEC section 4, and one variant. */
 enum smc_law {
@@ -172,29 +168,71 @@ struct smc_model {
   float g;   ///< gravity, m/s^2
 };
 
-/** Gains of one axis. */
+/* ---- the gains' table (smc_params.def): members, defaults, ranges ---- */
+
+/** SMC_PARAM BOUNDS: closed (C) or open (O) at LO, then at HI. */
+#define SMC_PB_CC 0u
+#define SMC_PB_OC 1u ///< LO < v <= HI
+#define SMC_PB_CO 2u ///< LO <= v < HI
+#define SMC_PB_OO 3u ///< LO < v < HI
+
+/** The C type of a TYPE of smc_params.def. */
+#define SMC_PARAM_CTYPE_F32 float
+#define SMC_PARAM_CTYPE_ODD int32_t
+/** A member of struct smc_axis_gains for an AXIS row, none for a ONE row. */
+#define SMC_PARAM_AXIS_MEMBER_AXIS(t, n) t n;
+#define SMC_PARAM_AXIS_MEMBER_ONE(t, n)
+/** A member of struct smc_gains for a ONE row, none for an AXIS row. */
+#define SMC_PARAM_ONE_MEMBER_AXIS(t, n)
+#define SMC_PARAM_ONE_MEMBER_ONE(t, n) t n;
+
+/** Gains of one axis: the AXIS rows of smc_params.def, in row order
+ *  (alpha, beta, xi, mu, lambda, dob_L, dob_tau, dob_max). */
 struct smc_axis_gains {
-  int32_t alpha; ///< odd, alpha < beta < 2 alpha
-  int32_t beta;  ///< odd
-  float xi;      ///< NTSMC surface gain
-  float mu;      ///< switching gain
-  float lambda;  ///< SMC surface slope, 1/s
-  float dob_L;   ///< disturbance-observer gain L, 1/s (*_dob laws)
-  float dob_tau; ///< low-pass time constant of the estimate, s (0: none)
-  float dob_max; ///< clamp of the estimate, rad/s^2
+#define SMC_PARAM(name, af, axes, type, ...) SMC_PARAM_AXIS_MEMBER_##axes(SMC_PARAM_CTYPE_##type, name)
+#include "smc_params.def"
+#undef SMC_PARAM
 };
 
-/** Gains of the three laws and of the slope function. */
+/** Gains of the three laws and of the slope function: the per-axis gains
+ *  and the ONE rows of smc_params.def in row order (phi_bl, tau_f, f_min,
+ *  f_max, incr_wn, incr_zeta, incr_act_tau). */
 struct smc_gains {
   struct smc_axis_gains axis[SMC_AXES]; ///< roll, pitch, yaw
-  float phi_bl; ///< boundary layer Phi of tanh(sigma / Phi)
-  float tau_f;  ///< slope-function time constant, s
-  float f_min;  ///< lower clamp of f0, 0 < f_min <= 1
-  float f_max;  ///< upper clamp of f0 (and f0 of a step from rest), >= 1
-  float incr_wn;      ///< incremental laws: second-order filter natural frequency, rad/s (spec 4.7)
-  float incr_zeta;    ///< its damping ratio
-  float incr_act_tau; ///< first-order actuator model time constant, s (0: none)
+#define SMC_PARAM(name, af, axes, type, ...) SMC_PARAM_ONE_MEMBER_##axes(SMC_PARAM_CTYPE_##type, name)
+#include "smc_params.def"
+#undef SMC_PARAM
 };
+
+/** One row of smc_params.def per parameter: SMC_PARAM_alpha, ... */
+enum smc_param_id {
+#define SMC_PARAM(name, ...) SMC_PARAM_##name,
+#include "smc_params.def"
+#undef SMC_PARAM
+  SMC_PARAM_COUNT
+};
+
+/** What the core keeps of a row: where the value is, its default and range. */
+struct smc_param_def {
+  uint16_t off;     ///< offset in struct smc_axis_gains (per_axis) or struct smc_gains
+  uint8_t per_axis; ///< 1: an AXIS row (one value per axis)
+  uint8_t is_odd;   ///< 1: TYPE ODD (int32_t, odd), 0: F32 (float)
+  uint8_t bounds;   ///< SMC_PB_*
+  uint8_t err;      ///< enum smc_err of a broken range
+  float def;        ///< default
+  float lo, hi;     ///< range (hi = INFINITY: finite, no upper bound)
+};
+
+/** The rows, indexed by enum smc_param_id. */
+extern const struct smc_param_def smc_params[SMC_PARAM_COUNT];
+
+/** Parameter id's value on axis (0 for a ONE row) as a float (an ODD as its float). */
+float smc_param_get(const struct smc_gains *g, enum smc_param_id id, int axis);
+/** True when id's value on axis is inside its row's range (finite; odd for ODD). */
+bool smc_param_ok(const struct smc_gains *g, enum smc_param_id id, int axis);
+/** The rows first..last in order, each over axes 0, 1, 2: SMC_OK or the
+ *  first broken row's code. */
+enum smc_err smc_params_check(const struct smc_gains *g, enum smc_param_id first, enum smc_param_id last);
 
 /** Command limits and input sanity bounds (CONTROL_SPEC section 6). */
 struct smc_limits {

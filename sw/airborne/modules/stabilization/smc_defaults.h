@@ -25,12 +25,14 @@
  *        observer's, the mixer's rotor limits, the command limits and the
  *        bad-input hold (CONTROL_SPEC section 6).
  *
+ * The gains are not here: each is one row of smc_params.def (its default,
+ * range, unit, description and airframe define).
  * Read by smc_config_default() and smc_mixer_config_default() (float), by
  * the airframe defaults of the Paparazzi modules (smc_airframe_defaults.h,
  * double literals as the airframe generator writes them) and by the SITL
  * scenario's defaults (double). The numbers are plain decimal tokens so that
- * every user gets the value it always had: SMC_DEFAULT_F(SMC_DEFAULT_XI) is
- * the float literal 0.5f, SMC_DEFAULT_XI the double 0.5; a float user never
+ * every user gets the value it always had: SMC_DEFAULT_F(SMC_DEFAULT_MASS) is
+ * the float literal 0.42f, SMC_DEFAULT_MASS the double 0.42; a float user never
  * rounds through double. tests/xml/test_defaults.c compares these values
  * with the module XML's documented defaults.
  *
@@ -57,26 +59,8 @@
 #define SMC_DEFAULT_COM 3e-2     ///< c, pivot to CoM along +z body, m
 #define SMC_DEFAULT_GRAVITY 9.81 ///< g, m/s^2
 
-/* ---- the paper's gains (CONTROL_SPEC section 4), every axis ---- */
-#define SMC_DEFAULT_ALPHA 11     ///< odd, alpha < beta < 2 alpha
-#define SMC_DEFAULT_BETA 13      ///< odd
-#define SMC_DEFAULT_XI 0.5       ///< NTSMC surface gain
-#define SMC_DEFAULT_MU 6.0       ///< switching gain
-#define SMC_DEFAULT_LAMBDA 5.0   ///< SMC surface slope, 1/s
-#define SMC_DEFAULT_PHI_BL 1.0   ///< boundary layer Phi (the paper's tanh(sigma))
-#define SMC_DEFAULT_TAU_F 1.0    ///< slope-function time constant, s (spec 4.3)
-#define SMC_DEFAULT_F_MIN 0.1    ///< lower clamp of f0
-#define SMC_DEFAULT_F_MAX 10.0   ///< upper clamp of f0
-
-/* ---- disturbance observer of the *_dob laws (docs/CONTROL.md) ---- */
-#define SMC_DEFAULT_DOB_L 30.0   ///< observer gain, 1/s (estimate time constant 33 ms)
-#define SMC_DEFAULT_DOB_TAU 0.02 ///< low-pass time constant of the estimate, s
-#define SMC_DEFAULT_DOB_MAX 200.0 ///< clamp of the estimate, rad/s^2
-
-/* ---- incremental laws ismc, intsmc (CONTROL_SPEC 4.7, smc_incr.h) ---- */
-#define SMC_DEFAULT_INCR_WN 50.265482 ///< gyro/actuator filter natural frequency, rad/s (2 pi 8 Hz)
-#define SMC_DEFAULT_INCR_ZETA 0.70710678 ///< its damping ratio (Butterworth)
-#define SMC_DEFAULT_INCR_ACT_TAU 0.02 ///< first-order actuator (rotor) model time constant, s
+/* ---- the gains (CONTROL_SPEC section 4), the observer's (4.5) and the
+ * incremental laws' (4.7): their defaults are the rows of smc_params.def ---- */
 
 /* ---- run-time parameters (CONTROL_SPEC sections 4.3 and 6) ---- */
 #define SMC_DEFAULT_DT SMC_PERIOD_S_D    ///< control period, s (500 Hz)

@@ -155,29 +155,22 @@ static void send_stab_attitude(struct transport_tx *trans, struct link_device *d
 #define SMC_AF_PQR(G, S) { SMC_AF_F(STABILIZATION_SMC_REF_##G##P##S), SMC_AF_F(STABILIZATION_SMC_REF_##G##Q##S), \
                            SMC_AF_F(STABILIZATION_SMC_REF_##G##R##S) }
 
-/** The airframe's per-axis gains (STABILIZATION_SMC_<GAIN>_<AXIS>) into g. */
-static void airframe_axis_gains(struct smc_gains *g)
+/** An airframe value as a row's TYPE (smc_params.def). */
+#define SMC_AF_AS_F32(x) SMC_AF_F(x)
+#define SMC_AF_AS_ODD(x) ((int32_t)(x))
+/** One row's airframe define(s) STABILIZATION_SMC_<AF>[_PHI, _THETA, _PSI] into g. */
+#define SMC_AF_ROW_AXIS(name, af, type)                                   \
+  g->axis[0].name = SMC_AF_AS_##type(STABILIZATION_SMC_##af##_PHI);       \
+  g->axis[1].name = SMC_AF_AS_##type(STABILIZATION_SMC_##af##_THETA);     \
+  g->axis[2].name = SMC_AF_AS_##type(STABILIZATION_SMC_##af##_PSI);
+#define SMC_AF_ROW_ONE(name, af, type) g->name = SMC_AF_AS_##type(STABILIZATION_SMC_##af);
+
+/** The airframe's gains (every row of smc_params.def) into g. */
+static void airframe_gains(struct smc_gains *g)
 {
-  const float xi[SMC_AXES] = SMC_AF_AXES(XI);
-  const float mu[SMC_AXES] = SMC_AF_AXES(MU);
-  const float lambda[SMC_AXES] = SMC_AF_AXES(LAMBDA);
-  const int32_t alpha[SMC_AXES] = { STABILIZATION_SMC_ALPHA_PHI, STABILIZATION_SMC_ALPHA_THETA,
-                                    STABILIZATION_SMC_ALPHA_PSI };
-  const int32_t beta[SMC_AXES] = { STABILIZATION_SMC_BETA_PHI, STABILIZATION_SMC_BETA_THETA,
-                                   STABILIZATION_SMC_BETA_PSI };
-  const float dob_L[SMC_AXES] = SMC_AF_AXES(DOB_L);
-  const float dob_tau[SMC_AXES] = SMC_AF_AXES(DOB_TAU);
-  const float dob_max[SMC_AXES] = SMC_AF_AXES(DOB_MAX);
-  for (int i = 0; i < SMC_AXES; i++) {
-    g->axis[i].xi = xi[i];
-    g->axis[i].mu = mu[i];
-    g->axis[i].lambda = lambda[i];
-    g->axis[i].alpha = alpha[i];
-    g->axis[i].beta = beta[i];
-    g->axis[i].dob_L = dob_L[i];
-    g->axis[i].dob_tau = dob_tau[i];
-    g->axis[i].dob_max = dob_max[i];
-  }
+#define SMC_PARAM(name, af, axes, type, ...) SMC_AF_ROW_##axes(name, af, type)
+#include "smc_params.def"
+#undef SMC_PARAM
 }
 
 /** The airframe's reference-model parameters (STABILIZATION_SMC_REF_*) into ref. */
@@ -211,14 +204,7 @@ void stabilization_attitude_smc_airframe_config(struct smc_config *cfg,
   cfg->model.c = SMC_AF_F(STABILIZATION_SMC_COM_OFFSET);
   cfg->model.g = SMC_AF_F(STABILIZATION_SMC_GRAVITY);
 
-  airframe_axis_gains(&cfg->gains);
-  cfg->gains.phi_bl = SMC_AF_F(STABILIZATION_SMC_PHI_BL);
-  cfg->gains.tau_f = SMC_AF_F(STABILIZATION_SMC_TAU_F);
-  cfg->gains.f_min = SMC_AF_F(STABILIZATION_SMC_F_MIN);
-  cfg->gains.f_max = SMC_AF_F(STABILIZATION_SMC_F_MAX);
-  cfg->gains.incr_wn = SMC_AF_F(STABILIZATION_SMC_INCR_WN);
-  cfg->gains.incr_zeta = SMC_AF_F(STABILIZATION_SMC_INCR_ZETA);
-  cfg->gains.incr_act_tau = SMC_AF_F(STABILIZATION_SMC_INCR_ACT_TAU);
+  airframe_gains(&cfg->gains);
 
   cfg->limits.phi_min = SMC_AF_F(STABILIZATION_SMC_PHI_MIN);
   cfg->limits.phi_max = SMC_AF_F(STABILIZATION_SMC_PHI_MAX);
@@ -487,36 +473,26 @@ static bool integral_in(float v, int32_t lo, int32_t hi, int32_t *out)
   return true;
 }
 
-enum smc_gain_field { GAIN_XI, GAIN_MU, GAIN_LAMBDA, GAIN_ALPHA, GAIN_BETA, GAIN_DOB_L, GAIN_DOB_TAU, GAIN_DOB_MAX };
+/** Largest integer a float setting holds exactly (2^24): an ODD row's bound here. */
+#define SMC_SETTING_INT_MAX 16777216
 
-static void set_axis_gain(int axis, enum smc_gain_field f, float v)
+/** Changes one gain (row id of smc_params.def, on axis) in a copy of the
+ *  gain set, which the core validates whole (spec 6): a refused set leaves
+ *  the old one in force. An ODD row's value must be an integer first. */
+static void set_gain(enum smc_param_id id, int axis, float v)
 {
   struct smc_gains g = stabilization_smc.ctrl.cfg.gains;
-  struct smc_axis_gains *a = &g.axis[axis];
-  int32_t n = 0;
-  switch (f) {
-    case GAIN_XI: a->xi = v; break;
-    case GAIN_MU: a->mu = v; break;
-    case GAIN_LAMBDA: a->lambda = v; break;
-    case GAIN_DOB_L: a->dob_L = v; break;   /* the core checks L dt < 2 too */
-    case GAIN_DOB_TAU: a->dob_tau = v; break;
-    case GAIN_DOB_MAX: a->dob_max = v; break;
-    case GAIN_ALPHA:
-      if (!integral_in(v, 1, 999, &n)) {
-        setting_result(SMC_ERR_ALPHA);
-        return;
-      }
-      a->alpha = n;
-      break;
-    case GAIN_BETA:
-      if (!integral_in(v, 1, 1999, &n)) {
-        setting_result(SMC_ERR_BETA);
-        return;
-      }
-      a->beta = n;
-      break;
-    default:
+  const struct smc_param_def *p = &smc_params[id];
+  char *at = (char *)(p->per_axis ? (void *)&g.axis[axis] : (void *)&g) + p->off;
+  if (p->is_odd) {
+    int32_t n = 0;
+    if (!integral_in(v, 1, SMC_SETTING_INT_MAX, &n)) {
+      setting_result((enum smc_err)p->err);
       return;
+    }
+    memcpy(at, &n, sizeof n);
+  } else {
+    memcpy(at, &v, sizeof v);
   }
   setting_result(smc_set_gains(&stabilization_smc.ctrl, &g));
 }
@@ -557,58 +533,14 @@ void stabilization_attitude_smc_set_use_ref(float v)
   stabilization_smc.use_ref = (uint8_t)n;
 }
 
-/** The gain-set fields shared by all axes: boundary layer, slope (spec 4.3)
- *  and the incremental laws' filter and actuator model (spec 4.7). */
-enum smc_shared_gain { GAIN_PHI_BL, GAIN_TAU_F, GAIN_F_MIN, GAIN_F_MAX, GAIN_INCR_WN, GAIN_INCR_ZETA,
-                       GAIN_INCR_ACT_TAU };
-
-/** Changes one shared field in a copy of the gain set, which the core
- *  validates whole (spec 6): a refused set leaves the old one in force. */
-static void set_shared_gain(enum smc_shared_gain f, float v)
-{
-  struct smc_gains g = stabilization_smc.ctrl.cfg.gains;
-  switch (f) {
-    case GAIN_PHI_BL: g.phi_bl = v; break;
-    case GAIN_TAU_F: g.tau_f = v; break;
-    case GAIN_F_MIN: g.f_min = v; break;
-    case GAIN_F_MAX: g.f_max = v; break;
-    case GAIN_INCR_WN: g.incr_wn = v; break; /* the core checks wn dt < pi too */
-    case GAIN_INCR_ZETA: g.incr_zeta = v; break;
-    case GAIN_INCR_ACT_TAU: g.incr_act_tau = v; break;
-    default: break;
-  }
-  setting_result(smc_set_gains(&stabilization_smc.ctrl, &g));
-}
-
-void stabilization_attitude_smc_set_phi_bl(float v) { set_shared_gain(GAIN_PHI_BL, v); }
-void stabilization_attitude_smc_set_tau_f(float v) { set_shared_gain(GAIN_TAU_F, v); }
-void stabilization_attitude_smc_set_f_min(float v) { set_shared_gain(GAIN_F_MIN, v); }
-void stabilization_attitude_smc_set_f_max(float v) { set_shared_gain(GAIN_F_MAX, v); }
-void stabilization_attitude_smc_set_incr_wn(float v) { set_shared_gain(GAIN_INCR_WN, v); }
-void stabilization_attitude_smc_set_incr_zeta(float v) { set_shared_gain(GAIN_INCR_ZETA, v); }
-void stabilization_attitude_smc_set_incr_act_tau(float v) { set_shared_gain(GAIN_INCR_ACT_TAU, v); }
-
-void stabilization_attitude_smc_set_xi_phi(float v) { set_axis_gain(0, GAIN_XI, v); }
-void stabilization_attitude_smc_set_xi_theta(float v) { set_axis_gain(1, GAIN_XI, v); }
-void stabilization_attitude_smc_set_xi_psi(float v) { set_axis_gain(2, GAIN_XI, v); }
-void stabilization_attitude_smc_set_mu_phi(float v) { set_axis_gain(0, GAIN_MU, v); }
-void stabilization_attitude_smc_set_mu_theta(float v) { set_axis_gain(1, GAIN_MU, v); }
-void stabilization_attitude_smc_set_mu_psi(float v) { set_axis_gain(2, GAIN_MU, v); }
-void stabilization_attitude_smc_set_lambda_phi(float v) { set_axis_gain(0, GAIN_LAMBDA, v); }
-void stabilization_attitude_smc_set_lambda_theta(float v) { set_axis_gain(1, GAIN_LAMBDA, v); }
-void stabilization_attitude_smc_set_lambda_psi(float v) { set_axis_gain(2, GAIN_LAMBDA, v); }
-void stabilization_attitude_smc_set_alpha_phi(float v) { set_axis_gain(0, GAIN_ALPHA, v); }
-void stabilization_attitude_smc_set_alpha_theta(float v) { set_axis_gain(1, GAIN_ALPHA, v); }
-void stabilization_attitude_smc_set_alpha_psi(float v) { set_axis_gain(2, GAIN_ALPHA, v); }
-void stabilization_attitude_smc_set_beta_phi(float v) { set_axis_gain(0, GAIN_BETA, v); }
-void stabilization_attitude_smc_set_beta_theta(float v) { set_axis_gain(1, GAIN_BETA, v); }
-void stabilization_attitude_smc_set_beta_psi(float v) { set_axis_gain(2, GAIN_BETA, v); }
-void stabilization_attitude_smc_set_dob_L_phi(float v) { set_axis_gain(0, GAIN_DOB_L, v); }
-void stabilization_attitude_smc_set_dob_L_theta(float v) { set_axis_gain(1, GAIN_DOB_L, v); }
-void stabilization_attitude_smc_set_dob_L_psi(float v) { set_axis_gain(2, GAIN_DOB_L, v); }
-void stabilization_attitude_smc_set_dob_tau_phi(float v) { set_axis_gain(0, GAIN_DOB_TAU, v); }
-void stabilization_attitude_smc_set_dob_tau_theta(float v) { set_axis_gain(1, GAIN_DOB_TAU, v); }
-void stabilization_attitude_smc_set_dob_tau_psi(float v) { set_axis_gain(2, GAIN_DOB_TAU, v); }
-void stabilization_attitude_smc_set_dob_max_phi(float v) { set_axis_gain(0, GAIN_DOB_MAX, v); }
-void stabilization_attitude_smc_set_dob_max_theta(float v) { set_axis_gain(1, GAIN_DOB_MAX, v); }
-void stabilization_attitude_smc_set_dob_max_psi(float v) { set_axis_gain(2, GAIN_DOB_MAX, v); }
+/* One handler per gain and axis: stabilization_attitude_smc_set_NAME[_phi,
+ * _theta, _psi] for every row of smc_params.def (the dl_settings' handlers). */
+#define SMC_SET_ROW_AXIS(name)                                                                    \
+  void stabilization_attitude_smc_set_##name##_phi(float v) { set_gain(SMC_PARAM_##name, 0, v); }   \
+  void stabilization_attitude_smc_set_##name##_theta(float v) { set_gain(SMC_PARAM_##name, 1, v); } \
+  void stabilization_attitude_smc_set_##name##_psi(float v) { set_gain(SMC_PARAM_##name, 2, v); }
+#define SMC_SET_ROW_ONE(name) \
+  void stabilization_attitude_smc_set_##name(float v) { set_gain(SMC_PARAM_##name, 0, v); }
+#define SMC_PARAM(name, af, axes, ...) SMC_SET_ROW_##axes(name)
+#include "smc_params.def"
+#undef SMC_PARAM

@@ -92,39 +92,16 @@ extern bool stabilization_attitude_smc_safe(void);
 extern void stabilization_attitude_smc_set_law(float v);
 extern void stabilization_attitude_smc_set_use_ref(float v);
 extern void stabilization_attitude_smc_set_switch(float v);
-extern void stabilization_attitude_smc_set_phi_bl(float v);
-extern void stabilization_attitude_smc_set_tau_f(float v);
-extern void stabilization_attitude_smc_set_f_min(float v);
-extern void stabilization_attitude_smc_set_f_max(float v);
-/* the incremental laws' filter and actuator model, shared by the axes (validated by the core) */
-extern void stabilization_attitude_smc_set_incr_wn(float v);
-extern void stabilization_attitude_smc_set_incr_zeta(float v);
-extern void stabilization_attitude_smc_set_incr_act_tau(float v);
-extern void stabilization_attitude_smc_set_xi_phi(float v);
-extern void stabilization_attitude_smc_set_xi_theta(float v);
-extern void stabilization_attitude_smc_set_xi_psi(float v);
-extern void stabilization_attitude_smc_set_mu_phi(float v);
-extern void stabilization_attitude_smc_set_mu_theta(float v);
-extern void stabilization_attitude_smc_set_mu_psi(float v);
-extern void stabilization_attitude_smc_set_lambda_phi(float v);
-extern void stabilization_attitude_smc_set_lambda_theta(float v);
-extern void stabilization_attitude_smc_set_lambda_psi(float v);
-extern void stabilization_attitude_smc_set_alpha_phi(float v);
-extern void stabilization_attitude_smc_set_alpha_theta(float v);
-extern void stabilization_attitude_smc_set_alpha_psi(float v);
-extern void stabilization_attitude_smc_set_beta_phi(float v);
-extern void stabilization_attitude_smc_set_beta_theta(float v);
-extern void stabilization_attitude_smc_set_beta_psi(float v);
-/* disturbance observer of the *_dob laws, per axis (validated by the core) */
-extern void stabilization_attitude_smc_set_dob_L_phi(float v);
-extern void stabilization_attitude_smc_set_dob_L_theta(float v);
-extern void stabilization_attitude_smc_set_dob_L_psi(float v);
-extern void stabilization_attitude_smc_set_dob_tau_phi(float v);
-extern void stabilization_attitude_smc_set_dob_tau_theta(float v);
-extern void stabilization_attitude_smc_set_dob_tau_psi(float v);
-extern void stabilization_attitude_smc_set_dob_max_phi(float v);
-extern void stabilization_attitude_smc_set_dob_max_theta(float v);
-extern void stabilization_attitude_smc_set_dob_max_psi(float v);
+/* every gain of smc_params.def: set_NAME (ONE rows) or set_NAME_phi, _theta,
+ * _psi (AXIS rows); each change is validated by the core as a whole set */
+#define SMC_SET_DECL_AXIS(name)                                 \
+  extern void stabilization_attitude_smc_set_##name##_phi(float v);   \
+  extern void stabilization_attitude_smc_set_##name##_theta(float v); \
+  extern void stabilization_attitude_smc_set_##name##_psi(float v);
+#define SMC_SET_DECL_ONE(name) extern void stabilization_attitude_smc_set_##name(float v);
+#define SMC_PARAM(name, af, axes, ...) SMC_SET_DECL_##axes(name)
+#include "smc_params.def"
+#undef SMC_PARAM
 
 #ifdef __cplusplus
 }

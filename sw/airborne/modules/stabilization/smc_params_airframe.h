@@ -1,0 +1,127 @@
+/*
+ * Copyright (C) 2026 The SMC attitude module authors
+ *
+ * This file is part of paparazzi.
+ *
+ * paparazzi is free software; you can redistribute it and/or modify
+ * it under the terms of the GNU General Public License as published by
+ * the Free Software Foundation; either version 2, or (at your option)
+ * any later version.
+ *
+ * paparazzi is distributed in the hope that it will be useful,
+ * but WITHOUT ANY WARRANTY; without even the implied warranty of
+ * MERCHANTABILITY or FITNESS FOR A PARTICULAR PURPOSE.  See the
+ * GNU General Public License for more details.
+ *
+ * You should have received a copy of the GNU General Public License
+ * along with paparazzi; see the file COPYING.  If not, see
+ * <http://www.gnu.org/licenses/>.
+ */
+
+/**
+ * @file modules/stabilization/smc_params_airframe.h
+ * @brief GENERATED from smc_params.def by sw/tools/smc_params_gen (make params;
+ *        CTest params_generated fails when it differs): do not edit. The
+ *        default of every gain's airframe define STABILIZATION_SMC_<AF>
+ *        (per axis _PHI, _THETA, _PSI), the row's DEF token as written.
+ *        Included by smc_airframe_defaults.h.
+ */
+
+#ifndef SMC_PARAMS_AIRFRAME_H
+#define SMC_PARAMS_AIRFRAME_H
+
+#ifndef STABILIZATION_SMC_ALPHA_PHI
+#define STABILIZATION_SMC_ALPHA_PHI 11 ///< NTSMC exponent numerator alpha, alpha < beta < 2 alpha, roll, odd, [1, 2147483647]
+#endif
+#ifndef STABILIZATION_SMC_ALPHA_THETA
+#define STABILIZATION_SMC_ALPHA_THETA 11 ///< NTSMC exponent numerator alpha, alpha < beta < 2 alpha, pitch, odd, [1, 2147483647]
+#endif
+#ifndef STABILIZATION_SMC_ALPHA_PSI
+#define STABILIZATION_SMC_ALPHA_PSI 11 ///< NTSMC exponent numerator alpha, alpha < beta < 2 alpha, yaw, odd, [1, 2147483647]
+#endif
+#ifndef STABILIZATION_SMC_BETA_PHI
+#define STABILIZATION_SMC_BETA_PHI 13 ///< NTSMC exponent denominator beta, roll, odd, [1, 2147483647]
+#endif
+#ifndef STABILIZATION_SMC_BETA_THETA
+#define STABILIZATION_SMC_BETA_THETA 13 ///< NTSMC exponent denominator beta, pitch, odd, [1, 2147483647]
+#endif
+#ifndef STABILIZATION_SMC_BETA_PSI
+#define STABILIZATION_SMC_BETA_PSI 13 ///< NTSMC exponent denominator beta, yaw, odd, [1, 2147483647]
+#endif
+#ifndef STABILIZATION_SMC_XI_PHI
+#define STABILIZATION_SMC_XI_PHI 0.5 ///< NTSMC surface gain xi, roll, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_XI_THETA
+#define STABILIZATION_SMC_XI_THETA 0.5 ///< NTSMC surface gain xi, pitch, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_XI_PSI
+#define STABILIZATION_SMC_XI_PSI 0.5 ///< NTSMC surface gain xi, yaw, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_MU_PHI
+#define STABILIZATION_SMC_MU_PHI 6.0 ///< switching gain mu, roll, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_MU_THETA
+#define STABILIZATION_SMC_MU_THETA 6.0 ///< switching gain mu, pitch, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_MU_PSI
+#define STABILIZATION_SMC_MU_PSI 6.0 ///< switching gain mu, yaw, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_LAMBDA_PHI
+#define STABILIZATION_SMC_LAMBDA_PHI 5.0 ///< SMC surface slope lambda, roll, 1/s, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_LAMBDA_THETA
+#define STABILIZATION_SMC_LAMBDA_THETA 5.0 ///< SMC surface slope lambda, pitch, 1/s, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_LAMBDA_PSI
+#define STABILIZATION_SMC_LAMBDA_PSI 5.0 ///< SMC surface slope lambda, yaw, 1/s, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_PHI_BL
+#define STABILIZATION_SMC_PHI_BL 1.0 ///< boundary layer Phi of tanh(sigma/Phi), (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_TAU_F
+#define STABILIZATION_SMC_TAU_F 1.0 ///< SVNTSMC slope-function time constant tau_f, s, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_F_MIN
+#define STABILIZATION_SMC_F_MIN 0.1 ///< SVNTSMC lower clamp of the slope-function start f0, (0, 1]
+#endif
+#ifndef STABILIZATION_SMC_F_MAX
+#define STABILIZATION_SMC_F_MAX 10.0 ///< SVNTSMC upper clamp of f0 (f0 of a step from rest), [1, inf)
+#endif
+#ifndef STABILIZATION_SMC_DOB_L_PHI
+#define STABILIZATION_SMC_DOB_L_PHI 30.0 ///< disturbance-observer gain L of the *_dob laws, L dt < 2, roll, 1/s, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_DOB_L_THETA
+#define STABILIZATION_SMC_DOB_L_THETA 30.0 ///< disturbance-observer gain L of the *_dob laws, L dt < 2, pitch, 1/s, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_DOB_L_PSI
+#define STABILIZATION_SMC_DOB_L_PSI 30.0 ///< disturbance-observer gain L of the *_dob laws, L dt < 2, yaw, 1/s, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_DOB_TAU_PHI
+#define STABILIZATION_SMC_DOB_TAU_PHI 0.02 ///< low-pass time constant of the disturbance estimate (0: none), roll, s, [0, inf)
+#endif
+#ifndef STABILIZATION_SMC_DOB_TAU_THETA
+#define STABILIZATION_SMC_DOB_TAU_THETA 0.02 ///< low-pass time constant of the disturbance estimate (0: none), pitch, s, [0, inf)
+#endif
+#ifndef STABILIZATION_SMC_DOB_TAU_PSI
+#define STABILIZATION_SMC_DOB_TAU_PSI 0.02 ///< low-pass time constant of the disturbance estimate (0: none), yaw, s, [0, inf)
+#endif
+#ifndef STABILIZATION_SMC_DOB_MAX_PHI
+#define STABILIZATION_SMC_DOB_MAX_PHI 200.0 ///< clamp of the disturbance estimate, roll, rad/s^2, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_DOB_MAX_THETA
+#define STABILIZATION_SMC_DOB_MAX_THETA 200.0 ///< clamp of the disturbance estimate, pitch, rad/s^2, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_DOB_MAX_PSI
+#define STABILIZATION_SMC_DOB_MAX_PSI 200.0 ///< clamp of the disturbance estimate, yaw, rad/s^2, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_INCR_WN
+#define STABILIZATION_SMC_INCR_WN 50.265482 ///< ismc/intsmc second-order gyro/actuator filter natural frequency (2 pi 8 Hz), wn dt < pi, rad/s, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_INCR_ZETA
+#define STABILIZATION_SMC_INCR_ZETA 0.70710678 ///< ismc/intsmc filter damping ratio, (0, 10]
+#endif
+#ifndef STABILIZATION_SMC_INCR_ACT_TAU
+#define STABILIZATION_SMC_INCR_ACT_TAU 0.02 ///< ismc/intsmc first-order actuator (rotor) model time constant (0: none; SITL default plant.motor_tau), s, [0, inf)
+#endif
+
+#endif /* SMC_PARAMS_AIRFRAME_H */
