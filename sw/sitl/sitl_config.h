@@ -37,14 +37,15 @@ extern "C" {
 #include "smc_mixer.h"
 
 /**
- * The core's configuration for a scenario and law (model copy, gains,
- * switch, dt, arm threshold, hold ticks). Does not validate; the caller runs
- * smc_config_validate(). Baselines may use it for the model copy.
+ * The core's configuration for a RESOLVED scenario (sitl_scenario_resolve:
+ * no NaN model key) and law (model copy, gains, switch, dt, arm threshold,
+ * hold ticks). Neither resolves nor validates: sitl_setup_build() resolves
+ * once, converts once with this and validates once.
  */
 void sitl_scenario_smc_config(const struct sitl_scenario *sc, enum smc_law law,
                               struct smc_config *cfg);
 
-/** The mixer configuration of a scenario (mode, T_min, T_max, model copy). */
+/** The mixer configuration of a RESOLVED scenario (mode, T_min, T_max, model copy). */
 void sitl_scenario_mixer_config(const struct sitl_scenario *sc, struct smc_mixer_config *mc);
 
 #ifdef __cplusplus

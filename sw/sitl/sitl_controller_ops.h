@@ -26,8 +26,8 @@
  * The sliding-mode laws wrap the airborne core (sitl_smc_ops.c), the
  * baselines their algorithms (baselines/sitl_baseline_ops.c); the registry
  * (sitl_controller.h) lists them, one row of sitl_laws.def each. Adapters
- * derive their configuration from the scenario through sitl_config.h and
- * never see the simulator.
+ * receive the scenario and the core configuration the setup built from it
+ * once (sitl_config.h), and never see the simulator.
  *
  * An instance is created per run (heap, host only) and only touched by the
  * thread flying that run: no globals, re-entrant.
@@ -58,11 +58,15 @@ struct sitl_ctrl_out {
 /** Operations of one law. */
 struct sitl_controller_ops {
   /**
-   * Create an instance from the scenario (already resolved: no NaN model
-   * keys). Returns NULL on a refused configuration, with a one-line reason in
-   * err naming the rule or key (for the core: smc_err_str()).
+   * Create an instance from the run's setup: the scenario, resolved (no NaN
+   * model keys), and the core's configuration built from it once and
+   * validated once by the setup (sitl_setup.h; its law field is a
+   * placeholder, a core law's adapter sets its own). Neither is resolved,
+   * converted or validated again here. Returns NULL on a refused
+   * configuration of the adapter's own rules (the baselines'), with a
+   * one-line reason in err.
    */
-  void *(*create)(const struct sitl_scenario *sc, char *err, size_t errlen);
+  void *(*create)(const struct sitl_scenario *sc, const struct smc_config *core, char *err, size_t errlen);
   /** Enter (arm) the controller; called once before the first step. */
   void (*enter)(void *self);
   /** One control tick (inputs as the flight computer sees them). */
@@ -76,6 +80,10 @@ struct sitl_controller_ops {
    * only way an adapter learns what was realised: none runs a mixer.
    */
   void (*feedback)(void *self, const float u_real[3]);
+  /** True for the adapters of the core's laws: the setup validates the whole
+   *  core configuration, gains included; the others read only its model
+   *  and period, which the setup validates for every law. */
+  bool core_gains;
 };
 
 /** The adapter of every row of sitl_laws.def (sitl_smc_ops.c, baselines/sitl_baseline_ops.c). */

@@ -67,7 +67,7 @@ struct field {
 static const struct field fields[] = {
   /* every gain: its own range, the row of smc_params.def (key = the row's name) */
 #define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, ...) \
-  {err, #name, ROW_AT_##axes, ROW_OFF_##axes(name), FR_ROW, SMC_PARAM_##name},
+  {SMC_PARAM_ERR(err, af), #name, ROW_AT_##axes, ROW_OFF_##axes(name), FR_ROW, SMC_PARAM_##name},
 #include "smc_params.def"
 #undef SMC_PARAM
   /* the core's rules over several values (smc_config.c) */

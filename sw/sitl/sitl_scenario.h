@@ -307,6 +307,14 @@ int sitl_scenario_check(const struct sitl_scenario *sc, char *err, size_t errlen
 int sitl_scenario_check_src(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err,
                             size_t errlen);
 
+/**
+ * The same rules on res, sc already resolved (sitl_scenario_resolve(), done
+ * once by the caller); sc is the scenario as loaded, whose values and
+ * sources the messages give ("default: plant.T_max").
+ */
+int sitl_scenario_check_resolved(const struct sitl_scenario *res, const struct sitl_scenario *sc,
+                                 const struct sitl_sources *src, char *err, size_t errlen);
+
 /** Print every key with its current value as an INI file (re-loadable). */
 void sitl_scenario_write_ini(const struct sitl_scenario *sc, FILE *fp);
 

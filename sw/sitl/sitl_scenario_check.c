@@ -61,38 +61,44 @@ int sitl_scenario_check_src(const struct sitl_scenario *sc, const struct sitl_so
                             size_t errlen)
 {
   struct sitl_scenario r = *sc;
-  char names[256], a[160], b[160];
   sitl_scenario_resolve(&r);
-  if (!sitl_law_find(r.run.law, NULL)) {
+  return sitl_scenario_check_resolved(&r, sc, src, err, errlen);
+}
+
+int sitl_scenario_check_resolved(const struct sitl_scenario *res, const struct sitl_scenario *sc,
+                                 const struct sitl_sources *src, char *err, size_t errlen)
+{
+  char names[256], a[160], b[160];
+  if (!sitl_law_find(res->run.law, NULL)) {
     sitl_law_names(names, sizeof names);
     sitl_scenario_describe(sc, src, "run.law", a, sizeof a);
     snprintf(err, errlen, "%s: unknown law (valid: %s)", a, names);
     return 1;
   }
-  if (!(r.ctrl.T_min < r.ctrl.T_max)) {
+  if (!(res->ctrl.T_min < res->ctrl.T_max)) {
     sitl_scenario_describe(sc, src, "ctrl.T_min", a, sizeof a);
     sitl_scenario_describe(sc, src, "ctrl.T_max", b, sizeof b);
     snprintf(err, errlen, "%s must be below %s", a, b);
     return 1;
   }
-  if (r.ctrl.mixer == SMC_MIXER_FLIGHT && !(r.ctrl.thrust >= 4.0 * r.ctrl.T_min && r.ctrl.thrust <= 4.0 * r.ctrl.T_max)) {
+  if (res->ctrl.mixer == SMC_MIXER_FLIGHT && !(res->ctrl.thrust >= 4.0 * res->ctrl.T_min && res->ctrl.thrust <= 4.0 * res->ctrl.T_max)) {
     sitl_scenario_describe(sc, src, "ctrl.thrust", a, sizeof a);
     snprintf(err, errlen, "%s must be within [4 ctrl.T_min, 4 ctrl.T_max] = [%g, %g] N in flight mode", a,
-             4.0 * r.ctrl.T_min, 4.0 * r.ctrl.T_max);
+             4.0 * res->ctrl.T_min, 4.0 * res->ctrl.T_max);
     return 1;
   }
   /* Physics' own rules (messages name the keys). */
-  if (sitl_plant_config_validate(&r.plant, err, errlen) != 0 ||
-      sitl_wind_config_validate(&r.wind, err, errlen) != 0 ||
-      sitl_aero_config_validate(&r.aero, err, errlen) != 0 ||
-      sitl_sensors_config_validate(&r.sensors, err, errlen) != 0 ||
-      sitl_faults_validate(&r.fault, err, errlen) != 0) {
+  if (sitl_plant_config_validate(&res->plant, err, errlen) != 0 ||
+      sitl_wind_config_validate(&res->wind, err, errlen) != 0 ||
+      sitl_aero_config_validate(&res->aero, err, errlen) != 0 ||
+      sitl_sensors_config_validate(&res->sensors, err, errlen) != 0 ||
+      sitl_faults_validate(&res->fault, err, errlen) != 0) {
     decorate_physics(sc, src, err, errlen);
     return 1;
   }
   /* The run loop's own count, N = round(duration / dt) (docs/spec/SITL_INTERFACE.md):
    * anything from dt / 2 on gives at least one tick. */
-  if (llround(r.run.duration / SITL_DT) < 1) {
+  if (llround(res->run.duration / SITL_DT) < 1) {
     sitl_scenario_describe(sc, src, "run.duration", a, sizeof a);
     snprintf(err, errlen, "%s gives N = round(duration / %g s) = 0 control ticks (need >= %g s)", a,
              SITL_DT, SITL_DT / 2.0);

@@ -53,19 +53,24 @@ static void physics_config(const struct sitl_scenario *sc, struct sitl_physics_c
   pc->substeps = sc->run.substeps;
 }
 
-/* The core's model and mixer rules on the resolved scenario (every law
- * reads the model, the mixer too: ctrl.kT = 0 is kT's fault, so it first). */
-static int check_core(struct sitl_setup *s, const struct sitl_scenario *as_loaded, const struct sitl_sources *src,
-                      char *err, size_t errlen)
+/* The core's and the mixer's configurations, converted once from the
+ * resolved scenario and validated once: the model and the mixer for every
+ * law (every law reads the model, the mixer too: ctrl.kT = 0 is kT's fault,
+ * so the model first), the whole core configuration for a core law. */
+static int core_config(struct sitl_setup *s, const struct sitl_scenario *as_loaded, const struct sitl_sources *src,
+                       char *err, size_t errlen)
 {
-  struct smc_config cfg;
-  sitl_scenario_smc_config(&s->sc, SMC_LAW_NTSMC, &cfg);
-  enum smc_err e = smc_model_validate(&cfg.model);
+  /* the law field is a placeholder: a core law's adapter sets its own (the rules do not depend on it) */
+  sitl_scenario_smc_config(&s->sc, SMC_LAW_NTSMC, &s->core);
+  sitl_scenario_mixer_config(&s->sc, &s->mixer);
+  enum smc_err e = smc_model_validate(&s->core.model);
   if (e == SMC_OK) {
-    sitl_scenario_mixer_config(&s->sc, &s->mixer);
     e = smc_mixer_config_validate(&s->mixer);
   }
-  return (e == SMC_OK) ? 0 : sitl_refuse_core(as_loaded, src, &cfg, e, err, errlen);
+  if (e == SMC_OK && s->ops->core_gains) {
+    e = smc_config_validate(&s->core);
+  }
+  return (e == SMC_OK) ? 0 : sitl_refuse_core(as_loaded, src, &s->core, e, err, errlen);
 }
 
 /* The loop's own quantities: initial state, tick count, missed ticks. */
@@ -97,14 +102,17 @@ int sitl_setup_build(struct sitl_setup *s, const struct sitl_scenario *sc, const
     sitl_sources_init(&s->src);
   }
   s->sc = *sc;
-  if (sitl_law_sets_apply(&s->sc, &s->src, err, errlen) != 0 ||
-      sitl_scenario_check_src(&s->sc, SRC(s), err, errlen) != 0) {
+  if (sitl_law_sets_apply(&s->sc, &s->src, err, errlen) != 0) {
     return 1;
   }
+  /* Resolved once; the scenario as loaded only names keys in refusals. */
   loaded = s->sc;
   sitl_scenario_resolve(&s->sc);
+  if (sitl_scenario_check_resolved(&s->sc, &loaded, SRC(s), err, errlen) != 0) {
+    return 1;
+  }
   s->ops = sitl_controller_find(s->sc.run.law)->ops;
-  if (check_core(s, &loaded, SRC(s), err, errlen) != 0) {
+  if (core_config(s, &loaded, SRC(s), err, errlen) != 0) {
     return 1;
   }
   s->thrust = (float)s->sc.ctrl.thrust;
@@ -119,18 +127,12 @@ int sitl_setup_build(struct sitl_setup *s, const struct sitl_scenario *sc, const
 void *sitl_setup_controller(const struct sitl_setup *s, char *err, size_t errlen)
 {
   char msg[400];
-  struct smc_config cfg;
-  void *ctrl = s->ops->create(&s->sc, msg, sizeof msg);
+  void *ctrl = s->ops->create(&s->sc, &s->core, msg, sizeof msg);
   if (ctrl != NULL) {
     return ctrl;
   }
-  /* A sliding-mode law's gains: name the key; anything else: the law. */
-  sitl_scenario_smc_config(&s->sc, SMC_LAW_NTSMC, &cfg);
-  const enum smc_err e = smc_config_validate(&cfg);
-  if (e != SMC_OK) {
-    sitl_refuse_core(&s->sc, SRC(s), &cfg, e, err, errlen);
-    return NULL;
-  }
+  /* The core's rules were checked by sitl_setup_build: this is the law's own
+   * constructor (a baseline's rules). */
   sitl_scenario_describe(&s->sc, SRC(s), "run.law", err, errlen);
   snprintf(err + strlen(err), errlen - strlen(err), ": %s", msg);
   return NULL;

@@ -28,11 +28,16 @@
  *        configuration, the initial state, the tick count and the missed
  *        ticks.
  *
- * Where each rule is checked (once): the parser, each key's range
- * (sitl_scenario.c's key table); sitl_scenario_check_src(), the cross-key
- * rules and physics' own rules (sitl_*_validate, named by key); here, the
- * core's model and mixer rules (smc_model_validate, smc_mixer_config_validate);
- * sitl_setup_controller(), the law's own rules (its constructor).
+ * Resolved once (sitl_scenario_resolve), converted once (sitl_config.h)
+ * and validated once, here; every consumer reads the result: the run loop,
+ * the adapters (ops->create gets sc and core), smc_mc per draw (one setup
+ * per run). Where each rule is checked (once): the parser, each key's range
+ * (the key table; a gain's is its row of smc_params.def);
+ * sitl_scenario_check_resolved(), the cross-key rules and physics' own rules
+ * (sitl_*_validate, named by key); here, the core's rules
+ * (smc_model_validate, smc_mixer_config_validate, and smc_config_validate
+ * for a core law); sitl_setup_controller(), a baseline's own rules (its
+ * constructor). smc_init() keeps its own guard (the flight code's contract).
  */
 
 #ifndef SITL_SETUP_H
@@ -53,6 +58,9 @@ extern "C" {
 struct sitl_setup {
   struct sitl_scenario sc;               ///< the law's [law.NAME] keys applied, then resolved
   const struct sitl_controller_ops *ops; ///< run.law
+  struct smc_config core;                ///< the core's configuration, converted once; validated
+                                         ///< (the model for every law, whole for a core law); the
+                                         ///< law field is a placeholder the core law's adapter sets
   struct smc_mixer_config mixer;         ///< validated
   struct sitl_physics_config physics;    ///< valid by construction (asserted)
   float thrust;                          ///< ctrl.thrust, the collective given to the mixer, N

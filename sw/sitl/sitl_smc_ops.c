@@ -33,23 +33,19 @@ struct sitl_smc {
   struct smc_ctrl core;
 };
 
-static void *smc_create_law(const struct sitl_scenario *sc, enum smc_law law, char *err, size_t errlen)
+/* The core on the setup's configuration (validated there), flying law. */
+static void *smc_create_law(const struct smc_config *core, enum smc_law law, char *err, size_t errlen)
 {
-  struct smc_config cfg;
+  struct smc_config cfg = *core;
   struct sitl_smc *s;
   enum smc_err e;
-  sitl_scenario_smc_config(sc, law, &cfg);
-  e = smc_config_validate(&cfg);
-  if (e != SMC_OK) {
-    snprintf(err, errlen, "ctrl: configuration refused by the core: %s", smc_err_str(e));
-    return NULL;
-  }
+  cfg.law = law;
   s = calloc(1, sizeof *s);
   if (s == NULL) {
     snprintf(err, errlen, "out of memory");
     return NULL;
   }
-  e = smc_init(&s->core, &cfg);
+  e = smc_init(&s->core, &cfg); /* the core's own guard: refuses nothing the setup accepted */
   if (e != SMC_OK) {
     snprintf(err, errlen, "ctrl: configuration refused by the core: %s", smc_err_str(e));
     free(s);
@@ -90,12 +86,14 @@ static void smc_destroy_op(void *self)
 /* One ops per core law, differing only in the law they create. Every core
  * law takes the mixer's realised torques (the observer and incremental laws use them). */
 #define SITL_SMC_OPS(ops, law)                                                       \
-  static void *ops##_create(const struct sitl_scenario *sc, char *err, size_t errlen) \
+  static void *ops##_create(const struct sitl_scenario *sc, const struct smc_config *core, char *err, \
+                            size_t errlen)                                           \
   {                                                                                  \
-    return smc_create_law(sc, law, err, errlen);                                     \
+    (void)sc;                                                                        \
+    return smc_create_law(core, law, err, errlen);                                   \
   }                                                                                  \
   const struct sitl_controller_ops ops = { ops##_create, smc_enter_op, smc_step_op,  \
-                                           smc_destroy_op, smc_feedback_op }
+                                           smc_destroy_op, smc_feedback_op, true }
 SITL_SMC_OPS(sitl_smc_ops, SMC_LAW_SMC);
 SITL_SMC_OPS(sitl_ntsmc_ops, SMC_LAW_NTSMC);
 SITL_SMC_OPS(sitl_svntsmc_ops, SMC_LAW_SVNTSMC);

@@ -137,7 +137,7 @@ M=[
  ("config: incr act_tau = 0 refused", "smc_params.def", "SMC_PB_CO, SMC_ERR_INCR_ACT_TAU,", "SMC_PB_OO, SMC_ERR_INCR_ACT_TAU,"),
  ("config: incr zeta unbounded", "smc_params.def", "0.0, 10.0, SMC_PB_OC, SMC_ERR_INCR_ZETA,", "0.0, 1000.0, SMC_PB_OC, SMC_ERR_INCR_ZETA,"),
  ("config: INTSMC on the SMC surface", "smc_config.h", "    case SMC_LAW_INTSMC: return SMC_LAW_NTSMC;", "    case SMC_LAW_INTSMC: return SMC_LAW_SMC;"),
- ("config: incr rules skipped", "smc_config.c", "(enum smc_param_id)(SMC_PARAM_COUNT - 1));", "(enum smc_param_id)(SMC_PARAM_COUNT - 4));"),
+ ("config: incr rules skipped", "smc_config.c", "(enum smc_err)(SMC_ERR_COUNT - 1));", "(enum smc_err)(SMC_ERR_INCR_WN - 1));"),
 ]
 
 

@@ -136,7 +136,9 @@ static void input_at(int n, struct smc_input *in)
 static void fly_row(const struct sitl_controller *row, const struct sitl_scenario *sc, float u[TICKS][3])
 {
   char err[256];
-  void *c = row->ops->create(sc, err, sizeof err);
+  struct smc_config core; /* as sitl_setup_build converts it, once */
+  sitl_scenario_smc_config(sc, SMC_LAW_NTSMC, &core);
+  void *c = row->ops->create(sc, &core, err, sizeof err);
   CK_REQUIRE(c != NULL, "%s: %s", row->name, err);
   row->ops->enter(c);
   for (int n = 0; n < TICKS; n++) {
@@ -209,7 +211,9 @@ static void indi_second_tick(const float *real, float u[3])
   sitl_scenario_resolve(&sc);
   const struct sitl_controller *row = sitl_controller_find("indi");
   ck_assert_ptr_nonnull(row->ops->feedback);
-  void *c = row->ops->create(&sc, err, sizeof err);
+  struct smc_config core; /* as sitl_setup_build converts it, once */
+  sitl_scenario_smc_config(&sc, SMC_LAW_NTSMC, &core);
+  void *c = row->ops->create(&sc, &core, err, sizeof err);
   CK_REQUIRE(c != NULL, "indi: %s", err);
   row->ops->enter(c);
   struct smc_input in;

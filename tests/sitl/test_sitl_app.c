@@ -315,6 +315,7 @@ START_TEST(t_per_axis)
   ck_assert(cfg.gains.axis[1].xi == 0.25f && cfg.gains.axis[0].xi == 0.5f);
   /* The controller's model copy follows the plant unless set. */
   scen(&sc, "[plant]\nJxx = 2e-3\n[ctrl]\nJyy = 3e-3\n");
+  sitl_scenario_resolve(&sc); /* the conversion reads a resolved scenario */
   sitl_scenario_smc_config(&sc, SMC_LAW_NTSMC, &cfg);
   ck_assert(cfg.model.Jxx == 2e-3f && cfg.model.Jyy == 3e-3f && cfg.model.Jzz == 4.7e-3f);
 }

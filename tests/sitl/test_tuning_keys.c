@@ -64,7 +64,9 @@ static void first_tick(const struct sitl_scenario *sc, const char *law, double u
   const struct sitl_controller *row = sitl_controller_find(law);
   ck_assert_ptr_nonnull(row);
   const struct sitl_controller_ops *ops = row->ops;
-  void *c = ops->create(sc, err, sizeof err);
+  struct smc_config core; /* as sitl_setup_build converts it, once */
+  sitl_scenario_smc_config(sc, SMC_LAW_NTSMC, &core);
+  void *c = ops->create(sc, &core, err, sizeof err);
   ck_assert_msg(c != NULL, "%s: %s", law, err);
   ops->enter(c);
   struct smc_input in;
@@ -245,7 +247,9 @@ static void run_ticks(const struct sitl_scenario *sc, const char *law, float u[N
 {
   char err[512];
   const struct sitl_controller_ops *ops = sitl_controller_find(law)->ops;
-  void *c = ops->create(sc, err, sizeof err);
+  struct smc_config core; /* as sitl_setup_build converts it, once */
+  sitl_scenario_smc_config(sc, SMC_LAW_NTSMC, &core);
+  void *c = ops->create(sc, &core, err, sizeof err);
   ck_assert_msg(c != NULL, "%s: %s", law, err);
   ops->enter(c);
   for (int n = 0; n < NT; n++) {

@@ -270,6 +270,7 @@ START_TEST(test_scenario_conversion_reads_every_row)
     sitl_scenario_defaults(&sc);
     snprintf(as, sizeof as, "ctrl.%s%s=%.17g", r->name, per_axis ? "_theta" : "", v);
     CK_REQUIRE(sitl_scenario_set(&sc, as, err, sizeof err) == 0, "%s: %s", as, err);
+    sitl_scenario_resolve(&sc);
     sitl_scenario_smc_config(&sc, SMC_LAW_NTSMC, &cfg);
     CK_REQUIRE(smc_param_get(&cfg.gains, (enum smc_param_id)i, per_axis ? 1 : 0) == (float)v, "%s not converted", as);
     if (per_axis) {

@@ -77,19 +77,6 @@ static void bl_policy_apply(struct bl_policy *pol, bool ok, uint32_t bad_count, 
   }
 }
 
-/* Controller's nominal model and period, validated; false (err filled) if refused. */
-static bool bl_model(const struct sitl_scenario *sc, const char *who, struct smc_config *cfg, char *err,
-                    size_t errlen)
-{
-  sitl_scenario_smc_config(sc, SMC_LAW_SMC, cfg);
-  enum smc_err e = smc_model_validate(&cfg->model);
-  if (e != SMC_OK) {
-    snprintf(err, errlen, "%s: controller model (ctrl.*) refused: %s", who, smc_err_str(e));
-    return false;
-  }
-  return true;
-}
-
 /* Per-axis key: the NAME_phi/_theta/_psi override when set, else NAME. */
 static float bl_axis(double all, double override)
 {
@@ -140,12 +127,10 @@ static void pid_gains(const struct sitl_baseline_config *b, const struct smc_mod
   }
 }
 
-static void *pid_create(const struct sitl_scenario *sc, char *err, size_t errlen)
+/* The controller's nominal model and period are the setup's core configuration (validated there). */
+static void *pid_create(const struct sitl_scenario *sc, const struct smc_config *core, char *err, size_t errlen)
 {
-  struct smc_config cfg;
-  if (!bl_model(sc, "pid", &cfg, err, errlen)) {
-    return NULL;
-  }
+  const struct smc_config cfg = *core;
   struct baseline_pid_gains g;
   pid_gains(&sc->bl, &cfg.model, &g);
   struct sitl_pid *s = calloc(1, sizeof *s);
@@ -182,7 +167,7 @@ static void bl_destroy(void *self)
   free(self);
 }
 
-const struct sitl_controller_ops sitl_pid_ops = { pid_create, pid_enter, pid_step, bl_destroy, NULL };
+const struct sitl_controller_ops sitl_pid_ops = { pid_create, pid_enter, pid_step, bl_destroy, NULL, false };
 
 /* ------------------------------------------------------------------ */
 /* INDI                                                                */
@@ -229,12 +214,9 @@ static void indi_config(const struct sitl_scenario *sc, const struct smc_config 
   p->dt = cfg->dt;
 }
 
-static void *indi_create(const struct sitl_scenario *sc, char *err, size_t errlen)
+static void *indi_create(const struct sitl_scenario *sc, const struct smc_config *core, char *err, size_t errlen)
 {
-  struct smc_config cfg;
-  if (!bl_model(sc, "indi", &cfg, err, errlen)) {
-    return NULL;
-  }
+  const struct smc_config cfg = *core;
   struct baseline_indi_config p;
   indi_config(sc, &cfg, &p);
 
@@ -281,4 +263,5 @@ static void indi_feedback(void *self, const float u_real[3])
   s->have_applied = true;
 }
 
-const struct sitl_controller_ops sitl_indi_ops = { indi_create, indi_enter, indi_step, bl_destroy, indi_feedback };
+const struct sitl_controller_ops sitl_indi_ops = { indi_create, indi_enter, indi_step, bl_destroy, indi_feedback,
+                                                   false };

@@ -66,6 +66,12 @@ static const char *const smc_err_text[SMC_ERR_COUNT] = {
   [SMC_ERR_MIXER_THRUST] = "need finite 0 <= T_min < T_max (T_max may be inf) and finite failsafe thrust",
   [SMC_ERR_MIXER_MAP] = "command map: need finite T_full > T_min and cmd_min < cmd_max",
   [SMC_ERR_MIXER_SCALE] = "L, kT, kM out of scale: a mixer constant or rotor speed is not finite",
+  /* the OWN codes of smc_params.def */
+#define SMC_PARAM_TEXT_CODE(x) SMC_PARAM_EAT
+#define SMC_PARAM_TEXT_OWN(af, name) [SMC_ERR_##af] = #name " outside the range of its row (smc_params.def)",
+#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, ...) SMC_PARAM_TEXT_##err(af, name)
+#include "smc_params.def"
+#undef SMC_PARAM
 };
 
 const char *smc_err_str(enum smc_err err)
@@ -106,7 +112,7 @@ void smc_model_default(struct smc_model *m)
 const struct smc_param_def smc_params[SMC_PARAM_COUNT] = {
 #define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, gmin, gmax, gstep, doc) \
   { (uint16_t)SMC_PARAM_OFF_##axes(name), SMC_PARAM_PER_AXIS_##axes, SMC_PARAM_IS_ODD_##type, (uint8_t)(bounds), \
-    (uint8_t)(err), SMC_PARAM_DEF_##type(def), (float)(lo), (float)(hi) },
+    (uint8_t)(SMC_PARAM_ERR(err, af)), SMC_PARAM_DEF_##type(def), (float)(lo), (float)(hi) },
 #include "smc_params.def"
 #undef SMC_PARAM
 };
@@ -147,15 +153,17 @@ bool smc_param_ok(const struct smc_gains *g, enum smc_param_id id, int axis)
   return isfinite(v) && above && below;
 }
 
-enum smc_err smc_params_check(const struct smc_gains *g, enum smc_param_id first, enum smc_param_id last)
+enum smc_err smc_params_check(const struct smc_gains *g, enum smc_err first, enum smc_err last)
 {
-  /* Rule-major: each row over axes 0, 1, 2 before the next row, so the code
-   * returned is that of the first row any axis breaks. */
-  for (int id = (int)first; id <= (int)last; id++) {
-    const int axes = smc_params[id].per_axis ? SMC_AXES : 1;
-    for (int i = 0; i < axes; i++) {
-      if (!smc_param_ok(g, (enum smc_param_id)id, i)) {
-        return (enum smc_err)smc_params[id].err;
+  /* Rule-major in code order: each row over axes 0, 1, 2 before the next,
+   * so the code returned is that of the first rule any axis breaks. */
+  for (int e = (int)first; e <= (int)last; e++) {
+    for (int id = 0; id < SMC_PARAM_COUNT; id++) {
+      const int axes = smc_params[id].per_axis ? SMC_AXES : 1;
+      for (int i = 0; smc_params[id].err == e && i < axes; i++) {
+        if (!smc_param_ok(g, (enum smc_param_id)id, i)) {
+          return (enum smc_err)e;
+        }
       }
     }
   }
@@ -220,10 +228,11 @@ enum smc_err smc_gains_validate(const struct smc_gains *g)
   if (g == NULL) {
     return SMC_ERR_NULL;
   }
-  /* The rows' ranges (smc_params.def) in row order; the one rule over two
+  /* The rows' ranges (smc_params.def) in code order; the one rule over two
    * rows, alpha < beta < 2 alpha (1 < r < 2, spec section 2), right after
    * the rows it reads: 2 alpha in 64 bits so a huge alpha cannot overflow. */
-  enum smc_err err = smc_params_check(g, SMC_PARAM_alpha, SMC_PARAM_beta);
+  enum smc_err err = smc_params_check(g, (enum smc_err)(SMC_ERR_NULL + 1),
+                                      (enum smc_err)(SMC_ERR_ALPHA_BETA_ORDER - 1));
   if (err != SMC_OK) {
     return err;
   }
@@ -233,7 +242,7 @@ enum smc_err smc_gains_validate(const struct smc_gains *g)
       return SMC_ERR_ALPHA_BETA_ORDER;
     }
   }
-  return smc_params_check(g, (enum smc_param_id)(SMC_PARAM_beta + 1), (enum smc_param_id)(SMC_PARAM_COUNT - 1));
+  return smc_params_check(g, (enum smc_err)(SMC_ERR_ALPHA_BETA_ORDER + 1), (enum smc_err)(SMC_ERR_COUNT - 1));
 }
 
 enum smc_err smc_gains_validate_dt(const struct smc_gains *g, float dt)

@@ -105,6 +105,15 @@ static inline bool smc_law_has_slope(enum smc_law law)
   return law == SMC_LAW_SVNTSMC || law == SMC_LAW_SVNTSMC_FA || law == SMC_LAW_SVNTSMC_DOB;
 }
 
+/** The ERR column of smc_params.def: CODE(X) is the code X, OWN the row's
+ *  own code SMC_ERR_<AF> (generated). SMC_PARAM_ERR(err, af) is the code. */
+#define SMC_PARAM_EAT(...)
+#define SMC_PARAM_ERR(err, af) SMC_PARAM_ERR_##err(af)
+#define SMC_PARAM_ERR_CODE(x) x SMC_PARAM_EAT
+#define SMC_PARAM_ERR_OWN(af) SMC_ERR_##af
+#define SMC_PARAM_ENUM_CODE(x) SMC_PARAM_EAT
+#define SMC_PARAM_ENUM_OWN(af) SMC_ERR_##af,
+
 /** Error codes; SMC_OK is 0, every refusal names the rule that failed. */
 enum smc_err {
   SMC_OK = 0,
@@ -148,6 +157,10 @@ enum smc_err {
   SMC_ERR_INCR_ZETA,        ///< filter damping: need 0 < incr_zeta <= SMC_INCR_ZETA_MAX
   SMC_ERR_INCR_ACT_TAU,     ///< actuator model constant incr_act_tau must be finite and >= 0
   SMC_ERR_INCR_WN_DT,       ///< filter beyond the Nyquist frequency: need incr_wn dt < pi
+  /* one code SMC_ERR_<AF> per row of smc_params.def whose ERR is OWN */
+#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, ...) SMC_PARAM_ENUM_##err(af)
+#include "smc_params.def"
+#undef SMC_PARAM
   SMC_ERR_COUNT
 };
 
@@ -179,27 +192,37 @@ struct smc_model {
 /** The C type of a TYPE of smc_params.def. */
 #define SMC_PARAM_CTYPE_F32 float
 #define SMC_PARAM_CTYPE_ODD int32_t
-/** A member of struct smc_axis_gains for an AXIS row, none for a ONE row. */
-#define SMC_PARAM_AXIS_MEMBER_AXIS(t, n) t n;
-#define SMC_PARAM_AXIS_MEMBER_ONE(t, n)
-/** A member of struct smc_gains for a ONE row, none for an AXIS row. */
-#define SMC_PARAM_ONE_MEMBER_AXIS(t, n)
-#define SMC_PARAM_ONE_MEMBER_ONE(t, n) t n;
+/** The members of struct smc_axis_gains: the AXIS rows, the ODD ones
+ *  (int32_t) first, then the F32 ones (float), each in row order. */
+#define SMC_PARAM_M_ODD_AXIS_ODD(n) int32_t n;
+#define SMC_PARAM_M_ODD_AXIS_F32(n)
+#define SMC_PARAM_M_ODD_ONE_F32(n)
+#define SMC_PARAM_M_ODD_ONE_ODD(n)
+#define SMC_PARAM_M_F32_AXIS_ODD(n)
+#define SMC_PARAM_M_F32_AXIS_F32(n) float n;
+#define SMC_PARAM_M_F32_ONE_F32(n)
+#define SMC_PARAM_M_F32_ONE_ODD(n)
+/** The scalar members of struct smc_gains: the ONE rows in row order (all F32). */
+#define SMC_PARAM_M_ONE_AXIS(t, n)
+#define SMC_PARAM_M_ONE_ONE(t, n) t n;
 
-/** Gains of one axis: the AXIS rows of smc_params.def, in row order
- *  (alpha, beta, xi, mu, lambda, dob_L, dob_tau, dob_max). */
+/** Gains of one axis (xi, mu, lambda, dob_L, dob_tau, dob_max as float,
+ *  alpha, beta as int32_t, alpha first). */
 struct smc_axis_gains {
-#define SMC_PARAM(name, af, axes, type, ...) SMC_PARAM_AXIS_MEMBER_##axes(SMC_PARAM_CTYPE_##type, name)
+#define SMC_PARAM(name, af, axes, type, ...) SMC_PARAM_M_ODD_##axes##_##type(name)
+#include "smc_params.def"
+#undef SMC_PARAM
+#define SMC_PARAM(name, af, axes, type, ...) SMC_PARAM_M_F32_##axes##_##type(name)
 #include "smc_params.def"
 #undef SMC_PARAM
 };
 
 /** Gains of the three laws and of the slope function: the per-axis gains
- *  and the ONE rows of smc_params.def in row order (phi_bl, tau_f, f_min,
- *  f_max, incr_wn, incr_zeta, incr_act_tau). */
+ *  and the ONE rows (phi_bl, tau_f, f_min, f_max, incr_wn, incr_zeta,
+ *  incr_act_tau). */
 struct smc_gains {
   struct smc_axis_gains axis[SMC_AXES]; ///< roll, pitch, yaw
-#define SMC_PARAM(name, af, axes, type, ...) SMC_PARAM_ONE_MEMBER_##axes(SMC_PARAM_CTYPE_##type, name)
+#define SMC_PARAM(name, af, axes, type, ...) SMC_PARAM_M_ONE_##axes(SMC_PARAM_CTYPE_##type, name)
 #include "smc_params.def"
 #undef SMC_PARAM
 };
@@ -230,9 +253,10 @@ extern const struct smc_param_def smc_params[SMC_PARAM_COUNT];
 float smc_param_get(const struct smc_gains *g, enum smc_param_id id, int axis);
 /** True when id's value on axis is inside its row's range (finite; odd for ODD). */
 bool smc_param_ok(const struct smc_gains *g, enum smc_param_id id, int axis);
-/** The rows first..last in order, each over axes 0, 1, 2: SMC_OK or the
+/** The rows whose code is in [first, last], in the order of their codes
+ *  (rows of one code in row order), each over axes 0, 1, 2: SMC_OK or the
  *  first broken row's code. */
-enum smc_err smc_params_check(const struct smc_gains *g, enum smc_param_id first, enum smc_param_id last);
+enum smc_err smc_params_check(const struct smc_gains *g, enum smc_err first, enum smc_err last);
 
 /** Command limits and input sanity bounds (CONTROL_SPEC section 6). */
 struct smc_limits {

@@ -30,24 +30,6 @@
 #ifndef SMC_PARAMS_AIRFRAME_H
 #define SMC_PARAMS_AIRFRAME_H
 
-#ifndef STABILIZATION_SMC_ALPHA_PHI
-#define STABILIZATION_SMC_ALPHA_PHI 11 ///< NTSMC exponent numerator alpha, alpha < beta < 2 alpha, roll, odd, [1, 2147483647]
-#endif
-#ifndef STABILIZATION_SMC_ALPHA_THETA
-#define STABILIZATION_SMC_ALPHA_THETA 11 ///< NTSMC exponent numerator alpha, alpha < beta < 2 alpha, pitch, odd, [1, 2147483647]
-#endif
-#ifndef STABILIZATION_SMC_ALPHA_PSI
-#define STABILIZATION_SMC_ALPHA_PSI 11 ///< NTSMC exponent numerator alpha, alpha < beta < 2 alpha, yaw, odd, [1, 2147483647]
-#endif
-#ifndef STABILIZATION_SMC_BETA_PHI
-#define STABILIZATION_SMC_BETA_PHI 13 ///< NTSMC exponent denominator beta, roll, odd, [1, 2147483647]
-#endif
-#ifndef STABILIZATION_SMC_BETA_THETA
-#define STABILIZATION_SMC_BETA_THETA 13 ///< NTSMC exponent denominator beta, pitch, odd, [1, 2147483647]
-#endif
-#ifndef STABILIZATION_SMC_BETA_PSI
-#define STABILIZATION_SMC_BETA_PSI 13 ///< NTSMC exponent denominator beta, yaw, odd, [1, 2147483647]
-#endif
 #ifndef STABILIZATION_SMC_XI_PHI
 #define STABILIZATION_SMC_XI_PHI 0.5 ///< NTSMC surface gain xi, roll, (0, inf)
 #endif
@@ -66,6 +48,24 @@
 #ifndef STABILIZATION_SMC_MU_PSI
 #define STABILIZATION_SMC_MU_PSI 6.0 ///< switching gain mu, yaw, (0, inf)
 #endif
+#ifndef STABILIZATION_SMC_ALPHA_PHI
+#define STABILIZATION_SMC_ALPHA_PHI 11 ///< NTSMC exponent numerator alpha, alpha < beta < 2 alpha, roll, odd, [1, 2147483647]
+#endif
+#ifndef STABILIZATION_SMC_ALPHA_THETA
+#define STABILIZATION_SMC_ALPHA_THETA 11 ///< NTSMC exponent numerator alpha, alpha < beta < 2 alpha, pitch, odd, [1, 2147483647]
+#endif
+#ifndef STABILIZATION_SMC_ALPHA_PSI
+#define STABILIZATION_SMC_ALPHA_PSI 11 ///< NTSMC exponent numerator alpha, alpha < beta < 2 alpha, yaw, odd, [1, 2147483647]
+#endif
+#ifndef STABILIZATION_SMC_BETA_PHI
+#define STABILIZATION_SMC_BETA_PHI 13 ///< NTSMC exponent denominator beta, roll, odd, [1, 2147483647]
+#endif
+#ifndef STABILIZATION_SMC_BETA_THETA
+#define STABILIZATION_SMC_BETA_THETA 13 ///< NTSMC exponent denominator beta, pitch, odd, [1, 2147483647]
+#endif
+#ifndef STABILIZATION_SMC_BETA_PSI
+#define STABILIZATION_SMC_BETA_PSI 13 ///< NTSMC exponent denominator beta, yaw, odd, [1, 2147483647]
+#endif
 #ifndef STABILIZATION_SMC_LAMBDA_PHI
 #define STABILIZATION_SMC_LAMBDA_PHI 5.0 ///< SMC surface slope lambda, roll, 1/s, (0, inf)
 #endif
@@ -74,18 +74,6 @@
 #endif
 #ifndef STABILIZATION_SMC_LAMBDA_PSI
 #define STABILIZATION_SMC_LAMBDA_PSI 5.0 ///< SMC surface slope lambda, yaw, 1/s, (0, inf)
-#endif
-#ifndef STABILIZATION_SMC_PHI_BL
-#define STABILIZATION_SMC_PHI_BL 1.0 ///< boundary layer Phi of tanh(sigma/Phi), (0, inf)
-#endif
-#ifndef STABILIZATION_SMC_TAU_F
-#define STABILIZATION_SMC_TAU_F 1.0 ///< SVNTSMC slope-function time constant tau_f, s, (0, inf)
-#endif
-#ifndef STABILIZATION_SMC_F_MIN
-#define STABILIZATION_SMC_F_MIN 0.1 ///< SVNTSMC lower clamp of the slope-function start f0, (0, 1]
-#endif
-#ifndef STABILIZATION_SMC_F_MAX
-#define STABILIZATION_SMC_F_MAX 10.0 ///< SVNTSMC upper clamp of f0 (f0 of a step from rest), [1, inf)
 #endif
 #ifndef STABILIZATION_SMC_DOB_L_PHI
 #define STABILIZATION_SMC_DOB_L_PHI 30.0 ///< disturbance-observer gain L of the *_dob laws, L dt < 2, roll, 1/s, (0, inf)
@@ -113,6 +101,18 @@
 #endif
 #ifndef STABILIZATION_SMC_DOB_MAX_PSI
 #define STABILIZATION_SMC_DOB_MAX_PSI 200.0 ///< clamp of the disturbance estimate, yaw, rad/s^2, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_PHI_BL
+#define STABILIZATION_SMC_PHI_BL 1.0 ///< boundary layer Phi of tanh(sigma/Phi), (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_TAU_F
+#define STABILIZATION_SMC_TAU_F 1.0 ///< SVNTSMC slope-function time constant tau_f, s, (0, inf)
+#endif
+#ifndef STABILIZATION_SMC_F_MIN
+#define STABILIZATION_SMC_F_MIN 0.1 ///< SVNTSMC lower clamp of the slope-function start f0, (0, 1]
+#endif
+#ifndef STABILIZATION_SMC_F_MAX
+#define STABILIZATION_SMC_F_MAX 10.0 ///< SVNTSMC upper clamp of f0 (f0 of a step from rest), [1, inf)
 #endif
 #ifndef STABILIZATION_SMC_INCR_WN
 #define STABILIZATION_SMC_INCR_WN 50.265482 ///< ismc/intsmc second-order gyro/actuator filter natural frequency (2 pi 8 Hz), wn dt < pi, rad/s, (0, inf)
