@@ -28,8 +28,9 @@
  *        (conf/modules/stabilization_smc.xml, smc_motor_mixing.xml), plus the
  *        dl_settings: each setting's default must be one its slider reaches.
  *
- * Every <define> the XML documents must have a row here (or be named in
- * xml_exempt), so a new airframe define cannot be documented with a value
+ * Every <define> the XML documents must have a row here, be a gain of
+ * smc_params.def (test_params.c compares those with their rows) or be named
+ * in xml_exempt, so a new airframe define cannot be documented with a value
  * nobody compares. Values compare as the float the flight code uses (the
  * airframe generator writes double literals, the glue converts with
  * SMC_AF_F); the XML's derived torque scales are documented to 4 digits.
@@ -185,6 +186,27 @@ static void setup(void)
   module_rows();
 }
 
+/** True when STABILIZATION_SMC_<name> is a gain's define (a row of smc_params.def, per axis or not). */
+static int is_param_define(const char *section, const char *name)
+{
+  static const char *const af[] = {
+#define SMC_PARAM(nm, a, ...) #a,
+#include "smc_params.def"
+#undef SMC_PARAM
+  };
+  if (strcmp(section, S_) != 0) {
+    return 0;
+  }
+  for (size_t i = 0; i < sizeof af / sizeof af[0]; i++) {
+    const size_t n = strlen(af[i]);
+    if (strncmp(name, af[i], n) == 0 && (name[n] == '\0' || strcmp(name + n, "_PHI") == 0 ||
+                                         strcmp(name + n, "_THETA") == 0 || strcmp(name + n, "_PSI") == 0)) {
+      return 1;
+    }
+  }
+  return 0;
+}
+
 static const struct default_row *find_row(const char *section, const char *name)
 {
   for (int i = 0; i < nrows; i++) {
@@ -255,6 +277,9 @@ static int check_xml_defines(const char *rel)
         continue;
       }
       const struct default_row *r = find_row(sname, name);
+      if (r == NULL && is_param_define(sname, name)) {
+        continue; /* a gain: test_params.c compares it with its row */
+      }
       CK_REQUIRE(r != NULL, "%s: %s_%s is documented but has no row in test_defaults.c", rel, sname, name);
       char *end = NULL;
       double v = strtod(value, &end);
@@ -313,6 +338,9 @@ START_TEST(test_settings_reach_the_defaults)
                      xml_attr(s, "step", step, sizeof step), 0);
     ck_assert(strncmp(param, "STABILIZATION_SMC_", 18) == 0);
     const struct default_row *r = find_row(S_, param + 18);
+    if (r == NULL && is_param_define(S_, param + 18)) {
+      continue; /* a gain: test_params.c checks its slider against its row */
+    }
     CK_REQUIRE(r != NULL, "setting of %s: no such default", param);
     const double v = (double)(float)r->af, a = strtod(lo, NULL), b = strtod(hi, NULL), st = strtod(step, NULL);
     const double k = (v - a) / st;

@@ -158,6 +158,10 @@ START_TEST(test_xml_is_the_table)
                  r->gmax, r->gstep);
       CK_REQUIRE(above_lo(r, lo) && below_hi(r, hi) && lo < hi,
                  "%s: slider [%g, %g] leaves the row's range [%g, %g]", param, lo, hi, r->lo, r->hi);
+      /* the default is one the slider reaches: inside it, on its grid */
+      const double v = (double)(float)strtod(r->def, NULL), k = (v - lo) / st;
+      CK_REQUIRE(v >= lo && v <= hi && fabs(k - round(k)) < 1e-4, "%s: default %s not on the slider %g + k %g in [%g, %g]",
+                 param, r->def, lo, st, lo, hi);
       n++;
     }
   }
