@@ -49,7 +49,8 @@ sitl: build
 
 # Regenerate the committed texts of the gains' table (smc_params.def):
 # smc_params_airframe.h and the gains table of docs/spec/SITL_INTERFACE.md.
-params: build
+params: $(BUILD)/CMakeCache.txt
+	$(CMAKE) --build $(BUILD) --target smc_params_gen -j $(JOBS)
 	$(BUILD)/sw/tools/smc_params_gen write .
 
 test: test-host test-asan target-test

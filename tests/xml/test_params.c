@@ -125,10 +125,11 @@ static int below_hi(const struct row *r, double v)
 START_TEST(test_xml_is_the_table)
 {
   char *xml = slurp("conf/modules/stabilization_smc.xml");
-  int n = 0;
+  int n = 0, want = 0;
   for (int i = 0; i < NROWS; i++) {
     const struct row *r = &rows[i];
     const int per_axis = strcmp(r->axes, "AXIS") == 0;
+    want += per_axis ? 3 : 1;
     for (int a = 0; a < (per_axis ? 3 : 1); a++) {
       char af[64], param[96], var[128], handler[64], got[128];
       snprintf(af, sizeof af, "%s%s%s", r->af, per_axis ? "_" : "", per_axis ? axis_af[a] : "");
@@ -165,7 +166,8 @@ START_TEST(test_xml_is_the_table)
       n++;
     }
   }
-  ck_assert_int_eq(n, 8 * 3 + 7);
+  ck_assert_int_eq(n, want);
+  ck_assert_int_ge(n, 8 * 3 + 7); /* at least today's gains */
   free(xml);
 }
 END_TEST
