@@ -34,7 +34,7 @@ target_link_libraries(sitl_config PUBLIC sitl_scenario smc_core m)
 
 add_subdirectory(baselines)
 # The baselines' adapters, with the baselines' float discipline.
-add_library(sitl_baseline_ops STATIC baselines/sitl_baseline_ops.c)
+add_library(sitl_baseline_ops STATIC sitl_baseline_ops.c)
 target_link_libraries(sitl_baseline_ops PUBLIC sitl_baselines sitl_config)
 target_compile_options(sitl_baseline_ops PRIVATE -ffp-contract=off -fno-math-errno)
 

@@ -24,7 +24,7 @@
  *        scenario, enter, step, destroy, and the mixer's feedback.
  *
  * The sliding-mode laws wrap the airborne core (sitl_smc_ops.c), the
- * baselines their algorithms (baselines/sitl_baseline_ops.c); the registry
+ * baselines their algorithms (sitl_baseline_ops.c); the registry
  * (sitl_controller.h) lists them, one row of sitl_laws.def each. Adapters
  * receive the scenario and the core configuration the setup built from it
  * once (sitl_config.h), and never see the simulator.
@@ -86,7 +86,7 @@ struct sitl_controller_ops {
   bool core_gains;
 };
 
-/** The adapter of every row of sitl_laws.def (sitl_smc_ops.c, baselines/sitl_baseline_ops.c). */
+/** The adapter of every row of sitl_laws.def (sitl_smc_ops.c, sitl_baseline_ops.c). */
 #define SITL_LAW(id, name, ops) extern const struct sitl_controller_ops ops;
 #include "sitl_laws.def"
 #undef SITL_LAW

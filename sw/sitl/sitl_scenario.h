@@ -41,7 +41,7 @@
  *  - sitl_mc_keys.def: the [mc] section (Monte Carlo spreads), an X-macro
  *    list SITL_MC_KEY(name, default, lo, hi, unit, doc); each entry becomes
  *    a double field sc->mc.name and a key mc.name accepting lo <= v <= hi.
- *  - baselines/sitl_baseline_keys.def: SITL_BASELINE_KEY(section, name,
+ *  - sitl_baseline_keys.def: SITL_BASELINE_KEY(section, name,
  *    default, lo, hi, unit, doc) -> field sc->bl.section_name, key
  *    section.name; each new section name is accepted.
  *
@@ -154,10 +154,10 @@ struct sitl_mc_config {
 #undef SITL_MC_KEY
 };
 
-/** Baseline controllers' keys, generated from baselines/sitl_baseline_keys.def. */
+/** Baseline controllers' keys, generated from sitl_baseline_keys.def. */
 struct sitl_baseline_config {
 #define SITL_BASELINE_KEY(section, name, def, lo, hi, unit, doc) double section##_##name;
-#include "baselines/sitl_baseline_keys.def"
+#include "sitl_baseline_keys.def"
 #undef SITL_BASELINE_KEY
 };
 

@@ -113,7 +113,7 @@ void sitl_scenario_defaults(struct sitl_scenario *sc)
 #include "sitl_mc_keys.def"
 #undef SITL_MC_KEY
 #define SITL_BASELINE_KEY(sec, nm, def, lo, hi, unit, doc) sc->bl.sec##_##nm = (def);
-#include "baselines/sitl_baseline_keys.def"
+#include "sitl_baseline_keys.def"
 #undef SITL_BASELINE_KEY
 }
 

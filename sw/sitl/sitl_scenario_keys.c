@@ -166,7 +166,7 @@ const struct sitl_key_def sitl_keys[] = {
   /* baselines (pid, indi, ...) */
 #define SITL_BASELINE_KEY(sec, nm, def, lo, hi, unit, doc) \
   {#sec, #nm, KT_DOUBLE, OFF(bl.sec##_##nm), lo, hi, 0, unit, doc},
-#include "baselines/sitl_baseline_keys.def"
+#include "sitl_baseline_keys.def"
 #undef SITL_BASELINE_KEY
 };
 

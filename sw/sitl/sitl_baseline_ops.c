@@ -19,7 +19,7 @@
  */
 
 /**
- * @file sw/sitl/baselines/sitl_baseline_ops.c
+ * @file sw/sitl/sitl_baseline_ops.c
  * @brief Adapters of the PID and INDI baselines to the SITL controller ops
  *        (sitl_controller_ops.h; run.law = pid, indi), configured from the
  *        [pid] and [indi] keys and the controller's nominal model copy (ctrl.*).
