@@ -96,14 +96,25 @@ static void golden_hash_bytes(uint32_t *h, const void *p, size_t n)
 
 /* ---- configuration ---- */
 
+enum smc_law golden_case_law(uint32_t k)
+{
+  static const enum smc_law dob[3] = { SMC_LAW_NTSMC_DOB, SMC_LAW_SVNTSMC_DOB, SMC_LAW_SMC_DOB };
+  if (k >= GOLDEN_CASES_DOB_END) {
+    return (k % 2u == 0u) ? SMC_LAW_ISMC : SMC_LAW_INTSMC;
+  }
+  if (k >= GOLDEN_CASES_PAPER) {
+    return dob[k % 3u];
+  }
+  const enum smc_law law = (enum smc_law)(k % 3u);
+  /* a quarter of the slope-law cases: the variant */
+  return (law == SMC_LAW_SVNTSMC && (k / 6u) % 4u == 3u) ? SMC_LAW_SVNTSMC_FA : law;
+}
+
 static void golden_config(struct golden_rng *r, uint32_t k, struct smc_config *cfg)
 {
   memset(cfg, 0, sizeof(*cfg));
   smc_config_default(cfg);
-  cfg->law = (enum smc_law)(k % 3u);
-  if (cfg->law == SMC_LAW_SVNTSMC && (k / 6u) % 4u == 3u) {
-    cfg->law = SMC_LAW_SVNTSMC_FA; /* a quarter of the slope-law cases: the variant */
-  }
+  cfg->law = golden_case_law(k);
   cfg->sw = (enum smc_switch)((k / 3u) % 2u);
   const bool nominal = golden_below(r, 4u) == 0u; /* a quarter with the paper's values */
   if (nominal) {
@@ -145,10 +156,8 @@ static void golden_config(struct golden_rng *r, uint32_t k, struct smc_config *c
 }
 
 /** An observer-law case: one of the three laws, random observer gains. */
-static void golden_dob_config(struct golden_rng *r, uint32_t k, struct smc_config *cfg)
+static void golden_dob_config(struct golden_rng *r, struct smc_config *cfg)
 {
-  static const enum smc_law laws[3] = { SMC_LAW_NTSMC_DOB, SMC_LAW_SVNTSMC_DOB, SMC_LAW_SMC_DOB };
-  cfg->law = laws[k % 3u];
   for (int i = 0; i < SMC_AXES; i++) {
     struct smc_axis_gains *g = &cfg->gains.axis[i];
     g->dob_L = golden_logu(r, 1.0f, 900.0f); /* L dt <= 1.8 */
@@ -159,9 +168,8 @@ static void golden_dob_config(struct golden_rng *r, uint32_t k, struct smc_confi
 
 /** An incremental-law case (version 3): ismc or intsmc, random filter and
  *  actuator model, over the random gains and model of golden_config. */
-static void golden_incr_config(struct golden_rng *r, uint32_t k, struct smc_config *cfg)
+static void golden_incr_config(struct golden_rng *r, struct smc_config *cfg)
 {
-  cfg->law = (k % 2u == 0u) ? SMC_LAW_ISMC : SMC_LAW_INTSMC;
   cfg->gains.incr_wn = golden_logu(r, 5.0f, 1500.0f); /* wn dt < 3 < pi */
   cfg->gains.incr_zeta = golden_logu(r, 0.1f, 10.0f);
   cfg->gains.incr_act_tau = (golden_below(r, 4u) == 0u) ? 0.0f : golden_unif(r, 0.0f, 0.2f);
@@ -282,9 +290,9 @@ void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash)
   struct smc_config cfg;
   golden_config(&r, k, &cfg);
   if (k >= GOLDEN_CASES_DOB_END) {
-    golden_incr_config(&r, k, &cfg);
+    golden_incr_config(&r, &cfg);
   } else if (k >= GOLDEN_CASES_PAPER) {
-    golden_dob_config(&r, k, &cfg);
+    golden_dob_config(&r, &cfg);
   }
   static struct smc_ctrl ctrl; /* static: keeps the test's stack small */
   if (smc_init(&ctrl, &cfg) != SMC_OK) {

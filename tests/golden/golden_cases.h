@@ -96,6 +96,10 @@ enum golden_scenario {
   GOLDEN_SCENARIOS
 };
 
+/** The law case k flies (a function of k alone: cases 0.. cycle through the
+ *  paper's laws, then the observer laws, then the incremental laws). */
+enum smc_law golden_case_law(uint32_t k);
+
 /** Run case k and fill its record; *input_hash is updated with every input used. */
 void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash);
 

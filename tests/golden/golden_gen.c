@@ -21,21 +21,26 @@
 
 /**
  * @file tests/golden/golden_gen.c
- * @brief Writes the golden file: GOLDEN_CASES records of host outputs.
+ * @brief The golden file and its hash table.
  *
- *   golden_gen tests/golden/golden_host.bin
+ *   golden_gen OUT.bin [--hashes TABLE.txt]   write GOLDEN_CASES records of this machine's outputs
+ *                                             (and their table, golden_hashes.h)
+ *   golden_gen --check IN.bin TABLE.txt       a golden file against the committed table
  *
+ * The build writes <build>/tests/golden/golden_host.bin and CTest checks it
+ * (golden_file); nothing of it is committed but the table.
  * File layout (little-endian): 8 bytes GOLDEN_MAGIC, then u32 version,
  * u32 case count, u32 words per record, u32 FNV-1a hash of all inputs,
  * then the records (struct golden_rec, word by word).
- * Regenerate (on the x86-64 host) whenever the core's arithmetic changes
- * on purpose; test_golden then pins the new outputs.
+ * Exit 0 done (--check: identical), 1 an I/O error or a difference, 2 bad usage.
  */
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "golden_cases.h"
+#include "golden_hashes.h"
 
 static void put_u32(unsigned char *b, uint32_t v)
 {
@@ -44,20 +49,18 @@ static void put_u32(unsigned char *b, uint32_t v)
   }
 }
 
-int main(int argc, char **argv)
+static uint32_t get_u32(const unsigned char *b)
 {
-  if (argc != 2) {
-    fprintf(stderr, "usage: golden_gen OUT.bin\n");
-    return 2;
-  }
-  static struct golden_rec recs[GOLDEN_CASES];
-  uint32_t hash = GOLDEN_HASH_INIT;
-  for (uint32_t k = 0; k < GOLDEN_CASES; k++) {
-    golden_run_case(k, &recs[k], &hash);
-  }
-  FILE *f = fopen(argv[1], "wb");
+  return (uint32_t)b[0] | ((uint32_t)b[1] << 8) | ((uint32_t)b[2] << 16) | ((uint32_t)b[3] << 24);
+}
+
+static struct golden_rec recs[GOLDEN_CASES];
+
+static int write_bin(const char *path, uint32_t hash)
+{
+  FILE *f = fopen(path, "wb");
   if (f == NULL) {
-    perror(argv[1]);
+    perror(path);
     return 1;
   }
   unsigned char head[24] = GOLDEN_MAGIC;
@@ -72,10 +75,91 @@ int main(int argc, char **argv)
     ok = fwrite(buf, 1, sizeof(buf), f) == sizeof(buf);
   }
   if (fclose(f) != 0 || !ok) {
-    fprintf(stderr, "golden_gen: write error on %s\n", argv[1]);
+    fprintf(stderr, "golden_gen: write error on %s\n", path);
     return 1;
   }
-  printf("golden_gen: %u cases, %u words each, input hash %08x -> %s\n", GOLDEN_CASES, GOLDEN_WORDS,
-         hash, argv[1]);
+  return 0;
+}
+
+static int write_table(const char *path, uint32_t hash)
+{
+  static struct golden_table t;
+  golden_table_of(recs, hash, &t);
+  FILE *f = fopen(path, "w");
+  if (f == NULL) {
+    perror(path);
+    return 1;
+  }
+  const int rc = golden_table_write(&t, f);
+  if (fclose(f) != 0 || rc != 0) {
+    fprintf(stderr, "golden_gen: write error on %s\n", path);
+    return 1;
+  }
+  return 0;
+}
+
+/* Read a golden file's records into recs; 0, or 1 with the reason printed. */
+static int read_bin(const char *path, uint32_t *hash)
+{
+  FILE *f = fopen(path, "rb");
+  unsigned char head[24], buf[GOLDEN_WORDS * 4u];
+  if (f == NULL) {
+    perror(path);
+    return 1;
+  }
+  int ok = fread(head, 1, sizeof head, f) == sizeof head && memcmp(head, GOLDEN_MAGIC, 8) == 0 &&
+           get_u32(head + 8) == GOLDEN_VERSION && get_u32(head + 12) == GOLDEN_CASES &&
+           get_u32(head + 16) == GOLDEN_WORDS;
+  for (uint32_t k = 0; k < GOLDEN_CASES && ok; k++) {
+    ok = fread(buf, 1, sizeof buf, f) == sizeof buf;
+    golden_rec_from_bytes(buf, &recs[k]);
+  }
+  ok = ok && fgetc(f) == EOF;
+  fclose(f);
+  if (!ok) {
+    fprintf(stderr, "golden_gen: %s: not a golden file of version %u (%u cases of %u words)\n", path,
+            GOLDEN_VERSION, GOLDEN_CASES, GOLDEN_WORDS);
+    return 1;
+  }
+  *hash = get_u32(head + 20);
+  return 0;
+}
+
+static int check(const char *bin, const char *table)
+{
+  static struct golden_table want, got;
+  char err[300];
+  uint32_t hash;
+  if (golden_table_read(table, &want, err, sizeof err) != 0) {
+    fprintf(stderr, "golden_gen: %s\n", err);
+    return 1;
+  }
+  if (read_bin(bin, &hash) != 0) {
+    return 1;
+  }
+  golden_table_of(recs, hash, &got);
+  const unsigned d = golden_table_compare(&want, &got, stdout);
+  printf("golden_gen: %s %s %s\n", bin, d == 0 ? "matches" : "DIFFERS FROM", table);
+  return d == 0 ? 0 : 1;
+}
+
+int main(int argc, char **argv)
+{
+  if (argc == 4 && strcmp(argv[1], "--check") == 0) {
+    return check(argv[2], argv[3]);
+  }
+  if (!(argc == 2 || (argc == 4 && strcmp(argv[2], "--hashes") == 0)) || argv[1][0] == '-') {
+    fprintf(stderr, "usage: golden_gen OUT.bin [--hashes TABLE.txt] | golden_gen --check IN.bin TABLE.txt\n");
+    return 2;
+  }
+  uint32_t hash = GOLDEN_HASH_INIT;
+  for (uint32_t k = 0; k < GOLDEN_CASES; k++) {
+    golden_run_case(k, &recs[k], &hash);
+  }
+  if (write_bin(argv[1], hash) != 0 || (argc == 4 && write_table(argv[3], hash) != 0)) {
+    return 1;
+  }
+  printf("golden_gen: %u cases, %u words each, input hash %08x -> %s%s%s\n", GOLDEN_CASES, GOLDEN_WORDS, hash,
+         argv[1], argc == 4 ? " and " : "", argc == 4 ? argv[3] : "");
   return 0;
 }
