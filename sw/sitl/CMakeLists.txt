@@ -7,7 +7,7 @@
 #   sitl_config      scenario -> core and mixer configurations
 #   sitl_baselines   the PID and INDI algorithms (baselines/; also benchmarked)
 #   sitl_baseline_ops, sitl_controllers  every law's adapter, the registry
-#   sitl_app         the simulator: run loop, preflight, outputs
+#   sitl_app         the simulator: run loop, preflight, outputs, --describe
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 
@@ -53,8 +53,11 @@ add_library(sitl_app STATIC
   sitl_columns.c
   sitl_preflight.c
   sitl_output.c
+  sitl_describe.c
 )
 target_link_libraries(sitl_app PUBLIC sitl_controllers sitl_physics m)
+# --describe reports the project's version.
+set_source_files_properties(sitl_describe.c PROPERTIES COMPILE_DEFINITIONS SMC_VERSION="${PROJECT_VERSION}")
 
 add_executable(smc_sitl sitl_main.c)
 target_link_libraries(smc_sitl PRIVATE sitl_app)

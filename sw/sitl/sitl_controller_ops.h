@@ -83,6 +83,13 @@ struct sitl_controller_ops {
 #include "sitl_laws.def"
 #undef SITL_LAW
 
+/**
+ * The airborne core's law that ops flies (enum smc_law, the airframe's
+ * STABILIZATION_SMC_LAW) into *law, true; false for an adapter that is not
+ * the core's (the baselines). sitl_smc_ops.c, the one place that pairs them.
+ */
+bool sitl_ops_core_law(const struct sitl_controller_ops *ops, enum smc_law *law);
+
 #ifdef __cplusplus
 }
 #endif

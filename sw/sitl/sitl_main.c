@@ -23,7 +23,7 @@
  * @brief smc_sitl: the command line of docs/spec/SITL_INTERFACE.md over sitl_app.
  *
  *   smc_sitl --scenario FILE [--set SECTION.KEY=VALUE ...] [--out LOG.csv] [--summary SUMMARY.json] [--quiet]
- *   smc_sitl --list-keys | --help
+ *   smc_sitl --list-keys | --describe | --help
  *   smc_sitl --scenario FILE [--set ...] --print-scenario
  *
  * Exit 0 completed, 1 diverged (log so far written) or an output could not
@@ -36,6 +36,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sitl_describe.h"
 #include "sitl_output.h"
 #include "sitl_preflight.h"
 #include "sitl_scenario.h"
@@ -49,6 +50,7 @@ static void usage(FILE *fp)
           "usage: " PROG " --scenario FILE [--set SECTION.KEY=VALUE ...] [--out LOG.csv] [--summary SUMMARY.json] [--quiet]\n"
           "       " PROG " --scenario FILE [--set ...] --print-scenario   (resolved scenario as INI)\n"
           "       " PROG " --list-keys                                    (every key: default, unit, meaning)\n"
+          "       " PROG " --describe                                     (laws, keys, columns, spreads as JSON)\n"
           "  without --out and --summary a one-line result goes to stdout (--quiet: none)\n"
           "exit: 0 completed, 1 diverged or an output could not be written, 2 bad usage or configuration\n");
 }
@@ -66,7 +68,7 @@ struct args {
   int nsets, print, quiet;
 };
 
-/* 0 parsed, 1 done (--help, --list-keys), 2 refused (message printed). */
+/* 0 parsed, 1 done (--help, --list-keys, --describe), 2 refused (message printed). */
 static int parse_args(int argc, char **argv, struct args *a)
 {
   char err[512];
@@ -78,6 +80,9 @@ static int parse_args(int argc, char **argv, struct args *a)
       return 1;
     } else if (strcmp(s, "--list-keys") == 0) {
       sitl_scenario_write_keys(stdout);
+      return 1;
+    } else if (strcmp(s, "--describe") == 0) {
+      (void)sitl_describe_write(stdout, PROG, NULL, 0); /* a write error is caught at exit */
       return 1;
     } else if (strcmp(s, "--print-scenario") == 0) {
       a->print = 1;
@@ -259,7 +264,7 @@ int main(int argc, char **argv)
   if (rc != 1) {
     return (rc == 0) ? run(&a, &setup) : rc;
   }
-  /* --help, --list-keys, --print-scenario: what they printed must have been written. */
+  /* --help, --list-keys, --describe, --print-scenario: what they printed must have been written. */
   if (fflush(stdout) != 0 || ferror(stdout)) {
     fprintf(stderr, PROG ": stdout: write error\n");
     return 1;

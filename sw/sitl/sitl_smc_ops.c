@@ -96,13 +96,31 @@ static void smc_destroy_op(void *self)
   }                                                                                  \
   const struct sitl_controller_ops ops = { ops##_create, smc_enter_op, smc_step_op,  \
                                            smc_destroy_op, smc_feedback_op }
-SITL_SMC_OPS(sitl_smc_ops, SMC_LAW_SMC);
-SITL_SMC_OPS(sitl_ntsmc_ops, SMC_LAW_NTSMC);
-SITL_SMC_OPS(sitl_svntsmc_ops, SMC_LAW_SVNTSMC);
-SITL_SMC_OPS(sitl_svntsmc_fa_ops, SMC_LAW_SVNTSMC_FA);
-SITL_SMC_OPS(sitl_ntsmc_dob_ops, SMC_LAW_NTSMC_DOB);
-SITL_SMC_OPS(sitl_svntsmc_dob_ops, SMC_LAW_SVNTSMC_DOB);
-SITL_SMC_OPS(sitl_smc_dob_ops, SMC_LAW_SMC_DOB);
-SITL_SMC_OPS(sitl_ismc_ops, SMC_LAW_ISMC);
-SITL_SMC_OPS(sitl_intsmc_ops, SMC_LAW_INTSMC);
+/* Every core law's ops: (ops, law), one row each. */
+#define SITL_SMC_LAWS(X)                  \
+  X(sitl_smc_ops, SMC_LAW_SMC)             \
+  X(sitl_ntsmc_ops, SMC_LAW_NTSMC)         \
+  X(sitl_svntsmc_ops, SMC_LAW_SVNTSMC)     \
+  X(sitl_svntsmc_fa_ops, SMC_LAW_SVNTSMC_FA) \
+  X(sitl_ntsmc_dob_ops, SMC_LAW_NTSMC_DOB) \
+  X(sitl_svntsmc_dob_ops, SMC_LAW_SVNTSMC_DOB) \
+  X(sitl_smc_dob_ops, SMC_LAW_SMC_DOB)     \
+  X(sitl_ismc_ops, SMC_LAW_ISMC)           \
+  X(sitl_intsmc_ops, SMC_LAW_INTSMC)
+#define SITL_SMC_DEFINE(ops, law) SITL_SMC_OPS(ops, law);
+SITL_SMC_LAWS(SITL_SMC_DEFINE)
+#undef SITL_SMC_DEFINE
 #undef SITL_SMC_OPS
+
+bool sitl_ops_core_law(const struct sitl_controller_ops *ops, enum smc_law *law)
+{
+#define SITL_SMC_MATCH(o, l) \
+  if (ops == &o) {          \
+    *law = l;               \
+    return true;            \
+  }
+  SITL_SMC_LAWS(SITL_SMC_MATCH)
+#undef SITL_SMC_MATCH
+  return false;
+}
+#undef SITL_SMC_LAWS

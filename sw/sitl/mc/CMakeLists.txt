@@ -17,6 +17,18 @@ add_executable(smc_mc
   ${CMAKE_CURRENT_LIST_DIR}/mc_report.c)
 target_include_directories(smc_mc PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(smc_mc PRIVATE sitl_app Threads::Threads)
-# Where --report finds tools/mc_report.py (overridable with SMC_MC_REPORT).
-target_compile_definitions(smc_mc PRIVATE SMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(smc_mc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/sw/sitl)
+# --report runs mc_report.py from the directory of the smc_mc executable
+# (SMC_MC_REPORT overrides): the build copies it there with the module it
+# imports, refreshed whenever the sources change; no source path is compiled in.
+set(SMC_MC_REPORT_FILES mc_report.py tool_io.py)
+set(SMC_MC_REPORT_COPIES "")
+foreach(f ${SMC_MC_REPORT_FILES})
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/sw/sitl/${f}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/tools/${f} ${CMAKE_BINARY_DIR}/sw/sitl/${f}
+                     DEPENDS ${PROJECT_SOURCE_DIR}/tools/${f}
+                     COMMENT "smc_mc: ${f} next to the executable")
+  list(APPEND SMC_MC_REPORT_COPIES ${CMAKE_BINARY_DIR}/sw/sitl/${f})
+endforeach()
+add_custom_target(smc_mc_report_script ALL DEPENDS ${SMC_MC_REPORT_COPIES})
+add_dependencies(smc_mc smc_mc_report_script)

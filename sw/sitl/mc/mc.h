@@ -130,6 +130,8 @@ void mc_apply_draw(const struct sitl_scenario *base, const struct mc_draw *d, st
 const char *mc_csv_header(void);
 /** The header of a campaign with (fault_cols != 0) or without the fault columns. */
 const char *mc_csv_header_for(int fault_cols);
+/** --describe: the JSON of sitl_describe.h with "runs_columns"; the exit code. */
+int mc_describe(FILE *fp);
 /** That column table and its length (tests): without the fault columns. */
 const struct sitl_col *mc_csv_columns(size_t *n);
 /** The column table with (fault_cols != 0) or without the fault columns. */
@@ -207,7 +209,8 @@ int mc_pool_run(const struct mc_campaign *c, struct mc_out *out, long jobs, long
 /* mc_merge.c */
 int mc_merge(const struct mc_opts *o);
 
-/* smc_mc.c */
+/* mc_report.c: mc_report.py next to the executable, or SMC_MC_REPORT */
+int mc_report_check(void);
 int mc_report(const char *csv, const char *dir, const char *scenario, const char *meta);
 
 #endif /* MC_H */

@@ -30,6 +30,20 @@
 #include <string.h>
 
 #include "mc.h"
+#include "sitl_describe.h"
+
+/* The simulator's document plus the runs CSV's columns (with the fault
+ * columns, which a campaign with fault draws adds). 0, or 1 on a write error. */
+int mc_describe(FILE *fp)
+{
+  struct sitl_describe_extra runs = { "runs_columns", NULL, 0 };
+  runs.cols = mc_csv_columns_for(1, &runs.n);
+  if (sitl_describe_write(fp, "smc_mc", &runs, 1) != 0) {
+    fprintf(stderr, "smc_mc: --describe: stdout: write error\n");
+    return 1;
+  }
+  return 0;
+}
 
 void mc_usage(FILE *fp)
 {
@@ -37,6 +51,7 @@ void mc_usage(FILE *fp)
           "usage: smc_mc --scenario FILE [--set SECTION.KEY=VALUE ...] --runs N [--jobs J] [--seed S]\n"
           "              [--shard K/N] [--resume] --out RUNS.csv [--report DIR]\n"
           "       smc_mc --merge --out RUNS.csv [--report DIR] PART.csv ...\n"
+          "       smc_mc --describe   (laws, keys, columns, spreads as JSON)\n"
           "  N randomised variants of the scenario per law (mc.laws, default every law), spreads\n"
           "  from the [mc] keys (docs/ROBUSTNESS.md); J threads (default: all cores); same S, same rows.\n"
           "  Rows are streamed to RUNS.csv.partial and renamed to RUNS.csv when the campaign is complete;\n"
@@ -213,7 +228,7 @@ static int repeated(const char *opt, unsigned *seen)
   return 0;
 }
 
-/** @return -1 to go on, or the exit code (0 for --help). */
+/** @return -1 to go on, or the exit code (0 for --help and --describe). */
 int mc_parse_args(int argc, char **argv, struct mc_opts *o)
 {
   unsigned seen = 0u;
@@ -229,6 +244,8 @@ int mc_parse_args(int argc, char **argv, struct mc_opts *o)
     if (strcmp(opt, "-h") == 0 || strcmp(opt, "--help") == 0) {
       mc_usage(stdout);
       return 0;
+    } else if (strcmp(opt, "--describe") == 0) {
+      return mc_describe(stdout);
     } else if (strcmp(opt, "--resume") == 0) {
       o->resume = 1;
     } else if (strcmp(opt, "--merge") == 0) {

@@ -209,12 +209,16 @@ void mc_out_close(struct mc_out *o)
 }
 
 /**
- * --report DIR, checked before any run: an existing directory, or one
- * level created in an existing one (a deep tree is a typo, not a request).
+ * --report DIR, checked before any run: its script is there, and DIR is an
+ * existing directory, or one level created in an existing one (a deep tree
+ * is a typo, not a request).
  */
 int mc_check_report_dir(const char *dir)
 {
   struct stat st;
+  if (mc_report_check() != 0) {
+    return MC_EXIT_INPUT;
+  }
   if (stat(dir, &st) == 0) {
     if (!S_ISDIR(st.st_mode)) {
       fprintf(stderr, "smc_mc: --report %s: exists and is not a directory\n", dir);

@@ -22,6 +22,10 @@
  * @file sw/sitl/mc/mc_report.c
  * @brief The campaign report (--report, also after --merge): tools/mc_report.py
  *        run on the finished CSV, its exit status checked.
+ *
+ * The script is found next to the executable (the build copies it there,
+ * sw/sitl/mc/CMakeLists.txt), or where SMC_MC_REPORT says: the program does
+ * not depend on where its sources were.
  */
 
 #define _POSIX_C_SOURCE 200809L
@@ -32,23 +36,60 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "mc.h"
 
 extern char **environ;
 
-/** Run tools/mc_report.py (PYTHON or /usr/bin/python3) on the CSV. */
+#define MC_REPORT_NAME "mc_report.py"
+
+/* SMC_MC_REPORT, else mc_report.py in the directory of this executable
+ * (/proc/self/exe). 0, or 1 with the message printed. */
+static int report_script(char *buf, size_t len)
+{
+  const char *env = getenv("SMC_MC_REPORT");
+  if (env != NULL && env[0] != '\0') {
+    snprintf(buf, len, "%s", env);
+    return 0;
+  }
+  char exe[4096];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1u);
+  char *slash = (n > 0) ? memchr(exe, '/', (size_t)n) : NULL;
+  if (slash != NULL) {
+    exe[n] = '\0';
+    slash = strrchr(exe, '/');
+    *slash = '\0';
+    const int w = snprintf(buf, len, "%s/" MC_REPORT_NAME, exe);
+    if (w > 0 && (size_t)w < len && access(buf, R_OK) == 0) {
+      return 0;
+    }
+  }
+  fprintf(stderr, "smc_mc: --report: cannot find " MC_REPORT_NAME " next to the executable%s%s "
+          "(the build puts it there; or set SMC_MC_REPORT to tools/" MC_REPORT_NAME ")\n",
+          slash != NULL ? " in " : "", slash != NULL ? exe : "");
+  return 1;
+}
+
+/** Whether --report can find its script, checked before any run: 0, or MC_EXIT_INPUT (message printed). */
+int mc_report_check(void)
+{
+  char script[4200];
+  return (report_script(script, sizeof script) != 0) ? MC_EXIT_INPUT : 0;
+}
+
+/** Run mc_report.py (PYTHON or /usr/bin/python3) on the CSV. */
 int mc_report(const char *csv, const char *dir, const char *scenario, const char *meta)
 {
   const char *py = getenv("PYTHON");
   if (py == NULL || py[0] == '\0') {
     py = "/usr/bin/python3";
   }
-  const char *script = getenv("SMC_MC_REPORT");
-  if (script == NULL || script[0] == '\0') {
-    script = SMC_SOURCE_DIR "/tools/mc_report.py";
+  char script[4200];
+  if (report_script(script, sizeof script) != 0) {
+    return 1;
   }
-  char *argv[] = { (char *)py, (char *)script, (char *)"--runs", (char *)csv, (char *)"--out", (char *)dir,
+  char *argv[] = { (char *)py, script, (char *)"--runs", (char *)csv, (char *)"--out", (char *)dir,
                    (char *)"--scenario", (char *)scenario, (char *)"--meta", (char *)meta, NULL };
   pid_t pid;
   const int e = posix_spawnp(&pid, py, NULL, NULL, argv, environ);

@@ -1,0 +1,106 @@
+# Copyright (C) 2026 The SMC attitude module authors
+# SPDX-License-Identifier: GPL-2.0-or-later
+"""The simulator's facts as the simulator states them: `smc_sitl --describe`
+(or `smc_mc --describe`, the same document plus its runs columns;
+docs/spec/SITL_INTERFACE.md section 8). The one source, for every tool, of
+the law list and enum numbers, the scenario keys' defaults and ranges, the
+plant defaults, the log columns and the Monte Carlo spreads: a tool reads
+them here instead of keeping its own copy.
+
+Which executable: the one given (a tool's --smc-mc or --sitl), else the
+environment's SMC_SITL, else build/sw/sitl/smc_sitl of this checkout.
+"""
+
+import functools
+import json
+import os
+import subprocess
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEFAULT_EXE = os.path.join(ROOT, "build", "sw", "sitl", "smc_sitl")
+
+
+class FactsError(RuntimeError):
+    """The executable is missing or its document is not the one expected."""
+
+
+def executable(exe=None):
+    """The executable to ask: exe, else $SMC_SITL, else the build tree's."""
+    return exe or os.environ.get("SMC_SITL") or DEFAULT_EXE
+
+
+@functools.lru_cache(maxsize=None)
+def _describe(exe):
+    if not os.path.exists(exe):
+        raise FactsError("%s --describe: no such executable: build first (make build) or set SMC_SITL" % exe)
+    try:
+        p = subprocess.run([exe, "--describe"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           universal_newlines=True, timeout=60)
+    except (OSError, subprocess.SubprocessError) as e:
+        raise FactsError("%s --describe: %s" % (exe, e)) from None
+    if p.returncode != 0:
+        raise FactsError("%s --describe: exit %d: %s" % (exe, p.returncode, p.stderr.strip()[:200]))
+    try:
+        d = json.loads(p.stdout)
+    except ValueError as e:
+        raise FactsError("%s --describe: not JSON (%s)" % (exe, e)) from None
+    for member in ("version", "laws", "keys", "columns", "mc_spreads", "plant_defaults", "period_s"):
+        if member not in d:
+            raise FactsError("%s --describe: no %r member" % (exe, member))
+    return d
+
+
+def describe(exe=None):
+    """The whole document (a dict; do not modify it)."""
+    return _describe(executable(exe))
+
+
+def number(x):
+    """A value of the document as a float: "inf" / "-inf" are the JSON spellings of infinities."""
+    if isinstance(x, str):
+        return float(x)
+    return x
+
+
+def laws(exe=None):
+    """Every law of the registry, in its order: dicts with name, id, family
+    ("sliding_mode" | "baseline"), core_law (the airframe's enum number, or
+    None), base, observer, incremental, slope."""
+    return describe(exe)["laws"]
+
+
+def law_names(exe=None):
+    return tuple(law["name"] for law in laws(exe))
+
+
+def key(name, exe=None):
+    """The entry of scenario key "section.name" (KeyError if there is none)."""
+    for k in describe(exe)["keys"]:
+        if k["key"] == name:
+            return k
+    raise KeyError("%s: not a scenario key of %s" % (name, executable(exe)))
+
+
+def key_default(name, exe=None):
+    """A key's default as a number or word (None: it defaults to another key's value)."""
+    return number(key(name, exe)["default"])
+
+
+def plant_defaults(exe=None):
+    """{"m": 0.42, ...}: the [plant] keys at their defaults (floats; inf for none)."""
+    return {k: number(x) for k, x in describe(exe)["plant_defaults"].items()}
+
+
+def mc_spreads(exe=None):
+    """The [mc] keys: dicts with key, name, default, min, max, unit, doc."""
+    return describe(exe)["mc_spreads"]
+
+
+def log_columns(exe=None):
+    """The per-tick log's columns in order: dicts with name and unit."""
+    return describe(exe)["columns"]
+
+
+def period(exe=None):
+    """The control period, s."""
+    return describe(exe)["period_s"]
