@@ -86,3 +86,13 @@ if(SMC_SCIPY_PY AND TARGET smc_sitl)
                    --laws smc,ntsmc,ntsmc_dob,pid,indi --check)
   set_tests_properties(tools_smc_identify tools_identify_demo PROPERTIES LABELS "tools")
 endif()
+
+# Tables of the docs that a script prints (issue 18): the script's output and
+# the committed text must agree.
+if(TARGET smc_sitl)
+  add_test(NAME pid_tuning_table
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_doc_table.py
+                   ${PROJECT_SOURCE_DIR}/docs/PERFORMANCE.md --
+                   ${Python3_EXECUTABLE} ${SMC_TOOLS_DIR}/pid_tuning_check.py --sitl $<TARGET_FILE:smc_sitl> --markdown)
+  set_tests_properties(pid_tuning_table PROPERTIES LABELS "tools")
+endif()
