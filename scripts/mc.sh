@@ -4,11 +4,12 @@
 #
 # usage: scripts/mc.sh [BUILD [OUT [RUNS]]]
 #   BUILD  CMake build directory holding sw/sitl/smc_mc (default build)
-#   OUT    output directory (default out/mc); OUT/<campaign>/{runs.csv,report.md,box_*.png}
-#   RUNS   runs per law (default 200; the committed report uses 200)
+#   OUT    output directory (default out/mc); OUT/<campaign>/{runs.csv,report.md,summary.md,box_*.png}
+#   RUNS   runs per law (default 200; the committed summaries use 200)
 # Environment: PYTHON (a python3 with matplotlib; default /usr/bin/python3),
 # MC_SEED (default 1), MC_JOBS (default: all cores).
-# docs/robustness/ is regenerated with: scripts/mc.sh build docs/robustness
+# docs/robustness/*/summary.md (committed; CTest robustness_summaries compares) is
+# regenerated with: scripts/mc.sh build docs/robustness (the rest there is not committed)
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}

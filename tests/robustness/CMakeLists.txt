@@ -42,3 +42,12 @@ if(TARGET smc_mc)
                    ${PROJECT_SOURCE_DIR}/conf/sitl ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
   set_tests_properties(robustness_full_disk PROPERTIES LABELS "robustness" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endif()
+
+# The committed campaign summaries (docs/robustness/*/summary.md) against a
+# fresh scripts/mc.sh: every campaign, 200 runs per law (about 90 CPU s).
+if(TARGET smc_mc AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME robustness_summaries
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_summaries.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/summaries)
+  set_tests_properties(robustness_summaries PROPERTIES LABELS "robustness;slow" TIMEOUT 1800)
+endif()
