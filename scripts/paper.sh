@@ -14,6 +14,7 @@ BUILD=${1:-build}
 OUT=${2:-out}
 HERE=$(cd "$(dirname "$0")/.." && pwd)
 SITL=$BUILD/sw/sitl/smc_sitl
+export SMC_SITL="$SITL" # the tools read the simulator's facts from its --describe
 SCEN=$HERE/conf/sitl/paper.ini
 if [ -z "${PYTHON:-}" ]; then
   for p in python3 /usr/bin/python3; do

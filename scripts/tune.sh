@@ -27,6 +27,7 @@ PY=${PYTHON:-python3}
 LAWS=${TUNE_LAWS:-"ismc intsmc smc_dob ntsmc_dob svntsmc_dob pid indi smc ntsmc svntsmc svntsmc_fa"}
 SCEN=${TUNE_SCENARIO:-conf/sitl/mc_paper.ini}
 MC="$BUILD/sw/sitl/smc_mc"
+export SMC_SITL="${SMC_SITL:-$BUILD/sw/sitl/smc_sitl}" # the tools read the simulator's facts from its --describe
 if [ ! -x "$MC" ]; then
   echo "tune.sh: $MC not found: build first (make)" >&2
   exit 2

@@ -20,6 +20,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
+export SMC_SITL="${SMC_SITL:-$BUILD/sw/sitl/smc_sitl}" # the tools read the simulator's facts from its --describe
 OUT=${2:-out/tuning}
 RUNS=${3:-200}
 PY=${PYTHON:-python3}

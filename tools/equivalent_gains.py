@@ -23,9 +23,9 @@ kp = k mu / Phi (exact: linear in e) and the SECANT derivative gain at
 |edot| = R, kd = k R^(1-r) + (k mu xi / Phi) R^(r-1), k = 1 / (xi r),
 r = beta / alpha; without --edot-ref it is refused.
 
-The values come, in increasing priority, from the core's defaults
-(sw/airborne/modules/stabilization/smc_defaults.h, their one definition),
-the file's [ctrl] section, the law's section ([law.ismc] by default) and
+The values come, in increasing priority, from the core's defaults as the
+simulator states them (`smc_sitl --describe`, tools/sitl_facts.py; --sitl
+names the executable), the file's [ctrl] section, the law's section ([law.ismc] by default) and
 --set KEY=VALUE; per-axis keys (ctrl.mu_phi) override the all-axes key.
 
 usage:
@@ -39,16 +39,15 @@ import argparse
 import configparser
 import math
 import os
-import re
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sitl_facts  # noqa: E402
+
 AXES = ("phi", "theta", "psi")
-LAWS = ("ismc", "intsmc")
-DEFAULTS_H = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "sw", "airborne", "modules",
-                          "stabilization", "smc_defaults.h")
-# key -> the core's default name in smc_defaults.h
-DEFAULT_NAMES = {"lambda": "LAMBDA", "mu": "MU", "xi": "XI", "alpha": "ALPHA", "beta": "BETA",
-                 "phi_bl": "PHI_BL", "incr_wn": "INCR_WN", "incr_zeta": "INCR_ZETA"}
+# The ctrl.* keys the linear part reads; their defaults are the simulator's
+# (smc_sitl --describe, the core's smc_defaults.h through the key table).
+DEFAULT_KEYS = ("lambda", "mu", "xi", "alpha", "beta", "phi_bl", "incr_wn", "incr_zeta")
 PER_AXIS = ("lambda", "mu", "xi", "alpha", "beta")
 
 
@@ -56,20 +55,23 @@ class GainsError(ValueError):
     """Bad input: the message names the key, the value and where it came from."""
 
 
-def core_defaults(path=DEFAULTS_H):
-    """The core's defaults of the keys above, parsed from smc_defaults.h."""
+def incremental_laws(exe=None):
+    """The incremental laws of the registry (ismc, intsmc), in its order."""
     try:
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
-    except OSError as e:
-        raise GainsError("cannot read the core's defaults %s: %s" % (path, e.strerror))
-    out = {}
-    for key, name in DEFAULT_NAMES.items():
-        m = re.search(r"^#define SMC_DEFAULT_%s\s+([-+0-9.eE]+)\b" % name, text, re.M)
-        if m is None:
-            raise GainsError("%s: no SMC_DEFAULT_%s" % (path, name))
-        out[key] = (float(m.group(1)), "default (smc_defaults.h)")
-    return out
+        return tuple(x["name"] for x in sitl_facts.laws(exe) if x["incremental"])
+    except sitl_facts.FactsError as e:
+        raise GainsError(str(e))
+
+
+def core_defaults(exe=None):
+    """The defaults of the keys above and of run.switch, as the simulator states them."""
+    try:
+        out = {k: (float(sitl_facts.key_default("ctrl." + k, exe)), "default (smc_sitl --describe)")
+               for k in DEFAULT_KEYS}
+        sw = (sitl_facts.key_default("run.switch", exe), "default")
+    except (sitl_facts.FactsError, KeyError) as e:
+        raise GainsError(str(e))
+    return out, sw
 
 
 def _number(key, text, where):
@@ -82,11 +84,10 @@ def _number(key, text, where):
     return v
 
 
-def collect(ini=None, section=None, sets=()):
+def collect(ini=None, section=None, sets=(), exe=None):
     """Values {name: (value, where)} of ctrl.* keys (names without 'ctrl.'),
     and the switching function (run.switch)."""
-    vals = core_defaults()
-    sw = ("tanh", "default")
+    vals, sw = core_defaults(exe)
     layers = []
     if ini is not None:
         cp = configparser.ConfigParser(interpolation=None, inline_comment_prefixes=(";", "#"))
@@ -196,19 +197,24 @@ def format_section(law, gains, source, edot_ref=None):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--ini", help="scenario file with the law's section")
-    ap.add_argument("--law", choices=LAWS, help="ismc (default) or intsmc")
+    ap.add_argument("--law", help="ismc (default) or intsmc (the incremental laws of smc_sitl --describe)")
     ap.add_argument("--section", help="the law's section (default law.LAW)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a key")
     ap.add_argument("--edot-ref", type=float, help="intsmc: |edot| of the secant gain, rad/s")
+    ap.add_argument("--sitl", help="smc_sitl or smc_mc whose --describe gives the defaults "
+                    "(default: $SMC_SITL, else build/sw/sitl/smc_sitl)")
     a = ap.parse_args(argv)
-    law = a.law
-    if law is None:
-        law = a.section[4:] if a.section is not None and a.section[4:] in LAWS else "ismc"
-    section = a.section
-    if section is None and a.ini is not None:
-        section = "law." + law
     try:
-        vals, sw = collect(a.ini, section, a.set)
+        laws = incremental_laws(a.sitl)
+        law = a.law
+        if law is None:
+            law = a.section[4:] if a.section is not None and a.section[4:] in laws else laws[0]
+        if law not in laws:
+            raise GainsError("--law %s: an incremental law (%s)" % (law, ", ".join(laws)))
+        section = a.section
+        if section is None and a.ini is not None:
+            section = "law." + law
+        vals, sw = collect(a.ini, section, a.set, a.sitl)
         gains = equivalent(vals, sw, law, a.edot_ref)
     except GainsError as e:
         print("equivalent_gains: %s" % e, file=sys.stderr)

@@ -45,7 +45,6 @@ IDENT_INI = os.path.join(ROOT, "conf", "sitl", "identify.ini")
 EVAL_INI = os.path.join(ROOT, "conf", "sitl", "tuned.ini")
 MASS = 0.42
 NOMINAL = {"Jxx": 1.8e-3, "Jyy": 1.8e-3, "Jzz": 4.7e-3, "motor_tau": 0.02}
-LAWS = smc_design.LAWS
 
 
 def draw(rng, n):
@@ -206,6 +205,12 @@ def check(s):
 
 
 def main(argv=None):
+    pre = argparse.ArgumentParser(add_help=False)
+    pre.add_argument("--sitl")
+    known, _ = pre.parse_known_args(argv)
+    if known.sitl:  # the design rule reads its defaults from this executable's --describe
+        os.environ["SMC_SITL"] = known.sitl
+    LAWS = smc_design.laws()  # noqa: N806 (the designed laws, from the simulator)
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--sitl", required=True, help="the smc_sitl executable")
     ap.add_argument("--out", required=True, help="output directory")

@@ -40,6 +40,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sitl_facts  # noqa: E402
 import tool_io  # noqa: E402
 
 tool_io.require_plotting("plot_sitl.py", __name__ == "__main__")
@@ -51,14 +52,19 @@ PROG = "plot_sitl.py"
 R2D = 180.0 / math.pi
 AXES = ("phi", "theta", "psi")
 GREEK = {"phi": r"$\phi$", "theta": r"$\theta$", "psi": r"$\psi$"}
-DT = 0.002  # control period of docs/spec/SITL_INTERFACE.md
-# The first columns of every log (docs/spec/SITL_INTERFACE.md "Log").
-BASE = ("t,phi,theta,psi,phidot,thetadot,psidot,phi_d,theta_d,psi_d,u1,u2,u3,u4,T1,T2,T3,T4,"
-        "sigma1,sigma2,sigma3,f1,f2,f3").split(",")
 RATIO = 5.0  # runs whose peaks differ by more than this get a log axis
 
 
 MAX_POINTS = 20000  # rows kept per log (every k-th tick and the last): bounded memory for any length
+
+
+def facts():
+    """(the columns every log has, the control period) as the simulator states
+    them (smc_sitl --describe: docs/spec/SITL_INTERFACE.md sections 4 and 8)."""
+    try:
+        return [c["name"] for c in sitl_facts.log_columns() if c.get("fixed")], sitl_facts.period()
+    except sitl_facts.FactsError as e:
+        raise InputError(str(e))
 
 
 def load(path, max_points=MAX_POINTS):
@@ -67,7 +73,7 @@ def load(path, max_points=MAX_POINTS):
     Streamed (tool_io.stream_log): every line is checked, at most max_points
     rows are kept. "_rows" is the log's row count, "_nonfinite" the count of
     NaN/inf per column over every row (flagged on the figures)."""
-    header, kept, nrows, nonfinite = stream_log(path, "log", BASE, max_points)
+    header, kept, nrows, nonfinite = stream_log(path, "log", facts()[0], max_points)
     data = np.array(kept, dtype=float).reshape(len(kept), len(header))
     d = {name: data[:, i] for i, name in enumerate(header)}
     d["_rows"], d["_nonfinite"] = nrows, nonfinite
@@ -271,13 +277,14 @@ def context(runs, sc):
     amp, g0, dur = key_float(sc, "wind.gust_amp"), key_float(sc, "wind.gust_start"), key_float(sc, "wind.gust_duration")
     gust = (g0, g0 + dur) if (math.isfinite(amp) and amp != 0.0 and math.isfinite(g0 + dur)) else (0.0, 0.0)
     duration = key_float(sc, "run.duration")
-    ends = [float(d["t"][-1]) + DT for _, d in runs]
+    dt = facts()[1]
+    ends = [float(d["t"][-1]) + dt for _, d in runs]
     if not math.isfinite(duration):
         duration = max(ends)
     div = []
     for k, ((label, _), end) in enumerate(zip(runs, ends)):
-        if end < duration - 1.5 * DT:
-            div.append((label, end - DT, style(k)["color"]))
+        if end < duration - 1.5 * dt:
+            div.append((label, end - dt, style(k)["color"]))
     # fault.* onsets of the faults the scenario switches on (docs/SITL.md section 3)
     faults = [(t_key, key_float(sc, "fault." + t_key)) for on, t_key in (
         ("rotor", "rotor_t"), ("gyro_step_p", "gyro_step_t"), ("gyro_step_q", "gyro_step_t"),

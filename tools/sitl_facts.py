@@ -56,8 +56,9 @@ def describe(exe=None):
 
 
 def number(x):
-    """A value of the document as a float: "inf" / "-inf" are the JSON spellings of infinities."""
-    if isinstance(x, str):
+    """A value of the document: "inf" / "-inf" (the JSON spellings of infinities)
+    as floats, any other value (a number, a word, None) as it is."""
+    if x in ("inf", "-inf"):
         return float(x)
     return x
 

@@ -41,16 +41,20 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sitl_facts  # noqa: E402
 import smc_campaign  # noqa: E402
 import vehicle_model  # noqa: E402
 
-LAWS = ("smc", "ntsmc", "svntsmc", "svntsmc_fa", "smc_dob", "ntsmc_dob", "svntsmc_dob", "pid", "indi")
-DOB_BASE = {"smc_dob": "smc", "ntsmc_dob": "ntsmc", "svntsmc_dob": "svntsmc"}
 AXES = ("phi", "theta", "psi")
 # Linear part kd = a w, kp = b w^2 of each family at bandwidth w.
 NOISE_FORM = {"sm": (2.0, 1.0), "pid": (2.5, 2.0), "indi": (2.0, 1.0)}
-AIRFRAME_LAW = {"smc": 0, "ntsmc": 1, "svntsmc": 2, "svntsmc_fa": 3, "ntsmc_dob": 4, "svntsmc_dob": 5,
-                "smc_dob": 6}
+# The baselines the rule has a form for (step 4); the sliding-mode laws are
+# the registry's (smc_sitl --describe) but the incremental ones (tools/smc_tune.py
+# gives those their base law's rule).
+BASELINE_RULES = ("pid", "indi")
+# The scenario whose vehicle, noise and [mc] budget are the rule's defaults.
+PAPER_SCENARIO = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "conf", "sitl",
+                              "mc_paper.ini")
 D2R = math.pi / 180.0
 
 
@@ -58,16 +62,53 @@ class DesignError(ValueError):
     """An input the rule cannot use (names the input and the value)."""
 
 
+def _laws():
+    try:
+        return sitl_facts.laws()
+    except sitl_facts.FactsError as e:
+        raise DesignError(str(e))
+
+
+def laws():
+    """The laws the rule designs, in the registry's order."""
+    return tuple(x["name"] for x in _laws()
+                 if (x["family"] == "sliding_mode" and not x["incremental"]) or x["name"] in BASELINE_RULES)
+
+
+def airframe_laws():
+    """{law: the airframe's STABILIZATION_SMC_LAW} of the sliding-mode laws the rule designs."""
+    return {x["name"]: x["core_law"] for x in _laws() if x["family"] == "sliding_mode" and not x["incremental"]}
+
+
+def dob_base():
+    """{observer law: the law whose surface it uses}."""
+    return {x["name"]: x["base"] for x in _laws() if x["observer"]}
+
+
+def __getattr__(name):  # smc_design.LAWS for the other tools (PEP 562)
+    if name == "LAWS":
+        return laws()
+    raise AttributeError(name)
+
+
 def vehicle_defaults():
-    """The paper's test bed (CONTROL_SPEC section 2) and mc_paper.ini's noise and budget."""
-    return {
-        "m": 0.42, "L": 0.18, "Jxx": 1.8e-3, "Jyy": 1.8e-3, "Jzz": 4.7e-3, "c": 0.03,
-        "g": 9.81, "kT": 5.7e-6, "kM": 1.7e-7, "motor_tau": 0.02, "T_min": 0.096, "T_max": 2.5,
-        "gyro_noise": 0.2, "att_noise": 0.05, "dt": 0.002,
-        "J_spread": 0.3, "c_spread": 0.5, "kT_spread": 0.2, "kM_spread": 0.2, "d_ext": 0.0,
-        "angle": 15.0, "chatter": 0.48, "separation": 4.0, "margin": 1.5, "f_max": 2.0,
-        "alpha": 11, "beta": 13,
-    }
+    """The paper's test bed as the simulator's defaults (smc_sitl --describe:
+    plant, ctrl.T_min, the [mc] spreads, alpha and beta, the period) with
+    conf/sitl/mc_paper.ini's rotor lag, thrust limit and noise, and the rule's
+    own budget."""
+    try:
+        p = sitl_facts.plant_defaults()
+        d = sitl_facts.key_default
+        v = {k: p[k] for k in ("m", "L", "Jxx", "Jyy", "Jzz", "c", "g", "kT", "kM", "motor_tau", "T_max")}
+        v.update({"T_min": d("ctrl.T_min"), "gyro_noise": d("sensors.gyro_noise"),
+                  "att_noise": d("sensors.att_noise"), "dt": sitl_facts.period()})
+        v.update({k: d("mc." + k) for k in ("J_spread", "c_spread", "kT_spread", "kM_spread")})
+        v.update({"alpha": int(d("ctrl.alpha")), "beta": int(d("ctrl.beta"))})
+    except (sitl_facts.FactsError, KeyError) as e:
+        raise DesignError(str(e))
+    read_scenario(PAPER_SCENARIO, v)
+    v.update({"d_ext": 0.0, "angle": 15.0, "chatter": 0.48, "separation": 4.0, "margin": 1.5, "f_max": 2.0})
+    return v
 
 
 def check_inputs(v):
@@ -217,7 +258,7 @@ def dob_gains(v):
     vv = dict(v, chatter=max(v["chatter"] - obs["chat"], 0.1 * v["chatter"]))
     base = sliding_gains(vv, residual=obs["frac"])
     out = {}
-    for law, b in DOB_BASE.items():
+    for law, b in dob_base().items():
         out[law] = dict(base[b], dob_L=obs["L"], dob_tau=obs["tau"], dob_max=obs["max"])
     return out
 
@@ -279,9 +320,9 @@ def law_lines(law, g):
     return out
 
 
-def ini_block(gains, laws=LAWS):
+def ini_block(gains, names=None):
     out = []
-    for law in laws:
+    for law in laws() if names is None else names:
         out.append("[law.%s]" % law)
         out += law_lines(law, gains[law])
         out.append("")
@@ -290,10 +331,11 @@ def ini_block(gains, laws=LAWS):
 
 def airframe_block(law, g, v):
     """<section name="STABILIZATION_SMC"> defines of one sliding-mode law."""
-    if law not in AIRFRAME_LAW:
+    airframe = airframe_laws()
+    if law not in airframe:
         raise DesignError("--airframe-law %s: the airframe flies a sliding-mode law (%s)"
-                          % (law, ", ".join(AIRFRAME_LAW)))
-    d = [("LAW", "%d" % AIRFRAME_LAW[law]), ("SWITCH", "1"), ("PHI_BL", "%.6g" % g["phi_bl"])]
+                          % (law, ", ".join(airframe)))
+    d = [("LAW", "%d" % airframe[law]), ("SWITCH", "1"), ("PHI_BL", "%.6g" % g["phi_bl"])]
     keys = [("XI", g.get("xi")), ("MU", g["mu"]), ("LAMBDA", g.get("lam")),
             ("DOB_L", g.get("dob_L")), ("DOB_TAU", [g["dob_tau"]] * 3 if "dob_tau" in g else g.get("dob_tau3")),
             ("DOB_MAX", g.get("dob_max")),
@@ -386,7 +428,7 @@ def parse_args(argv):
     for k, x in d.items():
         ap.add_argument("--" + k.replace("_", "-"), dest=k, type=type(x), default=None,
                         help="default %g" % x)
-    ap.add_argument("--laws", default=",".join(LAWS), help="laws of the INI block")
+    ap.add_argument("--laws", default=",".join(laws()), help="laws of the INI block")
     ap.add_argument("--airframe-law", default="ntsmc", help="law of the airframe block")
     ap.add_argument("--format", choices=("ini", "xml", "both"), default="both")
     ap.add_argument("--from-ini", help="print the airframe block of --airframe-law's [law.NAME] section "
@@ -404,19 +446,20 @@ def parse_args(argv):
 
 def render(a, v):
     """The whole output (summary, INI block, airframe block), or DesignError: all or nothing."""
-    laws = [x for x in a.laws.split(",") if x]
-    for law in laws:
-        if law not in LAWS:
-            raise DesignError("--laws: unknown law %r (valid: %s)" % (law, ", ".join(LAWS)))
+    known = laws()
+    chosen = [x for x in a.laws.split(",") if x]
+    for law in chosen:
+        if law not in known:
+            raise DesignError("--laws: unknown law %r (valid: %s)" % (law, ", ".join(known)))
     model = vehicle_model.load(a.model) if a.model else None  # its own errors (ModelError)
     try:
         gains = design(v)
-        check_outputs(ini_block(gains, LAWS), v)  # every law's, whatever --laws prints
+        check_outputs(ini_block(gains, known), v)  # every law's, whatever --laws prints
         out = [summary(v, gains)]
         if model is not None:
             out.append(vehicle_model.ctrl_lines(model) + "\n")
         if a.format in ("ini", "both"):
-            out.append(ini_block(gains, laws))
+            out.append(ini_block(gains, chosen))
         if a.format in ("xml", "both"):
             block = airframe_block(a.airframe_law, gains[a.airframe_law] if a.airframe_law in gains else {}, v)
             out.append(vehicle_model.with_airframe_model(block, model) if model is not None else block)

@@ -61,9 +61,13 @@ EXTRA_KEYS = {
     "ismc": [("ctrl.incr_zeta", 0.70710678, False), ("ctrl.incr_act_tau", None, False)],
     "intsmc": [("ctrl.incr_zeta", 0.70710678, False), ("ctrl.incr_act_tau", None, False)],
 }
-# Laws without a rule of their own take the rule of the law whose surface and
-# reaching law they share (CONTROL_SPEC 4.7), their filter INDI's rule.
-RULE_OF = {"ismc": "smc", "intsmc": "ntsmc"}
+
+
+def rule_of():
+    """Laws without a rule of their own (the incremental ones) take the rule of
+    the law whose surface and reaching law they share (CONTROL_SPEC 4.7, the
+    registry's base law: smc_sitl --describe), their filter INDI's rule."""
+    return {x["name"]: x["base"] for x in smc_design.sitl_facts.laws() if x["incremental"]}
 # Hard limits of keys (core or SITL rules, or a physical range): (low, high).
 LIMITS = {"dob_L": (None, 900.0), "f_max": (1.0, None), "zeta": (0.2, 2.0), "rate_lp_hz": (2.0, 249.0),
           "filt_hz": (0.5, 100.0), "act_tau": (0.002, 0.2), "g1_scale": (0.2, 5.0), "incr_wn": (3.0, 600.0),
@@ -201,14 +205,14 @@ def design_start(a, law, chatter):
     smc_design.read_scenario(a.scenario, v)
     v["chatter"] = chatter
     g = smc_design.design(v)
-    rule = RULE_OF.get(law, law)
+    rule = rule_of().get(law, law)
     pairs = mc.parse_section(smc_design.ini_block(g, [rule]), rule)
     if law == "pid":
         pairs = pid_gains(pairs, smc_design.jprime(v))
     elif law == "indi":
         pairs = [(k, x) for k, x in pairs if k != "indi.filt_hz"]
         pairs += [("indi.filt_hz_%s" % ax, g["indi"]["filt_hz"]) for ax in AXES]
-    elif law in RULE_OF:  # the incremental laws: INDI's filter (rule step 5)
+    elif law in rule_of():  # the incremental laws: INDI's filter (rule step 5)
         pairs.append(("ctrl.incr_wn", 2.0 * math.pi * g["indi"]["filt_hz"]))
     have = dict(pairs)
     for key, x0, per_axis in EXTRA_KEYS.get(law, []):
@@ -459,9 +463,13 @@ def parse_args(argv):
         raise InputError("--scales: at least one aero scale")
     a.json = a.json or os.path.splitext(a.out)[0] + ".json"
     a.state = a.state or os.path.splitext(a.out)[0] + ".state.json"
-    if a.start == "design" and a.law not in smc_design.LAWS and a.law not in RULE_OF:
+    try:
+        designed, rules = smc_design.laws(), rule_of()
+    except (smc_design.DesignError, smc_design.sitl_facts.FactsError) as e:
+        raise InputError(str(e))
+    if a.start == "design" and a.law not in designed and a.law not in rules:
         raise InputError("--law %s: tools/smc_design.py has no rule for it (laws: %s); give --start FILE"
-                         % (a.law, ", ".join(smc_design.LAWS + tuple(RULE_OF))))
+                         % (a.law, ", ".join(designed + tuple(rules))))
     if a.start != "design" and not os.path.isfile(a.start):
         raise InputError("--start %s: no such file" % a.start)
     for f in [a.scenario] + a.fault_campaign:

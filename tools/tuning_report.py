@@ -29,12 +29,12 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sitl_facts  # noqa: E402
 import smc_campaign as mc  # noqa: E402
 import tool_io  # noqa: E402
 from tool_io import InputError  # noqa: E402
 
 PROG = "tuning_report"
-BASELINES = ("pid", "indi", "indi_eq")
 EQ = "indi_eq"  # INDI with the best law's equivalent linear gains (tools/equivalent_gains.py)
 # (label, CSV column, statistic): the paired comparisons (lower is better for each)
 METRICS = (("median RMS roll (deg)", "rms_phi_deg", "median"), ("p95 RMS roll (deg)", "rms_phi_deg", "p95"),
@@ -151,7 +151,11 @@ def choose_best(a, conds, laws):
     mean ln P_c (tools/smc_tune.py's objective) over every condition, on the
     TRAINING draws (--train-seed): the held-out draws choose nothing."""
     import smc_tune
-    fam = [x for x in laws if x not in BASELINES]
+    try:  # the family as the simulator states it (smc_sitl --describe; indi_eq is INDI)
+        sliding = {x["name"] for x in sitl_facts.laws() if x["family"] == "sliding_mode"}
+    except sitl_facts.FactsError as e:
+        raise InputError(str(e))
+    fam = [x for x in laws if x in sliding]
     if not fam:
         return None, {}
     score = {law: [0, 0.0] for law in fam}

@@ -107,6 +107,9 @@ if(PPZ_PLOT_PY)
   add_test(NAME pprz_log_plot COMMAND ${PPZ_PLOT_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_ppz_log_plot.py
            ${PPRZ_REPO} ${PPRZ_REPO}/out/nps/logs)
   set_tests_properties(pprz_log_plot PROPERTIES LABELS paparazzi)
+  if(TARGET smc_sitl) # plot_sitl.py reads the log's columns from smc_sitl --describe
+    set_property(TEST pprz_log_plot APPEND PROPERTY ENVIRONMENT SMC_SITL=$<TARGET_FILE:smc_sitl>)
+  endif()
 endif()
 
 # The real firmware of make ppz-build links the SMC modules and not the stock

@@ -6,6 +6,7 @@
 set -u
 CASE=$1
 SITL=$2
+export SMC_SITL="$SITL" # the tools read the simulator's facts from its --describe
 BENCH=$3
 TOOLS=$4
 W=$5/$CASE

@@ -96,3 +96,19 @@ if(TARGET smc_sitl)
                    ${Python3_EXECUTABLE} ${SMC_TOOLS_DIR}/pid_tuning_check.py --sitl $<TARGET_FILE:smc_sitl> --markdown)
   set_tests_properties(pid_tuning_table PROPERTIES LABELS "tools")
 endif()
+
+# --describe against what the programs do and the C sources, and every tool
+# that reads a fact against the binary (issue 18).
+if(TARGET smc_sitl AND TARGET smc_mc AND SMC_TUNE_PY)
+  add_test(NAME tools_facts
+           COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_facts.py $<TARGET_FILE:smc_sitl>
+                   $<TARGET_FILE:smc_mc> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/facts)
+  set_tests_properties(tools_facts PROPERTIES LABELS "tools")
+endif()
+
+# Every tool reads the simulator's facts from smc_sitl --describe
+# (tools/sitl_facts.py): the tests give them this build's executable.
+if(TARGET smc_sitl)
+  get_property(smc_tools_tests DIRECTORY PROPERTY TESTS)
+  set_property(TEST ${smc_tools_tests} APPEND PROPERTY ENVIRONMENT SMC_SITL=$<TARGET_FILE:smc_sitl>)
+endif()

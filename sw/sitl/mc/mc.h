@@ -130,6 +130,8 @@ void mc_apply_draw(const struct sitl_scenario *base, const struct mc_draw *d, st
 const char *mc_csv_header(void);
 /** The header of a campaign with (fault_cols != 0) or without the fault columns. */
 const char *mc_csv_header_for(int fault_cols);
+/** The last column of every runs CSV: the row's checksum (mc_crc32). */
+#define MC_CRC_COLUMN "crc32"
 /** --describe: the JSON of sitl_describe.h with "runs_columns"; the exit code. */
 int mc_describe(FILE *fp);
 /** That column table and its length (tests): without the fault columns. */

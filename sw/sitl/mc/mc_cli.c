@@ -32,12 +32,20 @@
 #include "mc.h"
 #include "sitl_describe.h"
 
-/* The simulator's document plus the runs CSV's columns (with the fault
- * columns, which a campaign with fault draws adds). 0, or 1 on a write error. */
+/* The simulator's document plus the runs CSV's columns as a campaign with
+ * fault draws writes them: the table's, then the checksum. 0, or 1 on a write error. */
 int mc_describe(FILE *fp)
 {
-  struct sitl_describe_extra runs = { "runs_columns", NULL, 0 };
-  runs.cols = mc_csv_columns_for(1, &runs.n);
+  static struct sitl_col cols[128];
+  size_t n;
+  const struct sitl_col *table = mc_csv_columns_for(1, &n);
+  if (n + 1u > sizeof cols / sizeof cols[0]) {
+    fprintf(stderr, "smc_mc: --describe: %zu columns do not fit\n", n);
+    return 1;
+  }
+  memcpy(cols, table, n * sizeof *cols);
+  cols[n] = (struct sitl_col){ MC_CRC_COLUMN, "", NULL, 0 };
+  const struct sitl_describe_extra runs = { "runs_columns", cols, n + 1u };
   if (sitl_describe_write(fp, "smc_mc", &runs, 1) != 0) {
     fprintf(stderr, "smc_mc: --describe: stdout: write error\n");
     return 1;

@@ -143,7 +143,7 @@ static const struct sitl_col columns[] = {
 #define DIVERGED_FIELD 15
 
 /** The name of the checksum field that ends every row. */
-#define CRC_NAME "crc32"
+#define CRC_NAME MC_CRC_COLUMN
 
 static char header[NCOLS_BASE * 24u + sizeof CRC_NAME];
 static char header_faults[NCOLS_ALL * 24u + sizeof CRC_NAME];
