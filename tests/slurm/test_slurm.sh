@@ -29,6 +29,7 @@ if [ "$MODE" = tune ]; then
   mkdir -p "$FB/sw/sitl" "$T/tune"
   printf '#!/bin/sh\nexec %s %s "$@"\n' "$PY" "$SRC/tests/tools/fake_smc_mc.py" > "$FB/sw/sitl/smc_mc"
   chmod +x "$FB/sw/sitl/smc_mc"
+  ln -s "$BUILD/sw/sitl/smc_sitl" "$FB/sw/sitl/smc_sitl" # the tuner's facts (smc_sitl --describe, tools/sitl_facts.py)
   export PYTHON=$PY FAKE_MODE=chatter FAKE_BAD_LAWS=pid TUNE_FAULTS=""
   export TUNE_ARGS="--train-runs 2 --stress-runs 1 --scales 0.02 --stress-scales 0.02 --start-tries 1"
   rc=0
