@@ -220,6 +220,18 @@ class Tools(unittest.TestCase):
         m, c = D["plant_defaults"]["m"], D["plant_defaults"]["c"]
         self.assertEqual(k["J"], D["plant_defaults"]["Jxx"] + m * c * c)
 
+    def test_mc_report_columns(self):
+        import mc_report
+        cols = [c["name"] for c in describe(MC)["runs_columns"]]
+        # the drawn parameters: the columns between seed and status, then the fault columns before crc32
+        self.assertEqual(mc_report.DRAWN, cols[cols.index("seed") + 1:cols.index("status")])
+        self.assertEqual(mc_report.DRAWN_FAULTS, cols[cols.index("chattering_psi") + 1:-1])
+        for col in [m[0] for m in mc_report.METRICS] + mc_report.BOXES:
+            self.assertIn(col, cols)
+        units = {c["name"]: c["unit"] for c in describe(MC)["runs_columns"]}
+        for col, _, unit, _ in mc_report.METRICS:
+            self.assertEqual(unit, units[col], col)
+
     def test_tuning_report_family(self):
         sliding = {x["name"] for x in D["laws"] if x["family"] == "sliding_mode"}
         self.assertEqual(sliding, set(core_enum()))
