@@ -167,7 +167,7 @@ static void bl_destroy(void *self)
   free(self);
 }
 
-const struct sitl_controller_ops sitl_pid_ops = { pid_create, pid_enter, pid_step, bl_destroy, NULL, false };
+const struct sitl_controller_ops sitl_pid_ops = { pid_create, pid_enter, pid_step, bl_destroy, NULL };
 
 /* ------------------------------------------------------------------ */
 /* INDI                                                                */
@@ -263,5 +263,4 @@ static void indi_feedback(void *self, const float u_real[3])
   s->have_applied = true;
 }
 
-const struct sitl_controller_ops sitl_indi_ops = { indi_create, indi_enter, indi_step, bl_destroy, indi_feedback,
-                                                   false };
+const struct sitl_controller_ops sitl_indi_ops = { indi_create, indi_enter, indi_step, bl_destroy, indi_feedback };

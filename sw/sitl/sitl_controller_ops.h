@@ -60,8 +60,8 @@ struct sitl_controller_ops {
   /**
    * Create an instance from the run's setup: the scenario, resolved (no NaN
    * model keys), and the core's configuration built from it once and
-   * validated once by the setup (sitl_setup.h; its law field is a
-   * placeholder, a core law's adapter sets its own). Neither is resolved,
+   * validated once by the setup (sitl_setup.h; for a core law with its law,
+   * sitl_ops_core_law; the baselines read its model and period). Neither is resolved,
    * converted or validated again here. Returns NULL on a refused
    * configuration of the adapter's own rules (the baselines'), with a
    * one-line reason in err.
@@ -80,16 +80,19 @@ struct sitl_controller_ops {
    * only way an adapter learns what was realised: none runs a mixer.
    */
   void (*feedback)(void *self, const float u_real[3]);
-  /** True for the adapters of the core's laws: the setup validates the whole
-   *  core configuration, gains included; the others read only its model
-   *  and period, which the setup validates for every law. */
-  bool core_gains;
 };
 
 /** The adapter of every row of sitl_laws.def (sitl_smc_ops.c, sitl_baseline_ops.c). */
 #define SITL_LAW(id, name, ops) extern const struct sitl_controller_ops ops;
 #include "sitl_laws.def"
 #undef SITL_LAW
+
+/**
+ * The airborne core's law that ops flies (enum smc_law, the airframe's
+ * STABILIZATION_SMC_LAW) into *law, true; false for an adapter that is not
+ * the core's (the baselines). sitl_smc_ops.c, the one place that pairs them.
+ */
+bool sitl_ops_core_law(const struct sitl_controller_ops *ops, enum smc_law *law);
 
 #ifdef __cplusplus
 }

@@ -60,14 +60,16 @@ static void physics_config(const struct sitl_scenario *sc, struct sitl_physics_c
 static int core_config(struct sitl_setup *s, const struct sitl_scenario *as_loaded, const struct sitl_sources *src,
                        char *err, size_t errlen)
 {
-  /* the law field is a placeholder: a core law's adapter sets its own (the rules do not depend on it) */
-  sitl_scenario_smc_config(&s->sc, SMC_LAW_NTSMC, &s->core);
+  /* a core law's own law; a baseline reads only the model and the period (NTSMC there is a placeholder) */
+  enum smc_law law = SMC_LAW_NTSMC;
+  const bool core_law = sitl_ops_core_law(s->ops, &law);
+  sitl_scenario_smc_config(&s->sc, law, &s->core);
   sitl_scenario_mixer_config(&s->sc, &s->mixer);
   enum smc_err e = smc_model_validate(&s->core.model);
   if (e == SMC_OK) {
     e = smc_mixer_config_validate(&s->mixer);
   }
-  if (e == SMC_OK && s->ops->core_gains) {
+  if (e == SMC_OK && core_law) {
     e = smc_config_validate(&s->core);
   }
   return (e == SMC_OK) ? 0 : sitl_refuse_core(as_loaded, src, &s->core, e, err, errlen);

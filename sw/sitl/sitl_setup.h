@@ -59,8 +59,8 @@ struct sitl_setup {
   struct sitl_scenario sc;               ///< the law's [law.NAME] keys applied, then resolved
   const struct sitl_controller_ops *ops; ///< run.law
   struct smc_config core;                ///< the core's configuration, converted once; validated
-                                         ///< (the model for every law, whole for a core law); the
-                                         ///< law field is a placeholder the core law's adapter sets
+                                         ///< (the model for every law, whole for a core law, with
+                                         ///< its law: sitl_ops_core_law)
   struct smc_mixer_config mixer;         ///< validated
   struct sitl_physics_config physics;    ///< valid by construction (asserted)
   float thrust;                          ///< ctrl.thrust, the collective given to the mixer, N
