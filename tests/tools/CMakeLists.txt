@@ -45,8 +45,10 @@ if(TARGET smc_mc AND TARGET smc_sitl AND SMC_TUNE_PY)
                    $<TARGET_FILE:smc_mc> $<TARGET_FILE:smc_sitl> ${SMC_CONF_SITL} ${CMAKE_CURRENT_BINARY_DIR}/tune)
   set_tests_properties(tools_smc_tune PROPERTIES LABELS "tools")
 endif()
-# The tuner's failure classes against a stand-in smc_mc (no build needed).
-if(SMC_TUNE_PY)
+# The tuner's failure classes against a stand-in smc_mc; the tuner reads the
+# simulator's facts from smc_sitl --describe, so only where smc_sitl is built
+# (not in the cross-compiled build).
+if(SMC_TUNE_PY AND TARGET smc_sitl)
   add_test(NAME tools_tune_failures
            COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_tune_failures.py ${SMC_TOOLS_DIR}
                    ${SMC_CONF_SITL} ${PROJECT_SOURCE_DIR}/scripts ${CMAKE_CURRENT_BINARY_DIR}/tune_failures)
