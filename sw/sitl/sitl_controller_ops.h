@@ -24,10 +24,10 @@
  *        scenario, enter, step, destroy, and the mixer's feedback.
  *
  * The sliding-mode laws wrap the airborne core (sitl_smc_ops.c), the
- * baselines their algorithms (baselines/sitl_baseline_ops.c); the registry
+ * baselines their algorithms (sitl_baseline_ops.c); the registry
  * (sitl_controller.h) lists them, one row of sitl_laws.def each. Adapters
- * derive their configuration from the scenario through sitl_config.h and
- * never see the simulator.
+ * receive the scenario and the core configuration the setup built from it
+ * once (sitl_config.h), and never see the simulator.
  *
  * An instance is created per run (heap, host only) and only touched by the
  * thread flying that run: no globals, re-entrant.
@@ -58,11 +58,15 @@ struct sitl_ctrl_out {
 /** Operations of one law. */
 struct sitl_controller_ops {
   /**
-   * Create an instance from the scenario (already resolved: no NaN model
-   * keys). Returns NULL on a refused configuration, with a one-line reason in
-   * err naming the rule or key (for the core: smc_err_str()).
+   * Create an instance from the run's setup: the scenario, resolved (no NaN
+   * model keys), and the core's configuration built from it once and
+   * validated once by the setup (sitl_setup.h; for a core law with its law,
+   * sitl_ops_core_law; the baselines read its model and period). Neither is resolved,
+   * converted or validated again here. Returns NULL on a refused
+   * configuration of the adapter's own rules (the baselines'), with a
+   * one-line reason in err.
    */
-  void *(*create)(const struct sitl_scenario *sc, char *err, size_t errlen);
+  void *(*create)(const struct sitl_scenario *sc, const struct smc_config *core, char *err, size_t errlen);
   /** Enter (arm) the controller; called once before the first step. */
   void (*enter)(void *self);
   /** One control tick (inputs as the flight computer sees them). */
@@ -78,10 +82,17 @@ struct sitl_controller_ops {
   void (*feedback)(void *self, const float u_real[3]);
 };
 
-/** The adapter of every row of sitl_laws.def (sitl_smc_ops.c, baselines/sitl_baseline_ops.c). */
+/** The adapter of every row of sitl_laws.def (sitl_smc_ops.c, sitl_baseline_ops.c). */
 #define SITL_LAW(id, name, ops) extern const struct sitl_controller_ops ops;
 #include "sitl_laws.def"
 #undef SITL_LAW
+
+/**
+ * The airborne core's law that ops flies (enum smc_law, the airframe's
+ * STABILIZATION_SMC_LAW) into *law, true; false for an adapter that is not
+ * the core's (the baselines). sitl_smc_ops.c, the one place that pairs them.
+ */
+bool sitl_ops_core_law(const struct sitl_controller_ops *ops, enum smc_law *law);
 
 #ifdef __cplusplus
 }

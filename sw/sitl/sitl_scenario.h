@@ -41,7 +41,7 @@
  *  - sitl_mc_keys.def: the [mc] section (Monte Carlo spreads), an X-macro
  *    list SITL_MC_KEY(name, default, lo, hi, unit, doc); each entry becomes
  *    a double field sc->mc.name and a key mc.name accepting lo <= v <= hi.
- *  - baselines/sitl_baseline_keys.def: SITL_BASELINE_KEY(section, name,
+ *  - sitl_baseline_keys.def: SITL_BASELINE_KEY(section, name,
  *    default, lo, hi, unit, doc) -> field sc->bl.section_name, key
  *    section.name; each new section name is accepted.
  *
@@ -119,14 +119,18 @@ struct sitl_gain3 {
   double axis[3]; ///< ctrl.NAME_phi, NAME_theta, NAME_psi (NaN: use all)
 };
 
+/** A scenario member per row of smc_params.def: AXIS rows a struct
+ *  sitl_gain3 (ODD rows hold integers), ONE rows a double. */
+#define SITL_CTRL_MEMBER_AXIS(name) struct sitl_gain3 name;
+#define SITL_CTRL_MEMBER_ONE(name) double name;
+
 /** [ctrl] */
 struct sitl_ctrl_config {
-  struct sitl_gain3 xi, mu, alpha, beta, lambda; ///< alpha, beta hold integers
-  struct sitl_gain3 dob_L, dob_tau, dob_max;     ///< disturbance observer of the *_dob laws
-  double phi_bl;        ///< boundary layer Phi of tanh(sigma/Phi)
-  double tau_f, f_min, f_max; ///< SVNTSMC slope function
-  double incr_wn, incr_zeta; ///< incremental laws' gyro/actuator filter: rad/s, 1 (CONTROL_SPEC 4.7)
-  double incr_act_tau;  ///< their actuator model time constant, s, NaN = plant.motor_tau
+  /* the gains, one member per row of smc_params.def (ctrl.incr_act_tau:
+   * NaN = plant.motor_tau, the row's SCEN PLANT) */
+#define SMC_PARAM(name, af, axes, ...) SITL_CTRL_MEMBER_##axes(name)
+#include "smc_params.def"
+#undef SMC_PARAM
   double arm_threshold; ///< deg
   unsigned hold_ticks;  ///< ticks the last valid command is held on bad input
   double T_min;         ///< N
@@ -150,10 +154,10 @@ struct sitl_mc_config {
 #undef SITL_MC_KEY
 };
 
-/** Baseline controllers' keys, generated from baselines/sitl_baseline_keys.def. */
+/** Baseline controllers' keys, generated from sitl_baseline_keys.def. */
 struct sitl_baseline_config {
 #define SITL_BASELINE_KEY(section, name, def, lo, hi, unit, doc) double section##_##name;
-#include "baselines/sitl_baseline_keys.def"
+#include "sitl_baseline_keys.def"
 #undef SITL_BASELINE_KEY
 };
 
@@ -302,6 +306,14 @@ int sitl_scenario_check(const struct sitl_scenario *sc, char *err, size_t errlen
 /** sitl_scenario_check whose messages give each key's value and source (src may be NULL). */
 int sitl_scenario_check_src(const struct sitl_scenario *sc, const struct sitl_sources *src, char *err,
                             size_t errlen);
+
+/**
+ * The same rules on res, sc already resolved (sitl_scenario_resolve(), done
+ * once by the caller); sc is the scenario as loaded, whose values and
+ * sources the messages give ("default: plant.T_max").
+ */
+int sitl_scenario_check_resolved(const struct sitl_scenario *res, const struct sitl_scenario *sc,
+                                 const struct sitl_sources *src, char *err, size_t errlen);
 
 /** Print every key with its current value as an INI file (re-loadable). */
 void sitl_scenario_write_ini(const struct sitl_scenario *sc, FILE *fp);

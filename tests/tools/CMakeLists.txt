@@ -45,8 +45,10 @@ if(TARGET smc_mc AND TARGET smc_sitl AND SMC_TUNE_PY)
                    $<TARGET_FILE:smc_mc> $<TARGET_FILE:smc_sitl> ${SMC_CONF_SITL} ${CMAKE_CURRENT_BINARY_DIR}/tune)
   set_tests_properties(tools_smc_tune PROPERTIES LABELS "tools")
 endif()
-# The tuner's failure classes against a stand-in smc_mc (no build needed).
-if(SMC_TUNE_PY)
+# The tuner's failure classes against a stand-in smc_mc; the tuner reads the
+# simulator's facts from smc_sitl --describe, so only where smc_sitl is built
+# (not in the cross-compiled build).
+if(SMC_TUNE_PY AND TARGET smc_sitl)
   add_test(NAME tools_tune_failures
            COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_tune_failures.py ${SMC_TOOLS_DIR}
                    ${SMC_CONF_SITL} ${PROJECT_SOURCE_DIR}/scripts ${CMAKE_CURRENT_BINARY_DIR}/tune_failures)
@@ -89,4 +91,30 @@ if(SMC_SCIPY_PY AND TARGET smc_sitl)
            COMMAND ${SMC_SCIPY_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_tuning_quickstart.py ${PROJECT_SOURCE_DIR}
                    ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/quickstart)
   set_tests_properties(tools_smc_identify tools_identify_demo tools_tuning_quickstart PROPERTIES LABELS "tools")
+endif()
+
+# Tables of the docs that a script prints (issue 18): the script's output and
+# the committed text must agree.
+if(TARGET smc_sitl)
+  add_test(NAME pid_tuning_table
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_doc_table.py
+                   ${PROJECT_SOURCE_DIR}/docs/PERFORMANCE.md --
+                   ${Python3_EXECUTABLE} ${SMC_TOOLS_DIR}/pid_tuning_check.py --sitl $<TARGET_FILE:smc_sitl> --markdown)
+  set_tests_properties(pid_tuning_table PROPERTIES LABELS "tools")
+endif()
+
+# --describe against what the programs do and the C sources, and every tool
+# that reads a fact against the binary (issue 18).
+if(TARGET smc_sitl AND TARGET smc_mc AND SMC_TUNE_PY)
+  add_test(NAME tools_facts
+           COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_facts.py $<TARGET_FILE:smc_sitl>
+                   $<TARGET_FILE:smc_mc> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/facts)
+  set_tests_properties(tools_facts PROPERTIES LABELS "tools")
+endif()
+
+# Every tool reads the simulator's facts from smc_sitl --describe
+# (tools/sitl_facts.py): the tests give them this build's executable.
+if(TARGET smc_sitl)
+  get_property(smc_tools_tests DIRECTORY PROPERTY TESTS)
+  set_property(TEST ${smc_tools_tests} APPEND PROPERTY ENVIRONMENT SMC_SITL=$<TARGET_FILE:smc_sitl>)
 endif()

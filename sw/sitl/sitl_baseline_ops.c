@@ -19,7 +19,7 @@
  */
 
 /**
- * @file sw/sitl/baselines/sitl_baseline_ops.c
+ * @file sw/sitl/sitl_baseline_ops.c
  * @brief Adapters of the PID and INDI baselines to the SITL controller ops
  *        (sitl_controller_ops.h; run.law = pid, indi), configured from the
  *        [pid] and [indi] keys and the controller's nominal model copy (ctrl.*).
@@ -77,19 +77,6 @@ static void bl_policy_apply(struct bl_policy *pol, bool ok, uint32_t bad_count, 
   }
 }
 
-/* Controller's nominal model and period, validated; false (err filled) if refused. */
-static bool bl_model(const struct sitl_scenario *sc, const char *who, struct smc_config *cfg, char *err,
-                    size_t errlen)
-{
-  sitl_scenario_smc_config(sc, SMC_LAW_SMC, cfg);
-  enum smc_err e = smc_model_validate(&cfg->model);
-  if (e != SMC_OK) {
-    snprintf(err, errlen, "%s: controller model (ctrl.*) refused: %s", who, smc_err_str(e));
-    return false;
-  }
-  return true;
-}
-
 /* Per-axis key: the NAME_phi/_theta/_psi override when set, else NAME. */
 static float bl_axis(double all, double override)
 {
@@ -140,12 +127,10 @@ static void pid_gains(const struct sitl_baseline_config *b, const struct smc_mod
   }
 }
 
-static void *pid_create(const struct sitl_scenario *sc, char *err, size_t errlen)
+/* The controller's nominal model and period are the setup's core configuration (validated there). */
+static void *pid_create(const struct sitl_scenario *sc, const struct smc_config *core, char *err, size_t errlen)
 {
-  struct smc_config cfg;
-  if (!bl_model(sc, "pid", &cfg, err, errlen)) {
-    return NULL;
-  }
+  const struct smc_config cfg = *core;
   struct baseline_pid_gains g;
   pid_gains(&sc->bl, &cfg.model, &g);
   struct sitl_pid *s = calloc(1, sizeof *s);
@@ -229,12 +214,9 @@ static void indi_config(const struct sitl_scenario *sc, const struct smc_config 
   p->dt = cfg->dt;
 }
 
-static void *indi_create(const struct sitl_scenario *sc, char *err, size_t errlen)
+static void *indi_create(const struct sitl_scenario *sc, const struct smc_config *core, char *err, size_t errlen)
 {
-  struct smc_config cfg;
-  if (!bl_model(sc, "indi", &cfg, err, errlen)) {
-    return NULL;
-  }
+  const struct smc_config cfg = *core;
   struct baseline_indi_config p;
   indi_config(sc, &cfg, &p);
 
