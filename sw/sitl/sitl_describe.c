@@ -180,7 +180,7 @@ static void axis_parent(const struct sitl_key_def *k, char *buf, size_t len)
   buf[0] = '\0';
   for (size_t i = 0; i < 3; i++) {
     const size_t m = strlen(sfx[i]);
-    if (n > m && strcmp(k->name + n - m, sfx[i]) == 0 && n - m < len) {
+    if (n > m && strcmp(k->name + n - m, sfx[i]) == 0) {
       char base[64];
       snprintf(base, sizeof base, "%.*s", (int)(n - m), k->name);
       if (sitl_key_find(k->section, base) != NULL) {

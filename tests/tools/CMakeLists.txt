@@ -21,32 +21,27 @@ if(NOT SMC_TUNE_PY)
   message(WARNING "no python3 with numpy and cmaes: tuner tests not registered (scripts/install_deps.sh)")
 endif()
 set(SMC_CONF_SITL ${PROJECT_SOURCE_DIR}/conf/sitl)
+# The tools take the simulator's facts from smc_sitl --describe: the tests of
+# the tools that do are registered where smc_sitl is built (not in the cross
+# build, where the tools, host Python, would have no host simulator to ask).
 if(TARGET smc_sitl)
   add_test(NAME tools_smc_design
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_smc_design.py ${SMC_TOOLS_DIR}
                    $<TARGET_FILE:smc_sitl> ${SMC_CONF_SITL})
-else()
-  add_test(NAME tools_smc_design
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_smc_design.py ${SMC_TOOLS_DIR})
-endif()
-set_tests_properties(tools_smc_design PROPERTIES LABELS "tools")
-if(TARGET smc_sitl)
+  set_tests_properties(tools_smc_design PROPERTIES LABELS "tools")
   add_test(NAME tools_equivalent_gains
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_equivalent_gains.py ${SMC_TOOLS_DIR}
                    $<TARGET_FILE:smc_sitl> ${SMC_CONF_SITL})
-else()
-  add_test(NAME tools_equivalent_gains
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_equivalent_gains.py ${SMC_TOOLS_DIR})
+  set_tests_properties(tools_equivalent_gains PROPERTIES LABELS "tools")
 endif()
-set_tests_properties(tools_equivalent_gains PROPERTIES LABELS "tools")
 if(TARGET smc_mc AND TARGET smc_sitl AND SMC_TUNE_PY)
   add_test(NAME tools_smc_tune
            COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_smc_tune.py ${SMC_TOOLS_DIR}
                    $<TARGET_FILE:smc_mc> $<TARGET_FILE:smc_sitl> ${SMC_CONF_SITL} ${CMAKE_CURRENT_BINARY_DIR}/tune)
   set_tests_properties(tools_smc_tune PROPERTIES LABELS "tools")
 endif()
-# The tuner's failure classes against a stand-in smc_mc (no build needed).
-if(SMC_TUNE_PY)
+# The tuner's failure classes against a stand-in smc_mc (its facts from smc_sitl).
+if(SMC_TUNE_PY AND TARGET smc_sitl)
   add_test(NAME tools_tune_failures
            COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_tune_failures.py ${SMC_TOOLS_DIR}
                    ${SMC_CONF_SITL} ${PROJECT_SOURCE_DIR}/scripts ${CMAKE_CURRENT_BINARY_DIR}/tune_failures)
@@ -57,7 +52,7 @@ if(SMC_TUNE_PY)
            COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_paired_stats.py ${SMC_TOOLS_DIR})
   set_tests_properties(tools_paired_stats PROPERTIES LABELS "tools" TIMEOUT 1200)
 endif()
-if(SMC_TUNE_PY)
+if(SMC_TUNE_PY AND TARGET smc_sitl)
   add_test(NAME tools_tuning_report
            COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_tuning_report.py ${SMC_TOOLS_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/tuning_report)
