@@ -25,7 +25,7 @@
  */
 
 #include "sitl_aero.h"
-#include "sitl_plant.h"
+#include "sitl_kin.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -50,7 +50,7 @@ extern "C" {
 #include <math.h>
 #include <stddef.h>
 
-#include "sitl_plant.h" /* struct sitl_kin_trig, sitl_kin_dcm_trig() */
+#include "sitl_kin.h" /* struct sitl_kin_trig, sitl_kin_dcm_trig() */
 
 /** Aerodynamic parameters (scenario keys aero.*), SI. */
 struct sitl_aero_config {

@@ -85,65 +85,7 @@ int sitl_plant_config_validate(const struct sitl_plant_config *p, char *err, siz
 }
 
 /* The cached sin/cos of the current state (struct sitl_plant.trig). */
-static void plant_trig_keep(struct sitl_plant *pl)
-{
-  sitl_kin_trig_of(pl->x.eul, &pl->trig);
-  memcpy(pl->trig_eul, pl->x.eul, sizeof(pl->trig_eul));
-}
-
-void sitl_plant_trig(const struct sitl_plant *pl, const struct sitl_plant_state *x, struct sitl_kin_trig *k)
-{
-  /* bitwise, so that -0.0 does not take +0.0's sines */
-  if (memcmp(x->eul, pl->trig_eul, sizeof(pl->trig_eul)) == 0) {
-    *k = pl->trig;
-  } else {
-    sitl_kin_trig_of(x->eul, k);
-  }
-}
-
-int sitl_plant_init(struct sitl_plant *pl, const struct sitl_plant_config *p, char *err, size_t n)
-{
-  if (sitl_plant_config_validate(p, err, n) != 0) {
-    return -1;
-  }
-  memset(pl, 0, sizeof(*pl));
-  pl->p = *p;
-  pl->Jxp = p->Jxx + p->m * p->c * p->c;
-  pl->Jyp = p->Jyy + p->m * p->c * p->c;
-  pl->k_yz_x = (pl->Jyp - p->Jzz) / pl->Jxp;
-  pl->k_zx_y = (p->Jzz - pl->Jxp) / pl->Jyp;
-  pl->k_xy_z = (p->Jxx - p->Jyy) / p->Jzz;
-  for (int i = 0; i < SITL_ROTORS; i++) {
-    pl->eff[i] = 1.0;
-  }
-  plant_trig_keep(pl);
-  return 0;
-}
-
-void sitl_plant_input_init(struct sitl_plant_input *in)
-{
-  memset(in, 0, sizeof(*in));
-  in->torque_override = false;
-  in->Omr = (double)NAN;
-  in->dist = NULL;
-  in->dist_ctx = NULL;
-  in->substep = NULL;
-  in->substep_ctx = NULL;
-  in->aero = NULL;
-  in->air = NULL;
-}
-
-/* ---- kinematics (CONTROL_SPEC section 1) ---- */
-
-void sitl_kin_trig_of(const double eul[3], struct sitl_kin_trig *k)
-{
-  k->sf = sin(eul[0]);
-  k->cf = cos(eul[0]);
-  k->st = sin(eul[1]);
-  k->ct = cos(eul[1]);
-  k->ss = sin(eul[2]);
-  k->cs = cos(eul[2]);
-}
+/* ---- the sines and cosines of the stages (CONTROL_SPEC section 1) ---- */
 
 /*
  * sin and cos of a + d from those of a by the angle-addition formulas,
@@ -198,47 +140,54 @@ void sitl_kin_trig_advance(const struct sitl_kin_trig *k0, const double eul0[3],
   k1->cs = c1[2];
 }
 
-/* Euler rates from body rates, given sin/cos of phi and theta
- * (tan(theta) = sin(theta) / cos(theta): no third transcendental). */
-static void kin_euler_rates_trig(const struct sitl_kin_trig *k, const double pqr[3], double xd[3])
+static void plant_trig_keep(struct sitl_plant *pl)
 {
-  const double a = pqr[1] * k->sf + pqr[2] * k->cf;
-  xd[0] = pqr[0] + a * (k->st / k->ct);
-  xd[1] = pqr[1] * k->cf - pqr[2] * k->sf;
-  xd[2] = a / k->ct;
+  sitl_kin_trig_of(pl->x.eul, &pl->trig);
+  memcpy(pl->trig_eul, pl->x.eul, sizeof(pl->trig_eul));
 }
 
-void sitl_kin_euler_rates(const double eul[3], const double pqr[3], double xd[3])
+void sitl_plant_trig(const struct sitl_plant *pl, const struct sitl_plant_state *x, struct sitl_kin_trig *k)
 {
-  struct sitl_kin_trig k;
-  sitl_kin_trig_of(eul, &k);
-  kin_euler_rates_trig(&k, pqr, xd);
+  /* bitwise, so that -0.0 does not take +0.0's sines */
+  if (memcmp(x->eul, pl->trig_eul, sizeof(pl->trig_eul)) == 0) {
+    *k = pl->trig;
+  } else {
+    sitl_kin_trig_of(x->eul, k);
+  }
 }
 
-/* omega = M(x) xdot, the inverse of the map above:
- * p = phidot - psidot sin(theta)
- * q = thetadot cos(phi) + psidot sin(phi) cos(theta)
- * r = -thetadot sin(phi) + psidot cos(phi) cos(theta) */
-static void kin_body_rates_trig(const struct sitl_kin_trig *k, const double xd[3], double pqr[3])
+int sitl_plant_init(struct sitl_plant *pl, const struct sitl_plant_config *p, char *err, size_t n)
 {
-  pqr[0] = xd[0] - xd[2] * k->st;
-  pqr[1] = xd[1] * k->cf + xd[2] * k->sf * k->ct;
-  pqr[2] = -xd[1] * k->sf + xd[2] * k->cf * k->ct;
+  if (sitl_plant_config_validate(p, err, n) != 0) {
+    return -1;
+  }
+  memset(pl, 0, sizeof(*pl));
+  pl->p = *p;
+  pl->Jxp = p->Jxx + p->m * p->c * p->c;
+  pl->Jyp = p->Jyy + p->m * p->c * p->c;
+  pl->k_yz_x = (pl->Jyp - p->Jzz) / pl->Jxp;
+  pl->k_zx_y = (p->Jzz - pl->Jxp) / pl->Jyp;
+  pl->k_xy_z = (p->Jxx - p->Jyy) / p->Jzz;
+  for (int i = 0; i < SITL_ROTORS; i++) {
+    pl->eff[i] = 1.0;
+  }
+  plant_trig_keep(pl);
+  return 0;
 }
 
-void sitl_kin_body_rates(const double eul[3], const double xd[3], double pqr[3])
+void sitl_plant_input_init(struct sitl_plant_input *in)
 {
-  struct sitl_kin_trig k;
-  sitl_kin_trig_of(eul, &k);
-  kin_body_rates_trig(&k, xd, pqr);
+  memset(in, 0, sizeof(*in));
+  in->torque_override = false;
+  in->Omr = (double)NAN;
+  in->dist = NULL;
+  in->dist_ctx = NULL;
+  in->substep = NULL;
+  in->substep_ctx = NULL;
+  in->aero = NULL;
+  in->air = NULL;
 }
 
-void sitl_kin_dcm(const double eul[3], double R[3][3])
-{
-  struct sitl_kin_trig k;
-  sitl_kin_trig_of(eul, &k);
-  sitl_kin_dcm_trig(&k, R);
-}
 
 void sitl_plant_set_attitude(struct sitl_plant *pl, const double eul[3], const double eul_rates[3])
 {
@@ -286,7 +235,7 @@ void sitl_plant_euler_rates(const struct sitl_plant *pl, const struct sitl_plant
   if (pl->p.model == SITL_PLANT_FULL) {
     struct sitl_kin_trig k;
     sitl_plant_trig(pl, x, &k);
-    kin_euler_rates_trig(&k, x->rate, xd);
+    sitl_kin_euler_rates_trig(&k, x->rate, xd);
   } else {
     for (int i = 0; i < 3; i++) {
       xd[i] = x->rate[i];
@@ -303,7 +252,7 @@ void sitl_plant_body_rates(const struct sitl_plant *pl, const struct sitl_plant_
   } else {
     struct sitl_kin_trig k;
     sitl_plant_trig(pl, x, &k);
-    kin_body_rates_trig(&k, x->rate, pqr);
+    sitl_kin_body_rates_trig(&k, x->rate, pqr);
   }
 }
 
@@ -379,7 +328,7 @@ static SITL_ALWAYS_INLINE void deriv_full(const struct sitl_plant *pl, double mg
   for (int i = 0; i < 3; i++) {
     dx->rate[i] = (tau[i] + tg[i] + td[i] - wxJw[i] - wxh[i]) / Jd[i];
   }
-  kin_euler_rates_trig(k, w, dx->eul);
+  sitl_kin_euler_rates_trig(k, w, dx->eul);
 }
 
 /*

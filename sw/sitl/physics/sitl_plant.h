@@ -61,6 +61,8 @@ extern "C" {
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "sitl_kin.h" /* struct sitl_kin_trig */
+
 /** Number of rotors. */
 #define SITL_ROTORS 4
 
@@ -101,26 +103,11 @@ struct sitl_plant_state {
 struct sitl_plant;
 
 /**
- * sin and cos of the three Euler angles of a state, shared by the
- * kinematics, gravity and the aerodynamic disturbance of a derivative
- * evaluation. sitl_plant_tick() calls libm for them once a tick and then
- * advances them stage by stage (sitl_kin_trig_advance()).
- */
-struct sitl_kin_trig {
-  double sf, cf; ///< sin(phi), cos(phi)
-  double st, ct; ///< sin(theta), cos(theta)
-  double ss, cs; ///< sin(psi), cos(psi)
-};
-
-/**
  * Largest angle increment, rad, that sitl_kin_trig_advance() takes by the
  * addition formulas (a stage of h = 0.5 ms moves the angles by about 1e-3
  * rad at 2 rad/s); larger increments call libm.
  */
 #define SITL_TRIG_STEP_MAX 0.0625
-
-/** sin/cos of eul[0], eul[1], eul[2] (libm). */
-void sitl_kin_trig_of(const double eul[3], struct sitl_kin_trig *k);
 
 /**
  * k1 = sin/cos of eul1 from k0 = sin/cos of eul0 by the angle-addition
@@ -131,6 +118,7 @@ void sitl_kin_trig_of(const double eul[3], struct sitl_kin_trig *k);
  */
 void sitl_kin_trig_advance(const struct sitl_kin_trig *k0, const double eul0[3], const double eul1[3],
                            struct sitl_kin_trig *k1);
+
 
 /**
  * Disturbance-torque callback, evaluated at every RK4 stage.
@@ -295,32 +283,6 @@ void sitl_plant_deriv(const struct sitl_plant *pl, double t, const struct sitl_p
  */
 int sitl_plant_tick(struct sitl_plant *pl, const struct sitl_plant_input *in, double dt, int substeps);
 
-/** Exact kinematics (CONTROL_SPEC section 1): Euler rates from body rates. */
-void sitl_kin_euler_rates(const double eul[3], const double pqr[3], double eul_rates[3]);
-
-/** Exact kinematics: body rates omega = M(x) xdot (paper Eq. 1). */
-void sitl_kin_body_rates(const double eul[3], const double eul_rates[3], double pqr[3]);
-
-/** Rotation matrix body -> NED of ZYX Euler angles, row-major R[3][3] (v_ned = R v_body). */
-void sitl_kin_dcm(const double eul[3], double R[3][3]);
-
-/** sitl_kin_dcm() from the sin/cos k of the three angles (inline: the aerodynamic
- *  torque of every RK4 stage calls it). */
-static inline void sitl_kin_dcm_trig(const struct sitl_kin_trig *k, double R[3][3])
-{
-  const double sf = k->sf, cf = k->cf, st = k->st, ct = k->ct;
-  const double ss = k->ss, cs = k->cs;
-  /* R = Rz(psi) Ry(theta) Rx(phi), body -> NED */
-  R[0][0] = ct * cs;
-  R[0][1] = sf * st * cs - cf * ss;
-  R[0][2] = cf * st * cs + sf * ss;
-  R[1][0] = ct * ss;
-  R[1][1] = sf * st * ss + cf * cs;
-  R[1][2] = cf * st * ss - sf * cs;
-  R[2][0] = -st;
-  R[2][1] = sf * ct;
-  R[2][2] = cf * ct;
-}
 
 #ifdef __cplusplus
 }
