@@ -144,7 +144,12 @@ case "$CASE" in
         case $sig in TERM) want=143 ;; HUP) want=129 ;; esac
         if [ "$rc" -ne 0 ]; then
           [ "$rc" -eq "$want" ] || fail "SIG$sig after $d s: exit $rc, want $want"
-          grep -q "^plot_sitl.py: interrupted by SIG$sig (no output replaced)$" "$W/e.txt" || fail "SIG$sig: $(cat "$W/e.txt")"
+          # an empty stderr: the signal came before Python had imported the
+          # tool and installed its handler (a loaded machine); the default
+          # action then ends it before it wrote anything, checked below
+          if [ -s "$W/e.txt" ]; then
+            grep -q "^plot_sitl.py: interrupted by SIG$sig (no output replaced)$" "$W/e.txt" || fail "SIG$sig: $(cat "$W/e.txt")"
+          fi
         fi
         ls -A "$W/p" | grep -q '^\.' && fail "SIG$sig after $d s: temporary file left: $(ls -A "$W/p")"
         for f in angles rates sliding thrusts torques; do png "$W/p/$f.png"; done
