@@ -55,9 +55,31 @@ awk -v n="$STEPS" '{ ir[$1] = $2 / n; order[NR] = $1 }
         printf "callgrind law=%s ir_per_step=%.0f ratio_to_pid=%.2f\n", l, ir[l], ir[l] / ir["pid"] } }' \
   "$TMP/ir.txt" | tee "$TMP/irr.txt"
 
-echo "== Cortex-A8 build ($BUILD_ARM_PERF, -fstack-usage -fcallgraph-info=su)"
-cmake -S . -B "$BUILD_ARM_PERF" -DCMAKE_TOOLCHAIN_FILE=cmake/arm-linux-gnueabihf.cmake \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_C_FLAGS=-fstack-usage -fcallgraph-info=su" >/dev/null 2>&1
+# The analysis flags come in through CFLAGS on a fresh cache: CMake then
+# initialises CMAKE_C_FLAGS with them *and* the toolchain's CMAKE_C_FLAGS_INIT
+# (-mcpu=cortex-a8 -mfpu=neon -mfloat-abi=hard ..., cmake/arm-linux-gnueabihf.cmake).
+# -DCMAKE_C_FLAGS=... would replace the target flags, and every figure below
+# would describe the compiler's default ARM target instead of the flight build's.
+PERF_CFLAGS="-fstack-usage -fcallgraph-info=su"
+arm_c_flags() { sed -n 's/^CMAKE_C_FLAGS:[A-Z]*=//p' "$BUILD_ARM_PERF/CMakeCache.txt"; }
+if [ -f "$BUILD_ARM_PERF/CMakeCache.txt" ]; then
+  case " $(arm_c_flags) " in
+    *" -mcpu=cortex-a8 "*" $PERF_CFLAGS "* | *" $PERF_CFLAGS "*" -mcpu=cortex-a8 "*) ;;
+    *) echo "perf_report.sh: $BUILD_ARM_PERF/CMakeCache.txt has CMAKE_C_FLAGS='$(arm_c_flags)'," \
+            "not the Cortex-A8 target flags with '$PERF_CFLAGS': remove $BUILD_ARM_PERF and rerun" >&2
+       exit 1 ;;
+  esac
+else
+  CFLAGS="$PERF_CFLAGS" cmake -S . -B "$BUILD_ARM_PERF" -DCMAKE_TOOLCHAIN_FILE=cmake/arm-linux-gnueabihf.cmake \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null 2>&1
+fi
+case " $(arm_c_flags) " in
+  *" -mcpu=cortex-a8 "*) ;;
+  *) echo "perf_report.sh: $BUILD_ARM_PERF configured with CMAKE_C_FLAGS='$(arm_c_flags)': no -mcpu=cortex-a8" >&2
+     exit 1 ;;
+esac
+echo "== Cortex-A8 build ($BUILD_ARM_PERF)"
+echo "flags CMAKE_C_FLAGS=$(arm_c_flags) CMAKE_C_FLAGS_RELWITHDEBINFO=$(sed -n 's/^CMAKE_C_FLAGS_RELWITHDEBINFO:[A-Z]*=//p' "$BUILD_ARM_PERF/CMakeCache.txt")"
 cmake --build "$BUILD_ARM_PERF" --target smc_core smc_bench -j 2 >/dev/null
 OBJ=$BUILD_ARM_PERF/sw/airborne/modules/stabilization/CMakeFiles/smc_core.dir
 CORE_O=$(ls "$OBJ"/smc_*.c.o)
