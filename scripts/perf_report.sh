@@ -63,12 +63,14 @@ awk -v n="$STEPS" '{ ir[$1] = $2 / n; order[NR] = $1 }
 PERF_CFLAGS="-fstack-usage -fcallgraph-info=su"
 arm_c_flags() { sed -n 's/^CMAKE_C_FLAGS:[A-Z]*=//p' "$BUILD_ARM_PERF/CMakeCache.txt"; }
 if [ -f "$BUILD_ARM_PERF/CMakeCache.txt" ]; then
-  case " $(arm_c_flags) " in
-    *" -mcpu=cortex-a8 "*" $PERF_CFLAGS "* | *" $PERF_CFLAGS "*" -mcpu=cortex-a8 "*) ;;
-    *) echo "perf_report.sh: $BUILD_ARM_PERF/CMakeCache.txt has CMAKE_C_FLAGS='$(arm_c_flags)'," \
-            "not the Cortex-A8 target flags with '$PERF_CFLAGS': remove $BUILD_ARM_PERF and rerun" >&2
-       exit 1 ;;
-  esac
+  for flag in -mcpu=cortex-a8 $PERF_CFLAGS; do
+    case " $(arm_c_flags) " in
+      *" $flag "*) ;;
+      *) echo "perf_report.sh: $BUILD_ARM_PERF/CMakeCache.txt has CMAKE_C_FLAGS='$(arm_c_flags)', without $flag" \
+              "(wanted: the Cortex-A8 target flags and '$PERF_CFLAGS'): remove $BUILD_ARM_PERF and rerun" >&2
+         exit 1 ;;
+    esac
+  done
 else
   CFLAGS="$PERF_CFLAGS" cmake -S . -B "$BUILD_ARM_PERF" -DCMAKE_TOOLCHAIN_FILE=cmake/arm-linux-gnueabihf.cmake \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null 2>&1
