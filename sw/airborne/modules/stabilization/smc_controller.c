@@ -413,7 +413,8 @@ static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES]
   }
   const struct smc_dob_coeffs *c = ctrl->dob_c;
   const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->dob_u_out;
-  SMC_UNROLL
+  /* a loop, not unrolled: -260 B of Cortex-A8 .text for +21 host instructions
+   * of the observer laws at most (issue 21, docs/PERFORMANCE.md 4.9) */
   for (int i = 0; i < SMC_AXES; i++) {
     const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
     dhat[i] = smc_dob_update_to(&c[i], &ctrl->dob[i], &dob[i], xdot[i], a_prev);

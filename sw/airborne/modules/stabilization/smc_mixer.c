@@ -178,7 +178,7 @@ static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_
   out->u[2] = lk * (-T[0] - T[1] + T[2] + T[3]);
   out->u[3] = km_kt * (T[0] - T[1] + T[2] - T[3]);
   float omega[SMC_ROTORS];
-  SMC_UNROLL_ROTORS
+  /* a loop on ARM too: -44 B for +9 Cortex-A8 instructions (issue 21, docs/PERFORMANCE.md 4.9) */
   for (int i = 0; i < SMC_ROTORS; i++) {
     omega[i] = sqrtf(T[i] / kt);
   }
