@@ -15,16 +15,14 @@ add_subdirectory(physics)
 
 add_library(sitl_scenario STATIC
   sitl_law.c
-  sitl_scenario_keys.c
+  sitl_scenario.c
   sitl_scenario_number.c
-  sitl_scenario_ref.c
   sitl_scenario_defaults.c
   sitl_scenario_store.c
-  sitl_scenario_load.c
-  sitl_scenario_check.c
   sitl_scenario_print.c
-  sitl_scenario_sources.c
+  sitl_scenario_check.c
   sitl_law_sets.c
+  sitl_scenario_load.c
 )
 target_include_directories(sitl_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sitl_scenario PUBLIC smc_core sitl_physics PkgConfig::INIH m)

@@ -25,6 +25,7 @@
 
 #include "sitl_law_sets.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -113,26 +114,4 @@ int sitl_law_sets_apply(struct sitl_scenario *sc, struct sitl_sources *src, char
     }
   }
   return 0;
-}
-
-void sitl_law_sets_write(const struct sitl_scenario *sc, FILE *fp)
-{
-  const struct sitl_law_sets *ls = &sc->law_sets;
-  const unsigned n = (ls->n < SITL_LAW_SETS_MAX) ? ls->n : SITL_LAW_SETS_MAX;
-  for (unsigned i = 0; i < n; i++) {
-    unsigned first = 0;
-    while (strcmp(ls->law[first], ls->law[i]) != 0) {
-      first++; /* bounded by i */
-    }
-    if (first != i) {
-      continue; /* this law's section is already printed */
-    }
-    fprintf(fp, "\n[%s%s]\n", SITL_LAW_SECTION_PREFIX, ls->law[i]);
-    for (unsigned j = i; j < n; j++) {
-      if (strcmp(ls->law[j], ls->law[i]) == 0) {
-        const char *eq = strchr(ls->kv[j], '=');
-        fprintf(fp, "%.*s = %s\n", (int)(eq - ls->kv[j]), ls->kv[j], eq + 1);
-      }
-    }
-  }
 }

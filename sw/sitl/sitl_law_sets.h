@@ -40,13 +40,9 @@ extern "C" {
 #endif
 
 #include <stddef.h>
-#include <stdio.h>
 
 struct sitl_scenario;
 struct sitl_sources;
-
-/** Prefix of a law-scoped section: [law.NAME]. */
-#define SITL_LAW_SECTION_PREFIX "law."
 
 /**
  * Record "key = value" of section [law.NAME] (key is "SECTION.KEY"). The law
@@ -62,9 +58,6 @@ int sitl_law_sets_add(struct sitl_scenario *sc, const char *section, const char 
  * refusal names the [law.NAME] section as the key's source.
  */
 int sitl_law_sets_apply(struct sitl_scenario *sc, struct sitl_sources *src, char *err, size_t errlen);
-
-/** Print the law sections back as INI (after sitl_scenario_write_ini's sections). */
-void sitl_law_sets_write(const struct sitl_scenario *sc, FILE *fp);
 
 #ifdef __cplusplus
 }

@@ -47,8 +47,8 @@
  *
  * The scenario is plain data and its parsing, the lowest layer of the
  * simulator: it knows the controller registry only through the names run.law
- * accepts (sitl_law.h). Implementation: sitl_scenario_*.c, one concept
- * per file (sitl_scenario_keys.h lists them).
+ * accepts (sitl_law.h). Implementation: sitl_scenario.c (the key table) and
+ * sitl_scenario_*.c, one concept per file (sitl_scenario_keys.h lists them).
  *
  * The parser never crashes on arbitrary input; every error is one line that
  * names the key (and file:line for files).
@@ -175,6 +175,8 @@ struct sitl_ident_config {
 
 /** [law.NAME] sections (sitl_law_sets.h): "SECTION.KEY=VALUE" per law, in file order. */
 #define SITL_LAW_SETS_MAX 128
+/** Prefix of a law-scoped section: [law.NAME]. */
+#define SITL_LAW_SECTION_PREFIX "law."
 #define SITL_LAW_SET_LEN 80
 struct sitl_law_sets {
   unsigned n;                                   ///< assignments recorded

@@ -24,12 +24,14 @@
  *        parser, the printer, the sources and the key reference all read, so
  *        they cannot disagree, and the functions those files share.
  *
- * Files: sitl_scenario_keys.c (the table, lookups), sitl_scenario_number.c
- * (strict numbers, shortest round-trip formatting), sitl_scenario_store.c
- * (one key: parse, check the range, store), sitl_scenario_load.c (INI text),
- * sitl_scenario_defaults.c, sitl_scenario_check.c (resolution and cross-key
- * rules), sitl_scenario_print.c (values, INI, key reference, sources),
- * sitl_scenario_ref.c (references).
+ * Files, each using only those before it: sitl_scenario.c (the table, its
+ * lookups, the words of its enumerated values), sitl_scenario_number.c
+ * (strict numbers, shortest round-trip formatting), sitl_scenario_defaults.c,
+ * sitl_scenario_store.c (one key: parse, check the range, store; references),
+ * sitl_scenario_print.c (values, INI, key reference, sources),
+ * sitl_scenario_check.c (cross-key rules), sitl_law_sets.c ([law.NAME]),
+ * sitl_scenario_load.c (INI text). This header includes no other scenario
+ * header, so that the table sits at the bottom beside struct sitl_scenario.
  */
 
 #ifndef SITL_SCENARIO_KEYS_H
@@ -39,7 +41,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "sitl_scenario.h"
+struct sitl_scenario; /* sitl_scenario.h */
 
 /** How a key's text is parsed and stored. */
 enum sitl_key_type {
@@ -76,7 +78,7 @@ struct sitl_key_def {
   const char *doc;
 };
 
-/* sitl_scenario_keys.c */
+/* sitl_scenario.c */
 /** Every key, in --print-scenario order. */
 extern const struct sitl_key_def sitl_keys[];
 /** Number of entries of sitl_keys. */
@@ -87,6 +89,12 @@ bool sitl_key_section_known(const char *section);
 const struct sitl_key_def *sitl_key_find(const char *section, const char *name);
 /** The key written "section.name", or NULL. */
 const struct sitl_key_def *sitl_key_find_dotted(const char *key);
+/** The word of a run.switch value (enum smc_switch): "sign" for SIGN, else "tanh". */
+const char *sitl_key_word_switch(int v);
+/** The word of a plant.model value (enum sitl_plant_model): "full" for FULL, else "paper". */
+const char *sitl_key_word_model(int v);
+/** The word of a ctrl.mixer value (enum smc_mixer_mode): "flight" for FLIGHT, else "testbed". */
+const char *sitl_key_word_mixer(int v);
 
 /* sitl_scenario_number.c */
 /** Why a text is not a usable number (sitl_parse_number). */
@@ -113,12 +121,6 @@ int sitl_scenario_set_kv_index(struct sitl_scenario *sc, const char *section, co
                                const char *value, char *err, size_t errlen, int *index);
 
 /* sitl_scenario_print.c */
-/** The word of a run.switch value (enum smc_switch): "sign" for SIGN, else "tanh". */
-const char *sitl_key_word_switch(int v);
-/** The word of a plant.model value (enum sitl_plant_model): "full" for FULL, else "paper". */
-const char *sitl_key_word_model(int v);
-/** The word of a ctrl.mixer value (enum smc_mixer_mode): "flight" for FLIGHT, else "testbed". */
-const char *sitl_key_word_mixer(int v);
 /** The key's value in sc as text ("" for an unset NaN). */
 void sitl_key_value_text(const struct sitl_scenario *sc, const struct sitl_key_def *k, char *buf, size_t len);
 

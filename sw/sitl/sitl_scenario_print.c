@@ -21,7 +21,10 @@
 /**
  * @file sitl/sitl_scenario_print.c
  * @brief A scenario as text: one key's value, the whole scenario as INI
- *        (--print-scenario), the key reference (--list-keys).
+ *        (--print-scenario) with its [law.NAME] sections, the key reference
+ *        (--list-keys); where each key's value came from (FILE:LINE, --set,
+ *        [law.NAME], default, the plant's value), and a key described with its
+ *        value and source the way every refusal names it (docs/SITL.md "Bad input").
  */
 
 #include "sitl_scenario.h"
@@ -31,23 +34,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "sitl_law_sets.h"
 #include "sitl_scenario_keys.h"
-
-const char *sitl_key_word_switch(int v)
-{
-  return (v == (int)SMC_SWITCH_SIGN) ? "sign" : "tanh";
-}
-
-const char *sitl_key_word_model(int v)
-{
-  return (v == (int)SITL_PLANT_FULL) ? "full" : "paper";
-}
-
-const char *sitl_key_word_mixer(int v)
-{
-  return (v == (int)SMC_MIXER_FLIGHT) ? "flight" : "testbed";
-}
 
 /* A double key's text: "" for NaN (unset), "inf", or the shortest exact decimal. */
 static void double_text(double v, char *buf, size_t len)
@@ -149,6 +136,29 @@ static void write_key_line(const struct sitl_scenario *sc, const struct sitl_key
 /* One [section] per section name, in the order of first appearance, even
  * where the key table lists a section's keys in two places (the baselines'
  * per-axis keys follow their all-axes keys), so the output is a valid INI. */
+/* The law sections as INI (after sitl_scenario_write_ini's sections). */
+static void law_sets_write(const struct sitl_scenario *sc, FILE *fp)
+{
+  const struct sitl_law_sets *ls = &sc->law_sets;
+  const unsigned n = (ls->n < SITL_LAW_SETS_MAX) ? ls->n : SITL_LAW_SETS_MAX;
+  for (unsigned i = 0; i < n; i++) {
+    unsigned first = 0;
+    while (strcmp(ls->law[first], ls->law[i]) != 0) {
+      first++; /* bounded by i */
+    }
+    if (first != i) {
+      continue; /* this law's section is already printed */
+    }
+    fprintf(fp, "\n[%s%s]\n", SITL_LAW_SECTION_PREFIX, ls->law[i]);
+    for (unsigned j = i; j < n; j++) {
+      if (strcmp(ls->law[j], ls->law[i]) == 0) {
+        const char *eq = strchr(ls->kv[j], '=');
+        fprintf(fp, "%.*s = %s\n", (int)(eq - ls->kv[j]), ls->kv[j], eq + 1);
+      }
+    }
+  }
+}
+
 void sitl_scenario_write_ini(const struct sitl_scenario *sc, FILE *fp)
 {
   for (size_t i = 0; i < sitl_nkeys; i++) {
@@ -162,7 +172,7 @@ void sitl_scenario_write_ini(const struct sitl_scenario *sc, FILE *fp)
       }
     }
   }
-  sitl_law_sets_write(sc, fp);
+  law_sets_write(sc, fp);
 }
 
 void sitl_scenario_write_keys(FILE *fp)
@@ -189,4 +199,67 @@ int sitl_scenario_value(const struct sitl_scenario *sc, const char *key, char *b
   sitl_scenario_resolve(&r);
   sitl_key_value_text(&r, k, buf, len);
   return 0;
+}
+
+/* ---- Where each value came from ---- */
+
+void sitl_sources_init(struct sitl_sources *src)
+{
+  memset(src, 0, sizeof *src);
+}
+
+void sitl_sources_where(const struct sitl_sources *src, const char *key, char *buf, size_t len)
+{
+  const struct sitl_key_def *k = sitl_key_find_dotted(key);
+  int line;
+  if (src == NULL) {
+    snprintf(buf, len, "%s", "");
+    return;
+  }
+  if (k == NULL) {
+    snprintf(buf, len, "?");
+    return;
+  }
+  line = src->line[k - sitl_keys];
+  if (line > 0) {
+    snprintf(buf, len, "%s:%d", src->file != NULL ? src->file : "?", line);
+  } else if (line == SITL_SRC_SET) {
+    snprintf(buf, len, "--set");
+  } else if (line == SITL_SRC_LAW) {
+    snprintf(buf, len, "[law.NAME]"); /* sitl_scenario_describe names the law */
+  } else if ((k->flags & KF_PLANT) && strcmp(k->name, "thrust") != 0) {
+    /* Left at the plant's value: that value came from plant.NAME. */
+    char pk[48], pw[160];
+    /* ctrl.incr_act_tau is the nominal rotor lag, plant.motor_tau */
+    snprintf(pk, sizeof pk, "plant.%s", (strcmp(k->name, "incr_act_tau") == 0) ? "motor_tau" : k->name);
+    sitl_sources_where(src, pk, pw, sizeof pw);
+    snprintf(buf, len, "default: %s, %s", pk, pw);
+  } else if (k->flags & KF_PLANT) {
+    snprintf(buf, len, "default: ctrl.m * ctrl.g");
+  } else {
+    snprintf(buf, len, "default");
+  }
+}
+
+void sitl_scenario_describe(const struct sitl_scenario *sc, const struct sitl_sources *src,
+                            const char *key, char *buf, size_t len)
+{
+  char val[128], where[200];
+  if (sitl_scenario_value(sc, key, val, sizeof val) != 0) {
+    snprintf(val, sizeof val, "?");
+  }
+  if (val[0] == '\0') {
+    snprintf(val, sizeof val, "(unset)");
+  }
+  const struct sitl_key_def *k = sitl_key_find_dotted(key);
+  if (src != NULL && k != NULL && src->line[k - sitl_keys] == SITL_SRC_LAW) {
+    snprintf(where, sizeof where, "[law.%s]", sc->run.law);
+  } else {
+    sitl_sources_where(src, key, where, sizeof where);
+  }
+  if (where[0] != '\0') {
+    snprintf(buf, len, "%s = %s (%s)", key, val, where);
+  } else {
+    snprintf(buf, len, "%s = %s", key, val);
+  }
 }

@@ -19,14 +19,18 @@
  */
 
 /**
- * @file sitl/sitl_scenario_keys.c
- * @brief The table of every scenario key: section, name, type, field, range and
- *        documentation (docs/spec/SITL_INTERFACE.md "Keys"), and its lookups.
+ * @file sitl/sitl_scenario.c
+ * @brief The table of every scenario key: section, name, type, field of struct
+ *        sitl_scenario (sitl_scenario.h), range and documentation
+ *        (docs/spec/SITL_INTERFACE.md "Keys"), its lookups and the words of its
+ *        enumerated values (declared in sitl_scenario_keys.h).
  */
 
-#include "sitl_scenario_keys.h"
+#include "sitl_scenario.h"
 
 #include <string.h>
+
+#include "sitl_scenario_keys.h"
 
 /** Where a key lives in struct sitl_scenario. */
 #define OFF(field) offsetof(struct sitl_scenario, field)
@@ -207,4 +211,19 @@ const struct sitl_key_def *sitl_key_find_dotted(const char *key)
   memcpy(sec, key, n);
   sec[n] = '\0';
   return sitl_key_find(sec, dot + 1);
+}
+
+const char *sitl_key_word_switch(int v)
+{
+  return (v == (int)SMC_SWITCH_SIGN) ? "sign" : "tanh";
+}
+
+const char *sitl_key_word_model(int v)
+{
+  return (v == (int)SITL_PLANT_FULL) ? "full" : "paper";
+}
+
+const char *sitl_key_word_mixer(int v)
+{
+  return (v == (int)SMC_MIXER_FLIGHT) ? "flight" : "testbed";
 }
