@@ -48,6 +48,7 @@
 #include "smc_mixer.h"
 #include "sitl_scenario.h"
 #include "test_main.h"
+#include "xml_scan.h"
 
 static const char *repo_root = ".";
 
@@ -217,36 +218,6 @@ static const struct default_row *find_row(const char *section, const char *name)
   return NULL;
 }
 
-/** Whole file (heap), or abort. */
-static char *slurp(const char *rel)
-{
-  char path[512];
-  snprintf(path, sizeof path, "%s/%s", repo_root, rel);
-  FILE *fp = fopen(path, "rb");
-  CK_REQUIRE(fp != NULL, "cannot open %s", path);
-  char *buf = calloc(1, 1u << 20);
-  size_t n = fread(buf, 1, (1u << 20) - 1, fp);
-  fclose(fp);
-  buf[n] = '\0';
-  return buf;
-}
-
-/** Attribute attr="..." of the element starting at el (bounded by its '>'), into out. */
-static int xml_attr(const char *el, const char *attr, char *out, size_t len)
-{
-  char key[64];
-  const char *end = strchr(el, '>');
-  snprintf(key, sizeof key, " %s=\"", attr);
-  const char *p = strstr(el, key);
-  if (p == NULL || end == NULL || p > end) {
-    return 1;
-  }
-  p += strlen(key);
-  const char *q = strchr(p, '"');
-  snprintf(out, len, "%.*s", (int)(q - p), p);
-  return 0;
-}
-
 /** The floats two defaults are compared as (0 tol) or their relative distance (tol > 0). */
 static int same_default(double got, double want, double tol)
 {
@@ -259,7 +230,7 @@ static int same_default(double got, double want, double tol)
 /** Check every <define> of every <section> in one module XML; returns the count. */
 static int check_xml_defines(const char *rel)
 {
-  char *xml = slurp(rel);
+  char *xml = xml_slurp(repo_root, rel);
   int n = 0;
   for (const char *sec = strstr(xml, "<section "); sec != NULL; sec = strstr(sec + 1, "<section ")) {
     char sname[64], name[64], value[64];
@@ -329,7 +300,7 @@ END_TEST
 START_TEST(test_settings_reach_the_defaults)
 {
   setup();
-  char *xml = slurp("conf/modules/stabilization_smc.xml");
+  char *xml = xml_slurp(repo_root, "conf/modules/stabilization_smc.xml");
   int n = 0;
   for (const char *s = strstr(xml, "<dl_setting "); s != NULL; s = strstr(s + 1, "<dl_setting ")) {
     char param[80], lo[32], hi[32], step[32];
@@ -357,7 +328,7 @@ END_TEST
  * switch settings give the core's default enum values. */
 START_TEST(test_law_and_switch_names)
 {
-  char *xml = slurp("conf/modules/stabilization_smc.xml");
+  char *xml = xml_slurp(repo_root, "conf/modules/stabilization_smc.xml");
   char law[64], sw[64], values[160];
   sitl_scenario_defaults(&sc);
   ck_assert_int_eq(sitl_scenario_value(&sc, "run.law", law, sizeof law), 0);

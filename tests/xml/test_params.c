@@ -40,6 +40,7 @@
 #include "sitl_config.h"
 #include "smc_config.h"
 #include "test_main.h"
+#include "xml_scan.h"
 
 static const char *repo_root = ".";
 
@@ -60,36 +61,6 @@ static const struct row rows[] = {
 
 static const char *const axis_af[3] = { "PHI", "THETA", "PSI" };
 static const char *const axis_key[3] = { "phi", "theta", "psi" };
-
-/** Whole file (heap), or abort. */
-static char *slurp(const char *rel)
-{
-  char path[512];
-  snprintf(path, sizeof path, "%s/%s", repo_root, rel);
-  FILE *fp = fopen(path, "rb");
-  CK_REQUIRE(fp != NULL, "cannot open %s", path);
-  char *buf = calloc(1, 1u << 20);
-  size_t n = fread(buf, 1, (1u << 20) - 1, fp);
-  fclose(fp);
-  buf[n] = '\0';
-  return buf;
-}
-
-/** Attribute attr="..." of the element starting at el (bounded by its '>'); 1 if absent. */
-static int xml_attr(const char *el, const char *attr, char *out, size_t len)
-{
-  char key[64];
-  const char *end = strchr(el, '>');
-  snprintf(key, sizeof key, " %s=\"", attr);
-  const char *p = strstr(el, key);
-  if (p == NULL || end == NULL || p > end) {
-    return 1;
-  }
-  p += strlen(key);
-  const char *q = strchr(p, '"');
-  snprintf(out, len, "%.*s", (int)(q - p), p);
-  return 0;
-}
 
 /** The element <tag ... attr="value" ...>, or NULL. */
 static const char *xml_find(const char *xml, const char *tag, const char *attr, const char *value)
@@ -124,7 +95,7 @@ static int below_hi(const struct row *r, double v)
 /* Every row's define and dl_setting in the module XML, as the row says. */
 START_TEST(test_xml_is_the_table)
 {
-  char *xml = slurp("conf/modules/stabilization_smc.xml");
+  char *xml = xml_slurp(repo_root, "conf/modules/stabilization_smc.xml");
   int n = 0, want = 0;
   for (int i = 0; i < NROWS; i++) {
     const struct row *r = &rows[i];
