@@ -26,39 +26,16 @@ import numpy as np
 REPO = sys.argv[1]
 sys.path.insert(0, os.path.join(REPO, "tools", "ppz"))
 import nps_campaign as c  # noqa: E402
+import nps_fixture  # noqa: E402
 import nps_campaign_report as rep  # noqa: E402
 import nps_authority as auth  # noqa: E402
 
 FAILS = []
 
-
 def check(cond, what):
     print(("ok   " if cond else "FAIL ") + what)
     if not cond:
         FAILS.append(what)
-
-
-ROTOR = """    <force name="{r}_motor" frame="BODY" unit="LBS">
-      <function>
-        <product>
-          <property>fcs/{r}_motor</property>
-          <value> 0.35 </value>
-        </product>
-      </function>
-    </force>
-"""
-
-
-def mini_model():
-    props = "".join("    <property>fcs/%s_motor</property>\n" % r for r in c.ROTORS)
-    forces = "".join(ROTOR.format(r=r) * 3 for r in c.ROTORS)   # lift and two couples per rotor
-    return ("<fdm_config>\n  <mass_balance>\n    <ixx unit=\"SLUG*FT2\"> 0.005 </ixx>\n"
-            "    <iyy unit=\"SLUG*FT2\"> 0.005 </iyy>\n    <izz unit=\"SLUG*FT2\"> 0.010 </izz>\n"
-            "    <emptywt unit=\"KG\"> 0.4 </emptywt>\n    <location name=\"CG\" unit=\"M\">\n"
-            "      <x> 0 </x>\n      <y> 0 </y>\n      <z> 0 </z>\n    </location>\n  </mass_balance>\n"
-            "  <external_reactions>\n" + props + forces + "  </external_reactions>\n"
-            "  <flight_control name=\"FGFCS\"/>\n</fdm_config>\n")
-
 
 def test_draws():
     a, b = c.draw(7, 3), c.draw(7, 3)
@@ -91,7 +68,6 @@ def test_draws():
     check(all(d["hard"] == (d["hover_u_max"] > c.HARD_HOVER_U or d["loss"] is not None) for d in ds),
           "hard = the most loaded rotor over %.2f at hover, or a rotor loss" % c.HARD_HOVER_U)
 
-
 def hover_numpy(d):
     """Rotor commands at trimmed hover, solved from the 4 equations (lift, 2 moments, yaw) by numpy."""
     x = np.array([-1.0, 1.0, 1.0, -1.0]) * 4.87 * 0.0254   # ne se sw nw, structural frame
@@ -104,10 +80,9 @@ def hover_numpy(d):
         eff[d["loss"]["rotor"]] *= d["loss"]["eff"]
     return f / (np.array(eff) * 0.35 * 4.4482216152605)
 
-
 def test_model():
     d = c.draw(1, next(r for r in range(100) if c.draw(1, r)["loss"]))
-    s = c.model_variant(mini_model(), d)
+    s = c.model_variant(nps_fixture.mini_model(c.ROTORS), d)
     root = ET.fromstring(s)
     mb = root.find("mass_balance")
     check(abs(float(mb.find("ixx").text) - 0.005 * d["inertia_scale"][0]) < 1e-8, "ixx scaled")
@@ -134,13 +109,11 @@ def test_model():
         check(ok and len(fs) == 3, "rotor %s: its 3 forces on the lagged command x efficiency%s"
               % (r, " (loss at %.1f s)" % loss["t_s"] if loss and loss["rotor"] == i else ""))
 
-
 def row(run, ctrl, hold, mx, crashed=False, hard=False):
     return {"run": run, "controller": ctrl, "crashed": crashed, "wall_s": 5.0, "cpu_s": 4.0,
             "draw": {"hard": hard, "cg_m": 0.05 if hard else 0.01},
             "rms_deg": hold * 2, "rms_deg_truth": hold * 3, "rms_hold_deg": hold, "rms_hold_deg_truth": hold * 1.5,
             "max_after_1s_deg": mx, "max_after_1s_deg_truth": mx * 1.2}
-
 
 def test_report():
     g = np.random.default_rng(3)
@@ -176,7 +149,6 @@ def test_report():
     check(p["all"]["ci95"][0] <= p["all"]["median_diff"] <= p["all"]["ci95"][1], "bootstrap interval brackets it")
     check(p["hard"]["n"] == 10, "hard subset: the 10 hard runs")
 
-
 def test_tuned():
     laws = {"smc": 0, "smc_dob": 6}
     with tempfile.TemporaryDirectory() as tmp:
@@ -197,7 +169,6 @@ def test_tuned():
         except SystemExit as e:
             check("smc" in str(e) and f in str(e), "a controller without tuned gains is refused, naming it and the file")
 
-
 def test_tune():
     import nps_tune as t
     rows = [{"rms_hold_deg_truth": 0.2, "max_after_1s_deg_truth": 1.0}, {"crashed": True},
@@ -209,7 +180,6 @@ def test_tune():
           "lambda_psi=3,mu_psi=4", "roll and pitch tied in the SMC knobs")
     check(len(t.KNOBS["smc_dob"][1]) == len(t.KNOBS["indi_simple"][1]), "as many knobs for SMC_DOB as for INDI-simple")
     check(all(lo <= x0 <= hi for k in t.KNOBS.values() for _, _, x0, lo, hi in k[1]), "start values within the ranges")
-
 
 def test_window():
     import nps_summary
@@ -223,7 +193,6 @@ def test_window():
     check(i is not None and abs(t[i] - 8.0) < 1e-9, "the window starts at the held step (8 s), not the take-off's bank")
     check(nps_summary.window_start({"t": t[:64 * 8 + 32], "sp": sp[:64 * 8 + 32]}) is None,
           "a step held under 1 s is no window start")
-
 
 test_draws()
 test_window()

@@ -29,39 +29,15 @@ sys.path.insert(0, os.path.join(REPO, "scripts"))
 import nps_ident_variants as v  # noqa: E402
 sys.path.insert(0, os.path.join(REPO, "tools", "ppz"))
 import nps_campaign  # noqa: E402
+import nps_fixture  # noqa: E402
 
 FAILS = []
 PY = sys.executable
-
 
 def check(cond, what):
     print(("ok   " if cond else "FAIL ") + what)
     if not cond:
         FAILS.append(what)
-
-
-ROTOR = """    <force name="{r}_motor" frame="BODY" unit="LBS">
-      <function>
-        <product>
-          <property>fcs/{r}_motor</property>
-          <value> 0.35 </value>
-        </product>
-      </function>
-    </force>
-"""
-
-
-def mini_model():
-    """The structure of Paparazzi's simple_ardrone2.xml that the variant edits."""
-    props = "".join("    <property>fcs/%s_motor</property>\n" % r for r in nps_campaign.ROTORS)
-    forces = "".join(ROTOR.format(r=r) * 3 for r in nps_campaign.ROTORS)   # lift and two couples per rotor
-    return ("<fdm_config>\n  <mass_balance>\n    <ixx unit=\"SLUG*FT2\"> 0.005 </ixx>\n"
-            "    <iyy unit=\"SLUG*FT2\"> 0.005 </iyy>\n    <izz unit=\"SLUG*FT2\"> 0.010 </izz>\n"
-            "    <emptywt unit=\"KG\"> 0.4 </emptywt>\n    <location name=\"CG\" unit=\"M\">\n"
-            "      <x> 0 </x>\n      <y> 0 </y>\n      <z> 0 </z>\n    </location>\n  </mass_balance>\n"
-            "  <external_reactions>\n" + props + forces + "  </external_reactions>\n"
-            "  <flight_control name=\"FGFCS\"/>\n</fdm_config>\n")
-
 
 def test_home():
     with tempfile.TemporaryDirectory() as tmp:
@@ -69,7 +45,7 @@ def test_home():
         ac = os.path.join(ppz, "conf", "simulator", "jsbsim", "aircraft")
         os.makedirs(ac)
         with open(os.path.join(ac, "simple_ardrone2.xml"), "w") as f:
-            f.write(mini_model())
+            f.write(nps_fixture.mini_model(nps_campaign.ROTORS))
         os.makedirs(os.path.join(ppz, "var"))
         home, tj = os.path.join(tmp, "home"), os.path.join(tmp, "truth.json")
         p = subprocess.run([PY, os.path.join(REPO, "scripts", "nps_ident_variants.py"), "home", ppz, home,
@@ -103,7 +79,6 @@ def test_home():
                            universal_newlines=True)
         check(p.returncode != 0 and "beyond 0.05 m" in p.stderr, "a CG offset of 20 cm refused: %s" % p.stderr.strip())
 
-
 def test_design():
     base = open(os.path.join(REPO, "conf", "airframes", "smc_ardrone2.xml")).read()
     with tempfile.TemporaryDirectory() as tmp:
@@ -126,7 +101,6 @@ def test_design():
     check(p.returncode != 0 and "x:wrong:abc" in p.stderr and "NPS_IDENT_WRONG" in p.stderr,
           "a scale that is not a number refused, naming it: %s" % p.stderr.strip())
 
-
 def test_report():
     with tempfile.TemporaryDirectory() as out:
         ent = lambda x: {"value": x, "stderr": 0.0}
@@ -146,7 +120,6 @@ def test_report():
         os.remove(os.path.join(out, "summary.json"))
         p = subprocess.run([PY, tool, out], stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
         check(p.returncode == 2 and "summary.json" in p.stderr, "a missing summary refused: %s" % p.stderr.strip())
-
 
 test_home()
 test_design()
