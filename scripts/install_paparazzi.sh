@@ -79,8 +79,10 @@ sw/airborne/modules/stabilization/smc_dob.c
 sw/airborne/modules/stabilization/smc_dob.h
 sw/airborne/modules/stabilization/smc_incr.c
 sw/airborne/modules/stabilization/smc_incr.h
-sw/airborne/modules/stabilization/smc_law.c
-sw/airborne/modules/stabilization/smc_law.h
+sw/airborne/modules/stabilization/smc_surface.c
+sw/airborne/modules/stabilization/smc_surface.h
+sw/airborne/modules/stabilization/smc_inversion.c
+sw/airborne/modules/stabilization/smc_inversion.h
 sw/airborne/modules/stabilization/smc_controller.c
 sw/airborne/modules/stabilization/smc_controller.h
 sw/airborne/modules/stabilization/smc_mixer.c

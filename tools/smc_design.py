@@ -7,7 +7,7 @@ from what a user can measure.
 Inputs: mass, arm, inertias, CoM offset c, kT, kM, rotor lag, rotor limits,
 gyro and attitude noise, control period, and an uncertainty budget
 (relative errors of J, c, kT, kM, an external torque bound, the operating
-angle). Outputs: an INI block of [law.NAME] sections (sitl_law_sets.h; paste
+angle). Outputs: an INI block of [law.NAME] sections (sitl_law_sections.h; paste
 it into a SITL scenario or a Monte Carlo campaign) and a Paparazzi airframe
 <section> for one law (define names of smc_airframe_defaults.h).
 

@@ -167,7 +167,8 @@
     <file name="smc_slope.c"/>
     <file name="smc_dob.c"/>
     <file name="smc_incr.c"/>
-    <file name="smc_law.c"/>
+    <file name="smc_surface.c"/>
+    <file name="smc_inversion.c"/>
     <file name="smc_controller.c"/>
     <file name="smc_mixer.c"/>
     <file name="smc_ref_model.c"/>

@@ -3,7 +3,7 @@
 # order of the data flow, each using only those listed before it (docs/SITL.md
 # section 10; CTest sitl_layers checks it):
 #   sitl_physics     plant, wind, aero, sensors, faults (physics/)
-#   sitl_scenario    the scenario: data, defaults, parsing; the law names (sitl_laws.def)
+#   sitl_scenario    the scenario: data, defaults, parsing; the law names (sitl_controllers.def)
 #   sitl_config      scenario -> core and mixer configurations
 #   sitl_baselines   the PID and INDI algorithms (baselines/; also benchmarked)
 #   sitl_baseline_ops, sitl_controllers  every law's adapter, the registry
@@ -14,14 +14,14 @@ pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 add_subdirectory(physics)
 
 add_library(sitl_scenario STATIC
-  sitl_law.c
+  sitl_law_names.c
   sitl_scenario.c
   sitl_scenario_number.c
   sitl_scenario_defaults.c
   sitl_scenario_store.c
   sitl_scenario_print.c
   sitl_scenario_check.c
-  sitl_law_sets.c
+  sitl_law_sections.c
   sitl_scenario_load.c
 )
 target_include_directories(sitl_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -20,7 +20,7 @@
 
 /**
  * @file sitl/sitl_controller.c
- * @brief Registry of the SITL controllers: the rows of sitl_laws.def, each
+ * @brief Registry of the SITL controllers: the rows of sitl_controllers.def, each
  *        with its name and its adapter's ops.
  */
 
@@ -30,7 +30,7 @@
 
 static const struct sitl_controller registry[SITL_LAW_COUNT] = {
 #define SITL_LAW(id, name, ops) [SITL_LAW_##id] = { SITL_LAW_##id, name, &ops },
-#include "sitl_laws.def"
+#include "sitl_controllers.def"
 #undef SITL_LAW
 };
 

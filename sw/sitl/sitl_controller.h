@@ -21,7 +21,7 @@
 /**
  * @file sitl/sitl_controller.h
  * @brief Registry of the SITL controllers: one row per run.law value
- *        (sitl_laws.def), with its name and ops (sitl_controller_ops.h), as
+ *        (sitl_controllers.def), with its name and ops (sitl_controller_ops.h), as
  *        Crazyflie's table of controllers. Every lookup by name goes through
  *        it.
  */
@@ -35,7 +35,7 @@ extern "C" {
 
 #include <stddef.h>
 #include "sitl_controller_ops.h"
-#include "sitl_law.h"
+#include "sitl_law_names.h"
 
 /** One row of the registry. */
 struct sitl_controller {

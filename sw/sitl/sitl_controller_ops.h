@@ -25,7 +25,7 @@
  *
  * The sliding-mode laws wrap the airborne core (sitl_smc_ops.c), the
  * baselines their algorithms (sitl_baseline_ops.c); the registry
- * (sitl_controller.h) lists them, one row of sitl_laws.def each. Adapters
+ * (sitl_controller.h) lists them, one row of sitl_controllers.def each. Adapters
  * receive the scenario and the core configuration the setup built from it
  * once (sitl_config.h), and never see the simulator.
  *
@@ -82,9 +82,9 @@ struct sitl_controller_ops {
   void (*feedback)(void *self, const float u_real[3]);
 };
 
-/** The adapter of every row of sitl_laws.def (sitl_smc_ops.c, sitl_baseline_ops.c). */
+/** The adapter of every row of sitl_controllers.def (sitl_smc_ops.c, sitl_baseline_ops.c). */
 #define SITL_LAW(id, name, ops) extern const struct sitl_controller_ops ops;
-#include "sitl_laws.def"
+#include "sitl_controllers.def"
 #undef SITL_LAW
 
 /**

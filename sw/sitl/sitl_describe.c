@@ -22,7 +22,7 @@
  * @file sitl/sitl_describe.c
  * @brief --describe (sitl_describe.h): the JSON document of
  *        docs/spec/SITL_INTERFACE.md section 8, from the law registry
- *        (sitl_laws.def), the key table (sitl_scenario.c) at its
+ *        (sitl_controllers.def), the key table (sitl_scenario.c) at its
  *        defaults, the log's column table (sitl_log.c) and the [mc] spreads
  *        (sitl_mc_keys.def). Nothing here is a fact of its own.
  */

@@ -47,7 +47,7 @@
  *
  * The scenario is plain data and its parsing, the lowest layer of the
  * simulator: it knows the controller registry only through the names run.law
- * accepts (sitl_law.h). Implementation: sitl_scenario.c (the key table) and
+ * accepts (sitl_law_names.h). Implementation: sitl_scenario.c (the key table) and
  * sitl_scenario_*.c, one concept per file (sitl_scenario_keys.h lists them).
  *
  * The parser never crashes on arbitrary input; every error is one line that
@@ -100,7 +100,7 @@ void sitl_ref_format(const struct sitl_ref *r, char *buf, size_t len);
 
 /** [run] */
 struct sitl_run_config {
-  char law[SITL_LAW_NAME_MAX]; ///< run.law: a name of the controller registry (sitl_law.h)
+  char law[SITL_LAW_NAME_MAX]; ///< run.law: a name of the controller registry (sitl_law_names.h)
   enum smc_switch sw;          ///< run.switch: sign or tanh
   double duration;             ///< run.duration, s
   uint64_t seed;               ///< run.seed
@@ -173,7 +173,7 @@ struct sitl_ident_config {
   double rate_max;  ///< ident.rate_max: abort bound on the body rates, deg/s
 };
 
-/** [law.NAME] sections (sitl_law_sets.h): "SECTION.KEY=VALUE" per law, in file order. */
+/** [law.NAME] sections (sitl_law_sections.h): "SECTION.KEY=VALUE" per law, in file order. */
 #define SITL_LAW_SETS_MAX 128
 /** Prefix of a law-scoped section: [law.NAME]. */
 #define SITL_LAW_SECTION_PREFIX "law."
@@ -208,7 +208,7 @@ struct sitl_scenario {
 #define SITL_SRC_DEFAULT 0
 /** A key's value came from --set (sitl_sources.line). */
 #define SITL_SRC_SET (-1)
-/** A key's value came from the running law's [law.NAME] section (sitl_law_sets_apply). */
+/** A key's value came from the running law's [law.NAME] section (sitl_law_sections_apply). */
 #define SITL_SRC_LAW (-2)
 
 /**

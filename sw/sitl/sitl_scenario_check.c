@@ -30,7 +30,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "sitl_law.h"
+#include "sitl_law_names.h"
 
 int sitl_scenario_check(const struct sitl_scenario *sc, char *err, size_t errlen)
 {

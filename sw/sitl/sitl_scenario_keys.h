@@ -29,7 +29,7 @@
  * (strict numbers, shortest round-trip formatting), sitl_scenario_defaults.c,
  * sitl_scenario_store.c (one key: parse, check the range, store; references),
  * sitl_scenario_print.c (values, INI, key reference, sources),
- * sitl_scenario_check.c (cross-key rules), sitl_law_sets.c ([law.NAME]),
+ * sitl_scenario_check.c (cross-key rules), sitl_law_sections.c ([law.NAME]),
  * sitl_scenario_load.c (INI text). This header includes no other scenario
  * header, so that the table sits at the bottom beside struct sitl_scenario.
  */

@@ -39,7 +39,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "sitl_law_sets.h"
+#include "sitl_law_sections.h"
 #include "sitl_scenario_keys.h"
 
 /** Line length we accept (inih's INI_MAX_LINE is 200 in this build). */
@@ -169,7 +169,7 @@ static int load_handler(void *user, const char *section, const char *name, const
     return 0;
   }
   if (strncmp(section, SITL_LAW_SECTION_PREFIX, strlen(SITL_LAW_SECTION_PREFIX)) == 0) {
-    if (sitl_law_sets_add(c->sc, section, name, value, msg, sizeof msg) != 0) {
+    if (sitl_law_sections_add(c->sc, section, name, value, msg, sizeof msg) != 0) {
       snprintf(c->err, c->errlen, "%s:%d: %s", c->name, c->line, msg);
       c->failed = c->line;
       return 0;

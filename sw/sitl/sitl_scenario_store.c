@@ -33,7 +33,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "sitl_law.h"
+#include "sitl_law_names.h"
 #include "sitl_scenario_keys.h"
 
 #include "smc_units.h"
@@ -156,7 +156,7 @@ static int store_integer(const struct sitl_key_def *k, char *dst, const char *vb
   return 0;
 }
 
-/* run.law: a name the controller registry knows (sitl_law.h). */
+/* run.law: a name the controller registry knows (sitl_law_names.h). */
 static int store_law(char *dst, const char *vbuf, const char *kn, const char *sval, char *err, size_t errlen)
 {
   char names[256];

@@ -31,7 +31,7 @@
 #include <string.h>
 
 #include "sitl_config.h"
-#include "sitl_law_sets.h"
+#include "sitl_law_sections.h"
 #include "sitl_refusal.h"
 
 #include "smc_units.h"
@@ -93,7 +93,7 @@ static void loop_config(struct sitl_setup *s)
 int sitl_setup_build(struct sitl_setup *s, const struct sitl_scenario *sc, const struct sitl_sources *src,
                      char *err, size_t errlen)
 {
-  /* This law's [law.NAME] keys win over the shared ones (sitl_law_sets.h);
+  /* This law's [law.NAME] keys win over the shared ones (sitl_law_sections.h);
    * their source is recorded so that a refusal names them as written. */
   struct sitl_scenario loaded;
   memset(s, 0, sizeof *s);
@@ -104,7 +104,7 @@ int sitl_setup_build(struct sitl_setup *s, const struct sitl_scenario *sc, const
     sitl_sources_init(&s->src);
   }
   s->sc = *sc;
-  if (sitl_law_sets_apply(&s->sc, &s->src, err, errlen) != 0) {
+  if (sitl_law_sections_apply(&s->sc, &s->src, err, errlen) != 0) {
     return 1;
   }
   /* Resolved once; the scenario as loaded only names keys in refusals. */

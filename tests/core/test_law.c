@@ -27,7 +27,8 @@
 #include <float.h>
 #include <math.h>
 
-#include "smc_law.h"
+#include "smc_surface.h"
+#include "smc_inversion.h"
 #include "smc_ref.h"
 #include "test_main.h"
 

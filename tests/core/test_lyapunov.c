@@ -53,7 +53,7 @@
 #include <float.h>
 #include <math.h>
 
-#include "smc_law.h"
+#include "smc_surface.h"
 #include "smc_slope.h"
 #include "smc_ref.h"
 #include "test_main.h"

@@ -185,24 +185,24 @@ struct sweep_stats {
     law_changes, limit_sets, inits, mixer_configs, mix_desat, mix_safe;
 };
 
-static void check_mixer(const struct smc_mixer_config *mc, float u1_sp, const float tau[3],
+static void check_mixer(const struct smc_mixer_config *mixc, float u1_sp, const float tau[3],
                         bool safe, long tick, const char *name, struct sweep_stats *st)
 {
   struct smc_mixer_output mo;
   memset(&mo, 0xFF, sizeof mo);
-  smc_mixer_run(mc, u1_sp, tau, safe, &mo);
+  smc_mixer_run(mixc, u1_sp, tau, safe, &mo);
   bool bad_req = !isfinite(tau[0]) || !isfinite(tau[1]) || !isfinite(tau[2]) ||
-                 (mc->mode == SMC_MIXER_FLIGHT && !isfinite(u1_sp));
+                 (mixc->mode == SMC_MIXER_FLIGHT && !isfinite(u1_sp));
   for (int i = 0; i < SMC_ROTORS; i++) {
-    CK_REQUIRE(isfinite(mo.T[i]) && mo.T[i] >= mc->T_min && mo.T[i] <= mc->T_max,
+    CK_REQUIRE(isfinite(mo.T[i]) && mo.T[i] >= mixc->T_min && mo.T[i] <= mixc->T_max,
                "tick %ld %s: T[%d] = %g outside [%g, %g] (tau %g %g %g, u1 %g)", tick, name, i,
-               (double)mo.T[i], (double)mc->T_min, (double)mc->T_max, (double)tau[0],
+               (double)mo.T[i], (double)mixc->T_min, (double)mixc->T_max, (double)tau[0],
                (double)tau[1], (double)tau[2], (double)u1_sp);
     CK_REQUIRE(isfinite(mo.omega[i]) && mo.omega[i] >= 0.0f, "tick %ld %s: omega[%d] = %g", tick,
                name, i, (double)mo.omega[i]);
-    CK_REQUIRE(mo.cmd[i] >= mc->cmd_min && mo.cmd[i] <= mc->cmd_max,
-               "tick %ld %s: cmd[%d] = %d outside [%d, %d]", tick, name, i, mo.cmd[i], mc->cmd_min,
-               mc->cmd_max);
+    CK_REQUIRE(mo.cmd[i] >= mixc->cmd_min && mo.cmd[i] <= mixc->cmd_max,
+               "tick %ld %s: cmd[%d] = %d outside [%d, %d]", tick, name, i, mo.cmd[i], mixc->cmd_min,
+               mixc->cmd_max);
     CK_REQUIRE(isfinite(mo.u[i]), "tick %ld %s: u[%d] not finite", tick, name, i);
   }
   CK_REQUIRE(isfinite(mo.omr) && isfinite(mo.yaw_scale) && isfinite(mo.rp_scale),
@@ -215,7 +215,7 @@ static void check_mixer(const struct smc_mixer_config *mc, float u1_sp, const fl
   /* a request far beyond anything physical (> 1e3 N or N m) may be refused as
    * bad input by a sanity bound, or desaturated: only the invariants apply */
   bool absurd = fabsf(tau[0]) > 1e3f || fabsf(tau[1]) > 1e3f || fabsf(tau[2]) > 1e3f ||
-                (mc->mode == SMC_MIXER_FLIGHT && fabsf(u1_sp) > 1e3f);
+                (mixc->mode == SMC_MIXER_FLIGHT && fabsf(u1_sp) > 1e3f);
   if (bad_req) {
     CK_REQUIRE(mo.flags & SMC_MIX_BAD_INPUT, "tick %ld %s: BAD_INPUT flag missing", tick, name);
   } else if (!absurd) {

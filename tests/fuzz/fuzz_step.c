@@ -140,26 +140,26 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fz_require(smc_init(&ctrl, &cfg) == SMC_OK, "default configuration refused", -1);
   }
 
-  struct smc_mixer_config mc;
-  smc_mixer_config_default(&mc);
+  struct smc_mixer_config mixc;
+  smc_mixer_config_default(&mixc);
   const uint8_t mhdr = fz_u8(&r);
-  mc.mode = (mhdr & 1u) ? SMC_MIXER_FLIGHT : SMC_MIXER_TESTBED;
-  mc.map = (mhdr & 2u) ? SMC_MAP_THRUST : SMC_MAP_OMEGA;
+  mixc.mode = (mhdr & 1u) ? SMC_MIXER_FLIGHT : SMC_MIXER_TESTBED;
+  mixc.map = (mhdr & 2u) ? SMC_MAP_THRUST : SMC_MAP_OMEGA;
   if (mhdr & 4u) {
-    mc.T_max = INFINITY;
+    mixc.T_max = INFINITY;
   }
   if (mhdr & 8u) {
-    mc.T_min = fz_float(&r, 1.0f);
-    mc.T_max = fz_float(&r, 10.0f);
-    mc.T_full = fz_float(&r, 10.0f);
-    mc.L = fz_float(&r, 1.0f);
-    mc.kT = fz_float(&r, 1e-5f);
-    mc.kM = fz_float(&r, 1e-6f);
-    mc.failsafe_u1 = fz_float(&r, 10.0f);
+    mixc.T_min = fz_float(&r, 1.0f);
+    mixc.T_max = fz_float(&r, 10.0f);
+    mixc.T_full = fz_float(&r, 10.0f);
+    mixc.L = fz_float(&r, 1.0f);
+    mixc.kT = fz_float(&r, 1e-5f);
+    mixc.kM = fz_float(&r, 1e-6f);
+    mixc.failsafe_u1 = fz_float(&r, 10.0f);
   }
-  if (smc_mixer_config_validate(&mc) != SMC_OK) {
-    smc_mixer_config_default(&mc);
-    mc.mode = (mhdr & 1u) ? SMC_MIXER_FLIGHT : SMC_MIXER_TESTBED;
+  if (smc_mixer_config_validate(&mixc) != SMC_OK) {
+    smc_mixer_config_default(&mixc);
+    mixc.mode = (mhdr & 1u) ? SMC_MIXER_FLIGHT : SMC_MIXER_TESTBED;
   }
 
   smc_enter(&ctrl);
@@ -233,12 +233,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     const float u1_sp = fz_float(&r, 8.0f);
     struct smc_mixer_output mo;
-    smc_mixer_run(&mc, u1_sp, out.u, (out.status & SMC_STATUS_SAFE) != 0u, &mo);
+    smc_mixer_run(&mixc, u1_sp, out.u, (out.status & SMC_STATUS_SAFE) != 0u, &mo);
     for (int i = 0; i < SMC_ROTORS; i++) {
-      fz_require(isfinite(mo.T[i]) && mo.T[i] >= mc.T_min && mo.T[i] <= mc.T_max, "thrust out of range",
+      fz_require(isfinite(mo.T[i]) && mo.T[i] >= mixc.T_min && mo.T[i] <= mixc.T_max, "thrust out of range",
                  tick);
       fz_require(isfinite(mo.omega[i]), "non-finite rotor speed", tick);
-      fz_require(mo.cmd[i] >= mc.cmd_min && mo.cmd[i] <= mc.cmd_max, "command out of range", tick);
+      fz_require(mo.cmd[i] >= mixc.cmd_min && mo.cmd[i] <= mixc.cmd_max, "command out of range", tick);
     }
     fz_require(finite_n(mo.u, 4) && isfinite(mo.omr), "non-finite achieved torque or Omr", tick);
     omr = mo.omr;

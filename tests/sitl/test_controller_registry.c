@@ -20,7 +20,7 @@
 
 /**
  * @file tests/sitl/test_controller_registry.c
- * @brief The registry of SITL controllers (sitl_controller.h, sitl_laws.def):
+ * @brief The registry of SITL controllers (sitl_controller.h, sitl_controllers.def):
  *        one row per law and baseline, names resolving both ways, each core
  *        row flying its own core law, and INDI's actuator model fed only by
  *        the feedback op.
@@ -36,7 +36,7 @@
 #include "sitl_scenario.h"
 #include "test_main.h"
 
-/* The run.law values of docs/SITL.md, spelled out independently of sitl_laws.def. */
+/* The run.law values of docs/SITL.md, spelled out independently of sitl_controllers.def. */
 static const struct {
   enum sitl_law law;
   const char *name;

@@ -22,7 +22,7 @@
  * @file tests/sitl/test_tuning_keys.c
  * @brief Keys the tuner needs (docs/TUNING.md): per-axis baseline gains
  *        (pid.p1_phi ..., indi.kp_phi ...) and law-scoped [law.NAME]
- *        sections (sitl_law_sets.h).
+ *        sections (sitl_law_sections.h).
  *
  * The baselines' per-axis gains are checked on the first control tick from
  * rest, where both have a closed form: the PID gives u = J' (a2 e + a3 e dt)
@@ -40,7 +40,7 @@
 #include "test_main.h"
 
 #include "sitl_controller.h"
-#include "sitl_law_sets.h"
+#include "sitl_law_sections.h"
 #include "sitl_scenario.h"
 #include "sitl_sim.h"
 #include "sitl_config.h"

@@ -5,7 +5,7 @@
 sources (issue 18): `smc_sitl --describe` / `smc_mc --describe` against what
 the programs do (a log's header, a runs CSV's header, --list-keys,
 --print-scenario) and against the C sources (the core's enum smc_law and
-smc_law_base, sitl_laws.def, sitl_mc_keys.def, smc_params.def); then every
+smc_law_base, sitl_controllers.def, sitl_mc_keys.def, smc_params.def); then every
 tool that uses a fact against the binary. A tool or binary that changes
 alone fails here.
 
@@ -73,7 +73,7 @@ class Binary(unittest.TestCase):
         self.assertEqual(m["runs_columns"][-1]["name"], "crc32")
 
     def test_laws_are_the_registry_and_the_core(self):
-        rows = re.findall(r'^SITL_LAW\(\s*\w+,\s*"(\w+)"', read("sw", "sitl", "sitl_laws.def"), re.M)
+        rows = re.findall(r'^SITL_LAW\(\s*\w+,\s*"(\w+)"', read("sw", "sitl", "sitl_controllers.def"), re.M)
         self.assertEqual([x["name"] for x in D["laws"]], rows)
         self.assertEqual([x["id"] for x in D["laws"]], list(range(len(rows))))
         enum, base = core_enum(), core_base()

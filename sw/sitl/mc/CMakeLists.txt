@@ -14,7 +14,7 @@ add_executable(smc_mc
   ${CMAKE_CURRENT_LIST_DIR}/mc_resume.c
   ${CMAKE_CURRENT_LIST_DIR}/mc_pool.c
   ${CMAKE_CURRENT_LIST_DIR}/mc_merge.c
-  ${CMAKE_CURRENT_LIST_DIR}/mc_report.c)
+  ${CMAKE_CURRENT_LIST_DIR}/mc_launch_report.c)
 target_include_directories(smc_mc PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(smc_mc PRIVATE sitl_app Threads::Threads)
 set_target_properties(smc_mc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/sw/sitl)

@@ -211,8 +211,8 @@ int mc_pool_run(const struct mc_campaign *c, struct mc_out *out, long jobs, long
 /* mc_merge.c */
 int mc_merge(const struct mc_opts *o);
 
-/* mc_report.c: mc_report.py next to the executable, or SMC_MC_REPORT */
-int mc_report_check(void);
-int mc_report(const char *csv, const char *dir, const char *scenario, const char *meta);
+/* mc_launch_report.c: mc_report.py next to the executable, or SMC_MC_REPORT */
+int mc_launch_report_check(void);
+int mc_launch_report(const char *csv, const char *dir, const char *scenario, const char *meta);
 
 #endif /* MC_H */

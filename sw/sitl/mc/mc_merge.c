@@ -298,7 +298,7 @@ int mc_merge(const struct mc_opts *o)
     }
     printf("smc_mc: merged %d parts (%ld runs per law) -> %s\n", o->nparts, pt[0].m.runs, o->out);
     fflush(stdout);
-    if (o->report != NULL && mc_report(o->out, o->report, pt[0].m.scenario, pt[0].m.report) != 0) {
+    if (o->report != NULL && mc_launch_report(o->out, o->report, pt[0].m.scenario, pt[0].m.report) != 0) {
       rc = MC_EXIT_IO;
     }
   }

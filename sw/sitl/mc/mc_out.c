@@ -216,7 +216,7 @@ void mc_out_close(struct mc_out *o)
 int mc_check_report_dir(const char *dir)
 {
   struct stat st;
-  if (mc_report_check() != 0) {
+  if (mc_launch_report_check() != 0) {
     return MC_EXIT_INPUT;
   }
   if (stat(dir, &st) == 0) {

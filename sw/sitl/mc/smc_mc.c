@@ -147,7 +147,7 @@ int main(int argc, char **argv)
     mc_meta_of(&c, &m);
     snprintf(meta, sizeof meta, "%s;threads=%ld;wall_s=%.3f;runs_per_s=%.2f", m.report, threads, wall,
              wall > 0.0 ? (double)ran / wall : 0.0);
-    if (mc_report(out.path, o.report, o.scenario, meta) != 0) {
+    if (mc_launch_report(out.path, o.report, o.scenario, meta) != 0) {
       return MC_EXIT_IO;
     }
   }

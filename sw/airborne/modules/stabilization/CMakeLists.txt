@@ -6,7 +6,8 @@ add_library(smc_core STATIC
   smc_slope.c
   smc_dob.c
   smc_incr.c
-  smc_law.c
+  smc_surface.c
+  smc_inversion.c
   smc_controller.c
   smc_mixer.c
   # the attitude reference model of the Paparazzi glue is plain float code too

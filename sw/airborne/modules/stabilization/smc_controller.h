@@ -41,7 +41,8 @@ extern "C" {
 #include "smc_config.h"
 #include "smc_dob.h"
 #include "smc_incr.h"
-#include "smc_law.h"
+#include "smc_surface.h"
+#include "smc_inversion.h"
 #include "smc_slope.h"
 
 /** Inputs of one control tick: 16 floats, checked as one array (smc_controller.c). */

@@ -26,7 +26,7 @@
  *        mode control", Aerospace Science and Technology, 2019.
  *
  * The law's desired Euler acceleration v (the SMC or NTSMC surface and
- * reaching law, smc_law.h) is mapped to a body angular acceleration nu and
+ * reaching law, smc_surface.h) is mapped to a body angular acceleration nu and
  * realised incrementally from the measured state instead of the model:
  *
  *   nu = M(x) v + Mdot(x, xdot) xdot            (omega = M(x) xdot, paper Eq. 1)

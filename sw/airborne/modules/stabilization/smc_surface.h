@@ -19,13 +19,15 @@
  */
 
 /**
- * @file modules/stabilization/smc_law.h
- * @brief The three single-axis sliding-mode laws (CONTROL_SPEC 4.1-4.3):
- *        sliding variable sigma and desired Euler acceleration v.
+ * @file modules/stabilization/smc_surface.h
+ * @brief The sliding surfaces and their switching terms, one axis at a time
+ *        (CONTROL_SPEC 4.1-4.3): sliding variable sigma and desired Euler
+ *        acceleration v of each base law. The model inversion v -> torques
+ *        is smc_inversion.h.
  */
 
-#ifndef SMC_LAW_H
-#define SMC_LAW_H
+#ifndef SMC_SURFACE_H
+#define SMC_SURFACE_H
 
 #ifdef __cplusplus
 extern "C" {
@@ -146,52 +148,8 @@ static inline void smc_law_axes_inline(enum smc_law base, enum smc_switch sw, fl
 }
 
 
-/** Model constants of the inversion (Eq. 8), derived once per model
- *  (smc_model_coeffs_from_model) so that the tick does not recompute them. */
-struct smc_model_coeffs {
-  float j[3];   ///< Jx' = Jxx + m c^2, Jy' = Jyy + m c^2, Jzz
-  float cor[3]; ///< Coriolis factors Jzz - Jyy - m c^2, Jxx + m c^2 - Jzz, Jyy - Jxx
-  float jr;     ///< rotor inertia Jr
-  float mgc;    ///< m g c (pendulum offset)
-};
-
-void smc_model_coeffs_from_model(const struct smc_model *m, struct smc_model_coeffs *mc);
-
-/** The inversion of Eq. 8 with the prepared constants, inline (the controller's tick). */
-static inline void smc_model_torques_inline(const struct smc_model_coeffs *mc, const struct smc_trig *t,
-                                            const float xdot[3], float omr, const float v[3], float u[3])
-{
-  const float jr_omr = mc->jr * omr;
-  /* Inverse of Eq. 8 with the physically consistent gyroscopic sign (spec 3). */
-  u[0] = mc->j[0] * v[0] + mc->cor[0] * xdot[1] * xdot[2] - jr_omr * xdot[1] + mc->mgc * t->sphi;
-  u[1] = mc->j[1] * v[1] + mc->cor[1] * xdot[0] * xdot[2] + jr_omr * xdot[0] + mc->mgc * t->stheta;
-  u[2] = mc->j[2] * v[2] + mc->cor[2] * xdot[0] * xdot[1];
-}
-
-/**
- * Model inversion (CONTROL_SPEC section 4, paper Eqs. 14-16 structure):
- *   u2 = Jx' v1 + (Jzz - Jyy - m c^2) thetadot psidot - Jr Omr thetadot + m g c sin(phi)
- *   u3 = Jy' v2 + (Jxx + m c^2 - Jzz) phidot psidot  + Jr Omr phidot   + m g c sin(theta)
- *   u4 = Jzz v3 + (Jyy - Jxx) phidot thetadot
- * @param[in]  att  phi, theta, psi
- * @param[in]  xdot Euler rates
- * @param[in]  omr  estimate of Omega1 - Omega2 + Omega3 - Omega4
- * @param[in]  v    desired Euler accelerations
- * @param[out] u    u2, u3, u4 (N m)
- * Inline, for the tests and tools (the step inverts with smc_model_torques_inline()).
- */
-static inline void smc_model_torques(const struct smc_model *m, const float att[3], const float xdot[3],
-                                     float omr, const float v[3], float u[3])
-{
-  struct smc_trig t;
-  struct smc_model_coeffs mc;
-  smc_trig_from_att(att, &t);
-  smc_model_coeffs_from_model(m, &mc);
-  smc_model_torques_inline(&mc, &t, xdot, omr, v, u);
-}
-
 #ifdef __cplusplus
 }
 #endif
 
-#endif /* SMC_LAW_H */
+#endif /* SMC_SURFACE_H */

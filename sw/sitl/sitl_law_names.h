@@ -19,14 +19,14 @@
  */
 
 /**
- * @file sitl/sitl_law.h
- * @brief The run.law names of the SITL (sitl_laws.def) as an enum: what the
+ * @file sitl/sitl_law_names.h
+ * @brief The run.law names of the SITL (sitl_controllers.def) as an enum: what the
  *        scenario needs to check run.law and [law.NAME], without the
  *        controllers (sitl_controller.h builds its registry on the same list).
  */
 
-#ifndef SITL_LAW_H
-#define SITL_LAW_H
+#ifndef SITL_LAW_NAMES_H
+#define SITL_LAW_NAMES_H
 
 #ifdef __cplusplus
 extern "C" {
@@ -35,10 +35,10 @@ extern "C" {
 #include <stdbool.h>
 #include <stddef.h>
 
-/** One value per row of sitl_laws.def, in its order. */
+/** One value per row of sitl_controllers.def, in its order. */
 enum sitl_law {
 #define SITL_LAW(id, name, ops) SITL_LAW_##id,
-#include "sitl_laws.def"
+#include "sitl_controllers.def"
 #undef SITL_LAW
   SITL_LAW_COUNT ///< number of laws, not a law
 };
@@ -59,4 +59,4 @@ void sitl_law_names(char *buf, size_t len);
 }
 #endif
 
-#endif /* SITL_LAW_H */
+#endif /* SITL_LAW_NAMES_H */

@@ -19,7 +19,7 @@
  */
 
 /**
- * @file sw/sitl/mc/mc_report.c
+ * @file sw/sitl/mc/mc_launch_report.c
  * @brief The campaign report (--report, also after --merge): tools/mc_report.py
  *        run on the finished CSV, its exit status checked.
  *
@@ -72,14 +72,14 @@ static int report_script(char *buf, size_t len)
 }
 
 /** Whether --report can find its script, checked before any run: 0, or MC_EXIT_INPUT (message printed). */
-int mc_report_check(void)
+int mc_launch_report_check(void)
 {
   char script[4200];
   return (report_script(script, sizeof script) != 0) ? MC_EXIT_INPUT : 0;
 }
 
 /** Run mc_report.py (PYTHON or /usr/bin/python3) on the CSV. */
-int mc_report(const char *csv, const char *dir, const char *scenario, const char *meta)
+int mc_launch_report(const char *csv, const char *dir, const char *scenario, const char *meta)
 {
   const char *py = getenv("PYTHON");
   if (py == NULL || py[0] == '\0') {

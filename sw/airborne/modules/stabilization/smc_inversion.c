@@ -19,28 +19,12 @@
  */
 
 /**
- * @file modules/stabilization/smc_law.c
- * @brief Single-axis sliding-mode laws (CONTROL_SPEC 4.1-4.3) and the model
- *        inversion into torques (section 4, paper Eqs. 14-16).
+ * @file modules/stabilization/smc_inversion.c
+ * @brief The model constants of the inversion (CONTROL_SPEC 4, paper
+ *        Eqs. 14-16), derived once per model.
  */
 
-#include "smc_law.h"
-
-#include <math.h>
-
-SMC_COLD void smc_axis_coeffs_from_gains(const struct smc_axis_gains *g, struct smc_axis_coeffs *c)
-{
-  c->xi = g->xi;
-  c->mu = g->mu;
-  c->lambda = g->lambda;
-  c->r = (float)g->beta / (float)g->alpha;
-  c->two_minus_r = 2.0f - c->r;
-  /* k = alpha / (xi beta) = 1 / (xi r) */
-  c->k = (float)g->alpha / (g->xi * (float)g->beta);
-  smc_pow_k_init(&c->pow_r, g->beta, g->alpha);
-  /* 2 alpha - beta > 0 (alpha < beta < 2 alpha), in 64 bits for a huge alpha */
-  smc_pow_k_init(&c->pow_2r, (int32_t)(2 * (int64_t)g->alpha - g->beta), g->alpha);
-}
+#include "smc_inversion.h"
 
 SMC_COLD void smc_model_coeffs_from_model(const struct smc_model *m, struct smc_model_coeffs *mc)
 {

@@ -18,7 +18,7 @@
  * <http://www.gnu.org/licenses/>.
  */
 /**
- * @file sitl/sitl_law_sets.h
+ * @file sitl/sitl_law_sections.h
  * @brief Law-scoped keys: INI sections [law.NAME] whose lines
  *        "SECTION.KEY = VALUE" apply only when run.law is NAME.
  *
@@ -32,8 +32,8 @@
  * [mc] key would silently break the paired comparison.
  */
 
-#ifndef SITL_LAW_SETS_H
-#define SITL_LAW_SETS_H
+#ifndef SITL_LAW_SECTIONS_H
+#define SITL_LAW_SECTIONS_H
 
 #ifdef __cplusplus
 extern "C" {
@@ -49,7 +49,7 @@ struct sitl_sources;
  * must be registered and the assignment must be accepted by the scenario
  * (checked on a copy); 0 = ok, else a message naming the section and key.
  */
-int sitl_law_sets_add(struct sitl_scenario *sc, const char *section, const char *key, const char *value,
+int sitl_law_sections_add(struct sitl_scenario *sc, const char *section, const char *key, const char *value,
                       char *err, size_t errlen);
 
 /**
@@ -57,10 +57,10 @@ int sitl_law_sets_add(struct sitl_scenario *sc, const char *section, const char 
  * src (may be NULL) records each key so applied as SITL_SRC_LAW, so that a
  * refusal names the [law.NAME] section as the key's source.
  */
-int sitl_law_sets_apply(struct sitl_scenario *sc, struct sitl_sources *src, char *err, size_t errlen);
+int sitl_law_sections_apply(struct sitl_scenario *sc, struct sitl_sources *src, char *err, size_t errlen);
 
 #ifdef __cplusplus
 }
 #endif
 
-#endif /* SITL_LAW_SETS_H */
+#endif /* SITL_LAW_SECTIONS_H */

@@ -19,17 +19,17 @@
  */
 
 /**
- * @file sitl/sitl_law_sets.c
- * @brief Law-scoped keys ([law.NAME] sections), see sitl_law_sets.h.
+ * @file sitl/sitl_law_sections.c
+ * @brief Law-scoped keys ([law.NAME] sections), see sitl_law_sections.h.
  */
 
-#include "sitl_law_sets.h"
+#include "sitl_law_sections.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "sitl_law.h"
+#include "sitl_law_names.h"
 #include "sitl_scenario.h"
 
 /* Sections a law may not scope: they describe the plant, the environment or
@@ -47,7 +47,7 @@ static int law_sets_section_denied(const char *sec, size_t n)
   return 0;
 }
 
-int sitl_law_sets_add(struct sitl_scenario *sc, const char *section, const char *key, const char *value,
+int sitl_law_sections_add(struct sitl_scenario *sc, const char *section, const char *key, const char *value,
                       char *err, size_t errlen)
 {
   char ssec[80], skey[80], names[256];
@@ -100,7 +100,7 @@ int sitl_law_sets_add(struct sitl_scenario *sc, const char *section, const char 
   return 0;
 }
 
-int sitl_law_sets_apply(struct sitl_scenario *sc, struct sitl_sources *src, char *err, size_t errlen)
+int sitl_law_sections_apply(struct sitl_scenario *sc, struct sitl_sources *src, char *err, size_t errlen)
 {
   const struct sitl_law_sets *ls = &sc->law_sets;
   for (unsigned i = 0; i < ls->n && i < SITL_LAW_SETS_MAX; i++) {

@@ -19,18 +19,18 @@
  */
 
 /**
- * @file sitl/sitl_law.c
- * @brief run.law names (sitl_laws.def) to and from enum sitl_law.
+ * @file sitl/sitl_law_names.c
+ * @brief run.law names (sitl_controllers.def) to and from enum sitl_law.
  */
 
-#include "sitl_law.h"
+#include "sitl_law_names.h"
 
 #include <stdio.h>
 #include <string.h>
 
 static const char *const law_names[SITL_LAW_COUNT] = {
 #define SITL_LAW(id, name, ops) [SITL_LAW_##id] = name,
-#include "sitl_laws.def"
+#include "sitl_controllers.def"
 #undef SITL_LAW
 };
 
