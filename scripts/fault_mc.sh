@@ -34,6 +34,7 @@ if [ ! -x "$MC" ]; then
 fi
 PYTHON=${PYTHON:-/usr/bin/python3}
 export PYTHON
+export SMC_MC="$MC" # fault_mc_table.py reads the runs columns from its --describe
 JOBS=""
 [ -n "${MC_JOBS:-}" ] && JOBS="--jobs $MC_JOBS"
 CAMPAIGNS="none rotor lag gyro delay"

@@ -37,21 +37,45 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sitl_facts  # noqa: E402
 import smc_design  # noqa: E402
 import smc_identify  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 IDENT_INI = os.path.join(ROOT, "conf", "sitl", "identify.ini")
 EVAL_INI = os.path.join(ROOT, "conf", "sitl", "tuned.ini")
-MASS = 0.42
-NOMINAL = {"Jxx": 1.8e-3, "Jyy": 1.8e-3, "Jzz": 4.7e-3, "motor_tau": 0.02}
+MOTOR_TAU = 0.02  # s: the centre of the drawn rotor lags (the simulator's default, 0, is no lag)
 
 
-def draw(rng, n):
+def nominal(exe):
+    """The vehicles are drawn around the simulator's plant defaults (the
+    paper's vehicle, smc_sitl --describe), the rotor lag around MOTOR_TAU; the
+    identification uses the mass of the plant identify.ini flies."""
+    try:
+        p = sitl_facts.plant_defaults(exe)
+    except sitl_facts.FactsError as e:
+        raise SystemExit("identify_demo: %s" % e)
+    q = subprocess.run([exe, "--scenario", IDENT_INI, "--print-scenario"], stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, universal_newlines=True)
+    mass = None
+    section = ""
+    for line in q.stdout.splitlines():
+        s = line.split("#", 1)[0].strip()
+        if s.startswith("["):
+            section = s
+        elif section == "[plant]" and "=" in s and s.split("=", 1)[0].strip() == "m":
+            mass = float(s.split("=", 1)[1])
+    if q.returncode != 0 or mass is None:
+        raise SystemExit("identify_demo: %s --scenario %s --print-scenario: no plant.m (%s)"
+                         % (exe, IDENT_INI, q.stderr.strip()[:200]))
+    return mass, {"Jxx": p["Jxx"], "Jyy": p["Jyy"], "Jzz": p["Jzz"], "motor_tau": MOTOR_TAU}
+
+
+def draw(rng, n, nom):
     out = []
     for _ in range(n):
-        v = {k: NOMINAL[k] * rng.uniform(0.6, 1.4) for k in ("Jxx", "Jyy", "Jzz")}
-        v["motor_tau"] = NOMINAL["motor_tau"] * 2.0 ** rng.uniform(-1.0, 1.0)
+        v = {k: nom[k] * rng.uniform(0.6, 1.4) for k in ("Jxx", "Jyy", "Jzz")}
+        v["motor_tau"] = nom["motor_tau"] * 2.0 ** rng.uniform(-1.0, 1.0)
         v["c"] = rng.uniform(0.01, 0.05)
         out.append(v)
     return out
@@ -72,13 +96,13 @@ def plant_sets(v):
     return ["plant.%s=%.9g" % (k, v[k]) for k in ("Jxx", "Jyy", "Jzz", "motor_tau", "c")]
 
 
-def identify_one(exe, v, work, k):
+def identify_one(exe, v, work, k, mass):
     log = os.path.join(work, "ident_%03d.csv" % k)
     p = sitl(exe, IDENT_INI, plant_sets(v), log=log)
     if p.returncode != 0:
         return None, "smc_sitl exit %d: %s" % (p.returncode, p.stderr.strip())
     try:
-        model, _ = smc_identify.identify(log, MASS)
+        model, _ = smc_identify.identify(log, mass)
     except smc_identify.IdentError as e:
         return None, str(e)
     finally:
@@ -133,11 +157,12 @@ def pct(x, q):
 def run(a):
     os.makedirs(a.out, exist_ok=True)
     rng = np.random.default_rng(a.seed)
-    train, held = draw(rng, a.n), draw(rng, a.n_eval)
+    mass, nom = nominal(a.sitl)
+    train, held = draw(rng, a.n, nom), draw(rng, a.n_eval, nom)
     keys = ("Jxx", "Jyy", "Jzz", "motor_tau")
     errs, refused, rows = {k: [] for k in keys}, [], []
     for k, v in enumerate(train):
-        m, why = identify_one(a.sitl, v, a.out, k)
+        m, why = identify_one(a.sitl, v, a.out, k, mass)
         if m is None:
             refused.append("vehicle %d: %s" % (k, why))
             continue
@@ -157,7 +182,7 @@ def run(a):
     with open(os.path.join(a.out, "tracking.csv"), "w") as f:
         f.write("vehicle,law,err_true_deg,err_ident_deg,ratio\n")
         for k, v in enumerate(held):
-            m, why = identify_one(a.sitl, v, a.out, 1000 + k)
+            m, why = identify_one(a.sitl, v, a.out, 1000 + k, mass)
             if m is None:
                 refused.append("held-out vehicle %d: %s" % (k, why))
                 continue

@@ -30,6 +30,11 @@ Reads the RUNS.csv written by build/sw/sitl/smc_mc and writes, in DIR:
                    robustness_summaries regenerates and compares;
   box_<metric>.png box plots, every law side by side.
 Usage: mc_report.py --runs RUNS.csv --out DIR [--scenario FILE] [--meta k=v;k=v] [--title TEXT] [--skip-bad-rows]
+                    [--smc-mc EXE]
+The runs CSV's columns (which are drawn parameters, which metrics, their
+units) are smc_mc's own (`smc_mc --describe`, tools/sitl_facts.py): EXE, else
+$SMC_MC, else smc_mc beside the smc_sitl that tools/sitl_facts.py finds;
+smc_mc --report passes itself.
 Every row is checked (status, diverged flag, finite metrics >= 0, drawn
 parameters, the crc32 checksum when the column is there, no (law, run)
 twice): the first bad one is an error naming file:line and column (exit 2),
@@ -47,6 +52,7 @@ import sys
 import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sitl_facts  # noqa: E402
 import tool_io  # noqa: E402
 
 tool_io.require_plotting("mc_report", __name__ == "__main__")
@@ -56,21 +62,38 @@ from tool_io import ArgParser, InputError, prepare_outdir, read_csv_rows, run_ma
 
 RATIO = 5.0  # laws whose medians differ by more than this get a log axis
 
-# (column, label, unit, format)
+# The metrics the report shows, in its order: (column, label, format); the
+# unit is the column's (smc_mc --describe).
 METRICS = [
-    ("rms_phi_deg", "RMS roll error", "deg", "%.3g"),
-    ("max_phi_deg", "max roll error after 1 s", "deg", "%.3g"),
-    ("chattering", "chattering index", "N m/s", "%.3g"),
-    ("saturation_time_s", "rotor saturation time", "s", "%.3g"),
-    ("control_effort", "control effort", "N^2 m^2 s", "%.3g"),
-    ("rms_theta_deg", "RMS pitch error", "deg", "%.3g"),
-    ("rms_psi_deg", "RMS yaw error", "deg", "%.3g"),
+    ("rms_phi_deg", "RMS roll error", "%.3g"),
+    ("max_phi_deg", "max roll error after 1 s", "%.3g"),
+    ("chattering", "chattering index", "%.3g"),
+    ("saturation_time_s", "rotor saturation time", "%.3g"),
+    ("control_effort", "control effort", "%.3g"),
+    ("rms_theta_deg", "RMS pitch error", "%.3g"),
+    ("rms_psi_deg", "RMS yaw error", "%.3g"),
 ]
 BOXES = ["rms_phi_deg", "max_phi_deg", "chattering", "saturation_time_s", "control_effort"]
-DRAWN = ["Jxx", "Jyy", "Jzz", "c", "kT", "kM", "motor_tau", "wind_speed", "gust_amp", "noise_scale"]
-# The fault columns of a campaign that draws faults (issue 23; absent otherwise).
-DRAWN_FAULTS = ["fault_rotor", "fault_rotor_eff", "fault_rotor_t", "fault_lag_scale", "gyro_bias_p",
-                "gyro_bias_q", "gyro_bias_r", "vib_amp", "vib_hz", "vib_phase", "delay"]
+SMC_MC = None  # smc_mc to ask (--smc-mc); None: sitl_facts.mc_executable()
+
+
+def facts():
+    """(drawn, drawn_faults, units) of smc_mc's runs CSV: the drawn plant,
+    wind and noise parameters, the drawn fault parameters (the columns of a
+    campaign that draws faults, issue 23; absent otherwise), {column: unit}."""
+    try:
+        cols = sitl_facts.runs_columns(SMC_MC)
+    except sitl_facts.FactsError as e:
+        raise InputError(str(e)) from None
+    return ([c["name"] for c in cols if c["role"] == "drawn"], [c["name"] for c in cols if c["role"] == "fault"],
+            {c["name"]: c["unit"] for c in cols})
+
+
+def unit(col):
+    units = facts()[2]
+    if col not in units:
+        raise InputError("%s: not a column of %s's runs CSV" % (col, sitl_facts.mc_executable(SMC_MC)))
+    return units[col]
 
 
 STATUS = {"ok": "0", "diverged": "1", "config": "0"}  # status word -> its diverged flag
@@ -116,7 +139,7 @@ def row_problem(header, r):
         x = strict_num(v) if v != "" else 0.0
         if x is None or x < 0.0:
             return col[name], "'%.20s' is not a finite number >= 0 (an undefined value is an empty field)" % v
-    for name in [d for d in DRAWN if d in col]:
+    for name in [d for d in facts()[0] if d in col]:
         if strict_num(r[col[name]]) is None:
             return col[name], "'%.20s' is not a finite number" % r[col[name]]
     if "crc32" in col and col["crc32"] == len(header) - 1:
@@ -193,7 +216,7 @@ def write_boxes(rows, laws, outdir, title):
     """One box plot per metric; a metric zero in every completed run gets a line, not an empty plot."""
     files, zero = [], []
     for col in BOXES:
-        label, unit = next((m[1], m[2]) for m in METRICS if m[0] == col)
+        label, u = next((m[1], unit(m[0])) for m in METRICS if m[0] == col)
         data = []
         for law in laws:
             v = [fnum(r[col]) for r in completed(rows, law)]
@@ -206,7 +229,7 @@ def write_boxes(rows, laws, outdir, title):
         ax.boxplot(data, whis=(5, 95), showfliers=True, flierprops=dict(markersize=3))
         ax.set_xticks(range(1, len(laws) + 1))
         ax.set_xticklabels(laws)
-        ax.set_ylabel("%s (%s)" % (label, unit))
+        ax.set_ylabel("%s (%s)" % (label, u))
         note = box_scale(ax, data)
         ndiv = ["%d/%d diverged" % (sum(1 for r in rows if r["law"] == law and r["diverged"] == "1"),
                                     sum(1 for r in rows if r["law"] == law)) for law in laws]
@@ -263,7 +286,11 @@ def main(argv):
     ap.add_argument("--skip-bad-rows", action="store_true",
                     help="leave out malformed or duplicated rows, counted and listed in the report "
                          "(default: the first one is an error naming file:line and column)")
+    ap.add_argument("--smc-mc", default=None, help="smc_mc whose --describe gives the runs columns "
+                    "(default: $SMC_MC, else beside smc_sitl)")
     a = ap.parse_args(argv)
+    global SMC_MC
+    SMC_MC = a.smc_mc
 
     rows, laws, skipped = load(a.runs, a.skip_bad_rows)
     prepare_outdir(a.out, "report directory")
@@ -330,12 +357,12 @@ def main(argv):
     L.append("")
     L.append("| metric | " + " | ".join(laws) + " |")
     L.append("|---|" + "---:|" * len(laws))
-    for col, label, unit, f in METRICS:
+    for col, label, f in METRICS:
         cells = []
         for law in laws:
             s = stats([fnum(r[col]) for r in completed(rows, law)])
             cells.append("%s / %s / %s%s" % (fmt(f, s[0]), fmt(f, s[1]), fmt(f, s[2]), undefined_note(rows, law, col)))
-        L.append("| %s (%s) | %s |" % (label, unit, " | ".join(cells)))
+        L.append("| %s (%s) | %s |" % (label, unit(col), " | ".join(cells)))
     L.append("")
 
     # Paired comparison: per draw, which law has the lower RMS roll error
@@ -378,7 +405,8 @@ def main(argv):
     L.append("| parameter | min | median | max |")
     L.append("|---|---:|---:|---:|")
     first = [r for r in rows if r["law"] == laws[0]]
-    for col in DRAWN + [c for c in DRAWN_FAULTS if first and c in first[0]]:
+    drawn, drawn_faults, _ = facts()
+    for col in drawn + [c for c in drawn_faults if first and c in first[0]]:
         v = np.array([fnum(r[col]) for r in first if math.isfinite(fnum(r[col]))])
         if v.size:
             L.append("| %s | %.4g | %.4g | %.4g |" % (col, v.min(), np.median(v), v.max()))

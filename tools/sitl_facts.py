@@ -8,7 +8,10 @@ plant defaults, the log columns and the Monte Carlo spreads: a tool reads
 them here instead of keeping its own copy.
 
 Which executable: the one given (a tool's --smc-mc or --sitl), else the
-environment's SMC_SITL, else build/sw/sitl/smc_sitl of this checkout.
+environment's SMC_SITL, else smc_sitl next to this file (the build's copy of
+the tools beside the executables, build/sw/sitl), else build/sw/sitl/smc_sitl
+of this checkout. The runs CSV's columns are smc_mc's: the one given, else
+$SMC_MC, else smc_mc in the directory of the smc_sitl above.
 """
 
 import functools
@@ -16,8 +19,10 @@ import json
 import os
 import subprocess
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEFAULT_EXE = os.path.join(ROOT, "build", "sw", "sitl", "smc_sitl")
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+DEFAULT_EXE = (os.path.join(HERE, "smc_sitl") if os.path.exists(os.path.join(HERE, "smc_sitl"))
+               else os.path.join(ROOT, "build", "sw", "sitl", "smc_sitl"))
 
 
 class FactsError(RuntimeError):
@@ -27,6 +32,11 @@ class FactsError(RuntimeError):
 def executable(exe=None):
     """The executable to ask: exe, else $SMC_SITL, else the build tree's."""
     return exe or os.environ.get("SMC_SITL") or DEFAULT_EXE
+
+
+def mc_executable(exe=None):
+    """smc_mc: exe, else $SMC_MC, else smc_mc beside executable()."""
+    return exe or os.environ.get("SMC_MC") or os.path.join(os.path.dirname(executable()), "smc_mc")
 
 
 @functools.lru_cache(maxsize=None)
@@ -95,6 +105,25 @@ def plant_defaults(exe=None):
 def mc_spreads(exe=None):
     """The [mc] keys: dicts with key, name, default, min, max, unit, doc."""
     return describe(exe)["mc_spreads"]
+
+
+def runs_columns(mc_exe=None):
+    """smc_mc's runs CSV columns in order (fault columns included, crc32 last):
+    dicts with name, unit and role ("key", "drawn", "outcome", "metric",
+    "fault", "check")."""
+    exe = mc_executable(mc_exe)
+    d = _describe(exe)
+    if "runs_columns" not in d:
+        raise FactsError("%s --describe: no 'runs_columns' member (not smc_mc?)" % exe)
+    for c in d["runs_columns"]:
+        if c.get("role") not in ("key", "drawn", "outcome", "metric", "fault", "check"):
+            raise FactsError("%s --describe: runs column %r has no known role" % (exe, c.get("name")))
+    return d["runs_columns"]
+
+
+def runs_columns_of(role, mc_exe=None):
+    """The names of the runs columns with that role, in order."""
+    return [c["name"] for c in runs_columns(mc_exe) if c["role"] == role]
 
 
 def log_columns(exe=None):

@@ -53,14 +53,34 @@ CHATTER_TOTAL = 0.48  # N m/s: the paper PID's median on mc_paper.ini (docs/TUNI
 AXES = mc.AXES
 STATE_VERSION = 1
 # Keys the design rule does not set but each controller's users may tune
-# (docs/TUNING.md section 3, "free keys"): key, start value, per axis or not.
+# (docs/TUNING.md section 3, "free keys"): key, start, per axis or not. The
+# start is the key's default as the simulator states it (DEFAULT, smc_sitl
+# --describe), the scenario's rotor lag (ROTOR_LAG), or a number the search
+# starts from on purpose (indi.rate_lp_hz: its default, 0, is "off").
+DEFAULT = "default"
+ROTOR_LAG = "rotor lag"
 EXTRA_KEYS = {
-    "pid": [("pid.i_max", 0.4, True)],
-    "indi": [("indi.filt_zeta", 0.70710678, True), ("indi.act_tau", None, True), ("indi.g1_scale", 1.0, True),
+    "pid": [("pid.i_max", DEFAULT, True)],
+    "indi": [("indi.filt_zeta", DEFAULT, True), ("indi.act_tau", ROTOR_LAG, True), ("indi.g1_scale", DEFAULT, True),
              ("indi.rate_lp_hz", 100.0, True)],
-    "ismc": [("ctrl.incr_zeta", 0.70710678, False), ("ctrl.incr_act_tau", None, False)],
-    "intsmc": [("ctrl.incr_zeta", 0.70710678, False), ("ctrl.incr_act_tau", None, False)],
+    "ismc": [("ctrl.incr_zeta", DEFAULT, False), ("ctrl.incr_act_tau", ROTOR_LAG, False)],
+    "intsmc": [("ctrl.incr_zeta", DEFAULT, False), ("ctrl.incr_act_tau", ROTOR_LAG, False)],
 }
+
+
+def extra_start(key, start, v):
+    """The start value of free key `key` (an EXTRA_KEYS row) for vehicle v."""
+    if start == ROTOR_LAG:
+        return v["motor_tau"]
+    if start != DEFAULT:
+        return start
+    try:
+        x = smc_design.sitl_facts.key_default(key)
+    except KeyError as e:
+        raise smc_design.DesignError(str(e).strip("'\"")) from None
+    if not isinstance(x, (int, float)) or isinstance(x, bool) or not math.isfinite(x):
+        raise smc_design.DesignError("%s: the simulator's default %r is not a start value" % (key, x))
+    return float(x)
 
 
 def rule_of():
@@ -215,10 +235,11 @@ def design_start(a, law, chatter):
     elif law in rule_of():  # the incremental laws: INDI's filter (rule step 5)
         pairs.append(("ctrl.incr_wn", 2.0 * math.pi * g["indi"]["filt_hz"]))
     have = dict(pairs)
-    for key, x0, per_axis in EXTRA_KEYS.get(law, []):
+    for key, start, per_axis in EXTRA_KEYS.get(law, []):
+        x0 = extra_start(key, start, v)
         for k in (["%s_%s" % (key, ax) for ax in AXES] if per_axis else [key]):
             if k not in have:
-                pairs.append((k, v["motor_tau"] if x0 is None else x0))
+                pairs.append((k, x0))
     return pairs
 
 

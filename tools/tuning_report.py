@@ -252,7 +252,13 @@ def equivalent_section(a, best):
     another law of the SMC surface through its lambda, mu, phi_bl (as ismc),
     of the NTSMC surface through its mu, xi, phi_bl (as intsmc, secant at EDOT_REF)."""
     import subprocess
-    ntsmc_like = "ntsmc" in best or best == "intsmc"
+    try:
+        base = {x["name"]: x["base"] for x in sitl_facts.laws()}
+    except sitl_facts.FactsError as e:
+        raise InputError(str(e)) from None
+    if base.get(best) is None:
+        raise InputError("equivalent gains of %s: not a sliding-mode law of %s" % (best, sitl_facts.executable()))
+    ntsmc_like = base[best] != "smc"  # the surface of its base law (smc_sitl --describe)
     cmd = [sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "equivalent_gains.py"),
            "--ini", a.scenario, "--law", "intsmc" if ntsmc_like else "ismc", "--section", "law." + best]
     if ntsmc_like:

@@ -375,7 +375,7 @@ static void write_spreads(FILE *fp, const struct sitl_scenario *def)
 /* A column table; the first n_fixed columns are fixed by the interface
  * ("fixed": true), and n_fixed = SIZE_MAX writes no "fixed" member. */
 static void write_columns(FILE *fp, const char *name, const struct sitl_col *cols, size_t n, size_t n_fixed,
-                          bool last)
+                          const char *const *roles, bool last)
 {
   fprintf(fp, "  \"%s\": [\n", name);
   for (size_t i = 0; i < n; i++) {
@@ -385,6 +385,10 @@ static void write_columns(FILE *fp, const char *name, const struct sitl_col *col
     json_str(fp, cols[i].unit);
     if (n_fixed != SIZE_MAX) {
       fprintf(fp, ", \"fixed\": %s", json_bool(i < n_fixed));
+    }
+    if (roles != NULL) {
+      fputs(", \"role\": ", fp);
+      json_str(fp, roles[i]);
     }
     fputs(i + 1 < n ? "},\n" : "}\n", fp);
   }
@@ -412,9 +416,9 @@ int sitl_describe_write(FILE *fp, const char *prog, const struct sitl_describe_e
   write_spreads(fp, &def);
   size_t ncols;
   const struct sitl_col *cols = sitl_log_columns(&ncols);
-  write_columns(fp, "columns", cols, ncols, SITL_LOG_BASE_COLUMNS, n_extra == 0);
+  write_columns(fp, "columns", cols, ncols, SITL_LOG_BASE_COLUMNS, NULL, n_extra == 0);
   for (size_t i = 0; i < n_extra; i++) {
-    write_columns(fp, extra[i].name, extra[i].cols, extra[i].n, SIZE_MAX, i + 1 == n_extra);
+    write_columns(fp, extra[i].name, extra[i].cols, extra[i].n, SIZE_MAX, extra[i].roles, i + 1 == n_extra);
   }
   fputs("}\n", fp);
   return (fflush(fp) != 0 || ferror(fp)) ? -1 : 0;

@@ -47,6 +47,9 @@ struct sitl_describe_extra {
   const char *name; ///< JSON member, e.g. "runs_columns"
   const struct sitl_col *cols;
   size_t n;
+  /** Per column, what it holds ("key", "drawn", "outcome", "metric", "fault",
+   *  "check" for smc_mc's runs CSV), written as "role"; NULL: no role. */
+  const char *const *roles;
 };
 
 /**

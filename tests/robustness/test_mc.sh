@@ -6,6 +6,7 @@
 # usage: test_mc.sh SMC_MC CONF_DIR WORK_DIR
 set -u
 MC=$1
+export SMC_MC="$MC" # the tools read the runs columns from its --describe
 CONF=$2
 W=$3
 mkdir -p "$W"

@@ -189,17 +189,35 @@ class Tools(unittest.TestCase):
     def test_smc_tune(self):
         import smc_tune
         self.assertEqual(smc_tune.rule_of(), {k: v for k, v in core_base().items() if not k.endswith("_dob")})
-        # The free keys' start points are the keys' defaults (to 8 digits where the tool rounds them).
+        # The free keys' start points, as the tuner's design start writes them:
+        # the binary's defaults, the scenario's rotor lag, or a deliberate number.
+        import types
+        ini = os.path.join(SRC, "conf", "sitl", "mc_paper.ini")
+        p = subprocess.run([SITL, "--scenario", ini, "--print-scenario"], stdout=subprocess.PIPE,
+                           universal_newlines=True, check=True)
+        cp = configparser.ConfigParser(interpolation=None)
+        cp.read_string(p.stdout)
+        lag = float(cp.get("plant", "motor_tau"))
+        defaults = {k["key"]: k["default"] for k in D["keys"]}
+        n = 0
         for law, keys in smc_tune.EXTRA_KEYS.items():
-            for key, x0, per_axis in keys:
-                if x0 is None:
-                    continue
-                d = sitl_facts.key_default(key)
-                if key == "indi.rate_lp_hz":
-                    self.assertEqual(d, 0, key)  # 0 = off by default: the tuner starts the filter on
-                    continue
-                self.assertTrue(abs(x0 - d) <= 1e-8 * abs(d), "%s of %s: the tuner starts at %r, the default is %r"
-                                % (key, law, x0, d))
+            start = dict(smc_tune.design_start(types.SimpleNamespace(scenario=ini), law, smc_tune.CHATTER_TOTAL))
+            for key, how, per_axis in keys:
+                for k in (["%s_%s" % (key, ax) for ax in ("phi", "theta", "psi")] if per_axis else [key]):
+                    if how == smc_tune.DEFAULT:
+                        want = defaults[key]
+                    elif how == smc_tune.ROTOR_LAG:
+                        want = lag
+                    else:
+                        # only the filter that is off by default (0) starts at a number of the tuner's
+                        self.assertEqual((key, defaults[key]), ("indi.rate_lp_hz", 0),
+                                         "%s of %s: the tuner starts at its own %r, the binary's default is %r"
+                                         % (key, law, how, defaults[key]))
+                        want = how
+                    self.assertEqual(start[k], want, "%s of %s: the tuner starts at %r, the binary says %r"
+                                     % (k, law, start[k], want))
+                    n += 1
+        self.assertEqual(n, 3 + 12 + 2 + 2)
 
     def test_equivalent_gains(self):
         import equivalent_gains as eg
@@ -222,15 +240,54 @@ class Tools(unittest.TestCase):
 
     def test_mc_report_columns(self):
         import mc_report
-        cols = [c["name"] for c in describe(MC)["runs_columns"]]
+        mc_report.SMC_MC = MC
+        runs = describe(MC)["runs_columns"]
+        cols = [c["name"] for c in runs]
         # the drawn parameters: the columns between seed and status, then the fault columns before crc32
-        self.assertEqual(mc_report.DRAWN, cols[cols.index("seed") + 1:cols.index("status")])
-        self.assertEqual(mc_report.DRAWN_FAULTS, cols[cols.index("chattering_psi") + 1:-1])
+        drawn, faults, units = mc_report.facts()
+        self.assertEqual(drawn, cols[cols.index("seed") + 1:cols.index("status")])
+        self.assertEqual(faults, cols[cols.index("chattering_psi") + 1:-1])
         for col in [m[0] for m in mc_report.METRICS] + mc_report.BOXES:
-            self.assertIn(col, cols)
-        units = {c["name"]: c["unit"] for c in describe(MC)["runs_columns"]}
-        for col, _, unit, _ in mc_report.METRICS:
-            self.assertEqual(unit, units[col], col)
+            self.assertEqual([c["role"] for c in runs if c["name"] == col], ["metric"], col)
+            self.assertEqual(mc_report.unit(col), {c["name"]: c["unit"] for c in runs}[col], col)
+
+    def test_runs_roles_are_the_csv_writers(self):
+        # The role of each runs column against the accessor that writes it (mc_csv.c's table).
+        role = {"g_law": "key", "g_run": "key", "g_seed": "key", "g_draw": "drawn", "g_status": "outcome",
+                "g_diverged": "outcome", "g_metric": "metric", "g_fault": "fault"}
+        rows = re.findall(r'\{"(\w+)", "[^"]*", (g_\w+), \d+\}', read("sw", "sitl", "mc", "mc_csv.c"))
+        runs = describe(MC)["runs_columns"]
+        self.assertEqual([(c["name"], c["role"]) for c in runs],
+                         [(n, role[g]) for n, g in rows] + [("crc32", "check")])
+
+    def test_report_reads_the_binary(self):
+        # A runs CSV of this smc_mc through mc_report.py: every drawn column in its table.
+        out = os.path.join(WORK, "runs.csv")
+        rep = os.path.join(WORK, "report")
+        p = subprocess.run([sys.executable, os.path.join(TOOLS, "mc_report.py"), "--runs", out, "--out", rep,
+                            "--smc-mc", MC], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           universal_newlines=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(os.path.join(rep, "summary.md")) as f:
+            text = f.read()
+        for c in describe(MC)["runs_columns"]:
+            if c["role"] in ("drawn", "fault"):
+                self.assertIn("\n| %s | " % c["name"], text, c["name"])
+
+    def test_law_selections(self):
+        # The tools that fly a chosen set of laws name laws of the registry.
+        import model_error_cost
+        import pid_tuning_check
+        names = {x["name"] for x in D["laws"]}
+        for tool in (model_error_cost, pid_tuning_check):
+            self.assertLessEqual(set(tool.LAWS), names, tool.__name__)
+
+    def test_identify_demo_nominal(self):
+        import identify_demo
+        mass, nom = identify_demo.nominal(SITL)
+        self.assertEqual(mass, D["plant_defaults"]["m"])  # identify.ini keeps the default mass
+        for k in ("Jxx", "Jyy", "Jzz"):
+            self.assertEqual(nom[k], D["plant_defaults"][k], k)
 
     def test_tuning_report_family(self):
         sliding = {x["name"] for x in D["laws"] if x["family"] == "sliding_mode"}

@@ -19,9 +19,9 @@ target_include_directories(smc_mc PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(smc_mc PRIVATE sitl_app Threads::Threads)
 set_target_properties(smc_mc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/sw/sitl)
 # --report runs mc_report.py from the directory of the smc_mc executable
-# (SMC_MC_REPORT overrides): the build copies it there with the module it
+# (SMC_MC_REPORT overrides): the build copies it there with the modules it
 # imports, refreshed whenever the sources change; no source path is compiled in.
-set(SMC_MC_REPORT_FILES mc_report.py tool_io.py)
+set(SMC_MC_REPORT_FILES mc_report.py sitl_facts.py tool_io.py)
 set(SMC_MC_REPORT_COPIES "")
 foreach(f ${SMC_MC_REPORT_FILES})
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/sw/sitl/${f}

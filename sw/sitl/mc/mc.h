@@ -138,6 +138,11 @@ int mc_describe(FILE *fp);
 const struct sitl_col *mc_csv_columns(size_t *n);
 /** The column table with (fault_cols != 0) or without the fault columns. */
 const struct sitl_col *mc_csv_columns_for(int fault_cols, size_t *n);
+/** What column c of the runs CSV holds, from the way it is written: "key" (law,
+ *  run, seed), "drawn" (a drawn plant, wind or noise parameter), "outcome"
+ *  (status, diverged), "metric", "fault" (a drawn fault parameter), "check"
+ *  (the checksum: no accessor). For --describe, so that no tool lists them. */
+const char *mc_csv_role(const struct sitl_col *c);
 int mc_csv_row(char *buf, size_t len, const char *law, long i, const struct mc_draw *d, int rc,
                const struct sitl_metrics *m);
 /** The cell of column col (< the table's length) in that row. */

@@ -37,6 +37,7 @@
 int mc_describe(FILE *fp)
 {
   static struct sitl_col cols[128];
+  static const char *roles[128];
   size_t n;
   const struct sitl_col *table = mc_csv_columns_for(1, &n);
   if (n + 1u > sizeof cols / sizeof cols[0]) {
@@ -45,7 +46,10 @@ int mc_describe(FILE *fp)
   }
   memcpy(cols, table, n * sizeof *cols);
   cols[n] = (struct sitl_col){ MC_CRC_COLUMN, "", NULL, 0 };
-  const struct sitl_describe_extra runs = { "runs_columns", cols, n + 1u };
+  for (size_t i = 0; i <= n; i++) {
+    roles[i] = mc_csv_role(&cols[i]);
+  }
+  const struct sitl_describe_extra runs = { "runs_columns", cols, n + 1u, roles };
   if (sitl_describe_write(fp, "smc_mc", &runs, 1) != 0) {
     fprintf(stderr, "smc_mc: --describe: stdout: write error\n");
     return 1;

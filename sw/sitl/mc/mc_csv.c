@@ -187,6 +187,26 @@ const char *mc_csv_header_for(int fault_cols)
   return fault_cols ? header_faults : header;
 }
 
+const char *mc_csv_role(const struct sitl_col *c)
+{
+  if (c->get == NULL) {
+    return "check";
+  }
+  if (c->get == g_draw) {
+    return "drawn";
+  }
+  if (c->get == g_fault) {
+    return "fault";
+  }
+  if (c->get == g_metric) {
+    return "metric";
+  }
+  if (c->get == g_status || c->get == g_diverged) {
+    return "outcome";
+  }
+  return "key"; /* g_law, g_run, g_seed */
+}
+
 const struct sitl_col *mc_csv_columns(size_t *n)
 {
   return mc_csv_columns_for(0, n);

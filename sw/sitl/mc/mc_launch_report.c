@@ -21,7 +21,9 @@
 /**
  * @file sw/sitl/mc/mc_launch_report.c
  * @brief The campaign report (--report, also after --merge): tools/mc_report.py
- *        run on the finished CSV, its exit status checked.
+ *        started on the finished CSV, its exit status checked. The script
+ *        gets this executable (--smc-mc) to read the runs columns from its
+ *        --describe.
  *
  * The script is found next to the executable (the build copies it there,
  * sw/sitl/mc/CMakeLists.txt), or where SMC_MC_REPORT says: the program does
@@ -81,6 +83,13 @@ int mc_launch_report_check(void)
 /** Run mc_report.py (PYTHON or /usr/bin/python3) on the CSV. */
 int mc_launch_report(const char *csv, const char *dir, const char *scenario, const char *meta)
 {
+  char self[4096];
+  const ssize_t ns = readlink("/proc/self/exe", self, sizeof self - 1u);
+  if (ns <= 0) {
+    fprintf(stderr, "smc_mc: --report: /proc/self/exe: %s\n", strerror(errno));
+    return 1;
+  }
+  self[ns] = '\0';
   const char *py = getenv("PYTHON");
   if (py == NULL || py[0] == '\0') {
     py = "/usr/bin/python3";
@@ -90,7 +99,8 @@ int mc_launch_report(const char *csv, const char *dir, const char *scenario, con
     return 1;
   }
   char *argv[] = { (char *)py, script, (char *)"--runs", (char *)csv, (char *)"--out", (char *)dir,
-                   (char *)"--scenario", (char *)scenario, (char *)"--meta", (char *)meta, NULL };
+                   (char *)"--scenario", (char *)scenario, (char *)"--meta", (char *)meta,
+                   (char *)"--smc-mc", self, NULL };
   pid_t pid;
   const int e = posix_spawnp(&pid, py, NULL, NULL, argv, environ);
   if (e != 0) {
