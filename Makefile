@@ -37,6 +37,7 @@ export PAPARAZZI_HOME
 
 .PHONY: ppz-build nps-test nps-identify nps-campaign nps-tune identify-demo
 .PHONY: all build params test test-host test-asan paper sitl target target-test bench bench-sitl mc tune tuning-report fuzz install clean
+.PHONY: test-campaign docs-tables docs-figures
 
 all: build
 
@@ -56,8 +57,13 @@ params: $(BUILD)/CMakeCache.txt
 
 test: test-host test-asan target-test
 
+# the campaign tables' reruns (CTest label campaign, several CPU minutes each) are
+# test-campaign's, not test-host's
 test-host: build
-	cd $(BUILD) && $(CTEST) --output-on-failure -j $(JOBS)
+	cd $(BUILD) && $(CTEST) --output-on-failure -j $(JOBS) -LE campaign
+
+test-campaign: build
+	cd $(BUILD) && $(CTEST) --output-on-failure -L campaign
 
 $(BUILD_ASAN)/CMakeCache.txt:
 	$(CMAKE) -S . -B $(BUILD_ASAN) -DCMAKE_BUILD_TYPE=Debug -DSMC_SANITIZE=ON
@@ -96,6 +102,14 @@ tune: build
 
 tuning-report: build
 	PYTHON="$(PYTHON)" scripts/tuning_report.sh $(BUILD) $(OUT)/tuning
+
+# the docs' generated blocks from the committed summaries (no campaign run)
+docs-tables:
+	/usr/bin/python3 tools/docs_tables.py
+
+# every campaign figure of the docs: summaries, fault and tuning tables, then the blocks
+docs-figures: build
+	scripts/docs_figures.sh $(BUILD) $(OUT)
 
 identify-demo: build
 	$(PYTHON) tools/identify_demo.py --sitl $(BUILD)/sw/sitl/smc_sitl --out $(OUT)/identify --n 40 --n-eval 20 --check

@@ -50,4 +50,19 @@ if(TARGET smc_mc AND NOT CMAKE_CROSSCOMPILING)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_summaries.sh ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/summaries)
   set_tests_properties(robustness_summaries PROPERTIES LABELS "robustness;slow" TIMEOUT 1800)
+  # The single-run fault tables of docs/ROBUSTNESS.md 3 (about 20 CPU s).
+  add_test(NAME robustness_fault_table
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_fault_table.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/fault_table)
+  set_tests_properties(robustness_fault_table PROPERTIES LABELS "robustness" TIMEOUT 600)
+  # The fault and tuning tables (docs/robustness/fault_mc/, docs/tuning/tables_tuned.md)
+  # against fresh campaigns at the committed size: several CPU minutes each
+  # (docs/ROBUSTNESS.md 2), so label "campaign": `make test` leaves them out,
+  # .ci/run and `make test-campaign` run them.
+  foreach(what fault_mc tuning)
+    add_test(NAME campaign_${what}_tables
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_tables.sh ${what} ${CMAKE_BINARY_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/campaign_${what})
+    set_tests_properties(campaign_${what}_tables PROPERTIES LABELS "robustness;slow;campaign" TIMEOUT 3600)
+  endforeach()
 endif()

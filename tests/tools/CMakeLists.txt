@@ -98,6 +98,14 @@ if(TARGET smc_sitl)
   set_tests_properties(pid_tuning_table PROPERTIES LABELS "tools")
 endif()
 
+# The campaign figures of README.md, docs/ROBUSTNESS.md and docs/TUNING.md
+# (generated blocks) against the committed summaries they are made from:
+# tools/docs_tables.py --check, and the script on edited copies (issue 18).
+add_test(NAME docs_tables
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_docs_tables.py ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/docs_tables)
+set_tests_properties(docs_tables PROPERTIES LABELS "tools;docs")
+
 # --describe against what the programs do and the C sources, and every tool
 # that reads a fact against the binary (issue 18).
 if(TARGET smc_sitl AND TARGET smc_mc AND SMC_TUNE_PY)
