@@ -37,20 +37,39 @@ static double pick(const struct sitl_gain3 *g, int axis)
   return isnan(g->axis[axis]) ? g->all : g->axis[axis];
 }
 
+/* A row of smc_params_setup.def with a key, converted to its member: the
+ * core's (CFG C(GROUP, MEMBER)) and the mixer's (MIX M(MEMBER)), a DEG key's
+ * deg to rad in double then float. */
+#define SETUP_AS_F32(v) ((float)(v))
+#define SETUP_AS_F32INF(v) ((float)(v)) /* +inf stays +inf: no upper limit */
+#define SETUP_AS_DEG(v) ((float)((v) * SMC_DEG2RAD_D))
+#define SETUP_AS_U32(v) (v)
+#define SETUP_AS_MIXER(v) (v)
+#define SETUP_EAT(...)
+#define SETUP_VALUE(name, type) SETUP_AS_##type(sc->ctrl.name);
+#define SETUP_CORE_AT_C(grp, mem) cfg->SMC_SP_PATH_##grp(mem) = SETUP_VALUE
+#define SETUP_CORE_AT_NO SETUP_EAT
+#define SETUP_MIX_AT_M(mem) mix->mem = SETUP_VALUE
+#define SETUP_MIX_AT_NO SETUP_EAT
+#define SETUP_TO_CORE_DEF(cfg_col, name, type) SETUP_CORE_AT_##cfg_col(name, type)
+#define SETUP_TO_CORE_PLANT SETUP_TO_CORE_DEF
+#define SETUP_TO_CORE_OWN SETUP_TO_CORE_DEF
+#define SETUP_TO_CORE_NO(cfg_col, name, type)
+#define SETUP_TO_MIX_DEF(mix_col, name, type) SETUP_MIX_AT_##mix_col(name, type)
+#define SETUP_TO_MIX_PLANT SETUP_TO_MIX_DEF
+#define SETUP_TO_MIX_OWN SETUP_TO_MIX_DEF
+#define SETUP_TO_MIX_NO(mix_col, name, type)
+
 void sitl_scenario_smc_config(const struct sitl_scenario *sc_in, enum smc_law law, struct smc_config *cfg)
 {
   const struct sitl_scenario *sc = sc_in; /* resolved by the caller (sitl_setup_build) */
   smc_config_default(cfg);
-  cfg->model.m = (float)sc->ctrl.m;
-  cfg->model.L = (float)sc->ctrl.L;
-  cfg->model.Jxx = (float)sc->ctrl.Jxx;
-  cfg->model.Jyy = (float)sc->ctrl.Jyy;
-  cfg->model.Jzz = (float)sc->ctrl.Jzz;
-  cfg->model.Jr = (float)sc->ctrl.Jr;
-  cfg->model.kT = (float)sc->ctrl.kT;
-  cfg->model.kM = (float)sc->ctrl.kM;
-  cfg->model.c = (float)sc->ctrl.c;
-  cfg->model.g = (float)sc->ctrl.g;
+  /* every row of smc_params_setup.def that is the core's and a key: the
+   * model copy, arm_threshold, hold_ticks */
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg_col, mix_col, scen, ...) \
+  SETUP_TO_CORE_##scen(cfg_col, name, type)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
   /* every row of smc_params.def: the per-axis key when set, else the all-axes key */
 #define GAIN_AS_F32(v) ((float)(v))
 #define GAIN_AS_ODD(v) ((int32_t)(v)) /* the parser only stores odd integers of the row's range */
@@ -65,26 +84,23 @@ void sitl_scenario_smc_config(const struct sitl_scenario *sc_in, enum smc_law la
   cfg->law = law;
   cfg->sw = sc->run.sw;
   cfg->dt = SMC_DEFAULT_F(SMC_DEFAULT_DT);
-  cfg->arm_threshold = (float)(sc->ctrl.arm_threshold * SMC_DEG2RAD_D);
-  cfg->hold_ticks = sc->ctrl.hold_ticks;
 }
 
-void sitl_scenario_mixer_config(const struct sitl_scenario *sc_in, struct smc_mixer_config *mc)
+void sitl_scenario_mixer_config(const struct sitl_scenario *sc_in, struct smc_mixer_config *mix)
 {
   const struct sitl_scenario *sc = sc_in; /* resolved by the caller */
-  smc_mixer_config_default(mc);
-  mc->mode = sc->ctrl.mixer;
-  mc->L = (float)sc->ctrl.L;
-  mc->kT = (float)sc->ctrl.kT;
-  mc->kM = (float)sc->ctrl.kM;
-  mc->T_min = (float)sc->ctrl.T_min;
-  mc->T_max = isinf(sc->ctrl.T_max) ? INFINITY : (float)sc->ctrl.T_max;
+  smc_mixer_config_default(mix);
+  /* every row of smc_params_setup.def that is the mixer's and a key: mode,
+   * L, kT, kM, T_min, T_max, failsafe_u1 (ctrl.thrust) */
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg_col, mix_col, scen, ...) \
+  SETUP_TO_MIX_##scen(mix_col, name, type)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
   /* T_full only scales the actuator command (unused by the simulator), but
    * must be finite and cover the range. */
   if (isfinite(sc->ctrl.T_max)) {
-    mc->T_full = (float)sc->ctrl.T_max;
-  } else if (!(mc->T_full > mc->T_min)) {
-    mc->T_full = mc->T_min + 1.0f;
+    mix->T_full = (float)sc->ctrl.T_max;
+  } else if (!(mix->T_full > mix->T_min)) {
+    mix->T_full = mix->T_min + 1.0f;
   }
-  mc->failsafe_u1 = (float)sc->ctrl.thrust;
 }

@@ -45,8 +45,9 @@ extern "C" {
 void sitl_scenario_smc_config(const struct sitl_scenario *sc, enum smc_law law,
                               struct smc_config *cfg);
 
-/** The mixer configuration of a RESOLVED scenario (mode, T_min, T_max, model copy). */
-void sitl_scenario_mixer_config(const struct sitl_scenario *sc, struct smc_mixer_config *mc);
+/** The mixer configuration of a RESOLVED scenario (the mixer's rows of
+ *  smc_params_setup.def: mode, L, kT, kM, T_min, T_max, collective). */
+void sitl_scenario_mixer_config(const struct sitl_scenario *sc, struct smc_mixer_config *mix);
 
 #ifdef __cplusplus
 }

@@ -204,13 +204,14 @@ struct gain_row {
   const char *name, *af, *type;
   int per_axis, code;
   double def, gmin, gmax, gstep;
+  unsigned where;
 };
 
 static const struct gain_row gain_rows[] = {
 #define DESCRIBE_AXIS 1
 #define DESCRIBE_ONE 0
-#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, gmin, gmax, gstep, doc) \
-  { #name, #af, #type, DESCRIBE_##axes, (int)SMC_PARAM_ERR(err, af), (double)(def), (gmin), (gmax), (gstep) },
+#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, gmin, gmax, gstep, doc, where) \
+  { #name, #af, #type, DESCRIBE_##axes, (int)SMC_PARAM_ERR(err, af), (double)(def), (gmin), (gmax), (gstep), (where) },
 #include "smc_params.def"
 #undef SMC_PARAM
 #undef DESCRIBE_AXIS
@@ -245,13 +246,69 @@ static const struct gain_row *gain_row_of(const struct sitl_key_def *k, int *axi
   return NULL;
 }
 
+/** ", \"where\": [...]": the WHERE column of a row as words. */
+static void write_where(FILE *fp, unsigned where)
+{
+  static const char *const word[5] = { "core", "mixer", "scenario", "airframe", "gcs" };
+  int n = 0;
+  fputs(", \"where\": [", fp);
+  for (int i = 0; i < 5; i++) {
+    if (where & (1u << i)) {
+      fprintf(fp, "%s\"%s\"", n++ ? ", " : "", word[i]);
+    }
+  }
+  fputc(']', fp);
+}
+
+/** What a key of a shared parameter carries of its row of smc_params_setup.def. */
+struct setup_row {
+  const char *name, *af, *type;
+};
+
+static const struct setup_row setup_rows[] = {
+#define SMC_SETUP(name, af, type, ...) { #name, #af, #type },
+#include "smc_params_setup.def"
+#undef SMC_SETUP
+};
+
+/* ", \"param\": {...}" of a shared parameter's key (row id): the table, the
+ * core's type and default, the error code, the airframe define, where it applies. */
+static void write_setup_param(FILE *fp, int id)
+{
+  const struct setup_row *r = &setup_rows[id];
+  const struct smc_setup_def *p = &smc_setup_params[id];
+  static const char *const ctype[5] = { "float", "float", "float", "uint32", "enum" };
+  fputs(", \"param\": {\"row\": ", fp);
+  json_str(fp, r->name);
+  fprintf(fp, ", \"table\": \"smc_params_setup.def\", \"core_type\": \"%s\", \"core_default\": ",
+          ctype[p->type < 5 ? p->type : 0]);
+  json_num(fp, (double)p->def);
+  fprintf(fp, ", \"error_code\": %d, \"airframe\": ", (int)p->err);
+  if (strcmp(r->af, "NO") == 0) {
+    fputs("null", fp);
+  } else {
+    fprintf(fp, "\"STABILIZATION_SMC_%s\"", r->af);
+  }
+  write_where(fp, p->where);
+  fputc('}', fp);
+}
+
 /* ", \"param\": {...}" for a gain's key (its row: the core's type and
- * default, the error code, the airframe define, the GCS slider), null otherwise. */
+ * default, the error code, the airframe define, the GCS slider, where it
+ * applies) or a shared parameter's key (write_setup_param), null otherwise. */
 static void write_param(FILE *fp, const struct sitl_key_def *k)
 {
   static const char *const af_sfx[3] = { "_PHI", "_THETA", "_PSI" };
   int axis = -1;
   const struct gain_row *r = gain_row_of(k, &axis);
+  if (r == NULL && strcmp(k->section, "ctrl") == 0) {
+    for (int id = 0; id < SMC_SETUP_COUNT; id++) {
+      if (strcmp(k->name, setup_rows[id].name) == 0) {
+        write_setup_param(fp, id);
+        return;
+      }
+    }
+  }
   fputs(", \"param\": ", fp);
   if (r == NULL) {
     fputs("null", fp);
@@ -273,6 +330,7 @@ static void write_param(FILE *fp, const struct sitl_key_def *k)
   json_num(fp, r->gmax);
   fputs(", \"gcs_step\": ", fp);
   json_num(fp, r->gstep);
+  write_where(fp, r->where);
   fputc('}', fp);
 }
 

@@ -38,10 +38,7 @@ enum field_at { AT_AXIS, AT_CFG, AT_MIXER };
 /** The rule a field breaks on its own (CONTROL_SPEC 6, smc_config.c). */
 enum field_rule {
   FR_JOINT, ///< only jointly with the other fields of its code
-  FR_ROW,   ///< its row's range (smc_params.def, smc_param_ok)
-  FR_POS,   ///< finite and > 0
-  FR_NONNEG, ///< finite and >= 0
-  FR_FINITE ///< finite
+  FR_ROW    ///< its row's range (smc_params.def, smc_param_ok; smc_params_setup.def, smc_setup_ok)
 };
 
 /** One field the core validates: its code, key (without "ctrl."), where, rule. */
@@ -52,6 +49,7 @@ struct field {
   size_t off;
   enum field_rule rule;
   int param; ///< enum smc_param_id of a gain, -1 otherwise
+  int setup; ///< enum smc_setup_id of a shared parameter, -1 otherwise
 };
 
 #define AXF(f) offsetof(struct smc_axis_gains, f)
@@ -67,33 +65,35 @@ struct field {
 static const struct field fields[] = {
   /* every gain: its own range, the row of smc_params.def (key = the row's name) */
 #define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, ...) \
-  {SMC_PARAM_ERR(err, af), #name, ROW_AT_##axes, ROW_OFF_##axes(name), FR_ROW, SMC_PARAM_##name},
+  {SMC_PARAM_ERR(err, af), #name, ROW_AT_##axes, ROW_OFF_##axes(name), FR_ROW, SMC_PARAM_##name, -1},
 #include "smc_params.def"
 #undef SMC_PARAM
   /* the core's rules over several values (smc_config.c) */
-  {SMC_ERR_ALPHA_BETA_ORDER, "alpha", AT_AXIS, AXF(alpha), FR_JOINT, SMC_PARAM_alpha},
-  {SMC_ERR_ALPHA_BETA_ORDER, "beta", AT_AXIS, AXF(beta), FR_JOINT, SMC_PARAM_beta},
-  {SMC_ERR_DOB_L_DT, "dob_L", AT_AXIS, AXF(dob_L), FR_JOINT, SMC_PARAM_dob_L},
-  {SMC_ERR_INCR_WN_DT, "incr_wn", AT_CFG, CFF(gains.incr_wn), FR_JOINT, SMC_PARAM_incr_wn},
-  /* the model, the arming threshold and the mixer */
-  {SMC_ERR_MODEL_MASS, "m", AT_CFG, CFF(model.m), FR_POS, -1},
-  {SMC_ERR_MODEL_ARM, "L", AT_CFG, CFF(model.L), FR_POS, -1},
-  {SMC_ERR_MODEL_INERTIA, "Jxx", AT_CFG, CFF(model.Jxx), FR_POS, -1},
-  {SMC_ERR_MODEL_INERTIA, "Jyy", AT_CFG, CFF(model.Jyy), FR_POS, -1},
-  {SMC_ERR_MODEL_INERTIA, "Jzz", AT_CFG, CFF(model.Jzz), FR_POS, -1},
-  {SMC_ERR_MODEL_INERTIA, "Jr", AT_CFG, CFF(model.Jr), FR_NONNEG, -1},
-  {SMC_ERR_MODEL_ROTOR, "kT", AT_CFG, CFF(model.kT), FR_POS, -1},
-  {SMC_ERR_MODEL_ROTOR, "kM", AT_CFG, CFF(model.kM), FR_POS, -1},
-  {SMC_ERR_MODEL_COM, "c", AT_CFG, CFF(model.c), FR_FINITE, -1},
-  {SMC_ERR_MODEL_COM, "g", AT_CFG, CFF(model.g), FR_NONNEG, -1},
-  {SMC_ERR_ARM_THRESHOLD, "arm_threshold", AT_CFG, CFF(arm_threshold), FR_POS, -1},
-  {SMC_ERR_MIXER_THRUST, "T_min", AT_MIXER, 0, FR_JOINT, -1},
-  {SMC_ERR_MIXER_THRUST, "T_max", AT_MIXER, 0, FR_JOINT, -1},
-  {SMC_ERR_MIXER_THRUST, "thrust", AT_MIXER, 0, FR_JOINT, -1},
-  {SMC_ERR_MIXER_MAP, "T_max", AT_MIXER, 0, FR_JOINT, -1},
-  {SMC_ERR_MIXER_SCALE, "L", AT_MIXER, 0, FR_JOINT, -1},
-  {SMC_ERR_MIXER_SCALE, "kT", AT_MIXER, 0, FR_JOINT, -1},
-  {SMC_ERR_MIXER_SCALE, "kM", AT_MIXER, 0, FR_JOINT, -1},
+  {SMC_ERR_ALPHA_BETA_ORDER, "alpha", AT_AXIS, AXF(alpha), FR_JOINT, SMC_PARAM_alpha, -1},
+  {SMC_ERR_ALPHA_BETA_ORDER, "beta", AT_AXIS, AXF(beta), FR_JOINT, SMC_PARAM_beta, -1},
+  {SMC_ERR_DOB_L_DT, "dob_L", AT_AXIS, AXF(dob_L), FR_JOINT, SMC_PARAM_dob_L, -1},
+  {SMC_ERR_INCR_WN_DT, "incr_wn", AT_CFG, CFF(gains.incr_wn), FR_JOINT, SMC_PARAM_incr_wn, -1},
+  /* every shared parameter with a key and a range (smc_params_setup.def):
+   * the core's (the model, the arming threshold) its own range, the mixer's
+   * alone (T_min, T_max, thrust) jointly with T_min < T_max */
+#define SETUP_ERR_CODE(x) x
+#define SETUP_ERR_NONE SMC_OK
+#define SETUP_FIELD_C(grp, mem) AT_CFG, CFF(SMC_SP_PATH_##grp(mem)), FR_ROW
+#define SETUP_FIELD_NO AT_MIXER, 0, FR_JOINT
+#define SETUP_FIELD(err, name, cfg) {SETUP_ERR_##err, #name, SETUP_FIELD_##cfg, -1, SMC_SETUP_##name},
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, mix, scen, ...) \
+  SETUP_FIELD_IF_##scen(err, name, cfg)
+#define SETUP_FIELD_IF_DEF(err, name, cfg) SETUP_FIELD(err, name, cfg)
+#define SETUP_FIELD_IF_PLANT(err, name, cfg) SETUP_FIELD(err, name, cfg)
+#define SETUP_FIELD_IF_OWN(err, name, cfg) SETUP_FIELD(err, name, cfg)
+#define SETUP_FIELD_IF_NO(err, name, cfg)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
+  /* the mixer's rules over several values (smc_mixer.c) */
+  {SMC_ERR_MIXER_MAP, "T_max", AT_MIXER, 0, FR_JOINT, -1, -1},
+  {SMC_ERR_MIXER_SCALE, "L", AT_MIXER, 0, FR_JOINT, -1, -1},
+  {SMC_ERR_MIXER_SCALE, "kT", AT_MIXER, 0, FR_JOINT, -1, -1},
+  {SMC_ERR_MIXER_SCALE, "kM", AT_MIXER, 0, FR_JOINT, -1, -1},
 };
 
 #define NFIELDS (sizeof fields / sizeof fields[0])
@@ -104,21 +104,13 @@ static const char *const axis_key[SMC_AXES] = {"phi", "theta", "psi"};
 /* Does the field, as the core sees it, break its own rule? */
 static bool breaks_alone(const struct field *f, const struct smc_config *cfg, int axis)
 {
-  const char *base = (f->at == AT_AXIS) ? (const char *)&cfg->gains.axis[axis] : (const char *)cfg;
   if (f->rule == FR_JOINT || f->at == AT_MIXER) {
     return false;
   }
-  if (f->rule == FR_ROW) {
-    return !smc_param_ok(&cfg->gains, (enum smc_param_id)f->param, axis);
+  if (f->setup >= 0) {
+    return !smc_setup_ok((enum smc_setup_id)f->setup, smc_setup_get(cfg, (enum smc_setup_id)f->setup));
   }
-  {
-    float v;
-    memcpy(&v, base + f->off, sizeof v);
-    if (!isfinite(v)) {
-      return true;
-    }
-    return (f->rule == FR_POS) ? !(v > 0.0f) : (f->rule == FR_NONNEG) ? !(v >= 0.0f) : false;
-  }
+  return !smc_param_ok(&cfg->gains, (enum smc_param_id)f->param, axis);
 }
 
 /* The key as the user wrote it: ctrl.NAME_AXIS when that override is set. */

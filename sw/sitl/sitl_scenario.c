@@ -83,26 +83,51 @@ const struct sitl_key_def sitl_keys[] = {
   GAIN_KEY(#nm "_theta", nm.axis[1], type, lo, hi, fl, unit, doc " (pitch)")                \
   GAIN_KEY(#nm "_psi", nm.axis[2], type, lo, hi, fl, unit, doc " (yaw)")
 #define GAIN_ROW_ONE(nm, type, unit, lo, hi, fl, doc) GAIN_KEY(#nm, nm, type, lo, hi, fl, unit, doc)
-#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, gmin, gmax, gstep, doc) \
+#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, gmin, gmax, gstep, doc, where) \
   GAIN_ROW_##axes(name, type, unit, lo, hi, GAIN_FLAGS(bounds, scen), doc)
 #include "smc_params.def"
 #undef SMC_PARAM
-  {"ctrl", "arm_threshold", KT_DOUBLE, OFF(ctrl.arm_threshold), -SITL_KEY_BIG, SITL_KEY_BIG, 0, "deg", "setpoint step that re-arms an SVNTSMC axis"},
-  {"ctrl", "hold_ticks", KT_UINT, OFF(ctrl.hold_ticks), 0, 1e6, 0, "ticks", "ticks the last valid command is held on bad input"},
-  {"ctrl", "T_min", KT_DOUBLE, OFF(ctrl.T_min), 0, SITL_KEY_BIG, 0, "N", "minimum rotor thrust of the mixer"},
-  {"ctrl", "T_max", KT_DOUBLE, OFF(ctrl.T_max), 0, SITL_KEY_BIG, KF_LO_OPEN | KF_INF | KF_PLANT, "N", "maximum rotor thrust of the mixer (default plant.T_max)"},
-  {"ctrl", "thrust", KT_DOUBLE, OFF(ctrl.thrust), 0, SITL_KEY_BIG, KF_PLANT, "N", "flight-mode collective u1 (default ctrl.m * ctrl.g)"},
-  {"ctrl", "mixer", KT_MIXER, OFF(ctrl.mixer), 0, 0, 0, "", "mixer mode: testbed (u1 = 4 (T_min - min ubar)) or flight (u1 = ctrl.thrust)"},
-  {"ctrl", "m", KT_DOUBLE, OFF(ctrl.m), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "kg", "controller's model: mass (default plant.m)"},
-  {"ctrl", "L", KT_DOUBLE, OFF(ctrl.L), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "m", "controller's model: arm"},
-  {"ctrl", "Jxx", KT_DOUBLE, OFF(ctrl.Jxx), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "kg m^2", "controller's model: Jxx"},
-  {"ctrl", "Jyy", KT_DOUBLE, OFF(ctrl.Jyy), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "kg m^2", "controller's model: Jyy"},
-  {"ctrl", "Jzz", KT_DOUBLE, OFF(ctrl.Jzz), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "kg m^2", "controller's model: Jzz"},
-  {"ctrl", "Jr", KT_DOUBLE, OFF(ctrl.Jr), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "kg m^2", "controller's model: Jr"},
-  {"ctrl", "kT", KT_DOUBLE, OFF(ctrl.kT), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "N s^2", "controller's model: kT"},
-  {"ctrl", "kM", KT_DOUBLE, OFF(ctrl.kM), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "N m s^2", "controller's model: kM"},
-  {"ctrl", "c", KT_DOUBLE, OFF(ctrl.c), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "m", "controller's model: c"},
-  {"ctrl", "g", KT_DOUBLE, OFF(ctrl.g), -SITL_KEY_BIG, SITL_KEY_BIG, KF_PLANT, "m/s^2", "controller's model: g"},
+  /* the shared parameters: the rows of smc_params_setup.def with a key, their
+   * type, unit, range and description (a DEG row's key in deg) */
+#define SETUP_KT_F32 KT_DOUBLE
+#define SETUP_KT_F32INF KT_DOUBLE
+#define SETUP_KT_DEG KT_DOUBLE
+#define SETUP_KT_U32 KT_UINT
+#define SETUP_KT_MIXER KT_MIXER
+#define SETUP_KF_TYPE_F32 0u
+#define SETUP_KF_TYPE_F32INF KF_INF
+#define SETUP_KF_TYPE_DEG 0u
+#define SETUP_KF_TYPE_U32 0u
+#define SETUP_KF_TYPE_MIXER 0u
+#define SETUP_KF_SCEN_DEF 0u
+#define SETUP_KF_SCEN_PLANT KF_PLANT
+#define SETUP_KF_SCEN_OWN KF_PLANT
+/* the key's range in its unit; the words of a MIXER key have none */
+#define SETUP_LIM_F32(x) ((double)(x))
+#define SETUP_LIM_F32INF(x) ((double)(x))
+#define SETUP_LIM_DEG(x) ((double)(x) * (180.0 / SMC_PI_D))
+#define SETUP_LIM_U32(x) ((double)(x))
+#define SETUP_LIM_MIXER(x) 0.0
+#define SETUP_UNIT_F32(u) u
+#define SETUP_UNIT_F32INF(u) u
+#define SETUP_UNIT_DEG(u) "deg"
+#define SETUP_UNIT_U32(u) u
+#define SETUP_UNIT_MIXER(u) u
+#define SETUP_FLAGS(type, bounds, scen)                                                              \
+  ((((bounds) & SMC_PB_OC) ? KF_LO_OPEN : 0u) | (((bounds) & SMC_PB_CO) ? KF_HI_OPEN : 0u) | \
+   SETUP_KF_TYPE_##type | SETUP_KF_SCEN_##scen)
+#define SETUP_KEY(name, type, unit, lo, hi, bounds, scen, doc)                                         \
+  {"ctrl", #name, SETUP_KT_##type, OFF(ctrl.name), SETUP_LIM_##type(lo), SETUP_LIM_##type(hi), \
+   SETUP_FLAGS(type, bounds, scen), SETUP_UNIT_##type(unit), doc},
+#define SETUP_KEY_DEF(name, type, unit, lo, hi, bounds, doc) SETUP_KEY(name, type, unit, lo, hi, bounds, DEF, doc)
+#define SETUP_KEY_PLANT(name, type, unit, lo, hi, bounds, doc) \
+  SETUP_KEY(name, type, unit, lo, hi, bounds, PLANT, doc " (default plant." #name ")")
+#define SETUP_KEY_OWN(name, type, unit, lo, hi, bounds, doc) SETUP_KEY(name, type, unit, lo, hi, bounds, OWN, doc)
+#define SETUP_KEY_NO(name, type, unit, lo, hi, bounds, doc)
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, mix, scen, doc, where) \
+  SETUP_KEY_##scen(name, type, unit, lo, hi, bounds, doc)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
   /* wind (physics: sitl_wind.h; validated there too) */
   {"wind", "speed", KT_DOUBLE, OFF(wind.speed), 0, 100, 0, "m/s", "mean wind speed (0 = no wind)"},
   {"wind", "direction", KT_DOUBLE, OFF(wind.direction), -360, 360, 0, "deg", "direction the wind blows FROM, clockwise from north (270: from the west, pushes toward +y = roll axis at psi = 0)"},

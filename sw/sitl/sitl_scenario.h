@@ -124,6 +124,17 @@ struct sitl_gain3 {
 #define SITL_CTRL_MEMBER_AXIS(name) struct sitl_gain3 name;
 #define SITL_CTRL_MEMBER_ONE(name) double name;
 
+/** A scenario member per row of smc_params_setup.def with a key: its C type. */
+#define SITL_CTRL_CTYPE_F32 double
+#define SITL_CTRL_CTYPE_F32INF double
+#define SITL_CTRL_CTYPE_DEG double
+#define SITL_CTRL_CTYPE_U32 unsigned
+#define SITL_CTRL_CTYPE_MIXER enum smc_mixer_mode
+#define SITL_CTRL_SETUP_DEF(type, name) SITL_CTRL_CTYPE_##type name;
+#define SITL_CTRL_SETUP_PLANT(type, name) SITL_CTRL_CTYPE_##type name;
+#define SITL_CTRL_SETUP_OWN(type, name) SITL_CTRL_CTYPE_##type name;
+#define SITL_CTRL_SETUP_NO(type, name)
+
 /** [ctrl] */
 struct sitl_ctrl_config {
   /* the gains, one member per row of smc_params.def (ctrl.incr_act_tau:
@@ -131,14 +142,14 @@ struct sitl_ctrl_config {
 #define SMC_PARAM(name, af, axes, ...) SITL_CTRL_MEMBER_##axes(name)
 #include "smc_params.def"
 #undef SMC_PARAM
-  double arm_threshold; ///< deg
-  unsigned hold_ticks;  ///< ticks the last valid command is held on bad input
-  double T_min;         ///< N
-  double T_max;         ///< N, NaN = plant.T_max, may be inf
-  double thrust;        ///< flight-mode collective, N, NaN = ctrl.m * ctrl.g
-  enum smc_mixer_mode mixer; ///< ctrl.mixer: testbed or flight
-  /** The controller's model copy; NaN = the plant's value. */
-  double m, L, Jxx, Jyy, Jzz, Jr, kT, kM, c, g;
+  /* the shared parameters with a key, one member per row of
+   * smc_params_setup.def whose SCEN is not NO, in the key's unit (DEG: deg):
+   * arm_threshold, hold_ticks, T_min, T_max (NaN = plant.T_max, may be inf),
+   * thrust (NaN = ctrl.m ctrl.g), mixer, the model copy m ... g (NaN = the
+   * plant's value) */
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, mix, scen, ...) SITL_CTRL_SETUP_##scen(type, name)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
 };
 
 /** Faults implemented by the run loop (keys fault.missed_*). */

@@ -36,10 +36,10 @@
  *  name of SMC_LAW_NTSMC; tests/xml/test_defaults.c checks the pair). */
 #define SITL_DEFAULT_LAW_NAME "ntsmc"
 
-/* [ctrl]: the core's gains (smc_params.def), arming threshold, hold and
- * the mixer's T_min (smc_defaults.h), the one definitions shared with the
- * airframe defaults; the controller's model copy and the mixer's T_max and
- * collective are the plant's (NaN).
+/* [ctrl]: the core's gains (smc_params.def) and the shared parameters
+ * (smc_params_setup.def: arming threshold, hold, the mixer's T_min and mode),
+ * the one definitions shared with the airframe defaults; the controller's
+ * model copy and the mixer's T_max and collective are the plant's (NaN).
  * A row of smc_params.def at its default: an AXIS row's all-axes key (its
  * per-axis keys unset, NaN), a ONE row; NaN for a SCEN PLANT row (the plant's
  * value, sitl_scenario_resolve). The double of the row's DEF token. */
@@ -48,28 +48,30 @@
 #define GAIN_DEFAULT_AXIS(name, v) k->name.all = (v); k->name.axis[0] = k->name.axis[1] = k->name.axis[2] = NAN;
 #define GAIN_DEFAULT_ONE(name, v) k->name = (v);
 
+/* A row of smc_params_setup.def with a key at its default: SCEN DEF the
+ * double of the row's N(token) (a DEG row's in deg), PLANT and OWN NaN (the
+ * plant's value, a rule of sitl_scenario_resolve). */
+#define SETUP_DEF_VALUE_N(x) (x)
+#define SETUP_DEF_AS_F32(d) SETUP_DEF_VALUE_##d
+#define SETUP_DEF_AS_F32INF(d) SETUP_DEF_VALUE_##d
+#define SETUP_DEF_AS_DEG(d) SETUP_DEF_VALUE_##d
+#define SETUP_DEF_AS_U32(d) ((unsigned)SETUP_DEF_VALUE_##d)
+#define SETUP_DEF_AS_MIXER(d) ((enum smc_mixer_mode)SETUP_DEF_VALUE_##d)
+#define SETUP_DEFAULT_DEF(name, type, def) k->name = SETUP_DEF_AS_##type(def);
+#define SETUP_DEFAULT_PLANT(name, type, def) k->name = NAN;
+#define SETUP_DEFAULT_OWN(name, type, def) k->name = NAN;
+#define SETUP_DEFAULT_NO(name, type, def)
+
 static void ctrl_defaults(struct sitl_ctrl_config *k)
 {
 #define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, ...) \
   GAIN_DEFAULT_##axes(name, GAIN_DEF_##scen(def))
 #include "smc_params.def"
 #undef SMC_PARAM
-  k->arm_threshold = SMC_DEFAULT_ARM_THRESHOLD_DEG;
-  k->hold_ticks = SMC_DEFAULT_HOLD_TICKS;
-  k->T_min = SMC_DEFAULT_T_MIN;
-  k->T_max = NAN;
-  k->thrust = NAN;
-  k->mixer = SMC_MIXER_TESTBED;
-  k->m = NAN;
-  k->L = NAN;
-  k->Jxx = NAN;
-  k->Jyy = NAN;
-  k->Jzz = NAN;
-  k->Jr = NAN;
-  k->kT = NAN;
-  k->kM = NAN;
-  k->c = NAN;
-  k->g = NAN;
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, mix, scen, ...) \
+  SETUP_DEFAULT_##scen(name, type, def)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
 }
 
 void sitl_scenario_defaults(struct sitl_scenario *sc)
@@ -125,16 +127,16 @@ void sitl_scenario_resolve(struct sitl_scenario *sc)
   struct sitl_ctrl_config *k = &sc->ctrl;
   const struct sitl_plant_config *p = &sc->plant;
 #define INHERIT(f) if (isnan(k->f)) { k->f = p->f; }
-  INHERIT(m)
-  INHERIT(L)
-  INHERIT(Jxx)
-  INHERIT(Jyy)
-  INHERIT(Jzz)
-  INHERIT(Jr)
-  INHERIT(kT)
-  INHERIT(kM)
-  INHERIT(c)
-  INHERIT(g)
+  /* every SCEN PLANT row of smc_params_setup.def: the model copy m ... g */
+#define SETUP_RESOLVE_PLANT(name) INHERIT(name)
+#define SETUP_RESOLVE_DEF(name)
+#define SETUP_RESOLVE_OWN(name)
+#define SETUP_RESOLVE_NO(name)
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, mix, scen, ...) SETUP_RESOLVE_##scen(name)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
+  /* the SCEN OWN rows' rules: ctrl.T_max the plant's limit (none by default),
+   * ctrl.thrust = ctrl.m ctrl.g below */
   INHERIT(T_max)
 #undef INHERIT
   if (isnan(k->incr_act_tau)) {

@@ -350,13 +350,13 @@ void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash)
   rec->status = out.status;
 
   /* Mixer: the step's torques, or larger requests that need desaturation. */
-  struct smc_mixer_config mc;
-  memset(&mc, 0, sizeof(mc));
-  smc_mixer_config_default(&mc);
-  mc.mode = (enum smc_mixer_mode)golden_below(&r, 2u);
-  mc.map = (enum smc_mixer_map)golden_below(&r, 2u);
+  struct smc_mixer_config mix;
+  memset(&mix, 0, sizeof(mix));
+  smc_mixer_config_default(&mix);
+  mix.mode = (enum smc_mixer_mode)golden_below(&r, 2u);
+  mix.map = (enum smc_mixer_map)golden_below(&r, 2u);
   if (golden_below(&r, 4u) == 0u) {
-    mc.T_max = INFINITY;
+    mix.T_max = INFINITY;
   }
   float tau[3] = { out.u[0], out.u[1], out.u[2] };
   if (golden_below(&r, 3u) == 0u) {
@@ -370,11 +370,11 @@ void golden_run_case(uint32_t k, struct golden_rec *rec, uint32_t *input_hash)
   }
   const float u1_sp = golden_unif(&r, -1.0f, 12.0f);
   const bool safe = ((out.status & SMC_STATUS_SAFE) != 0u) || golden_below(&r, 50u) == 0u;
-  golden_hash_bytes(input_hash, &mc, sizeof(mc));
+  golden_hash_bytes(input_hash, &mix, sizeof(mix));
   golden_hash_bytes(input_hash, &u1_sp, sizeof(u1_sp));
   struct smc_mixer_output mo;
   memset(&mo, 0, sizeof(mo));
-  smc_mixer_run(&mc, u1_sp, tau, safe, &mo);
+  smc_mixer_run(&mix, u1_sp, tau, safe, &mo);
   for (int i = 0; i < 4; i++) {
     rec->ubar[i] = mo.ubar[i];
     rec->T[i] = mo.T[i];

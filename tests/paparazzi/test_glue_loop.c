@@ -161,8 +161,8 @@ static void run_core(enum smc_law law, bool quantize)
   }
   struct smc_ctrl ctrl;
   ck_assert_int_eq(smc_init(&ctrl, &cfg), SMC_OK);
-  struct smc_mixer_config mc;
-  smc_mixer_config_default(&mc);
+  struct smc_mixer_config mix;
+  smc_mixer_config_default(&mix);
   smc_enter(&ctrl);
 
   float omr = 0.0f;
@@ -187,7 +187,7 @@ static void run_core(enum smc_law law, bool quantize)
       }
     }
     struct smc_mixer_output mo;
-    smc_mixer_run(&mc, 0.0f, tau, (out.status & SMC_STATUS_SAFE) != 0u, &mo);
+    smc_mixer_run(&mix, 0.0f, tau, (out.status & SMC_STATUS_SAFE) != 0u, &mo);
     omr = mo.omr;
     record(&core_traj, n, &pl, out.u);
     plant_advance(&pl, mo.T);

@@ -138,7 +138,7 @@ grep -q "diverged" "$W/out.txt" && fail "a refused configuration was counted as 
 check2 2 "cannot read" "$MC" --scenario / --runs 1 --out "$W/e.csv"
 # Refusals name the key as written, its axis, value and source, as smc_sitl's do.
 # shellcheck disable=SC2086
-check2 2 "ctrl.kT = 0 (--set): refused by the core: kT and kM must be finite and > 0" "$MC" $short --out "$W/k.csv" --set ctrl.kT=0
+check2 2 "ctrl.kT = 1e-50 (--set) (0 in single precision): refused by the core: kT and kM must be finite and > 0" "$MC" $short --out "$W/k.csv" --set ctrl.kT=1e-50
 # shellcheck disable=SC2086
 check2 2 "ctrl.dob_L_theta = 1500 (--set), pitch axis: refused by the core" "$MC" $short --out "$W/k.csv" \
   --set mc.laws=ntsmc_dob --set ctrl.dob_L_theta=1500

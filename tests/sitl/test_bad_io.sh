@@ -78,14 +78,18 @@ case "$CASE" in
     same "$W/log.csv" "$W/log.bak"
     if ls -a "$W" | grep -q '^\.log\.csv\.'; then fail "temporary file left behind"; fi ;;
   core_key)
-    expect 2 "ctrl.kT = 0 (--set): refused by the core: kT and kM must be finite and > 0" $RUN --set ctrl.kT=0
+    # a model key outside its row's range (smc_params_setup.def): the parser
+    expect 2 "--set: ctrl.kT: value '0' out of range (0, inf)" $RUN --set ctrl.kT=0
     expect 2 "ctrl.kT = 1e-50 (--set) (0 in single precision): refused by the core" $RUN --set ctrl.kT=1e-50
     expect 2 "ctrl.alpha = 11 (default), ctrl.beta_theta = 25 ($W/order.ini:4), pitch axis: refused by the core: need alpha < beta < 2 alpha" \
       $SITL --scenario "$W/order.ini"
     # a [law.NAME] key is checked before the run too, and named with its section
     expect 2 "ctrl.alpha = 13 ([law.ntsmc]), ctrl.beta = 13 (default), roll axis: refused by the core: need alpha < beta < 2 alpha" \
       $SITL --scenario "$W/lawsec.ini"
-    expect 2 "ctrl.Jyy = -1 (--set): refused by the core: need Jxx, Jyy, Jzz finite > 0" $RUN --set ctrl.Jyy=-1
+    expect 2 "--set: ctrl.Jyy: value '-1' out of range (0, inf)" $RUN --set ctrl.Jyy=-1
+    expect 2 "ctrl.Jyy = 1e-50 (--set) (0 in single precision): refused by the core: need Jxx, Jyy, Jzz finite > 0" \
+      $RUN --set ctrl.Jyy=1e-50
+    expect 2 "--set: ctrl.arm_threshold: value '0' out of range (0, inf)" $RUN --set ctrl.arm_threshold=0
     expect 2 "ctrl.dob_L_theta = 1500 (--set), pitch axis: refused by the core: discrete observer unstable: need dob_L * dt < 2" \
       $RUN --set run.law=ntsmc_dob --set ctrl.dob_L_theta=1500
     # outside the row's range: the parser; inside in double but 0 as the core's float: the core

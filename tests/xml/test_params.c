@@ -20,8 +20,9 @@
 
 /**
  * @file tests/xml/test_params.c
- * @brief The gains' table (smc_params.def) against its readers that are not
- *        generated from it: the module XML (each row's airframe define with
+ * @brief The gains' table (smc_params.def) and the shared parameters'
+ *        table (smc_params_setup.def) against their readers that are not
+ *        generated from them: the module XML (each row's airframe define with
  *        the row's default, its dl_setting with the row's variable,
  *        handler, type and slider, the slider inside the row's range), the
  *        core's range check and the scenario parser (each accepts and
@@ -38,7 +39,9 @@
 
 #include "sitl_scenario.h"
 #include "sitl_config.h"
+#include "sitl_scenario_keys.h"
 #include "smc_config.h"
+#include "smc_mixer.h"
 #include "test_main.h"
 #include "xml_scan.h"
 
@@ -52,7 +55,7 @@ struct row {
 };
 
 static const struct row rows[] = {
-#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, gmin, gmax, gstep, doc) \
+#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, gmin, gmax, gstep, doc, where) \
   { #name, #af, #axes, #type, #def, (double)(lo), (double)(hi), (gmin), (gmax), (gstep), (bounds) },
 #include "smc_params.def"
 #undef SMC_PARAM
@@ -259,6 +262,237 @@ START_TEST(test_scenario_conversion_reads_every_row)
 }
 END_TEST
 
+/* ---- the shared parameters' table (smc_params_setup.def) ---- */
+
+/** A row of smc_params_setup.def as text and numbers. */
+struct srow {
+  const char *name, *af, *type, *unit, *def;
+  int num;
+  const char *cfg, *mix, *scen;
+  double lo, hi;
+  unsigned bounds, where;
+};
+
+#define SROW_DEF_N(x) #x, 1
+#define SROW_DEF_E(e) #e, 0
+static const struct srow srows[] = {
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, mix, scen, doc, where) \
+  { #name, #af, #type, unit, SROW_DEF_##def, #cfg, #mix, #scen, (double)(lo), (double)(hi), (bounds), (where) },
+#include "smc_params_setup.def"
+#undef SMC_SETUP
+};
+#define NSROWS ((int)(sizeof srows / sizeof srows[0]))
+
+static int is(const char *a, const char *b)
+{
+  return strcmp(a, b) == 0;
+}
+
+/** The float the core holds of a key value v (a DEG key in deg). */
+static float core_value_of_key(const struct srow *r, double v)
+{
+  return is(r->type, "DEG") ? (float)(v * (3.14159265358979323846 / 180.0)) : (float)v;
+}
+
+/* Every row with an airframe define is documented in each module XML that
+ * names it, with the row's default (as the float the flight code uses) and
+ * unit; WHERE says AF exactly when the row has a define, GCS exactly when
+ * the module has its dl_setting. */
+START_TEST(test_setup_xml_is_the_table)
+{
+  static const char *const files[2] = { "conf/modules/stabilization_smc.xml", "conf/modules/smc_motor_mixing.xml" };
+  char *xml[2];
+  int documented = 0;
+  for (int f = 0; f < 2; f++) {
+    xml[f] = xml_slurp(repo_root, files[f]);
+  }
+  for (int i = 0; i < NSROWS; i++) {
+    const struct srow *r = &srows[i];
+    const int has_af = !is(r->af, "NO");
+    char param[96];
+    CK_REQUIRE(((r->where & SMC_AT_AF) != 0) == has_af, "row %s: WHERE says AF %s, AF is %s", r->name,
+               (r->where & SMC_AT_AF) ? "yes" : "no", r->af);
+    if (!has_af) {
+      continue;
+    }
+    snprintf(param, sizeof param, "STABILIZATION_SMC_%s", r->af);
+    CK_REQUIRE(((r->where & SMC_AT_GCS) != 0) == (xml_find(xml[0], "dl_setting", "param", param) != NULL),
+               "row %s: WHERE says GCS iff stabilization_smc.xml has a dl_setting of %s", r->name, param);
+    CK_REQUIRE(xml_find(xml[0], "define", "name", r->af) != NULL, "stabilization_smc.xml: no <define name=\"%s\"> (row %s)",
+               r->af, r->name);
+    for (int f = 0; f < 2; f++) {
+      char got[128];
+      const char *d = xml_find(xml[f], "define", "name", r->af);
+      if (d == NULL) {
+        continue;
+      }
+      CK_REQUIRE(xml_attr(d, "value", got, sizeof got) == 0, "%s: %s has no value", files[f], r->af);
+      const float want = smc_setup_params[i].def;
+      CK_REQUIRE((float)strtod(got, NULL) == want, "%s: %s documented as %s, the row's default is %.9g (%s)", files[f],
+                 r->af, got, (double)want, r->def);
+      CK_REQUIRE(xml_attr(d, "unit", got, sizeof got) == 0 ? is(got, r->unit) : r->unit[0] == '\0',
+                 "%s: %s unit \"%s\", the row's is \"%s\"", files[f], r->af, got, r->unit);
+      documented++;
+    }
+  }
+  ck_assert_int_ge(documented, 16 + 4); /* the model, arm, hold, limits, T_min, T_max; the mixer's 5 */
+  free(xml[0]);
+  free(xml[1]);
+}
+END_TEST
+
+/** Does the parser accept ctrl.NAME = text? */
+static int parser_accepts_text(const char *name, const char *text)
+{
+  struct sitl_scenario sc;
+  char as[96], err[256];
+  sitl_scenario_defaults(&sc);
+  snprintf(as, sizeof as, "ctrl.%s=%s", name, text);
+  return sitl_scenario_set(&sc, as, err, sizeof err) == 0;
+}
+
+/* Parser and core (or mixer) accept the same values of every keyed row with
+ * a range: each end, just inside, just outside, -1, and inf. */
+START_TEST(test_setup_parser_and_core_agree)
+{
+  int n = 0;
+  for (int i = 0; i < NSROWS; i++) {
+    const struct srow *r = &srows[i];
+    const int u32 = is(r->type, "U32");
+    if (is(r->scen, "NO") || is(r->type, "MIXER")) {
+      continue;
+    }
+    /* the key's range in its unit (a DEG row's ends are 0 and inf: the same in deg) */
+    const double lo = r->lo, hi = r->hi;
+    const double step = u32 ? 1.0 : 1.0 / 1024.0;
+    double probe[8];
+    int np = 0;
+    if (!isinf(lo)) {
+      probe[np++] = lo;
+      probe[np++] = lo + step;
+      probe[np++] = lo - step;
+    }
+    if (!isinf(hi)) {
+      probe[np++] = hi;
+      probe[np++] = hi - step;
+      probe[np++] = hi + step;
+    }
+    probe[np++] = -1.0;
+    probe[np++] = 0.25;
+    for (int k = 0; k < np; k++) {
+      char text[64];
+      snprintf(text, sizeof text, "%.17g", probe[k]);
+      const int want = u32 ? (probe[k] == floor(probe[k]) && probe[k] >= lo && probe[k] <= hi)
+                           : smc_setup_ok((enum smc_setup_id)i, core_value_of_key(r, probe[k]));
+      CK_REQUIRE(parser_accepts_text(r->name, text) == want, "ctrl.%s = %s: parser %s, row %s", r->name, text,
+                 want ? "refuses" : "accepts", want ? "accepts" : "refuses");
+      n++;
+    }
+    CK_REQUIRE(parser_accepts_text(r->name, "inf") == smc_setup_ok((enum smc_setup_id)i, INFINITY),
+               "ctrl.%s = inf: parser and row disagree", r->name);
+  }
+  ck_assert_int_ge(n, 4 * 14);
+}
+END_TEST
+
+/* Every default is the row's: the core's and the mixer's members, the
+ * scenario's keys (DEF: the row's token as a double; PLANT: the plant key's
+ * default, which is the row's token), and the core's defaults are valid. */
+START_TEST(test_setup_defaults_are_the_rows)
+{
+  struct smc_config c;
+  struct smc_mixer_config mix;
+  struct sitl_scenario sc, res;
+  smc_config_default(&c);
+  smc_mixer_config_default(&mix);
+  sitl_scenario_defaults(&sc);
+  res = sc;
+  sitl_scenario_resolve(&res);
+  ck_assert_int_eq(smc_config_validate(&c), SMC_OK);
+  ck_assert_int_eq(smc_mixer_config_validate(&mix), SMC_OK);
+  for (int i = 0; i < NSROWS; i++) {
+    const struct srow *r = &srows[i];
+    const struct smc_setup_def *p = &smc_setup_params[i];
+    const double tok = r->num ? strtod(r->def, NULL) : (double)NAN;
+    CK_REQUIRE(smc_setup_ok((enum smc_setup_id)i, p->def) || p->err == SMC_OK, "row %s: default out of its range", r->name);
+    if (r->num && !is(r->type, "DEG")) {
+      CK_REQUIRE(p->def == (float)tok, "row %s: core default %.9g, token %s", r->name, (double)p->def, r->def);
+    }
+    if (is(r->type, "DEG")) {
+      CK_REQUIRE(p->def == (float)tok * SMC_DEG2RAD, "row %s: core default not %s deg", r->name, r->def);
+    }
+    CK_REQUIRE(((r->where & SMC_AT_CORE) != 0) == (p->group != SMC_SG_NONE), "row %s: WHERE and CFG disagree", r->name);
+    if (p->group != SMC_SG_NONE) {
+      CK_REQUIRE(smc_setup_get(&c, (enum smc_setup_id)i) == p->def, "row %s: smc_config_default holds %.9g", r->name,
+                 (double)smc_setup_get(&c, (enum smc_setup_id)i));
+    }
+    const struct sitl_key_def *k = NULL;
+    if (!is(r->scen, "NO")) {
+      char key[64];
+      snprintf(key, sizeof key, "ctrl.%s", r->name);
+      k = sitl_key_find_dotted(key);
+      CK_REQUIRE(k != NULL, "row %s: no key %s", r->name, key);
+      CK_REQUIRE(((k->flags & KF_PLANT) != 0) == !is(r->scen, "DEF"), "%s: from_plant iff SCEN is not DEF", key);
+      CK_REQUIRE(is(k->unit, is(r->type, "DEG") ? "deg" : r->unit), "%s: unit %s", key, k->unit);
+    }
+    CK_REQUIRE(((r->where & SMC_AT_SCEN) != 0) == (k != NULL), "row %s: WHERE and SCEN disagree", r->name);
+  }
+  /* the scenario's values, by member (independent of the table's expansion) */
+  ck_assert(sc.ctrl.arm_threshold == 1.0 && sc.ctrl.hold_ticks == 10u && sc.ctrl.T_min == 0.096);
+  ck_assert(sc.ctrl.mixer == SMC_MIXER_TESTBED && isnan(sc.ctrl.T_max) && isnan(sc.ctrl.thrust) && isnan(sc.ctrl.m));
+  ck_assert(res.plant.m == 0.42 && res.ctrl.m == 0.42 && res.ctrl.L == 0.18 && res.ctrl.Jxx == 1.8e-3 &&
+            res.ctrl.Jzz == 4.7e-3 && res.ctrl.Jr == 1.85e-5 && res.ctrl.kT == 5.7e-6 && res.ctrl.kM == 1.7e-7 &&
+            res.ctrl.c == 3e-2 && res.ctrl.g == 9.81 && isinf(res.ctrl.T_max) && res.ctrl.thrust == 0.42 * 9.81);
+  /* the mixer's, by member: 4 T_min is the failsafe collective's default, exactly */
+  ck_assert(mix.mode == SMC_MIXER_TESTBED && mix.L == 0.18f && mix.kT == 5.7e-6f && mix.kM == 1.7e-7f);
+  ck_assert(mix.T_min == 0.096f && mix.T_max == 2.5f && mix.T_full == 2.5f && mix.failsafe_u1 == 4.0f * 0.096f);
+  /* the core's, by member */
+  ck_assert(c.model.m == 0.42f && c.model.g == 9.81f && c.hold_ticks == 10u && c.arm_threshold == SMC_DEG2RAD);
+  ck_assert(c.limits.phi_min == -SMC_PI / 3.0f && c.limits.phi_max == 5.0f * SMC_PI / 12.0f &&
+            c.limits.theta_min == -SMC_PI / 3.0f && c.limits.theta_max == SMC_PI / 3.0f);
+}
+END_TEST
+
+/* The conversion reads every keyed row: a non-default value of the key
+ * arrives in the core's and the mixer's member. */
+START_TEST(test_setup_conversion_reads_every_row)
+{
+  for (int i = 0; i < NSROWS; i++) {
+    const struct srow *r = &srows[i];
+    struct sitl_scenario sc;
+    struct smc_config cfg;
+    struct smc_mixer_config mix;
+    char as[96], err[256];
+    if (is(r->scen, "NO")) {
+      continue;
+    }
+    const int mixer = is(r->type, "MIXER");
+    const double v = mixer ? 1.0 : is(r->type, "U32") ? 7.0 : (r->lo < 0.0 ? -0.25 : 0.25) * (r->hi < 0.5 ? -1.0 : 1.0);
+    sitl_scenario_defaults(&sc);
+    if (mixer) {
+      snprintf(as, sizeof as, "ctrl.%s=flight", r->name);
+    } else {
+      snprintf(as, sizeof as, "ctrl.%s=%.17g", r->name, v);
+    }
+    CK_REQUIRE(sitl_scenario_set(&sc, as, err, sizeof err) == 0, "%s: %s", as, err);
+    sitl_scenario_resolve(&sc);
+    sitl_scenario_smc_config(&sc, SMC_LAW_NTSMC, &cfg);
+    sitl_scenario_mixer_config(&sc, &mix);
+    const float want = core_value_of_key(r, v);
+    if (r->where & SMC_AT_CORE) {
+      CK_REQUIRE(smc_setup_get(&cfg, (enum smc_setup_id)i) == want, "%s: core holds %.9g", as,
+                 (double)smc_setup_get(&cfg, (enum smc_setup_id)i));
+    }
+    if (r->where & SMC_AT_MIXER) {
+      const float got = is(r->name, "T_min") ? mix.T_min : is(r->name, "T_max") ? mix.T_max
+                      : is(r->name, "thrust") ? mix.failsafe_u1 : is(r->name, "L") ? mix.L
+                      : is(r->name, "kT") ? mix.kT : is(r->name, "kM") ? mix.kM : (float)mix.mode;
+      CK_REQUIRE(got == want, "%s: mixer holds %.9g", as, (double)got);
+    }
+  }
+}
+END_TEST
+
 int main(int argc, char **argv)
 {
   if (argc > 1) {
@@ -270,6 +504,10 @@ int main(int argc, char **argv)
   tcase_add_test(tc, test_parser_and_core_agree);
   tcase_add_test(tc, test_defaults_in_range);
   tcase_add_test(tc, test_scenario_conversion_reads_every_row);
+  tcase_add_test(tc, test_setup_xml_is_the_table);
+  tcase_add_test(tc, test_setup_parser_and_core_agree);
+  tcase_add_test(tc, test_setup_defaults_are_the_rows);
+  tcase_add_test(tc, test_setup_conversion_reads_every_row);
   suite_add_tcase(s, tc);
   return test_run_suite(s);
 }

@@ -60,13 +60,13 @@ const char *baseline_indi_err_str(enum baseline_indi_err err)
 
 void baseline_indi_config_default(struct baseline_indi_config *p)
 {
-  /* Paper test bed (CONTROL_SPEC section 2, smc_defaults.h): Jx' = Jxx + m c^2. */
-  const float m = SMC_DEFAULT_F(SMC_DEFAULT_MASS), c = SMC_DEFAULT_F(SMC_DEFAULT_COM);
+  /* Paper test bed (CONTROL_SPEC section 2, smc_params_setup.def): Jx' = Jxx + m c^2. */
+  const float m = smc_setup_params[SMC_SETUP_m].def, c = smc_setup_params[SMC_SETUP_c].def;
   const float lambda = smc_params[SMC_PARAM_lambda].def, mu = smc_params[SMC_PARAM_mu].def;
   const float phi_bl = smc_params[SMC_PARAM_phi_bl].def;
-  p->J[0] = SMC_DEFAULT_F(SMC_DEFAULT_JXX) + m * c * c;
-  p->J[1] = SMC_DEFAULT_F(SMC_DEFAULT_JYY) + m * c * c;
-  p->J[2] = SMC_DEFAULT_F(SMC_DEFAULT_JZZ);
+  p->J[0] = smc_setup_params[SMC_SETUP_Jxx].def + m * c * c;
+  p->J[1] = smc_setup_params[SMC_SETUP_Jyy].def + m * c * c;
+  p->J[2] = smc_setup_params[SMC_SETUP_Jzz].def;
   for (int i = 0; i < 3; i++) {
     /* SMC (spec 4.1) inside the boundary layer: v = -(lambda + mu/Phi) edot
      * - (lambda mu / Phi) e = -11 edot - 30 e with the paper's gains (exact

@@ -31,22 +31,22 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "smc_defaults.h" /* the paper's test bed (CONTROL_SPEC section 2) */
+/* The plant's default of a shared parameter whose SITL key defaults to the
+ * plant's (SCEN PLANT of smc_params_setup.def: the model m ... g): the row's
+ * N(token) as a double, the one definition the controller's model uses too. */
+#define PLANT_DEFAULT_N(x) (x)
+#define PLANT_DEFAULT_PLANT(name, def) p->name = PLANT_DEFAULT_##def;
+#define PLANT_DEFAULT_DEF(name, def)
+#define PLANT_DEFAULT_OWN(name, def)
+#define PLANT_DEFAULT_NO(name, def)
 
 void sitl_plant_config_default(struct sitl_plant_config *p)
 {
   p->model = SITL_PLANT_PAPER;
-  /* the paper's test bed, the one definition the controller's model uses too */
-  p->m = SMC_DEFAULT_MASS;
-  p->L = SMC_DEFAULT_ARM;
-  p->Jxx = SMC_DEFAULT_JXX;
-  p->Jyy = SMC_DEFAULT_JYY;
-  p->Jzz = SMC_DEFAULT_JZZ;
-  p->Jr = SMC_DEFAULT_JR;
-  p->kT = SMC_DEFAULT_KT;
-  p->kM = SMC_DEFAULT_KM;
-  p->c = SMC_DEFAULT_COM;
-  p->g = SMC_DEFAULT_GRAVITY;
+  /* the paper's test bed (CONTROL_SPEC section 2): m, L, Jxx, Jyy, Jzz, Jr, kT, kM, c, g */
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, mix, scen, ...) PLANT_DEFAULT_##scen(name, def)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
   p->motor_tau = 0.0;
   p->T_max = (double)INFINITY;
 }

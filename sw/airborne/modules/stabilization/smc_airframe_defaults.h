@@ -26,11 +26,12 @@
  *        scaling of the commands is the same on both sides.
  *
  * The defaults the core shares (model, gains, observer, slope function,
- * limits, hold, rotor thrusts) are not retyped here: each is the core's one
- * definition in smc_defaults.h, the value smc_config_default() and the SITL
- * scenario use too (tests/xml/test_defaults.c compares them with the module
- * XML). Only the modules' own defines (reference model, torque scaling,
- * servo map) have their number here.
+ * limits, hold, rotor thrusts) are not retyped here: each is a row of
+ * smc_params.def or smc_params_setup.def, whose define and default the
+ * generated smc_params_airframe.h holds, the value smc_config_default() and
+ * the SITL scenario use too (tests/xml/test_params.c and test_defaults.c
+ * compare them with the module XML). Only the modules' own defines (law,
+ * switch, reference model, torque scaling, servo map) have their number here.
  *
  * Include after "generated/airframe.h". Every value may be overridden in the
  * airframe file, section prefix STABILIZATION_SMC_ (and SMC_MOTOR_MIXING_
@@ -57,38 +58,6 @@
 /** An airframe value as a float (the generator writes double literals). */
 #define SMC_AF_F(x) ((float)(x))
 
-/* ---- vehicle model (CONTROL_SPEC section 2) ---- */
-#ifndef STABILIZATION_SMC_MASS
-#define STABILIZATION_SMC_MASS SMC_DEFAULT_MASS ///< m, kg
-#endif
-#ifndef STABILIZATION_SMC_ARM
-#define STABILIZATION_SMC_ARM SMC_DEFAULT_ARM ///< L, rotor to centre, m
-#endif
-#ifndef STABILIZATION_SMC_JXX
-#define STABILIZATION_SMC_JXX SMC_DEFAULT_JXX ///< kg m^2
-#endif
-#ifndef STABILIZATION_SMC_JYY
-#define STABILIZATION_SMC_JYY SMC_DEFAULT_JYY ///< kg m^2
-#endif
-#ifndef STABILIZATION_SMC_JZZ
-#define STABILIZATION_SMC_JZZ SMC_DEFAULT_JZZ ///< kg m^2
-#endif
-#ifndef STABILIZATION_SMC_JR
-#define STABILIZATION_SMC_JR SMC_DEFAULT_JR ///< rotor inertia, kg m^2 (0: no gyroscopic terms)
-#endif
-#ifndef STABILIZATION_SMC_KT
-#define STABILIZATION_SMC_KT SMC_DEFAULT_KT ///< thrust coefficient, N s^2
-#endif
-#ifndef STABILIZATION_SMC_KM
-#define STABILIZATION_SMC_KM SMC_DEFAULT_KM ///< drag-torque coefficient, N m s^2
-#endif
-#ifndef STABILIZATION_SMC_COM_OFFSET
-#define STABILIZATION_SMC_COM_OFFSET SMC_DEFAULT_COM ///< c, pivot to CoM along +z body, m (0 in free flight)
-#endif
-#ifndef STABILIZATION_SMC_GRAVITY
-#define STABILIZATION_SMC_GRAVITY SMC_DEFAULT_GRAVITY ///< g, m/s^2
-#endif
-
 /* ---- laws (CONTROL_SPEC section 4); law: 0 SMC, 1 NTSMC, 2 SVNTSMC, 3 SVNTSMC_FA,
  * 4 NTSMC_DOB, 5 SVNTSMC_DOB, 6 SMC_DOB, 7 ISMC, 8 INTSMC (enum smc_law) ---- */
 #ifndef STABILIZATION_SMC_LAW
@@ -99,40 +68,15 @@
 #endif
 
 /* ---- the gains: STABILIZATION_SMC_<AF> (+ _PHI, _THETA, _PSI per axis)
- * for every row of smc_params.def, generated from it ---- */
+ * for every row of smc_params.def, and the shared parameters with an
+ * airframe define (smc_params_setup.def: the model MASS ... GRAVITY,
+ * ARM_THRESHOLD, HOLD_TICKS, PHI_MIN ... THETA_MAX, T_MIN, T_MAX),
+ * generated from the tables ---- */
 #include "smc_params_airframe.h"
-
-/* ---- SVNTSMC arming (CONTROL_SPEC 4.3) ---- */
-#ifndef STABILIZATION_SMC_ARM_THRESHOLD
-#define STABILIZATION_SMC_ARM_THRESHOLD SMC_DEFAULT_ARM_THRESHOLD ///< setpoint step that re-arms an axis, rad (1 deg)
-#endif
-
-/* ---- command limits (CONTROL_SPEC sections 2 and 6) ---- */
-#ifndef STABILIZATION_SMC_PHI_MIN
-#define STABILIZATION_SMC_PHI_MIN SMC_DEFAULT_PHI_MIN ///< rad (-pi/3)
-#endif
-#ifndef STABILIZATION_SMC_PHI_MAX
-#define STABILIZATION_SMC_PHI_MAX SMC_DEFAULT_PHI_MAX ///< rad (5 pi/12)
-#endif
-#ifndef STABILIZATION_SMC_THETA_MIN
-#define STABILIZATION_SMC_THETA_MIN SMC_DEFAULT_THETA_MIN ///< rad (-pi/3)
-#endif
-#ifndef STABILIZATION_SMC_THETA_MAX
-#define STABILIZATION_SMC_THETA_MAX SMC_DEFAULT_THETA_MAX ///< rad (pi/3)
-#endif
-#ifndef STABILIZATION_SMC_HOLD_TICKS
-#define STABILIZATION_SMC_HOLD_TICKS SMC_DEFAULT_HOLD_TICKS ///< ticks the last command is held on bad input
-#endif
 
 /* ---- rotors, mode, torque scaling ---- */
 #ifndef STABILIZATION_SMC_TESTBED
 #define STABILIZATION_SMC_TESTBED 1        ///< 1: 3-DOF test bed (Eq. 38 collective), 0: flight
-#endif
-#ifndef STABILIZATION_SMC_T_MIN
-#define STABILIZATION_SMC_T_MIN SMC_DEFAULT_T_MIN ///< minimum rotor thrust, N
-#endif
-#ifndef STABILIZATION_SMC_T_MAX
-#define STABILIZATION_SMC_T_MAX SMC_DEFAULT_T_MAX ///< maximum rotor thrust, N
 #endif
 #ifndef STABILIZATION_SMC_IN_FLIGHT_THRUST
 /** flight mode: collective (N) under which the laws are held reset with zero

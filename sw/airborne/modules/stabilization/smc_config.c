@@ -82,20 +82,6 @@ const char *smc_err_str(enum smc_err err)
   return smc_err_text[err];
 }
 
-void smc_model_default(struct smc_model *m)
-{
-  m->m = SMC_DEFAULT_F(SMC_DEFAULT_MASS);
-  m->L = SMC_DEFAULT_F(SMC_DEFAULT_ARM);
-  m->Jxx = SMC_DEFAULT_F(SMC_DEFAULT_JXX);
-  m->Jyy = SMC_DEFAULT_F(SMC_DEFAULT_JYY);
-  m->Jzz = SMC_DEFAULT_F(SMC_DEFAULT_JZZ);
-  m->Jr = SMC_DEFAULT_F(SMC_DEFAULT_JR);
-  m->kT = SMC_DEFAULT_F(SMC_DEFAULT_KT);
-  m->kM = SMC_DEFAULT_F(SMC_DEFAULT_KM);
-  m->c = SMC_DEFAULT_F(SMC_DEFAULT_COM);
-  m->g = SMC_DEFAULT_F(SMC_DEFAULT_GRAVITY);
-}
-
 /* ---- the rows of smc_params.def ---- */
 
 /** Where a row's value lives, by AXES. */
@@ -110,12 +96,145 @@ void smc_model_default(struct smc_model *m)
 #define SMC_PARAM_DEF_ODD(x) ((float)(x))
 
 const struct smc_param_def smc_params[SMC_PARAM_COUNT] = {
-#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, gmin, gmax, gstep, doc) \
+#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, gmin, gmax, gstep, doc, where) \
   { (uint16_t)SMC_PARAM_OFF_##axes(name), SMC_PARAM_PER_AXIS_##axes, SMC_PARAM_IS_ODD_##type, (uint8_t)(bounds), \
-    (uint8_t)(SMC_PARAM_ERR(err, af)), SMC_PARAM_DEF_##type(def), (float)(lo), (float)(hi) },
+    (uint8_t)(SMC_PARAM_ERR(err, af)), (uint8_t)(where), SMC_PARAM_DEF_##type(def), (float)(lo), (float)(hi) },
 #include "smc_params.def"
 #undef SMC_PARAM
 };
+
+/* ---- the rows of smc_params_setup.def ---- */
+
+/** CFG column: the row's group and the member's offset in the group's struct. */
+#define SMC_SP_STRUCT_top struct smc_config
+#define SMC_SP_STRUCT_model struct smc_model
+#define SMC_SP_STRUCT_limits struct smc_limits
+#define SMC_SP_GROUP_top SMC_SG_TOP
+#define SMC_SP_GROUP_model SMC_SG_MODEL
+#define SMC_SP_GROUP_limits SMC_SG_LIMITS
+#define SMC_SP_OFF_C(grp, mem) offsetof(SMC_SP_STRUCT_##grp, mem)
+#define SMC_SP_OFF_NO 0u
+#define SMC_SP_GRP_C(grp, mem) SMC_SP_GROUP_##grp
+#define SMC_SP_GRP_NO SMC_SG_NONE
+/** ERR column: CODE(x) is x, NONE no range check (SMC_OK). */
+#define SMC_SP_ERR_CODE(x) x
+#define SMC_SP_ERR_NONE SMC_OK
+/** DEF column as the float the core stores: N(token) is token##f (never
+ *  rounded through double), E(expr) the float expression; DEG N(token) is
+ *  token##f * pi/180 in float; U32 and MIXER the integer. */
+#define SMC_SP_FV_N(x) SMC_DEFAULT_F(x)
+#define SMC_SP_FV_E(e) (e)
+#define SMC_SP_IV_N(x) (x)
+#define SMC_SP_DEF_F32(d) SMC_SP_FV_##d
+#define SMC_SP_DEF_F32INF(d) SMC_SP_FV_##d
+#define SMC_SP_DEF_DEG(d) (SMC_SP_FV_##d * SMC_DEG2RAD)
+#define SMC_SP_DEF_U32(d) ((float)SMC_SP_IV_##d)
+#define SMC_SP_DEF_MIXER(d) ((float)SMC_SP_IV_##d)
+
+const struct smc_setup_def smc_setup_params[SMC_SETUP_COUNT] = {
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, mix, scen, doc, where) \
+  { (uint16_t)SMC_SP_OFF_##cfg, (uint8_t)SMC_SP_GRP_##cfg, (uint8_t)SMC_ST_##type, (uint8_t)(bounds), \
+    (uint8_t)SMC_SP_ERR_##err, (uint8_t)(where), SMC_SP_DEF_##type(def), (float)(lo), (float)(hi) },
+#include "smc_params_setup.def"
+#undef SMC_SETUP
+};
+
+/* WHERE must say what the CFG, MIX and SCEN columns say (a negative array
+ * size otherwise); AF and GCS are checked against the module XML (CTest
+ * params_xml). */
+#define SMC_SP_HAS_C(grp, mem) 1
+#define SMC_SP_HAS_NO 0
+#define SMC_SP_HAS_M(mem) 1
+#define SMC_SP_HAS_DEF 1
+#define SMC_SP_HAS_PLANT 1
+#define SMC_SP_HAS_OWN 1
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, mix, scen, doc, where)          \
+  typedef char smc_setup_where_##name[((((where) & SMC_AT_CORE) != 0) == SMC_SP_HAS_##cfg &&          \
+                                       (((where) & SMC_AT_MIXER) != 0) == SMC_SP_HAS_##mix &&         \
+                                       (((where) & SMC_AT_SCEN) != 0) == SMC_SP_HAS_##scen) ? 1 : -1];
+#include "smc_params_setup.def"
+#undef SMC_SETUP
+#define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, scen, gmin, gmax, gstep, doc, where) \
+  typedef char smc_param_where_##name[((where) & (SMC_AT_CORE | SMC_AT_SCEN)) == (SMC_AT_CORE | SMC_AT_SCEN) ? 1 : -1];
+#include "smc_params.def"
+#undef SMC_PARAM
+
+bool smc_setup_ok(enum smc_setup_id id, float v)
+{
+  const struct smc_setup_def *p = &smc_setup_params[id];
+  const bool above = (p->bounds & SMC_PB_OC) ? (v > p->lo) : (v >= p->lo);
+  const bool below = (p->bounds & SMC_PB_CO) ? (v < p->hi) : (v <= p->hi);
+  const bool number = (p->type == SMC_ST_F32INF) ? !isnan(v) : isfinite(v);
+  return number && above && below;
+}
+
+/* The address of a core row's member, given the struct of its group. */
+static const char *setup_at(const void *base, const struct smc_setup_def *p)
+{
+  return (const char *)base + p->off;
+}
+
+/* Row p's value at base (its group's struct) as a float. */
+static float setup_value(const void *base, const struct smc_setup_def *p)
+{
+  if (p->type == SMC_ST_U32) {
+    uint32_t n;
+    memcpy(&n, setup_at(base, p), sizeof n);
+    return (float)n;
+  }
+  float v;
+  memcpy(&v, setup_at(base, p), sizeof v);
+  return v;
+}
+
+/* Every row of group's default into base (its group's struct). */
+static void setup_default(void *base, enum smc_setup_group group)
+{
+  for (int id = 0; id < SMC_SETUP_COUNT; id++) {
+    const struct smc_setup_def *p = &smc_setup_params[id];
+    char *at = (char *)base + p->off;
+    if (p->group != (uint8_t)group) {
+      continue;
+    }
+    if (p->type == SMC_ST_U32) {
+      const uint32_t n = (uint32_t)p->def;
+      memcpy(at, &n, sizeof n);
+    } else {
+      memcpy(at, &p->def, sizeof p->def);
+    }
+  }
+}
+
+/* The ranges of group's rows whose code is in [first, last], in code order
+ * (rows of one code in row order): SMC_OK or the first broken row's code. */
+static enum smc_err setup_check(const void *base, enum smc_setup_group group, enum smc_err first, enum smc_err last)
+{
+  for (int e = (int)first; e <= (int)last; e++) {
+    for (int id = 0; id < SMC_SETUP_COUNT; id++) {
+      const struct smc_setup_def *p = &smc_setup_params[id];
+      if (p->group == (uint8_t)group && p->err == e && !smc_setup_ok((enum smc_setup_id)id, setup_value(base, p))) {
+        return (enum smc_err)e;
+      }
+    }
+  }
+  return SMC_OK;
+}
+
+float smc_setup_get(const struct smc_config *c, enum smc_setup_id id)
+{
+  const struct smc_setup_def *p = &smc_setup_params[id];
+  switch ((enum smc_setup_group)p->group) {
+    case SMC_SG_TOP: return setup_value(c, p);
+    case SMC_SG_MODEL: return setup_value(&c->model, p);
+    case SMC_SG_LIMITS: return setup_value(&c->limits, p);
+    default: return 0.0f;
+  }
+}
+
+void smc_model_default(struct smc_model *m)
+{
+  setup_default(m, SMC_SG_MODEL);
+}
 
 /* The address of row p's value on axis in g. */
 static const char *param_at(const struct smc_gains *g, const struct smc_param_def *p, int axis)
@@ -189,10 +308,7 @@ void smc_gains_default(struct smc_gains *g)
 
 void smc_limits_default(struct smc_limits *l)
 {
-  l->phi_min = SMC_DEFAULT_PHI_MIN;
-  l->phi_max = SMC_DEFAULT_PHI_MAX;
-  l->theta_min = SMC_DEFAULT_THETA_MIN;
-  l->theta_max = SMC_DEFAULT_THETA_MAX;
+  setup_default(l, SMC_SG_LIMITS); /* phi_min, phi_max, theta_min, theta_max */
   l->angle_max = SMC_PI;
   l->theta_state_max = 89.0f * SMC_DEG2RAD;
   l->heading_max = 1000.0f;
@@ -210,8 +326,7 @@ void smc_config_default(struct smc_config *c)
   c->law = SMC_DEFAULT_LAW;
   c->sw = SMC_DEFAULT_SWITCH;
   c->dt = SMC_DEFAULT_F(SMC_DEFAULT_DT);
-  c->arm_threshold = SMC_DEFAULT_ARM_THRESHOLD;
-  c->hold_ticks = (uint32_t)SMC_DEFAULT_HOLD_TICKS;
+  setup_default(c, SMC_SG_TOP); /* arm_threshold, hold_ticks */
   for (int i = 0; i < SMC_AXES; i++) {
     c->u_max[i] = SMC_DEFAULT_F(SMC_DEFAULT_U_MAX);
   }
@@ -268,23 +383,8 @@ enum smc_err smc_model_validate(const struct smc_model *m)
   if (m == NULL) {
     return SMC_ERR_NULL;
   }
-  if (!pos_finite(m->m)) {
-    return SMC_ERR_MODEL_MASS;
-  }
-  if (!pos_finite(m->L)) {
-    return SMC_ERR_MODEL_ARM;
-  }
-  if (!(pos_finite(m->Jxx) && pos_finite(m->Jyy) && pos_finite(m->Jzz) &&
-        isfinite(m->Jr) && m->Jr >= 0.0f)) {
-    return SMC_ERR_MODEL_INERTIA;
-  }
-  if (!(pos_finite(m->kT) && pos_finite(m->kM))) {
-    return SMC_ERR_MODEL_ROTOR;
-  }
-  if (!(isfinite(m->c) && isfinite(m->g) && m->g >= 0.0f)) {
-    return SMC_ERR_MODEL_COM;
-  }
-  return SMC_OK;
+  /* the model's rows (smc_params_setup.def): m, L, inertias, rotor constants, c and g */
+  return setup_check(m, SMC_SG_MODEL, SMC_ERR_MODEL_MASS, SMC_ERR_MODEL_COM);
 }
 
 enum smc_err smc_limits_validate(const struct smc_limits *l)
@@ -292,9 +392,9 @@ enum smc_err smc_limits_validate(const struct smc_limits *l)
   if (l == NULL) {
     return SMC_ERR_NULL;
   }
-  const bool ranges =
-    isfinite(l->phi_min) && isfinite(l->phi_max) && l->phi_min < 0.0f && l->phi_max > 0.0f &&
-    isfinite(l->theta_min) && isfinite(l->theta_max) && l->theta_min < 0.0f && l->theta_max > 0.0f;
+  /* the setpoint limits are rows (smc_params_setup.def: finite, min < 0 < max);
+   * the input sanity bounds are the core's own */
+  const bool ranges = setup_check(l, SMC_SG_LIMITS, SMC_ERR_LIMITS, SMC_ERR_LIMITS) == SMC_OK;
   const bool sanity =
     pos_finite(l->angle_max) && pos_finite(l->theta_state_max) && l->theta_state_max < 0.5f * SMC_PI &&
     pos_finite(l->heading_max) && pos_finite(l->sp_angle_max) && pos_finite(l->rate_max) &&
@@ -335,8 +435,9 @@ enum smc_err smc_config_validate(const struct smc_config *c)
   if (err != SMC_OK) {
     return err;
   }
-  if (!pos_finite(c->arm_threshold)) {
-    return SMC_ERR_ARM_THRESHOLD;
+  err = setup_check(c, SMC_SG_TOP, SMC_ERR_ARM_THRESHOLD, SMC_ERR_ARM_THRESHOLD); /* its row */
+  if (err != SMC_OK) {
+    return err;
   }
   for (int i = 0; i < SMC_AXES; i++) {
     if (!pos_finite(c->u_max[i])) {

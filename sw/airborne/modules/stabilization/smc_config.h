@@ -167,21 +167,56 @@ enum smc_err {
 /** Human-readable reason for an error code (never NULL). */
 const char *smc_err_str(enum smc_err err);
 
-/** The controller's model of the vehicle (CONTROL_SPEC section 2), SI units. */
+/** The core's members of the rows of smc_params_setup.def (CFG column
+ *  C(GROUP, MEMBER)): SMC_SP_DECL(GROUP, TYPE, CFG) over the table
+ *  declares, in row order, each row's member of that group with the C type
+ *  of its TYPE (DEG: float in rad, U32: uint32_t); the names and order are
+ *  those the structs always had. */
+#define SMC_SP_CTYPE_F32 float
+#define SMC_SP_CTYPE_F32INF float
+#define SMC_SP_CTYPE_DEG float
+#define SMC_SP_CTYPE_U32 uint32_t
+#define SMC_SP_GRPOF_C(grp, mem) grp
+#define SMC_SP_GRPOF_NO none
+#define SMC_SP_MEMOF_C(grp, mem) mem
+#define SMC_SP_MEMOF_NO none
+#define SMC_SP_DECL3(want, t, grp, mem) SMC_SP_DECL_##want##_##grp(t, mem)
+#define SMC_SP_DECL2(want, t, grp, mem) SMC_SP_DECL3(want, t, grp, mem)
+#define SMC_SP_DECL(want, type, cfg) SMC_SP_DECL2(want, SMC_SP_CTYPE_##type, SMC_SP_GRPOF_##cfg, SMC_SP_MEMOF_##cfg)
+#define SMC_SP_DECL_model_model(t, mem) t mem;
+#define SMC_SP_DECL_model_limits(t, mem)
+#define SMC_SP_DECL_model_top(t, mem)
+#define SMC_SP_DECL_model_none(t, mem)
+#define SMC_SP_DECL_limits_model(t, mem)
+#define SMC_SP_DECL_limits_limits(t, mem) t mem;
+#define SMC_SP_DECL_limits_top(t, mem)
+#define SMC_SP_DECL_limits_none(t, mem)
+#define SMC_SP_DECL_top_model(t, mem)
+#define SMC_SP_DECL_top_limits(t, mem)
+#define SMC_SP_DECL_top_top(t, mem) t mem;
+#define SMC_SP_DECL_top_none(t, mem)
+
+/** The controller's model of the vehicle (CONTROL_SPEC section 2), SI
+ *  units: the rows C(model, ...) of smc_params_setup.def, in row order
+ *  (m, L, Jxx, Jyy, Jzz, Jr, kT, kM, c, g: mass kg, rotor arm m, inertias
+ *  kg m^2, rotor inertia kg m^2 (0 disables the gyroscopic terms), thrust
+ *  and drag-torque coefficients N s^2 and N m s^2, pivot to CoM along +z
+ *  body m, gravity m/s^2). */
 struct smc_model {
-  float m;   ///< mass, kg
-  float L;   ///< rotor arm, m
-  float Jxx; ///< inertia about body x, kg m^2
-  float Jyy; ///< inertia about body y, kg m^2
-  float Jzz; ///< inertia about body z, kg m^2
-  float Jr;  ///< rotor inertia, kg m^2 (0 disables the gyroscopic terms)
-  float kT;  ///< thrust coefficient, N s^2
-  float kM;  ///< drag-torque coefficient, N m s^2
-  float c;   ///< pivot to CoM distance along +z body, m
-  float g;   ///< gravity, m/s^2
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, ...) SMC_SP_DECL(model, type, cfg)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
 };
 
 /* ---- the gains' table (smc_params.def): members, defaults, ranges ---- */
+
+/** WHERE column of smc_params.def and smc_params_setup.def: where a
+ *  parameter applies (bits, or-ed). */
+#define SMC_AT_CORE 1u   ///< the core's configuration (struct smc_config)
+#define SMC_AT_MIXER 2u  ///< the mixer's configuration (struct smc_mixer_config)
+#define SMC_AT_SCEN 4u   ///< a SITL scenario key ctrl.NAME
+#define SMC_AT_AF 8u     ///< an airframe define STABILIZATION_SMC_<AF>
+#define SMC_AT_GCS 16u   ///< a GCS setting (dl_setting of the module XML)
 
 /** SMC_PARAM BOUNDS: closed (C) or open (O) at LO, then at HI. */
 #define SMC_PB_CC 0u
@@ -242,6 +277,7 @@ struct smc_param_def {
   uint8_t is_odd;   ///< 1: TYPE ODD (int32_t, odd), 0: F32 (float)
   uint8_t bounds;   ///< SMC_PB_*
   uint8_t err;      ///< enum smc_err of a broken range
+  uint8_t where;    ///< SMC_AT_* bits
   float def;        ///< default
   float lo, hi;     ///< range (hi = INFINITY: finite, no upper bound)
 };
@@ -260,8 +296,11 @@ enum smc_err smc_params_check(const struct smc_gains *g, enum smc_err first, enu
 
 /** Command limits and input sanity bounds (CONTROL_SPEC section 6). */
 struct smc_limits {
-  float phi_min, phi_max;     ///< roll setpoint limits, rad
-  float theta_min, theta_max; ///< pitch setpoint limits, rad
+  /* the rows C(limits, ...) of smc_params_setup.def: phi_min, phi_max,
+   * theta_min, theta_max, the setpoint limits, rad */
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, ...) SMC_SP_DECL(limits, type, cfg)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
   float angle_max;      ///< |phi| accepted from the estimator, rad (default pi)
   float theta_state_max; ///< |theta| accepted from the estimator, rad (< pi/2)
   float heading_max;    ///< |psi| and |psi_d| accepted, rad (wrapped inside)
@@ -279,10 +318,64 @@ struct smc_config {
   enum smc_law law;
   enum smc_switch sw;
   float dt;            ///< control period, s (0.002 at 500 Hz)
-  float arm_threshold; ///< setpoint step that re-arms an SVNTSMC axis, rad
-  uint32_t hold_ticks; ///< ticks the last valid command is held on bad input
+  /* the rows C(top, ...) of smc_params_setup.def: arm_threshold (setpoint
+   * step that re-arms an SVNTSMC axis, rad), hold_ticks (ticks the last
+   * valid command is held on bad input) */
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, ...) SMC_SP_DECL(top, type, cfg)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
   float u_max[SMC_AXES]; ///< final torque clamp per axis, N m (safety net)
 };
+
+/* ---- the shared parameters' table (smc_params_setup.def) ---- */
+
+/** One row of smc_params_setup.def per parameter: SMC_SETUP_m, ... */
+enum smc_setup_id {
+#define SMC_SETUP(name, ...) SMC_SETUP_##name,
+#include "smc_params_setup.def"
+#undef SMC_SETUP
+  SMC_SETUP_COUNT
+};
+
+/** TYPE of smc_params_setup.def. */
+enum smc_setup_type {
+  SMC_ST_F32 = 0, ///< float, finite
+  SMC_ST_F32INF,  ///< float, +inf allowed
+  SMC_ST_DEG,     ///< float in rad (the SITL key in deg)
+  SMC_ST_U32,     ///< uint32_t
+  SMC_ST_MIXER    ///< enum smc_mixer_mode (smc_mixer.h)
+};
+
+/** Which struct a core row's member is in (CFG column C(GROUP, MEMBER)). */
+enum smc_setup_group {
+  SMC_SG_NONE = 0, ///< not the core's (CFG NO)
+  SMC_SG_TOP,      ///< struct smc_config
+  SMC_SG_MODEL,    ///< struct smc_model (smc_config.model)
+  SMC_SG_LIMITS    ///< struct smc_limits (smc_config.limits)
+};
+
+/** The CFG column as a member path of struct smc_config: C(model, m) is model.m. */
+#define SMC_SP_PATH_top(mem) mem
+#define SMC_SP_PATH_model(mem) model.mem
+#define SMC_SP_PATH_limits(mem) limits.mem
+
+/** What the core keeps of a row of smc_params_setup.def. */
+struct smc_setup_def {
+  uint16_t off;  ///< offset of the member in its group's struct
+  uint8_t group; ///< enum smc_setup_group
+  uint8_t type;  ///< enum smc_setup_type
+  uint8_t bounds; ///< SMC_PB_*
+  uint8_t err;   ///< enum smc_err of a broken range; SMC_OK: the consumer's own rule (ERR NONE)
+  uint8_t where; ///< SMC_AT_* bits
+  float def;     ///< default (DEG: rad; U32, MIXER: the integer as a float)
+  float lo, hi;  ///< range (+-INFINITY: finite, no bound; F32INF: hi +inf closed allows +inf)
+};
+
+/** The rows, indexed by enum smc_setup_id. */
+extern const struct smc_setup_def smc_setup_params[SMC_SETUP_COUNT];
+
+/** True when v is inside row id's range (finite unless F32INF; NaN never). */
+bool smc_setup_ok(enum smc_setup_id id, float v);
 
 /** The paper's test-bed model (CONTROL_SPEC section 2). */
 void smc_model_default(struct smc_model *m);
@@ -305,6 +398,10 @@ enum smc_err smc_model_validate(const struct smc_model *m);
 enum smc_err smc_limits_validate(const struct smc_limits *l);
 /** Validate a whole configuration (law, switch, model, gains, limits, dt, ...). */
 enum smc_err smc_config_validate(const struct smc_config *c);
+
+/** Row id's value in c as a float (a U32 as its float; 0 for a row that is
+ *  not the core's). */
+float smc_setup_get(const struct smc_config *c, enum smc_setup_id id);
 
 #ifdef __cplusplus
 }

@@ -37,19 +37,73 @@
 /** sqrt(2) / 2 */
 #define SMC_SQRT1_2 0.70710678118654752f
 
+/** The mixer's rows of smc_params_setup.def (MIX column M(member)): where
+ *  each member is, and its row. */
+struct smc_mixer_row {
+  uint16_t off; ///< offset in struct smc_mixer_config
+  uint8_t id;   ///< enum smc_setup_id
+};
+
+#define SMC_MIX_EAT(...)
+#define SMC_MIX_ROW_M(mem) { (uint16_t)offsetof(struct smc_mixer_config, mem), SMC_MIX_ROW_ID
+#define SMC_MIX_ROW_ID(name) (uint8_t)SMC_SETUP_##name },
+#define SMC_MIX_ROW_NO SMC_MIX_EAT
+
+static const struct smc_mixer_row smc_mixer_rows[] = {
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, mix, ...) SMC_MIX_ROW_##mix(name)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
+};
+
+#define SMC_MIX_NROWS (sizeof smc_mixer_rows / sizeof smc_mixer_rows[0])
+
+/* Row r's value in c as a float (the mode as its number). */
+static float smc_mixer_row_value(const struct smc_mixer_config *c, const struct smc_mixer_row *r)
+{
+  const char *at = (const char *)c + r->off;
+  if (smc_setup_params[r->id].type == SMC_ST_MIXER) {
+    enum smc_mixer_mode m;
+    memcpy(&m, at, sizeof m);
+    return (float)m;
+  }
+  float v;
+  memcpy(&v, at, sizeof v);
+  return v;
+}
+
 SMC_COLD void smc_mixer_config_default(struct smc_mixer_config *c)
 {
-  c->mode = SMC_MIXER_TESTBED;
+  /* the rows: mode, L, kT, kM, T_min, T_max, failsafe_u1 (ctrl.thrust) */
+  for (size_t i = 0; i < SMC_MIX_NROWS; i++) {
+    const struct smc_setup_def *p = &smc_setup_params[smc_mixer_rows[i].id];
+    char *at = (char *)c + smc_mixer_rows[i].off;
+    if (p->type == SMC_ST_MIXER) {
+      const enum smc_mixer_mode m = (enum smc_mixer_mode)(int)p->def;
+      memcpy(at, &m, sizeof m);
+    } else {
+      memcpy(at, &p->def, sizeof p->def);
+    }
+  }
+  /* the mixer's own */
   c->map = SMC_MAP_OMEGA;
-  c->L = SMC_DEFAULT_F(SMC_DEFAULT_ARM);
-  c->kT = SMC_DEFAULT_F(SMC_DEFAULT_KT);
-  c->kM = SMC_DEFAULT_F(SMC_DEFAULT_KM);
-  c->T_min = SMC_DEFAULT_F(SMC_DEFAULT_T_MIN);
-  c->T_max = SMC_DEFAULT_F(SMC_DEFAULT_T_MAX);
-  c->T_full = SMC_DEFAULT_F(SMC_DEFAULT_T_MAX);
-  c->failsafe_u1 = 4.0f * SMC_DEFAULT_F(SMC_DEFAULT_T_MIN);
+  c->T_full = smc_setup_params[SMC_SETUP_T_max].def;
   c->cmd_min = 0;
   c->cmd_max = 9600; /* MAX_PPRZ */
+}
+
+/* The ranges of the mixer's rows whose code is in [first, last], in code
+ * order (rows of one code in row order). */
+static enum smc_err smc_mixer_rows_check(const struct smc_mixer_config *c, enum smc_err first, enum smc_err last)
+{
+  for (int e = (int)first; e <= (int)last; e++) {
+    for (size_t i = 0; i < SMC_MIX_NROWS; i++) {
+      const enum smc_setup_id id = (enum smc_setup_id)smc_mixer_rows[i].id;
+      if (smc_setup_params[id].err == e && !smc_setup_ok(id, smc_mixer_row_value(c, &smc_mixer_rows[i]))) {
+        return (enum smc_err)e;
+      }
+    }
+  }
+  return SMC_OK;
 }
 
 SMC_COLD enum smc_err smc_mixer_config_validate(const struct smc_mixer_config *c)
@@ -60,15 +114,13 @@ SMC_COLD enum smc_err smc_mixer_config_validate(const struct smc_mixer_config *c
   if ((int)c->mode < 0 || c->mode >= SMC_MIXER_MODE_COUNT || (int)c->map < 0 || c->map >= SMC_MAP_COUNT) {
     return SMC_ERR_MIXER_MODE;
   }
-  if (!(isfinite(c->L) && c->L > 0.0f)) {
-    return SMC_ERR_MODEL_ARM;
+  /* the rows (smc_params_setup.def): L, kT and kM, then T_min, T_max (+inf
+   * allowed: no upper limit) and the collective; then T_min < T_max */
+  const enum smc_err e = smc_mixer_rows_check(c, SMC_ERR_MODEL_ARM, SMC_ERR_MIXER_THRUST);
+  if (e != SMC_OK) {
+    return e;
   }
-  if (!(isfinite(c->kT) && c->kT > 0.0f && isfinite(c->kM) && c->kM > 0.0f)) {
-    return SMC_ERR_MODEL_ROTOR;
-  }
-  /* T_max = +inf is allowed (no upper limit); NaN fails the comparison. */
-  if (!(isfinite(c->T_min) && c->T_min >= 0.0f && c->T_max > c->T_min &&
-        isfinite(c->failsafe_u1) && c->failsafe_u1 >= 0.0f)) {
+  if (!(c->T_max > c->T_min)) {
     return SMC_ERR_MIXER_THRUST;
   }
   if (!(isfinite(c->T_full) && c->T_full > c->T_min && c->cmd_min < c->cmd_max)) {

@@ -23,7 +23,8 @@
  * @brief GENERATED from smc_params.def by sw/tools/smc_params_gen (make params;
  *        CTest params_generated fails when it differs): do not edit. The
  *        default of every gain's airframe define STABILIZATION_SMC_<AF>
- *        (per axis _PHI, _THETA, _PSI), the row's DEF token as written.
+ *        (per axis _PHI, _THETA, _PSI), the row's DEF token as written,
+ *        and of every shared parameter's (smc_params_setup.def).
  *        Included by smc_airframe_defaults.h.
  */
 
@@ -122,6 +123,62 @@
 #endif
 #ifndef STABILIZATION_SMC_INCR_ACT_TAU
 #define STABILIZATION_SMC_INCR_ACT_TAU 0.02 ///< ismc/intsmc first-order actuator (rotor) model time constant (0: none; SITL default plant.motor_tau), s, [0, inf)
+#endif
+
+/* the shared parameters with an airframe define (smc_params_setup.def) */
+#ifndef STABILIZATION_SMC_ARM_THRESHOLD
+#define STABILIZATION_SMC_ARM_THRESHOLD (1.0f * SMC_DEG2RAD) ///< setpoint step that re-arms an SVNTSMC axis (1 deg), rad, (0, inf) (core, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_HOLD_TICKS
+#define STABILIZATION_SMC_HOLD_TICKS 10 ///< ticks the last valid command is held on bad input, ticks, [0, 4294967295] (core, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_T_MIN
+#define STABILIZATION_SMC_T_MIN 0.096 ///< minimum rotor thrust of the mixer, T_min < T_max, N, [0, inf) (mixer, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_T_MAX
+#define STABILIZATION_SMC_T_MAX 2.5 ///< maximum rotor thrust of the mixer (inf: none; SITL default plant.T_max), N, (0, inf] (mixer, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_MASS
+#define STABILIZATION_SMC_MASS 0.42 ///< controller's model: mass m, kg, (0, inf) (core, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_ARM
+#define STABILIZATION_SMC_ARM 0.18 ///< controller's model: rotor arm L (rotor to centre), m, (0, inf) (core, mixer, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_JXX
+#define STABILIZATION_SMC_JXX 1.8e-3 ///< controller's model: inertia about body x, kg m^2, (0, inf) (core, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_JYY
+#define STABILIZATION_SMC_JYY 1.8e-3 ///< controller's model: inertia about body y, kg m^2, (0, inf) (core, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_JZZ
+#define STABILIZATION_SMC_JZZ 4.7e-3 ///< controller's model: inertia about body z, kg m^2, (0, inf) (core, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_JR
+#define STABILIZATION_SMC_JR 1.85e-5 ///< controller's model: rotor inertia Jr (0: no gyroscopic terms), kg m^2, [0, inf) (core, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_KT
+#define STABILIZATION_SMC_KT 5.7e-6 ///< controller's model: thrust coefficient kT, T = kT Omega^2, N s^2, (0, inf) (core, mixer, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_KM
+#define STABILIZATION_SMC_KM 1.7e-7 ///< controller's model: drag-torque coefficient kM, M = kM Omega^2, N m s^2, (0, inf) (core, mixer, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_COM_OFFSET
+#define STABILIZATION_SMC_COM_OFFSET 3e-2 ///< controller's model: pivot to CoM along +z body, c (0 in free flight), m, (-inf, inf) (core, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_GRAVITY
+#define STABILIZATION_SMC_GRAVITY 9.81 ///< controller's model: gravity g, m/s^2, [0, inf) (core, scenario, airframe)
+#endif
+#ifndef STABILIZATION_SMC_PHI_MIN
+#define STABILIZATION_SMC_PHI_MIN (-SMC_PI / 3.0f) ///< roll setpoint lower limit (-pi/3), rad, (-inf, 0) (core, airframe)
+#endif
+#ifndef STABILIZATION_SMC_PHI_MAX
+#define STABILIZATION_SMC_PHI_MAX (5.0f * SMC_PI / 12.0f) ///< roll setpoint upper limit (5 pi/12), rad, (0, inf) (core, airframe)
+#endif
+#ifndef STABILIZATION_SMC_THETA_MIN
+#define STABILIZATION_SMC_THETA_MIN (-SMC_PI / 3.0f) ///< pitch setpoint lower limit (-pi/3), rad, (-inf, 0) (core, airframe)
+#endif
+#ifndef STABILIZATION_SMC_THETA_MAX
+#define STABILIZATION_SMC_THETA_MAX (SMC_PI / 3.0f) ///< pitch setpoint upper limit (pi/3), rad, (0, inf) (core, airframe)
 #endif
 
 #endif /* SMC_PARAMS_AIRFRAME_H */

@@ -173,6 +173,27 @@ static void airframe_gains(struct smc_gains *g)
 #undef SMC_PARAM
 }
 
+/** An airframe value as a shared row's TYPE (smc_params_setup.def; a DEG
+ *  row's define is in rad). */
+#define SMC_AF_AS_DEG(x) SMC_AF_F(x)
+#define SMC_AF_AS_U32(x) ((uint32_t)(x))
+#define SMC_AF_EAT(...)
+/** A core row's define STABILIZATION_SMC_<AF> into its member (CFG C(GROUP, MEMBER)). */
+#define SMC_AF_SETUP_C(grp, mem) cfg->SMC_SP_PATH_##grp(mem) = SMC_AF_SETUP_VALUE
+#define SMC_AF_SETUP_VALUE(define, type) SMC_AF_AS_##type(define);
+#define SMC_AF_SETUP_NO SMC_AF_EAT
+
+/** The airframe's shared core parameters (the rows of smc_params_setup.def
+ *  that are the core's: the model, the arming threshold, the hold, the
+ *  command limits) into cfg. */
+static void airframe_setup(struct smc_config *cfg)
+{
+#define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg_col, ...) \
+  SMC_AF_SETUP_##cfg_col(STABILIZATION_SMC_##af, type)
+#include "smc_params_setup.def"
+#undef SMC_SETUP
+}
+
 /** The airframe's reference-model parameters (STABILIZATION_SMC_REF_*) into ref. */
 static void airframe_ref_params(struct smc_ref_config *ref)
 {
@@ -193,29 +214,12 @@ void stabilization_attitude_smc_airframe_config(struct smc_config *cfg,
 {
   smc_config_default(cfg);
 
-  cfg->model.m = SMC_AF_F(STABILIZATION_SMC_MASS);
-  cfg->model.L = SMC_AF_F(STABILIZATION_SMC_ARM);
-  cfg->model.Jxx = SMC_AF_F(STABILIZATION_SMC_JXX);
-  cfg->model.Jyy = SMC_AF_F(STABILIZATION_SMC_JYY);
-  cfg->model.Jzz = SMC_AF_F(STABILIZATION_SMC_JZZ);
-  cfg->model.Jr = SMC_AF_F(STABILIZATION_SMC_JR);
-  cfg->model.kT = SMC_AF_F(STABILIZATION_SMC_KT);
-  cfg->model.kM = SMC_AF_F(STABILIZATION_SMC_KM);
-  cfg->model.c = SMC_AF_F(STABILIZATION_SMC_COM_OFFSET);
-  cfg->model.g = SMC_AF_F(STABILIZATION_SMC_GRAVITY);
-
+  airframe_setup(cfg); /* model, arm_threshold, hold_ticks, limits */
   airframe_gains(&cfg->gains);
-
-  cfg->limits.phi_min = SMC_AF_F(STABILIZATION_SMC_PHI_MIN);
-  cfg->limits.phi_max = SMC_AF_F(STABILIZATION_SMC_PHI_MAX);
-  cfg->limits.theta_min = SMC_AF_F(STABILIZATION_SMC_THETA_MIN);
-  cfg->limits.theta_max = SMC_AF_F(STABILIZATION_SMC_THETA_MAX);
 
   cfg->law = (enum smc_law)(STABILIZATION_SMC_LAW);
   cfg->sw = (enum smc_switch)(STABILIZATION_SMC_SWITCH);
   cfg->dt = 1.0f / SMC_AF_F(PERIODIC_FREQUENCY);
-  cfg->arm_threshold = SMC_AF_F(STABILIZATION_SMC_ARM_THRESHOLD);
-  cfg->hold_ticks = (uint32_t)(STABILIZATION_SMC_HOLD_TICKS);
 
   u_max[0] = smc_af_u_max(SMC_AF_F(STABILIZATION_SMC_U_MAX_ROLL));
   u_max[1] = smc_af_u_max(SMC_AF_F(STABILIZATION_SMC_U_MAX_PITCH));
