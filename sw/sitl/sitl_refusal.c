@@ -46,40 +46,35 @@ struct field {
   enum smc_err err;
   const char *key;
   enum field_at at;
-  size_t off;
   enum field_rule rule;
   int param; ///< enum smc_param_id of a gain, -1 otherwise
   int setup; ///< enum smc_setup_id of a shared parameter, -1 otherwise
 };
 
-#define AXF(f) offsetof(struct smc_axis_gains, f)
-#define CFF(f) offsetof(struct smc_config, f)
 
 /* Every code the host can provoke through a key. A code not listed here
  * (a rule the core gains later) is still refused, with the core's text. */
 #define ROW_AT_AXIS AT_AXIS
 #define ROW_AT_ONE AT_CFG
-#define ROW_OFF_AXIS(n) AXF(n)
-#define ROW_OFF_ONE(n) CFF(gains.n)
 
 static const struct field fields[] = {
   /* every gain: its own range, the row of smc_params.def (key = the row's name) */
 #define SMC_PARAM(name, af, axes, type, unit, def, lo, hi, bounds, err, ...) \
-  {SMC_PARAM_ERR(err, af), #name, ROW_AT_##axes, ROW_OFF_##axes(name), FR_ROW, SMC_PARAM_##name, -1},
+  {SMC_PARAM_ERR(err, af), #name, ROW_AT_##axes, FR_ROW, SMC_PARAM_##name, -1},
 #include "smc_params.def"
 #undef SMC_PARAM
   /* the core's rules over several values (smc_config.c) */
-  {SMC_ERR_ALPHA_BETA_ORDER, "alpha", AT_AXIS, AXF(alpha), FR_JOINT, SMC_PARAM_alpha, -1},
-  {SMC_ERR_ALPHA_BETA_ORDER, "beta", AT_AXIS, AXF(beta), FR_JOINT, SMC_PARAM_beta, -1},
-  {SMC_ERR_DOB_L_DT, "dob_L", AT_AXIS, AXF(dob_L), FR_JOINT, SMC_PARAM_dob_L, -1},
-  {SMC_ERR_INCR_WN_DT, "incr_wn", AT_CFG, CFF(gains.incr_wn), FR_JOINT, SMC_PARAM_incr_wn, -1},
+  {SMC_ERR_ALPHA_BETA_ORDER, "alpha", AT_AXIS, FR_JOINT, SMC_PARAM_alpha, -1},
+  {SMC_ERR_ALPHA_BETA_ORDER, "beta", AT_AXIS, FR_JOINT, SMC_PARAM_beta, -1},
+  {SMC_ERR_DOB_L_DT, "dob_L", AT_AXIS, FR_JOINT, SMC_PARAM_dob_L, -1},
+  {SMC_ERR_INCR_WN_DT, "incr_wn", AT_CFG, FR_JOINT, SMC_PARAM_incr_wn, -1},
   /* every shared parameter with a key and a range (smc_params_setup.def):
    * the core's (the model, the arming threshold) its own range, the mixer's
    * alone (T_min, T_max, thrust) jointly with T_min < T_max */
 #define SETUP_ERR_CODE(x) x
 #define SETUP_ERR_NONE SMC_OK
-#define SETUP_FIELD_C(grp, mem) AT_CFG, CFF(SMC_SP_PATH_##grp(mem)), FR_ROW
-#define SETUP_FIELD_NO AT_MIXER, 0, FR_JOINT
+#define SETUP_FIELD_C(grp, mem) AT_CFG, FR_ROW
+#define SETUP_FIELD_NO AT_MIXER, FR_JOINT
 #define SETUP_FIELD(err, name, cfg) {SETUP_ERR_##err, #name, SETUP_FIELD_##cfg, -1, SMC_SETUP_##name},
 #define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, mix, scen, ...) \
   SETUP_FIELD_IF_##scen(err, name, cfg)
@@ -90,10 +85,10 @@ static const struct field fields[] = {
 #include "smc_params_setup.def"
 #undef SMC_SETUP
   /* the mixer's rules over several values (smc_mixer.c) */
-  {SMC_ERR_MIXER_MAP, "T_max", AT_MIXER, 0, FR_JOINT, -1, -1},
-  {SMC_ERR_MIXER_SCALE, "L", AT_MIXER, 0, FR_JOINT, -1, -1},
-  {SMC_ERR_MIXER_SCALE, "kT", AT_MIXER, 0, FR_JOINT, -1, -1},
-  {SMC_ERR_MIXER_SCALE, "kM", AT_MIXER, 0, FR_JOINT, -1, -1},
+  {SMC_ERR_MIXER_MAP, "T_max", AT_MIXER, FR_JOINT, -1, -1},
+  {SMC_ERR_MIXER_SCALE, "L", AT_MIXER, FR_JOINT, -1, -1},
+  {SMC_ERR_MIXER_SCALE, "kT", AT_MIXER, FR_JOINT, -1, -1},
+  {SMC_ERR_MIXER_SCALE, "kM", AT_MIXER, FR_JOINT, -1, -1},
 };
 
 #define NFIELDS (sizeof fields / sizeof fields[0])

@@ -109,7 +109,7 @@ M=[
  ("ctrl: hold does not freeze the estimate", "smc_controller.c", "    smc_dob_sync(ctrl, SMC_DOB_SYNC_ANCHOR);\n    smc_incr_sync(ctrl, SMC_INCR_SYNC_LAST);\n  } else {", "    smc_incr_sync(ctrl, SMC_INCR_SYNC_LAST);\n  } else {"),
  ("ctrl: switch into an observer law not anchored", "smc_controller.c", "  if (smc_law_has_dob(law) && !smc_law_has_dob(ctrl->cfg.law)) {", "  if (false) {"),
  ("config: observer L dt <= 2 accepted", "smc_config.c", "if (!(g->axis[i].dob_L * dt < 2.0f)) {", "if (!(g->axis[i].dob_L * dt <= 2.0f)) {"),
- ("config: dob_tau = 0 refused", "smc_params.def", "SMC_PB_CO, SMC_ERR_DOB_TAU,", "SMC_PB_OO, SMC_ERR_DOB_TAU,"),
+ ("config: dob_tau = 0 refused", "smc_params.def", "SMC_PB_CO, CODE(SMC_ERR_DOB_TAU),", "SMC_PB_OO, CODE(SMC_ERR_DOB_TAU),"),
  ("config: SMC_DOB on the NTSMC surface", "smc_config.h", "    case SMC_LAW_SMC_DOB: return SMC_LAW_SMC;", "    case SMC_LAW_SMC_DOB: return SMC_LAW_NTSMC;"),
  # the incremental laws ismc, intsmc (smc_incr.[ch], CONTROL_SPEC 4.7): from index 67
  ("incr: filter input column sign", "smc_incr.c", "c->fb[1] = -c->fa[1][0];", "c->fb[1] = c->fa[1][0];"),
@@ -134,10 +134,16 @@ M=[
  ("ctrl: incr anchors every tick", "smc_controller.c", "  ctrl->incr_sync = SMC_INCR_SYNC_RUN;\n", ""),
  ("ctrl: incr laws on the model inversion", "smc_controller.c", "  if (ctrl->is_incr) {\n    /* spec 4.7", "  if (false) {\n    /* spec 4.7"),
  ("config: incr wn dt < 2 pi accepted", "smc_config.c", "if (!(g->incr_wn * dt < SMC_PI)) {", "if (!(g->incr_wn * dt < 2.0f * SMC_PI)) {"),
- ("config: incr act_tau = 0 refused", "smc_params.def", "SMC_PB_CO, SMC_ERR_INCR_ACT_TAU,", "SMC_PB_OO, SMC_ERR_INCR_ACT_TAU,"),
- ("config: incr zeta unbounded", "smc_params.def", "0.0, 10.0, SMC_PB_OC, SMC_ERR_INCR_ZETA,", "0.0, 1000.0, SMC_PB_OC, SMC_ERR_INCR_ZETA,"),
+ ("config: incr act_tau = 0 refused", "smc_params.def", "SMC_PB_CO, CODE(SMC_ERR_INCR_ACT_TAU),", "SMC_PB_OO, CODE(SMC_ERR_INCR_ACT_TAU),"),
+ ("config: incr zeta unbounded", "smc_params.def", "0.0, 10.0, SMC_PB_OC, CODE(SMC_ERR_INCR_ZETA),", "0.0, 1000.0, SMC_PB_OC, CODE(SMC_ERR_INCR_ZETA),"),
  ("config: INTSMC on the SMC surface", "smc_config.h", "    case SMC_LAW_INTSMC: return SMC_LAW_NTSMC;", "    case SMC_LAW_INTSMC: return SMC_LAW_SMC;"),
  ("config: incr rules skipped", "smc_config.c", "(enum smc_err)(SMC_ERR_COUNT - 1));", "(enum smc_err)(SMC_ERR_INCR_WN - 1));"),
+ # the shared parameters' table (smc_params_setup.def)
+ ("config: Jr < 0 accepted", "smc_params_setup.def", "N(1.85e-5), 0.0, INFINITY, SMC_PB_CO,", "N(1.85e-5), -1.0, INFINITY, SMC_PB_CO,"),
+ ("config: Jr = 0 refused", "smc_params_setup.def", "N(1.85e-5), 0.0, INFINITY, SMC_PB_CO,", "N(1.85e-5), 0.0, INFINITY, SMC_PB_OO,"),
+ ("config: arm threshold 0 accepted", "smc_params_setup.def", "N(1.0), 0.0, INFINITY, SMC_PB_OO,", "N(1.0), 0.0, INFINITY, SMC_PB_CO,"),
+ ("config: model rows skipped", "smc_config.c", "SMC_SG_MODEL, SMC_ERR_MODEL_MASS, SMC_ERR_MODEL_COM);", "SMC_SG_MODEL, SMC_ERR_MODEL_MASS, SMC_ERR_MODEL_ARM);"),
+ ("mixer: T_min < T_max not checked", "smc_mixer.c", "  if (!(c->T_max > c->T_min)) {", "  if (!(c->T_max >= 0.0f)) {"),
 ]
 
 
