@@ -251,8 +251,12 @@ static void gen_md_setup(struct buf *b)
       snprintf(def, sizeof def, "SITL: see meaning; core %s", r->def);
     } else if (strcmp(r->type, "MIXER") == 0) {
       snprintf(def, sizeof def, "`testbed` (%s)", r->def);
+    } else if (deg) {
+      snprintf(def, sizeof def, "%s deg (core: rad)", r->def);
+    } else if (r->num) {
+      snprintf(def, sizeof def, "%s", r->def);
     } else {
-      snprintf(def, sizeof def, r->num ? "%s" : "`%s`", r->def);
+      snprintf(def, sizeof def, "`%s`", r->def);
     }
     range_of(r->type, r->lo, r->hi, r->bounds, range, sizeof range);
     if (strcmp(r->type, "MIXER") == 0) {
