@@ -169,11 +169,29 @@ static void air_dist(void *ctx, double t, const struct sitl_plant *pl, const str
   sitl_aero_torque_trig(a->aero, a->air[j], k, T, tau_d);
 }
 
+/* A disturbance callback that adds nothing: it sends the plant through its
+ * general stage (the one that calls callbacks) with the inline aero on. */
+static void zero_dist(void *ctx, double t, const struct sitl_plant *pl, const struct sitl_plant_state *x,
+                      const struct sitl_kin_trig *k, const double T[SITL_ROTORS], double tau_d[3])
+{
+  (void)ctx; (void)t; (void)pl; (void)x; (void)k; (void)T;
+  tau_d[0] = tau_d[1] = tau_d[2] = 0.0;
+}
+
 /*
  * The plant's inline aerodynamic torque (sitl_plant_input.aero and air, the
- * stage specialised for the campaigns' case) gives the same bits as the same
- * torque through a dist callback (the general stage): FULL and PAPER with
- * lagged rotors, FULL without lag, and with a torque override too.
+ * stage specialised for the campaigns' case) against the same torque
+ * through a dist callback (sitl_aero_torque_trig() of the stage's Euler
+ * sines and cosines, the general stage): FULL and PAPER with lagged rotors,
+ * FULL without lag, and with a torque override too.
+ * PAPER integrates the Euler angles with the callback's very arithmetic:
+ * the same bits. FULL integrates the quaternion and computes the inline
+ * torque from its rotation matrix and |v_ned| (docs/SITL_MODEL.md
+ * section 1), the callback from the stage's Euler angles: the same torque
+ * to round-off, so the states agree within 1e-12 (angles, rad; rates,
+ * rad/s) after 300 ticks, and the rotor speeds, which the torque does not
+ * touch, bit for bit. The specialised FULL stage itself gives the same
+ * bits as the general one (inline aero plus a callback adding 0).
  */
 START_TEST(test_inline_aero_is_the_callback)
 {
@@ -188,17 +206,20 @@ START_TEST(test_inline_aero_is_the_callback)
     sitl_plant_config_default(&pc);
     pc.model = cases[c].model;
     pc.motor_tau = cases[c].tau;
-    struct sitl_plant pa, pb;
+    struct sitl_plant pa, pb, pz;
     char err[128];
     ck_assert_int_eq(sitl_plant_init(&pa, &pc, err, sizeof(err)), 0);
     ck_assert_int_eq(sitl_plant_init(&pb, &pc, err, sizeof(err)), 0);
+    ck_assert_int_eq(sitl_plant_init(&pz, &pc, err, sizeof(err)), 0);
     const double e0[3] = { 0.1, -0.05, 0.3 }, r0[3] = { 0.2, -0.1, 0.05 };
     sitl_plant_set_attitude(&pa, e0, r0);
     sitl_plant_set_attitude(&pb, e0, r0);
-    struct air_ctx ca = { &aero, { { 0.0 } }, 0.0, 0.0, 0 }, cb = ca;
-    struct sitl_plant_input ia, ib;
+    sitl_plant_set_attitude(&pz, e0, r0);
+    struct air_ctx ca = { &aero, { { 0.0 } }, 0.0, 0.0, 0 }, cb = ca, cz = ca;
+    struct sitl_plant_input ia, ib, iz;
     sitl_plant_input_init(&ia);
     sitl_plant_input_init(&ib);
+    sitl_plant_input_init(&iz);
     ia.aero = &aero;
     ia.air = ca.air;
     ia.substep = air_substep;
@@ -207,19 +228,40 @@ START_TEST(test_inline_aero_is_the_callback)
     ib.dist_ctx = &cb;
     ib.substep = air_substep;
     ib.substep_ctx = &cb;
+    iz.aero = &aero;
+    iz.air = cz.air;
+    iz.substep = air_substep;
+    iz.substep_ctx = &cz;
+    iz.dist = zero_dist;
+    const bool full = cases[c].model == SITL_PLANT_FULL;
+    double maxd = 0.0;
     for (int n = 0; n < 300; n++) {
       for (int i = 0; i < SITL_ROTORS; i++) {
-        ia.T_cmd[i] = ib.T_cmd[i] = 0.5 + 0.3 * sin(0.05 * (double)(n + 7 * i));
+        ia.T_cmd[i] = ib.T_cmd[i] = iz.T_cmd[i] = 0.5 + 0.3 * sin(0.05 * (double)(n + 7 * i));
       }
-      ia.torque_override = ib.torque_override = cases[c].override;
+      ia.torque_override = ib.torque_override = iz.torque_override = cases[c].override;
       for (int i = 0; i < 3; i++) {
-        ia.tau[i] = ib.tau[i] = 0.01 * cos(0.03 * (double)(n + i));
+        ia.tau[i] = ib.tau[i] = iz.tau[i] = 0.01 * cos(0.03 * (double)(n + i));
       }
-      pa.t = pb.t = 0.002 * (double)n;
+      pa.t = pb.t = pz.t = 0.002 * (double)n;
       ck_assert_int_eq(sitl_plant_tick(&pa, &ia, 0.002, 4), 0);
       ck_assert_int_eq(sitl_plant_tick(&pb, &ib, 0.002, 4), 0);
-      ck_assert_msg(memcmp(&pa.x, &pb.x, sizeof pa.x) == 0, "case %d tick %d: phi %.17g vs %.17g", c, n,
-                    pa.x.eul[0], pb.x.eul[0]);
+      ck_assert_int_eq(sitl_plant_tick(&pz, &iz, 0.002, 4), 0);
+      if (!full) {
+        ck_assert_msg(memcmp(&pa.x, &pb.x, sizeof pa.x) == 0, "case %d tick %d: phi %.17g vs %.17g", c, n,
+                      pa.x.eul[0], pb.x.eul[0]);
+        continue;
+      }
+      ck_assert_msg(memcmp(&pa.x, &pz.x, sizeof pa.x) == 0, "case %d tick %d: specialised phi %.17g vs general %.17g",
+                    c, n, pa.x.eul[0], pz.x.eul[0]);
+      for (int i = 0; i < 3; i++) {
+        maxd = fmax(maxd, fmax(fabs(pa.x.eul[i] - pb.x.eul[i]), fabs(pa.x.rate[i] - pb.x.rate[i])));
+      }
+      ck_assert_msg(memcmp(pa.x.Omega, pb.x.Omega, sizeof pa.x.Omega) == 0, "case %d tick %d: rotor speeds", c, n);
+    }
+    if (full) {
+      printf("inline aero vs callback, case %d: max state difference %.3g\n", c, maxd);
+      ck_assert_msg(maxd < 1e-12, "case %d: inline vs callback differ by %.3g", c, maxd);
     }
     ck_assert_int_eq(ca.substeps_seen, 1200);
     /* the wind moved the rig: the test compares something */

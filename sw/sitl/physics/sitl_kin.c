@@ -25,6 +25,8 @@
 
 #include "sitl_kin.h"
 
+#include <stddef.h>
+
 void sitl_kin_euler_rates(const double eul[3], const double pqr[3], double xd[3])
 {
   struct sitl_kin_trig k;
@@ -44,4 +46,52 @@ void sitl_kin_dcm(const double eul[3], double R[3][3])
   struct sitl_kin_trig k;
   sitl_kin_trig_of(eul, &k);
   sitl_kin_dcm_trig(&k, R);
+}
+
+void sitl_kin_quat_of_euler(const double eul[3], double q[4])
+{
+  const double sf = sin(0.5 * eul[0]), cf = cos(0.5 * eul[0]);
+  const double st = sin(0.5 * eul[1]), ct = cos(0.5 * eul[1]);
+  const double ss = sin(0.5 * eul[2]), cs = cos(0.5 * eul[2]);
+  q[0] = cf * ct * cs + sf * st * ss;
+  q[1] = sf * ct * cs - cf * st * ss;
+  q[2] = cf * st * cs + sf * ct * ss;
+  q[3] = cf * ct * ss - sf * st * cs;
+}
+
+/* a + 2 pi n nearest ref (a itself when already within pi of it). */
+static double angle_near(double a, double ref)
+{
+  const double two_pi = 6.283185307179586476925;
+  if (!(fabs(a - ref) <= 0.5 * two_pi) && isfinite(ref)) {
+    a += two_pi * nearbyint((ref - a) / two_pi);
+  }
+  return a;
+}
+
+void sitl_kin_euler_of_quat(const double q[4], const double ref[3], double eul[3], struct sitl_kin_trig *k)
+{
+  double R[3][3];
+  sitl_kin_quat_dcm(q, R);
+  double st = -R[2][0];
+  st = (st > 1.0) ? 1.0 : (st < -1.0) ? -1.0 : st;
+  eul[0] = atan2(R[2][1], R[2][2]);
+  eul[1] = asin(st);
+  eul[2] = atan2(R[1][0], R[0][0]);
+  if (ref != NULL) {
+    eul[0] = angle_near(eul[0], ref[0]);
+    eul[2] = angle_near(eul[2], ref[2]);
+  }
+  const double nf = sqrt(R[2][1] * R[2][1] + R[2][2] * R[2][2]);
+  const double ns = sqrt(R[0][0] * R[0][0] + R[1][0] * R[1][0]);
+  if (nf > 0.0 && ns > 0.0) {
+    k->sf = R[2][1] / nf;
+    k->cf = R[2][2] / nf;
+    k->st = st;
+    k->ct = nf;
+    k->ss = R[1][0] / ns;
+    k->cs = R[0][0] / ns;
+  } else {
+    sitl_kin_trig_of(eul, k);
+  }
 }

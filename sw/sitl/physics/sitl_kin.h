@@ -111,6 +111,57 @@ static inline void sitl_kin_body_rates_trig(const struct sitl_kin_trig *k, const
   pqr[2] = -xd[1] * k->sf + xd[2] * k->cf * k->ct;
 }
 
+/*
+ * ---- Attitude quaternion (the FULL plant's integrator, docs/SITL_MODEL.md section 1) ----
+ * q = (w, x, y, z), Hamilton convention, rotating body to NED
+ * (v_ned = q v_body q*), the rotation of the ZYX Euler angles:
+ * q = qz(psi) qy(theta) qx(phi), R(q) = sitl_kin_dcm() of the same angles.
+ */
+
+/** Unit quaternion of ZYX Euler angles (libm sin/cos of the half angles). */
+void sitl_kin_quat_of_euler(const double eul[3], double q[4]);
+
+/**
+ * Body -> NED rotation of a quaternion, row-major (v_ned = R v_body), by
+ * the unit-quaternion formula R = I + 2 w [v]x + 2 [v]x^2 (v = (x, y, z)):
+ * the rotation of q for |q| = 1 (the plant keeps |q| = 1 to round-off).
+ */
+static inline void sitl_kin_quat_dcm(const double q[4], double R[3][3])
+{
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  const double x2 = x + x, y2 = y + y, z2 = z + z;
+  R[0][0] = 1.0 - (y * y2 + z * z2);
+  R[0][1] = x * y2 - w * z2;
+  R[0][2] = x * z2 + w * y2;
+  R[1][0] = x * y2 + w * z2;
+  R[1][1] = 1.0 - (x * x2 + z * z2);
+  R[1][2] = y * z2 - w * x2;
+  R[2][0] = x * z2 - w * y2;
+  R[2][1] = y * z2 + w * x2;
+  R[2][2] = 1.0 - (x * x2 + y * y2);
+}
+
+/** Quaternion rate qdot = 1/2 q (x) (0, pqr) for body rates pqr, rad/s. */
+static inline void sitl_kin_quat_rate(const double q[4], const double pqr[3], double qd[4])
+{
+  const double hp = 0.5 * pqr[0], hq = 0.5 * pqr[1], hr = 0.5 * pqr[2];
+  qd[0] = -(q[1] * hp + q[2] * hq + q[3] * hr);
+  qd[1] = q[0] * hp + q[2] * hr - q[3] * hq;
+  qd[2] = q[0] * hq + q[3] * hp - q[1] * hr;
+  qd[3] = q[0] * hr + q[1] * hq - q[2] * hp;
+}
+
+/**
+ * ZYX Euler angles of a unit quaternion and their sines and cosines:
+ * theta = asin(-R20) in [-pi/2, pi/2], phi = atan2(R21, R22) and
+ * psi = atan2(R10, R00) each taken within pi of ref[] (so an angle that
+ * integrates past +-pi stays continuous, as the Euler state did), and k
+ * from R itself (sin(phi) = R21 / sqrt(R21^2 + R22^2), ...: within an ulp
+ * or two of libm's sin/cos of the returned angles; libm at theta = +-pi/2).
+ * ref may be NULL (angles in (-pi, pi]).
+ */
+void sitl_kin_euler_of_quat(const double q[4], const double ref[3], double eul[3], struct sitl_kin_trig *k);
+
 #ifdef __cplusplus
 }
 #endif

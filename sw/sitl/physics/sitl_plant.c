@@ -144,6 +144,9 @@ static void plant_trig_keep(struct sitl_plant *pl)
 {
   sitl_kin_trig_of(pl->x.eul, &pl->trig);
   memcpy(pl->trig_eul, pl->x.eul, sizeof(pl->trig_eul));
+  if (pl->p.model == SITL_PLANT_FULL) {
+    sitl_kin_quat_of_euler(pl->x.eul, pl->q);
+  }
 }
 
 void sitl_plant_trig(const struct sitl_plant *pl, const struct sitl_plant_state *x, struct sitl_kin_trig *k)
@@ -536,6 +539,235 @@ static SITL_ALWAYS_INLINE void plant_substeps(const struct tick_ctx *c, double t
   *xp = x;
 }
 
+/*
+ * ---- FULL: RK4 on the attitude quaternion and the body rates ----
+ *
+ * The same rigid body as deriv_full(), integrated in the coordinates
+ * (q, omega) instead of (Euler angles, omega): q' = 1/2 q (x) (0, omega)
+ * needs no trigonometry, so a stage costs a rotation matrix from q instead
+ * of the sines and cosines of three angles, and the Euler angles (for the
+ * sensors, the log and the next tick's callers) are derived once a tick
+ * (sitl_kin_euler_of_quat()). The rotor lag is linear with the command held
+ * over the tick, so its RK4 stages are closed-form: with z = Omega -
+ * Omega_cmd at the substep's start and a = h / motor_tau, the stages see
+ * Omega_cmd + c_s z (c = 1, 1 - a/2, 1 - a/2 c2, 1 - a c3) and the substep
+ * ends on Omega_cmd + (1 - a/6 (1 + 2 c2 + 2 c3 + c4)) z: RK4 itself, not
+ * the exponential. In the aerodynamic torque the airspeed |v| is that of
+ * the NED air velocity (a rotation keeps it) and the drag, flapping and
+ * rotor-drag moments are one coefficient times the in-plane body airspeed
+ * (sitl_aero_torque(): tau_x = A v_y, tau_y = -A v_x, tau_z = 0 with
+ * A = (k_flap - z_hub k_rd) Tsum - cp_z 1/2 rho CdA |v|).
+ */
+struct full_x {
+  double q[4]; ///< attitude quaternion
+  double w[3]; ///< body rates p, q, r
+};
+
+/** What a tick of FULL keeps constant besides tick_ctx. */
+struct full_ctx {
+  double cst[4];    ///< the rotor stages' factors c1..c4 of z
+  double cend;      ///< the substep's factor of z
+  double iJ[3];     ///< 1 / Jx', 1 / Jy', 1 / Jzz
+  double dJ[3];     ///< Jy' - Jzz, Jzz - Jx', Jx' - Jy'
+  double kflap;     ///< k_flap - z_hub k_rd
+  double kdrag;     ///< cp_z 1/2 rho CdA
+};
+
+static void full_ctx_init(struct full_ctx *f, const struct tick_ctx *c, double h)
+{
+  const struct sitl_plant *pl = c->pl;
+  const struct sitl_plant_config *p = &pl->p;
+  if (c->lag) {
+    const double a = h / p->motor_tau;
+    f->cst[0] = 1.0;
+    f->cst[1] = 1.0 - 0.5 * a;
+    f->cst[2] = 1.0 - 0.5 * a * f->cst[1];
+    f->cst[3] = 1.0 - a * f->cst[2];
+    f->cend = 1.0 - a / 6.0 * (f->cst[0] + 2.0 * f->cst[1] + 2.0 * f->cst[2] + f->cst[3]);
+  } else {
+    /* instant rotors: Omega = Omega_cmd from the tick's start, z = 0 */
+    f->cst[0] = f->cst[1] = f->cst[2] = f->cst[3] = 1.0;
+    f->cend = 1.0;
+  }
+  f->iJ[0] = 1.0 / pl->Jxp;
+  f->iJ[1] = 1.0 / pl->Jyp;
+  f->iJ[2] = 1.0 / p->Jzz;
+  f->dJ[0] = pl->Jyp - p->Jzz;
+  f->dJ[1] = p->Jzz - pl->Jxp;
+  f->dJ[2] = pl->Jxp - pl->Jyp;
+  const struct sitl_aero_config *ae = c->in->aero;
+  if (ae != NULL) {
+    f->kflap = ae->k_flap - ae->z_hub * ae->k_rd;
+    f->kdrag = ae->cp_z * (0.5 * ae->rho * ae->cd_area);
+  } else {
+    f->kflap = f->kdrag = 0.0;
+  }
+}
+
+/* The stage's plant state and Euler sines and cosines, for a dist callback. */
+static void full_stage_state(const struct full_x *x, const double Om[SITL_ROTORS], const double ref[3],
+                             struct sitl_plant_state *xs, struct sitl_kin_trig *k)
+{
+  double qn[4];
+  const double n = 1.0 / sqrt(x->q[0] * x->q[0] + x->q[1] * x->q[1] + x->q[2] * x->q[2] + x->q[3] * x->q[3]);
+  for (int i = 0; i < 4; i++) {
+    qn[i] = x->q[i] * n;
+  }
+  sitl_kin_euler_of_quat(qn, ref, xs->eul, k);
+  for (int i = 0; i < 3; i++) {
+    xs->rate[i] = x->w[i];
+  }
+  for (int i = 0; i < SITL_ROTORS; i++) {
+    xs->Omega[i] = Om[i];
+  }
+}
+
+/*
+ * The derivative of (q, omega) at a stage whose rotor speeds are
+ * Omega_cmd + cz z, in the air velocity v (with aero; drag coefficient kd
+ * = kdrag |v|). Inlined with fast as a constant, as plant_deriv_k().
+ */
+static SITL_ALWAYS_INLINE void full_deriv(const struct tick_ctx *c, const struct full_ctx *f, double t,
+                                          const double *v, double kd, const struct full_x *x, const double z[4],
+                                          double cz, const double ref[3], struct full_x *dx, const bool fast)
+{
+  const struct sitl_plant_input *in = c->in;
+  double Om[SITL_ROTORS], T[SITL_ROTORS] = { 0.0, 0.0, 0.0, 0.0 };
+  for (int i = 0; i < SITL_ROTORS; i++) {
+    Om[i] = c->Om_cmd[i] + cz * z[i];
+  }
+  if (fast || c->thrusts) {
+    for (int i = 0; i < SITL_ROTORS; i++) {
+      T[i] = c->kTe[i] * Om[i] * Om[i];
+    }
+  }
+  double tau[3];
+  if (!fast && in->torque_override) {
+    for (int i = 0; i < 3; i++) {
+      tau[i] = in->tau[i];
+    }
+  } else {
+    torques_eq7(c->arm, c->kMkT, T, tau);
+  }
+  const double qw = x->q[0], qx = x->q[1], qy = x->q[2], qz = x->q[3];
+  /* R = I + 2 / |q|^2 (w [v]x + [v]x^2): the rotation of q / |q| (a stage's q
+   * is off the unit sphere by O(h^2)), its first two columns */
+  const double s2 = 2.0 / (qw * qw + qx * qx + qy * qy + qz * qz);
+  const double x2 = qx * s2, y2 = qy * s2, z2 = qz * s2;
+  const double R00 = 1.0 - (qy * y2 + qz * z2), R10 = qx * y2 + qw * z2, R20 = qx * z2 - qw * y2;
+  const double R01 = qx * y2 - qw * z2, R11 = 1.0 - (qx * x2 + qz * z2), R21 = qy * z2 + qw * x2;
+  /* gravity -m g c [sin(phi) cos(theta), sin(theta), 0] = -m g c [R21, -R20, 0] */
+  double td0 = in->tau_d[0] - c->mgc * R21;
+  double td1 = in->tau_d[1] + c->mgc * R20;
+  double td2 = in->tau_d[2];
+  if (fast || in->aero != NULL) {
+    const double vb0 = R00 * v[0] + R10 * v[1] + R20 * v[2];
+    const double vb1 = R01 * v[0] + R11 * v[1] + R21 * v[2];
+    const double A = f->kflap * (T[0] + T[1] + T[2] + T[3]) - kd;
+    td0 += A * vb1;
+    td1 -= A * vb0;
+  }
+  if (!fast && in->dist != NULL) {
+    struct sitl_plant_state xs;
+    struct sitl_kin_trig k;
+    full_stage_state(x, Om, ref, &xs, &k);
+    double extra[3] = { 0.0, 0.0, 0.0 };
+    in->dist(in->dist_ctx, t, c->pl, &xs, &k, T, extra);
+    td0 += extra[0];
+    td1 += extra[1];
+    td2 += extra[2];
+  }
+  const double Omr = (!fast && isfinite(c->Omr)) ? c->Omr : Om[0] - Om[1] + Om[2] - Om[3];
+  const double Jr_Omr = c->pl->p.Jr * Omr;
+  const double p = x->w[0], q = x->w[1], r = x->w[2];
+  /* Jp omegadot = tau + tau_g + tau_d - omega x (Jp omega) - omega x [0, 0, -Jr Omr] */
+  dx->w[0] = (tau[0] + td0 + q * (r * f->dJ[0] + Jr_Omr)) * f->iJ[0];
+  dx->w[1] = (tau[1] + td1 + p * (r * f->dJ[1] - Jr_Omr)) * f->iJ[1];
+  dx->w[2] = (tau[2] + td2 + p * q * f->dJ[2]) * f->iJ[2];
+  sitl_kin_quat_rate(x->q, x->w, dx->q);
+}
+
+static inline void full_axpy(const struct full_x *x, double a, const struct full_x *k, struct full_x *y)
+{
+  for (int i = 0; i < 4; i++) {
+    y->q[i] = x->q[i] + a * k->q[i];
+  }
+  for (int i = 0; i < 3; i++) {
+    y->w[i] = x->w[i] + a * k->w[i];
+  }
+}
+
+/* |v| of the air velocity times kdrag (the frame drag's coefficient). */
+static inline double full_kd(const struct full_ctx *f, const double *v)
+{
+  return (v != NULL) ? f->kdrag * sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) : 0.0;
+}
+
+static SITL_ALWAYS_INLINE void full_substeps(const struct tick_ctx *c, double t0, double h, int substeps,
+                                             struct sitl_plant *pl, const bool fast)
+{
+  const struct sitl_plant_input *in = c->in;
+  const bool aero = fast || in->aero != NULL;
+  struct full_ctx f;
+  full_ctx_init(&f, c, h);
+  struct full_x x, y, k[4];
+  if (memcmp(pl->x.eul, pl->trig_eul, sizeof(pl->trig_eul)) == 0) {
+    memcpy(x.q, pl->q, sizeof x.q);
+  } else {
+    sitl_kin_quat_of_euler(pl->x.eul, x.q);
+  }
+  for (int i = 0; i < 3; i++) {
+    x.w[i] = pl->x.rate[i];
+  }
+  double z[SITL_ROTORS];
+  for (int i = 0; i < SITL_ROTORS; i++) {
+    z[i] = pl->x.Omega[i] - c->Om_cmd[i];
+  }
+  const double *ref = pl->x.eul;
+  for (int s = 0; s < substeps; s++) {
+    const double t = t0 + (double)s * h;
+    if (in->substep != NULL) {
+      in->substep(in->substep_ctx, t, h);
+    }
+    const double *v0 = aero ? in->air[0] : NULL, *v1 = aero ? in->air[1] : NULL, *v2 = aero ? in->air[2] : NULL;
+    const double kd0 = aero ? full_kd(&f, v0) : 0.0;
+    const double kd1 = aero ? full_kd(&f, v1) : 0.0;
+    const double kd2 = aero ? full_kd(&f, v2) : 0.0;
+    full_deriv(c, &f, t, v0, kd0, &x, z, f.cst[0], ref, &k[0], fast);
+    full_axpy(&x, 0.5 * h, &k[0], &y);
+    full_deriv(c, &f, t + 0.5 * h, v1, kd1, &y, z, f.cst[1], ref, &k[1], fast);
+    full_axpy(&x, 0.5 * h, &k[1], &y);
+    full_deriv(c, &f, t + 0.5 * h, v1, kd1, &y, z, f.cst[2], ref, &k[2], fast);
+    full_axpy(&x, h, &k[2], &y);
+    full_deriv(c, &f, t + h, v2, kd2, &y, z, f.cst[3], ref, &k[3], fast);
+    const double h6 = h / 6.0;
+    for (int i = 0; i < 4; i++) {
+      x.q[i] = rk4_mix(x.q[i], h6, k[0].q[i], k[1].q[i], k[2].q[i], k[3].q[i]);
+    }
+    for (int i = 0; i < 3; i++) {
+      x.w[i] = rk4_mix(x.w[i], h6, k[0].w[i], k[1].w[i], k[2].w[i], k[3].w[i]);
+    }
+    for (int i = 0; i < SITL_ROTORS; i++) {
+      z[i] *= f.cend;
+    }
+  }
+  /* back on the unit sphere once a tick (RK4 leaves |q| - 1 of order (h |omega|)^5) */
+  const double n = 1.0 / sqrt(x.q[0] * x.q[0] + x.q[1] * x.q[1] + x.q[2] * x.q[2] + x.q[3] * x.q[3]);
+  for (int i = 0; i < 4; i++) {
+    pl->q[i] = x.q[i] * n;
+  }
+  double eul[3];
+  sitl_kin_euler_of_quat(pl->q, pl->x.eul, eul, &pl->trig);
+  for (int i = 0; i < 3; i++) {
+    pl->x.eul[i] = eul[i];
+    pl->x.rate[i] = x.w[i];
+  }
+  memcpy(pl->trig_eul, eul, sizeof(pl->trig_eul));
+  for (int i = 0; i < SITL_ROTORS; i++) {
+    pl->x.Omega[i] = c->Om_cmd[i] + z[i];
+  }
+}
+
 int sitl_plant_tick(struct sitl_plant *pl, const struct sitl_plant_input *in, double dt, int substeps)
 {
   if (substeps < 1) {
@@ -550,10 +782,17 @@ int sitl_plant_tick(struct sitl_plant *pl, const struct sitl_plant_input *in, do
   }
   const double h = dt / (double)substeps;
   const double t0 = pl->t;
+  if (c.full) {
+    if (c.fast) {
+      full_substeps(&c, t0, h, substeps, pl, true);
+    } else {
+      full_substeps(&c, t0, h, substeps, pl, false);
+    }
+    pl->t = t0 + dt;
+    return (state_finite(&pl->x) && isfinite(pl->q[0])) ? 0 : -1;
+  }
   struct sitl_plant_state x = pl->x;
-  if (c.fast && c.full) {
-    plant_substeps(&c, t0, h, substeps, &x, true, true);
-  } else if (c.fast) {
+  if (c.fast) {
     plant_substeps(&c, t0, h, substeps, &x, true, false);
   } else {
     plant_substeps(&c, t0, h, substeps, &x, false, c.full);

@@ -197,6 +197,12 @@ struct sitl_plant {
    */
   struct sitl_kin_trig trig;
   double trig_eul[3];         ///< the angles of trig
+  /**
+   * FULL: the attitude quaternion (sitl_kin.h) the last tick ended on, of
+   * which x.eul are the Euler angles; the next tick integrates on from it
+   * when x.eul still holds bitwise trig_eul (else from sitl_kin_quat_of_euler(x.eul)).
+   */
+  double q[4];
 };
 
 /** CONTROL_SPEC section 2 defaults, model PAPER, motor_tau 0, T_max INFINITY. */
