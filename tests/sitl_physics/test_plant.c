@@ -446,6 +446,121 @@ START_TEST(test_kinematics)
 }
 END_TEST
 
+/*
+ * The FULL plant's quaternion (sitl_kin.h): q of ZYX Euler angles is a unit
+ * quaternion whose rotation is sitl_kin_dcm() of the angles; the angles
+ * come back from it with sines and cosines that are libm's to an ulp or
+ * two; an angle past +-pi comes back near its reference, not wrapped.
+ */
+START_TEST(test_quaternion)
+{
+  const double grid[5] = { -2.9, -1.1, 0.0, 0.7, 3.1 };
+  const double thetas[5] = { -1.45, -0.6, 0.0, 0.3, 1.45 };
+  for (int a = 0; a < 5; a++) {
+    for (int b = 0; b < 5; b++) {
+      for (int c = 0; c < 5; c++) {
+        const double e[3] = { grid[a], thetas[b], grid[(c + 2) % 5] };
+        double q[4], Rq[3][3], Re[3][3], back[3];
+        sitl_kin_quat_of_euler(e, q);
+        ck_assert_double_eq_tol(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-15);
+        sitl_kin_quat_dcm(q, Rq);
+        sitl_kin_dcm(e, Re);
+        for (int i = 0; i < 3; i++) {
+          for (int j = 0; j < 3; j++) {
+            ck_assert_double_eq_tol(Rq[i][j], Re[i][j], 2e-15);
+          }
+        }
+        struct sitl_kin_trig k;
+        sitl_kin_euler_of_quat(q, NULL, back, &k);
+        for (int i = 0; i < 3; i++) {
+          /* theta near 90 deg: asin loses digits (d theta = d R20 / cos theta) */
+          ck_assert_double_eq_tol(back[i], e[i], 1e-13);
+        }
+        ck_assert_double_eq_tol(k.sf, sin(back[0]), 1e-15);
+        ck_assert_double_eq_tol(k.cf, cos(back[0]), 1e-15);
+        ck_assert_double_eq_tol(k.st, sin(back[1]), 1e-15);
+        ck_assert_double_eq_tol(k.ct, cos(back[1]), 1e-15);
+        ck_assert_double_eq_tol(k.ss, sin(back[2]), 1e-15);
+        ck_assert_double_eq_tol(k.cs, cos(back[2]), 1e-15);
+      }
+    }
+  }
+  /* continuity: phi = 7 and psi = -9.5 rad come back as such near their references */
+  const double far[3] = { 7.0, 0.2, -9.5 }, ref[3] = { 6.99, 0.0, -9.49 };
+  double q[4], back[3];
+  struct sitl_kin_trig k;
+  sitl_kin_quat_of_euler(far, q);
+  sitl_kin_euler_of_quat(q, ref, back, &k);
+  for (int i = 0; i < 3; i++) {
+    ck_assert_double_eq_tol(back[i], far[i], 1e-13);
+  }
+  sitl_kin_euler_of_quat(q, NULL, back, &k);
+  ck_assert_double_eq_tol(back[0], 7.0 - 2.0 * M_PI, 1e-13);
+  ck_assert_double_eq_tol(back[2], -9.5 + 4.0 * M_PI, 1e-13);
+}
+END_TEST
+
+/*
+ * FULL against a closed form: a free symmetric-free body (c = 0, Jr = 0, no
+ * torque) spinning about its principal z axis keeps omega = (0, 0, r) and
+ * turns as R(t) = R0 Rz(r t). From a tilted start at r = 2 rad/s over 10 s
+ * (20 rad, psi past +-pi three times) the attitude matches it to 1e-12,
+ * the Euler angles never jump by 2 pi, and the plant's quaternion stays a
+ * unit one (|q| - 1 < 4e-16).
+ */
+START_TEST(test_quaternion_spin)
+{
+  struct sitl_plant_config p;
+  sitl_plant_config_default(&p);
+  p.model = SITL_PLANT_FULL;
+  p.c = 0.0;
+  p.Jr = 0.0;
+  struct sitl_plant pl;
+  char err[128];
+  ck_assert_int_eq(sitl_plant_init(&pl, &p, err, sizeof(err)), 0);
+  const double e0[3] = { 0.3, -0.4, 1.0 }, r = 2.0;
+  double R0[3][3];
+  sitl_kin_dcm(e0, R0);
+  pl.x.eul[0] = e0[0];
+  pl.x.eul[1] = e0[1];
+  pl.x.eul[2] = e0[2];
+  pl.x.rate[0] = 0.0;
+  pl.x.rate[1] = 0.0;
+  pl.x.rate[2] = r;
+  struct sitl_plant_input in;
+  sitl_plant_input_init(&in);
+  double maxR = 0.0, maxjump = 0.0, maxn = 0.0;
+  const long N = (long)(10.0 / DT);
+  for (long n = 1; n <= N; n++) {
+    double prev[3];
+    memcpy(prev, pl.x.eul, sizeof prev);
+    ck_assert_int_eq(sitl_plant_tick(&pl, &in, DT, 4), 0);
+    const double a = r * DT * (double)n, ca = cos(a), sa = sin(a);
+    const double Rz[3][3] = { { ca, -sa, 0.0 }, { sa, ca, 0.0 }, { 0.0, 0.0, 1.0 } };
+    double R[3][3];
+    sitl_kin_dcm(pl.x.eul, R);
+    for (int i = 0; i < 3; i++) {
+      for (int j = 0; j < 3; j++) {
+        double ex = 0.0;
+        for (int m = 0; m < 3; m++) {
+          ex += R0[i][m] * Rz[m][j];
+        }
+        maxR = fmax(maxR, fabs(R[i][j] - ex));
+      }
+      maxjump = fmax(maxjump, fabs(pl.x.eul[i] - prev[i]));
+    }
+    maxn = fmax(maxn, fabs(sqrt(pl.q[0] * pl.q[0] + pl.q[1] * pl.q[1] + pl.q[2] * pl.q[2] + pl.q[3] * pl.q[3]) - 1.0));
+  }
+  printf("quaternion spin: attitude error %.3g, largest Euler step %.3g rad, |q| - 1 %.3g, psi %.3f rad\n", maxR,
+         maxjump, maxn, pl.x.eul[2]);
+  ck_assert_msg(maxR < 1e-12, "attitude error %.3g", maxR);
+  ck_assert_msg(maxjump < 0.05, "an Euler angle jumped by %.3g rad", maxjump);
+  ck_assert_msg(maxn < 4e-16, "|q| - 1 = %.3g", maxn);
+  ck_assert_double_eq_tol(pl.x.rate[2], r, 1e-12);
+  ck_assert(fabs(pl.x.eul[2]) > 2.0 * M_PI); /* psi integrated past +-pi, continuously */
+}
+END_TEST
+
 /* The stage trigonometry (sitl_kin_trig_advance): angle-addition steps agree
  * with libm on the new angles to a few ulp, for small increments (the series)
  * and for increments past SITL_TRIG_STEP_MAX (libm itself), also chained over
@@ -540,6 +655,8 @@ int main(void)
   tcase_add_test(tc, test_rk4_order);
   tcase_add_test(tc, test_kinematics);
   tcase_add_test(tc, test_trig_advance);
+  tcase_add_test(tc, test_quaternion);
+  tcase_add_test(tc, test_quaternion_spin);
   tcase_add_test(tc, test_validation);
   suite_add_tcase(s, tc);
   return test_run_suite(s);

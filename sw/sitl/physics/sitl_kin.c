@@ -73,17 +73,16 @@ void sitl_kin_euler_of_quat(const double q[4], const double ref[3], double eul[3
 {
   double R[3][3];
   sitl_kin_quat_dcm(q, R);
-  double st = -R[2][0];
-  st = (st > 1.0) ? 1.0 : (st < -1.0) ? -1.0 : st;
+  const double st = -R[2][0];
+  const double nf = sqrt(R[2][1] * R[2][1] + R[2][2] * R[2][2]);
+  const double ns = sqrt(R[0][0] * R[0][0] + R[1][0] * R[1][0]);
   eul[0] = atan2(R[2][1], R[2][2]);
-  eul[1] = asin(st);
+  eul[1] = atan2(st, nf); /* not asin(st): accurate near +-pi/2 too */
   eul[2] = atan2(R[1][0], R[0][0]);
   if (ref != NULL) {
     eul[0] = angle_near(eul[0], ref[0]);
     eul[2] = angle_near(eul[2], ref[2]);
   }
-  const double nf = sqrt(R[2][1] * R[2][1] + R[2][2] * R[2][2]);
-  const double ns = sqrt(R[0][0] * R[0][0] + R[1][0] * R[1][0]);
   if (nf > 0.0 && ns > 0.0) {
     k->sf = R[2][1] / nf;
     k->cf = R[2][2] / nf;

@@ -153,7 +153,7 @@ static inline void sitl_kin_quat_rate(const double q[4], const double pqr[3], do
 
 /**
  * ZYX Euler angles of a unit quaternion and their sines and cosines:
- * theta = asin(-R20) in [-pi/2, pi/2], phi = atan2(R21, R22) and
+ * theta = atan2(-R20, sqrt(R21^2 + R22^2)) in [-pi/2, pi/2], phi = atan2(R21, R22) and
  * psi = atan2(R10, R00) each taken within pi of ref[] (so an angle that
  * integrates past +-pi stays continuous, as the Euler state did), and k
  * from R itself (sin(phi) = R21 / sqrt(R21^2 + R22^2), ...: within an ulp
