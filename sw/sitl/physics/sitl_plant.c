@@ -571,7 +571,48 @@ struct full_ctx {
   double dJ[3];     ///< Jy' - Jzz, Jzz - Jx', Jx' - Jy'
   double kflap;     ///< k_flap - z_hub k_rd
   double kdrag;     ///< cp_z 1/2 rho CdA
+  double c2[4];     ///< cst[s]^2
+  /**
+   * The rotors' part of a stage as polynomials in its factor c: with
+   * T_i(c) = eff_i kT (Omega_cmd,i + c z_i)^2, Eq. 7's u2, u3, u4 and
+   * (k_flap - z_hub k_rd) Tsum are P0[j] + c P1[j] + c^2 P2[j] (j = 0..3),
+   * Jr Omr is R0 + c R1; P1 and R1 scale with z (cend a substep), P2 with
+   * z^2 (cend^2).
+   */
+  double P0[4], P1[4], P2[4];
+  double R0, R1;
 };
+
+/* Eq. 7 (u2, u3, u4) and kflap Tsum of the four per-rotor values t[]. */
+static inline void rotor_outputs(const struct tick_ctx *c, double kflap, const double t[SITL_ROTORS], double o[4])
+{
+  double tau[3];
+  torques_eq7(c->arm, c->kMkT, t, tau);
+  o[0] = tau[0];
+  o[1] = tau[1];
+  o[2] = tau[2];
+  o[3] = kflap * (t[0] + t[1] + t[2] + t[3]);
+}
+
+/* The polynomials of full_ctx for the rotor offsets z (full_ctx_init's constants set). */
+static void full_rotor_polys(struct full_ctx *f, const struct tick_ctx *c, const double z[SITL_ROTORS])
+{
+  double a[SITL_ROTORS] = { 0.0, 0.0, 0.0, 0.0 }, b[SITL_ROTORS] = { 0.0, 0.0, 0.0, 0.0 };
+  double g[SITL_ROTORS] = { 0.0, 0.0, 0.0, 0.0 };
+  if (c->thrusts) {
+    for (int i = 0; i < SITL_ROTORS; i++) {
+      a[i] = c->kTe[i] * c->Om_cmd[i] * c->Om_cmd[i];
+      b[i] = 2.0 * c->kTe[i] * c->Om_cmd[i] * z[i];
+      g[i] = c->kTe[i] * z[i] * z[i];
+    }
+  }
+  rotor_outputs(c, f->kflap, a, f->P0);
+  rotor_outputs(c, f->kflap, b, f->P1);
+  rotor_outputs(c, f->kflap, g, f->P2);
+  const double Jr = c->pl->p.Jr;
+  f->R0 = Jr * (c->Om_cmd[0] - c->Om_cmd[1] + c->Om_cmd[2] - c->Om_cmd[3]);
+  f->R1 = Jr * (z[0] - z[1] + z[2] - z[3]);
+}
 
 static void full_ctx_init(struct full_ctx *f, const struct tick_ctx *c, double h)
 {
@@ -588,6 +629,9 @@ static void full_ctx_init(struct full_ctx *f, const struct tick_ctx *c, double h
     /* instant rotors: Omega = Omega_cmd from the tick's start, z = 0 */
     f->cst[0] = f->cst[1] = f->cst[2] = f->cst[3] = 1.0;
     f->cend = 1.0;
+  }
+  for (int i = 0; i < 4; i++) {
+    f->c2[i] = f->cst[i] * f->cst[i];
   }
   f->iJ[0] = 1.0 / pl->Jxp;
   f->iJ[1] = 1.0 / pl->Jyp;
@@ -623,23 +667,21 @@ static void full_stage_state(const struct full_x *x, const double Om[SITL_ROTORS
 }
 
 /*
- * The derivative of (q, omega) at a stage whose rotor speeds are
- * Omega_cmd + cz z, in the air velocity v (with aero; drag coefficient kd
- * = kdrag |v|). Inlined with fast as a constant, as plant_deriv_k().
+ * The derivative of (q, omega) at stage st of a substep (rotor speeds
+ * Omega_cmd + c z, c = cst[st]), in the air velocity v (with aero; drag
+ * coefficient kd = kdrag |v|). Inlined with fast as a constant, as
+ * plant_deriv_k(); the rotors' torques come from full_ctx's polynomials
+ * (the thrusts themselves only for a dist callback).
  */
 static SITL_ALWAYS_INLINE void full_deriv(const struct tick_ctx *c, const struct full_ctx *f, double t,
                                           const double *v, double kd, const struct full_x *x, const double z[4],
-                                          double cz, const double ref[3], struct full_x *dx, const bool fast)
+                                          int st, const double ref[3], struct full_x *dx, const bool fast)
 {
   const struct sitl_plant_input *in = c->in;
-  double Om[SITL_ROTORS], T[SITL_ROTORS] = { 0.0, 0.0, 0.0, 0.0 };
-  for (int i = 0; i < SITL_ROTORS; i++) {
-    Om[i] = c->Om_cmd[i] + cz * z[i];
-  }
-  if (fast || c->thrusts) {
-    for (int i = 0; i < SITL_ROTORS; i++) {
-      T[i] = c->kTe[i] * Om[i] * Om[i];
-    }
+  const double cz = f->cst[st], cz2 = f->c2[st];
+  double ro[4];
+  for (int j = 0; j < 4; j++) {
+    ro[j] = f->P0[j] + (cz * f->P1[j] + cz2 * f->P2[j]);
   }
   double tau[3];
   if (!fast && in->torque_override) {
@@ -647,7 +689,9 @@ static SITL_ALWAYS_INLINE void full_deriv(const struct tick_ctx *c, const struct
       tau[i] = in->tau[i];
     }
   } else {
-    torques_eq7(c->arm, c->kMkT, T, tau);
+    for (int i = 0; i < 3; i++) {
+      tau[i] = ro[i];
+    }
   }
   const double qw = x->q[0], qx = x->q[1], qy = x->q[2], qz = x->q[3];
   /* R = I + 2 / |q|^2 (w [v]x + [v]x^2): the rotation of q / |q| (a stage's q
@@ -663,11 +707,18 @@ static SITL_ALWAYS_INLINE void full_deriv(const struct tick_ctx *c, const struct
   if (fast || in->aero != NULL) {
     const double vb0 = R00 * v[0] + R10 * v[1] + R20 * v[2];
     const double vb1 = R01 * v[0] + R11 * v[1] + R21 * v[2];
-    const double A = f->kflap * (T[0] + T[1] + T[2] + T[3]) - kd;
+    const double A = ro[3] - kd;
     td0 += A * vb1;
     td1 -= A * vb0;
   }
   if (!fast && in->dist != NULL) {
+    double Om[SITL_ROTORS], T[SITL_ROTORS] = { 0.0, 0.0, 0.0, 0.0 };
+    for (int i = 0; i < SITL_ROTORS; i++) {
+      Om[i] = c->Om_cmd[i] + cz * z[i];
+      if (c->thrusts) {
+        T[i] = c->kTe[i] * Om[i] * Om[i];
+      }
+    }
     struct sitl_plant_state xs;
     struct sitl_kin_trig k;
     full_stage_state(x, Om, ref, &xs, &k);
@@ -677,8 +728,7 @@ static SITL_ALWAYS_INLINE void full_deriv(const struct tick_ctx *c, const struct
     td1 += extra[1];
     td2 += extra[2];
   }
-  const double Omr = (!fast && isfinite(c->Omr)) ? c->Omr : Om[0] - Om[1] + Om[2] - Om[3];
-  const double Jr_Omr = c->pl->p.Jr * Omr;
+  const double Jr_Omr = (!fast && isfinite(c->Omr)) ? c->pl->p.Jr * c->Omr : f->R0 + cz * f->R1;
   const double p = x->w[0], q = x->w[1], r = x->w[2];
   /* Jp omegadot = tau + tau_g + tau_d - omega x (Jp omega) - omega x [0, 0, -Jr Omr] */
   dx->w[0] = (tau[0] + td0 + q * (r * f->dJ[0] + Jr_Omr)) * f->iJ[0];
@@ -710,7 +760,7 @@ static SITL_ALWAYS_INLINE void full_substeps(const struct tick_ctx *c, double t0
   const bool aero = fast || in->aero != NULL;
   struct full_ctx f;
   full_ctx_init(&f, c, h);
-  struct full_x x, y, k[4];
+  struct full_x x, y, k;
   if (memcmp(pl->x.eul, pl->trig_eul, sizeof(pl->trig_eul)) == 0) {
     memcpy(x.q, pl->q, sizeof x.q);
   } else {
@@ -724,6 +774,8 @@ static SITL_ALWAYS_INLINE void full_substeps(const struct tick_ctx *c, double t0
     z[i] = pl->x.Omega[i] - c->Om_cmd[i];
   }
   const double *ref = pl->x.eul;
+  full_rotor_polys(&f, c, z);
+  const double cend2 = f.cend * f.cend;
   for (int s = 0; s < substeps; s++) {
     const double t = t0 + (double)s * h;
     if (in->substep != NULL) {
@@ -733,23 +785,29 @@ static SITL_ALWAYS_INLINE void full_substeps(const struct tick_ctx *c, double t0
     const double kd0 = aero ? full_kd(&f, v0) : 0.0;
     const double kd1 = aero ? full_kd(&f, v1) : 0.0;
     const double kd2 = aero ? full_kd(&f, v2) : 0.0;
-    full_deriv(c, &f, t, v0, kd0, &x, z, f.cst[0], ref, &k[0], fast);
-    full_axpy(&x, 0.5 * h, &k[0], &y);
-    full_deriv(c, &f, t + 0.5 * h, v1, kd1, &y, z, f.cst[1], ref, &k[1], fast);
-    full_axpy(&x, 0.5 * h, &k[1], &y);
-    full_deriv(c, &f, t + 0.5 * h, v1, kd1, &y, z, f.cst[2], ref, &k[2], fast);
-    full_axpy(&x, h, &k[2], &y);
-    full_deriv(c, &f, t + h, v2, kd2, &y, z, f.cst[3], ref, &k[3], fast);
-    const double h6 = h / 6.0;
-    for (int i = 0; i < 4; i++) {
-      x.q[i] = rk4_mix(x.q[i], h6, k[0].q[i], k[1].q[i], k[2].q[i], k[3].q[i]);
-    }
-    for (int i = 0; i < 3; i++) {
-      x.w[i] = rk4_mix(x.w[i], h6, k[0].w[i], k[1].w[i], k[2].w[i], k[3].w[i]);
-    }
+    /* x + h/6 (k1 + 2 k2 + 2 k3 + k4), the sum accumulated stage by stage in
+     * that order (so only one stage derivative is live at a time) */
+    struct full_x acc;
+    full_deriv(c, &f, t, v0, kd0, &x, z, 0, ref, &k, fast);
+    acc = k;
+    full_axpy(&x, 0.5 * h, &k, &y);
+    full_deriv(c, &f, t + 0.5 * h, v1, kd1, &y, z, 1, ref, &k, fast);
+    full_axpy(&acc, 2.0, &k, &acc);
+    full_axpy(&x, 0.5 * h, &k, &y);
+    full_deriv(c, &f, t + 0.5 * h, v1, kd1, &y, z, 2, ref, &k, fast);
+    full_axpy(&acc, 2.0, &k, &acc);
+    full_axpy(&x, h, &k, &y);
+    full_deriv(c, &f, t + h, v2, kd2, &y, z, 3, ref, &k, fast);
+    full_axpy(&acc, 1.0, &k, &acc);
+    full_axpy(&x, h / 6.0, &acc, &x);
     for (int i = 0; i < SITL_ROTORS; i++) {
       z[i] *= f.cend;
     }
+    for (int j = 0; j < 4; j++) {
+      f.P1[j] *= f.cend;
+      f.P2[j] *= cend2;
+    }
+    f.R1 *= f.cend;
   }
   /* back on the unit sphere once a tick (RK4 leaves |q| - 1 of order (h |omega|)^5) */
   const double n = 1.0 / sqrt(x.q[0] * x.q[0] + x.q[1] * x.q[1] + x.q[2] * x.q[2] + x.q[3] * x.q[3]);
