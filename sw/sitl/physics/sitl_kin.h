@@ -28,7 +28,8 @@
  * (docs/SITL_MODEL.md section 1); the small pieces a derivative evaluation
  * calls at every RK4 stage are inline. The stage-to-stage advance of the
  * sines and cosines, sitl_kin_trig_advance(), is the plant integrator's
- * (sitl_plant.h), next to the stages that call it.
+ * (sitl_plant.h), next to the stages that call it (PAPER); the attitude
+ * quaternion of the FULL plant's integrator and its Euler angles are here.
  */
 
 #ifndef SITL_KIN_H
@@ -43,8 +44,9 @@ extern "C" {
 /**
  * sin and cos of the three Euler angles of a state, shared by the
  * kinematics, gravity and the aerodynamic disturbance of a derivative
- * evaluation. sitl_plant_tick() calls libm for them once a tick and then
- * advances them stage by stage (sitl_kin_trig_advance(), sitl_plant.h).
+ * evaluation. For PAPER sitl_plant_tick() calls libm for them once a tick
+ * and then advances them stage by stage (sitl_kin_trig_advance(),
+ * sitl_plant.h); FULL takes them from its quaternion once a tick.
  */
 struct sitl_kin_trig {
   double sf, cf; ///< sin(phi), cos(phi)

@@ -558,9 +558,17 @@ static SITL_ALWAYS_INLINE void plant_substeps(const struct tick_ctx *c, double t
  * (sitl_aero_torque(): tau_x = A v_y, tau_y = -A v_x, tau_z = 0 with
  * A = (k_flap - z_hub k_rd) Tsum - cp_z 1/2 rho CdA |v|).
  */
+/*
+ * Pairs of doubles (GCC's vector extension, SSE2 on x86-64): each lane
+ * does the IEEE operation its scalar would, so a pair gives the same bits
+ * as the two scalar expressions it holds, written in the same order.
+ */
+typedef double v2d __attribute__((vector_size(16)));
+
 struct full_x {
-  double q[4]; ///< attitude quaternion
-  double w[3]; ///< body rates p, q, r
+  v2d q01, q23; ///< attitude quaternion (w, x), (y, z)
+  v2d w01;      ///< body rates p, q
+  double w2;    ///< body rate r
 };
 
 /** What a tick of FULL keeps constant besides tick_ctx. */
@@ -581,6 +589,8 @@ struct full_ctx {
    */
   double P0[4], P1[4], P2[4];
   double R0, R1;
+  v2d P0a, P0b, P1a, P1b, P2a, P2b; ///< P0..P2 as pairs (0, 1), (2, 3)
+  v2d iJ01, dJ01;                   ///< iJ[0..1], dJ[0..1] as pairs
 };
 
 /* Eq. 7 (u2, u3, u4) and kflap Tsum of the four per-rotor values t[]. */
@@ -612,6 +622,14 @@ static void full_rotor_polys(struct full_ctx *f, const struct tick_ctx *c, const
   const double Jr = c->pl->p.Jr;
   f->R0 = Jr * (c->Om_cmd[0] - c->Om_cmd[1] + c->Om_cmd[2] - c->Om_cmd[3]);
   f->R1 = Jr * (z[0] - z[1] + z[2] - z[3]);
+  f->P0a = (v2d){ f->P0[0], f->P0[1] };
+  f->P0b = (v2d){ f->P0[2], f->P0[3] };
+  f->P1a = (v2d){ f->P1[0], f->P1[1] };
+  f->P1b = (v2d){ f->P1[2], f->P1[3] };
+  f->P2a = (v2d){ f->P2[0], f->P2[1] };
+  f->P2b = (v2d){ f->P2[2], f->P2[3] };
+  f->iJ01 = (v2d){ f->iJ[0], f->iJ[1] };
+  f->dJ01 = (v2d){ f->dJ[0], f->dJ[1] };
 }
 
 static void full_ctx_init(struct full_ctx *f, const struct tick_ctx *c, double h)
@@ -652,15 +670,16 @@ static void full_ctx_init(struct full_ctx *f, const struct tick_ctx *c, double h
 static void full_stage_state(const struct full_x *x, const double Om[SITL_ROTORS], const double ref[3],
                              struct sitl_plant_state *xs, struct sitl_kin_trig *k)
 {
+  const double q[4] = { x->q01[0], x->q01[1], x->q23[0], x->q23[1] };
   double qn[4];
-  const double n = 1.0 / sqrt(x->q[0] * x->q[0] + x->q[1] * x->q[1] + x->q[2] * x->q[2] + x->q[3] * x->q[3]);
+  const double n = 1.0 / sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   for (int i = 0; i < 4; i++) {
-    qn[i] = x->q[i] * n;
+    qn[i] = q[i] * n;
   }
   sitl_kin_euler_of_quat(qn, ref, xs->eul, k);
-  for (int i = 0; i < 3; i++) {
-    xs->rate[i] = x->w[i];
-  }
+  xs->rate[0] = x->w01[0];
+  xs->rate[1] = x->w01[1];
+  xs->rate[2] = x->w2;
   for (int i = 0; i < SITL_ROTORS; i++) {
     xs->Omega[i] = Om[i];
   }
@@ -679,37 +698,37 @@ static SITL_ALWAYS_INLINE void full_deriv(const struct tick_ctx *c, const struct
 {
   const struct sitl_plant_input *in = c->in;
   const double cz = f->cst[st], cz2 = f->c2[st];
-  double ro[4];
-  for (int j = 0; j < 4; j++) {
-    ro[j] = f->P0[j] + (cz * f->P1[j] + cz2 * f->P2[j]);
-  }
-  double tau[3];
+  /* the rotors: u2, u3 and u4, kflap Tsum (scalar: P0[j] + (cz P1[j] + cz2 P2[j])) */
+  const v2d ro01 = f->P0a + (cz * f->P1a + cz2 * f->P2a);
+  const v2d ro23 = f->P0b + (cz * f->P1b + cz2 * f->P2b);
+  v2d tau01 = ro01;
+  double tau2 = ro23[0];
   if (!fast && in->torque_override) {
-    for (int i = 0; i < 3; i++) {
-      tau[i] = in->tau[i];
-    }
-  } else {
-    for (int i = 0; i < 3; i++) {
-      tau[i] = ro[i];
-    }
+    tau01 = (v2d){ in->tau[0], in->tau[1] };
+    tau2 = in->tau[2];
   }
-  const double qw = x->q[0], qx = x->q[1], qy = x->q[2], qz = x->q[3];
+  const double qw = x->q01[0], qx = x->q01[1], qy = x->q23[0], qz = x->q23[1];
   /* R = I + 2 / |q|^2 (w [v]x + [v]x^2): the rotation of q / |q| (a stage's q
-   * is off the unit sphere by O(h^2)), its first two columns */
+   * is off the unit sphere by O(h^2)), its first two columns:
+   * R00 = 1 - (qy y2 + qz z2), R11 = 1 - (qx x2 + qz z2), R10 = qx y2 + qw z2,
+   * R01 = qx y2 - qw z2, R20 = qx z2 - qw y2, R21 = qy z2 + qw x2 */
   const double s2 = 2.0 / (qw * qw + qx * qx + qy * qy + qz * qz);
   const double x2 = qx * s2, y2 = qy * s2, z2 = qz * s2;
-  const double R00 = 1.0 - (qy * y2 + qz * z2), R10 = qx * y2 + qw * z2, R20 = qx * z2 - qw * y2;
-  const double R01 = qx * y2 - qw * z2, R11 = 1.0 - (qx * x2 + qz * z2), R21 = qy * z2 + qw * x2;
+  const v2d one = { 1.0, 1.0 }, pm = { 1.0, -1.0 };
+  const v2d R00_11 = one - ((v2d){ qy, qx } * (v2d){ y2, x2 } + (v2d){ qz, qz } * (v2d){ z2, z2 });
+  const double a = qx * y2, b = qw * z2;
+  const v2d R10_01 = (v2d){ a, a } + (v2d){ b, b } * pm;
+  const v2d R20_21 = (v2d){ qx, qy } * (v2d){ z2, z2 } + (v2d){ qw, qw } * (v2d){ -y2, x2 };
   /* gravity -m g c [sin(phi) cos(theta), sin(theta), 0] = -m g c [R21, -R20, 0] */
-  double td0 = in->tau_d[0] - c->mgc * R21;
-  double td1 = in->tau_d[1] + c->mgc * R20;
+  const v2d mgc = { c->mgc, c->mgc };
+  v2d td01 = (v2d){ in->tau_d[0], in->tau_d[1] } + mgc * (v2d){ -R20_21[1], R20_21[0] };
   double td2 = in->tau_d[2];
   if (fast || in->aero != NULL) {
-    const double vb0 = R00 * v[0] + R10 * v[1] + R20 * v[2];
-    const double vb1 = R01 * v[0] + R11 * v[1] + R21 * v[2];
-    const double A = ro[3] - kd;
-    td0 += A * vb1;
-    td1 -= A * vb0;
+    /* (vb0, vb1) = (R00 v0 + R10 v1) + R20 v2, (R01 v0 + R11 v1) + R21 v2 */
+    const v2d c0 = { R00_11[0], R10_01[1] }, c1 = { R10_01[0], R00_11[1] };
+    const v2d vb = (c0 * (v2d){ v[0], v[0] } + c1 * (v2d){ v[1], v[1] }) + R20_21 * (v2d){ v[2], v[2] };
+    const double A = ro23[1] - kd;
+    td01 = td01 + (v2d){ A, A } * (v2d){ vb[1], -vb[0] };
   }
   if (!fast && in->dist != NULL) {
     double Om[SITL_ROTORS], T[SITL_ROTORS] = { 0.0, 0.0, 0.0, 0.0 };
@@ -724,27 +743,31 @@ static SITL_ALWAYS_INLINE void full_deriv(const struct tick_ctx *c, const struct
     full_stage_state(x, Om, ref, &xs, &k);
     double extra[3] = { 0.0, 0.0, 0.0 };
     in->dist(in->dist_ctx, t, c->pl, &xs, &k, T, extra);
-    td0 += extra[0];
-    td1 += extra[1];
+    td01 = td01 + (v2d){ extra[0], extra[1] };
     td2 += extra[2];
   }
   const double Jr_Omr = (!fast && isfinite(c->Omr)) ? c->pl->p.Jr * c->Omr : f->R0 + cz * f->R1;
-  const double p = x->w[0], q = x->w[1], r = x->w[2];
-  /* Jp omegadot = tau + tau_g + tau_d - omega x (Jp omega) - omega x [0, 0, -Jr Omr] */
-  dx->w[0] = (tau[0] + td0 + q * (r * f->dJ[0] + Jr_Omr)) * f->iJ[0];
-  dx->w[1] = (tau[1] + td1 + p * (r * f->dJ[1] - Jr_Omr)) * f->iJ[1];
-  dx->w[2] = (tau[2] + td2 + p * q * f->dJ[2]) * f->iJ[2];
-  sitl_kin_quat_rate(x->q, x->w, dx->q);
+  const double p = x->w01[0], q = x->w01[1], r = x->w2;
+  /* Jp omegadot = tau + tau_g + tau_d - omega x (Jp omega) - omega x [0, 0, -Jr Omr]:
+   * ((tau0 + td0) + q (r dJ0 + Jr Omr)) / Jx', ((tau1 + td1) + p (r dJ1 - Jr Omr)) / Jy' */
+  const v2d rr = { r, r };
+  dx->w01 = ((tau01 + td01) + (v2d){ q, p } * (rr * f->dJ01 + (v2d){ Jr_Omr, -Jr_Omr })) * f->iJ01;
+  dx->w2 = (tau2 + td2 + p * q * f->dJ[2]) * f->iJ[2];
+  /* qdot = 1/2 q (x) (0, omega) as sitl_kin_quat_rate():
+   * -((q1 hp + q2 hq) + q3 hr), (q0 hp + q2 hr) - q3 hq, (q0 hq + q3 hp) - q1 hr, (q0 hr + q1 hq) - q2 hp */
+  const double hp = 0.5 * p, hq = 0.5 * q, hr = 0.5 * r;
+  dx->q01 = ((v2d){ qx, qw } * (v2d){ hp, hp } + (v2d){ qy, qy } * (v2d){ hq, hr } + (v2d){ qz, qz } * (v2d){ hr, -hq }) *
+            (v2d){ -1.0, 1.0 };
+  dx->q23 = (v2d){ qw, qw } * (v2d){ hq, hr } + (v2d){ qz, qx } * (v2d){ hp, hq } + (v2d){ qx, qy } * (v2d){ -hr, -hp };
 }
 
 static inline void full_axpy(const struct full_x *x, double a, const struct full_x *k, struct full_x *y)
 {
-  for (int i = 0; i < 4; i++) {
-    y->q[i] = x->q[i] + a * k->q[i];
-  }
-  for (int i = 0; i < 3; i++) {
-    y->w[i] = x->w[i] + a * k->w[i];
-  }
+  const v2d aa = { a, a };
+  y->q01 = x->q01 + aa * k->q01;
+  y->q23 = x->q23 + aa * k->q23;
+  y->w01 = x->w01 + aa * k->w01;
+  y->w2 = x->w2 + a * k->w2;
 }
 
 /* |v| of the air velocity times kdrag (the frame drag's coefficient). */
@@ -761,14 +784,16 @@ static SITL_ALWAYS_INLINE void full_substeps(const struct tick_ctx *c, double t0
   struct full_ctx f;
   full_ctx_init(&f, c, h);
   struct full_x x, y, k;
+  double q0[4];
   if (memcmp(pl->x.eul, pl->trig_eul, sizeof(pl->trig_eul)) == 0) {
-    memcpy(x.q, pl->q, sizeof x.q);
+    memcpy(q0, pl->q, sizeof q0);
   } else {
-    sitl_kin_quat_of_euler(pl->x.eul, x.q);
+    sitl_kin_quat_of_euler(pl->x.eul, q0);
   }
-  for (int i = 0; i < 3; i++) {
-    x.w[i] = pl->x.rate[i];
-  }
+  x.q01 = (v2d){ q0[0], q0[1] };
+  x.q23 = (v2d){ q0[2], q0[3] };
+  x.w01 = (v2d){ pl->x.rate[0], pl->x.rate[1] };
+  x.w2 = pl->x.rate[2];
   double z[SITL_ROTORS];
   for (int i = 0; i < SITL_ROTORS; i++) {
     z[i] = pl->x.Omega[i] - c->Om_cmd[i];
@@ -803,23 +828,26 @@ static SITL_ALWAYS_INLINE void full_substeps(const struct tick_ctx *c, double t0
     for (int i = 0; i < SITL_ROTORS; i++) {
       z[i] *= f.cend;
     }
-    for (int j = 0; j < 4; j++) {
-      f.P1[j] *= f.cend;
-      f.P2[j] *= cend2;
-    }
+    f.P1a = f.P1a * (v2d){ f.cend, f.cend };
+    f.P1b = f.P1b * (v2d){ f.cend, f.cend };
+    f.P2a = f.P2a * (v2d){ cend2, cend2 };
+    f.P2b = f.P2b * (v2d){ cend2, cend2 };
     f.R1 *= f.cend;
   }
   /* back on the unit sphere once a tick (RK4 leaves |q| - 1 of order (h |omega|)^5) */
-  const double n = 1.0 / sqrt(x.q[0] * x.q[0] + x.q[1] * x.q[1] + x.q[2] * x.q[2] + x.q[3] * x.q[3]);
+  const double q1[4] = { x.q01[0], x.q01[1], x.q23[0], x.q23[1] };
+  const double n = 1.0 / sqrt(q1[0] * q1[0] + q1[1] * q1[1] + q1[2] * q1[2] + q1[3] * q1[3]);
   for (int i = 0; i < 4; i++) {
-    pl->q[i] = x.q[i] * n;
+    pl->q[i] = q1[i] * n;
   }
   double eul[3];
   sitl_kin_euler_of_quat(pl->q, pl->x.eul, eul, &pl->trig);
   for (int i = 0; i < 3; i++) {
     pl->x.eul[i] = eul[i];
-    pl->x.rate[i] = x.w[i];
   }
+  pl->x.rate[0] = x.w01[0];
+  pl->x.rate[1] = x.w01[1];
+  pl->x.rate[2] = x.w2;
   memcpy(pl->trig_eul, eul, sizeof(pl->trig_eul));
   for (int i = 0; i < SITL_ROTORS; i++) {
     pl->x.Omega[i] = c->Om_cmd[i] + z[i];

@@ -30,7 +30,9 @@
  *   Jp omegadot = tau + tau_g + tau_d - omega x (Jp omega) - omega x h,
  *   h = [0, 0, -Jr Omr], tau_g = [-m g c sin(phi) cos(theta), -m g c sin(theta), 0],
  *   Jp = diag(Jx', Jy', Jzz), exact ZYX kinematics (CONTROL_SPEC section 1);
- *   state = Euler angles and body rates p, q, r.
+ *   state = Euler angles and body rates p, q, r; the tick integrates the
+ *   attitude quaternion (struct sitl_plant.q) instead of the Euler angles
+ *   and derives the angles from it once a tick (docs/SITL_MODEL.md section 1).
  *
  * Both presets share the rotor model: Omega_cmd,i = sqrt(min(max(T_cmd,i, 0), T_max) / kT),
  * first-order lag dOmega_i/dt = (Omega_cmd,i - Omega_i) / motor_tau
@@ -41,7 +43,9 @@
  * Omr = Omega1 - Omega2 + Omega3 - Omega4 from the actual rotor speeds.
  *
  * Inputs are held over a control tick (zero-order hold). The tick is
- * integrated by `substeps` classical RK4 steps of h = dt / substeps. The
+ * integrated by `substeps` classical RK4 steps of h = dt / substeps (FULL:
+ * on the quaternion and the body rates, the rotor lag's stages in closed
+ * form, sitl_plant.c). The
  * disturbance torque is the constant `tau_d` of the input plus an optional
  * callback evaluated at every RK4 stage (so an aerodynamic torque can
  * follow the attitude and the rotor thrusts inside the tick); a second
@@ -191,9 +195,11 @@ struct sitl_plant {
   double k_zx_y;              ///< (Jzz - Jx') / Jy' of Eq. 8 (derived)
   double k_xy_z;              ///< (Jxx - Jyy) / Jzz of Eq. 8 (derived)
   /**
-   * sin/cos (libm) of trig_eul, kept by sitl_plant_tick() for the state it
-   * ends on, so the next tick, the sensors and the truth share one set a
-   * tick; sitl_plant_trig() uses it only for bitwise the same angles.
+   * sin/cos of trig_eul, kept by sitl_plant_tick() for the state it ends on,
+   * so the next tick, the sensors and the truth share one set a tick;
+   * sitl_plant_trig() uses it only for bitwise the same angles. PAPER: libm's;
+   * FULL: from the rotation matrix of q (sitl_kin_euler_of_quat(), within an
+   * ulp or two of libm's on the same angles).
    */
   struct sitl_kin_trig trig;
   double trig_eul[3];         ///< the angles of trig
@@ -243,8 +249,8 @@ void sitl_plant_set_efficiency(struct sitl_plant *pl, int i, double eff);
 
 /**
  * sin/cos of x's Euler angles: the plant's cached set when x holds bitwise
- * the angles of the state the last tick ended on, libm otherwise (the same
- * doubles either way).
+ * the angles of the state the last tick ended on, libm otherwise (PAPER: the
+ * same doubles either way; FULL: within an ulp or two).
  */
 void sitl_plant_trig(const struct sitl_plant *pl, const struct sitl_plant_state *x, struct sitl_kin_trig *k);
 
