@@ -26,6 +26,7 @@
 
 #include "sitl_plant.h"
 #include "sitl_aero.h"
+#include "sitl_hot.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -854,7 +855,7 @@ static SITL_ALWAYS_INLINE void full_substeps(const struct tick_ctx *c, double t0
   }
 }
 
-int sitl_plant_tick(struct sitl_plant *pl, const struct sitl_plant_input *in, double dt, int substeps)
+SITL_HOT int sitl_plant_tick(struct sitl_plant *pl, const struct sitl_plant_input *in, double dt, int substeps)
 {
   if (substeps < 1) {
     substeps = 1;
