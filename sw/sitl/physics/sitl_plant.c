@@ -111,8 +111,8 @@ static void trig_step(double *s, double *c, double a_new, double d)
   *c = c0 + (c0 * cm1 - s0 * sd);
 }
 
-void sitl_kin_trig_advance(const struct sitl_kin_trig *k0, const double eul0[3], const double eul1[3],
-                           struct sitl_kin_trig *k1)
+static inline void trig_advance(const struct sitl_kin_trig *k0, const double eul0[3], const double eul1[3],
+                                struct sitl_kin_trig *k1)
 {
   const double d[3] = { eul1[0] - eul0[0], eul1[1] - eul0[1], eul1[2] - eul0[2] };
   if (!(fabs(d[0]) <= SITL_TRIG_STEP_MAX && fabs(d[1]) <= SITL_TRIG_STEP_MAX && fabs(d[2]) <= SITL_TRIG_STEP_MAX)) {
@@ -139,6 +139,12 @@ void sitl_kin_trig_advance(const struct sitl_kin_trig *k0, const double eul0[3],
   k1->ct = c1[1];
   k1->ss = s1[2];
   k1->cs = c1[2];
+}
+
+void sitl_kin_trig_advance(const struct sitl_kin_trig *k0, const double eul0[3], const double eul1[3],
+                           struct sitl_kin_trig *k1)
+{
+  trig_advance(k0, eul0, eul1, k1);
 }
 
 static void plant_trig_keep(struct sitl_plant *pl)
@@ -477,7 +483,7 @@ static double rk4_mix(double x, double h6, double k1, double k2, double k3, doub
   return x + h6 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
-static void state_rk4(struct sitl_plant_state *x, double h, const struct sitl_plant_state k[4])
+static inline void state_rk4(struct sitl_plant_state *x, double h, const struct sitl_plant_state k[4])
 {
   const double h6 = h / 6.0;
   for (int i = 0; i < 3; i++) {
@@ -523,18 +529,18 @@ static SITL_ALWAYS_INLINE void plant_substeps(const struct tick_ctx *c, double t
     }
     plant_deriv_k(c, t, aero ? in->air[0] : NULL, &x, &kx, &k[0], fast, full);
     state_axpy(&x, 0.5 * h, &k[0], &y);
-    sitl_kin_trig_advance(&kx, x.eul, y.eul, &ky);
+    trig_advance(&kx, x.eul, y.eul, &ky);
     plant_deriv_k(c, t + 0.5 * h, aero ? in->air[1] : NULL, &y, &ky, &k[1], fast, full);
     state_axpy(&x, 0.5 * h, &k[1], &y);
-    sitl_kin_trig_advance(&kx, x.eul, y.eul, &ky);
+    trig_advance(&kx, x.eul, y.eul, &ky);
     plant_deriv_k(c, t + 0.5 * h, aero ? in->air[1] : NULL, &y, &ky, &k[2], fast, full);
     state_axpy(&x, h, &k[2], &y);
-    sitl_kin_trig_advance(&kx, x.eul, y.eul, &ky);
+    trig_advance(&kx, x.eul, y.eul, &ky);
     plant_deriv_k(c, t + h, aero ? in->air[2] : NULL, &y, &ky, &k[3], fast, full);
     y = x;
     state_rk4(&x, h, k);
     if (s + 1 < substeps) {
-      sitl_kin_trig_advance(&kx, y.eul, x.eul, &kx);
+      trig_advance(&kx, y.eul, x.eul, &kx);
     }
   }
   *xp = x;
