@@ -13,6 +13,7 @@ target_include_directories(sitl_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(sitl_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../airborne/modules/stabilization)
 target_link_libraries(sitl_physics PUBLIC m)
 # No contraction: the same seed gives the same bytes on every host.
+# -fno-math-errno: sqrt inline without its errno branch (no value changes).
 target_compile_options(sitl_physics PRIVATE -ffp-contract=off -fno-math-errno)
 # The plant integration is 85 % of a Monte Carlo run: -O3 inlines the RK4
 # stages into the tick (about 10 % fewer instructions; no reassociation, no
