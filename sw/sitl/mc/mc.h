@@ -138,6 +138,11 @@ int mc_describe(FILE *fp);
 const struct sitl_col *mc_csv_columns(size_t *n);
 /** The column table with (fault_cols != 0) or without the fault columns. */
 const struct sitl_col *mc_csv_columns_for(int fault_cols, size_t *n);
+/** What column c of the runs CSV holds, from the way it is written: "key" (law,
+ *  run, seed), "drawn" (a drawn plant, wind or noise parameter), "outcome"
+ *  (status, diverged), "metric", "fault" (a drawn fault parameter), "check"
+ *  (the checksum: no accessor). For --describe, so that no tool lists them. */
+const char *mc_csv_role(const struct sitl_col *c);
 int mc_csv_row(char *buf, size_t len, const char *law, long i, const struct mc_draw *d, int rc,
                const struct sitl_metrics *m);
 /** The cell of column col (< the table's length) in that row. */
@@ -211,8 +216,8 @@ int mc_pool_run(const struct mc_campaign *c, struct mc_out *out, long jobs, long
 /* mc_merge.c */
 int mc_merge(const struct mc_opts *o);
 
-/* mc_report.c: mc_report.py next to the executable, or SMC_MC_REPORT */
-int mc_report_check(void);
-int mc_report(const char *csv, const char *dir, const char *scenario, const char *meta);
+/* mc_launch_report.c: mc_report.py next to the executable, or SMC_MC_REPORT */
+int mc_launch_report_check(void);
+int mc_launch_report(const char *csv, const char *dir, const char *scenario, const char *meta);
 
 #endif /* MC_H */
