@@ -136,8 +136,21 @@ static void wind_substep(void *ctx, double t, double h)
 {
   struct sitl_physics *w = (struct sitl_physics *)ctx;
   sitl_wind_step(&w->wind, h);
-  sitl_wind_velocity(&w->wind, t, w->air[0]);
-  if (sitl_wind_gust_off(&w->c.wind, t, t + h)) {
+  const bool off = sitl_wind_gust_off(&w->c.wind, t, t + h);
+  if (off) {
+    /* no gust: sitl_wind_velocity()'s sum with its gust term, 0.0, added
+     * as it adds it (speed + 0.0 + u is speed + u to the bit, -0.0 aside:
+     * speed >= 0 makes speed + 0.0 the same double) */
+    const struct sitl_wind *wd = &w->wind;
+    const double along = wd->c.speed + 0.0 + wd->uvw[0];
+    for (int i = 0; i < 3; i++) {
+      w->air[0][i] = along * wd->d[i] + wd->uvw[1] * wd->e_v[i];
+    }
+    w->air[0][2] += wd->uvw[2];
+  } else {
+    sitl_wind_velocity(&w->wind, t, w->air[0]);
+  }
+  if (off) {
     /* no gust over the substep: the same velocity at every stage */
     memcpy(w->air[1], w->air[0], sizeof w->air[0]);
     memcpy(w->air[2], w->air[0], sizeof w->air[0]);
