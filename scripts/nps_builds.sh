@@ -18,7 +18,7 @@ nps_law_number() {
   echo "$n"
 }
 
-nps_is_stock() { case $1 in int_quat|int_quat_i|indi_simple) return 0 ;; esac; return 1; }
+nps_is_stock() { case $1 in int_quat|int_quat_i|indi_simple|indi) return 0 ;; esac; return 1; }
 
 # nps_build_name CONTROLLER: the aircraft whose simsitl flies it
 nps_build_name() { if nps_is_stock "$1"; then echo "smc_ardrone2_nps_$1"; else echo smc_ardrone2; fi; }

@@ -7,7 +7,8 @@ CONTROLLER is "own" (the base airframe renamed only: the SMC build whose law
 is chosen at run time by the module smc_nps_run), an SMC-family law name (smc, ntsmc, svntsmc, svntsmc_fa, ...:
 the airframe gets LAW = SMC_LAW_<NAME>, so a law added to enum smc_law needs
 no change here) or one of Paparazzi's stock controllers "int_quat" and
-"indi_simple", and "int_quat_i" (int_quat with its integrator on) (stock motor_mixing instead of the SMC modules, gains below
+"indi_simple", "int_quat_i" (int_quat with its integrator on) and "indi"
+(Paparazzi's full INDI, stabilization_indi: WLS allocation to the rotors) (stock motor_mixing instead of the SMC modules, gains below
 derived from the same JSBSim model). WIND is 0 or a wind speed in m/s (NPS
 wind from the west, Milspec turbulence of the base airframe's severity).
 Everything else (model, guidance, flight plan, telemetry) is the base
@@ -72,13 +73,70 @@ INDI = """
     <define name="REF_RATE_P" value="14.3"/>
     <define name="REF_RATE_Q" value="14.3"/>
     <define name="REF_RATE_R" value="14.3"/>
-    <define name="FILT_CUTOFF" value="3.2"/>
-    <define name="ACT_FREQ_P" value="31.7"/>
-    <define name="ACT_FREQ_Q" value="31.7"/>
-    <define name="ACT_FREQ_R" value="31.7"/>
+    <define name="FILT_CUTOFF" value="%s"/>
+    <define name="FILT_CUTOFF_RDOT" value="%s"/>
+    <define name="ACT_FREQ_P" value="%s"/>
+    <define name="ACT_FREQ_Q" value="%s"/>
+    <define name="ACT_FREQ_R" value="%s"/>
     <define name="USE_ADAPTIVE" value="FALSE"/>
     <define name="ADAPTIVE_MU" value="0.0001"/>
   </section>
+"""
+
+
+def indi_define(i, value):
+    """An INDI-simple compile-time define read at run time: smc_nps_indi_define(i, value)
+    of the module smc_nps_run (its table smc_nps_indi_defines, the same order), which
+    returns the item of SMC_NPS_INDI of that name (filt_cutoff, ...) or value. A GNU C
+    statement expression (NPS compiles with -std=gnu99), so no header is needed."""
+    return "({ extern float smc_nps_indi_define(int i, float dflt); smc_nps_indi_define(%d, %sf); })" % (i, value)
+
+
+# the defaults: FILT_CUTOFF 3.2 Hz (also FILT_CUTOFF_RDOT), ACT_FREQ 31.7 rad/s (bebop2_indi);
+# FILT_CUTOFF_P, _Q, _R stay undefined: defining one switches on a feedback rate filter
+INDI = INDI % tuple(indi_define(i, v) for i, v in enumerate(("3.2", "3.2", "31.7", "31.7", "31.7")))
+
+# Full INDI (stabilization_indi: WLS allocation straight to the four rotors).
+# No ardrone2 airframe of Paparazzi flies it; the effectiveness is the same
+# JSBSim model's, per rotor in servo order (NW, NE, SE, SW = front left,
+# front right, back right, back left), scaled by INDI_G_SCALING (1000):
+#   roll, pitch: 1000 (1.5569 N / 9600) 0.1237 m / 6.779e-3 kg m^2 = 2.959
+#   yaw:         1000 (1.5569 N / 9600) 0.1 m / 1.3558e-2 kg m^2   = 1.196
+#     (signs of the stock QUAD_X mixer: front left and back right CW)
+#   thrust:      1000 (1.5569 N / 9600) / 0.4 kg                   = 0.405 (down)
+# gains, filter and actuator model those of INDI-simple above (bebop2_indi);
+# the rest the module's documented defaults
+INDI_FULL = """
+  <section name="STABILIZATION_ATTITUDE_INDI" prefix="STABILIZATION_INDI_">
+    <define name="G1_ROLL" value="{2.959, -2.959, -2.959, 2.959}"/>
+    <define name="G1_PITCH" value="{2.959, 2.959, -2.959, -2.959}"/>
+    <define name="G1_YAW" value="{-1.196, 1.196, -1.196, 1.196}"/>
+    <define name="G1_THRUST" value="{-0.405, -0.405, -0.405, -0.405}"/>
+    <define name="G2" value="{0.0, 0.0, 0.0, 0.0}"/>
+    <define name="REF_ERR_P" value="170.0"/>
+    <define name="REF_ERR_Q" value="170.0"/>
+    <define name="REF_ERR_R" value="170.0"/>
+    <define name="REF_RATE_P" value="14.3"/>
+    <define name="REF_RATE_Q" value="14.3"/>
+    <define name="REF_RATE_R" value="14.3"/>
+    <define name="FILT_CUTOFF" value="3.2"/>
+    <define name="ESTIMATION_FILT_CUTOFF" value="3.2"/>
+    <define name="ACT_FREQ" value="{31.7, 31.7, 31.7, 31.7}"/>
+    <define name="ACT_IS_SERVO" value="{0, 0, 0, 0}"/>
+    <define name="ACT_PREF" value="{0.0, 0.0, 0.0, 0.0}"/>
+    <define name="USE_ADAPTIVE" value="FALSE"/>
+    <define name="ADAPTIVE_MU" value="0.0001"/>
+  </section>
+"""
+
+# full INDI writes actuators_pprz[] itself (servo order): NPS reads it (NO_MOTOR_MIXING)
+INDI_FULL_LAWS = """
+  <command_laws>
+    <set servo="TOP_LEFT" value="actuators_pprz[0]"/>
+    <set servo="TOP_RIGHT" value="actuators_pprz[1]"/>
+    <set servo="BOTTOM_RIGHT" value="actuators_pprz[2]"/>
+    <set servo="BOTTOM_LEFT" value="actuators_pprz[3]"/>
+  </command_laws>
 """
 
 STOCK_MIXING = """
@@ -107,7 +165,7 @@ def remove_section(s, name):
 # the stock controllers a variant can fly; int_quat_i is int_quat with its
 # integrator on (IGAIN 200 on every axis, the value most of Paparazzi's
 # int_quat examples use; the ardrone2 example has 0)
-STOCK_CONTROLLERS = ("int_quat", "int_quat_i", "indi_simple")
+STOCK_CONTROLLERS = ("int_quat", "int_quat_i", "indi_simple", "indi")
 INT_QUAT_IGAIN = "200"
 
 
@@ -115,6 +173,14 @@ def stock(s, ctrl):
     if ctrl == "int_quat_i":
         s = stock(s, "int_quat")
         return re.sub(r'(<define name="(PHI|THETA|PSI)_IGAIN" value=")0"', r'\g<1>%s"' % INT_QUAT_IGAIN, s)
+    if ctrl == "indi":
+        s = s.replace('<module name="stabilization" type="smc"/>', '<module name="stabilization" type="indi"/>')
+        s = s.replace('    <module name="smc_motor_mixing"/>\n', "")
+        s = re.sub(r"\n  <command_laws>.*?</command_laws>\n", INDI_FULL_LAWS, s, flags=re.S)
+        for sec in ("STABILIZATION_SMC", "SMC_MOTOR_MIXING", "STABILIZATION_ATTITUDE"):
+            s = remove_section(s, sec)
+        # the setpoint limits of STABILIZATION_ATTITUDE (INT_QUAT's section) are read by INDI too
+        return s.replace("\n  <section name=\"IMU\"", INT_QUAT + INDI_FULL + "\n  <section name=\"IMU\"", 1)
     s = s.replace('<module name="stabilization" type="smc"/>', '<module name="stabilization" type="%s"/>' % ctrl)
     s = s.replace('<module name="smc_motor_mixing"/>', '<module name="motor_mixing"/>')
     s = re.sub(r"\n  <command_laws>.*?</command_laws>\n", "\n", s, flags=re.S)

@@ -11,8 +11,11 @@
       GCS pages, e.g. "law=6,mu_phi=8"; ignored by a stock controller: an
       error there),
       SMC_NPS_INDI ("name=value,..." of Paparazzi's INDI-simple GCS settings
-      kp_p, kd_p, ctl_eff_p (and _q, _r), g2, use_adaptive, within their
-      ranges; an error in a build without INDI-simple),
+      kp_p, kd_p, ctl_eff_p (and _q, _r), g2, use_adaptive,
+      max_yaw_rate_attitude, within their ranges, and the compile-time
+      defines FILT_CUTOFF, FILT_CUTOFF_RDOT, ACT_FREQ_P, _Q, _R as
+      filt_cutoff, ... where the airframe routes them through
+      smc_nps_indi_define(); an error in a build without INDI-simple),
       SMC_NPS_WIND ("speed dir severity": m/s, rad, Milspec severity),
       SMC_NPS_GUST ("t0 duration extra": a step of extra m/s of wind),
       SMC_NPS_GYRO_NOISE (rad/s, standard deviation of every gyro axis),

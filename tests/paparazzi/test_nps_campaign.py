@@ -178,8 +178,83 @@ def test_tune():
     s = t.settings_string("smc_dob", [6, 8, 1, 30, 3, 4])
     check(s == "lambda_phi=6,lambda_theta=6,mu_phi=8,mu_theta=8,phi_bl=1,dob_L_phi=30,dob_L_theta=30,"
           "lambda_psi=3,mu_psi=4", "roll and pitch tied in the SMC knobs")
-    check(len(t.KNOBS["smc_dob"][1]) == len(t.KNOBS["indi_simple"][1]), "as many knobs for SMC_DOB as for INDI-simple")
+    check(all(len(t.KNOBS["indi_simple"][1]) >= len(k[1]) for k in t.KNOBS.values()),
+          "INDI-simple, the reference, gets at least as many knobs as each SMC-family law")
+    check(set(t.KNOBS) >= {"smc_dob", "ismc", "indi_simple"}, "smc_dob, ismc and indi_simple tunable")
+    x = t.extra_vector("indi_simple", "kp_p=244,kp_q=244,kd_p=10,ctl_eff_p=0.0045")
+    check(list(x) == [244, 10, 0.0045, 170, 14.3, 0.0048, 3.2, 31.7],
+          "--extra: the knobs it names, the others at their start values")
+    try:
+        t.extra_vector("indi_simple", "kp_p=244,lambda_phi=3")
+        check(False, "--extra with a knob of another controller is refused")
+    except SystemExit as e:
+        check("lambda_phi" in str(e) and "indi_simple" in str(e), "--extra with a foreign knob is refused, naming it")
     check(all(lo <= x0 <= hi for k in t.KNOBS.values() for _, _, x0, lo, hi in k[1]), "start values within the ranges")
+
+def test_equivalent():
+    # ismc inside its boundary layer: kp = lambda mu / PHI_BL (angle), INDI-simple's kp twice that
+    # (it feeds the quaternion error sin(e/2)), kd = lambda + mu / PHI_BL; by hand:
+    # lambda 5, mu 8, PHI_BL 2: kp 2 * 5 * 8 / 2 = 40, kd 5 + 4 = 9; yaw 2, 6: kp 2 * 2 * 6 / 2 = 12, kd 5;
+    # incr_wn 62.83185 rad/s = 10 Hz; incr_act_tau 0.025 s = 40 rad/s
+    e = dict(x.split("=") for x in c.indi_equivalent(
+        "ismc", "law=7,lambda_phi=5,lambda_theta=5,mu_phi=8,mu_theta=8,phi_bl=2,lambda_psi=2,mu_psi=6,"
+        "incr_wn=62.83185,incr_act_tau=0.025").split(","))
+    e = {k: float(v) for k, v in e.items()}
+    want = {"kp_p": 40, "kp_q": 40, "kd_p": 9, "kd_q": 9, "kp_r": 12, "kd_r": 5, "filt_cutoff": 10.0,
+            "filt_cutoff_rdot": 10.0, "act_freq_p": 40, "act_freq_q": 40, "act_freq_r": 40,
+            "ctl_eff_p": 0.0118, "ctl_eff_q": 0.0118, "ctl_eff_r": 0.0048}
+    check(set(e) == set(want) and all(abs(e[k] - v) < 1e-4 * max(1.0, v) for k, v in want.items()),
+          "INDI-simple gains equivalent to ismc's (kp twice lambda mu / PHI_BL, kd, filter in Hz, actuator)")
+    laws = {"ismc": 7}
+    with tempfile.TemporaryDirectory() as tmp:
+        f = os.path.join(tmp, "tuned.json")
+        with open(f, "w") as fh:
+            json.dump({"ismc": {"variable": "SMC_NPS_SET", "settings": "lambda_phi=5,mu_phi=8"}}, fh)
+        env = c.controller_settings("indi_simple_eq_ismc", laws, f)
+        check(list(env) == ["SMC_NPS_INDI"] and "kp_p=80," in env["SMC_NPS_INDI"]
+              and c.build_name("indi_simple_eq_ismc") == "smc_ardrone2_nps_indi_simple",
+              "indi_simple_eq_ismc: INDI-simple's build with ismc's tuned gains (PHI_BL 1: kp 2 * 5 * 8)")
+        try:
+            c.controller_settings("indi_simple_eq_smc_dob", laws, f)
+            check(False, "an equivalent of a law that is no INDI is refused")
+        except SystemExit as x:
+            check("smc_dob" in str(x), "an equivalent of a law that is no INDI is refused, naming it")
+
+
+def test_variants():
+    sys.path.insert(0, os.path.join(REPO, "scripts"))
+    import nps_variants as v
+    base = open(os.path.join(REPO, "conf", "airframes", "smc_ardrone2.xml")).read()
+    # INDI-simple's defines read at run time: index i of the variant = row i of the C table
+    src = open(os.path.join(REPO, "sw", "airborne", "modules", "stabilization", "smc_nps_run.c")).read()
+    table = src[src.index("smc_nps_indi_defines[] = {"):]
+    names = [m for m in __import__("re").findall(r'\{ "([a-z_]+)",', table[:table.index("};")])]
+    s = v.variant(base, "x", "indi_simple", 0)
+    ok = True
+    for define, name in (("FILT_CUTOFF", "filt_cutoff"), ("FILT_CUTOFF_RDOT", "filt_cutoff_rdot"),
+                         ("ACT_FREQ_P", "act_freq_p"), ("ACT_FREQ_Q", "act_freq_q"), ("ACT_FREQ_R", "act_freq_r")):
+        m = __import__("re").search(r'<define name="%s" value="[^"]*smc_nps_indi_define\((\d+), ' % define, s)
+        ok = ok and m is not None and name in names and int(m.group(1)) == names.index(name)
+    check(ok and len(names) == 5, "INDI-simple's FILT_CUTOFF, _RDOT, ACT_FREQ_P, _Q, _R read at run time, "
+          "each by its row of smc_nps_run.c's table")
+    check("FILT_CUTOFF_P" not in s, "FILT_CUTOFF_P stays undefined (defining it switches on a rate filter)")
+    ET.fromstring(s)
+    f = ET.fromstring(v.variant(base, "y", "indi", 0))
+    mods = [m.get("type") for m in f.iter("module") if m.get("name") == "stabilization"]
+    mix = [m for m in f.iter("module") if "motor_mixing" in (m.get("name") or "")]
+    d = {e.get("name"): e.get("value") for sec in f.iter("section")
+         if sec.get("name") == "STABILIZATION_ATTITUDE_INDI" for e in sec.iter("define")}
+    # per rotor, x 1000 (INDI_G_SCALING): full command 1.5569 N over 9600 counts, arms
+    # 4.87 in = 0.1237 m, Jxx 6.779e-3, Jzz 1.3558e-2 kg m^2, the yaw couple 0.1 m, mass 0.4 kg
+    f1 = 1.5569 / 9600 * 1000
+    row = lambda k: [float(x) for x in d[k].strip("{}").split(",")]  # noqa: E731
+    g = {"G1_ROLL": [1, -1, -1, 1], "G1_PITCH": [1, 1, -1, -1]}
+    close = all(abs(a - sg * f1 * 0.123698 / 6.779e-3) < 2e-3 for k, sgn in g.items() for a, sg in zip(row(k), sgn))
+    close = close and all(abs(a - sg * f1 * 0.1 / 1.3558e-2) < 2e-3 for a, sg in zip(row("G1_YAW"), [-1, 1, -1, 1]))
+    close = close and all(abs(a + f1 / 0.4) < 2e-3 for a in row("G1_THRUST"))
+    check(mods == ["indi"] and not mix and close,
+          "full INDI variant: stabilization indi, no mixer, effectiveness of the model per rotor")
+
 
 def test_window():
     import nps_summary
@@ -198,6 +273,8 @@ test_draws()
 test_window()
 test_tune()
 test_tuned()
+test_equivalent()
+test_variants()
 test_model()
 test_report()
 print("%d failure(s)" % len(FAILS))

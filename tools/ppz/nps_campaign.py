@@ -44,7 +44,7 @@ import nps_authority as auth  # noqa: E402  (the rotor authority of a draw)
 import nps_summary  # noqa: E402  (read_truth, measure: the same metrics as make nps-test)
 
 MODEL = "simple_ardrone2"
-STOCK = ("int_quat", "int_quat_i", "indi_simple")
+STOCK = ("int_quat", "int_quat_i", "indi_simple", "indi")
 LBF_PER_CMD = 0.35
 HARD_HOVER_U = 0.8  # a run is hard when its most loaded rotor needs more than this at hover (or a rotor loss)
 
@@ -206,9 +206,53 @@ TUNED_FILE = os.path.join(SRC, "conf", "nps_tuned.json")   # gains of the *_tune
 TUNED_SUFFIX = "_tuned"
 
 
+EQ_PREFIX = "indi_simple_eq_"   # indi_simple_eq_LAW: INDI-simple with the linear gains of LAW's tuned gains
+
+
 def base_controller(ctrl):
-    """The build/law a controller flies: NAME_tuned flies NAME with the gains of TUNED_FILE."""
+    """The build/law a controller flies: NAME_tuned flies NAME with the gains of TUNED_FILE,
+    indi_simple_eq_LAW flies indi_simple with the equivalent gains of LAW's tuned ones."""
+    if ctrl.startswith(EQ_PREFIX):
+        return "indi_simple"
     return ctrl[:-len(TUNED_SUFFIX)] if ctrl.endswith(TUNED_SUFFIX) else ctrl
+
+
+# INDI-simple's effectiveness of the model (scripts/nps_variants.py, section INDI)
+INDI_G1_PQ, INDI_G1_R = 0.0118, 0.0048
+
+
+def indi_equivalent(law, settings):
+    """SMC_NPS_INDI of the INDI-simple equivalent to law's run-time settings "name=value,...".
+
+    Inside its boundary layer ismc is an INDI (CONTROL_SPEC 4.7.5,
+    tools/equivalent_gains.py): angular acceleration kp e - kd edot with
+    kp = lambda mu / PHI_BL, kd = lambda + mu / PHI_BL, its increment
+    filtered by a second-order filter of natural frequency incr_wn and its
+    rotors modelled by a first-order lag incr_act_tau. Paparazzi's
+    INDI-simple computes kd (kp q_err / kd - rate) with the quaternion error
+    q_err = sin(e / 2), so its kp is twice the angle gain; its filter cut-off
+    is incr_wn / (2 pi) Hz (a Butterworth: damping 0.707, incr_zeta's
+    default) and its actuator frequency 1 / incr_act_tau; the effectiveness
+    is the model's (ismc inverts the same model)."""
+    if law != "ismc":
+        sys.exit("nps_campaign: %s%s: only ismc has an INDI equivalent (CONTROL_SPEC 4.7.5)" % (EQ_PREFIX, law))
+    g = {"lambda_phi": 6.0, "mu_phi": 8.0, "lambda_psi": 3.0, "mu_psi": 4.0, "phi_bl": 1.0,
+         "incr_wn": 50.265482, "incr_act_tau": 0.02}   # the airframe's (smc_ardrone2.xml) and the defaults
+    for item in settings.split(","):
+        k, _, v = item.partition("=")
+        if k in g:
+            g[k] = float(v)
+    phi = g["phi_bl"]
+    out = {"kp_p": 2.0 * g["lambda_phi"] * g["mu_phi"] / phi, "kd_p": g["lambda_phi"] + g["mu_phi"] / phi,
+           "ctl_eff_p": INDI_G1_PQ, "kp_r": 2.0 * g["lambda_psi"] * g["mu_psi"] / phi,
+           "kd_r": g["lambda_psi"] + g["mu_psi"] / phi, "ctl_eff_r": INDI_G1_R,
+           "filt_cutoff": g["incr_wn"] / (2.0 * math.pi), "filt_cutoff_rdot": g["incr_wn"] / (2.0 * math.pi)}
+    for k in ("kp", "kd", "ctl_eff"):
+        out[k + "_q"] = out[k + "_p"]
+    if g["incr_act_tau"] > 0.0:
+        for k in ("act_freq_p", "act_freq_q", "act_freq_r"):
+            out[k] = 1.0 / g["incr_act_tau"]
+    return ",".join("%s=%.6g" % kv for kv in sorted(out.items()))
 
 
 def build_name(ctrl):
@@ -228,6 +272,9 @@ def tuned_gains(ctrl, path=TUNED_FILE):
 
 def controller_settings(ctrl, laws, tuned_file=TUNED_FILE):
     """Run-time settings of one controller: its law (SMC family) and, for NAME_tuned, its tuned gains."""
+    if ctrl.startswith(EQ_PREFIX):
+        law = ctrl[len(EQ_PREFIX):]
+        return {"SMC_NPS_INDI": indi_equivalent(law, tuned_gains(law + TUNED_SUFFIX, tuned_file)["SMC_NPS_SET"])}
     env = tuned_gains(ctrl, tuned_file) if ctrl.endswith(TUNED_SUFFIX) else {}
     c = base_controller(ctrl)
     if c not in STOCK:
@@ -329,9 +376,10 @@ def fly(a):
     for c in a.controllers:
         if base_controller(c) not in laws and base_controller(c) not in STOCK:
             sys.exit("nps_campaign: controller '%s' is neither an enum smc_law name (%s) nor one of %s"
-                     " (either may end in %s)" % (c, ", ".join(sorted(laws)), ", ".join(STOCK), TUNED_SUFFIX))
-        if c.endswith(TUNED_SUFFIX):
-            tuned_gains(c)
+                     " (either may end in %s; %sLAW: INDI-simple with LAW's tuned linear gains)"
+                     % (c, ", ".join(sorted(laws)), ", ".join(STOCK), TUNED_SUFFIX, EQ_PREFIX))
+        if c.endswith(TUNED_SUFFIX) or c.startswith(EQ_PREFIX):
+            controller_settings(c, laws)
         sim = os.path.join(ppz, "var", "aircrafts", build_name(c), "nps", "simsitl")
         if not os.access(sim, os.X_OK):
             sys.exit("nps_campaign: no NPS build %s for controller %s (make ppz-build, then make nps-campaign builds it)"

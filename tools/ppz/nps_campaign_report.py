@@ -23,7 +23,7 @@ bootstrap 95 % interval, and the p95 of each side; "hard" is the runs near the
 authority limit (the most loaded rotor over 0.8 of full command at trimmed
 hover, nps_authority) or with a rotor losing effectiveness.
 "paired_by_reference" holds the same against each stock reference flown
-(indi_simple and indi_simple_tuned); "authority" the spread of the draws'
+(indi_simple, indi_simple_tuned, indi_simple_eq_ismc and the full INDI indi); "authority" the spread of the draws'
 hover_u_max (bounded by nps_authority.HOVER_U_MAX).
 Also writes summary.md and plots of the hardest kept run: attitude (setpoint,
 estimate, truth), dhat, rotor commands.
@@ -37,7 +37,9 @@ import numpy as np
 
 from nps_authority import HOVER_U_MAX
 
-REFERENCES = ("indi_simple", "indi_simple_tuned")
+# Paparazzi's gains, tuned by tools/ppz/nps_tune.py, with ismc's tuned linear gains
+# (the fairness check of a law's win), and full INDI
+REFERENCES = ("indi_simple", "indi_simple_tuned", "indi_simple_eq_ismc", "indi")
 METRICS = (("rms_deg", "rms_deg"), ("hold_deg", "rms_hold_deg"), ("max_after_1s_deg", "max_after_1s_deg"))
 
 
@@ -221,7 +223,7 @@ def report(a):
                "hard_runs": len({r["run"] for r in rows if r["draw"]["hard"]}),
                "controllers": {c: controller_stats(list(by[c].values())) for c in ctrls},
                "paired": {c: paired(by, c, a.reference) for c in ctrls if c != a.reference and a.reference in by}}
-    # every stock reference flown (Paparazzi's gains and tuned by tools/ppz/nps_tune.py)
+    # every stock reference flown (REFERENCES)
     refs = [r for r in REFERENCES if r in by]
     summary["paired_by_reference"] = {ref: {c: paired(by, c, ref) for c in ctrls if c != ref} for ref in refs}
     u = [r["draw"]["hover_u_max"] for r in rows if "hover_u_max" in r["draw"]]

@@ -3,13 +3,18 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 """Tune a controller's run-time gains in NPS, the same way for every controller.
 
-    nps_tune.py CONTROLLER OUT_DIR [--budget 12] [--popsize 6] [--train-seed 1001]
-                [--train-runs 6] [--jobs J] [--tuned-file conf/nps_tuned.json]
+    nps_tune.py CONTROLLER OUT_DIR [--budget 18] [--popsize 6] [--train-seed 1001]
+                [--train-runs 8] [--jobs J] [--tuned-file conf/nps_tuned.json]
+                [--extra name=value,...]
 
-CONTROLLER is smc_dob or indi_simple (KNOBS: six knobs each, roll and pitch
-tied, the gains each controller's users set from the GCS: SMC's lambda, mu,
-PHI_BL, observer gain L and the yaw lambda, mu; INDI-simple's attitude and
-rate gains kp, kd and effectiveness ctl_eff on roll/pitch and on yaw).
+CONTROLLER is smc_dob, ismc or indi_simple (KNOBS, roll and pitch tied:
+the model is symmetric): SMC_DOB's lambda, mu, PHI_BL, observer gain L and
+the yaw lambda, mu (GCS settings); ISMC's lambda, mu, PHI_BL, yaw lambda, mu
+and its increment's filter frequency incr_wn and rotor model incr_act_tau
+(GCS settings); INDI-simple's attitude and rate gains kp, kd and
+effectiveness ctl_eff on roll/pitch and on yaw (GCS settings) and its
+filter cut-off FILT_CUTOFF (= FILT_CUTOFF_RDOT) and actuator model ACT_FREQ
+(compile-time defines, read at run time by the NPS variant).
 The procedure is the one of tools/smc_tune.py (docs/TUNING.md section 3)
 reduced to NPS's cost: CMA-ES (the cmaes library) in log space around the
 controller's untuned gains (sigma 0.3, i.e. x/1.35 .. x1.35 at one sigma,
@@ -21,7 +26,9 @@ over the draws of the true hold error plus the true largest error after
 1 s (deg, the goal's two metrics), a crashed flight counting CRASH_DEG.
 Every evaluation is appended to OUT_DIR/history.jsonl (a second call with
 the same options takes the candidates recorded there instead of flying them
-again: the search is deterministic); the best candidate
+again: the search is deterministic); --extra candidates (e.g. a previous
+search's best; knobs it leaves out at their start values) are flown on the
+same draws after the search; the best candidate
 (the start point if none beats it) is written into --tuned-file under the
 controller's name, where nps_campaign.py's CONTROLLER_tuned reads it.
 Exit 0: written; 2: bad input.
@@ -54,20 +61,54 @@ KNOBS = {
         ("dob_L", ("dob_L_phi", "dob_L_theta"), 30.0, 0.5, 900.0),
         ("lambda_psi", ("lambda_psi",), 3.0, 0.1, 50.0),
         ("mu_psi", ("mu_psi",), 4.0, 0.1, 50.0)]),
-    # the start: the INDI section of scripts/nps_variants.py (Paparazzi's gains, the model's G1)
+    # the airframe's gains (smc_ardrone2.xml) and the increment's defaults (smc_params.def)
+    "ismc": ("SMC_NPS_SET", [
+        ("lambda", ("lambda_phi", "lambda_theta"), 6.0, 0.1, 50.0),
+        ("mu", ("mu_phi", "mu_theta"), 8.0, 0.1, 50.0),
+        ("phi_bl", ("phi_bl",), 1.0, 0.01, 10.0),
+        ("lambda_psi", ("lambda_psi",), 3.0, 0.1, 50.0),
+        ("mu_psi", ("mu_psi",), 4.0, 0.1, 50.0),
+        ("incr_wn", ("incr_wn",), 50.265482, 6.0, 300.0),
+        ("incr_act_tau", ("incr_act_tau",), 0.02, 0.002, 0.2)]),
+    # the start: the INDI section of scripts/nps_variants.py (Paparazzi's gains, the model's G1);
+    # its filter cut-off and actuator model are compile-time defines that the NPS variant
+    # reads at run time (smc_nps_indi_define of the module smc_nps_run)
     "indi_simple": ("SMC_NPS_INDI", [
         ("kp", ("kp_p", "kp_q"), 170.0, 1.0, 2500.0),
         ("kd", ("kd_p", "kd_q"), 14.3, 0.1, 100.0),
         ("ctl_eff", ("ctl_eff_p", "ctl_eff_q"), 0.0118, 0.001, 10.0),
         ("kp_r", ("kp_r",), 170.0, 1.0, 2500.0),
         ("kd_r", ("kd_r",), 14.3, 0.1, 100.0),
-        ("ctl_eff_r", ("ctl_eff_r",), 0.0048, 0.0001, 10.0)]),
+        ("ctl_eff_r", ("ctl_eff_r",), 0.0048, 0.0001, 10.0),
+        ("filt_cutoff", ("filt_cutoff", "filt_cutoff_rdot"), 3.2, 0.5, 100.0),
+        ("act_freq", ("act_freq_p", "act_freq_q", "act_freq_r"), 31.7, 1.0, 1000.0)]),
 }
 
 
 def settings_string(ctrl, x):
     """name=value,... of the knob values x."""
     return ",".join("%s=%.6g" % (n, v) for (_, names, _, _, _), v in zip(KNOBS[ctrl][1], x) for n in names)
+
+
+def extra_vector(ctrl, settings):
+    """The knob values of "name=value,..." (a knob's first setting name; absent: its start value)."""
+    given = {}
+    for item in settings.split(","):
+        k, eq, v = item.partition("=")
+        try:
+            given[k.strip()] = float(v)
+        except ValueError:
+            sys.exit("nps_tune: --extra '%s': item '%s' is not name=number" % (settings, item))
+    names = {n for _, ns, _, _, _ in KNOBS[ctrl][1] for n in ns}
+    unknown = sorted(set(given) - names)
+    if unknown:
+        sys.exit("nps_tune: --extra '%s': %s not a knob of %s (%s)" % (settings, ", ".join(unknown), ctrl,
+                                                                      ", ".join(sorted(names))))
+    x = np.array([given.get(ns[0], x0) for _, ns, x0, _, _ in KNOBS[ctrl][1]])
+    for (k, _, _, lo, hi), v in zip(KNOBS[ctrl][1], x):
+        if not lo <= v <= hi:
+            sys.exit("nps_tune: --extra '%s': %s = %g outside [%g, %g]" % (settings, k, v, lo, hi))
+    return x
 
 
 def objective(rows):
@@ -84,14 +125,16 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("controller", choices=sorted(KNOBS))
     ap.add_argument("out")
-    ap.add_argument("--budget", type=int, default=12)
+    ap.add_argument("--budget", type=int, default=18)
     ap.add_argument("--popsize", type=int, default=6)
     ap.add_argument("--train-seed", type=int, default=1001)
-    ap.add_argument("--train-runs", type=int, default=6)
+    ap.add_argument("--train-runs", type=int, default=8)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--tuned-file", default=camp.TUNED_FILE)
     ap.add_argument("--time-factor", type=float, default=100.0)
     ap.add_argument("--ivy-port", type=int, default=23500)
+    ap.add_argument("--extra", action="append", default=[],
+                    help="one more candidate name=value,... flown after the search on the same draws")
     a = ap.parse_args(argv[1:])
     if a.budget < 1 or a.popsize < 2 or a.train_runs < 1 or a.jobs < 1:
         sys.exit("nps_tune: --budget >= 1, --popsize >= 2, --train-runs >= 1, --jobs >= 1 (got %d, %d, %d, %d)"
@@ -174,6 +217,12 @@ def main(argv):
         for z, j in zip(zs, js):
             if j < best_j:
                 best_x, best_j = start * np.exp(z), j
+    # --extra: given candidates (a previous search's best) flown on the same draws, after the search
+    extras = [extra_vector(ctrl, e) for e in a.extra]
+    for x, j in zip(extras, evaluate(extras, n) if extras else []):
+        n += 1
+        if j < best_j:
+            best_x, best_j = x, j
     try:
         tuned = json.load(open(a.tuned_file))
     except (OSError, ValueError):
@@ -181,8 +230,9 @@ def main(argv):
     tuned[ctrl] = {"variable": var, "settings": settings_string(ctrl, best_x), "objective": round(best_j, 4),
                    "start_objective": round(start_j, 4), "evaluations": n, "train_seed": a.train_seed,
                    "train_runs": a.train_runs, "popsize": a.popsize,
-                   "command": "tools/ppz/nps_tune.py %s OUT --budget %d --popsize %d --train-seed %d --train-runs %d"
-                   % (ctrl, a.budget, a.popsize, a.train_seed, a.train_runs)}
+                   "command": "tools/ppz/nps_tune.py %s OUT --budget %d --popsize %d --train-seed %d --train-runs %d%s"
+                   % (ctrl, a.budget, a.popsize, a.train_seed, a.train_runs,
+                      "".join(" --extra %s" % e for e in a.extra))}
     fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(a.tuned_file)))
     with os.fdopen(fd, "w") as f:
         json.dump(tuned, f, indent=1, sort_keys=True)

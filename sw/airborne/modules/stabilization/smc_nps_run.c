@@ -30,7 +30,9 @@
  * The SMC glue is reached through weak references: with a stock controller
  * (int_quat, INDI) they are null and only SMC_NPS_SET is refused. Likewise
  * Paparazzi's INDI-simple (the struct indi) for SMC_NPS_INDI: its GCS
- * settings by their shortnames, so a campaign tunes INDI at run time too.
+ * settings by their shortnames, so a campaign tunes INDI at run time too,
+ * and the compile-time filter and actuator-model defines that the NPS
+ * variants route through smc_nps_indi_define().
  */
 
 #include "modules/stabilization/smc_nps_run.h"
@@ -68,7 +70,8 @@ struct smc_nps_setting {
   X(xi_phi) X(xi_theta) X(xi_psi) X(mu_phi) X(mu_theta) X(mu_psi) \
   X(lambda_phi) X(lambda_theta) X(lambda_psi) X(alpha_phi) X(alpha_theta) X(alpha_psi) \
   X(beta_phi) X(beta_theta) X(beta_psi) X(dob_L_phi) X(dob_L_theta) X(dob_L_psi) \
-  X(dob_tau_phi) X(dob_tau_theta) X(dob_tau_psi) X(dob_max_phi) X(dob_max_theta) X(dob_max_psi)
+  X(dob_tau_phi) X(dob_tau_theta) X(dob_tau_psi) X(dob_max_phi) X(dob_max_theta) X(dob_max_psi) \
+  X(incr_wn) X(incr_zeta) X(incr_act_tau)
 
 #define SMC_NPS_WEAK(n) _Pragma(SMC_NPS_STR(weak stabilization_attitude_smc_set_##n))
 #define SMC_NPS_STR(x) #x
@@ -183,8 +186,50 @@ static const struct smc_nps_indi_setting smc_nps_indi_settings[] = {
   { "kp_p", 0.f, 2500.f }, { "kd_p", 1e-3f, 100.f }, { "ctl_eff_p", 0.001f, 10.f },
   { "kp_q", 0.f, 2500.f }, { "kd_q", 1e-3f, 100.f }, { "ctl_eff_q", 0.001f, 10.f },
   { "kp_r", 0.f, 2500.f }, { "kd_r", 1e-3f, 100.f }, { "ctl_eff_r", 0.0001f, 10.f },
-  { "g2", 0.f, 10.f }, { "use_adaptive", 0.f, 1.f },
+  { "g2", 0.f, 10.f }, { "use_adaptive", 0.f, 1.f }, { "max_yaw_rate_attitude", 0.f, 400.f },
 };
+
+/** INDI-simple's compile-time defines that the NPS variants route through
+ *  smc_nps_indi_define() (same order as its index): the second-order filter
+ *  cut-offs of the rates and commands (Hz: FILT_CUTOFF, FILT_CUTOFF_RDOT)
+ *  and the first-order actuator model (rad/s: ACT_FREQ_P, _Q, _R). */
+static const struct smc_nps_indi_setting smc_nps_indi_defines[] = {
+  { "filt_cutoff", 0.5f, 100.f }, { "filt_cutoff_rdot", 0.5f, 100.f }, { "act_freq_p", 1.f, 1000.f },
+  { "act_freq_q", 1.f, 1000.f }, { "act_freq_r", 1.f, 1000.f },
+};
+#define SMC_NPS_INDI_NB_DEFINES ((int)(sizeof(smc_nps_indi_defines) / sizeof(smc_nps_indi_defines[0])))
+
+/** Which of them this build's INDI-simple read through smc_nps_indi_define(). */
+static bool smc_nps_indi_define_used[SMC_NPS_INDI_NB_DEFINES];
+
+/** The number of item name in SMC_NPS_INDI s, or NAN when absent or not a number. */
+static float smc_nps_indi_item(const char *s, const char *name)
+{
+  size_t n = strlen(name);
+  const char *p = s;
+  while (p != NULL && *p != '\0') {
+    while (*p == ',' || *p == ' ') { p++; }
+    if (strncmp(p, name, n) == 0 && p[n] == '=') {
+      char *end;
+      double v = strtod(p + n + 1, &end);
+      return (end != p + n + 1 && (*end == '\0' || *end == ',' || *end == ' ')) ? (float)v : NAN;
+    }
+    p = strchr(p, ',');
+  }
+  return NAN;
+}
+
+float smc_nps_indi_define(int i, float dflt)
+{
+  if (i < 0 || i >= SMC_NPS_INDI_NB_DEFINES) {
+    return dflt;
+  }
+  smc_nps_indi_define_used[i] = true;
+  const char *s = getenv("SMC_NPS_INDI");
+  float v = (s != NULL) ? smc_nps_indi_item(s, smc_nps_indi_defines[i].name) : NAN;
+  /* a bad value is refused with its name by smc_nps_apply_indi() at the first step */
+  return isfinite(v) && v >= smc_nps_indi_defines[i].min && v <= smc_nps_indi_defines[i].max ? v : dflt;
+}
 
 /** The field of struct indi that setting i writes (the same order as the table). */
 static void smc_nps_indi_write(size_t i, float v)
@@ -194,8 +239,10 @@ static void smc_nps_indi_write(size_t i, float v)
                };
   if (i < sizeof(f) / sizeof(f[0])) {
     *f[i] = v;
-  } else {
+  } else if (i == sizeof(f) / sizeof(f[0])) {
     indi.adaptive = v > 0.5f;
+  } else {
+    indi.attitude_max_yaw_rate = v;
   }
 }
 
@@ -227,14 +274,23 @@ static void smc_nps_apply_indi(void)
     *eq = '\0';
     size_t n = sizeof(smc_nps_indi_settings) / sizeof(smc_nps_indi_settings[0]), i = 0;
     while (i < n && strcmp(smc_nps_indi_settings[i].name, buf) != 0) { i++; }
-    if (i == n) {
+    int d = 0;
+    while (i == n && d < SMC_NPS_INDI_NB_DEFINES && strcmp(smc_nps_indi_defines[d].name, buf) != 0) { d++; }
+    if (i == n && d == SMC_NPS_INDI_NB_DEFINES) {
       smc_nps_fail("SMC_NPS_INDI", buf, "no such INDI-simple setting");
     }
-    if (v < smc_nps_indi_settings[i].min || v > smc_nps_indi_settings[i].max) {
+    const struct smc_nps_indi_setting *e = (i < n) ? &smc_nps_indi_settings[i] : &smc_nps_indi_defines[d];
+    if (v < e->min || v > e->max) {
       *eq = '=';
       smc_nps_fail("SMC_NPS_INDI", buf, "outside the setting's range");
     }
-    smc_nps_indi_write(i, (float)v);
+    if (i < n) {
+      smc_nps_indi_write(i, (float)v);
+    } else if (!smc_nps_indi_define_used[d]) {
+      /* already applied at init by smc_nps_indi_define(), unless this build keeps it a constant */
+      *eq = '=';
+      smc_nps_fail("SMC_NPS_INDI", buf, "a compile-time define that this build does not read at run time");
+    }
     p += len;
     while (*p == ',' || *p == ' ') { p++; }
   }

@@ -35,4 +35,11 @@ extern void smc_nps_run_init(void);
 /** Apply the settings once, record one row, apply gusts, stop at the end time. */
 extern void smc_nps_run_periodic(void);
 
+/** Value of INDI-simple's compile-time define number i (the table
+ *  smc_nps_indi_defines of smc_nps_run.c: filt_cutoff, ...) for this flight:
+ *  the item of SMC_NPS_INDI of that name, else dflt (the airframe's value).
+ *  Only the NPS variants of scripts/nps_variants.py route those defines here,
+ *  so INDI-simple's filter and actuator-model knobs are tuned at run time. */
+extern float smc_nps_indi_define(int i, float dflt);
+
 #endif /* SMC_NPS_RUN_H */
