@@ -11,7 +11,9 @@ mass_balance and one rotor written here, the structure Paparazzi's has)
 carries the draw's CG, mass, inertia, rotor efficiencies and the motor lag,
 and parses as XML; the report's statistics equal numpy's computed
 independently on synthetic rows, crashed flights are counted and left out,
-and the paired differences are per run.
+and the paired differences are per run; a record cut short by a killed
+simulator (inside its last line) is measured as a crashed flight saying
+where it ends, never an exception.
 """
 import json
 import math
@@ -269,8 +271,68 @@ def test_window():
     check(nps_summary.window_start({"t": t[:64 * 8 + 32], "sp": sp[:64 * 8 + 32]}) is None,
           "a step held under 1 s is no window start")
 
+
+def rec_line(t, roll_sp_deg, err_deg, alt=1.0):
+    """One SMC_NPS_REC line of the record smc_nps_run writes (angles in rad)."""
+    sp, e = math.radians(roll_sp_deg), math.radians(err_deg)
+    v = "%.4f 1 0 %.6f,0,0 %.6f,0,0 %.6f,0,0 0,0,0 %.4f 0,0,0,0 0,0,0" % (t, sp, sp + e, sp + 2 * e, alt)
+    return "%.4f 1 SMC_NPS_REC %s\n" % (t, v)
+
+
+def test_cut_record():
+    import nps_summary as ns
+    # 64 Hz; level to 10 s, then a constant 10 deg roll step; estimate 0.1 deg and
+    # truth 0.2 deg off the setpoint throughout, height 1 m
+    lines = [rec_line(i / 64.0, 10.0 if i >= 640 else 0.0, 0.1) for i in range(64 * 60)]
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "r.data")
+
+        def measure(text):
+            with open(path, "w") as fh:
+                fh.write(text)
+            return ns.measure(ns.read_truth(path))
+
+        whole = measure("".join(lines))
+        # hold samples: roll 0.1 (estimate) or 0.2 deg (truth), pitch 0: RMS = err / sqrt(2)
+        check(not whole["crashed"] and abs(whole["rms_hold_deg"] - 0.1 / math.sqrt(2)) < 2e-3
+              and abs(whole["rms_hold_deg_truth"] - 0.2 / math.sqrt(2)) < 2e-3,
+              "a whole record: not crashed, hold RMS 0.071 / 0.141 deg (%s / %s)"
+              % (whole.get("rms_hold_deg"), whole.get("rms_hold_deg_truth")))
+        # the simulator killed 30 s in: the record ends inside a line, cut at any character
+        head = "".join(lines[:64 * 30])
+        at_line = measure(head)
+        ok, errors = True, []
+        for k in range(len(lines[64 * 30])):
+            try:
+                r = measure(head + lines[64 * 30][:k])
+            except Exception as ex:  # noqa: BLE001  (the defect: IndexError on a cut line)
+                errors.append("%d: %r" % (k, ex))
+                continue
+            ok = ok and r == at_line
+        check(not errors and ok, "a record cut inside its last line measures as if cut before it (%d of %d cuts raised%s)"
+              % (len(errors), len(lines[64 * 30]), ": " + errors[0] if errors else ""))
+        check(at_line["crashed"] and at_line["samples"] == 64 * 30
+              and at_line.get("reason") == "log ends 20.0 s after the first step",
+              "the cut record is a crashed flight saying where it ends (%s)" % at_line.get("reason"))
+        early = measure("".join(lines[:64 * 5]) + lines[64 * 5][:20])
+        check(early["crashed"] and early["reason"] == "no attitude step reached",
+              "a record cut before the first step: crashed, no attitude step reached")
+        none = measure(lines[0][:30])
+        check(none["crashed"] and none["reason"] == "no data" and none["samples"] == 0,
+              "a record holding only a cut first line: crashed, no data")
+    # rows of unequal length (a reader that appended part of a cut line) are cut to the shortest
+    t = [i / 64.0 for i in range(64 * 30)]
+    sp = [[math.radians(10.0) if x >= 10.0 else 0.0, 0.0, 0.0] for x in t]
+    rows = {"t": t, "sp": sp, "est": [list(s) for s in sp], "true": [list(s) for s in sp], "alt": [1.0] * (len(t) - 1)}
+    try:
+        r = ns.measure(rows)
+        check(r["crashed"] and r["samples"] == len(t) - 1, "ragged rows: cut to the shortest list, crashed")
+    except Exception as ex:  # noqa: BLE001
+        check(False, "ragged rows: cut to the shortest list, crashed (raised %r)" % ex)
+
 test_draws()
 test_window()
+test_cut_record()
 test_tune()
 test_tuned()
 test_equivalent()

@@ -13,7 +13,9 @@ unchanged for 2 s: the step response is over, wind and bias remain),
 against the AHRS estimate and against JSBSim's true attitude,
 and whether it crashed (no data, true height under 0.3 m or |roll|, |pitch|
 over 60 deg from the first step to the end of the log, or the log ending
-before the window does). Writes
+before the window does: a simulator killed mid-flight leaves a record cut
+inside its last line, which is dropped, and the flight counts as crashed
+with the reason saying where the log ends). Writes
 OUT_DIR/summary.json, OUT_DIR/summary.md and OUT_DIR/<NAME>.png (roll,
 pitch, yaw: setpoint, estimate, truth). Exit 1 if a flight of a law in
 SMC_LAWS crashed.
@@ -41,16 +43,24 @@ def read_truth(path):
             # SMC_NPS_REC (module smc_nps_run) starts with the SMC_NPS_TRUTH fields
             if len(p) < 3 or p[2] not in ("SMC_NPS_TRUTH", "SMC_NPS_REC"):
                 continue
+            # a line is taken whole or not at all: a simulator killed while
+            # writing leaves a last line cut anywhere (inside a vector, or a
+            # number whose cut digits still parse): only whole lines count
+            if not line.endswith("\n"):
+                continue
             try:
                 v = p[3:]
-                rows["t"].append(float(v[0]))
-                rows["in_flight"].append(int(v[1]))
-                rows["sp"].append([float(x) for x in v[3].split(",")])
-                rows["est"].append([float(x) for x in v[4].split(",")])
-                rows["true"].append([float(x) for x in v[5].split(",")])
-                rows["alt"].append(float(v[7]))
+                sample = {"t": float(v[0]), "in_flight": int(v[1]),
+                          "sp": [float(x) for x in v[3].split(",")],
+                          "est": [float(x) for x in v[4].split(",")],
+                          "true": [float(x) for x in v[5].split(",")],
+                          "alt": float(v[7])}
             except (IndexError, ValueError):
                 continue  # a truncated last line
+            if any(len(sample[k]) != 3 for k in ("sp", "est", "true")):
+                continue  # a vector cut short
+            for k, x in sample.items():
+                rows[k].append(x)
     return rows
 
 
@@ -78,7 +88,16 @@ def window_start(rows):
 
 
 def measure(rows):
+    """The flight's metrics and whether it crashed (module docstring).
+
+    A record cut short (a killed simulator) is a crashed flight whose reason
+    says where it ends, never an exception: rows of unequal length (not
+    written by read_truth) are cut to the shortest.
+    """
     deg = 180.0 / math.pi
+    keys = ("t", "sp", "est", "true", "alt")
+    n = min(len(rows.get(k, [])) for k in keys)
+    rows = {k: rows.get(k, [])[:n] for k in keys}
     t = rows["t"]
     start = window_start(rows)
     res = {"samples": len(t)}
