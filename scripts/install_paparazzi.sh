@@ -70,6 +70,8 @@ sw/airborne/modules/stabilization/smc_fmath.c
 sw/airborne/modules/stabilization/smc_fmath.h
 sw/airborne/modules/stabilization/smc_defaults.h
 sw/airborne/modules/stabilization/smc_params.def
+sw/airborne/modules/stabilization/smc_params_setup.def
+sw/airborne/modules/stabilization/smc_params_ref.def
 sw/airborne/modules/stabilization/smc_params_airframe.h
 sw/airborne/modules/stabilization/smc_config.c
 sw/airborne/modules/stabilization/smc_config.h

@@ -21,8 +21,9 @@
 /**
  * @file sw/tools/smc_params_gen.c
  * @brief The committed texts generated from the parameter tables
- *        (sw/airborne/modules/stabilization/smc_params.def, the gains, and
- *        smc_params_setup.def, the other shared parameters), read by the C
+ *        (sw/airborne/modules/stabilization/smc_params.def, the gains,
+ *        smc_params_setup.def, the other shared parameters, and
+ *        smc_params_ref.def, the reference model's), read by the C
  *        compiler itself, so no second parser of the tables exists:
  *   - smc_params_airframe.h, the airframe defines' #ifndef defaults (the
  *     Paparazzi build compiles the committed file, so it is committed);
@@ -63,18 +64,54 @@ struct srow {
   const char *scen, *doc;
   double lo, hi;
   unsigned bounds, where;
+  const char *mix; ///< the mixer's member (MIX M(member)), NULL: none
 };
 
 #define GEN_DEF_N(x) #x, 1
 #define GEN_DEF_E(e) #e, 0
+#define GEN_MIX_M(mem) #mem
+#define GEN_MIX_NO NULL
 static const struct srow srows[] = {
 #define SMC_SETUP(name, af, type, unit, def, lo, hi, bounds, err, cfg, mix, scen, doc, where) \
-  { #name, #af, #type, unit, GEN_DEF_##def, #scen, doc, (double)(lo), (double)(hi), (bounds), (where) },
+  { #name, #af, #type, unit, GEN_DEF_##def, #scen, doc, (double)(lo), (double)(hi), (bounds), (where), GEN_MIX_##mix },
 #include "smc_params_setup.def"
 #undef SMC_SETUP
 };
 
 #define NSROWS (sizeof srows / sizeof srows[0])
+
+/** One row of smc_params_ref.def, as text and numbers: per axis (SMC_REF_AXIS,
+ *  define STABILIZATION_SMC_REF_<head><P|Q|R><tail>) or a flag (SMC_REF_FLAG,
+ *  define STABILIZATION_SMC_<head>, one default def[0]). */
+struct rrow {
+  const char *name, *head, *tail, *unit, *def[3], *doc;
+  int per_axis;
+  double lo, hi;
+  unsigned bounds, where;
+};
+
+static const struct rrow rrows[] = {
+#define SMC_REF_FLAG(name, af, unit, def, doc, where) \
+  { #name, #af, "", unit, { #def, #def, #def }, doc, 0, 0.0, 1.0, SMC_PB_CC, (where) },
+#define SMC_REF_AXIS(name, head, tail, unit, dp, dq, dr, lo, hi, bounds, doc, where) \
+  { #name, #head, #tail, unit, { #dp, #dq, #dr }, doc, 1, (double)(lo), (double)(hi), (bounds), (where) },
+#include "smc_params_ref.def"
+#undef SMC_REF_AXIS
+#undef SMC_REF_FLAG
+};
+
+#define NRROWS (sizeof rrows / sizeof rrows[0])
+static const char *const ref_axis[3] = { "P", "Q", "R" };
+
+/** The airframe define of a reference row on axis a (a flag: a ignored). */
+static void ref_define(const struct rrow *r, int a, char *out, size_t len)
+{
+  if (r->per_axis) {
+    snprintf(out, len, "STABILIZATION_SMC_REF_%s%s%s", r->head, ref_axis[a], r->tail);
+  } else {
+    snprintf(out, len, "STABILIZATION_SMC_%s", r->head);
+  }
+}
 #define OUT_MAX (1u << 20)
 
 static const char *const axis_af[3] = { "PHI", "THETA", "PSI" };
@@ -178,7 +215,8 @@ static void gen_airframe(struct buf *b)
          " *        CTest params_generated fails when it differs): do not edit. The\n"
          " *        default of every gain's airframe define STABILIZATION_SMC_<AF>\n"
          " *        (per axis _PHI, _THETA, _PSI), the row's DEF token as written,\n"
-         " *        and of every shared parameter's (smc_params_setup.def).\n"
+         " *        of every shared parameter's (smc_params_setup.def) and of the\n"
+         " *        reference model's (smc_params_ref.def, per axis P, Q, R).\n"
          " *        Included by smc_airframe_defaults.h.\n */\n\n");
   put(b, "#ifndef SMC_PARAMS_AIRFRAME_H\n#define SMC_PARAMS_AIRFRAME_H\n\n");
   for (size_t i = 0; i < NROWS; i++) {
@@ -205,6 +243,32 @@ static void gen_airframe(struct buf *b)
     where_text(r->where, where, sizeof where);
     put(b, "#ifndef STABILIZATION_SMC_%s\n#define STABILIZATION_SMC_%s %s ///< %s%s%s, %s (%s)\n#endif\n", r->af, r->af,
         def, r->doc, r->unit[0] ? ", " : "", r->unit, range, where);
+  }
+  put(b, "\n/** The mixer's members read from an airframe define: X(MEMBER, DEFINE, TYPE) for every\n"
+         " *  row of smc_params_setup.def with a mixer member (MIX) and an airframe define (AF),\n"
+         " *  read by the mixer module (smc_motor_mixing.c). */\n#define SMC_PARAMS_AF_MIXER_ROWS(X)");
+  for (size_t i = 0; i < NSROWS; i++) {
+    const struct srow *r = &srows[i];
+    if (r->mix != NULL && strcmp(r->af, "NO") != 0) {
+      put(b, " \\\n  X(%s, STABILIZATION_SMC_%s, %s)", r->mix, r->af, r->type);
+    }
+  }
+  put(b, "\n");
+  put(b, "\n/* the reference model's parameters (smc_params_ref.def) */\n");
+  for (size_t i = 0; i < NRROWS; i++) {
+    const struct rrow *r = &rrows[i];
+    char range[128], where[96], def[96];
+    if (r->per_axis) {
+      range_of("F32", r->lo, r->hi, r->bounds, range, sizeof range);
+    } else {
+      snprintf(range, sizeof range, "0 or 1");
+    }
+    where_text(r->where, where, sizeof where);
+    for (int a = 0; a < (r->per_axis ? 3 : 1); a++) {
+      ref_define(r, a, def, sizeof def);
+      put(b, "#ifndef %s\n#define %s %s ///< %s%s%s%s%s, %s (%s)\n#endif\n", def, def, r->def[a], r->doc,
+          r->per_axis ? ", " : "", r->per_axis ? axis_word[a] : "", r->unit[0] ? ", " : "", r->unit, range, where);
+    }
   }
   put(b, "\n#endif /* SMC_PARAMS_AIRFRAME_H */\n");
 }
@@ -266,6 +330,22 @@ static void gen_md_setup(struct buf *b)
     put(b, "| %s | %s | %s | %s%s | %s | %s | %s |\n", key, af, def, deg ? "deg (key), " : "", r->unit, range,
         where, r->doc);
   }
+  for (size_t i = 0; i < NRROWS; i++) {
+    const struct rrow *r = &rrows[i];
+    char name[96], af[160], def[96], range[128], where[96];
+    ref_define(r, 0, name, sizeof name);
+    if (r->per_axis) {
+      snprintf(af, sizeof af, "`STABILIZATION_SMC_REF_%s{P,Q,R}%s`", r->head, r->tail);
+      snprintf(def, sizeof def, "%s, %s, %s (roll, pitch, yaw)", r->def[0], r->def[1], r->def[2]);
+      range_of("F32", r->lo, r->hi, r->bounds, range, sizeof range);
+    } else {
+      snprintf(af, sizeof af, "`%s`", name);
+      snprintf(def, sizeof def, "%s", r->def[0]);
+      snprintf(range, sizeof range, "0 or 1");
+    }
+    where_text(r->where, where, sizeof where);
+    put(b, "| (none) | %s | %s | %s | %s | %s | %s |\n", af, def, r->unit, range, where, r->doc);
+  }
   put(b, "%s", md_setup_end);
 }
 
@@ -294,7 +374,7 @@ static int emit(const char *path, const char *text, int write)
     return 0;
   }
   if (!write) {
-    fprintf(stderr, "%s: differs from smc_params.def / smc_params_setup.def (run make params)\n", path);
+    fprintf(stderr, "%s: differs from smc_params.def / smc_params_setup.def / smc_params_ref.def (run make params)\n", path);
     return 1;
   }
   FILE *fp = fopen(path, "wb");

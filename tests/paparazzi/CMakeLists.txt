@@ -49,6 +49,8 @@ pprz_modules(pprz_mod_bypass STABILIZATION_SMC_USE_REF=0)
 pprz_modules(pprz_mod_ref)
 pprz_modules(pprz_mod_flight STABILIZATION_SMC_TESTBED=0 SMC_MOTOR_MIXING_FAILSAFE_THRUST=4.0)
 pprz_modules(pprz_mod_bad STABILIZATION_SMC_XI_PHI=-1.0 STABILIZATION_SMC_T_MAX=INFINITY)
+pprz_modules(pprz_mod_bad_ref STABILIZATION_SMC_REF_OMEGA_P=0.0 STABILIZATION_SMC_REF_ZETA_R=-1.0
+             STABILIZATION_SMC_REF_MAX_QDOT=40.0)
 
 function(pprz_test name src lib)
   add_executable(${name} ${src})
@@ -66,6 +68,7 @@ pprz_test(pprz_mixer_testbed test_mixer_module.c pprz_mod_mixer)
 pprz_test(pprz_mixer_flight test_mixer_flight.c pprz_mod_flight)
 pprz_test(pprz_glue_flight test_glue_flight.c pprz_mod_flight)
 pprz_test(pprz_bad_airframe test_bad_airframe.c pprz_mod_bad)
+pprz_test(pprz_bad_ref test_bad_ref.c pprz_mod_bad_ref)
 
 # Golden run of the glue and the mixer module, bit for bit, per airframe
 # configuration (host only: under qemu the Cortex-A8's libm may round

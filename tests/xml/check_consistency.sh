@@ -11,9 +11,10 @@
 #     SMC_MOTOR_MIXING_ sections is one the code reads (a typo there would
 #     otherwise be silently replaced by its default);
 #  4. the module compiles every source of smc_core (the CMake list), and
-#     scripts/install_paparazzi.sh ships every header those sources, the glue
-#     and the mixer module include (a header missing there breaks only a
-#     real Paparazzi build, long after the host build passed).
+#     scripts/install_paparazzi.sh ships every header and X-macro table
+#     (.def) those sources, the glue and the mixer module include (one
+#     missing there breaks only a real Paparazzi build, long after the host
+#     build passed).
 #   check_consistency.sh REPO_ROOT
 set -u
 R=$1
@@ -83,10 +84,10 @@ done
 [ "$nc" -gt 0 ] || { echo "FAIL: no smc_core sources found in $STAB/CMakeLists.txt"; status=1; }
 ni=0
 for h in $(cat "$STAB"/*.c "$STAB"/*.h "$R"/sw/airborne/modules/actuators/smc_*.[ch] |
-           sed -n 's/^#include "\(modules\/[a-z]*\/\)\{0,1\}\(smc_[a-z_]*\.h\)".*/\2/p' | sort -u); do
+           sed -n 's/^#include "\(modules\/[a-z]*\/\)\{0,1\}\(smc_[a-z_]*\.[a-z]*\)".*/\2/p' | sort -u); do
   ni=$((ni + 1))
   if ! grep -q "/$h\$" "$INST"; then
-    echo "FAIL: $h is included by the flight code but not installed by $INST"
+    echo "FAIL: $h (header or X-macro table) is included by the flight code but not installed by $INST"
     status=1
   fi
 done

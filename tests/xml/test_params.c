@@ -20,8 +20,9 @@
 
 /**
  * @file tests/xml/test_params.c
- * @brief The gains' table (smc_params.def) and the shared parameters'
- *        table (smc_params_setup.def) against their readers that are not
+ * @brief The gains' table (smc_params.def), the shared parameters'
+ *        table (smc_params_setup.def) and the reference model's table
+ *        (smc_params_ref.def) against their readers that are not
  *        generated from them: the module XML (each row's airframe define with
  *        the row's default, its dl_setting with the row's variable,
  *        handler, type and slider, the slider inside the row's range), the
@@ -42,6 +43,7 @@
 #include "sitl_scenario_keys.h"
 #include "smc_config.h"
 #include "smc_mixer.h"
+#include "smc_ref_model.h"
 #include "test_main.h"
 #include "xml_scan.h"
 
@@ -493,6 +495,115 @@ START_TEST(test_setup_conversion_reads_every_row)
 }
 END_TEST
 
+/* ---- the reference model's table (smc_params_ref.def) ---- */
+
+/** A row of smc_params_ref.def as text: per axis or the flag. */
+struct rrow {
+  const char *name, *head, *tail, *unit, *def[3];
+  int per_axis;
+  unsigned where;
+};
+
+static const struct rrow rrows[] = {
+#define SMC_REF_FLAG(name, af, unit, def, doc, where) { #name, #af, "", unit, { #def, #def, #def }, 0, (where) },
+#define SMC_REF_AXIS(name, head, tail, unit, dp, dq, dr, lo, hi, bounds, doc, where) \
+  { #name, #head, #tail, unit, { #dp, #dq, #dr }, 1, (where) },
+#include "smc_params_ref.def"
+#undef SMC_REF_AXIS
+#undef SMC_REF_FLAG
+};
+#define NRROWS ((int)(sizeof rrows / sizeof rrows[0]))
+
+/* Every reference row's airframe define (each axis P, Q, R) is documented in
+ * stabilization_smc.xml with the row's default (as the flight code's float,
+ * the flag as its token) and unit; GCS in WHERE exactly when the module has
+ * its dl_setting; AF always. */
+START_TEST(test_ref_xml_is_the_table)
+{
+  static const char *const pqr[3] = { "P", "Q", "R" };
+  char *xml = xml_slurp(repo_root, "conf/modules/stabilization_smc.xml");
+  int documented = 0, axis_rows = 0;
+  for (int i = 0; i < NRROWS; i++) {
+    const struct rrow *r = &rrows[i];
+    CK_REQUIRE((r->where & SMC_AT_AF) != 0 && (r->where & (SMC_AT_CORE | SMC_AT_MIXER | SMC_AT_SCEN)) == 0,
+               "ref row %s: WHERE must be AF (+ GCS) only", r->name);
+    for (int a = 0; a < (r->per_axis ? 3 : 1); a++) {
+      char af[64], param[96], got[128];
+      if (r->per_axis) {
+        snprintf(af, sizeof af, "REF_%s%s%s", r->head, pqr[a], r->tail);
+      } else {
+        snprintf(af, sizeof af, "%s", r->head);
+      }
+      snprintf(param, sizeof param, "STABILIZATION_SMC_%s", af);
+      CK_REQUIRE(((r->where & SMC_AT_GCS) != 0) == (xml_find(xml, "dl_setting", "param", param) != NULL),
+                 "ref row %s: WHERE says GCS iff stabilization_smc.xml has a dl_setting of %s", r->name, param);
+      const char *d = xml_find(xml, "define", "name", af);
+      CK_REQUIRE(d != NULL, "stabilization_smc.xml: no <define name=\"%s\"> (row %s)", af, r->name);
+      CK_REQUIRE(xml_attr(d, "value", got, sizeof got) == 0, "stabilization_smc.xml: %s has no value", af);
+      if (r->per_axis) {
+        const float want = smc_ref_params[axis_rows].def[a];
+        CK_REQUIRE((float)strtod(got, NULL) == want, "stabilization_smc.xml: %s documented as %s, the row's default is %.9g (%s)",
+                   af, got, (double)want, r->def[a]);
+      } else {
+        CK_REQUIRE(is(got, r->def[0]), "stabilization_smc.xml: %s documented as %s, the row's default is %s", af, got,
+                   r->def[0]);
+      }
+      CK_REQUIRE(xml_attr(d, "unit", got, sizeof got) == 0 ? is(got, r->unit) : r->unit[0] == '\0',
+                 "stabilization_smc.xml: %s unit \"%s\", the row's is \"%s\"", af, got, r->unit);
+      documented++;
+    }
+    if (r->per_axis) {
+      CK_REQUIRE(is(smc_ref_params[axis_rows].name, r->name), "ref row %d: core %s, table %s", axis_rows,
+                 smc_ref_params[axis_rows].name, r->name);
+      axis_rows++;
+    }
+  }
+  ck_assert_int_eq(axis_rows, SMC_REF_NPARAMS);
+  ck_assert_int_eq(documented, 1 + 4 * 3); /* USE_REF, omega, zeta, max rate, max accel per axis */
+  free(xml);
+}
+END_TEST
+
+/* The defaults (the glue's fallback) are the module's documented values, by
+ * member, and valid; the range check refuses exactly outside each row's
+ * range: 0, -1, inf and NaN refused, just above 0 and 1e30 accepted, on
+ * every member of every axis. */
+START_TEST(test_ref_defaults_and_ranges)
+{
+  struct smc_ref_config d, p;
+  smc_ref_config_default(&d);
+  ck_assert(smc_ref_config_valid(&d));
+  /* by member, independent of the table's expansion (the module XML's values) */
+  for (int i = 0; i < 2; i++) {
+    ck_assert(d.axis[i].omega == 10.0f && d.axis[i].zeta == 0.9f && d.axis[i].max_rate == 5.0f &&
+              d.axis[i].max_accel == 50.0f);
+  }
+  ck_assert(d.axis[2].omega == 5.0f && d.axis[2].zeta == 0.9f && d.axis[2].max_rate == 3.0f && d.axis[2].max_accel == 20.0f);
+  static const float probe[6] = { 0.0f, -1.0f, INFINITY, NAN, 1e-30f, 1e30f };
+  static const int ok[6] = { 0, 0, 0, 0, 1, 1 };
+  float *member[4];
+  ck_assert_int_eq(SMC_REF_NPARAMS, 4); // the members below
+  for (int a = 0; a < SMC_REF_AXES; a++) {
+    for (int id = 0; id < SMC_REF_NPARAMS; id++) {
+      for (int k = 0; k < 6; k++) {
+        p = d;
+        member[0] = &p.axis[a].omega;
+        member[1] = &p.axis[a].zeta;
+        member[2] = &p.axis[a].max_rate;
+        member[3] = &p.axis[a].max_accel;
+        *member[id] = probe[k];
+        CK_REQUIRE(smc_ref_config_valid(&p) == (ok[k] != 0), "ref %s axis %d = %g: valid %d, want %d",
+                   smc_ref_params[id].name, a, (double)probe[k], (int)smc_ref_config_valid(&p), ok[k]);
+        CK_REQUIRE(smc_ref_param_ok((enum smc_ref_param_id)id, probe[k]) == (ok[k] != 0), "ref %s = %g: row check",
+                   smc_ref_params[id].name, (double)probe[k]);
+      }
+    }
+  }
+  ck_assert(!smc_ref_param_ok(SMC_REF_NPARAMS, 1.0f));
+  ck_assert(!smc_ref_config_valid(NULL));
+}
+END_TEST
+
 int main(int argc, char **argv)
 {
   if (argc > 1) {
@@ -508,6 +619,8 @@ int main(int argc, char **argv)
   tcase_add_test(tc, test_setup_parser_and_core_agree);
   tcase_add_test(tc, test_setup_defaults_are_the_rows);
   tcase_add_test(tc, test_setup_conversion_reads_every_row);
+  tcase_add_test(tc, test_ref_xml_is_the_table);
+  tcase_add_test(tc, test_ref_defaults_and_ranges);
   suite_add_tcase(s, tc);
   return test_run_suite(s);
 }

@@ -124,11 +124,15 @@ void smc_motor_mixing_init(void)
   smc_mixer_config_default(&c);
   c.mode = (STABILIZATION_SMC_TESTBED) ? SMC_MIXER_TESTBED : SMC_MIXER_FLIGHT;
   c.map = (SMC_MOTOR_MIXING_MAP_THRUST) ? SMC_MAP_THRUST : SMC_MAP_OMEGA;
-  c.L = SMC_AF_F(STABILIZATION_SMC_ARM);
-  c.kT = SMC_AF_F(STABILIZATION_SMC_KT);
-  c.kM = SMC_AF_F(STABILIZATION_SMC_KM);
-  c.T_min = SMC_AF_F(STABILIZATION_SMC_T_MIN);
-  c.T_max = SMC_AF_F(STABILIZATION_SMC_T_MAX);
+  /* L, kT, kM, T_min, T_max: every shared row with a mixer member and an
+   * airframe define (smc_params_setup.def, list generated in
+   * smc_params_airframe.h); a row of another TYPE has no SMC_MM_AS_ and
+   * does not compile until it gets one */
+#define SMC_MM_AS_F32(x) SMC_AF_F(x)
+#define SMC_MM_AS_F32INF(x) SMC_AF_F(x)
+#define SMC_MM_AF_ROW(member, define, type) c.member = SMC_MM_AS_##type(define);
+  SMC_PARAMS_AF_MIXER_ROWS(SMC_MM_AF_ROW)
+#undef SMC_MM_AF_ROW
   c.T_full = SMC_AF_F(SMC_MOTOR_MIXING_T_FULL);
   c.failsafe_u1 = SMC_AF_F(SMC_MOTOR_MIXING_FAILSAFE_THRUST);
   c.cmd_min = 0;

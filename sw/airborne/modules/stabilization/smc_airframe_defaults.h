@@ -26,12 +26,13 @@
  *        scaling of the commands is the same on both sides.
  *
  * The defaults the core shares (model, gains, observer, slope function,
- * limits, hold, rotor thrusts) are not retyped here: each is a row of
- * smc_params.def or smc_params_setup.def, whose define and default the
+ * limits, hold, rotor thrusts) and the reference model's are not retyped
+ * here: each is a row of smc_params.def, smc_params_setup.def or
+ * smc_params_ref.def, whose define and default the
  * generated smc_params_airframe.h holds, the value smc_config_default() and
  * the SITL scenario use too (tests/xml/test_params.c and test_defaults.c
  * compare them with the module XML). Only the modules' own defines (law,
- * switch, reference model, torque scaling, servo map) have their number here.
+ * switch, torque scaling, servo map) have their number here.
  *
  * Include after "generated/airframe.h". Every value may be overridden in the
  * airframe file, section prefix STABILIZATION_SMC_ (and SMC_MOTOR_MIXING_
@@ -70,8 +71,9 @@
 /* ---- the gains: STABILIZATION_SMC_<AF> (+ _PHI, _THETA, _PSI per axis)
  * for every row of smc_params.def, and the shared parameters with an
  * airframe define (smc_params_setup.def: the model MASS ... GRAVITY,
- * ARM_THRESHOLD, HOLD_TICKS, PHI_MIN ... THETA_MAX, T_MIN, T_MAX),
- * generated from the tables ---- */
+ * ARM_THRESHOLD, HOLD_TICKS, PHI_MIN ... THETA_MAX, T_MIN, T_MAX), and the
+ * reference model's (smc_params_ref.def: USE_REF, REF_OMEGA_P ...
+ * REF_MAX_RDOT), generated from the tables ---- */
 #include "smc_params_airframe.h"
 
 /* ---- rotors, mode, torque scaling ---- */
@@ -112,47 +114,6 @@ static inline float smc_af_u_max(float u)
 {
   return (u > 0.0f && u < 1e30f) ? u : SMC_AF_U_MAX_FALLBACK;
 }
-
-/* ---- reference model (smc_ref_model.h) ---- */
-#ifndef STABILIZATION_SMC_USE_REF
-#define STABILIZATION_SMC_USE_REF 1        ///< 0: the raw setpoint goes to the law (paper's steps)
-#endif
-#ifndef STABILIZATION_SMC_REF_OMEGA_P
-#define STABILIZATION_SMC_REF_OMEGA_P 10.0 ///< rad/s
-#endif
-#ifndef STABILIZATION_SMC_REF_OMEGA_Q
-#define STABILIZATION_SMC_REF_OMEGA_Q 10.0 ///< rad/s
-#endif
-#ifndef STABILIZATION_SMC_REF_OMEGA_R
-#define STABILIZATION_SMC_REF_OMEGA_R 5.0  ///< rad/s
-#endif
-#ifndef STABILIZATION_SMC_REF_ZETA_P
-#define STABILIZATION_SMC_REF_ZETA_P 0.9
-#endif
-#ifndef STABILIZATION_SMC_REF_ZETA_Q
-#define STABILIZATION_SMC_REF_ZETA_Q 0.9
-#endif
-#ifndef STABILIZATION_SMC_REF_ZETA_R
-#define STABILIZATION_SMC_REF_ZETA_R 0.9
-#endif
-#ifndef STABILIZATION_SMC_REF_MAX_P
-#define STABILIZATION_SMC_REF_MAX_P 5.0    ///< rad/s
-#endif
-#ifndef STABILIZATION_SMC_REF_MAX_Q
-#define STABILIZATION_SMC_REF_MAX_Q 5.0    ///< rad/s
-#endif
-#ifndef STABILIZATION_SMC_REF_MAX_R
-#define STABILIZATION_SMC_REF_MAX_R 3.0    ///< rad/s
-#endif
-#ifndef STABILIZATION_SMC_REF_MAX_PDOT
-#define STABILIZATION_SMC_REF_MAX_PDOT 50.0 ///< rad/s^2
-#endif
-#ifndef STABILIZATION_SMC_REF_MAX_QDOT
-#define STABILIZATION_SMC_REF_MAX_QDOT 50.0 ///< rad/s^2
-#endif
-#ifndef STABILIZATION_SMC_REF_MAX_RDOT
-#define STABILIZATION_SMC_REF_MAX_RDOT 20.0 ///< rad/s^2
-#endif
 
 /* ---- mixer module only (prefix SMC_MOTOR_MIXING_) ---- */
 #ifndef SMC_MOTOR_MIXING_MAP_THRUST

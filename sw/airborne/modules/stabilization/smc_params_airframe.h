@@ -24,7 +24,8 @@
  *        CTest params_generated fails when it differs): do not edit. The
  *        default of every gain's airframe define STABILIZATION_SMC_<AF>
  *        (per axis _PHI, _THETA, _PSI), the row's DEF token as written,
- *        and of every shared parameter's (smc_params_setup.def).
+ *        of every shared parameter's (smc_params_setup.def) and of the
+ *        reference model's (smc_params_ref.def, per axis P, Q, R).
  *        Included by smc_airframe_defaults.h.
  */
 
@@ -179,6 +180,57 @@
 #endif
 #ifndef STABILIZATION_SMC_THETA_MAX
 #define STABILIZATION_SMC_THETA_MAX (SMC_PI / 3.0f) ///< pitch setpoint upper limit (pi/3), rad, (0, inf) (core, airframe)
+#endif
+
+/** The mixer's members read from an airframe define: X(MEMBER, DEFINE, TYPE) for every
+ *  row of smc_params_setup.def with a mixer member (MIX) and an airframe define (AF),
+ *  read by the mixer module (smc_motor_mixing.c). */
+#define SMC_PARAMS_AF_MIXER_ROWS(X) \
+  X(T_min, STABILIZATION_SMC_T_MIN, F32) \
+  X(T_max, STABILIZATION_SMC_T_MAX, F32INF) \
+  X(L, STABILIZATION_SMC_ARM, F32) \
+  X(kT, STABILIZATION_SMC_KT, F32) \
+  X(kM, STABILIZATION_SMC_KM, F32)
+
+/* the reference model's parameters (smc_params_ref.def) */
+#ifndef STABILIZATION_SMC_USE_REF
+#define STABILIZATION_SMC_USE_REF 1 ///< 1: second-order reference model on the setpoint; 0: raw setpoint to the law (the paper's steps), bool, 0 or 1 (airframe, GCS)
+#endif
+#ifndef STABILIZATION_SMC_REF_OMEGA_P
+#define STABILIZATION_SMC_REF_OMEGA_P 10.0 ///< reference model natural frequency, roll, rad/s, (0, inf) (airframe)
+#endif
+#ifndef STABILIZATION_SMC_REF_OMEGA_Q
+#define STABILIZATION_SMC_REF_OMEGA_Q 10.0 ///< reference model natural frequency, pitch, rad/s, (0, inf) (airframe)
+#endif
+#ifndef STABILIZATION_SMC_REF_OMEGA_R
+#define STABILIZATION_SMC_REF_OMEGA_R 5.0 ///< reference model natural frequency, yaw, rad/s, (0, inf) (airframe)
+#endif
+#ifndef STABILIZATION_SMC_REF_ZETA_P
+#define STABILIZATION_SMC_REF_ZETA_P 0.9 ///< reference model damping ratio, roll, (0, inf) (airframe)
+#endif
+#ifndef STABILIZATION_SMC_REF_ZETA_Q
+#define STABILIZATION_SMC_REF_ZETA_Q 0.9 ///< reference model damping ratio, pitch, (0, inf) (airframe)
+#endif
+#ifndef STABILIZATION_SMC_REF_ZETA_R
+#define STABILIZATION_SMC_REF_ZETA_R 0.9 ///< reference model damping ratio, yaw, (0, inf) (airframe)
+#endif
+#ifndef STABILIZATION_SMC_REF_MAX_P
+#define STABILIZATION_SMC_REF_MAX_P 5.0 ///< reference model rate limit, roll, rad/s, (0, inf) (airframe)
+#endif
+#ifndef STABILIZATION_SMC_REF_MAX_Q
+#define STABILIZATION_SMC_REF_MAX_Q 5.0 ///< reference model rate limit, pitch, rad/s, (0, inf) (airframe)
+#endif
+#ifndef STABILIZATION_SMC_REF_MAX_R
+#define STABILIZATION_SMC_REF_MAX_R 3.0 ///< reference model rate limit, yaw, rad/s, (0, inf) (airframe)
+#endif
+#ifndef STABILIZATION_SMC_REF_MAX_PDOT
+#define STABILIZATION_SMC_REF_MAX_PDOT 50.0 ///< reference model acceleration limit, roll, rad/s^2, (0, inf) (airframe)
+#endif
+#ifndef STABILIZATION_SMC_REF_MAX_QDOT
+#define STABILIZATION_SMC_REF_MAX_QDOT 50.0 ///< reference model acceleration limit, pitch, rad/s^2, (0, inf) (airframe)
+#endif
+#ifndef STABILIZATION_SMC_REF_MAX_RDOT
+#define STABILIZATION_SMC_REF_MAX_RDOT 20.0 ///< reference model acceleration limit, yaw, rad/s^2, (0, inf) (airframe)
 #endif
 
 #endif /* SMC_PARAMS_AIRFRAME_H */

@@ -25,19 +25,52 @@
  */
 
 #include "smc_ref_model.h"
+#include "smc_config.h" /* SMC_PB_*, SMC_AT_*: the tables' column values */
 #include "smc_math.h" /* smc_wrap_pi: the one float wrap to (-pi, pi] */
 
 #include <math.h>
 #include <stddef.h>
 
+const struct smc_ref_param_def smc_ref_params[SMC_REF_NPARAMS] = {
+#define SMC_REF_AXIS(name, head, tail, unit, dp, dq, dr, lo, hi, bounds, doc, where) \
+  { #name, unit, { dp##f, dq##f, dr##f }, (float)(lo), (float)(hi), (unsigned char)(bounds) },
+#include "smc_params_ref.def"
+#undef SMC_REF_AXIS
+};
+
+/* Every row applies to the airframe only (WHERE: AF, + GCS with a setting). */
+#define SMC_REF_AXIS(name, head, tail, unit, dp, dq, dr, lo, hi, bounds, doc, where) \
+  typedef char smc_ref_where_##name[(((where) & (SMC_AT_CORE | SMC_AT_MIXER | SMC_AT_SCEN)) == 0u && \
+                                     ((where) & SMC_AT_AF) != 0u) ? 1 : -1];
+#include "smc_params_ref.def"
+#undef SMC_REF_AXIS
+
+bool smc_ref_param_ok(enum smc_ref_param_id id, float v)
+{
+  if ((int)id < 0 || id >= SMC_REF_NPARAMS) {
+    return false;
+  }
+  const struct smc_ref_param_def *p = &smc_ref_params[id];
+  const bool above = (p->bounds & SMC_PB_OC) ? (v > p->lo) : (v >= p->lo);
+  const bool below = (p->bounds & SMC_PB_CO) ? (v < p->hi) : (v <= p->hi);
+  return isfinite(v) && above && below;
+}
+
+void smc_ref_config_default(struct smc_ref_config *p)
+{
+  if (p == NULL) {
+    return;
+  }
+  for (int i = 0; i < SMC_REF_AXES; i++) {
+#define SMC_REF_AXIS(name, ...) p->axis[i].name = smc_ref_params[SMC_REF_P_##name].def[i];
+#include "smc_params_ref.def"
+#undef SMC_REF_AXIS
+  }
+}
+
 static float ref_clampf(float x, float lo, float hi)
 {
   return (x < lo) ? lo : ((x > hi) ? hi : x);
-}
-
-static bool pos_finite(float x)
-{
-  return isfinite(x) && x > 0.0f;
 }
 
 bool smc_ref_config_valid(const struct smc_ref_config *p)
@@ -47,10 +80,12 @@ bool smc_ref_config_valid(const struct smc_ref_config *p)
   }
   for (int i = 0; i < SMC_REF_AXES; i++) {
     const struct smc_ref_axis_config *a = &p->axis[i];
-    if (!pos_finite(a->omega) || !pos_finite(a->zeta) ||
-        !pos_finite(a->max_rate) || !pos_finite(a->max_accel)) {
-      return false;
+#define SMC_REF_AXIS(name, ...)                  \
+    if (!smc_ref_param_ok(SMC_REF_P_##name, a->name)) { \
+      return false;                              \
     }
+#include "smc_params_ref.def"
+#undef SMC_REF_AXIS
   }
   return true;
 }

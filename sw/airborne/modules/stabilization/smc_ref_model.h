@@ -57,13 +57,36 @@ extern "C" {
 /** Number of axes of the reference model (roll, pitch, yaw). */
 #define SMC_REF_AXES 3
 
-/** Parameters of one axis. */
+/**
+ * Parameters of one axis: one float member per SMC_REF_AXIS row of
+ * smc_params_ref.def, in the rows' order (omega, zeta, max_rate: limit of
+ * |xdot_d|, max_accel: limit of |xddot_d|).
+ */
 struct smc_ref_axis_config {
-  float omega;     ///< natural frequency, rad/s (> 0)
-  float zeta;      ///< damping ratio (> 0)
-  float max_rate;  ///< limit of |xdot_d|, rad/s (> 0)
-  float max_accel; ///< limit of |xddot_d|, rad/s^2 (> 0)
+#define SMC_REF_AXIS(name, ...) float name;
+#include "smc_params_ref.def"
+#undef SMC_REF_AXIS
 };
+
+/** Row ids of the SMC_REF_AXIS rows of smc_params_ref.def. */
+enum smc_ref_param_id {
+#define SMC_REF_AXIS(name, ...) SMC_REF_P_##name,
+#include "smc_params_ref.def"
+#undef SMC_REF_AXIS
+  SMC_REF_NPARAMS
+};
+
+/** One SMC_REF_AXIS row as the core holds it. */
+struct smc_ref_param_def {
+  const char *name;         ///< member of struct smc_ref_axis_config
+  const char *unit;         ///< SI unit ("" for none)
+  float def[SMC_REF_AXES];  ///< default per axis (roll, pitch, yaw)
+  float lo, hi;             ///< range
+  unsigned char bounds;     ///< SMC_PB_* (smc_config.h)
+};
+
+/** The rows of smc_params_ref.def, by enum smc_ref_param_id. */
+extern const struct smc_ref_param_def smc_ref_params[SMC_REF_NPARAMS];
 
 /** Parameters of the three axes. */
 struct smc_ref_config {
@@ -77,8 +100,15 @@ struct smc_ref_model {
   float v[SMC_REF_AXES];    ///< reference rate, rad/s
 };
 
-/** Validate parameters: every field finite and > 0. */
+/** Validate parameters: every field finite and in its row's range
+ *  (smc_params_ref.def: every row (0, inf)). */
 bool smc_ref_config_valid(const struct smc_ref_config *p);
+
+/** Does value v lie in row id's range (finite, inside LO, HI as BOUNDS says)? */
+bool smc_ref_param_ok(enum smc_ref_param_id id, float v);
+
+/** The rows' defaults, per axis (a valid configuration). */
+void smc_ref_config_default(struct smc_ref_config *p);
 
 /**
  * Initialise with parameters and a zero state. Refuses (returns false and

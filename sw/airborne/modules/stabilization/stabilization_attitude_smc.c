@@ -151,9 +151,6 @@ static void send_stab_attitude(struct transport_tx *trans, struct link_device *d
 /** The three per-axis airframe values STABILIZATION_SMC_<G>_PHI, _THETA, _PSI as floats. */
 #define SMC_AF_AXES(G) { SMC_AF_F(STABILIZATION_SMC_##G##_PHI), SMC_AF_F(STABILIZATION_SMC_##G##_THETA), \
                          SMC_AF_F(STABILIZATION_SMC_##G##_PSI) }
-/** The reference-model values STABILIZATION_SMC_REF_<G>P<S>, ...Q<S>, ...R<S> as floats. */
-#define SMC_AF_PQR(G, S) { SMC_AF_F(STABILIZATION_SMC_REF_##G##P##S), SMC_AF_F(STABILIZATION_SMC_REF_##G##Q##S), \
-                           SMC_AF_F(STABILIZATION_SMC_REF_##G##R##S) }
 
 /** An airframe value as a row's TYPE (smc_params.def). */
 #define SMC_AF_AS_F32(x) SMC_AF_F(x)
@@ -194,19 +191,17 @@ static void airframe_setup(struct smc_config *cfg)
 #undef SMC_SETUP
 }
 
-/** The airframe's reference-model parameters (STABILIZATION_SMC_REF_*) into ref. */
+/** The airframe's reference-model parameters (every SMC_REF_AXIS row of
+ *  smc_params_ref.def: STABILIZATION_SMC_REF_<HEAD>P<TAIL>, ...Q..., ...R...)
+ *  into ref. */
 static void airframe_ref_params(struct smc_ref_config *ref)
 {
-  const float omega[SMC_REF_AXES] = SMC_AF_PQR(OMEGA_, );
-  const float zeta[SMC_REF_AXES] = SMC_AF_PQR(ZETA_, );
-  const float max_rate[SMC_REF_AXES] = SMC_AF_PQR(MAX_, );
-  const float max_accel[SMC_REF_AXES] = SMC_AF_PQR(MAX_, DOT);
-  for (int i = 0; i < SMC_REF_AXES; i++) {
-    ref->axis[i].omega = omega[i];
-    ref->axis[i].zeta = zeta[i];
-    ref->axis[i].max_rate = max_rate[i];
-    ref->axis[i].max_accel = max_accel[i];
-  }
+#define SMC_REF_AXIS(name, head, tail, ...)                                  \
+  ref->axis[0].name = SMC_AF_F(STABILIZATION_SMC_REF_##head##P##tail);      \
+  ref->axis[1].name = SMC_AF_F(STABILIZATION_SMC_REF_##head##Q##tail);      \
+  ref->axis[2].name = SMC_AF_F(STABILIZATION_SMC_REF_##head##R##tail);
+#include "smc_params_ref.def"
+#undef SMC_REF_AXIS
 }
 
 void stabilization_attitude_smc_airframe_config(struct smc_config *cfg,
@@ -254,15 +249,11 @@ void stabilization_attitude_init(void)
    * mixer inverts. */
   s->init_err = (int32_t)smc_init(&s->ctrl, &cfg);
   if (!smc_ref_model_init(&s->ref, &refp)) {
-    /* invalid reference parameters: use the module defaults, and report it
-     * as a configuration error (SMC_ERR_LIMITS) unless the core's came first */
+    /* invalid reference parameters: use the rows' defaults per axis
+     * (smc_params_ref.def), and report it as a configuration error
+     * (SMC_ERR_LIMITS) unless the core's came first */
     struct smc_ref_config d;
-    for (int i = 0; i < SMC_REF_AXES; i++) {
-      d.axis[i].omega = 10.0f;
-      d.axis[i].zeta = 0.9f;
-      d.axis[i].max_rate = 5.0f;
-      d.axis[i].max_accel = 50.0f;
-    }
+    smc_ref_config_default(&d);
     (void)smc_ref_model_init(&s->ref, &d);
     if (s->init_err == SMC_OK) {
       s->init_err = (int32_t)SMC_ERR_LIMITS;
