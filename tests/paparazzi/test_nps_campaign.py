@@ -150,6 +150,13 @@ def test_report():
           "paired median difference over the runs both flew")
     check(p["all"]["ci95"][0] <= p["all"]["median_diff"] <= p["all"]["ci95"][1], "bootstrap interval brackets it")
     check(p["hard"]["n"] == 10, "hard subset: the 10 hard runs")
+    lo, hi = p["all"]["p95_ratio_ci95"]
+    check(lo <= p["all"]["p95_ratio"] <= hi and lo < hi, "the p95 ratio's paired interval brackets it (%s, %s)" % (lo, hi))
+    # a law at exactly half the reference on every run: p95(a) / p95(b) is 0.5 in every resample
+    b = g.uniform(0.1, 1.0, 30)
+    half = rep.p95_ratio_ci(0.5 * b, b)
+    check(abs(half[0] - 0.5) < 1e-9 and abs(half[1] - 0.5) < 1e-9, "p95 ratio interval of a = b / 2 is [0.5, 0.5]: %s" % half)
+    check(rep.p95_ratio_ci(b, np.zeros(30)) is None, "no ratio interval against a zero reference p95")
 
 def test_tuned():
     laws = {"smc": 0, "smc_dob": 6}

@@ -33,9 +33,15 @@ import json
 import math
 import os
 
+import sys
+
 import numpy as np
 
 from nps_authority import HOVER_U_MAX
+
+# the paired bootstrap of the project's comparisons (tools/paired_stats.py)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import paired_stats  # noqa: E402
 
 # Paparazzi's gains, tuned by tools/ppz/nps_tune.py, with ismc's tuned linear gains
 # (the fairness check of a law's win), and full INDI
@@ -83,6 +89,15 @@ def bootstrap_ci(d, n=2000):
     return [round(float(np.percentile(med, 2.5)), 4), round(float(np.percentile(med, 97.5)), 4)]
 
 
+def p95_ratio_ci(a, b):
+    """Paired percentile-bootstrap 95 % interval of p95(a) / p95(b), the runs
+    resampled jointly (paired_stats.paired); None when the reference's p95 is 0."""
+    if float(np.percentile(b, 95)) <= 0.0:
+        return None
+    _, lo, hi = paired_stats.paired(a, b, "p95", ratio=True)
+    return [round(float(lo), 3), round(float(hi), 3)]
+
+
 def paired(by, ctrl, ref):
     out = {}
     for name, key in METRICS:
@@ -101,7 +116,8 @@ def paired(by, ctrl, ref):
                 p95, p95r = float(np.percentile(a, 95)), float(np.percentile(b, 95))
                 res[subset] = {"n": len(pairs), "median_diff": round(float(np.median(a - b)), 4),
                                "ci95": bootstrap_ci(a - b), "p95": round(p95, 4), "p95_ref": round(p95r, 4),
-                               "p95_ratio": round(p95 / p95r, 3) if p95r > 0 else None}
+                               "p95_ratio": round(p95 / p95r, 3) if p95r > 0 else None,
+                               "p95_ratio_ci95": p95_ratio_ci(a, b)}
             out[name + sfx] = res
     return out
 
@@ -195,15 +211,16 @@ def table(summary):
 
 
 def paired_table(paired, ref):
-    lines = ["\nPaired against %s (truth; median of per-run differences, bootstrap 95 %% CI; p95 ratio):\n" % ref,
-             "| controller | metric | subset | n | median diff | CI95 | p95 | p95 ref | p95 ratio |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["\nPaired against %s (truth; median of per-run differences, bootstrap 95 %% CI; p95 ratio, paired bootstrap 95 %% CI):\n" % ref,
+             "| controller | metric | subset | n | median diff | CI95 | p95 | p95 ref | p95 ratio | ratio CI95 |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for c, m in paired.items():
         for name in ("hold_deg_truth", "max_after_1s_deg_truth"):
             for sub, r in m[name].items():
                 if "median_diff" in r:
-                    lines.append("| %s | %s | %s | %d | %s | %s | %s | %s | %s |" % (
-                        c, name, sub, r["n"], r["median_diff"], r["ci95"], r["p95"], r["p95_ref"], r["p95_ratio"]))
+                    lines.append("| %s | %s | %s | %d | %s | %s | %s | %s | %s | %s |" % (
+                        c, name, sub, r["n"], r["median_diff"], r["ci95"], r["p95"], r["p95_ref"], r["p95_ratio"],
+                        r.get("p95_ratio_ci95")))
     return "\n".join(lines) + "\n"
 
 
