@@ -473,6 +473,41 @@ static bool smc_dob_live(const struct smc_ctrl *ctrl)
          (smc_abs_bits(ctrl->dob[0].est) | smc_abs_bits(ctrl->dob[1].est) | smc_abs_bits(ctrl->dob[2].est)) != 0u;
 }
 
+#if defined(__GNUC__) && defined(__ARM_NEON)
+/** 16 bytes moved through one NEON register (integer lanes: no float
+ *  arithmetic, docs/PERFORMANCE.md 3). */
+typedef uint32_t smc_words4 __attribute__((vector_size(16)));
+#ifndef SMC_UNROLL_COPY
+#define SMC_UNROLL_COPY
+#endif
+
+/**
+ * *dst = *src for the held output. On the Cortex-A8 GCC copies a struct of
+ * this size (104 B) with a call to the C library's memcpy, about 70
+ * instructions a tick; here six 16-byte NEON loads and stores and two words
+ * (the same bytes).
+ */
+static inline void smc_output_copy(struct smc_output *dst, const struct smc_output *src)
+{
+  char *d = (char *)dst;
+  const char *s = (const char *)src;
+  size_t k = 0u;
+  SMC_UNROLL_COPY
+  for (int i = 0; i < (int)(sizeof *dst / 16u); i++, k += 16u) {
+    smc_words4 w;
+    memcpy(&w, s + k, sizeof w);
+    memcpy(d + k, &w, sizeof w);
+  }
+  memcpy(d + k, s + k, sizeof *dst - k);
+}
+#else
+/** *dst = *src for the held output (inline moves on the host). */
+static inline void smc_output_copy(struct smc_output *dst, const struct smc_output *src)
+{
+  *dst = *src;
+}
+#endif
+
 /** Commit a valid tick: slopes, observer (when live), what the next tick's
  *  observer needs, the held output. */
 static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_AXES],
@@ -502,7 +537,7 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
   ctrl->arm_mask = 0u;
   ctrl->bad_run = 0u;
   o->bad_input_count = ctrl->bad_input_count;
-  ctrl->last = *o;
+  smc_output_copy(&ctrl->last, o);
   ctrl->last_valid = true;
 }
 

@@ -179,6 +179,20 @@ static float smc_yaw_room(const float rp[4], const float y[4], float room)
   return (s > 0.0f) ? s : 0.0f;
 }
 
+/** The roll/pitch and yaw parts of the differential thrusts (Eqs. 36-37):
+ *  a = sqrt(2) / (4 L), b = kT / (4 kM). */
+static inline void smc_mixer_split(float a, float b, const float tau[3], float rp[4], float y[4])
+{
+  rp[0] = a * tau[0] - a * tau[1];
+  rp[1] = -a * tau[0] - a * tau[1];
+  rp[2] = -a * tau[0] + a * tau[1];
+  rp[3] = a * tau[0] + a * tau[1];
+  y[0] = b * tau[2];
+  y[1] = -b * tau[2];
+  y[2] = b * tau[2];
+  y[3] = -b * tau[2];
+}
+
 /** Yaw first, then roll and pitch together, reduced until the spread of
  *  ub = rp_scale rp + yaw_scale y fits in room (spec 5); the flags raised. */
 static uint32_t smc_mixer_desaturate(const float rp[4], const float y[4], float room, float ub[4],
@@ -229,7 +243,7 @@ static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_
   out->u[1] = lk * (T[0] - T[1] - T[2] + T[3]);
   out->u[2] = lk * (-T[0] - T[1] + T[2] + T[3]);
   out->u[3] = km_kt * (T[0] - T[1] + T[2] - T[3]);
-  float omega[SMC_ROTORS];
+  float *omega = out->omega; /* in place: no local copy to move */
   /* a loop on ARM too: -44 B for +9 Cortex-A8 instructions (issue 21, docs/PERFORMANCE.md 4.9) */
   for (int i = 0; i < SMC_ROTORS; i++) {
     omega[i] = sqrtf(T[i] / kt);
@@ -240,14 +254,18 @@ static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_
   /* these two not unrolled: +340 B of Cortex-A8 .text for 13 instructions (issue 21) */
   if (nonneg) {
     for (int i = 0; i < SMC_ROTORS; i++) {
-      out->cmd[i] = (int32_t)(smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax) + 0.5f);
+      /* x >= cmin already: T >= T_min >= 0 (its row's range), so mapped / full
+       * >= 0 (or -0) and cmin + span (mapped / full) rounds to at least cmin
+       * (never NaN: T is finite, full > 0, smc_mixer_config_validate); the
+       * clamp's lower half could never act, only the upper one is kept */
+      const float x = cmin + span * (mapped[i] / full);
+      out->cmd[i] = (int32_t)(((x > cmax) ? cmax : x) + 0.5f);
     }
   } else {
     for (int i = 0; i < SMC_ROTORS; i++) {
       out->cmd[i] = smc_floor_i32(smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax) + 0.5f);
     }
   }
-  memcpy(out->omega, omega, sizeof omega);
   out->omr = omega[0] - omega[1] + omega[2] - omega[3];
 }
 
@@ -284,13 +302,9 @@ void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float ta
    * the yaw part so that each can be given up separately. */
   const float a = 1.41421356237309505f / (4.0f * c->L);
   const float b = c->kT / (4.0f * c->kM);
-  const float rp[4] = {
-    a * tau[0] - a * tau[1],
-    -a * tau[0] - a * tau[1],
-    -a * tau[0] + a * tau[1],
-    a * tau[0] + a * tau[1],
-  };
-  const float y[4] = { b * tau[2], -b * tau[2], b * tau[2], -b * tau[2] };
+  float rp[4];
+  float y[4];
+  smc_mixer_split(a, b, tau, rp, y);
   SMC_UNROLL_ROTORS
   for (int i = 0; i < SMC_ROTORS; i++) {
     out->ubar[i] = rp[i] + y[i];
@@ -308,7 +322,12 @@ void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float ta
   float ub_max = smc_max4(out->ubar);
   float ub[4] = { out->ubar[0], out->ubar[1], out->ubar[2], out->ubar[3] };
   if (ub_max - ub_min > room) {
-    flags |= smc_mixer_desaturate(rp, y, room, ub, &yaw_scale, &rp_scale);
+    /* rp and y again, the same operations (the usual tick keeps them in
+     * registers and never stores them) */
+    float rp_d[4];
+    float y_d[4];
+    smc_mixer_split(a, b, tau, rp_d, y_d);
+    flags |= smc_mixer_desaturate(rp_d, y_d, room, ub, &yaw_scale, &rp_scale);
     ub_min = smc_min4(ub);
     ub_max = smc_max4(ub);
   }
