@@ -1,6 +1,7 @@
 # Physics half of the host SITL: plant, wind, aero, sensors, faults, RNG (double precision).
 add_library(sitl_physics STATIC
   sitl_rng.c
+  sitl_rng_zig.c
   sitl_kin.c
   sitl_plant.c
   sitl_wind.c

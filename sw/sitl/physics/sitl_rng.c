@@ -20,7 +20,7 @@
 
 /**
  * @file sitl/physics/sitl_rng.c
- * @brief xoshiro256** + splitmix64 seeding + Marsaglia polar gaussians.
+ * @brief xoshiro256** + splitmix64 seeding + the ziggurat's slow path.
  */
 
 #include "sitl_rng.h"
@@ -49,6 +49,40 @@ void sitl_rng_seed(struct sitl_rng *r, uint64_t seed, uint64_t stream)
   if ((r->s[0] | r->s[1] | r->s[2] | r->s[3]) == 0u) {
     r->s[0] = 1u; /* the all-zero state is the one fixed point */
   }
-  r->spare = 0.0;
-  r->has_spare = false;
+}
+
+/* u in (0, 1] from the top 53 bits of a draw, for log() */
+static double uniform_open0(uint64_t b)
+{
+  return (double)((b >> 11) + 1u) * 0x1.0p-53;
+}
+
+double sitl_rng_gauss_slow(struct sitl_rng *r, uint64_t b)
+{
+  for (;;) {
+    const unsigned i = (unsigned)(b & (SITL_ZIG_N - 1u));
+    const bool neg = (b & 0x100u) != 0u;
+    const double x = (double)(b >> 11) * 0x1.0p-53 * sitl_zig_x[i];
+    if (x < sitl_zig_x[i + 1u]) {
+      return neg ? -x : x;
+    }
+    if (i == 0u) {
+      /* the tail x > r (Marsaglia 1964): r + e1 / r, e1, e2 exponential,
+       * accepted when 2 e2 >= (e1 / r)^2; the density of r + t is then
+       * proportional to exp(-(r + t)^2 / 2) */
+      double t, e2;
+      do {
+        t = -log(uniform_open0(sitl_rng_next(r))) / sitl_zig_r;
+        e2 = -log(uniform_open0(sitl_rng_next(r)));
+      } while (e2 + e2 < t * t);
+      return neg ? -(sitl_zig_r + t) : sitl_zig_r + t;
+    }
+    /* the wedge: (x, y) uniform over the strip's rectangle, y between
+     * f(x[i]) and f(x[i + 1]); kept when y is under the density */
+    const double y = sitl_zig_f[i] + sitl_rng_uniform(r) * (sitl_zig_f[i + 1u] - sitl_zig_f[i]);
+    if (y < exp(-0.5 * x * x)) {
+      return neg ? -x : x;
+    }
+    b = sitl_rng_next(r);
+  }
 }
