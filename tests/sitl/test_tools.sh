@@ -84,7 +84,7 @@ case "$CASE" in
     bad "required: --out" $P "$W/ok.csv" ;;
   plot_good)
     # The paper scenario for 6 s: A (NTSMC) completes, B (SVNTSMC, disturbance
-    # x5) loses the rig at 0.986 s; the 4-6 s gust; ctrl.T_min drawn.
+    # x5) loses the rig at 0.96 s; the 4-6 s gust; ctrl.T_min drawn.
     [ -n "$PY" ] || { echo "no python3 with matplotlib"; exit 77; }
     S="$SITL --scenario $(dirname "$TOOLS")/conf/sitl/paper.ini --set run.duration=6"
     $S --out "$W/a.csv" || fail "log a"
@@ -93,9 +93,9 @@ case "$CASE" in
     $S --print-scenario >"$W/r.ini" || fail "print-scenario"
     $PY "$TOOLS/plot_sitl.py" --scenario "$W/r.ini" --out "$W/p" "$W/a.csv=A" "$W/b.csv=B" >"$W/o.txt" || fail "plot exit"
     for f in angles rates sliding thrusts torques; do png "$W/p/$f.png"; done
-    grep -q "thrusts.png: A (command); .*T_min (ctrl.T_min); gust window; B diverged at 0.98 s" "$W/o.txt" ||
+    grep -q "thrusts.png: A (command); .*T_min (ctrl.T_min); gust window; B diverged at 0.96 s" "$W/o.txt" ||
       { fail "thrust panels lack a limit, the gust or the divergence"; cat "$W/o.txt"; }
-    grep -q "angles.png: A; B; reference; gust window; B diverged at 0.98 s" "$W/o.txt" || { fail "angles legend"; cat "$W/o.txt"; }
+    grep -q "angles.png: A; B; reference; gust window; B diverged at 0.96 s" "$W/o.txt" || { fail "angles legend"; cat "$W/o.txt"; }
     echo "ok: 5 PNGs" ;;
   plot_rows)
     # plot_sitl.py: a malformed line is named FILE:LINE and column; NaN/inf are

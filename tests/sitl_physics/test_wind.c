@@ -170,17 +170,23 @@ END_TEST
 /*
  * Correlation times: longitudinal R_u = exp(-tau/T_u), so R_u(T_u) = 1/e with
  * T_u = L/V; lateral and vertical R = exp(-tau/T)(1 - tau/(2T)), half at
- * 0.443 T. Each within 20 %, at two plant steps.
+ * 0.443 T. Each within 20 %, at three steps. 6000 s of turbulence
+ * (about 10800 T): the lateral R(3 T) / sigma^2 = -e^-3 / 2 = -0.025 has a
+ * standard error of about sqrt(0.625 T / 6000 s) = 0.0076 (0.625 T = twice
+ * the integral of R^2 / sigma^4), so its sign is asserted at 3.3 standard
+ * errors (over 1200 s it was 1.5, a check that a change of the random
+ * stream could fail by chance).
  */
 START_TEST(test_turbulence_correlation)
 {
   const double L = 10.0, V = 18.0, T = L / V;
   const double xh = lateral_half_lag();
   ck_assert_double_eq_tol(exp(-xh) * (1.0 - 0.5 * xh), 0.5, 1e-12);
-  const double steps[2] = { 0.0005, 0.004 };
-  for (int k = 0; k < 2; k++) {
+  /* the tick (2 ms) is the step the simulator uses (sitl_physics) */
+  const double steps[3] = { 0.0005, 0.002, 0.004 };
+  for (int k = 0; k < 3; k++) {
     struct series s;
-    gen_series(&s, 1.5, L, V, steps[k], 1200.0, 0.02, 11u);
+    gen_series(&s, 1.5, L, V, steps[k], 6000.0, 0.02, 11u);
     const double tu = crossing_time(s.x[0], s.n, s.dt, exp(-1.0));
     const double tv = crossing_time(s.x[1], s.n, s.dt, 0.5) / xh;
     const double tw = crossing_time(s.x[2], s.n, s.dt, 0.5) / xh;
@@ -189,8 +195,12 @@ START_TEST(test_turbulence_correlation)
     ck_assert_msg(fabs(tv / T - 1.0) < 0.2, "T_v %g vs %g", tv, T);
     ck_assert_msg(fabs(tw / T - 1.0) < 0.2, "T_w %g vs %g", tw, T);
     /* lateral form: the correlation goes negative past 2 T, the first-order one never */
-    ck_assert(autocorr(s.x[1], s.n, (long)(3.0 * T / s.dt)) < 0.0);
-    ck_assert(autocorr(s.x[0], s.n, (long)(3.0 * T / s.dt)) > 0.0);
+    const double r3v = autocorr(s.x[1], s.n, (long)(3.0 * T / s.dt));
+    const double r3u = autocorr(s.x[0], s.n, (long)(3.0 * T / s.dt));
+    printf("correlation h = %.4f s at 3 T: lateral %.4f (closed form %.4f), longitudinal %.4f (%.4f)\n", steps[k],
+           r3v, -0.5 * exp(-3.0), r3u, exp(-3.0));
+    ck_assert(r3v < 0.0);
+    ck_assert(r3u > 0.0);
     free_series(&s);
   }
 }

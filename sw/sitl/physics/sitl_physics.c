@@ -130,33 +130,44 @@ void sitl_physics_measure(struct sitl_physics *w, struct sitl_measurement *m)
   sitl_sensors_sample(&w->sensors, w->plant.x.eul, pqr, m);
 }
 
-/** Turbulence advanced at the plant step, then the wind at the substep's
- *  stage times (sitl_substep_fn; sitl_plant_input.air). */
+/** The wind at a substep's stage times when a gust may act over the tick
+ *  (sitl_substep_fn; sitl_plant_input.air): the turbulence of the tick, the
+ *  gust at the substep's start, middle and end. */
 static void wind_substep(void *ctx, double t, double h)
 {
   struct sitl_physics *w = (struct sitl_physics *)ctx;
-  sitl_wind_step(&w->wind, h);
-  const bool off = sitl_wind_gust_off(&w->c.wind, t, t + h);
-  if (off) {
-    /* no gust: sitl_wind_velocity()'s sum with its gust term, 0.0, added
-     * as it adds it (speed + 0.0 + u is speed + u to the bit, -0.0 aside:
-     * speed >= 0 makes speed + 0.0 the same double) */
+  sitl_wind_velocity(&w->wind, t, w->air[0]);
+  sitl_wind_velocity(&w->wind, t + 0.5 * h, w->air[1]);
+  sitl_wind_velocity(&w->wind, t + h, w->air[2]);
+}
+
+/**
+ * The turbulence advanced once a tick, by dt (the exact discretisation of
+ * the Dryden filters at the tick, docs/SITL_MODEL.md section 2), and held
+ * over the tick. Without a gust over the tick the air velocity is the same
+ * at every stage of every substep: set here, and no substep callback;
+ * otherwise wind_substep() adds the gust at the stage times.
+ */
+static void wind_tick(struct sitl_physics *w, double t, struct sitl_plant_input *in)
+{
+  sitl_wind_step(&w->wind, w->c.dt);
+  in->aero = &w->c.aero;
+  in->air = w->air;
+  if (sitl_wind_gust_off(&w->c.wind, t, t + w->c.dt)) {
+    /* sitl_wind_velocity()'s sum with its gust term, 0.0, added as it adds
+     * it (speed + 0.0 + u is speed + u to the bit, -0.0 aside: speed >= 0
+     * makes speed + 0.0 the same double) */
     const struct sitl_wind *wd = &w->wind;
     const double along = wd->c.speed + 0.0 + wd->uvw[0];
     for (int i = 0; i < 3; i++) {
       w->air[0][i] = along * wd->d[i] + wd->uvw[1] * wd->e_v[i];
     }
     w->air[0][2] += wd->uvw[2];
-  } else {
-    sitl_wind_velocity(&w->wind, t, w->air[0]);
-  }
-  if (off) {
-    /* no gust over the substep: the same velocity at every stage */
     memcpy(w->air[1], w->air[0], sizeof w->air[0]);
     memcpy(w->air[2], w->air[0], sizeof w->air[0]);
   } else {
-    sitl_wind_velocity(&w->wind, t + 0.5 * h, w->air[1]);
-    sitl_wind_velocity(&w->wind, t + h, w->air[2]);
+    in->substep = wind_substep;
+    in->substep_ctx = w;
   }
 }
 
@@ -199,10 +210,7 @@ int sitl_physics_step(struct sitl_physics *w, const double T_cmd[SITL_ROTORS], c
     }
   }
   if (w->wind_on) {
-    in.aero = &w->c.aero;
-    in.air = w->air;
-    in.substep = wind_substep;
-    in.substep_ctx = w;
+    wind_tick(w, t, &in);
   }
   w->plant.t = t;
   const int rc = sitl_plant_tick(&w->plant, &in, w->c.dt, w->c.substeps);

@@ -34,8 +34,8 @@
  * sitl_physics_step() applies the rotor-efficiency fault at t, holds T_cmd
  * over the tick, evaluates the aerodynamic torque of the wind at every RK4
  * stage (attitude and rotor thrusts of the stage; turbulence advanced once
- * per substep at the plant step h = dt/substeps and held over it; the gust
- * is evaluated at the stage time) and, when the configuration is the ideal
+ * per tick, by dt, and held over it; the gust is evaluated at the stage
+ * time) and, when the configuration is the ideal
  * case (sitl_physics_is_ideal()) and u != NULL, passes u2..u4 to the plant
  * unchanged (torque override), with Omr from the rotor speeds, which with
  * motor_tau = 0 are exactly those implied by T_cmd (docs/spec/SITL_INTERFACE.md).
@@ -92,9 +92,9 @@ struct sitl_physics {
   bool ideal;                   ///< sitl_physics_is_ideal(&c)
   bool wind_on;                 ///< any wind (steady, turbulence or gust)
   /* The wind velocity (NED, m/s) at the current RK4 substep's start,
-   * middle and end (sitl_plant_input.air), written once a substep: the two
-   * middle stages share a time and the turbulence state, and without a gust
-   * over the substep all four stages share one velocity. */
+   * middle and end (sitl_plant_input.air): without a gust over the tick
+   * written once a tick (every stage shares one velocity), otherwise once
+   * a substep (the two middle stages share a time). */
   double air[3][3];
 };
 

@@ -50,7 +50,8 @@
  * callback evaluated at every RK4 stage (so an aerodynamic torque can
  * follow the attitude and the rotor thrusts inside the tick); a second
  * optional callback is called once at the start of every substep (the
- * wind uses it to advance its turbulence filters at the plant step).
+ * wind uses it, while a gust acts, to write the air velocity at the
+ * substep's stage times).
  *
  * No globals: all state is in struct sitl_plant.
  */

@@ -42,9 +42,10 @@
  *   Autocorrelations: R_u = sigma^2 exp(-tau/T_u);
  *   R_v = sigma^2 exp(-tau/T_v) (1 - tau/(2 T_v)) (zero crossing at 2 T_v).
  * - Discretisation: exact (zero-order-hold-free) discretisation of the
- *   linear SDEs at the plant step h: x+ = Phi(h) x + w, w ~ N(0, Qd(h)), Qd
- *   the exact integral; the stationary variance is independent of h. The
- *   filter state starts from its stationary distribution.
+ *   linear SDEs at the step h of sitl_wind_step() (sitl_physics: the control
+ *   tick dt, once a tick): x+ = Phi(h) x + w, w ~ N(0, Qd(h)), Qd the exact
+ *   integral; the stationary variance is independent of h. The filter
+ *   state starts from its stationary distribution.
  * - Intensity and scale: wind.turb_sigma > 0 sets sigma_u = sigma_v = sigma_w;
  *   -1 = MIL-HDBK-1797 low-altitude rule at altitude wind.turb_alt with
  *   W20 = wind.speed: sigma_w = 0.1 W20,
