@@ -53,6 +53,9 @@ if(SMC_TUNE_PY)
   add_test(NAME tools_paired_stats
            COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_paired_stats.py ${SMC_TOOLS_DIR})
   set_tests_properties(tools_paired_stats PROPERTIES LABELS "tools" TIMEOUT 1200)
+  add_test(NAME tools_stream_compare
+           COMMAND ${SMC_TUNE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/test_stream_compare.py ${SMC_TOOLS_DIR})
+  set_tests_properties(tools_stream_compare PROPERTIES LABELS "tools")
 endif()
 if(SMC_TUNE_PY AND TARGET smc_sitl)
   add_test(NAME tools_tuning_report

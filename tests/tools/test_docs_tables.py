@@ -55,14 +55,14 @@ class DocsTables(unittest.TestCase):
         self.assertGreaterEqual(blocks, 7, p.stdout)
 
     def test_summary_changed(self):
-        # smc's median RMS roll error of mc_paper: 4.9 -> 5.1 in the summary
+        # smc's median RMS roll error of mc_paper: 5.11 -> 5.3 in the summary
         root = copy_tree()
-        edit(os.path.join(root, "docs/robustness/mc_paper/summary.md"), "| smc | 200 | 32 | 4.9 |",
-             "| smc | 200 | 32 | 5.1 |")
+        edit(os.path.join(root, "docs/robustness/mc_paper/summary.md"), "| smc | 200 | 34 | 5.11 |",
+             "| smc | 200 | 34 | 5.3 |")
         p = run("--check", root=root)
         self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
-        self.assertIn("+| smc | 32 / 200 | 5.10 |", p.stdout)  # ROBUSTNESS.md's table
-        self.assertIn("conventional SMC (`smc`) 5.10 / 6.94 deg", p.stdout)  # README's sentence
+        self.assertIn("+| smc | 34 / 200 | 5.30 |", p.stdout)  # ROBUSTNESS.md's table
+        self.assertIn("conventional SMC (`smc`) 5.30 / 6.95 deg", p.stdout)  # README's sentence
         self.assertEqual(run(root=root).returncode, 0)  # rewritten ...
         self.assertEqual(run("--check", root=root).returncode, 0)  # ... and then up to date
 
