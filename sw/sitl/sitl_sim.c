@@ -60,6 +60,14 @@
 static const char *diverged_why(const struct sitl_truth *tr, char *buf, size_t len)
 {
   static const char *const pqr[3] = {"p", "q", "r"}, *const eul[3] = {"phidot", "thetadot", "psidot"};
+  /* the common case first: every test below passes (a NaN fails a
+   * comparison, so a non-finite value takes the full tests) */
+  if (fabs(tr->eul[0]) <= SITL_DIV_ANGLE && fabs(tr->eul[1]) <= SITL_DIV_ANGLE && isfinite(tr->eul[2]) &&
+      fabs(tr->pqr[0]) <= SITL_DIV_RATE && fabs(tr->pqr[1]) <= SITL_DIV_RATE && fabs(tr->pqr[2]) <= SITL_DIV_RATE &&
+      fabs(tr->eul_rates[0]) <= SITL_DIV_RATE && fabs(tr->eul_rates[1]) <= SITL_DIV_RATE &&
+      fabs(tr->eul_rates[2]) <= SITL_DIV_RATE) {
+    return NULL;
+  }
   for (int i = 0; i < 3; i++) {
     if (!isfinite(tr->eul[i]) || !isfinite(tr->eul_rates[i]) || !isfinite(tr->pqr[i])) {
       return "non-finite state";
@@ -95,7 +103,18 @@ struct run {
   char why_buf[96];                  ///< divergence reason with its value
   struct smc_ident ident;            ///< the identification manoeuvre (ident.enable)
   bool ident_started;                ///< it was started (once, at ident.start)
+  bool dist;                         ///< the truth's wind and disturbance torque are computed
 };
+
+/* The truth of the tick, with the disturbance torque when the run reports it. */
+static void run_truth(const struct run *r, struct sitl_truth *tr)
+{
+  if (r->dist) {
+    sitl_physics_truth(r->w, tr);
+  } else {
+    sitl_physics_truth_state(r->w, tr);
+  }
+}
 
 /** What one tick computed (the sinks read it). */
 struct tick {
@@ -252,7 +271,7 @@ static void tick_control(struct run *r, long long n, struct tick *k)
       T0[i] = r->mix.T[i];
     }
     sitl_physics_set_rotors(r->w, T0);
-    sitl_physics_truth(r->w, &k->tr);
+    run_truth(r, &k->tr);
   }
 }
 
@@ -319,7 +338,7 @@ static const char *run_loop(struct run *r, FILE *log, long long *n_out)
   long long n;
   for (n = 0; n < n_ticks; n++) {
     struct tick k;
-    sitl_physics_truth(r->w, &k.tr);
+    run_truth(r, &k.tr);
     why = diverged_why(&k.tr, r->why_buf, sizeof r->why_buf);
     if (why != NULL) {
       break;
@@ -339,7 +358,7 @@ static const char *run_loop(struct run *r, FILE *log, long long *n_out)
   }
   if (why == NULL) {
     struct sitl_truth tr;
-    sitl_physics_truth(r->w, &tr);
+    run_truth(r, &tr);
     why = diverged_why(&tr, r->why_buf, sizeof r->why_buf);
   }
   *n_out = n;
@@ -351,7 +370,8 @@ int sitl_run(const struct sitl_scenario *sc, FILE *log, struct sitl_metrics *out
   return sitl_run_ex(sc, log, out, NULL, 0);
 }
 
-int sitl_run_setup(const struct sitl_setup *s, FILE *log, struct sitl_metrics *out, char *err, size_t errlen)
+static int run_setup_flags(const struct sitl_setup *s, FILE *log, struct sitl_metrics *out, unsigned flags,
+                           char *err, size_t errlen)
 {
   struct run *r = malloc(sizeof *r);
   if (r == NULL) {
@@ -361,6 +381,7 @@ int sitl_run_setup(const struct sitl_setup *s, FILE *log, struct sitl_metrics *o
     free(r);
     return SITL_RUN_CONFIG;
   }
+  r->dist = log != NULL || (flags & SITL_RUN_NO_DISTURBANCE) == 0u;
   if (log != NULL) {
     (void)sitl_log_write_header(log);
   }
@@ -383,7 +404,18 @@ int sitl_run_setup(const struct sitl_setup *s, FILE *log, struct sitl_metrics *o
   return rc;
 }
 
+int sitl_run_setup(const struct sitl_setup *s, FILE *log, struct sitl_metrics *out, char *err, size_t errlen)
+{
+  return run_setup_flags(s, log, out, 0u, err, errlen);
+}
+
 int sitl_run_ex(const struct sitl_scenario *sc, FILE *log, struct sitl_metrics *out, char *err, size_t errlen)
+{
+  return sitl_run_ex_flags(sc, log, out, 0u, err, errlen);
+}
+
+int sitl_run_ex_flags(const struct sitl_scenario *sc, FILE *log, struct sitl_metrics *out, unsigned flags,
+                      char *err, size_t errlen)
 {
   struct sitl_setup *s = malloc(sizeof *s);
   char msg[600];
@@ -394,7 +426,7 @@ int sitl_run_ex(const struct sitl_scenario *sc, FILE *log, struct sitl_metrics *
   if (sitl_setup_build(s, sc, NULL, msg, sizeof msg) != 0) {
     rc = cfg_error(err, errlen, msg);
   } else {
-    rc = sitl_run_setup(s, log, out, err, errlen);
+    rc = run_setup_flags(s, log, out, flags, err, errlen);
   }
   free(s);
   return rc;

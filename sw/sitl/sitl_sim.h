@@ -53,6 +53,15 @@ extern "C" {
 int sitl_run_ex(const struct sitl_scenario *sc, FILE *log, struct sitl_metrics *out,
                 char *err, size_t errlen);
 
+/** sitl_run_ex_flags(): the disturbance torque is not computed when there
+ *  is no log: the metrics' dist_mean_Nm and dist_max_abs_Nm are then 0 (a
+ *  campaign that reports neither; every other metric is the same double). */
+#define SITL_RUN_NO_DISTURBANCE 1u
+
+/** sitl_run_ex() with flags (SITL_RUN_NO_DISTURBANCE or 0). */
+int sitl_run_ex_flags(const struct sitl_scenario *sc, FILE *log, struct sitl_metrics *out, unsigned flags,
+                      char *err, size_t errlen);
+
 /**
  * Everything sitl_run_ex() checks before its first tick (scenario, mixer,
  * physics, controller creation), without flying: SITL_RUN_OK, or

@@ -1011,6 +1011,50 @@ START_TEST(t_same_seed_same_bytes)
 }
 END_TEST
 
+/* SITL_RUN_NO_DISTURBANCE (what smc_mc flies): the paper scenario through
+ * its gust, every metric the same double but the disturbance torque's two
+ * (0 with the flag); with a log the flag changes nothing (the log's tau_d
+ * columns need the torque). */
+START_TEST(t_no_disturbance_flag)
+{
+  struct sitl_scenario sc;
+  struct sitl_metrics m0, m1;
+  char err[512] = "";
+  scen_file(&sc, "paper.ini");
+  set(&sc, "run.duration=5");
+  set(&sc, "sensors.gyro_noise=0.2");
+  memset(&m0, 0, sizeof m0);
+  memset(&m1, 0, sizeof m1);
+  ck_assert_int_eq(sitl_run_ex_flags(&sc, NULL, &m0, 0u, err, sizeof err), SITL_RUN_OK);
+  ck_assert_int_eq(sitl_run_ex_flags(&sc, NULL, &m1, SITL_RUN_NO_DISTURBANCE, err, sizeof err), SITL_RUN_OK);
+  for (int i = 0; i < 3; i++) {
+    ck_assert(m1.axis[i].dist_mean_Nm == 0.0 && m1.axis[i].dist_max_abs_Nm == 0.0);
+    /* the wind from the west loads the roll axis, the pitch axis a little,
+     * the yaw axis not at all (docs/SITL_MODEL.md sections 1 and 3) */
+    ck_assert_msg((i == 2) ? m0.axis[i].dist_max_abs_Nm == 0.0 : m0.axis[i].dist_max_abs_Nm > ((i == 0) ? 1e-3 : 0.0),
+                  "axis %d: disturbance torque %g", i, m0.axis[i].dist_max_abs_Nm);
+    m0.axis[i].dist_mean_Nm = m0.axis[i].dist_max_abs_Nm = 0.0;
+  }
+  ck_assert(memcmp(&m0, &m1, sizeof m0) == 0);
+  /* with a log: the same bytes with and without the flag */
+  char *b0 = NULL, *b1 = NULL;
+  size_t l0 = 0, l1 = 0;
+  FILE *f0 = open_memstream(&b0, &l0), *f1 = open_memstream(&b1, &l1);
+  ck_assert_ptr_nonnull(f0);
+  ck_assert_ptr_nonnull(f1);
+  set(&sc, "run.duration=4.5");
+  ck_assert_int_eq(sitl_run_ex_flags(&sc, f0, &m0, 0u, err, sizeof err), SITL_RUN_OK);
+  ck_assert_int_eq(sitl_run_ex_flags(&sc, f1, &m1, SITL_RUN_NO_DISTURBANCE, err, sizeof err), SITL_RUN_OK);
+  fclose(f0);
+  fclose(f1);
+  ck_assert_uint_eq(l0, l1);
+  ck_assert(memcmp(b0, b1, l0) == 0);
+  ck_assert(memcmp(&m0, &m1, sizeof m0) == 0);
+  free(b0);
+  free(b1);
+}
+END_TEST
+
 struct job {
   struct sitl_scenario sc;
   char *buf;
@@ -1090,6 +1134,7 @@ static Suite *make_suite(const char *name)
     tcase_add_test(tc, t_paper_scenario_runs);
   } else if (strcmp(name, "determinism") == 0) {
     tcase_add_test(tc, t_same_seed_same_bytes);
+    tcase_add_test(tc, t_no_disturbance_flag);
     tcase_add_test(tc, t_threads);
   }
   suite_add_tcase(s, tc);

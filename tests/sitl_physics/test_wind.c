@@ -388,6 +388,43 @@ START_TEST(test_gust_shape)
 }
 END_TEST
 
+/* The stages' air velocities through a gust: those of sitl_wind_velocity()
+ * at the last substep's start, middle and end, to the bit (the physics
+ * computes them inline and reuses a substep's end as the next one's start
+ * when the times are the same double), and the same before and after it. */
+START_TEST(test_physics_air_in_gust)
+{
+  struct sitl_physics_config c;
+  sitl_physics_config_default(&c);
+  c.plant.model = SITL_PLANT_FULL;
+  c.plant.motor_tau = 0.02;
+  c.wind.speed = 18.0;
+  c.wind.gust_amp = 6.0;
+  c.wind.gust_start = 0.1;
+  c.wind.gust_duration = 0.3;
+  c.seed = 3u;
+  struct sitl_physics w;
+  char err[128];
+  const double z[3] = { 0.0, 0.0, 0.0 };
+  ck_assert_int_eq(sitl_physics_init(&w, &c, z, z, err, sizeof(err)), 0);
+  const double T[4] = { 0.3, 0.3, 0.3, 0.3 };
+  const double h = c.dt / (double)c.substeps;
+  int in_gust = 0;
+  for (int n = 0; n < 250; n++) {
+    const double t0 = sitl_physics_time(&w);
+    ck_assert_int_eq(sitl_physics_step(&w, T, NULL), 0);
+    const double ts = t0 + (double)(c.substeps - 1) * h;
+    double v[3][3];
+    sitl_wind_velocity(&w.wind, ts, v[0]);
+    sitl_wind_velocity(&w.wind, ts + 0.5 * h, v[1]);
+    sitl_wind_velocity(&w.wind, ts + h, v[2]);
+    ck_assert_msg(memcmp(v, w.air, sizeof v) == 0, "tick %d: the stages' air velocity differs", n);
+    in_gust += sitl_wind_gust(&c.wind, ts + 0.5 * h) > 0.0;
+  }
+  ck_assert_int_ge(in_gust, 140);
+}
+END_TEST
+
 int main(void)
 {
   Suite *s = suite_create("sitl_physics_wind");
@@ -400,6 +437,7 @@ int main(void)
   tcase_add_test(tc, test_streams_independent);
   tcase_add_test(tc, test_gust_shape);
   tcase_add_test(tc, test_gust_off);
+  tcase_add_test(tc, test_physics_air_in_gust);
   suite_add_tcase(s, tc);
   return test_run_suite(s);
 }

@@ -118,7 +118,8 @@ static void fly(const struct mc_campaign *c, long job, struct slot *s)
   mc_make_draw(&c->base, c->seed, i, &d);
   mc_apply_draw(&c->base, &d, &sc);
   snprintf(sc.run.law, sizeof sc.run.law, "%s", c->laws[k]->name);
-  s->rc = sitl_run_ex(&sc, NULL, &s->m, NULL, 0);
+  /* the rows carry no disturbance torque: not computed (sitl_sim.h) */
+  s->rc = sitl_run_ex_flags(&sc, NULL, &s->m, SITL_RUN_NO_DISTURBANCE, NULL, 0);
 }
 
 static void *worker(void *arg)

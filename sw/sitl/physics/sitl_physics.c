@@ -130,15 +130,33 @@ void sitl_physics_measure(struct sitl_physics *w, struct sitl_measurement *m)
   sitl_sensors_sample(&w->sensors, w->plant.x.eul, pqr, m);
 }
 
+/* sitl_wind_velocity() at t with the tick's turbulence: the same operations
+ * in the same order (the same doubles), without the call and the copy. */
+static void wind_at(const struct sitl_wind *wd, double t, double v[3])
+{
+  const double along = wd->c.speed + sitl_wind_gust(&wd->c, t) + wd->uvw[0];
+  for (int i = 0; i < 3; i++) {
+    v[i] = along * wd->d[i] + wd->uvw[1] * wd->e_v[i];
+  }
+  v[2] += wd->uvw[2];
+}
+
 /** The wind at a substep's stage times when a gust may act over the tick
  *  (sitl_substep_fn; sitl_plant_input.air): the turbulence of the tick, the
- *  gust at the substep's start, middle and end. */
+ *  gust at the substep's start, middle and end. A substep that starts at
+ *  the time the previous one of the tick ended (the same double) reuses
+ *  that velocity. */
 static void wind_substep(void *ctx, double t, double h)
 {
   struct sitl_physics *w = (struct sitl_physics *)ctx;
-  sitl_wind_velocity(&w->wind, t, w->air[0]);
-  sitl_wind_velocity(&w->wind, t + 0.5 * h, w->air[1]);
-  sitl_wind_velocity(&w->wind, t + h, w->air[2]);
+  if (t == w->air_end_t) {
+    memcpy(w->air[0], w->air[2], sizeof w->air[0]);
+  } else {
+    wind_at(&w->wind, t, w->air[0]);
+  }
+  wind_at(&w->wind, t + 0.5 * h, w->air[1]);
+  w->air_end_t = t + h;
+  wind_at(&w->wind, w->air_end_t, w->air[2]);
 }
 
 /**
@@ -166,12 +184,13 @@ static void wind_tick(struct sitl_physics *w, double t, struct sitl_plant_input 
     memcpy(w->air[1], w->air[0], sizeof w->air[0]);
     memcpy(w->air[2], w->air[0], sizeof w->air[0]);
   } else {
+    w->air_end_t = NAN; /* a new turbulence: no velocity of this tick yet */
     in->substep = wind_substep;
     in->substep_ctx = w;
   }
 }
 
-void sitl_physics_truth(const struct sitl_physics *w, struct sitl_truth *tr)
+void sitl_physics_truth_state(const struct sitl_physics *w, struct sitl_truth *tr)
 {
   const struct sitl_plant *pl = &w->plant;
   memset(tr, 0, sizeof(*tr));
@@ -186,6 +205,12 @@ void sitl_physics_truth(const struct sitl_physics *w, struct sitl_truth *tr)
   }
   sitl_plant_rotor_thrusts(pl, &pl->x, tr->T);
   tr->Omr = sitl_plant_omr(&pl->x);
+}
+
+void sitl_physics_truth(const struct sitl_physics *w, struct sitl_truth *tr)
+{
+  const struct sitl_plant *pl = &w->plant;
+  sitl_physics_truth_state(w, tr);
   if (w->wind_on) {
     struct sitl_kin_trig k;
     sitl_plant_trig(pl, &pl->x, &k);

@@ -96,6 +96,7 @@ struct sitl_physics {
    * written once a tick (every stage shares one velocity), otherwise once
    * a substep (the two middle stages share a time). */
   double air[3][3];
+  double air_end_t;             ///< time of air[2] within the tick (NaN: none yet)
 };
 
 /** Largest run.substeps: the scenario's key table and physics share this one limit. */
@@ -130,6 +131,10 @@ void sitl_physics_measure(struct sitl_physics *w, struct sitl_measurement *m);
 
 /** True state, wind and disturbance at the current time. */
 void sitl_physics_truth(const struct sitl_physics *w, struct sitl_truth *tr);
+
+/** sitl_physics_truth() without the wind: v_air_ned and tau_d are 0 (the
+ *  other fields the same doubles); for a run that reports neither. */
+void sitl_physics_truth_state(const struct sitl_physics *w, struct sitl_truth *tr);
 
 /**
  * Integrate one control tick with T_cmd held.

@@ -256,6 +256,13 @@ double sitl_faults_rotor_eff(const struct sitl_faults *f, double t, int i)
 
 void sitl_faults_apply_plant(const struct sitl_faults *f, double t, struct sitl_plant *pl)
 {
+  if (f->rotor < 1 || f->rotor > 4) {
+    /* no rotor fault: every efficiency is 1 (what the loop below sets) */
+    for (int i = 0; i < SITL_ROTORS; i++) {
+      pl->eff[i] = 1.0;
+    }
+    return;
+  }
   for (int i = 0; i < SITL_ROTORS; i++) {
     sitl_plant_set_efficiency(pl, i, sitl_faults_rotor_eff(f, t, i));
   }
