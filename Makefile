@@ -17,7 +17,7 @@
 #                     (vendored Paparazzi in build-ppz/ unless PAPARAZZI_HOME is given)
 #   make nps-test     NPS flights of the free-flight airframe, every law vs int_quat and INDI
 #   make nps-campaign randomized paired NPS campaign (RUNS, SEED, CONTROLLERS, NPS_JOBS, SHARD)
-#   make nps-tune     NPS: tune smc_dob, ismc and indi_simple the same way (conf/nps_tuned.json)
+#   make nps-tune     NPS: tune smc_dob, ismc, indi_simple and indi the same way (conf/nps_tuned.json)
 #                     (NPS_SHORT=1: the short version CI runs)
 #   make nps-identify NPS: wrong airframe, identification manoeuvre, identify, regenerate, step plan (docs/TUNING.md 1)
 
@@ -135,7 +135,7 @@ nps-campaign:
 	env $(PPZ_HOME_ENV) RUNS=$(RUNS) SEED=$(SEED) $(if $(CONTROLLERS),CONTROLLERS="$(CONTROLLERS)") \
 	  $(if $(NPS_JOBS),JOBS=$(NPS_JOBS)) $(if $(SHARD),SHARD=$(SHARD)) $(if $(NOMINAL),NOMINAL=$(NOMINAL)) \
 	  PYTHON="$(PYTHON)" scripts/nps_campaign.sh $(OUT)/nps_campaign
-# the same CMA-ES and budget for smc_dob, ismc and indi_simple on training draws: conf/nps_tuned.json
+# the same CMA-ES and budget for smc_dob, ismc, indi_simple and indi on training draws: conf/nps_tuned.json
 nps-tune:
 	env $(PPZ_HOME_ENV) $(if $(NPS_JOBS),JOBS=$(NPS_JOBS)) PYTHON="$(PYTHON)" scripts/nps_tune.sh $(OUT)/nps_tune
 

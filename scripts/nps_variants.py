@@ -55,6 +55,11 @@ INT_QUAT = """
   </section>
 """
 
+# the reference gains of both INDI variants: bebop2_indi's roll gains (170 / 14.3) on every
+# axis (tools/ppz/nps_tune.py tunes yaw apart from roll and pitch)
+INDI_REF_GAINS = "".join('    <define name="REF_%s_%s" value="%s"/>\n' % (k, ax, v)
+                         for k, v in (("ERR", "170.0"), ("RATE", "14.3")) for ax in "PQR")
+
 # INDI (simple): effectiveness of one command count on the model, with the
 # stock QUAD_X mixer (every motor moves by the command):
 #   G1_P = G1_Q = 4 (1.5569 N / 9600) 0.1237 m / 6.779e-3 kg m^2 = 0.0118
@@ -67,13 +72,7 @@ INDI = """
     <define name="G1_Q" value="0.0118"/>
     <define name="G1_R" value="0.0048"/>
     <define name="G2_R" value="0.0"/>
-    <define name="REF_ERR_P" value="170.0"/>
-    <define name="REF_ERR_Q" value="170.0"/>
-    <define name="REF_ERR_R" value="170.0"/>
-    <define name="REF_RATE_P" value="14.3"/>
-    <define name="REF_RATE_Q" value="14.3"/>
-    <define name="REF_RATE_R" value="14.3"/>
-    <define name="FILT_CUTOFF" value="%s"/>
+%s    <define name="FILT_CUTOFF" value="%s"/>
     <define name="FILT_CUTOFF_RDOT" value="%s"/>
     <define name="ACT_FREQ_P" value="%s"/>
     <define name="ACT_FREQ_Q" value="%s"/>
@@ -94,7 +93,7 @@ def indi_define(i, value):
 
 # the defaults: FILT_CUTOFF 3.2 Hz (also FILT_CUTOFF_RDOT), ACT_FREQ 31.7 rad/s (bebop2_indi);
 # FILT_CUTOFF_P, _Q, _R stay undefined: defining one switches on a feedback rate filter
-INDI = INDI % tuple(indi_define(i, v) for i, v in enumerate(("3.2", "3.2", "31.7", "31.7", "31.7")))
+INDI = INDI % ((INDI_REF_GAINS,) + tuple(indi_define(i, v) for i, v in enumerate(("3.2", "3.2", "31.7", "31.7", "31.7"))))
 
 # Full INDI (stabilization_indi: WLS allocation straight to the four rotors).
 # No ardrone2 airframe of Paparazzi flies it; the effectiveness is the same
@@ -105,7 +104,10 @@ INDI = INDI % tuple(indi_define(i, v) for i, v in enumerate(("3.2", "3.2", "31.7
 #     (signs of the stock QUAD_X mixer: front left and back right CW)
 #   thrust:      1000 (1.5569 N / 9600) / 0.4 kg                   = 0.405 (down)
 # gains, filter and actuator model those of INDI-simple above (bebop2_indi);
-# the rest the module's documented defaults
+# the rest the module's documented defaults. FILT_CUTOFF and
+# ESTIMATION_FILT_CUTOFF are read at run time (smc_nps_indi_define, indices 0
+# and 5), its GCS gains and ACT_FREQ are set at run time by SMC_NPS_INDI
+# (ACT_FREQ initializes an array, so it cannot be routed the same way)
 INDI_FULL = """
   <section name="STABILIZATION_ATTITUDE_INDI" prefix="STABILIZATION_INDI_">
     <define name="G1_ROLL" value="{2.959, -2.959, -2.959, 2.959}"/>
@@ -113,21 +115,15 @@ INDI_FULL = """
     <define name="G1_YAW" value="{-1.196, 1.196, -1.196, 1.196}"/>
     <define name="G1_THRUST" value="{-0.405, -0.405, -0.405, -0.405}"/>
     <define name="G2" value="{0.0, 0.0, 0.0, 0.0}"/>
-    <define name="REF_ERR_P" value="170.0"/>
-    <define name="REF_ERR_Q" value="170.0"/>
-    <define name="REF_ERR_R" value="170.0"/>
-    <define name="REF_RATE_P" value="14.3"/>
-    <define name="REF_RATE_Q" value="14.3"/>
-    <define name="REF_RATE_R" value="14.3"/>
-    <define name="FILT_CUTOFF" value="3.2"/>
-    <define name="ESTIMATION_FILT_CUTOFF" value="3.2"/>
+%s    <define name="FILT_CUTOFF" value="%s"/>
+    <define name="ESTIMATION_FILT_CUTOFF" value="%s"/>
     <define name="ACT_FREQ" value="{31.7, 31.7, 31.7, 31.7}"/>
     <define name="ACT_IS_SERVO" value="{0, 0, 0, 0}"/>
     <define name="ACT_PREF" value="{0.0, 0.0, 0.0, 0.0}"/>
     <define name="USE_ADAPTIVE" value="FALSE"/>
     <define name="ADAPTIVE_MU" value="0.0001"/>
   </section>
-"""
+""" % (INDI_REF_GAINS, indi_define(0, "3.2"), indi_define(5, "3.2"))
 
 # full INDI writes actuators_pprz[] itself (servo order): NPS reads it (NO_MOTOR_MIXING)
 INDI_FULL_LAWS = """

@@ -15,7 +15,11 @@
       max_yaw_rate_attitude, within their ranges, and the compile-time
       defines FILT_CUTOFF, FILT_CUTOFF_RDOT, ACT_FREQ_P, _Q, _R as
       filt_cutoff, ... where the airframe routes them through
-      smc_nps_indi_define(); an error in a build without INDI-simple),
+      smc_nps_indi_define(); with Paparazzi's full INDI instead its GCS
+      settings kp_p, kd_p (and _q, _r), use_adaptive, lim_yaw_spec_moment,
+      act_freq (its ACT_FREQ, every rotor), g1_scale_p, _q, _r (factors of
+      its effectiveness rows G1_ROLL, G1_PITCH, G1_YAW) and the routed defines
+      filt_cutoff, estimation_filt_cutoff; an error in a build without INDI),
       SMC_NPS_WIND ("speed dir severity": m/s, rad, Milspec severity),
       SMC_NPS_GUST ("t0 duration extra": a step of extra m/s of wind),
       SMC_NPS_GYRO_NOISE (rad/s, standard deviation of every gyro axis),

@@ -157,6 +157,41 @@ def test_report():
     half = rep.p95_ratio_ci(0.5 * b, b)
     check(abs(half[0] - 0.5) < 1e-9 and abs(half[1] - 0.5) < 1e-9, "p95 ratio interval of a = b / 2 is [0.5, 0.5]: %s" % half)
     check(rep.p95_ratio_ci(b, np.zeros(30)) is None, "no ratio interval against a zero reference p95")
+    import paired_stats
+    d = 1.5 * (hold_a[keep] - hold_b[keep])
+    _, lo, hi = paired_stats.bootstrap(d, "median")
+    check(p["all"]["ci95"] == [round(lo, 4), round(hi, 4)], "the median's interval is paired_stats.bootstrap's")
+
+    # an invocation killed before its timing line: its rows give its flights and its interval;
+    # rows of a controller not asked for are left out and counted; the estimator's part
+    est = g.uniform(0.02, 0.2, 20)
+    rows = [dict(row(r, "ismc", 0.1, 1.0, hard=r < 10), invocation=1000.0, t_done=1000.0 + 9.0 * (r + 1),
+                 rms_hold_deg_esterr=est[r], max_after_1s_deg_esterr=5 * est[r]) for r in range(20)]
+    rows += [dict(row(r, "indi_simple_tuned", 0.2, 2.0, hard=r < 10), invocation=1000.0, t_done=1000.0 + 9.0 * (r + 1) + 4.5,
+                  rms_hold_deg_esterr=est[r], max_after_1s_deg_esterr=5 * est[r]) for r in range(20)]
+    rows += [row(r, "int_quat_i", 1.0, 5.0) for r in range(3)]
+    with tempfile.TemporaryDirectory() as out:
+        with open(os.path.join(out, "rows.jsonl"), "w") as f:
+            f.write("".join(json.dumps(r) + "\n" for r in rows))
+        a = types.SimpleNamespace(out=out, controllers=["ismc", "indi_simple_tuned"], reference="indi_simple_tuned")
+        rep.report(a)
+        s = json.load(open(os.path.join(out, "summary.json")))
+        md = open(os.path.join(out, "summary.md")).read()
+    # 43 flights from 1000 s to 1184.5 s (the int_quat_i rows carry no invocation: untimed)
+    check(s["timing"]["killed_invocations"] == 1 and s["timing"]["flights_timed"] == 40
+          and s["flights_per_hour"] == round(40 / 184.5 * 3600.0, 1),
+          "a killed invocation is timed from its rows: 40 flights in 184.5 s (%s per hour)" % s["flights_per_hour"])
+    check(list(s["controllers"]) == ["ismc", "indi_simple_tuned"] and s["left_out"] == {"int_quat_i": 3}
+          and "int_quat_i 3" in md, "rows of a controller not asked for are left out of the report, and counted")
+    e = s["estimator_part"]["ismc"]
+    check(abs(e["hold_deg"]["hard"]["p95"] - round(float(np.percentile(est[:10], 95)), 4)) < 1e-9
+          and abs(e["max_after_1s_deg"]["all"]["median"] - round(float(np.median(5 * est)), 4)) < 1e-9
+          and e["hold_deg"]["hard"]["n"] == 10, "the estimator's part: p95 and median of the rows' values (numpy)")
+    bd = s["estimator_bound"]["max_after_1s_deg"]
+    want = float(np.percentile(5 * est[:10], 95)) > 0.5 * 2.0 * 1.2
+    check(bd["half_reference_hard"] == 1.2 and bd["estimator_alone_exceeds_half"] == want,
+          "the estimator bound: half the reference's true p95 on the hard runs (1.2 deg) against the estimator's part")
+    check(s["truth_over_estimate"]["ismc"]["hold_median"] == 1.5, "truth / estimate of the hold median (1.5 by construction)")
 
 def test_tuned():
     laws = {"smc": 0, "smc_dob": 6}
@@ -191,8 +226,33 @@ def test_tune():
           "INDI-simple, the reference, gets at least as many knobs as each SMC-family law")
     check(set(t.KNOBS) >= {"smc_dob", "ismc", "indi_simple"}, "smc_dob, ismc and indi_simple tunable")
     x = t.extra_vector("indi_simple", "kp_p=244,kp_q=244,kd_p=10,ctl_eff_p=0.0045")
-    check(list(x) == [244, 10, 0.0045, 170, 14.3, 0.0048, 3.2, 31.7],
+    check(list(x) == [244, 10, 0.0045, 170, 14.3, 0.0048, 3.2, 3.2, 31.7, 31.7, 10.472],
           "--extra: the knobs it names, the others at their start values")
+    check(set(t.KNOBS) >= {"smc_dob", "ismc", "indi_simple", "indi"}, "full INDI tunable too")
+    # every setting a knob writes is one the build's C table of smc_nps_run.c takes:
+    # INDI-simple's (the first smc_nps_indi_settings, #ifndef ..._INDI_FULL), full INDI's
+    # (the second) or a routed define (smc_nps_indi_defines)
+    import re
+    src = open(os.path.join(REPO, "sw", "airborne", "modules", "stabilization", "smc_nps_run.c")).read()
+
+    def names(start):
+        body = src[start:]
+        return re.findall(r'\{ "([a-z0-9_]+)",', body[:body.index("};")])
+    starts = [m.start() for m in re.finditer(r"smc_nps_indi_settings\[\] = \{", src)]
+    defines = names(src.index("smc_nps_indi_defines[] = {"))
+    simple, full = names(starts[0]), names(starts[1])
+    for ctrl, table in (("indi_simple", simple), ("indi", full)):
+        used = [n for _, ns, _, _, _ in t.KNOBS[ctrl][1] for n in ns]
+        missing = [n for n in used if n not in table and n not in defines]
+        check(len(starts) == 2 and not missing, "%s's knobs are settings of its build's table (%d; missing %s)"
+              % (ctrl, len(used), missing))
+    check(src.index("#ifndef STABILIZATION_ATTITUDE_INDI_FULL\nstatic const struct smc_nps_indi_setting") < starts[0]
+          < src.index("#else", starts[0]) < starts[1], "the first table is INDI-simple's, the second full INDI's")
+    # yaw apart from roll/pitch wherever INDI-simple has a yaw knob of its own (ctl_eff_r, filt_cutoff_rdot, act_freq_r)
+    tied = {n: ns for _, ns, _, _, _ in t.KNOBS["indi_simple"][1] for n in ns}
+    check(all(len(tied[n]) == 1 for n in ("kp_r", "kd_r", "ctl_eff_r", "filt_cutoff_rdot", "act_freq_r"))
+          and tied["kp_p"] == ("kp_p", "kp_q") and tied["act_freq_p"] == ("act_freq_p", "act_freq_q"),
+          "INDI-simple: roll and pitch tied, yaw its own knobs")
     try:
         t.extra_vector("indi_simple", "kp_p=244,lambda_phi=3")
         check(False, "--extra with a knob of another controller is refused")
@@ -244,8 +304,20 @@ def test_variants():
                          ("ACT_FREQ_P", "act_freq_p"), ("ACT_FREQ_Q", "act_freq_q"), ("ACT_FREQ_R", "act_freq_r")):
         m = __import__("re").search(r'<define name="%s" value="[^"]*smc_nps_indi_define\((\d+), ' % define, s)
         ok = ok and m is not None and name in names and int(m.group(1)) == names.index(name)
-    check(ok and len(names) == 5, "INDI-simple's FILT_CUTOFF, _RDOT, ACT_FREQ_P, _Q, _R read at run time, "
+    check(ok and len(names) == 6, "INDI-simple's FILT_CUTOFF, _RDOT, ACT_FREQ_P, _Q, _R read at run time, "
           "each by its row of smc_nps_run.c's table")
+    sf = v.variant(base, "z", "indi", 0)
+    ok = True
+    for define, name in (("FILT_CUTOFF", "filt_cutoff"), ("ESTIMATION_FILT_CUTOFF", "estimation_filt_cutoff")):
+        m = __import__("re").search(r'<define name="%s" value="[^"]*smc_nps_indi_define\((\d+), 3.2f\)' % define, sf)
+        ok = ok and m is not None and int(m.group(1)) == names.index(name)
+    check(ok and '<define name="ACT_FREQ" value="{31.7, 31.7, 31.7, 31.7}"/>' in sf,
+          "full INDI's FILT_CUTOFF and ESTIMATION_FILT_CUTOFF read at run time by their rows; ACT_FREQ an array")
+    ref = ['<define name="REF_%s_%s" value="%s"/>' % (k, ax, val) for k, val in (("ERR", "170.0"), ("RATE", "14.3"))
+           for ax in "PQR"]
+    vsrc = open(os.path.join(REPO, "scripts", "nps_variants.py")).read()
+    check(all(s.count(x) == 1 and sf.count(x) == 1 for x in ref) and vsrc.count("\"170.0\"") == 1
+          and vsrc.count("\"14.3\"") == 1, "both INDI variants: bebop2_indi's reference gains, written once in the script")
     check("FILT_CUTOFF_P" not in s, "FILT_CUTOFF_P stays undefined (defining it switches on a rate filter)")
     ET.fromstring(s)
     f = ET.fromstring(v.variant(base, "y", "indi", 0))
@@ -277,6 +349,12 @@ def test_window():
     check(i is not None and abs(t[i] - 8.0) < 1e-9, "the window starts at the held step (8 s), not the take-off's bank")
     check(nps_summary.window_start({"t": t[:64 * 8 + 32], "sp": sp[:64 * 8 + 32]}) is None,
           "a step held under 1 s is no window start")
+
+
+def _write(path, text):
+    with open(path, "w") as fh:
+        fh.write(text)
+    return path
 
 
 def rec_line(t, roll_sp_deg, err_deg, alt=1.0):
@@ -318,6 +396,12 @@ def test_cut_record():
             ok = ok and r == at_line
         check(not errors and ok, "a record cut inside its last line measures as if cut before it (%d of %d cuts raised%s)"
               % (len(errors), len(lines[64 * 30]), ": " + errors[0] if errors else ""))
+        # the estimator's part: truth - estimate = err on roll (rec_line), 0 on pitch
+        em = c.extra_metrics(ns.read_truth(_write(path, "".join(lines))))
+        check(abs(em["rms_hold_deg_esterr"] - 0.1 / math.sqrt(2)) < 2e-3 and abs(em["max_after_1s_deg_esterr"] - 0.1) < 2e-3
+              and abs(whole["rms_hold_deg_truth"] - whole["rms_hold_deg"] - em["rms_hold_deg_esterr"]) < 3e-3,
+              "estimator's part: hold RMS 0.071, largest 0.1 deg; with aligned errors truth = estimate's + its (%s, %s)"
+              % (em.get("rms_hold_deg_esterr"), em.get("max_after_1s_deg_esterr")))
         check(at_line["crashed"] and at_line["samples"] == 64 * 30
               and at_line.get("reason") == "log ends 20.0 s after the first step",
               "the cut record is a crashed flight saying where it ends (%s)" % at_line.get("reason"))

@@ -32,7 +32,7 @@ def rows(d):
     for p in glob.glob(d + "/rows*.jsonl"):
         for line in open(p):
             r = json.loads(line)
-            for k in ("wall_s", "cpu_s"):
+            for k in ("wall_s", "cpu_s", "invocation", "t_done"):   # when, not what
                 r.pop(k)
             out[(r["run"], r["controller"])] = r
     return out

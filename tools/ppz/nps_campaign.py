@@ -20,7 +20,8 @@ wall and CPU seconds) is appended to OUT_DIR/rows[.K].jsonl as soon as it
 is flown; a second call skips the flights already there (resumable).
 
 report: merges every OUT_DIR/rows*.jsonl into OUT_DIR/summary.json,
-summary.md and the plots (attitude, dhat, rotor commands of the hardest run).
+summary.md and the plots (attitude, dhat, rotor commands of the hardest run),
+of the controllers given by --controllers (default: every controller of the rows).
 """
 import argparse
 import concurrent.futures
@@ -331,7 +332,10 @@ def fly_one(a, ppz, laws, d, ctrl, slot, settings=None, label=None):
 
 
 def extra_metrics(rows):
-    """rms_deg (roll and pitch together) and max_after_1s_deg, on the estimate and the truth."""
+    """rms_deg (roll and pitch together) and max_after_1s_deg, on the estimate and the truth,
+    and the estimator's part of the true error: rms_hold_deg_esterr and max_after_1s_deg_esterr,
+    the same metrics of truth - estimate (the true error is that plus the estimate's error,
+    the control part: neither part alone can exceed their sum)."""
     deg = 180.0 / math.pi
     t, sp = rows["t"], rows["sp"]
     start = nps_summary.window_start(rows)
@@ -351,6 +355,12 @@ def extra_metrics(rows):
         es = [max(abs(nps_summary.wrap(rows[src][i][k] - sp[i][k])) for k in range(2)) * deg for i in settled]
         if es:
             out["max_after_1s_deg" + sfx] = round(max(es), 4)
+    err = [[nps_summary.wrap(rows["true"][i][k] - rows["est"][i][k]) * deg for k in range(2)] for i in range(len(t))]
+    hold = nps_summary.hold_samples(rows, start, stop)
+    if hold:
+        out["rms_hold_deg_esterr"] = round(math.sqrt(sum(err[i][0] ** 2 + err[i][1] ** 2 for i in hold) / (2 * len(hold))), 4)
+    if settled:
+        out["max_after_1s_deg_esterr"] = round(max(max(abs(x) for x in err[i]) for i in settled), 4)
     return out
 
 
@@ -405,6 +415,9 @@ def fly(a):
 
     with open(rows_path(a), "a") as fh, concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
         for n, row in enumerate(ex.map(task, todo), 1):
+            # which invocation flew it and when it was written: the report times an
+            # invocation killed before its timing line from its rows (nps_campaign_report.rates)
+            row["invocation"], row["t_done"] = round(t0, 1), round(time.time(), 1)
             fh.write(json.dumps(row, sort_keys=True) + "\n")
             fh.flush()
             print("nps_campaign: %d/%d run %d %s: %s hold %.3f/%.3f deg (est/truth), %.1f s wall, %.1f s CPU"
@@ -414,9 +427,12 @@ def fly(a):
     el = time.time() - t0
     with open(os.path.join(a.out, "timing%s.json" % ("" if a.shard is None else ".%d" % a.shard[0])), "a") as fh:
         fh.write(json.dumps({"flights": len(todo), "wall_s": round(el, 2), "jobs": a.jobs,
-                             "t_start": round(t0, 1), "t_end": round(t0 + el, 1),
+                             "t_start": round(t0, 1), "t_end": round(t0 + el, 1), "invocation": round(t0, 1),
                              "time_factor": a.time_factor, "load_avg": os.getloadavg()}) + "\n")
     return 0
+
+
+FLY_DEFAULT = "smc_dob smc indi_simple int_quat_i"
 
 
 def parse_shard(s):
@@ -432,7 +448,8 @@ def main(argv):
     ap.add_argument("out")
     ap.add_argument("--runs", type=int, default=None, help="fly: runs (200); report: only the runs below it")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--controllers", default="smc_dob smc indi_simple int_quat_i")
+    # fly: default FLY_DEFAULT; report: default every controller of the rows, else only those given
+    ap.add_argument("--controllers", default=None)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--shard", type=parse_shard, default=None)
     ap.add_argument("--time-factor", type=float, default=100.0)
@@ -444,7 +461,9 @@ def main(argv):
     ap.add_argument("--reference", default="indi_simple")
     ap.add_argument("--nominal", action="store_true", help="fly the undisturbed vehicle (every run the same)")
     a = ap.parse_args(argv[1:])
-    a.controllers = a.controllers.split()
+    if a.controllers is None and a.mode == "fly":
+        a.controllers = FLY_DEFAULT
+    a.controllers = a.controllers.split() if a.controllers is not None else None
     a.out = os.path.abspath(a.out)
     if a.mode == "fly" and a.runs is None:
         a.runs = 200

@@ -87,6 +87,22 @@ def window_start(rows):
     return None
 
 
+def hold_samples(rows, start, stop):
+    """The "hold" samples of the window [start, stop): the setpoint has not moved
+    (0.5 deg) for HOLD_S (the step's transient is over): what is left there is
+    disturbance and bias."""
+    deg = 180.0 / math.pi
+    t = rows["t"]
+    hold, last, prev = [], t[start], rows["sp"][start]
+    for i in range(start, stop):
+        if max(abs(wrap(rows["sp"][i][k] - prev[k])) for k in range(3)) * deg > 0.5:
+            last = t[i]
+        prev = rows["sp"][i]
+        if t[i] - last > HOLD_S:
+            hold.append(i)
+    return hold
+
+
 def measure(rows):
     """The flight's metrics and whether it crashed (module docstring).
 
@@ -108,15 +124,7 @@ def measure(rows):
     stop = next((i for i in range(start, len(t)) if t[i] > t[start] + WINDOW_S), len(t))
     idx = range(start, stop)
     res["t_window_s"] = [round(t[start], 3), round(t[stop - 1], 3)]
-    # "hold" samples: the setpoint has not moved for HOLD_S (the step's
-    # transient is over): what is left there is disturbance and bias
-    hold, last, prev = [], t[start], rows["sp"][start]
-    for i in idx:
-        if max(abs(wrap(rows["sp"][i][k] - prev[k])) for k in range(3)) * deg > 0.5:
-            last = t[i]
-        prev = rows["sp"][i]
-        if t[i] - last > HOLD_S:
-            hold.append(i)
+    hold = hold_samples(rows, start, stop)
     for src in ("est", "true"):
         e = [[wrap(rows[src][i][k] - rows["sp"][i][k]) * deg for k in range(3)] for i in idx]
         eh = [[wrap(rows[src][i][k] - rows["sp"][i][k]) * deg for k in range(2)] for i in hold]

@@ -3,18 +3,22 @@
 # SPDX-License-Identifier: GPL-2.0-or-later
 """Tune a controller's run-time gains in NPS, the same way for every controller.
 
-    nps_tune.py CONTROLLER OUT_DIR [--budget 18] [--popsize 6] [--train-seed 1001]
+    nps_tune.py CONTROLLER OUT_DIR [--budget 36] [--popsize 6] [--train-seed 1001]
                 [--train-runs 8] [--jobs J] [--tuned-file conf/nps_tuned.json]
                 [--extra name=value,...]
 
-CONTROLLER is smc_dob, ismc or indi_simple (KNOBS, roll and pitch tied:
-the model is symmetric): SMC_DOB's lambda, mu, PHI_BL, observer gain L and
-the yaw lambda, mu (GCS settings); ISMC's lambda, mu, PHI_BL, yaw lambda, mu
-and its increment's filter frequency incr_wn and rotor model incr_act_tau
-(GCS settings); INDI-simple's attitude and rate gains kp, kd and
-effectiveness ctl_eff on roll/pitch and on yaw (GCS settings) and its
-filter cut-off FILT_CUTOFF (= FILT_CUTOFF_RDOT) and actuator model ACT_FREQ
-(compile-time defines, read at run time by the NPS variant).
+CONTROLLER is smc_dob, ismc, indi_simple or indi (KNOBS, roll and pitch
+tied: the model is symmetric; yaw apart): SMC_DOB's lambda, mu, PHI_BL,
+observer gain L and the yaw lambda, mu (GCS settings); ISMC's lambda, mu,
+PHI_BL, yaw lambda, mu and its increment's filter frequency incr_wn and
+rotor model incr_act_tau (GCS settings); INDI-simple's attitude and rate
+gains kp, kd and effectiveness ctl_eff on roll/pitch and on yaw and its
+attitude yaw-rate bound (GCS settings), its filter cut-offs FILT_CUTOFF
+(roll/pitch) and FILT_CUTOFF_RDOT (yaw) and actuator models ACT_FREQ_P/_Q
+and ACT_FREQ_R (compile-time defines, read at run time by the NPS variant);
+full INDI's kp, kd (GCS settings), factors of its effectiveness rows, its
+filter cut-off FILT_CUTOFF and actuator model ACT_FREQ on roll/pitch and
+yaw where it has them (SMC_NPS_INDI of the module smc_nps_run).
 The procedure is the one of tools/smc_tune.py (docs/TUNING.md section 3)
 reduced to NPS's cost: CMA-ES (the cmaes library) in log space around the
 controller's untuned gains (sigma 0.3, i.e. x/1.35 .. x1.35 at one sigma,
@@ -70,9 +74,15 @@ KNOBS = {
         ("mu_psi", ("mu_psi",), 4.0, 0.1, 50.0),
         ("incr_wn", ("incr_wn",), 50.265482, 6.0, 300.0),
         ("incr_act_tau", ("incr_act_tau",), 0.02, 0.002, 0.2)]),
-    # the start: the INDI section of scripts/nps_variants.py (Paparazzi's gains, the model's G1);
-    # its filter cut-off and actuator model are compile-time defines that the NPS variant
-    # reads at run time (smc_nps_indi_define of the module smc_nps_run)
+    # the start: the INDI section of scripts/nps_variants.py (bebop2_indi's gains, the model's G1);
+    # its filter cut-offs and actuator models are compile-time defines that the NPS variant
+    # reads at run time (smc_nps_indi_define of the module smc_nps_run); every run-time knob
+    # of Paparazzi's INDI-simple, roll and pitch tied (the model is symmetric), yaw its own:
+    # its GCS gains and effectiveness, the cut-off of the rate and command filters of roll
+    # and pitch (FILT_CUTOFF) and of yaw (FILT_CUTOFF_RDOT), the actuator model (ACT_FREQ_P,
+    # _Q and _R) and the attitude loop's yaw-rate bound max_yaw_rate_attitude (rad/s,
+    # SP_MAX_R = 600 deg/s); not g2 (0: the model has no rotor inertia), use_adaptive (a
+    # switch, off as in bebop2_indi) nor max_rate and r_cutoff_hz (unused in attitude flight)
     "indi_simple": ("SMC_NPS_INDI", [
         ("kp", ("kp_p", "kp_q"), 170.0, 1.0, 2500.0),
         ("kd", ("kd_p", "kd_q"), 14.3, 0.1, 100.0),
@@ -80,8 +90,27 @@ KNOBS = {
         ("kp_r", ("kp_r",), 170.0, 1.0, 2500.0),
         ("kd_r", ("kd_r",), 14.3, 0.1, 100.0),
         ("ctl_eff_r", ("ctl_eff_r",), 0.0048, 0.0001, 10.0),
-        ("filt_cutoff", ("filt_cutoff", "filt_cutoff_rdot"), 3.2, 0.5, 100.0),
-        ("act_freq", ("act_freq_p", "act_freq_q", "act_freq_r"), 31.7, 1.0, 1000.0)]),
+        ("filt_cutoff", ("filt_cutoff",), 3.2, 0.5, 100.0),
+        ("filt_cutoff_rdot", ("filt_cutoff_rdot",), 3.2, 0.5, 100.0),
+        ("act_freq", ("act_freq_p", "act_freq_q"), 31.7, 1.0, 1000.0),
+        ("act_freq_r", ("act_freq_r",), 31.7, 1.0, 1000.0),
+        ("max_yaw_rate_attitude", ("max_yaw_rate_attitude",), 10.472, 0.5, 400.0)]),
+    # Paparazzi's full INDI (stabilization_indi, WLS to the rotors), the start the INDI_FULL
+    # section of scripts/nps_variants.py, its knobs those of INDI-simple: its GCS gains, its
+    # effectiveness (factors of the rows G1_ROLL, G1_PITCH, G1_YAW: INDI-simple's ctl_eff),
+    # the cut-off of its rate and command filters (FILT_CUTOFF, every axis: full INDI has no
+    # yaw cut-off of its own) and its actuator model ACT_FREQ (every rotor the same); not
+    # use_adaptive (a switch, off) with ESTIMATION_FILT_CUTOFF (used only by the adaptation)
+    # nor lim_yaw_spec_moment (a yaw disturbance bound, unbounded by default)
+    "indi": ("SMC_NPS_INDI", [
+        ("kp", ("kp_p", "kp_q"), 170.0, 1.0, 2500.0),
+        ("kd", ("kd_p", "kd_q"), 14.3, 0.1, 100.0),
+        ("g1_scale", ("g1_scale_p", "g1_scale_q"), 1.0, 0.1, 10.0),
+        ("kp_r", ("kp_r",), 170.0, 1.0, 2500.0),
+        ("kd_r", ("kd_r",), 14.3, 0.1, 100.0),
+        ("g1_scale_r", ("g1_scale_r",), 1.0, 0.1, 10.0),
+        ("filt_cutoff", ("filt_cutoff",), 3.2, 0.5, 100.0),
+        ("act_freq", ("act_freq",), 31.7, 1.0, 1000.0)]),
 }
 
 
@@ -125,7 +154,7 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("controller", choices=sorted(KNOBS))
     ap.add_argument("out")
-    ap.add_argument("--budget", type=int, default=18)
+    ap.add_argument("--budget", type=int, default=36)
     ap.add_argument("--popsize", type=int, default=6)
     ap.add_argument("--train-seed", type=int, default=1001)
     ap.add_argument("--train-runs", type=int, default=8)

@@ -32,7 +32,10 @@
  * Paparazzi's INDI-simple (the struct indi) for SMC_NPS_INDI: its GCS
  * settings by their shortnames, so a campaign tunes INDI at run time too,
  * and the compile-time filter and actuator-model defines that the NPS
- * variants route through smc_nps_indi_define().
+ * variants route through smc_nps_indi_define(). With Paparazzi's full INDI
+ * (stabilization_indi, STABILIZATION_ATTITUDE_INDI_FULL) SMC_NPS_INDI takes
+ * its GCS settings instead, and its actuator model act_freq (the same
+ * frequency for every rotor).
  */
 
 #include "modules/stabilization/smc_nps_run.h"
@@ -49,7 +52,20 @@
 #include "mcu_periph/sys_time.h"
 #include "firmwares/rotorcraft/stabilization.h"
 #include "modules/stabilization/stabilization_attitude_smc.h"
+#ifdef STABILIZATION_ATTITUDE_INDI_FULL
+#include "firmwares/rotorcraft/stabilization/stabilization_indi.h"
+#include "math/pprz_algebra_float.h"
+/* not in stabilization_indi.h: the actuator model that its init computes from ACT_FREQ */
+extern float act_first_order_cutoff[INDI_NUM_ACT];
+extern float act_dyn_discrete[INDI_NUM_ACT];
+/* nor the effectiveness (G1_ROLL, ...), its copies and what its init computes from it */
+extern float g1[INDI_OUTPUTS][INDI_NUM_ACT];
+extern float g1_est[INDI_OUTPUTS][INDI_NUM_ACT];
+extern float g1_init[INDI_OUTPUTS][INDI_NUM_ACT];
+extern void sum_g1_g2(void);
+#else
 #include "firmwares/rotorcraft/stabilization/stabilization_indi_simple.h"
+#endif
 #include "nps_fdm.h"
 #include "nps_autopilot.h"
 #include "nps_atmosphere.h"
@@ -57,8 +73,10 @@
 
 /* absent (null) unless the SMC stabilization is linked */
 #pragma weak stabilization_smc
+#ifndef STABILIZATION_ATTITUDE_INDI_FULL
 /* absent (null) unless Paparazzi's INDI-simple is linked */
 #pragma weak indi
+#endif
 
 /** One SMC setting by its GCS shortname (conf/modules/stabilization_smc.xml). */
 struct smc_nps_setting {
@@ -182,20 +200,38 @@ struct smc_nps_indi_setting {
   float min, max;
 };
 
+#ifndef STABILIZATION_ATTITUDE_INDI_FULL
 static const struct smc_nps_indi_setting smc_nps_indi_settings[] = {
   { "kp_p", 0.f, 2500.f }, { "kd_p", 1e-3f, 100.f }, { "ctl_eff_p", 0.001f, 10.f },
   { "kp_q", 0.f, 2500.f }, { "kd_q", 1e-3f, 100.f }, { "ctl_eff_q", 0.001f, 10.f },
   { "kp_r", 0.f, 2500.f }, { "kd_r", 1e-3f, 100.f }, { "ctl_eff_r", 0.0001f, 10.f },
   { "g2", 0.f, 10.f }, { "use_adaptive", 0.f, 1.f }, { "max_yaw_rate_attitude", 0.f, 400.f },
 };
+#define SMC_NPS_INDI_NAME "INDI-simple"
+#else
+/** Full INDI's GCS settings (Paparazzi's conf/modules/stabilization_indi.xml,
+ *  their ranges there), act_freq, its ACT_FREQ (rad/s) for every rotor, and
+ *  g1_scale_p, _q, _r: factors of its effectiveness rows G1_ROLL, G1_PITCH and
+ *  G1_YAW (INDI-simple's ctl_eff_p, _q, _r are GCS settings; full INDI's G1
+ *  is a compile-time matrix). */
+static const struct smc_nps_indi_setting smc_nps_indi_settings[] = {
+  { "kp_p", 0.f, 2500.f }, { "kd_p", 0.1f, 100.f }, { "kp_q", 0.f, 2500.f }, { "kd_q", 0.1f, 100.f },
+  { "kp_r", 0.f, 2500.f }, { "kd_r", 0.1f, 100.f }, { "use_adaptive", 0.f, 1.f },
+  { "lim_yaw_spec_moment", 0.f, 10.f }, { "act_freq", 1.f, 1000.f },
+  { "g1_scale_p", 0.1f, 10.f }, { "g1_scale_q", 0.1f, 10.f }, { "g1_scale_r", 0.1f, 10.f },
+};
+#define SMC_NPS_INDI_NAME "full INDI"
+#endif
 
-/** INDI-simple's compile-time defines that the NPS variants route through
+/** INDI's compile-time defines that the NPS variants route through
  *  smc_nps_indi_define() (same order as its index): the second-order filter
- *  cut-offs of the rates and commands (Hz: FILT_CUTOFF, FILT_CUTOFF_RDOT)
- *  and the first-order actuator model (rad/s: ACT_FREQ_P, _Q, _R). */
+ *  cut-offs of the rates and commands (Hz: FILT_CUTOFF, FILT_CUTOFF_RDOT),
+ *  the first-order actuator model of INDI-simple (rad/s: ACT_FREQ_P, _Q, _R)
+ *  and the cut-off of full INDI's effectiveness estimation filter (Hz:
+ *  ESTIMATION_FILT_CUTOFF). */
 static const struct smc_nps_indi_setting smc_nps_indi_defines[] = {
   { "filt_cutoff", 0.5f, 100.f }, { "filt_cutoff_rdot", 0.5f, 100.f }, { "act_freq_p", 1.f, 1000.f },
-  { "act_freq_q", 1.f, 1000.f }, { "act_freq_r", 1.f, 1000.f },
+  { "act_freq_q", 1.f, 1000.f }, { "act_freq_r", 1.f, 1000.f }, { "estimation_filt_cutoff", 0.5f, 100.f },
 };
 #define SMC_NPS_INDI_NB_DEFINES ((int)(sizeof(smc_nps_indi_defines) / sizeof(smc_nps_indi_defines[0])))
 
@@ -231,6 +267,10 @@ float smc_nps_indi_define(int i, float dflt)
   return isfinite(v) && v >= smc_nps_indi_defines[i].min && v <= smc_nps_indi_defines[i].max ? v : dflt;
 }
 
+#ifndef STABILIZATION_ATTITUDE_INDI_FULL
+/** INDI-simple is linked (struct indi). */
+static bool smc_nps_indi_linked(void) { return &indi != NULL; }
+
 /** The field of struct indi that setting i writes (the same order as the table). */
 static void smc_nps_indi_write(size_t i, float v)
 {
@@ -245,6 +285,40 @@ static void smc_nps_indi_write(size_t i, float v)
     indi.attitude_max_yaw_rate = v;
   }
 }
+#else
+/** Full INDI is linked whenever this is compiled with it. */
+static bool smc_nps_indi_linked(void) { return true; }
+
+/** The variable of full INDI that setting i writes (the same order as the table);
+ *  act_freq also its discrete actuator model, as stabilization_indi_init() computes it. */
+static void smc_nps_indi_write(size_t i, float v)
+{
+  float *f[] = { &indi_gains.att.p, &indi_gains.rate.p, &indi_gains.att.q, &indi_gains.rate.q,
+                 &indi_gains.att.r, &indi_gains.rate.r
+               };
+  if (i < sizeof(f) / sizeof(f[0])) {
+    *f[i] = v;
+  } else if (i == sizeof(f) / sizeof(f[0])) {
+    indi_use_adaptive = v > 0.5f;
+  } else if (i == sizeof(f) / sizeof(f[0]) + 1) {
+    stablization_indi_yaw_dist_limit = v;
+  } else if (i == sizeof(f) / sizeof(f[0]) + 2) {
+    for (int k = 0; k < INDI_NUM_ACT; k++) {
+      act_first_order_cutoff[k] = v;
+      act_dyn_discrete[k] = (float)(1.0 - exp((double)(-v / PERIODIC_FREQUENCY)));
+    }
+  } else {
+    /* row 0, 1, 2: roll, pitch, yaw; then g1g2 and the estimator's copies as at init */
+    int row = (int)(i - (sizeof(f) / sizeof(f[0]) + 3));
+    for (int k = 0; k < INDI_NUM_ACT; k++) {
+      g1[row][k] *= v;
+    }
+    sum_g1_g2();
+    float_vect_copy(g1_est[0], g1[0], INDI_OUTPUTS * INDI_NUM_ACT);
+    float_vect_copy(g1_init[0], g1[0], INDI_OUTPUTS * INDI_NUM_ACT);
+  }
+}
+#endif
 
 /** Apply SMC_NPS_INDI ("kp_p=..,kd_p=..,..."), once, after every init. */
 static void smc_nps_apply_indi(void)
@@ -253,8 +327,8 @@ static void smc_nps_apply_indi(void)
   if (s == NULL || s[0] == '\0') {
     return;
   }
-  if (&indi == NULL) {
-    smc_nps_fail("SMC_NPS_INDI", s, "this build has no INDI-simple stabilization");
+  if (!smc_nps_indi_linked()) {
+    smc_nps_fail("SMC_NPS_INDI", s, "this build has no INDI stabilization");
   }
   const char *p = s;
   while (*p != '\0') {
@@ -277,7 +351,7 @@ static void smc_nps_apply_indi(void)
     int d = 0;
     while (i == n && d < SMC_NPS_INDI_NB_DEFINES && strcmp(smc_nps_indi_defines[d].name, buf) != 0) { d++; }
     if (i == n && d == SMC_NPS_INDI_NB_DEFINES) {
-      smc_nps_fail("SMC_NPS_INDI", buf, "no such INDI-simple setting");
+      smc_nps_fail("SMC_NPS_INDI", buf, "no such setting of this build's INDI (" SMC_NPS_INDI_NAME ")");
     }
     const struct smc_nps_indi_setting *e = (i < n) ? &smc_nps_indi_settings[i] : &smc_nps_indi_defines[d];
     if (v < e->min || v > e->max) {
