@@ -66,6 +66,7 @@ FILES="
 sw/airborne/modules/stabilization/smc_math.c
 sw/airborne/modules/stabilization/smc_math.h
 sw/airborne/modules/stabilization/smc_units.h
+sw/airborne/modules/stabilization/smc_unroll.h
 sw/airborne/modules/stabilization/smc_fmath.c
 sw/airborne/modules/stabilization/smc_fmath.h
 sw/airborne/modules/stabilization/smc_defaults.h

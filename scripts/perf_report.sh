@@ -17,6 +17,12 @@
 #      Cortex-A8.
 #
 #   scripts/perf_report.sh            (env: BUILD, BUILD_ARM_PERF, STEPS, QSTEPS)
+#   scripts/perf_report.sh --unroll   which unrolling pays (issue 21): every
+#      site of sw/airborne/modules/stabilization/smc_unroll.h inverted alone
+#      (-DSMC_FLIP_<SITE>), the laws + mixer .text on the Cortex-A8 and the
+#      instructions per step of every law on the host and the Cortex-A8,
+#      against the flight choice (env: BUILD_UNROLL, BUILD_ARM_UNROLL,
+#      UNROLL_SITES; builds of its own, about two minutes a site)
 #
 # Needs: cmake, gcc, valgrind, gcc-arm-linux-gnueabihf, qemu-user-static,
 # check:armhf (the cross build configures the tests too), python3.
@@ -34,6 +40,79 @@ trap 'rm -rf "$TMP"' EXIT
 step_fn() {
   case $1 in pid) echo baseline_pid_step ;; mixer) echo smc_mixer_run ;; *) echo smc_step ;; esac
 }
+
+# instructions per step inside the step function: host callgrind, Cortex-A8 qemu
+host_ir() { # BENCH LAW -> instructions per step
+  valgrind --tool=callgrind --callgrind-out-file="$TMP/cg.one" --toggle-collect="$(step_fn "$2")" \
+    "$1" --law "$2" --steps "$STEPS" >/dev/null 2>&1
+  callgrind_annotate "$TMP/cg.one" | awk -v n="$STEPS" '/PROGRAM TOTALS/ { gsub(",", "", $1); printf "%.0f\n", $1 / n }'
+}
+arm_inside() { # ARM_BENCH LAW -> instructions per step inside the step function
+  entry=$(arm-linux-gnueabihf-nm "$1" | awk -v f="$(step_fn "$2")" '$3 == f { print $1 }')
+  qemu-arm-static -d in_asm,exec,nochain -D "$TMP/qa.log" "$1" --law "$2" --steps "$QSTEPS"
+  a=$("$PY" scripts/qemu_icount.py "$TMP/qa.log" --inside "$entry" | cut -d' ' -f1)
+  qemu-arm-static -d in_asm,exec,nochain -D "$TMP/qa.log" "$1" --law "$2" --steps "$((2 * QSTEPS))"
+  b=$("$PY" scripts/qemu_icount.py "$TMP/qa.log" --inside "$entry" | cut -d' ' -f1)
+  rm -f "$TMP/qa.log"
+  echo $(( (b - a + QSTEPS / 2) / QSTEPS ))
+}
+laws_text() { # OBJDIR -> .text* bytes of the laws + mixer objects
+  for o in "$1"/smc_*.c.o; do
+    case $(basename "$o") in smc_ref_model.c.o|smc_ident.c.o) continue ;; esac
+    arm-linux-gnueabihf-size -A "$o"
+  done | awk '$1 ~ /^\.text/ { t += $2 } END { print t }'
+}
+
+if [ "${1:-}" = "--unroll" ]; then
+  HB=${BUILD_UNROLL:-build-unroll}
+  AB=${BUILD_ARM_UNROLL:-build-arm-unroll}
+  SITES=${UNROLL_SITES:-$(sed -n 's/^#define SMC_UNROLL_\([A-Z_0-9]*\) 1$/\1/p' sw/airborne/modules/stabilization/smc_unroll.h)}
+  ULAWS=$(echo $LAWS | sed 's/ pid//')
+  [ -f "$HB/CMakeCache.txt" ] || cmake -S . -B "$HB" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  if [ ! -f "$AB/CMakeCache.txt" ]; then
+    cmake -S . -B "$AB" -DCMAKE_TOOLCHAIN_FILE=cmake/arm-linux-gnueabihf.cmake -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null 2>&1
+  fi
+  # the toolchain's target flags as the fresh cache holds them, kept in every variant
+  ARM_FLAGS=$(sed -n 's/^SMC_UNROLL_ARM_FLAGS:[A-Z]*=//p' "$AB/CMakeCache.txt")
+  if [ -z "$ARM_FLAGS" ]; then
+    ARM_FLAGS=$(sed -n 's/^CMAKE_C_FLAGS:[A-Z]*=//p' "$AB/CMakeCache.txt")
+    cmake -S . -B "$AB" "-DSMC_UNROLL_ARM_FLAGS:STRING=$ARM_FLAGS" >/dev/null 2>&1
+  fi
+  case " $ARM_FLAGS " in
+    *" -mcpu=cortex-a8 "*) ;;
+    *) echo "perf_report.sh --unroll: $AB has CMAKE_C_FLAGS='$ARM_FLAGS', no -mcpu=cortex-a8: remove $AB and rerun" >&2; exit 1 ;;
+  esac
+  echo "== which unrolling pays: every site of smc_unroll.h inverted alone (host $HB, Cortex-A8 $AB: $ARM_FLAGS)"
+  echo "laws: $ULAWS (instructions per step inside the step function: host callgrind $STEPS steps, A8 qemu $QSTEPS/$((2 * QSTEPS)))"
+  for site in flight $SITES; do
+    def=""
+    [ "$site" = flight ] || def="-DSMC_FLIP_$site"
+    cmake -S . -B "$HB" "-DCMAKE_C_FLAGS=$def" >/dev/null
+    cmake --build "$HB" --target smc_bench -j 2 >/dev/null
+    cmake -S . -B "$AB" "-DCMAKE_C_FLAGS=$ARM_FLAGS $def" >/dev/null 2>&1
+    cmake --build "$AB" --target smc_core smc_bench -j 2 >/dev/null
+    # the flight value of the site on each target (1: unrolled / out of line)
+    hv=$(echo '#include "smc_unroll.h"' | gcc -dM -E -I sw/airborne/modules/stabilization - | awk -v m="SMC_UNROLL_$site" '$2 == m { print $3 }')
+    av=$(echo '#include "smc_unroll.h"' | arm-linux-gnueabihf-gcc -dM -E -I sw/airborne/modules/stabilization - | awk -v m="SMC_UNROLL_$site" '$2 == m { print $3 }')
+    line="unroll site=$site host_value=${hv:--} arm_value=${av:--} text=$(laws_text "$AB/sw/airborne/modules/stabilization/CMakeFiles/smc_core.dir")"
+    for law in $ULAWS; do
+      line="$line $law=$(host_ir "$HB/bench/smc_bench" "$law")/$(arm_inside "$AB/bench/smc_bench" "$law")"
+    done
+    echo "$line" | tee -a "$TMP/unroll.txt"
+  done
+  # each site against the flight build: d.text and, per law that moves, host/A8 instructions
+  echo "-- against the flight choice (site: its flight value host/A8; d.text bytes; law=d.host/d.A8 instructions per step)"
+  awk '{ for (i = 2; i <= NF; i++) { split($i, kv, "="); v[NR, kv[1]] = kv[2]; if (NR == 1 && i > 5) { law[++nl] = kv[1] } } n = NR }
+       END { for (r = 2; r <= n; r++) {
+               s = sprintf("unroll_delta site=%s flight=%s/%s text=%+d", v[r, "site"], v[r, "host_value"], v[r, "arm_value"], v[r, "text"] - v[1, "text"]);
+               for (k = 1; k <= nl; k++) { l = law[k]; split(v[1, l], a, "/"); split(v[r, l], b, "/");
+                 if (b[1] != a[1] || b[2] != a[2]) s = s sprintf(" %s=%+d/%+d", l, b[1] - a[1], b[2] - a[2]) }
+               print s } }' "$TMP/unroll.txt"
+  # leave the variant builds on the flight choice
+  cmake -S . -B "$HB" "-DCMAKE_C_FLAGS=" >/dev/null
+  cmake -S . -B "$AB" "-DCMAKE_C_FLAGS=$ARM_FLAGS" >/dev/null 2>&1
+  exit 0
+fi
 
 echo "== host build ($BUILD)"
 [ -f "$BUILD/CMakeCache.txt" ] || cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null

@@ -101,7 +101,7 @@ M=[
  ("dob: anchor ignores the rate", "smc_dob.c", "d->z = e - c->L * xdot;", "d->z = e;"),
  ("dob: anchor not clamped", "smc_dob.c", "const float e = smc_clampf(est, -c->dmax, c->dmax);", "const float e = est + 0.0f * c->dmax;"),
  ("dob: fade drops the estimate at once", "smc_dob.c", "d->est -= c->beta * d->est;", "d->est = 0.0f;"),
- ("ctrl: mixer feedback ignored", "smc_controller.c", "const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->dob_u_out;", "const float *u_real = ctrl->dob_u_out;"),
+ ("ctrl: mixer feedback ignored", "smc_controller.c", "const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->last.u;", "const float *u_real = ctrl->last.u;"),
  ("ctrl: shortfall not in the realised acceleration", "smc_controller.c", "const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];", "const float a_prev = ctrl->dob_v_prev[i] + 0.0f * u_real[i];"),
  ("ctrl: estimate added to v", "smc_controller.c", "    v[i] -= o->dhat[i];", "    v[i] += o->dhat[i];"),
  ("ctrl: J' of the observer without m c^2", "smc_controller.c", "ctrl->dob_inv_j[i] = 1.0f / ctrl->model_c.j[i];", "ctrl->dob_inv_j[i] = 1.0f / ((i == 0) ? ctrl->cfg.model.Jxx : (i == 1) ? ctrl->cfg.model.Jyy : ctrl->model_c.j[i]);"),

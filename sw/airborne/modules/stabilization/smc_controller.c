@@ -301,7 +301,9 @@ static uint32_t smc_input_status(const struct smc_ctrl *ctrl, const struct smc_i
   const uint32_t *b = ctrl->in_bound32;
   uint32_t st = smc_lane(b[SMC_IN_OMR], &in->omr);
   uint32_t sp = 0x80000000u;
-  /* not unrolled: unrolled it is 144 B larger and saves no instruction (issue 21) */
+  /* a loop: unrolled, +132 B of Cortex-A8 .text for -23 instructions a tick
+   * (docs/PERFORMANCE.md 4.10, smc_unroll.h) */
+  SMC_LOOP(SMC_UNROLL_INPUT)
   for (int i = 0; i < SMC_AXES; i++) {
     st &= smc_lane(b[i], &in->att[i]) & smc_lane(b[3 + i], &in->rates[i]);
     sp &= smc_lane(b[6 + i], &in->sp[i]) & smc_lane(b[9 + i], &in->sp_dot[i]) & smc_lane(b[12 + i], &in->sp_ddot[i]);
@@ -319,7 +321,7 @@ static uint32_t smc_clamp_setpoint(const struct smc_limits *l, const struct smc_
   const float lo[2] = { l->phi_min, l->theta_min };
   const float hi[2] = { l->phi_max, l->theta_max };
   uint32_t status = 0u;
-  SMC_UNROLL
+  SMC_LOOP(SMC_UNROLL_SETPOINT)
   for (int i = 0; i < SMC_AXES; i++) {
     sp[i] = in->sp[i];
     sp_dot[i] = in->sp_dot[i];
@@ -343,7 +345,7 @@ SMC_COLD static void smc_safe_output(const struct smc_ctrl *ctrl, uint32_t statu
   memset(out, 0, sizeof(*out));
   for (int i = 0; i < SMC_AXES; i++) {
     out->f[i] = 1.0f;
-    out->sp[i] = ctrl->sp_prev_valid ? ctrl->sp_prev[i] : 0.0f;
+    out->sp[i] = ctrl->sp_prev_valid ? ctrl->last.sp[i] : 0.0f;
   }
   out->status = status | SMC_STATUS_SAFE;
   out->bad_input_count = ctrl->bad_input_count;
@@ -400,7 +402,7 @@ SMC_COLD static void smc_dob_rare(const struct smc_ctrl *ctrl, const float xdot[
  * The observer's part of a tick, on a working copy dob[] (committed with the
  * rest of the step): an observer law updates from the virtual acceleration
  * realised over the last tick,
- *   a_prev = v_prev + (u_real - u_inv) / J   (u_real: smc_feedback(), else the clamped output),
+ *   a_prev = v_prev + (u_real - u_inv) / J   (u_real: smc_feedback(), else the clamped output last.u),
  * or re-anchors (dob_sync); any other law fades what an observer law left.
  * The law and the sync are tested once per tick, not per axis (issue 11).
  */
@@ -412,9 +414,10 @@ static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES]
     return;
   }
   const struct smc_dob_coeffs *c = ctrl->dob_c;
-  const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->dob_u_out;
-  /* a loop, not unrolled: -260 B of Cortex-A8 .text for +21 host instructions
-   * of the observer laws at most (issue 21, docs/PERFORMANCE.md 4.9) */
+  const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->last.u;
+  /* a loop: unrolled, +256 B of Cortex-A8 .text for -20 host / -28 Cortex-A8
+   * instructions of the observer laws (docs/PERFORMANCE.md 4.10) */
+  SMC_LOOP(SMC_UNROLL_DOB)
   for (int i = 0; i < SMC_AXES; i++) {
     const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
     dhat[i] = smc_dob_update_to(&c[i], &ctrl->dob[i], &dob[i], xdot[i], a_prev);
@@ -422,14 +425,23 @@ static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES]
 }
 
 /** tanh(t / tau_f) of the slope s: exactly 1 once settled (smc_derive_coeffs:
- *  there the kernel returns 1 too), the kernel before. */
+ *  there the kernel returns 1 too), +0 on its arming tick, the kernel between. */
 static float smc_slope_th(const struct smc_ctrl *ctrl, const struct smc_slope *s)
 {
   if (s->ticks >= ctrl->slope_stop && ctrl->slope_flat) {
     return 1.0f;
   }
+  if (s->ticks == 0u) {
+    /* the arming tick: t = 0 dt / tau_f = +0 (dt, tau_f > 0), whose kernel
+     * tanh is +0 exactly (its odd polynomial: 0 + 0 (0 q)) */
+    return 0.0f;
+  }
   /* smc_slope_tanh() with the kernel out of line (the same bits; issue 21) */
+#if SMC_UNROLL_SLOPE_TANH_CALL
   return smc_tanh_k_call(((float)s->ticks * ctrl->cfg.dt) / ctrl->cfg.gains.tau_f);
+#else
+  return smc_tanh_k(((float)s->ticks * ctrl->cfg.dt) / ctrl->cfg.gains.tau_f);
+#endif
 }
 
 /** Slope function and law of every axis: v = law - dhat (spec 4.1-4.3, smc_dob.h). */
@@ -440,7 +452,9 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
   if (ctrl->has_slope) {
     float th = 0.0f;
     float q = 0.0f;
-    /* not unrolled: +740 B of .text for 19 host instructions (issue 21) */
+    /* a loop: unrolled, +212 B of Cortex-A8 .text for -19 host / -24 Cortex-A8
+     * instructions of the SVNTSMC laws (docs/PERFORMANCE.md 4.10) */
+    SMC_LOOP(SMC_UNROLL_SLOPE)
     for (int i = 0; i < SMC_AXES; i++) {
       /* Axes armed on the same tick (entry, law change: the usual case)
        * share tanh(t / tau_f) and q = (1 - tanh^2) / tau_f. */
@@ -458,7 +472,7 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
   }
   const struct smc_law_in lin = { o->e, o->edot, sp_ddot, o->f, o->fdot };
   smc_law_axes_inline(ctrl->law_base, cfg->sw, cfg->gains.phi_bl, ctrl->coeffs, &lin, o->sigma, v);
-  SMC_UNROLL
+  SMC_LOOP(SMC_UNROLL_VDHAT)
   for (int i = 0; i < SMC_AXES; i++) {
     v[i] -= o->dhat[i]; /* x - (+0) == x bit for bit: the laws without observer are unchanged */
   }
@@ -473,13 +487,10 @@ static bool smc_dob_live(const struct smc_ctrl *ctrl)
          (smc_abs_bits(ctrl->dob[0].est) | smc_abs_bits(ctrl->dob[1].est) | smc_abs_bits(ctrl->dob[2].est)) != 0u;
 }
 
-#if defined(__GNUC__) && defined(__ARM_NEON)
+#if SMC_UNROLL_COPY_NEON && defined(__GNUC__) && defined(__ARM_NEON)
 /** 16 bytes moved through one NEON register (integer lanes: no float
  *  arithmetic, docs/PERFORMANCE.md 3). */
 typedef uint32_t smc_words4 __attribute__((vector_size(16)));
-#ifndef SMC_UNROLL_COPY
-#define SMC_UNROLL_COPY
-#endif
 
 /**
  * *dst = *src for the held output. On the Cortex-A8 GCC copies a struct of
@@ -492,7 +503,7 @@ static inline void smc_output_copy(struct smc_output *dst, const struct smc_outp
   char *d = (char *)dst;
   const char *s = (const char *)src;
   size_t k = 0u;
-  SMC_UNROLL_COPY
+  SMC_LOOP(SMC_UNROLL_COPY)
   for (int i = 0; i < (int)(sizeof *dst / 16u); i++, k += 16u) {
     smc_words4 w;
     memcpy(&w, s + k, sizeof w);
@@ -517,18 +528,16 @@ static void smc_commit(struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_A
   if (ctrl->has_slope) {
     /* smc_slope_advance() with its stop tick derived at configuration time */
     const uint32_t stop = ctrl->slope_stop;
-    SMC_UNROLL
+    SMC_LOOP(SMC_UNROLL_COMMIT)
     for (int i = 0; i < SMC_AXES; i++) {
       ctrl->slope[i] = slope[i];
       ctrl->slope[i].ticks += (slope[i].ticks < stop) ? 1u : 0u;
     }
   }
-  memcpy(ctrl->sp_prev, o->sp, sizeof ctrl->sp_prev);
   if (dob != NULL) {
     memcpy(ctrl->dob, dob, sizeof ctrl->dob);
     memcpy(ctrl->dob_v_prev, v, sizeof ctrl->dob_v_prev);
     memcpy(ctrl->dob_u_inv, u_inv, sizeof ctrl->dob_u_inv);
-    memcpy(ctrl->dob_u_out, o->u, sizeof ctrl->dob_u_out);
   }
   ctrl->dob_sync = SMC_DOB_SYNC_RUN;
   ctrl->incr_sync = SMC_INCR_SYNC_RUN;
@@ -548,7 +557,7 @@ static void smc_errors(const struct smc_input *in, const float sp_dot[SMC_AXES],
 {
   smc_trig_from_att_inline(in->att, trig);
   smc_euler_rates_inline(trig, in->rates, xdot);
-  SMC_UNROLL
+  SMC_LOOP(SMC_UNROLL_ERRORS)
   for (int i = 0; i < SMC_AXES; i++) {
     o->e[i] = in->att[i] - o->sp[i];
     o->edot[i] = xdot[i] - sp_dot[i];
@@ -574,13 +583,15 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
   if (has_slope) {
     memcpy(slope, ctrl->slope, sizeof ctrl->slope);
   }
-  /* not unrolled: -980 B of Cortex-A8 .text for 13 host instructions
-   * (issue 21); the arming power is out of line, it runs on arming ticks */
+  /* a loop: unrolled, +388 B of Cortex-A8 .text for -14 host / -35 Cortex-A8
+   * instructions every law (docs/PERFORMANCE.md 4.10); the arming power is
+   * out of line, it runs on arming ticks */
+  SMC_LOOP(SMC_UNROLL_ARM)
   for (int i = 0; i < SMC_AXES; i++) {
     const bool arm_now = ((arm >> i) & 1u) != 0u;
     float step = 0.0f;
     if (!arm_now) {
-      step = o->sp[i] - ctrl->sp_prev[i];
+      step = o->sp[i] - ctrl->last.sp[i];
       if (i == 2) {
         step = smc_wrap_pi(step);
       }
@@ -588,8 +599,12 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
     if (arm_now || fabsf(step) > cfg->arm_threshold) {
       if (has_slope) {
         const struct smc_axis_coeffs *c = &ctrl->coeffs[i];
-        smc_slope_arm(&slope[i], smc_slope_f0_sig(o->e[i], smc_sig_pow_k_call(&c->pow_r, o->edot[i]), c->xi,
-                                                  cfg->gains.f_min, cfg->gains.f_max));
+#if SMC_UNROLL_ARM_POW_CALL
+        const float sig_r = smc_sig_pow_k_call(&c->pow_r, o->edot[i]);
+#else
+        const float sig_r = smc_sig_pow_k(&c->pow_r, o->edot[i]);
+#endif
+        smc_slope_arm(&slope[i], smc_slope_f0_sig(o->e[i], sig_r, c->xi, cfg->gains.f_min, cfg->gains.f_max));
       }
       status |= SMC_STATUS_ARMED(i);
     }
@@ -613,7 +628,7 @@ static const float *smc_incr_u_real(const struct smc_ctrl *ctrl)
 static uint32_t smc_clamp_torques(const struct smc_config *cfg, float u[SMC_AXES])
 {
   uint32_t status = 0u;
-  SMC_UNROLL
+  SMC_LOOP(SMC_UNROLL_TORQUE)
   for (int i = 0; i < SMC_AXES; i++) {
     if (fabsf(u[i]) > cfg->u_max[i]) {
       u[i] = smc_clampf(u[i], -cfg->u_max[i], cfg->u_max[i]);

@@ -90,12 +90,12 @@ struct smc_ctrl {
   struct smc_config cfg;                     ///< validated configuration
   struct smc_axis_coeffs coeffs[SMC_AXES];   ///< derived from cfg.gains
   struct smc_slope slope[SMC_AXES];          ///< SVNTSMC slope per axis
-  float sp_prev[SMC_AXES];                   ///< last clamped setpoint
-  bool sp_prev_valid;                        ///< sp_prev holds a setpoint
+  bool sp_prev_valid;                        ///< last.sp holds the last clamped setpoint
   uint8_t arm_mask;                          ///< bit i: arm axis i at the next valid tick
   uint32_t bad_run;                          ///< consecutive bad ticks
   uint32_t bad_input_count;                  ///< total bad ticks
-  struct smc_output last;                    ///< last valid output (held on bad input)
+  struct smc_output last;                    ///< last valid output (held on bad input; its sp and u
+                                             ///< are the arming's and the observer's last setpoint and torque)
   bool last_valid;                           ///< last holds a valid command
   bool configured;                           ///< the last smc_init() succeeded
   /* disturbance observer of the *_dob laws (smc_dob.h) */
@@ -104,7 +104,6 @@ struct smc_ctrl {
   float dob_inv_j[SMC_AXES];                 ///< 1 / Jx', 1 / Jy', 1 / Jzz of the model inversion
   float dob_v_prev[SMC_AXES];                ///< v of the last valid tick (estimate subtracted)
   float dob_u_inv[SMC_AXES];                 ///< its model-inversion torque, before the u_max clamp
-  float dob_u_out[SMC_AXES];                 ///< the torque output (after the clamp)
   float fb_u[SMC_AXES];                      ///< realised torques reported by smc_feedback()
   bool fb_valid;                             ///< fb_u holds the realisation of the last command
   uint8_t dob_sync;                          ///< SMC_DOB_SYNC_*: what the next valid tick does

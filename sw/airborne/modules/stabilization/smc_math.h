@@ -44,26 +44,14 @@ extern "C" {
 
 #include "smc_units.h" /* SMC_PI */
 
-/** Before a per-axis loop of the tick: unrolled whole by GCC, which -O2 does
- *  not do by itself (no loop counter and branch per element, values kept in
- *  registers across loops; the same operations in the same order, so the
- *  same bits). Other compilers: a plain loop. */
-#if defined(__GNUC__)
-#define SMC_UNROLL _Pragma("GCC unroll 4")
-#else
-#define SMC_UNROLL
-#endif
-
-/** Before a per-rotor loop (4 floats) and in smc_all_finite: unrolled on
- *  32-bit ARM, where GCC keeps float code scalar (NEON arithmetic is not
- *  IEEE), and left a loop elsewhere: x86-64 GCC -O2 runs such a loop as one
- *  4-wide SSE operation, which unrolling would undo (measured: host mixer
- *  232 -> 286 instructions). */
-#if defined(__GNUC__) && defined(__arm__)
-#define SMC_UNROLL_ROTORS _Pragma("GCC unroll 4")
-#else
-#define SMC_UNROLL_ROTORS
-#endif
+/* Which loops of the tick are unrolled whole (GCC, which -O2 does not do
+ * by itself: no loop counter and branch per element, values kept in
+ * registers across loops; the same operations in the same order, so the
+ * same bits), site by site: smc_unroll.h. The per-rotor loops and
+ * smc_all_finite are unrolled on 32-bit ARM only: x86-64 GCC -O2 runs such
+ * a loop as one 4-wide SSE operation, which unrolling would undo (measured:
+ * host mixer 232 -> 286 instructions). */
+#include "smc_unroll.h"
 
 /** On set-up and rejection code, which the ordinary tick never runs
  *  (smc_init, smc_set_*, the coefficients, the hold and safe paths):
@@ -156,7 +144,7 @@ static inline bool smc_bits_ok(uint32_t diff_or)
 static inline bool smc_all_finite(const float *v, int n)
 {
   uint32_t d = 0u;
-  SMC_UNROLL_ROTORS
+  SMC_LOOP(SMC_UNROLL_FINITE)
   for (int i = 0; i < n; i++) {
     d |= SMC_FLT_MAX_BITS - smc_abs_bits(v[i]);
   }

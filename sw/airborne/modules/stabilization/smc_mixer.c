@@ -244,15 +244,18 @@ static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_
   out->u[2] = lk * (-T[0] - T[1] + T[2] + T[3]);
   out->u[3] = km_kt * (T[0] - T[1] + T[2] - T[3]);
   float *omega = out->omega; /* in place: no local copy to move */
-  /* a loop on ARM too: -44 B for +9 Cortex-A8 instructions (issue 21, docs/PERFORMANCE.md 4.9) */
+  /* unrolled on the Cortex-A8 only (smc_unroll.h, docs/PERFORMANCE.md 4.10) */
+  SMC_LOOP(SMC_UNROLL_MIX_OMEGA)
   for (int i = 0; i < SMC_ROTORS; i++) {
     omega[i] = sqrtf(T[i] / kt);
   }
   /* the map and the rounding chosen once, not per rotor: x = T / T_full or omega / omega_full */
   const float *mapped = thrust_map ? T : omega;
   const float full = thrust_map ? t_full : omega_full;
-  /* these two not unrolled: +340 B of Cortex-A8 .text for 13 instructions (issue 21) */
+  /* these two loops: unrolled, +324 B of Cortex-A8 .text for -16 instructions
+   * there, +26 on the host (docs/PERFORMANCE.md 4.10) */
   if (nonneg) {
+    SMC_LOOP(SMC_UNROLL_MIX_CMD)
     for (int i = 0; i < SMC_ROTORS; i++) {
       /* x >= cmin already: T >= T_min >= 0 (its row's range), so mapped / full
        * >= 0 (or -0) and cmin + span (mapped / full) rounds to at least cmin
@@ -262,6 +265,7 @@ static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_
       out->cmd[i] = (int32_t)(((x > cmax) ? cmax : x) + 0.5f);
     }
   } else {
+    SMC_LOOP(SMC_UNROLL_MIX_CMD)
     for (int i = 0; i < SMC_ROTORS; i++) {
       out->cmd[i] = smc_floor_i32(smc_clampf(cmin + span * (mapped[i] / full), cmin, cmax) + 0.5f);
     }
@@ -305,7 +309,7 @@ void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float ta
   float rp[4];
   float y[4];
   smc_mixer_split(a, b, tau, rp, y);
-  SMC_UNROLL_ROTORS
+  SMC_LOOP(SMC_UNROLL_MIX_UBAR)
   for (int i = 0; i < SMC_ROTORS; i++) {
     out->ubar[i] = rp[i] + y[i];
   }
@@ -343,7 +347,9 @@ void smc_mixer_run(const struct smc_mixer_config *c, float u1_sp, const float ta
   } else {
     coll = lo; /* Eq. 38: u1 = 4 (T_min - min ubar) */
   }
-  /* not unrolled: -132 B of Cortex-A8 .text for 12 instructions (issue 21) */
+  /* a loop: unrolled, +120 B of Cortex-A8 .text for -15 instructions there,
+   * +13 on the host (docs/PERFORMANCE.md 4.10) */
+  SMC_LOOP(SMC_UNROLL_MIX_TCLAMP)
   for (int i = 0; i < SMC_ROTORS; i++) {
     /* the final clamp only removes rounding of the band arithmetic */
     out->T[i] = smc_clampf(coll + ub[i], c->T_min, c->T_max);

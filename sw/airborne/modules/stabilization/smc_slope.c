@@ -29,7 +29,7 @@
 #include <math.h>
 #include <stdint.h>
 
-SMC_COLD float smc_slope_f0_sig(float e0, float sig_r, float xi, float f_min, float f_max)
+float smc_slope_f0_sig(float e0, float sig_r, float xi, float f_min, float f_max)
 {
   /* Rows of the spec 4.3 table, tried top-down. */
   if (e0 == 0.0f) {

@@ -141,6 +141,7 @@ static inline void smc_law_axes_inline(enum smc_law base, enum smc_switch sw, fl
                                        const struct smc_axis_coeffs c[SMC_AXES], const struct smc_law_in *in,
                                        float sigma[SMC_AXES], float v[SMC_AXES])
 {
+  SMC_LOOP(SMC_UNROLL_LAW)
   for (int i = 0; i < SMC_AXES; i++) {
     v[i] = smc_law_eval(base, sw, phi_bl, &c[i], in->e[i], in->edot[i], in->xddot_d[i], in->f[i], in->fdot[i],
                         &sigma[i]);
