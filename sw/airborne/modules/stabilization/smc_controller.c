@@ -415,8 +415,8 @@ static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES]
   }
   const struct smc_dob_coeffs *c = ctrl->dob_c;
   const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->last.u;
-  /* a loop: unrolled, +256 B of Cortex-A8 .text for -20 host / -28 Cortex-A8
-   * instructions of the observer laws (docs/PERFORMANCE.md 4.10) */
+  /* a loop: unrolled, +252 B of Cortex-A8 .text for -19 to -23 host / -28 to
+   * -29 Cortex-A8 instructions of the observer laws (docs/PERFORMANCE.md 4.10) */
   SMC_LOOP(SMC_UNROLL_DOB)
   for (int i = 0; i < SMC_AXES; i++) {
     const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
@@ -452,7 +452,7 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
   if (ctrl->has_slope) {
     float th = 0.0f;
     float q = 0.0f;
-    /* a loop: unrolled, +212 B of Cortex-A8 .text for -19 host / -24 Cortex-A8
+    /* a loop: unrolled, +216 B of Cortex-A8 .text for -19 host / -24 Cortex-A8
      * instructions of the SVNTSMC laws (docs/PERFORMANCE.md 4.10) */
     SMC_LOOP(SMC_UNROLL_SLOPE)
     for (int i = 0; i < SMC_AXES; i++) {
@@ -583,7 +583,7 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
   if (has_slope) {
     memcpy(slope, ctrl->slope, sizeof ctrl->slope);
   }
-  /* a loop: unrolled, +388 B of Cortex-A8 .text for -14 host / -35 Cortex-A8
+  /* a loop: unrolled, +392 B of Cortex-A8 .text for -14 host / -35 Cortex-A8
    * instructions every law (docs/PERFORMANCE.md 4.10); the arming power is
    * out of line, it runs on arming ticks */
   SMC_LOOP(SMC_UNROLL_ARM)

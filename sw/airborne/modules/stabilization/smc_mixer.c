@@ -252,7 +252,7 @@ static void smc_mixer_finish(const struct smc_mixer_config *c, struct smc_mixer_
   /* the map and the rounding chosen once, not per rotor: x = T / T_full or omega / omega_full */
   const float *mapped = thrust_map ? T : omega;
   const float full = thrust_map ? t_full : omega_full;
-  /* these two loops: unrolled, +324 B of Cortex-A8 .text for -16 instructions
+  /* these two loops: unrolled, +320 B of Cortex-A8 .text for -19 instructions
    * there, +26 on the host (docs/PERFORMANCE.md 4.10) */
   if (nonneg) {
     SMC_LOOP(SMC_UNROLL_MIX_CMD)
