@@ -283,6 +283,26 @@ def test_equivalent():
         check(list(env) == ["SMC_NPS_INDI"] and "kp_p=80," in env["SMC_NPS_INDI"]
               and c.build_name("indi_simple_eq_ismc") == "smc_ardrone2_nps_indi_simple",
               "indi_simple_eq_ismc: INDI-simple's build with ismc's tuned gains (PHI_BL 1: kp 2 * 5 * 8)")
+        # an equivalent beyond INDI-simple's setting range is flown at its bound, said once on stderr:
+        # lambda 22.5, mu 17, PHI_BL 0.277: kp 2 * 22.5 * 17 / 0.277 = 2761.7 > 2500
+        import contextlib
+        import io
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            e2 = dict(x.split("=") for x in c.indi_equivalent(
+                "ismc", "lambda_phi=22.5,mu_phi=17,phi_bl=0.277,lambda_psi=3,mu_psi=4").split(","))
+            c.indi_equivalent("ismc", "lambda_phi=22.5,mu_phi=17,phi_bl=0.277,lambda_psi=3,mu_psi=4")
+        check(float(e2["kp_p"]) == 2500.0 and abs(float(e2["kd_p"]) - (22.5 + 17 / 0.277)) < 1e-3
+              and abs(float(e2["kp_r"]) - 2 * 3 * 4 / 0.277) < 1e-2
+              and err.getvalue().count("kp_p = 2761.73") == 1 and "flown at 2500" in err.getvalue(),
+              "an equivalent kp beyond INDI-simple's range (2761.7) is flown at 2500, said once: %r" % err.getvalue())
+        import re
+        src = open(os.path.join(REPO, "sw", "airborne", "modules", "stabilization", "smc_nps_run.c")).read()
+        rng = {m.group(1): (float(m.group(2)), float(m.group(3))) for m in
+               re.finditer(r'\{ "([a-z_]+)", ([0-9.e-]+)f, ([0-9.e-]+)f \}', src[:src.index("#else", src.index(
+                   "smc_nps_indi_settings[] = {"))] + src[src.index("smc_nps_indi_defines[] = {"):])}
+        check(all(rng.get(k) == v for k, v in c.INDI_SIMPLE_RANGES.items()),
+              "the equivalent's ranges are those of smc_nps_run.c's INDI-simple tables")
         try:
             c.controller_settings("indi_simple_eq_smc_dob", laws, f)
             check(False, "an equivalent of a law that is no INDI is refused")

@@ -253,7 +253,27 @@ def indi_equivalent(law, settings):
     if g["incr_act_tau"] > 0.0:
         for k in ("act_freq_p", "act_freq_q", "act_freq_r"):
             out[k] = 1.0 / g["incr_act_tau"]
+    # within INDI-simple's setting ranges (smc_nps_run.c, those of Paparazzi's settings
+    # file): an equivalent beyond them is flown at the bound, and said so on stderr
+    for k, v in sorted(out.items()):
+        lo, hi = INDI_SIMPLE_RANGES[k]
+        if not lo <= v <= hi:
+            out[k] = min(max(v, lo), hi)
+            msg = ("nps_campaign: %s%s: the equivalent %s = %.6g is outside INDI-simple's range [%g, %g]:"
+                   " flown at %g" % (EQ_PREFIX, law, k, v, lo, hi, out[k]))
+            if msg not in CLAMPED:   # once per campaign, not per flight
+                CLAMPED.add(msg)
+                print(msg, file=sys.stderr)
     return ",".join("%s=%.6g" % kv for kv in sorted(out.items()))
+
+
+CLAMPED = set()
+# the ranges of INDI-simple's settings that indi_equivalent writes (smc_nps_run.c's tables)
+INDI_SIMPLE_RANGES = {"kp_p": (0.0, 2500.0), "kp_q": (0.0, 2500.0), "kp_r": (0.0, 2500.0),
+                      "kd_p": (1e-3, 100.0), "kd_q": (1e-3, 100.0), "kd_r": (1e-3, 100.0),
+                      "ctl_eff_p": (0.001, 10.0), "ctl_eff_q": (0.001, 10.0), "ctl_eff_r": (0.0001, 10.0),
+                      "filt_cutoff": (0.5, 100.0), "filt_cutoff_rdot": (0.5, 100.0),
+                      "act_freq_p": (1.0, 1000.0), "act_freq_q": (1.0, 1000.0), "act_freq_r": (1.0, 1000.0)}
 
 
 def build_name(ctrl):

@@ -197,6 +197,8 @@ def plot_run(out, run, ctrls):
     import matplotlib.pyplot as plt
     recs = {c: read_rec(p) for c in ctrls
             for p in [os.path.join(out, "logs", "r%04d_%s.data" % (run, c))] if os.path.isfile(p)}
+    # a record still being written (a report while the campaign flies) may hold no line yet
+    recs = {c: r for c, r in recs.items() if len(r["t"]) > 1}
     if not recs:
         return None
     fig, ax = plt.subplots(5, 1, figsize=(10, 12), sharex=True)
