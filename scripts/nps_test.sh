@@ -83,7 +83,7 @@ refused() {
   echo "nps_test: $1='$2' on $3 refused: $4"
 }
 refused SMC_NPS_SET "mu_phi=-1" smc_ardrone2 "refused by the SMC settings handler"
-refused SMC_NPS_INDI "kp_p=1" smc_ardrone2 "this build has no INDI-simple stabilization"
+refused SMC_NPS_INDI "kp_p=1" smc_ardrone2 "this build has no INDI stabilization"
 if [[ " $NPS_STOCK " == *" indi_simple "* ]]; then
   refused SMC_NPS_INDI "kp_p=3000" smc_ardrone2_nps_indi_simple "outside the setting's range"
   refused SMC_NPS_INDI "kd_q=0" smc_ardrone2_nps_indi_simple "outside the setting's range"
