@@ -19,13 +19,13 @@ usage: tools/stream_compare.py OLD.csv NEW.csv [--title TEXT]
   prints a markdown table; a bad file: exit 1 with a message naming it
   (exit 2: bad arguments).
 """
-import csv
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paired_stats  # noqa: E402
+from tool_io import InputError, read_csv_rows  # noqa: E402
 
 STATS = [  # (heading, column, statistic)
     ("diverged", "diverged", "lost"),
@@ -38,18 +38,16 @@ STATS = [  # (heading, column, statistic)
 
 
 def load(path):
+    """runs.csv as {law: {run: row as a dict}} (tool_io.read_csv_rows' checks)."""
+    need = ["law", "run", "diverged", "rms_phi_deg", "max_phi_deg", "chattering"]
     try:
-        with open(path, newline="", encoding="utf-8") as fh:
-            rows = list(csv.DictReader(fh))
-    except (OSError, UnicodeDecodeError, csv.Error) as e:
-        raise SystemExit("stream_compare: %s: %s" % (path, e)) from None
-    need = {"law", "run", "diverged", "rms_phi_deg", "max_phi_deg", "chattering"}
-    if not rows or not need <= set(rows[0]):
-        raise SystemExit("stream_compare: %s: not a smc_mc runs.csv (needs columns %s)"
-                         % (path, ", ".join(sorted(need))))
+        header, body = read_csv_rows(path, "runs", need)
+    except InputError as e:
+        raise SystemExit("stream_compare: %s: not a smc_mc runs.csv" % e) from None
     by = {}
-    for r in rows:
-        by.setdefault(r["law"], {})[int(r["run"])] = r
+    for r in body:
+        row = dict(zip(header, r))
+        by.setdefault(row["law"], {})[int(row["run"])] = row
     return by
 
 
