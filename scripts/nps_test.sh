@@ -87,7 +87,7 @@ refused SMC_NPS_INDI "kp_p=1" smc_ardrone2 "this build has no INDI stabilization
 if [[ " $NPS_STOCK " == *" indi_simple "* ]]; then
   refused SMC_NPS_INDI "kp_p=3000" smc_ardrone2_nps_indi_simple "outside the setting's range"
   refused SMC_NPS_INDI "kd_q=0" smc_ardrone2_nps_indi_simple "outside the setting's range"
-  refused SMC_NPS_INDI "kp=1" smc_ardrone2_nps_indi_simple "no such INDI-simple setting"
+  refused SMC_NPS_INDI "kp=1" smc_ardrone2_nps_indi_simple "no such setting of this build's INDI (INDI-simple)"
   refused SMC_NPS_SET "law=6" smc_ardrone2_nps_indi_simple "this build has no SMC stabilization"
 fi
 
