@@ -6,8 +6,8 @@
 # RUNS (200), SEED (1), CONTROLLERS (SMC-family law names of enum smc_law and
 # the stock int_quat, int_quat_i, indi_simple, indi (full INDI); default: every SMC-family law
 # and the stock controllers; any of them may end in _tuned: the gains of
-# conf/nps_tuned.json, written by tools/ppz/nps_tune.py; indi_simple_eq_ismc:
-# INDI-simple with the linear gains equivalent to ismc's tuned ones), JOBS (flights at once, default the number of
+# conf/nps_tuned.json, written by tools/ppz/nps_tune.py; indi_simple_eq_ismc, indi_simple_eq_smc_dob:
+# INDI-simple with the linear gains equivalent to ismc's or smc_dob's tuned ones), JOBS (flights at once, default the number of
 # cores), SHARD (K/M: this job flies the runs r with r % M == K; Slurm:
 # SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT when set), NPS_TIME_FACTOR (100),
 # NPS_IVY_PORT (23100: the first of the Ivy ports, one per flight at once),

@@ -259,6 +259,24 @@ def test_tune():
     except SystemExit as e:
         check("lambda_phi" in str(e) and "indi_simple" in str(e), "--extra with a foreign knob is refused, naming it")
     check(all(lo <= x0 <= hi for k in t.KNOBS.values() for _, _, x0, lo, hi in k[1]), "start values within the ranges")
+    # the record: the best of the search's best and the extras, the search's own kept beside it
+    a = types.SimpleNamespace(budget=36, popsize=6, train_seed=1001, train_runs=8, note="why",
+                              extra=["kp_p=300", "kp_p=50"])
+    xs, x1, x2 = (t.extra_vector("indi_simple", v) for v in ("kp_p=163", "kp_p=300", "kp_p=50"))
+    r = t.record("indi_simple", a, (xs, 0.769, 37), 1.737, [(x1, 0.5834), (x2, 4.54)])
+    check(r["settings"] == t.settings_string("indi_simple", x1) and r["objective"] == 0.5834
+          and r["evaluations"] == 39 and r["search_best"] == {"settings": t.settings_string("indi_simple", xs),
+                                                              "objective": 0.769, "evaluations": 37}
+          and [(e["candidate"], e["objective"]) for e in r["extras"]] == [(37, 0.5834), (38, 4.54)]
+          and r["note"] == "why" and r["command"].endswith(" --extra kp_p=300 --extra kp_p=50")
+          and r["variable"] == "SMC_NPS_INDI", "an extra that beats the search is the tuned entry, the search's best kept")
+    r = t.record("indi_simple", a, (xs, 0.769, 37), 1.737, [(x1, 0.769), (x2, 4.54)])
+    check(r["settings"] == t.settings_string("indi_simple", xs) and r["objective"] == 0.769,
+          "an extra that only ties the search's best does not replace it")
+    a.extra, a.note = [], ""
+    r = t.record("smc_dob", a, (np.array([6, 8, 1, 30, 3, 4]), 0.9, 37), 0.96, [])
+    check("search_best" not in r and "extras" not in r and "note" not in r and r["evaluations"] == 37,
+          "without extras the record is the search's best only")
 
 def test_equivalent():
     # ismc inside its boundary layer: kp = lambda mu / PHI_BL (angle), INDI-simple's kp twice that
@@ -304,10 +322,24 @@ def test_equivalent():
         check(all(rng.get(k) == v for k, v in c.INDI_SIMPLE_RANGES.items()),
               "the equivalent's ranges are those of smc_nps_run.c's INDI-simple tables")
         try:
-            c.controller_settings("indi_simple_eq_smc_dob", laws, f)
-            check(False, "an equivalent of a law that is no INDI is refused")
+            c.controller_settings("indi_simple_eq_ntsmc_dob", laws, f)
+            check(False, "an equivalent of a law with no linear part is refused")
         except SystemExit as x:
-            check("smc_dob" in str(x), "an equivalent of a law that is no INDI is refused, naming it")
+            check("ntsmc_dob" in str(x), "an equivalent of a law with no linear part is refused, naming it")
+    # smc_dob: the same linear part (kp 2 * 5 * 8 / 2 = 40, kd 5 + 8 / 2 = 9; yaw 2, 6: 12, 5) and a
+    # filter whose low-frequency delay sqrt(2) / wn equals the observer's 1 / L + dob_tau:
+    # L 50, tau 0.02: 1 / 50 + 0.02 = 0.04 s, wn = sqrt(2) / 0.04 = 35.3553 rad/s = 5.62698 Hz;
+    # no rotor model in smc_dob, so no act_freq (INDI-simple's own stays)
+    e = {k: float(v) for k, v in (x.split("=") for x in c.indi_equivalent(
+        "smc_dob", "law=6,lambda_phi=5,lambda_theta=5,mu_phi=8,mu_theta=8,phi_bl=2,dob_L_phi=50,"
+        "dob_L_theta=50,lambda_psi=2,mu_psi=6,dob_tau_phi=0.02").split(","))}
+    want = {"kp_p": 40, "kp_q": 40, "kd_p": 9, "kd_q": 9, "kp_r": 12, "kd_r": 5, "filt_cutoff": 5.62698,
+            "filt_cutoff_rdot": 5.62698, "ctl_eff_p": 0.0118, "ctl_eff_q": 0.0118, "ctl_eff_r": 0.0048}
+    check(set(e) == set(want) and all(abs(e[k] - v) < 1e-4 * max(1.0, v) for k, v in want.items()),
+          "INDI-simple gains equivalent to smc_dob's (ismc's kp, kd; the observer's delay as the filter's): %s" % e)
+    e = {k: float(v) for k, v in (x.split("=") for x in c.indi_equivalent("smc_dob", "lambda_phi=5").split(","))}
+    check(abs(e["filt_cutoff"] - math.sqrt(2) / (1 / 30.0 + 0.02) / (2 * math.pi)) < 1e-4,
+          "smc_dob's equivalent without L: the observer's default L 30 and dob_tau 0.02 s")
 
 
 def test_variants():

@@ -225,7 +225,7 @@ INDI_G1_PQ, INDI_G1_R = 0.0118, 0.0048
 def indi_equivalent(law, settings):
     """SMC_NPS_INDI of the INDI-simple equivalent to law's run-time settings "name=value,...".
 
-    Inside its boundary layer ismc is an INDI (CONTROL_SPEC 4.7.5,
+    ismc: inside its boundary layer ismc is an INDI (CONTROL_SPEC 4.7.5,
     tools/equivalent_gains.py): angular acceleration kp e - kd edot with
     kp = lambda mu / PHI_BL, kd = lambda + mu / PHI_BL, its increment
     filtered by a second-order filter of natural frequency incr_wn and its
@@ -234,15 +234,31 @@ def indi_equivalent(law, settings):
     q_err = sin(e / 2), so its kp is twice the angle gain; its filter cut-off
     is incr_wn / (2 pi) Hz (a Butterworth: damping 0.707, incr_zeta's
     default) and its actuator frequency 1 / incr_act_tau; the effectiveness
-    is the model's (ismc inverts the same model)."""
-    if law != "ismc":
-        sys.exit("nps_campaign: %s%s: only ismc has an INDI equivalent (CONTROL_SPEC 4.7.5)" % (EQ_PREFIX, law))
+    is the model's (ismc inverts the same model).
+
+    smc_dob (an approximation, not an identity): its linear part inside the
+    layer is the same (CONTROL_SPEC 4.1 with tanh: v = xddot_d - lambda edot
+    - (mu / PHI_BL)(edot + lambda e)), so kp and kd are ismc's formulas; its
+    disturbance estimate lags the disturbance by the observer (rate L) and
+    its low-pass (dob_tau, CONTROL_SPEC 4.5), about 1 / L + dob_tau at low
+    frequency, where INDI-simple's increment lags by its filter's 2 zeta / wn
+    = sqrt(2) / wn: the cut-off is chosen so the two delays are equal,
+    sqrt(2) / (1 / L + dob_tau) / (2 pi) Hz. smc_dob has no rotor model (it
+    takes the realised torque from the mixer), so the actuator model stays
+    INDI-simple's (not written)."""
+    if law not in ("ismc", "smc_dob"):
+        sys.exit("nps_campaign: %s%s: only ismc (CONTROL_SPEC 4.7.5) and smc_dob (its linear part and"
+                 " observer delay) have an INDI-simple equivalent" % (EQ_PREFIX, law))
     g = {"lambda_phi": 6.0, "mu_phi": 8.0, "lambda_psi": 3.0, "mu_psi": 4.0, "phi_bl": 1.0,
-         "incr_wn": 50.265482, "incr_act_tau": 0.02}   # the airframe's (smc_ardrone2.xml) and the defaults
+         "incr_wn": 50.265482, "incr_act_tau": 0.02,
+         "dob_L_phi": 30.0, "dob_tau_phi": 0.02}   # the airframe's (smc_ardrone2.xml) and the defaults
     for item in settings.split(","):
         k, _, v = item.partition("=")
         if k in g:
             g[k] = float(v)
+    if law == "smc_dob":
+        g["incr_wn"] = math.sqrt(2.0) / (1.0 / g["dob_L_phi"] + g["dob_tau_phi"])
+        g["incr_act_tau"] = 0.0
     phi = g["phi_bl"]
     out = {"kp_p": 2.0 * g["lambda_phi"] * g["mu_phi"] / phi, "kd_p": g["lambda_phi"] + g["mu_phi"] / phi,
            "ctl_eff_p": INDI_G1_PQ, "kp_r": 2.0 * g["lambda_psi"] * g["mu_psi"] / phi,

@@ -5,7 +5,7 @@
 
     nps_tune.py CONTROLLER OUT_DIR [--budget 36] [--popsize 6] [--train-seed 1001]
                 [--train-runs 8] [--jobs J] [--tuned-file conf/nps_tuned.json]
-                [--extra name=value,...]
+                [--extra name=value,...] [--note TEXT]
 
 CONTROLLER is smc_dob, ismc, indi_simple or indi (KNOBS, roll and pitch
 tied: the model is symmetric; yaw apart): SMC_DOB's lambda, mu, PHI_BL,
@@ -34,7 +34,9 @@ again: the search is deterministic); --extra candidates (e.g. a previous
 search's best; knobs it leaves out at their start values) are flown on the
 same draws after the search; the best candidate
 (the start point if none beats it) is written into --tuned-file under the
-controller's name, where nps_campaign.py's CONTROLLER_tuned reads it.
+controller's name, where nps_campaign.py's CONTROLLER_tuned reads it. With
+--extra the record also keeps the search's own best ("search_best") and each
+extra candidate's objective ("extras"); --note is kept as "note".
 Exit 0: written; 2: bad input.
 """
 import argparse
@@ -150,6 +152,31 @@ def objective(rows):
     return float(np.mean(v))
 
 
+def record(ctrl, a, search, start_j, extras):
+    """The entry of --tuned-file: the best of the search's best search = (x, objective,
+    evaluations) and the --extra candidates extras = [(x, objective)] (the search's on a tie),
+    its objective, the start's, the command; with extras also the search's own best
+    ("search_best") and every extra's candidate number, settings and objective ("extras")."""
+    best_x, best_j, n = search
+    rec = []
+    for i, (x, j) in enumerate(extras):
+        rec.append({"candidate": n + i, "settings": settings_string(ctrl, x), "objective": round(j, 4)})
+        if j < best_j:
+            best_x, best_j = x, j
+    out = {"variable": KNOBS[ctrl][0], "settings": settings_string(ctrl, best_x), "objective": round(best_j, 4),
+           "start_objective": round(start_j, 4), "evaluations": n + len(extras), "train_seed": a.train_seed,
+           "train_runs": a.train_runs, "popsize": a.popsize,
+           "command": "tools/ppz/nps_tune.py %s OUT --budget %d --popsize %d --train-seed %d --train-runs %d%s"
+           % (ctrl, a.budget, a.popsize, a.train_seed, a.train_runs, "".join(" --extra %s" % e for e in a.extra))}
+    if extras:
+        out["search_best"] = {"settings": settings_string(ctrl, search[0]), "objective": round(search[1], 4),
+                              "evaluations": n}
+        out["extras"] = rec
+    if getattr(a, "note", ""):
+        out["note"] = a.note
+    return out
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("controller", choices=sorted(KNOBS))
@@ -164,6 +191,7 @@ def main(argv):
     ap.add_argument("--ivy-port", type=int, default=23500)
     ap.add_argument("--extra", action="append", default=[],
                     help="one more candidate name=value,... flown after the search on the same draws")
+    ap.add_argument("--note", default="", help="a sentence kept in the record (where the --extra candidates come from)")
     a = ap.parse_args(argv[1:])
     if a.budget < 1 or a.popsize < 2 or a.train_runs < 1 or a.jobs < 1:
         sys.exit("nps_tune: --budget >= 1, --popsize >= 2, --train-runs >= 1, --jobs >= 1 (got %d, %d, %d, %d)"
@@ -248,27 +276,20 @@ def main(argv):
                 best_x, best_j = start * np.exp(z), j
     # --extra: given candidates (a previous search's best) flown on the same draws, after the search
     extras = [extra_vector(ctrl, e) for e in a.extra]
-    for x, j in zip(extras, evaluate(extras, n) if extras else []):
-        n += 1
-        if j < best_j:
-            best_x, best_j = x, j
+    extra_j = evaluate(extras, n) if extras else []
     try:
         tuned = json.load(open(a.tuned_file))
     except (OSError, ValueError):
         tuned = {}
-    tuned[ctrl] = {"variable": var, "settings": settings_string(ctrl, best_x), "objective": round(best_j, 4),
-                   "start_objective": round(start_j, 4), "evaluations": n, "train_seed": a.train_seed,
-                   "train_runs": a.train_runs, "popsize": a.popsize,
-                   "command": "tools/ppz/nps_tune.py %s OUT --budget %d --popsize %d --train-seed %d --train-runs %d%s"
-                   % (ctrl, a.budget, a.popsize, a.train_seed, a.train_runs,
-                      "".join(" --extra %s" % e for e in a.extra))}
+    tuned[ctrl] = record(ctrl, a, (best_x, best_j, n), start_j, list(zip(extras, extra_j)))
     fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(a.tuned_file)))
     with os.fdopen(fd, "w") as f:
         json.dump(tuned, f, indent=1, sort_keys=True)
         f.write("\n")
     os.replace(tmp, a.tuned_file)
     print("nps_tune %s: best objective %.4f (start %.4f) after %d candidates, %.0f s: %s"
-          % (ctrl, best_j, start_j, n, time.time() - t0, tuned[ctrl]["settings"]), flush=True)
+          % (ctrl, tuned[ctrl]["objective"], start_j, tuned[ctrl]["evaluations"], time.time() - t0,
+             tuned[ctrl]["settings"]), flush=True)
     return 0
 
 
