@@ -54,6 +54,10 @@ add_library(sitl_app STATIC
   sitl_describe.c
 )
 target_link_libraries(sitl_app PUBLIC sitl_controllers sitl_physics m)
+# The run loop, the truth's sinks and the metrics run every tick: -O3 as
+# sitl_physics (no reassociation, no contraction: the same bits; about 1.6 %
+# of an smc_mc campaign's instructions, docs/SCALING.md). Not in Debug.
+target_compile_options(sitl_app PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 # --describe reports the project's version.
 set_source_files_properties(sitl_describe.c PROPERTIES COMPILE_DEFINITIONS SMC_VERSION="${PROJECT_VERSION}")
 

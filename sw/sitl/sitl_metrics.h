@@ -102,7 +102,7 @@ struct sitl_metrics_sample {
   long long n;           ///< tick index
   const double *eul;     ///< true attitude at t, rad (3)
   const double *xd;      ///< reference at t, rad (3)
-  const double *tau_d;   ///< disturbance torque at t, N m (3)
+  const double *tau_d;   ///< disturbance torque at t, N m (3); NULL = not computed (dist_* stay 0, as zeros give)
   const float *u;        ///< the controller's u2..u4 (held on a missed tick), N m
   uint32_t status;       ///< the controller's status bits
   uint32_t bad_input_count; ///< the controller's rejected-input count
@@ -121,6 +121,11 @@ struct sitl_metrics_end {
   const char *law;      ///< run.law
   const char *plant;    ///< plant.model
 };
+
+/** The yaw error's wrap into (-pi, pi]: smc_wrap_pi_d(a), the same double
+ *  for every a (NaN and infinities included), without its fmod call when
+ *  a + pi is in (0, 2 pi). */
+double sitl_metrics_wrap_pi(double a);
 
 void sitl_metrics_acc_init(struct sitl_metrics_acc *a, const struct sitl_ref ref[3]);
 void sitl_metrics_acc_tick(struct sitl_metrics_acc *a, const struct sitl_metrics_sample *s);

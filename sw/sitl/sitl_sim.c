@@ -104,6 +104,11 @@ struct run {
   struct smc_ident ident;            ///< the identification manoeuvre (ident.enable)
   bool ident_started;                ///< it was started (once, at ident.start)
   bool dist;                         ///< the truth's wind and disturbance torque are computed
+  /* tick_saturated()'s limits, the same doubles as computed at every tick */
+  bool sat_hi_on;                    ///< the mixer's T_max is finite
+  bool sat_lo_on;                    ///< the mixer is in flight mode
+  double sat_hi, sat_lo;             ///< mixer T_max (1 - 1e-6), T_min (1 + 1e-6)
+  double sat_plant;                  ///< the plant's T_max
 };
 
 /* The truth of the tick, with the disturbance torque when the run reports it. */
@@ -205,6 +210,11 @@ static int run_open(struct run *r, const struct sitl_setup *s, char *err, size_t
     return cfg_error(err, errlen, msg);
   }
   sitl_metrics_acc_init(&r->acc, s->sc.ref);
+  r->sat_hi_on = isfinite(s->mixer.T_max);
+  r->sat_lo_on = s->mixer.mode == SMC_MIXER_FLIGHT;
+  r->sat_hi = (double)s->mixer.T_max * (1.0 - 1e-6);
+  r->sat_lo = (double)s->mixer.T_min * (1.0 + 1e-6);
+  r->sat_plant = s->sc.plant.T_max;
   return SITL_RUN_OK;
 }
 
@@ -282,13 +292,13 @@ static bool tick_saturated(const struct run *r)
   bool sat = (mix->flags & (SMC_MIX_COLLECTIVE_MOVED | SMC_MIX_YAW_REDUCED | SMC_MIX_RP_REDUCED)) != 0;
   for (int i = 0; i < SITL_ROTORS; i++) {
     const double Tr = mix->T[i];
-    if (isfinite(r->s->mixer.T_max) && Tr >= (double)r->s->mixer.T_max * (1.0 - 1e-6)) {
+    if (r->sat_hi_on && Tr >= r->sat_hi) {
       sat = true;
     }
-    if (r->s->mixer.mode == SMC_MIXER_FLIGHT && Tr <= (double)r->s->mixer.T_min * (1.0 + 1e-6)) {
+    if (r->sat_lo_on && Tr <= r->sat_lo) {
       sat = true;
     }
-    if (Tr > r->s->sc.plant.T_max) {
+    if (Tr > r->sat_plant) {
       sat = true; /* the plant clips what the mixer asked */
     }
   }
@@ -299,7 +309,7 @@ static bool tick_saturated(const struct run *r)
 static void tick_metrics(struct run *r, const struct tick *k, long long n)
 {
   const struct sitl_metrics_sample smp = {
-    k->t, n, k->tr.eul, k->xd, k->tr.tau_d, r->co.u, r->co.status, r->co.bad_input_count,
+    k->t, n, k->tr.eul, k->xd, r->dist ? k->tr.tau_d : NULL, r->co.u, r->co.status, r->co.bad_input_count,
     k->missed, tick_saturated(r),
   };
   sitl_metrics_acc_tick(&r->acc, &smp);

@@ -271,6 +271,58 @@ START_TEST(test_inline_aero_is_the_callback)
 END_TEST
 
 /*
+ * sitl_plant_input.air_const (the wind without a gust): the frame drag's
+ * |v| taken once a tick must give the FULL plant's very bits of the three
+ * |v| a substep it replaces, tick after tick, with the air changing from
+ * tick to tick; and the aerodynamic torque must act (the rig moves away
+ * from the same plant without aero).
+ */
+START_TEST(test_air_const_same_bits)
+{
+  struct sitl_aero_config aero;
+  sitl_aero_config_default(&aero);
+  struct sitl_plant_config pc;
+  sitl_plant_config_default(&pc);
+  pc.model = SITL_PLANT_FULL;
+  pc.motor_tau = 0.02;
+  struct sitl_plant pa, pb, p0;
+  char err[128];
+  ck_assert_int_eq(sitl_plant_init(&pa, &pc, err, sizeof(err)), 0);
+  ck_assert_int_eq(sitl_plant_init(&pb, &pc, err, sizeof(err)), 0);
+  ck_assert_int_eq(sitl_plant_init(&p0, &pc, err, sizeof(err)), 0);
+  const double e0[3] = { 0.1, -0.05, 0.3 }, r0[3] = { 0.2, -0.1, 0.05 };
+  sitl_plant_set_attitude(&pa, e0, r0);
+  sitl_plant_set_attitude(&pb, e0, r0);
+  sitl_plant_set_attitude(&p0, e0, r0);
+  double air[3][3];
+  struct sitl_plant_input ia, ib, i0;
+  for (int n = 0; n < 300; n++) {
+    sitl_plant_input_init(&ia);
+    sitl_plant_input_init(&ib);
+    sitl_plant_input_init(&i0);
+    ia.aero = ib.aero = &aero;
+    ia.air = ib.air = (const double (*)[3])air;
+    ia.air_const = true;
+    for (int j = 0; j < 3; j++) {
+      air[j][0] = 3.0 * sin(0.04 * (double)n);
+      air[j][1] = 18.0 + 2.0 * cos(0.025 * (double)n);
+      air[j][2] = -1.5 + 0.5 * sin(0.06 * (double)n);
+    }
+    for (int i = 0; i < SITL_ROTORS; i++) {
+      ia.T_cmd[i] = ib.T_cmd[i] = i0.T_cmd[i] = 0.5 + 0.3 * sin(0.05 * (double)(n + 7 * i));
+    }
+    pa.t = pb.t = p0.t = 0.002 * (double)n;
+    ck_assert_int_eq(sitl_plant_tick(&pa, &ia, 0.002, 4), 0);
+    ck_assert_int_eq(sitl_plant_tick(&pb, &ib, 0.002, 4), 0);
+    ck_assert_int_eq(sitl_plant_tick(&p0, &i0, 0.002, 4), 0);
+    ck_assert_msg(memcmp(&pa.x, &pb.x, sizeof pa.x) == 0 && memcmp(pa.q, pb.q, sizeof pa.q) == 0,
+                  "tick %d: phi %.17g (one |v| a tick) vs %.17g", n, pa.x.eul[0], pb.x.eul[0]);
+  }
+  ck_assert_msg(fabs(pa.x.eul[0] - p0.x.eul[0]) > 1e-3, "aero moved phi by %g only", pa.x.eul[0] - p0.x.eul[0]);
+}
+END_TEST
+
+/*
  * The 18 m/s ratio of docs/SITL_MODEL.md: steady 18 m/s wind along body y
  * at level attitude; the controller holds the roll with u2 = -tau_x while
  * the test-bed mixer runs u1 = 4 T_min + (sqrt2/L)|u2| (pure roll), which
@@ -312,6 +364,7 @@ int main(void)
   tcase_add_test(tc, test_wind_equilibrium);
   tcase_add_test(tc, test_authority_ratio);
   tcase_add_test(tc, test_inline_aero_is_the_callback);
+  tcase_add_test(tc, test_air_const_same_bits);
   suite_add_tcase(s, tc);
   return test_run_suite(s);
 }

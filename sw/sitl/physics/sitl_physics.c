@@ -183,6 +183,7 @@ static void wind_tick(struct sitl_physics *w, double t, struct sitl_plant_input 
     w->air[0][2] += wd->uvw[2];
     memcpy(w->air[1], w->air[0], sizeof w->air[0]);
     memcpy(w->air[2], w->air[0], sizeof w->air[0]);
+    in->air_const = true;
   } else {
     w->air_end_t = NAN; /* a new turbulence: no velocity of this tick yet */
     in->substep = wind_substep;
@@ -193,7 +194,12 @@ static void wind_tick(struct sitl_physics *w, double t, struct sitl_plant_input 
 void sitl_physics_truth_state(const struct sitl_physics *w, struct sitl_truth *tr)
 {
   const struct sitl_plant *pl = &w->plant;
-  memset(tr, 0, sizeof(*tr));
+  /* every field is set below but these two, 0 without the wind and the
+   * torque (sitl_physics_truth() fills them): the bytes of a memset */
+  for (int i = 0; i < 3; i++) {
+    tr->v_air_ned[i] = 0.0;
+    tr->tau_d[i] = 0.0;
+  }
   tr->t = sitl_physics_time(w);
   for (int i = 0; i < 3; i++) {
     tr->eul[i] = pl->x.eul[i];

@@ -196,6 +196,7 @@ void sitl_plant_input_init(struct sitl_plant_input *in)
   in->substep_ctx = NULL;
   in->aero = NULL;
   in->air = NULL;
+  in->air_const = false;
 }
 
 
@@ -808,15 +809,23 @@ static SITL_ALWAYS_INLINE void full_substeps(const struct tick_ctx *c, double t0
   const double *ref = pl->x.eul;
   full_rotor_polys(&f, c, z);
   const double cend2 = f.cend * f.cend;
+  /* the air the same at every stage of the tick: one |v| (sitl_plant_input.air_const) */
+  const bool air_const = aero && in->air_const && in->substep == NULL;
+  double kd0 = 0.0, kd1 = 0.0, kd2 = 0.0;
+  if (air_const) {
+    kd0 = kd1 = kd2 = full_kd(&f, in->air[0]);
+  }
   for (int s = 0; s < substeps; s++) {
     const double t = t0 + (double)s * h;
     if (in->substep != NULL) {
       in->substep(in->substep_ctx, t, h);
     }
     const double *v0 = aero ? in->air[0] : NULL, *v1 = aero ? in->air[1] : NULL, *v2 = aero ? in->air[2] : NULL;
-    const double kd0 = aero ? full_kd(&f, v0) : 0.0;
-    const double kd1 = aero ? full_kd(&f, v1) : 0.0;
-    const double kd2 = aero ? full_kd(&f, v2) : 0.0;
+    if (aero && !air_const) {
+      kd0 = full_kd(&f, v0);
+      kd1 = full_kd(&f, v1);
+      kd2 = full_kd(&f, v2);
+    }
     /* x + h/6 (k1 + 2 k2 + 2 k3 + k4), the sum accumulated stage by stage in
      * that order (so only one stage derivative is live at a time) */
     struct full_x acc;

@@ -182,6 +182,14 @@ struct sitl_plant_input {
    * stage 4); the substep hook writes it before the substep's first stage.
    */
   const double (*air)[3];
+  /**
+   * With aero and no substep hook: air[0], air[1] and air[2] hold the same
+   * three doubles for the whole tick (the wind without a gust), so the
+   * frame drag's |v| is taken once a tick instead of three times a substep
+   * (the same square root of the same doubles). false (the default) when
+   * they may differ.
+   */
+  bool air_const;
 };
 
 /** The plant: parameters, state, time and rotor efficiencies. */
