@@ -61,11 +61,13 @@
 extern "C" {
 #endif
 
+#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include "sitl_physics.h" /* plant, wind, aero, sensor and fault configurations */
 #include "smc_math.h"     /* enum smc_switch */
+#include "smc_units.h"     /* SMC_DEG2RAD_D, SMC_PI_D */
 #include "smc_mixer.h"    /* enum smc_mixer_mode, smc_config.h, smc_defaults.h */
 
 /** Control period of the simulator, s: the core's default period (500 Hz);
@@ -89,8 +91,31 @@ struct sitl_ref {
   double param;   ///< T0 (s) for step, F (Hz) for sine, unused for const
 };
 
-/** Evaluate a reference at t: angle (rad), rate (rad/s), acceleration (rad/s^2). */
-void sitl_ref_eval(const struct sitl_ref *r, double t, double *x, double *xdot, double *xddot);
+/** Evaluate a reference at t: angle (rad), rate (rad/s), acceleration (rad/s^2).
+ *  Inline: the run loop evaluates three a tick. */
+static inline void sitl_ref_eval(const struct sitl_ref *r, double t, double *x, double *xdot, double *xddot)
+{
+  double a = r->amp_deg * SMC_DEG2RAD_D;
+  double vx = 0.0, vd = 0.0, vdd = 0.0;
+  switch (r->kind) {
+    case SITL_REF_CONST:
+      vx = a;
+      break;
+    case SITL_REF_STEP:
+      vx = (t >= r->param) ? a : 0.0;
+      break;
+    case SITL_REF_SINE: {
+      double w = 2.0 * SMC_PI_D * r->param;
+      vx = a * sin(w * t);
+      vd = a * w * cos(w * t);
+      vdd = -a * w * w * sin(w * t);
+      break;
+    }
+  }
+  *x = vx;
+  *xdot = vd;
+  *xddot = vdd;
+}
 
 /** Parse "const:A", "step:A@T0" or "sine:A@F"; 0 ok, nonzero on error (message in err). */
 int sitl_ref_parse(struct sitl_ref *r, const char *text, char *err, size_t errlen);

@@ -376,31 +376,6 @@ int sitl_scenario_set_marked(struct sitl_scenario *sc, struct sitl_sources *src,
 
 /* ---- Axis references (ref.* keys) ---- */
 
-void sitl_ref_eval(const struct sitl_ref *r, double t, double *x, double *xdot, double *xddot)
-{
-  double a = r->amp_deg * SMC_DEG2RAD_D;
-  double vx = 0.0, vd = 0.0, vdd = 0.0;
-  switch (r->kind) {
-    case SITL_REF_CONST:
-      vx = a;
-      break;
-    case SITL_REF_STEP:
-      vx = (t >= r->param) ? a : 0.0;
-      break;
-    case SITL_REF_SINE: {
-      double w = 2.0 * SMC_PI_D * r->param;
-      vx = a * sin(w * t);
-      vd = a * w * cos(w * t);
-      vdd = -a * w * w * sin(w * t);
-      break;
-    }
-  }
-  *x = vx;
-  *xdot = vd;
-  *xddot = vdd;
-}
-
-
 int sitl_ref_parse(struct sitl_ref *r, const char *text, char *err, size_t errlen)
 {
   char buf[128];

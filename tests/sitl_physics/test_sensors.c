@@ -81,8 +81,8 @@ END_TEST
 /* Delay of N ticks: output n = truth max(0, n - N), exactly, for N up to 64. */
 START_TEST(test_delay_exact)
 {
-  const int delays[4] = { 1, 3, 17, SITL_SENSORS_MAX_DELAY };
-  for (int k = 0; k < 4; k++) {
+  const int delays[5] = { 0, 1, 3, 17, SITL_SENSORS_MAX_DELAY };
+  for (int k = 0; k < 5; k++) {
     struct sitl_sensors_config c;
     struct sitl_faults f;
     sitl_sensors_config_default(&c);

@@ -156,16 +156,6 @@ static void plant_trig_keep(struct sitl_plant *pl)
   }
 }
 
-void sitl_plant_trig(const struct sitl_plant *pl, const struct sitl_plant_state *x, struct sitl_kin_trig *k)
-{
-  /* bitwise, so that -0.0 does not take +0.0's sines */
-  if (memcmp(x->eul, pl->trig_eul, sizeof(pl->trig_eul)) == 0) {
-    *k = pl->trig;
-  } else {
-    sitl_kin_trig_of(x->eul, k);
-  }
-}
-
 int sitl_plant_init(struct sitl_plant *pl, const struct sitl_plant_config *p, char *err, size_t n)
 {
   if (sitl_plant_config_validate(p, err, n) != 0) {
@@ -198,7 +188,6 @@ void sitl_plant_input_init(struct sitl_plant_input *in)
   in->air = NULL;
   in->air_const = false;
 }
-
 
 void sitl_plant_set_attitude(struct sitl_plant *pl, const double eul[3], const double eul_rates[3])
 {
@@ -239,44 +228,6 @@ void sitl_plant_set_efficiency(struct sitl_plant *pl, int i, double eff)
     return;
   }
   pl->eff[i] = (eff > 0.0) ? eff : 0.0; /* also maps NaN to 0 */
-}
-
-void sitl_plant_euler_rates(const struct sitl_plant *pl, const struct sitl_plant_state *x, double xd[3])
-{
-  if (pl->p.model == SITL_PLANT_FULL) {
-    struct sitl_kin_trig k;
-    sitl_plant_trig(pl, x, &k);
-    sitl_kin_euler_rates_trig(&k, x->rate, xd);
-  } else {
-    for (int i = 0; i < 3; i++) {
-      xd[i] = x->rate[i];
-    }
-  }
-}
-
-void sitl_plant_body_rates(const struct sitl_plant *pl, const struct sitl_plant_state *x, double pqr[3])
-{
-  if (pl->p.model == SITL_PLANT_FULL) {
-    for (int i = 0; i < 3; i++) {
-      pqr[i] = x->rate[i];
-    }
-  } else {
-    struct sitl_kin_trig k;
-    sitl_plant_trig(pl, x, &k);
-    sitl_kin_body_rates_trig(&k, x->rate, pqr);
-  }
-}
-
-void sitl_plant_rotor_thrusts(const struct sitl_plant *pl, const struct sitl_plant_state *x, double T[SITL_ROTORS])
-{
-  for (int i = 0; i < SITL_ROTORS; i++) {
-    T[i] = pl->eff[i] * pl->p.kT * x->Omega[i] * x->Omega[i];
-  }
-}
-
-double sitl_plant_omr(const struct sitl_plant_state *x)
-{
-  return x->Omega[0] - x->Omega[1] + x->Omega[2] - x->Omega[3];
 }
 
 /* Inlined with constant arguments where the tick calls it (the stage and

@@ -66,6 +66,8 @@ extern "C" {
 #include <stdbool.h>
 #include <stddef.h>
 
+#include <string.h>
+
 #include "sitl_kin.h" /* struct sitl_kin_trig */
 
 /** Number of rotors. */
@@ -261,19 +263,57 @@ void sitl_plant_set_efficiency(struct sitl_plant *pl, int i, double eff);
  * the angles of the state the last tick ended on, libm otherwise (PAPER: the
  * same doubles either way; FULL: within an ulp or two).
  */
-void sitl_plant_trig(const struct sitl_plant *pl, const struct sitl_plant_state *x, struct sitl_kin_trig *k);
+static inline void sitl_plant_trig(const struct sitl_plant *pl, const struct sitl_plant_state *x, struct sitl_kin_trig *k)
+{
+  /* bitwise, so that -0.0 does not take +0.0's sines */
+  if (memcmp(x->eul, pl->trig_eul, sizeof(pl->trig_eul)) == 0) {
+    *k = pl->trig;
+  } else {
+    sitl_kin_trig_of(x->eul, k);
+  }
+}
 
 /** Euler rates of state x for the plant's preset, rad/s. */
-void sitl_plant_euler_rates(const struct sitl_plant *pl, const struct sitl_plant_state *x, double eul_rates[3]);
+static inline void sitl_plant_euler_rates(const struct sitl_plant *pl, const struct sitl_plant_state *x, double xd[3])
+{
+  if (pl->p.model == SITL_PLANT_FULL) {
+    struct sitl_kin_trig k;
+    sitl_plant_trig(pl, x, &k);
+    sitl_kin_euler_rates_trig(&k, x->rate, xd);
+  } else {
+    for (int i = 0; i < 3; i++) {
+      xd[i] = x->rate[i];
+    }
+  }
+}
 
 /** Body rates p, q, r of state x for the plant's preset, rad/s. */
-void sitl_plant_body_rates(const struct sitl_plant *pl, const struct sitl_plant_state *x, double pqr[3]);
+static inline void sitl_plant_body_rates(const struct sitl_plant *pl, const struct sitl_plant_state *x, double pqr[3])
+{
+  if (pl->p.model == SITL_PLANT_FULL) {
+    for (int i = 0; i < 3; i++) {
+      pqr[i] = x->rate[i];
+    }
+  } else {
+    struct sitl_kin_trig k;
+    sitl_plant_trig(pl, x, &k);
+    sitl_kin_body_rates_trig(&k, x->rate, pqr);
+  }
+}
 
 /** Actual rotor thrusts of state x: T_i = eff_i kT Omega_i^2, N. */
-void sitl_plant_rotor_thrusts(const struct sitl_plant *pl, const struct sitl_plant_state *x, double T[SITL_ROTORS]);
+static inline void sitl_plant_rotor_thrusts(const struct sitl_plant *pl, const struct sitl_plant_state *x, double T[SITL_ROTORS])
+{
+  for (int i = 0; i < SITL_ROTORS; i++) {
+    T[i] = pl->eff[i] * pl->p.kT * x->Omega[i] * x->Omega[i];
+  }
+}
 
 /** Omr = Omega1 - Omega2 + Omega3 - Omega4 of state x, rad/s. */
-double sitl_plant_omr(const struct sitl_plant_state *x);
+static inline double sitl_plant_omr(const struct sitl_plant_state *x)
+{
+  return x->Omega[0] - x->Omega[1] + x->Omega[2] - x->Omega[3];
+}
 
 /**
  * Torques u2, u3, u4 of CONTROL_SPEC Eq. 7 from actual rotor thrusts T

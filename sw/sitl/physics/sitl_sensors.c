@@ -151,6 +151,7 @@ int sitl_sensors_init(struct sitl_sensors *s, const struct sitl_sensors_config *
   s->f = *f;
   s->dt = dt;
   s->n = 0;
+  s->slot = 0;
   s->n_stale = (f->stale_ticks > 0) ? sitl_time_to_tick(f->stale_t, dt) : -1;
   s->n_nan = (f->nan_ticks > 0) ? sitl_time_to_tick(f->nan_t, dt) : -1;
   s->n_spike = (f->spike_amp != 0.0) ? sitl_time_to_tick(f->spike_t, dt) : -1;
@@ -190,14 +191,20 @@ void sitl_sensors_sample(struct sitl_sensors *s, const double eul[3], const doub
 {
   const long n = s->n;
   const int size = SITL_SENSORS_MAX_DELAY + 1;
-  const int slot = (int)(n % size);
+  const int slot = s->slot; /* n % size, kept without the division */
   for (int i = 0; i < 3; i++) {
     s->buf_eul[slot][i] = eul[i];
     s->buf_pqr[slot][i] = pqr[i];
   }
-  /* 1. delay: tick max(0, n - delay), still in the buffer since delay < size */
-  const long nd = (n >= s->c.delay) ? n - s->c.delay : 0;
-  const int ds = (int)(nd % size);
+  /* 1. delay: tick max(0, n - delay), still in the buffer since delay < size;
+   * its slot (n - delay) % size is slot - delay, + size when negative */
+  int ds = 0;
+  if (n >= s->c.delay) {
+    ds = slot - s->c.delay;
+    if (ds < 0) {
+      ds += size;
+    }
+  }
 
   struct sitl_measurement m;
   m.flags = 0u;
@@ -244,6 +251,7 @@ void sitl_sensors_sample(struct sitl_sensors *s, const double eul[3], const doub
   }
   *out = m;
   s->n = n + 1;
+  s->slot = (slot + 1 < size) ? slot + 1 : 0;
 }
 
 double sitl_faults_rotor_eff(const struct sitl_faults *f, double t, int i)

@@ -113,6 +113,7 @@ struct sitl_sensors {
   struct sitl_faults f;          ///< faults
   double dt;                     ///< control period, s
   long n;                        ///< index of the next tick to sample
+  int slot;                      ///< n % (SITL_SENSORS_MAX_DELAY + 1), the ring buffer's slot of tick n
   long n_stale, n_nan, n_spike, n_step; ///< first ticks of the fault windows (-1 = none)
   long spike_every;              ///< spike period in ticks (0 = once)
   double buf_eul[SITL_SENSORS_MAX_DELAY + 1][3]; ///< ring buffer of true attitudes

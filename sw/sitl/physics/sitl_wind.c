@@ -282,16 +282,6 @@ double sitl_wind_gust(const struct sitl_wind_config *c, double t)
   return 0.5 * c->gust_amp * (1.0 - cos(2.0 * SMC_PI_D * s / c->gust_duration));
 }
 
-bool sitl_wind_gust_off(const struct sitl_wind_config *c, double t0, double t1)
-{
-  if (c->gust_amp == 0.0 || !(c->gust_duration > 0.0)) {
-    return true;
-  }
-  const double m = fabs(t1 - t0);
-  /* the gust is 0 for s = t - gust_start < 0 and s > gust_duration */
-  return t1 + m < c->gust_start || t0 - m > c->gust_start + c->gust_duration;
-}
-
 void sitl_wind_velocity(const struct sitl_wind *w, double t, double v[3])
 {
   double uvw[3];

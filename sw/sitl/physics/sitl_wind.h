@@ -64,6 +64,8 @@
 extern "C" {
 #endif
 
+#include <math.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 #include "sitl_rng.h"
@@ -139,7 +141,15 @@ double sitl_wind_gust(const struct sitl_wind_config *c, double t);
  * by rounding near the ends are covered): the wind velocity is then the same
  * at every RK4 stage of a substep.
  */
-bool sitl_wind_gust_off(const struct sitl_wind_config *c, double t0, double t1);
+static inline bool sitl_wind_gust_off(const struct sitl_wind_config *c, double t0, double t1)
+{
+  if (c->gust_amp == 0.0 || !(c->gust_duration > 0.0)) {
+    return true;
+  }
+  const double m = fabs(t1 - t0);
+  /* the gust is 0 for s = t - gust_start < 0 and s > gust_duration */
+  return t1 + m < c->gust_start || t0 - m > c->gust_start + c->gust_duration;
+}
 
 /**
  * Air velocity in NED at time t: speed d + gust(t) d + current turbulence
