@@ -144,6 +144,9 @@ M=[
  ("config: arm threshold 0 accepted", "smc_params_setup.def", "N(1.0), 0.0, INFINITY, SMC_PB_OO,", "N(1.0), 0.0, INFINITY, SMC_PB_CO,"),
  ("config: model rows skipped", "smc_config.c", "SMC_SG_MODEL, SMC_ERR_MODEL_MASS, SMC_ERR_MODEL_COM);", "SMC_SG_MODEL, SMC_ERR_MODEL_MASS, SMC_ERR_MODEL_ARM);"),
  ("mixer: T_min < T_max not checked", "smc_mixer.c", "  if (!(c->T_max > c->T_min)) {", "  if (!(c->T_max >= 0.0f)) {"),
+ # the slope's arming inside the SVNTSMC law (smc_surface.h, issue 21)
+ ("slope: armed fdot not scaled by 1 - f0", "smc_surface.h", "      fdot = (1.0f - f) * fdot;", "      fdot = fdot + 0.0f * f;"),
+ ("slope: armed f0 not kept", "smc_surface.h", "      *f0_out = f;", "      *f0_out = 1.0f;"),
 ]
 
 

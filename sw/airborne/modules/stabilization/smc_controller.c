@@ -445,7 +445,7 @@ static float smc_slope_th(const struct smc_ctrl *ctrl, const struct smc_slope *s
 }
 
 /** Slope function and law of every axis: v = law - dhat (spec 4.1-4.3, smc_dob.h). */
-static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope slope[SMC_AXES],
+static void smc_eval_laws(const struct smc_ctrl *ctrl, struct smc_slope slope[SMC_AXES],
                           const float sp_ddot[SMC_AXES], struct smc_output *o, float v[SMC_AXES])
 {
   const struct smc_config *cfg = &ctrl->cfg;
@@ -470,7 +470,9 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, const struct smc_slope sl
       o->fdot[i] = 0.0f;
     }
   }
-  const struct smc_law_in lin = { o->e, o->edot, sp_ddot, o->f, o->fdot };
+  /* an axis armed this tick has f0 = +0 and so f = +0 here: the law computes
+   * its f0 from its own sig(edot)^r (smc_law_eval_arm) */
+  const struct smc_law_in lin = { o->e, o->edot, sp_ddot, o->f, o->fdot, slope, &cfg->gains };
   smc_law_axes_inline(ctrl->law_base, cfg->sw, cfg->gains.phi_bl, ctrl->coeffs, &lin, o->sigma, v);
   SMC_LOOP(SMC_UNROLL_VDHAT)
   for (int i = 0; i < SMC_AXES; i++) {
@@ -584,8 +586,7 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
     memcpy(slope, ctrl->slope, sizeof ctrl->slope);
   }
   /* a loop: unrolled, +392 B of Cortex-A8 .text for -14 host / -35 Cortex-A8
-   * instructions every law (docs/PERFORMANCE.md 4.10); the arming power is
-   * out of line, it runs on arming ticks */
+   * instructions every law (docs/PERFORMANCE.md 4.10) */
   SMC_LOOP(SMC_UNROLL_ARM)
   for (int i = 0; i < SMC_AXES; i++) {
     const bool arm_now = ((arm >> i) & 1u) != 0u;
@@ -598,13 +599,11 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
     }
     if (arm_now || fabsf(step) > cfg->arm_threshold) {
       if (has_slope) {
-        const struct smc_axis_coeffs *c = &ctrl->coeffs[i];
-#if SMC_UNROLL_ARM_POW_CALL
-        const float sig_r = smc_sig_pow_k_call(&c->pow_r, o->edot[i]);
-#else
-        const float sig_r = smc_sig_pow_k(&c->pow_r, o->edot[i]);
-#endif
-        smc_slope_arm(&slope[i], smc_slope_f0_sig(o->e[i], sig_r, c->xi, cfg->gains.f_min, cfg->gains.f_max));
+        /* smc_slope_arm() with f0 = +0, which marks the axis: the law
+         * computes its f0 from the law's own power (smc_law_eval_arm in
+         * smc_surface.h), one power fewer per armed axis */
+        slope[i].f0 = 0.0f;
+        slope[i].ticks = 0u;
       }
       status |= SMC_STATUS_ARMED(i);
     }

@@ -65,22 +65,16 @@ float smc_tanh_k_call(float x)
   return smc_tanh_k(x);
 }
 
-float smc_sig_pow_k_call(const struct smc_fixed_pow *k, float z)
-{
-  return smc_sig_pow_k(k, z);
-}
-
-void smc_sig_pow_pair_wide(const struct smc_fixed_pow *k, const struct smc_fixed_pow *k2, float z, float *sig_r,
-                           float *sig_2r)
+struct smc_sig_pair smc_sig_pow_pair_wide(const struct smc_fixed_pow *k, const struct smc_fixed_pow *k2, float z)
 {
   const float a = fabsf(z);
+  struct smc_sig_pair p = { 0.0f, 0.0f };
   if (a == 0.0f) {
-    *sig_r = 0.0f;
-    *sig_2r = 0.0f;
-    return;
+    return p;
   }
   const float pr = smc_pow_k(k, a);
   const float p2r = (a >= 1e-18f && a <= 1e18f) ? (a * a) / pr : smc_pow_k(k2, a);
-  *sig_r = (z > 0.0f) ? pr : -pr;
-  *sig_2r = (z > 0.0f) ? p2r : -p2r;
+  p.r = (z > 0.0f) ? pr : -pr;
+  p.r2 = (z > 0.0f) ? p2r : -p2r;
+  return p;
 }

@@ -228,17 +228,20 @@ static inline float smc_sig_pow_k(const struct smc_fixed_pow *k, float z)
   return (z > 0.0f) ? p : -p;
 }
 
-/** smc_sig_pow_k() out of line, the same bits: the slope's arming, which
- *  runs on arming ticks only (issue 21: one inline copy fewer in smc_step). */
-float smc_sig_pow_k_call(const struct smc_fixed_pow *k, float z);
-
 /** smc_tanh_k() out of line, the same bits: the slope function's tanh(t / tau_f),
  *  once a tick until it settles, and configuration-time code (issue 21). */
 float smc_tanh_k_call(float x);
 
-/** smc_sig_pow_pair_k() for any z (out of line: outside the fast range of smc_pow_k). */
-void smc_sig_pow_pair_wide(const struct smc_fixed_pow *k, const struct smc_fixed_pow *k2, float z, float *sig_r,
-                           float *sig_2r);
+/** sig(z)^r and sig(z)^(2-r) as one value. */
+struct smc_sig_pair {
+  float r;  ///< sig(z)^r
+  float r2; ///< sig(z)^(2-r)
+};
+
+/** smc_sig_pow_pair_k() for any z (out of line: outside the fast range of
+ *  smc_pow_k). Returned by value, not through pointers: the inline caller's
+ *  results then stay in registers (issue 21). */
+struct smc_sig_pair smc_sig_pow_pair_wide(const struct smc_fixed_pow *k, const struct smc_fixed_pow *k2, float z);
 
 /**
  * sig(z)^r and sig(z)^(2-r) of the NTSMC surfaces (CONTROL_SPEC section 1)
@@ -253,7 +256,9 @@ static inline void smc_sig_pow_pair_k(const struct smc_fixed_pow *k, const struc
 {
   const float a = fabsf(z);
   if (!(smc_f2u(a) - SMC_POW_FAST_LO < SMC_POW_FAST_SPAN)) {
-    smc_sig_pow_pair_wide(k, k2, z, sig_r, sig_2r);
+    const struct smc_sig_pair w = smc_sig_pow_pair_wide(k, k2, z);
+    *sig_r = w.r;
+    *sig_2r = w.r2;
     return;
   }
   const float pr = smc_pow_k(k, a);

@@ -44,8 +44,8 @@ struct smc_slope {
 
 
 /** smc_slope_f0() given sig_r = sig(edot0)^r as the surface computes it (the
- *  controller passes the kernel's smc_sig_pow_k, so that the armed state lies
- *  on the surface to the rounding of one product). */
+ *  SVNTSMC law passes its own power, smc_law_eval_arm() in smc_surface.h, so
+ *  that the armed state lies on the surface to the rounding of one product). */
 float smc_slope_f0_sig(float e0, float sig_r, float xi, float f_min, float f_max);
 
 /**

@@ -35,6 +35,9 @@ extern "C" {
 
 #include "smc_config.h"
 #include "smc_fmath.h"
+#include "smc_slope.h"
+
+#include <stddef.h>
 
 /** Per-axis coefficients derived once from validated gains. */
 struct smc_axis_coeffs {
@@ -57,16 +60,32 @@ struct smc_law_in {
   const float *e;       ///< x - x_d (yaw wrapped)
   const float *edot;    ///< xdot - xdot_d
   const float *xddot_d; ///< reference accelerations
-  const float *f;       ///< slope function (1 without)
-  const float *fdot;    ///< its derivative (0 without)
+  float *f;             ///< slope function (1 without); +0 marks an axis armed this tick (SVNTSMC laws)
+  float *fdot;          ///< its derivative (0 without)
+  struct smc_slope *slope;       ///< the slopes of the SVNTSMC laws: f0 written on the armed axes
+  const struct smc_gains *gains; ///< f_min, f_max of the f0 table
 };
 
-/** smc_law_axis() of the three axes in one call (the controller's tick:
- *  one call, the kernels inline, instead of three). */
-/** smc_law_axis() of a base law (inline into the three-axis loop). */
-static inline float smc_law_eval(enum smc_law law, enum smc_switch sw, float phi_bl,
-                                 const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
-                                 float f, float fdot, float *sigma)
+/**
+ * smc_law_axis() of a base law (inline into the three-axis loop), and the
+ * slope's arming of the SVNTSMC laws (CONTROL_SPEC 4.3). The controller arms
+ * an axis with f0 = +0 and its tick count 0 (smc_arm); the slope function at
+ * that tick (tanh = +0) is then f = +0 + 1 (+0) = +0, a value f never takes
+ * otherwise (f0 >= f_min > 0), and fdot = 1 q = q, the tick's
+ * (1 - tanh^2) / tau_f. On such an axis the law takes f0 from the f0 table
+ * with its own sig(edot)^r and writes f0 to *f0_out, f = f0 to *f_io and
+ * fdot = (1 - f0) q to *fdot_io before the surface uses them: the bits
+ * smc_slope_eval_q() gives with that f0 (f0 + (1 - f0) (+0) is f0 for a
+ * finite f0 > 0). The f0 is smc_slope_f0_sig() on smc_sig_pow_k()'s power,
+ * bit for bit: the pair's sig(edot)^r differs from it only in the sign of a
+ * zero, where the table gives f_max either way (e0 != 0) or 1 (e0 = 0). One
+ * power fewer per armed axis than a separate arming (issue 21). Other axes
+ * read f, fdot as they are. can_arm false (smc_law_eval()): no arming.
+ */
+static inline float smc_law_eval_arm(enum smc_law law, enum smc_switch sw, float phi_bl,
+                                     const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
+                                     float *f_io, float *fdot_io, bool can_arm, const struct smc_gains *g,
+                                     float *f0_out, float *sigma)
 {
   /* The surface of each law first, then its switching term once: one copy
    * of the switching kernel in the step instead of one per law (the same
@@ -74,12 +93,22 @@ static inline float smc_law_eval(enum smc_law law, enum smc_switch sw, float phi
   float sig_r = 0.0f;
   float sig_2r = 0.0f;
   float s;
+  float f = *f_io;
+  float fdot = *fdot_io;
   if (law == SMC_LAW_SMC) {
     s = edot + c->lambda * e; /* spec 4.1, paper Eqs. 9-19 */
   } else {
     smc_sig_pow_pair_k(&c->pow_r, &c->pow_2r, edot, &sig_r, &sig_2r);
-    /* NTSMC sigma = e + xi sig(edot)^r; the SVNTSMC laws with the slope f */
-    s = (law == SMC_LAW_NTSMC) ? e + c->xi * sig_r : e + f * c->xi * sig_r;
+    if (can_arm && smc_f2u(f) == 0u) { /* an SVNTSMC law's axis armed this tick: f0 from this power */
+      f = smc_slope_f0_sig(e, sig_r, c->xi, g->f_min, g->f_max);
+      fdot = (1.0f - f) * fdot;
+      *f0_out = f;
+      *f_io = f;
+      *fdot_io = fdot;
+    }
+    /* the SVNTSMC laws sigma = e + f xi sig(edot)^r; NTSMC's e + xi sig(edot)^r
+     * is the same with f = 1 (1 xi is xi exactly) */
+    s = e + f * c->xi * sig_r;
   }
   *sigma = s;
   const float sws = smc_switchf(sw, s, phi_bl);
@@ -102,6 +131,15 @@ static inline float smc_law_eval(enum smc_law law, enum smc_switch sw, float phi
    * v = xddot_d - (k/f) [sig(edot)^(2-r) + xi fdot edot + mu s(sigma)] */
   const float bracket = sig_2r + c->xi * fdot * edot + c->mu * sws;
   return xddot_d - (c->k / f) * bracket;
+}
+
+/** smc_law_eval_arm() of an axis not armed here, given its f and fdot. */
+static inline float smc_law_eval(enum smc_law law, enum smc_switch sw, float phi_bl,
+                                 const struct smc_axis_coeffs *c, float e, float edot, float xddot_d,
+                                 float f, float fdot, float *sigma)
+{
+  float f1 = (law == SMC_LAW_NTSMC) ? 1.0f : f; /* NTSMC: f = 1 whatever the caller passes */
+  return smc_law_eval_arm(law, sw, phi_bl, c, e, edot, xddot_d, &f1, &fdot, false, NULL, NULL, sigma);
 }
 
 /**
@@ -143,8 +181,8 @@ static inline void smc_law_axes_inline(enum smc_law base, enum smc_switch sw, fl
 {
   SMC_LOOP(SMC_UNROLL_LAW)
   for (int i = 0; i < SMC_AXES; i++) {
-    v[i] = smc_law_eval(base, sw, phi_bl, &c[i], in->e[i], in->edot[i], in->xddot_d[i], in->f[i], in->fdot[i],
-                        &sigma[i]);
+    v[i] = smc_law_eval_arm(base, sw, phi_bl, &c[i], in->e[i], in->edot[i], in->xddot_d[i], &in->f[i],
+                            &in->fdot[i], true, in->gains, &in->slope[i].f0, &sigma[i]);
   }
 }
 

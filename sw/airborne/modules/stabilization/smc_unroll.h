@@ -163,12 +163,6 @@
 #else
 #define SMC_UNROLL_SLOPE_TANH_CALL 0
 #endif
-/* the arming power by the out-of-line smc_sig_pow_k_call (0: the kernel inline): smc_arm */
-#if (1) != defined(SMC_FLIP_ARM_POW_CALL)
-#define SMC_UNROLL_ARM_POW_CALL 1
-#else
-#define SMC_UNROLL_ARM_POW_CALL 0
-#endif
 /* the held output copied in NEON moves (0: struct assignment, a memcpy call on the Cortex-A8): smc_output_copy */
 #if (SMC_ARM32) != defined(SMC_FLIP_COPY_NEON)
 #define SMC_UNROLL_COPY_NEON 1
