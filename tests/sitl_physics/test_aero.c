@@ -323,6 +323,55 @@ START_TEST(test_air_const_same_bits)
 END_TEST
 
 /*
+ * The rotor lag's RK4 factors kept in the plant (sitl_plant.lag_h): a
+ * plant that changes its step (4 substeps, then 2) must follow the new
+ * step exactly as a plant whose kept factors are forgotten; and the two
+ * steps must differ (the test sees the factors).
+ */
+START_TEST(test_lag_factors_follow_h)
+{
+  struct sitl_plant_config pc;
+  sitl_plant_config_default(&pc);
+  pc.model = SITL_PLANT_FULL;
+  pc.motor_tau = 0.02;
+  struct sitl_plant pa, pb;
+  char err[128];
+  ck_assert_int_eq(sitl_plant_init(&pa, &pc, err, sizeof(err)), 0);
+  const double e0[3] = { 0.1, -0.05, 0.3 }, r0[3] = { 0.2, -0.1, 0.05 };
+  sitl_plant_set_attitude(&pa, e0, r0);
+  struct sitl_plant_input in;
+  sitl_plant_input_init(&in);
+  for (int n = 0; n < 20; n++) {
+    for (int i = 0; i < SITL_ROTORS; i++) {
+      in.T_cmd[i] = 0.5 + 0.3 * sin(0.05 * (double)(n + 7 * i));
+    }
+    if (n == 10) {
+      pb = pa;
+      pb.lag_h = (double)NAN; /* forgotten: recomputed at its next tick */
+    }
+    ck_assert_int_eq(sitl_plant_tick(&pa, &in, 0.002, (n < 10) ? 4 : 2), 0);
+    if (n >= 10) {
+      ck_assert_int_eq(sitl_plant_tick(&pb, &in, 0.002, 2), 0);
+      ck_assert_msg(memcmp(&pa.x, &pb.x, sizeof pa.x) == 0, "tick %d: Omega0 %.17g vs %.17g", n,
+                    pa.x.Omega[0], pb.x.Omega[0]);
+    }
+  }
+  ck_assert(pa.lag_h == 0.001);
+  /* the same 20 ticks at 4 substeps throughout end elsewhere in the last bits */
+  struct sitl_plant pc4;
+  ck_assert_int_eq(sitl_plant_init(&pc4, &pc, err, sizeof(err)), 0);
+  sitl_plant_set_attitude(&pc4, e0, r0);
+  for (int n = 0; n < 20; n++) {
+    for (int i = 0; i < SITL_ROTORS; i++) {
+      in.T_cmd[i] = 0.5 + 0.3 * sin(0.05 * (double)(n + 7 * i));
+    }
+    ck_assert_int_eq(sitl_plant_tick(&pc4, &in, 0.002, 4), 0);
+  }
+  ck_assert(memcmp(pc4.x.Omega, pa.x.Omega, sizeof pa.x.Omega) != 0);
+}
+END_TEST
+
+/*
  * The 18 m/s ratio of docs/SITL_MODEL.md: steady 18 m/s wind along body y
  * at level attitude; the controller holds the roll with u2 = -tau_x while
  * the test-bed mixer runs u1 = 4 T_min + (sqrt2/L)|u2| (pure roll), which
@@ -365,6 +414,7 @@ int main(void)
   tcase_add_test(tc, test_authority_ratio);
   tcase_add_test(tc, test_inline_aero_is_the_callback);
   tcase_add_test(tc, test_air_const_same_bits);
+  tcase_add_test(tc, test_lag_factors_follow_h);
   suite_add_tcase(s, tc);
   return test_run_suite(s);
 }

@@ -168,6 +168,16 @@ int sitl_plant_init(struct sitl_plant *pl, const struct sitl_plant_config *p, ch
   pl->k_yz_x = (pl->Jyp - p->Jzz) / pl->Jxp;
   pl->k_zx_y = (p->Jzz - pl->Jxp) / pl->Jyp;
   pl->k_xy_z = (p->Jxx - p->Jyy) / p->Jzz;
+  pl->arm = sqrt(2.0) / 2.0 * p->L;
+  pl->kMkT = p->kM / p->kT;
+  pl->mgc = p->m * p->g * p->c;
+  pl->iJ[0] = 1.0 / pl->Jxp;
+  pl->iJ[1] = 1.0 / pl->Jyp;
+  pl->iJ[2] = 1.0 / p->Jzz;
+  pl->dJ[0] = pl->Jyp - p->Jzz;
+  pl->dJ[1] = p->Jzz - pl->Jxp;
+  pl->dJ[2] = pl->Jxp - pl->Jyp;
+  pl->lag_h = (double)NAN;
   for (int i = 0; i < SITL_ROTORS; i++) {
     pl->eff[i] = 1.0;
   }
@@ -328,9 +338,9 @@ static void tick_ctx_init(struct tick_ctx *c, const struct sitl_plant *pl, const
   for (int i = 0; i < SITL_ROTORS; i++) {
     c->kTe[i] = pl->eff[i] * p->kT;
   }
-  c->arm = sqrt(2.0) / 2.0 * p->L;
-  c->kMkT = p->kM / p->kT;
-  c->mgc = p->m * p->g * p->c;
+  c->arm = pl->arm;
+  c->kMkT = pl->kMkT;
+  c->mgc = pl->mgc;
   c->Omr = in->Omr;
   c->thrusts = !in->torque_override || in->dist != NULL || in->aero != NULL;
   c->full = (p->model != SITL_PLANT_PAPER);
@@ -591,31 +601,46 @@ static void full_rotor_polys(struct full_ctx *f, const struct tick_ctx *c, const
   f->dJ01 = (v2d){ f->dJ[0], f->dJ[1] };
 }
 
-static void full_ctx_init(struct full_ctx *f, const struct tick_ctx *c, double h)
+/* The rotor lag's RK4 factors of step h (plant.motor_tau > 0), kept in the
+ * plant for the next ticks of the same h. */
+static void lag_factors(struct sitl_plant *pl, double h)
 {
-  const struct sitl_plant *pl = c->pl;
-  const struct sitl_plant_config *p = &pl->p;
+  const double a = h / pl->p.motor_tau;
+  double *cst = pl->lag_c;
+  cst[0] = 1.0;
+  cst[1] = 1.0 - 0.5 * a;
+  cst[2] = 1.0 - 0.5 * a * cst[1];
+  cst[3] = 1.0 - a * cst[2];
+  pl->lag_cend = 1.0 - a / 6.0 * (cst[0] + 2.0 * cst[1] + 2.0 * cst[2] + cst[3]);
+  for (int i = 0; i < 4; i++) {
+    pl->lag_c2[i] = cst[i] * cst[i];
+  }
+  pl->lag_h = h;
+}
+
+static void full_ctx_init(struct full_ctx *f, const struct tick_ctx *c, struct sitl_plant *pl, double h)
+{
   if (c->lag) {
-    const double a = h / p->motor_tau;
-    f->cst[0] = 1.0;
-    f->cst[1] = 1.0 - 0.5 * a;
-    f->cst[2] = 1.0 - 0.5 * a * f->cst[1];
-    f->cst[3] = 1.0 - a * f->cst[2];
-    f->cend = 1.0 - a / 6.0 * (f->cst[0] + 2.0 * f->cst[1] + 2.0 * f->cst[2] + f->cst[3]);
+    if (!(h == pl->lag_h)) {
+      lag_factors(pl, h);
+    }
+    for (int i = 0; i < 4; i++) {
+      f->cst[i] = pl->lag_c[i];
+      f->c2[i] = pl->lag_c2[i];
+    }
+    f->cend = pl->lag_cend;
   } else {
     /* instant rotors: Omega = Omega_cmd from the tick's start, z = 0 */
-    f->cst[0] = f->cst[1] = f->cst[2] = f->cst[3] = 1.0;
+    for (int i = 0; i < 4; i++) {
+      f->cst[i] = 1.0;
+      f->c2[i] = 1.0;
+    }
     f->cend = 1.0;
   }
-  for (int i = 0; i < 4; i++) {
-    f->c2[i] = f->cst[i] * f->cst[i];
+  for (int i = 0; i < 3; i++) {
+    f->iJ[i] = pl->iJ[i];
+    f->dJ[i] = pl->dJ[i];
   }
-  f->iJ[0] = 1.0 / pl->Jxp;
-  f->iJ[1] = 1.0 / pl->Jyp;
-  f->iJ[2] = 1.0 / p->Jzz;
-  f->dJ[0] = pl->Jyp - p->Jzz;
-  f->dJ[1] = p->Jzz - pl->Jxp;
-  f->dJ[2] = pl->Jxp - pl->Jyp;
   const struct sitl_aero_config *ae = c->in->aero;
   if (ae != NULL) {
     f->kflap = ae->k_flap - ae->z_hub * ae->k_rd;
@@ -741,7 +766,7 @@ static SITL_ALWAYS_INLINE void full_substeps(const struct tick_ctx *c, double t0
   const struct sitl_plant_input *in = c->in;
   const bool aero = fast || in->aero != NULL;
   struct full_ctx f;
-  full_ctx_init(&f, c, h);
+  full_ctx_init(&f, c, pl, h);
   struct full_x x, y, k;
   double q0[4];
   if (memcmp(pl->x.eul, pl->trig_eul, sizeof(pl->trig_eul)) == 0) {

@@ -220,6 +220,18 @@ struct sitl_plant {
    * when x.eul still holds bitwise trig_eul (else from sitl_kin_quat_of_euler(x.eul)).
    */
   double q[4];
+  /* Constants of the tick computed once (sitl_plant_init(); the tick's
+   * RK4 step h on its first tick and when h changes): the same doubles as
+   * the expressions computed them at every tick. */
+  double arm;                 ///< sqrt(2) / 2 L of Eq. 7 (derived)
+  double kMkT;                ///< kM / kT (derived)
+  double mgc;                 ///< m g c (derived)
+  double iJ[3];               ///< 1 / Jx', 1 / Jy', 1 / Jzz (derived)
+  double dJ[3];               ///< Jy' - Jzz, Jzz - Jx', Jx' - Jy' (derived)
+  double lag_h;               ///< the RK4 step of lag_c (NAN: none yet)
+  double lag_c[4];            ///< FULL's rotor-lag stage factors c1..c4 at lag_h
+  double lag_c2[4];           ///< their squares
+  double lag_cend;            ///< the substep's factor at lag_h
 };
 
 /** CONTROL_SPEC section 2 defaults, model PAPER, motor_tau 0, T_max INFINITY. */
