@@ -301,7 +301,7 @@ static uint32_t smc_input_status(const struct smc_ctrl *ctrl, const struct smc_i
   const uint32_t *b = ctrl->in_bound32;
   uint32_t st = smc_lane(b[SMC_IN_OMR], &in->omr);
   uint32_t sp = 0x80000000u;
-  /* a loop: unrolled, +132 B of Cortex-A8 .text for -23 instructions a tick
+  /* a loop: unrolled, +124 B of Cortex-A8 .text for -16 to -18 instructions a tick
    * (docs/PERFORMANCE.md 4.10, smc_unroll.h) */
   SMC_LOOP(SMC_UNROLL_INPUT)
   for (int i = 0; i < SMC_AXES; i++) {
@@ -415,8 +415,8 @@ static void smc_dob_tick(const struct smc_ctrl *ctrl, const float xdot[SMC_AXES]
   }
   const struct smc_dob_coeffs *c = ctrl->dob_c;
   const float *u_real = ctrl->fb_valid ? ctrl->fb_u : ctrl->last.u;
-  /* a loop: unrolled, +252 B of Cortex-A8 .text for -19 to -23 host / -28 to
-   * -29 Cortex-A8 instructions of the observer laws (docs/PERFORMANCE.md 4.10) */
+  /* a loop: unrolled, +252 B of Cortex-A8 .text for -18 host / -27 to
+   * -28 Cortex-A8 instructions of the observer laws (docs/PERFORMANCE.md 4.10) */
   SMC_LOOP(SMC_UNROLL_DOB)
   for (int i = 0; i < SMC_AXES; i++) {
     const float a_prev = ctrl->dob_v_prev[i] + (u_real[i] - ctrl->dob_u_inv[i]) * ctrl->dob_inv_j[i];
@@ -452,7 +452,7 @@ static void smc_eval_laws(const struct smc_ctrl *ctrl, struct smc_slope slope[SM
   if (ctrl->has_slope) {
     float th = 0.0f;
     float q = 0.0f;
-    /* a loop: unrolled, +216 B of Cortex-A8 .text for -19 host / -24 Cortex-A8
+    /* a loop: unrolled, +232 B of Cortex-A8 .text for -21 host / -23 Cortex-A8
      * instructions of the SVNTSMC laws (docs/PERFORMANCE.md 4.10) */
     SMC_LOOP(SMC_UNROLL_SLOPE)
     for (int i = 0; i < SMC_AXES; i++) {
@@ -585,7 +585,7 @@ static uint32_t smc_arm(const struct smc_ctrl *ctrl, const struct smc_output *o,
   if (has_slope) {
     memcpy(slope, ctrl->slope, sizeof ctrl->slope);
   }
-  /* a loop: unrolled, +392 B of Cortex-A8 .text for -14 host / -35 Cortex-A8
+  /* a loop: unrolled, +264 B of Cortex-A8 .text for -10 host / -22 Cortex-A8
    * instructions every law (docs/PERFORMANCE.md 4.10) */
   SMC_LOOP(SMC_UNROLL_ARM)
   for (int i = 0; i < SMC_AXES; i++) {
