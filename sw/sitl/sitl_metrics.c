@@ -48,19 +48,6 @@ void sitl_metrics_acc_init(struct sitl_metrics_acc *a, const struct sitl_ref ref
   }
 }
 
-double sitl_metrics_wrap_pi(double a)
-{
-  /* smc_wrap_pi_d(a) = fmod(a + pi, 2 pi) (+ 2 pi when <= 0) - pi. When
-   * s = a + pi is in (0, 2 pi), fmod(s, 2 pi) is s itself (fmod is exact,
-   * and its quotient truncates to 0) and the correction is not taken: the
-   * result is s - pi, the same double, without the fmod call. */
-  const double s = a + SMC_PI_D;
-  if (s > 0.0 && s < 2.0 * SMC_PI_D) {
-    return s - SMC_PI_D;
-  }
-  return smc_wrap_pi_d(a);
-}
-
 /* Error metrics of one axis at this tick. */
 static void axis_tick(struct sitl_metrics_acc *a, const struct sitl_metrics_sample *k, int i)
 {
@@ -68,7 +55,7 @@ static void axis_tick(struct sitl_metrics_acc *a, const struct sitl_metrics_samp
   double e = k->eul[i] - k->xd[i];
   const double u = k->u[i];
   if (i == 2) {
-    e = sitl_metrics_wrap_pi(e);
+    e = smc_wrap_pi_d(e);
   }
   a->sum_e2[i] += e * e;
   if (k->tau_d != NULL) { /* NULL: not computed, the sums of zeros stay +0.0 */

@@ -122,11 +122,6 @@ struct sitl_metrics_end {
   const char *plant;    ///< plant.model
 };
 
-/** The yaw error's wrap into (-pi, pi]: smc_wrap_pi_d(a), the same double
- *  for every a (NaN and infinities included), without its fmod call when
- *  a + pi is in (0, 2 pi). */
-double sitl_metrics_wrap_pi(double a);
-
 void sitl_metrics_acc_init(struct sitl_metrics_acc *a, const struct sitl_ref ref[3]);
 void sitl_metrics_acc_tick(struct sitl_metrics_acc *a, const struct sitl_metrics_sample *s);
 void sitl_metrics_acc_finish(const struct sitl_metrics_acc *a, const struct sitl_metrics_end *e,

@@ -28,6 +28,7 @@
  */
 
 #include <float.h>
+#include <string.h>
 
 #include "smc_math.h"
 #include "smc_units.h"
@@ -77,6 +78,53 @@ START_TEST(wrap_d_range_and_value)
 }
 END_TEST
 
+/* smc_wrap_pi_d()'s fast path (no fmod when a + pi is in (0, 2 pi)) gives
+ * the fmod formula's double bit for bit: a dense sweep of [-20, 20] rad, the
+ * values next to the fast path's bounds (a + pi at 0 and at 2 pi), signed
+ * zeros, tiny and huge values, infinities and NaN, against that formula
+ * written out here. */
+static double wrap_d_fmod_formula(double a)
+{
+  if (!isfinite(a)) {
+    return a;
+  }
+  double w = fmod(a + SMC_PI_D, 2.0 * SMC_PI_D);
+  if (w <= 0.0) {
+    w += 2.0 * SMC_PI_D;
+  }
+  return w - SMC_PI_D;
+}
+
+START_TEST(wrap_d_fast_path_same_bits)
+{
+  double edge[] = { 0.0, -0.0, SMC_PI_D, -SMC_PI_D, 3.0 * SMC_PI_D, -3.0 * SMC_PI_D, 1e-300, -1e-300,
+                    5e-324, 1e300, -1e300, INFINITY, -INFINITY, NAN, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+  const size_t n_fixed = 14;
+  const double b[4] = { SMC_PI_D, -SMC_PI_D, 3.0 * SMC_PI_D, -3.0 * SMC_PI_D };
+  for (int i = 0; i < 4; i++) {
+    edge[n_fixed + 2 * (size_t)i] = nextafter(b[i], INFINITY);
+    edge[n_fixed + 2 * (size_t)i + 1] = nextafter(b[i], -INFINITY);
+  }
+  long fast = 0, differ = 0;
+  double bad_a = 0.0, bad_w0 = 0.0, bad_w1 = 0.0;
+  /* one assertion after the sweep (check's per-assertion bookkeeping would
+   * dominate 4 million of them): every value, the first difference named */
+  for (long k = -2000000; k <= 2000000 + (long)(sizeof edge / sizeof edge[0]); k++) {
+    const double a = (k <= 2000000) ? 1e-5 * (double)k : edge[k - 2000001];
+    const double w0 = wrap_d_fmod_formula(a), w1 = smc_wrap_pi_d(a);
+    if (memcmp(&w0, &w1, sizeof w0) != 0 && differ++ == 0) {
+      bad_a = a;
+      bad_w0 = w0;
+      bad_w1 = w1;
+    }
+    fast += (fabs(a) < SMC_PI_D);
+  }
+  ck_assert_msg(differ == 0, "%ld values differ, first wrap_d(%.17g): %.17g, the formula %.17g", differ, bad_a,
+                bad_w1, bad_w0);
+  ck_assert_int_gt(fast, 600000); /* the sweep covers the fast path, not only the fmod one */
+}
+END_TEST
+
 /* The convention of the float smc_wrap_pi: -pi and +pi both map to +pi,
  * values inside come back (to rounding), non-finite values stay. */
 START_TEST(wrap_d_convention)
@@ -106,6 +154,8 @@ static Suite *units_suite(void)
   tcase_add_test(tc, constants);
   tcase_add_test(tc, wrap_d_range_and_value);
   tcase_add_test(tc, wrap_d_convention);
+  tcase_add_test(tc, wrap_d_fast_path_same_bits);
+  tcase_set_timeout(tc, 60); /* the 4-million-value sweep, under qemu and the sanitizers too */
   suite_add_tcase(s, tc);
   return s;
 }

@@ -1013,30 +1013,6 @@ START_TEST(t_same_seed_same_bytes)
 }
 END_TEST
 
-/* sitl_metrics_wrap_pi() is smc_wrap_pi_d() bit for bit: a dense sweep of
- * [-20, 20] rad, the values next to the fast path's bounds (a + pi at 0 and
- * at 2 pi), signed zeros, tiny and huge values, infinities and NaN. */
-START_TEST(t_metrics_wrap_pi)
-{
-  double edge[] = { 0.0, -0.0, SMC_PI_D, -SMC_PI_D, 3.0 * SMC_PI_D, -3.0 * SMC_PI_D, 1e-300, -1e-300,
-                    5e-324, 1e300, -1e300, INFINITY, -INFINITY, NAN, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
-  const size_t n_fixed = 14;
-  const double b[4] = { SMC_PI_D, -SMC_PI_D, 3.0 * SMC_PI_D, -3.0 * SMC_PI_D };
-  for (int i = 0; i < 4; i++) {
-    edge[n_fixed + 2 * (size_t)i] = nextafter(b[i], INFINITY);
-    edge[n_fixed + 2 * (size_t)i + 1] = nextafter(b[i], -INFINITY);
-  }
-  long fast = 0;
-  for (long k = -2000000; k <= 2000000 + (long)(sizeof edge / sizeof edge[0]); k++) {
-    const double a = (k <= 2000000) ? 1e-5 * (double)k : edge[k - 2000001];
-    const double w0 = smc_wrap_pi_d(a), w1 = sitl_metrics_wrap_pi(a);
-    ck_assert_msg(memcmp(&w0, &w1, sizeof w0) == 0, "wrap(%.17g): %.17g, smc_wrap_pi_d %.17g", a, w1, w0);
-    fast += (fabs(a) < SMC_PI_D);
-  }
-  ck_assert_int_gt(fast, 600000); /* the sweep covers the fast path, not only the fmod one */
-}
-END_TEST
-
 /* SITL_RUN_NO_DISTURBANCE (what smc_mc flies): the paper scenario through
  * its gust, every metric the same double but the disturbance torque's two
  * (0 with the flag); with a log the flag changes nothing (the log's tau_d
@@ -1154,7 +1130,6 @@ static Suite *make_suite(const char *name)
     tcase_add_test(tc, t_diverge);
     tcase_add_test(tc, t_metrics_from_log);
     tcase_add_test(tc, t_bad_input_events);
-    tcase_add_test(tc, t_metrics_wrap_pi);
   } else if (strcmp(name, "closed_loop") == 0) {
     tcase_add_test(tc, t_converge_all_laws);
     tcase_add_test(tc, t_svntsmc_on_surface);

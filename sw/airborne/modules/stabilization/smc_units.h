@@ -86,10 +86,18 @@ extern "C" {
  */
 static inline double smc_wrap_pi_d(double a)
 {
+  /* When s = a + pi is in (0, 2 pi), fmod(s, 2 pi) is s itself (fmod is
+   * exact and its quotient truncates to 0) and the correction below is not
+   * taken: s - pi is the formula's double without the fmod call (the SITL
+   * wraps the yaw error every tick). NaN and infinities fail the test. */
+  const double s = a + SMC_PI_D;
+  if (s > 0.0 && s < 2.0 * SMC_PI_D) {
+    return s - SMC_PI_D;
+  }
   if (!isfinite(a)) {
     return a;
   }
-  double w = fmod(a + SMC_PI_D, 2.0 * SMC_PI_D); /* in (-2 pi, 2 pi) */
+  double w = fmod(s, 2.0 * SMC_PI_D); /* in (-2 pi, 2 pi) */
   if (w <= 0.0) {
     w += 2.0 * SMC_PI_D;                        /* in (0, 2 pi] */
   }
